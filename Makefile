@@ -1,0 +1,75 @@
+# Thin wrapper around CMake/CTest. The two commands a new user runs:
+#   make validate   install missing Debian packages, build, write build/report/index.html
+#   make test       install missing Debian packages, build, run the unit and regression tests
+BUILD  ?= build
+JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
+TIER   ?= quick
+DEB_PACKAGES := cmake g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplot-nox libtoml11-dev
+BENCH_PACKAGES := lammps liggghts
+REPORT_PACKAGES := chromium
+
+.PHONY: all deps build test test-all validate bench bench-deps bless report-check sanitize clean help
+
+all: build
+
+help:
+	@echo "make validate [TIER=quick|full]  build and write the report to $(BUILD)/report/index.html"
+	@echo "make test                        build and run the tests (ctest, label 'slow' excluded)"
+	@echo "make test-all                    all tests, the slow ones too"
+	@echo "make bench                       performance figures (installs LAMMPS/LIGGGHTS peers when root)"
+	@echo "make bless                       regenerate the stored reference curves in data/ on purpose"
+	@echo "make report-check                open the report in headless Chromium, check images and links"
+	@echo "make sanitize                    ASan+UBSan build of the unit tests, run"
+
+# Install what is missing: directly as root, otherwise print the exact line and stop.
+define install_missing
+	@missing=""; for p in $(1); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "ok installed" || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing:$$missing"; \
+	    (apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing) >/dev/null || { echo "apt-get install failed for:$$missing"; exit 1; }; \
+	  else \
+	    echo "missing Debian packages. Run:"; echo "  sudo apt-get install -y$$missing"; exit 1; \
+	  fi; \
+	fi
+endef
+
+deps:
+	$(call install_missing,$(DEB_PACKAGES))
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest -LE slow --output-on-failure -j $(JOBS)
+
+test-all: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+validate: build
+	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) -j $(JOBS) report
+
+bless: build
+	$(MAKE) -f report/report.mk BUILD=$(BUILD) bless
+
+bench-deps:
+	-$(call install_missing,$(BENCH_PACKAGES))
+
+bench: build bench-deps
+	$(BUILD)/sedrans_bench
+	@if [ -x validation/perf/run_peers.sh ]; then bash validation/perf/run_peers.sh $(BUILD); fi
+
+report-check: validate
+	$(call install_missing,$(REPORT_PACKAGES))
+	bash report/report_check.sh $(BUILD)/report
+
+sanitize: deps
+	cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEDRANS_SANITIZE=ON
+	cmake --build $(BUILD)-asan -j $(JOBS)
+	cd $(BUILD)-asan && ctest -LE slow --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD) $(BUILD)-asan

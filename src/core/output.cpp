@@ -1,0 +1,141 @@
+#include "core/output.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+#include <unistd.h>
+#include <fcntl.h>
+
+#include "core/errors.hpp"
+
+namespace sedrans::core {
+
+namespace fs = std::filesystem;
+
+void write_file_atomic(const fs::path& path, const std::string& content) {
+  fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  fs::path tmp = dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
+  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw IoError("cannot write '" + tmp.string() + "': " + std::generic_category().message(errno));
+  const char* p = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      int err = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw IoError("write to '" + tmp.string() + "' failed: " + std::generic_category().message(err));
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  ::fsync(fd);
+  ::close(fd);
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    ::unlink(tmp.c_str());
+    throw IoError("cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + ec.message());
+  }
+}
+
+void ensure_writable_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw IoError("output folder '" + dir.string() + "' cannot be created: " +
+                  (ec ? ec.message() : std::string("a file of that name exists")) +
+                  "; choose another folder with --out DIR");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw IoError("output folder '" + dir.string() + "' is not writable; choose another with --out DIR");
+}
+
+std::string format_double(double v) {
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string Table::to_string() const {
+  std::ostringstream os;
+  os << "# " << title << "\n";
+  for (const auto& c : comments) os << "# " << c << "\n";
+  os << "#";
+  for (std::size_t i = 0; i < columns.size(); ++i) os << " [" << i + 1 << "]" << columns[i];
+  os << "\n";
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const auto& row = rows[r];
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (!std::isfinite(row[i]))
+        throw NumericalError("table '" + title + "': non-finite value in row " + std::to_string(r) +
+                             ", column '" + (i < columns.size() ? columns[i] : std::to_string(i)) +
+                             "'; refusing to write a NaN to an output file");
+      if (i) os << ' ';
+      os << format_double(row[i]);
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+void Summary::set(const std::string& key, Value v) {
+  for (auto& kv : items_)
+    if (kv.first == key) { kv.second = std::move(v); return; }
+  items_.emplace_back(key, std::move(v));
+}
+
+const Summary::Value* Summary::find(const std::string& key) const {
+  for (const auto& kv : items_)
+    if (kv.first == key) return &kv.second;
+  return nullptr;
+}
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\t': o += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof b, "\\u%04x", c);
+          o += b;
+        } else {
+          o += c;
+        }
+    }
+  }
+  return o;
+}
+
+std::string Summary::to_json() const {
+  std::ostringstream os;
+  os << "{\n";
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    const auto& [k, v] = items_[i];
+    os << "  \"" << json_escape(k) << "\": ";
+    if (auto d = std::get_if<double>(&v)) {
+      if (!std::isfinite(*d))
+        throw NumericalError("summary value '" + k + "' is not finite; refusing to write it");
+      os << format_double(*d);
+    } else if (auto n = std::get_if<long long>(&v)) {
+      os << *n;
+    } else if (auto b = std::get_if<bool>(&v)) {
+      os << (*b ? "true" : "false");
+    } else {
+      os << '"' << json_escape(std::get<std::string>(v)) << '"';
+    }
+    os << (i + 1 < items_.size() ? ",\n" : "\n");
+  }
+  os << "}\n";
+  return os.str();
+}
+
+}  // namespace sedrans::core
