@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# Assemble the validation report from the drivers' folders:
+#   R/<driver>/results.tsv, figures.tsv, *.png, *.svg, log.txt, exit_code, wall_s
+# into R/index.html and R/results.tsv. Exits 1 if any claim failed or any
+# driver crashed, after writing the report.
+set -euo pipefail
+R=${1:?report folder}
+TIER=${2:-quick}
+cd "$R"
+esc() { sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g'; }
+
+drivers=()
+for d in */; do d=${d%/}; [ -f "$d/exit_code" ] && drivers+=("$d"); done
+
+# merged results table (header once)
+{
+  printf 'driver\tclaim\tmetric\tvalue\terror_bar\treference\treference_source\tpaper_value\trel_error\ttolerance\tverdict\trun_time_s\tnote\n'
+  for d in "${drivers[@]}"; do [ -f "$d/results.tsv" ] && tail -n +2 "$d/results.tsv"; done
+} > results.tsv.tmp && mv results.tsv.tmp results.tsv
+
+npass=$(awk -F'\t' 'NR>1 && $11=="PASS"' results.tsv | wc -l)
+nfail=$(awk -F'\t' 'NR>1 && $11=="FAIL"' results.tsv | wc -l)
+ninfo=$(awk -F'\t' 'NR>1 && $11=="INFO"' results.tsv | wc -l)
+crashed=()
+for d in "${drivers[@]}"; do rc=$(cat "$d/exit_code"); [ "$rc" -gt 1 ] && crashed+=("$d"); done
+
+{
+cat <<HTML
+<!doctype html>
+<html lang="en"><head><meta charset="utf-8">
+<title>sedrans validation report</title>
+<style>
+body{font-family:DejaVu Sans,Arial,sans-serif;max-width:1250px;margin:1em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;font-size:13px;margin:1em 0}
+th,td{border:1px solid #bbb;padding:3px 6px;vertical-align:top}
+th{background:#eee;position:sticky;top:0}
+td.num{text-align:right;font-family:DejaVu Sans Mono,monospace}
+tr.PASS td.v{background:#d8f5d8} tr.FAIL td.v{background:#f8d0d0} tr.INFO td.v{background:#e8e8f8}
+figure{display:inline-block;margin:0.5em;max-width:900px;vertical-align:top}
+figure img{max-width:100%;border:1px solid #ccc}
+figcaption{font-size:13px}
+pre{background:#f6f6f6;padding:0.5em;overflow-x:auto;font-size:12px}
+</style></head><body>
+<h1>sedrans validation report</h1>
+<p>Tier <b>${TIER}</b>, built $(date -u '+%Y-%m-%d %H:%M UTC') on $(uname -n) ($(nproc) cores),
+commit $(git -C "$OLDPWD" rev-parse --short HEAD 2>/dev/null || echo unknown).
+Specification: Dur&aacute;n, Andreotti &amp; Claudin (2012), Phys. Fluids 24, 103306.
+Claims: <b>${npass} pass</b>, <b>${nfail} fail</b>, ${ninfo} informative (no tolerance).
+Merged data: <a href="results.tsv">results.tsv</a>.</p>
+HTML
+if [ ${#crashed[@]} -gt 0 ]; then
+  echo "<p style='color:#a00'><b>Drivers that crashed:</b> ${crashed[*]} (see their logs below).</p>"
+fi
+echo "<h2 id='summary'>Summary</h2>"
+echo "<table><tr><th>driver</th><th>claim</th><th>metric</th><th>paper value</th><th>model / reference</th><th>source</th><th>simulated</th><th>&plusmn;</th><th>rel. error</th><th>tolerance</th><th>verdict</th><th>run time [s]</th><th>note</th></tr>"
+tail -n +2 results.tsv | esc | awk -F'\t' '{
+  printf "<tr class=\"%s\"><td><a href=\"#%s\">%s</a></td><td>%s</td><td>%s</td><td class=num>%s</td><td class=num>%s</td><td>%s</td><td class=num>%s</td><td class=num>%s</td><td class=num>%s</td><td class=num>%s</td><td class=v>%s</td><td class=num>%s</td><td>%s</td></tr>\n",
+    $11, $1, $1, $2, $3, $8, $6, $7, $4, $5, $9, $10, $11, $12, $13 }'
+echo "</table>"
+for d in "${drivers[@]}"; do
+  wall=$(cat "$d/wall_s" 2>/dev/null || echo "?")
+  rc=$(cat "$d/exit_code")
+  verdict=$([ "$rc" = 0 ] && echo "all claims pass" || ([ "$rc" = 1 ] && echo "some claims fail" || echo "crashed (exit $rc)"))
+  echo "<h2 id='$d'>$d</h2><p>Wall time ${wall} s; ${verdict}. Data and gnuplot scripts: <a href='$d/'>$d/</a>, log: <a href='$d/log.txt'>log.txt</a>.</p>"
+  if [ -f "$d/figures.tsv" ]; then
+    while IFS=$'\t' read -r stem cap; do
+      [ -n "$stem" ] || continue
+      if [ -f "$d/$stem.png" ]; then
+        capesc=$(printf '%s' "$cap" | esc)
+        echo "<figure><a href='$d/$stem.svg'><img src='$d/$stem.png' alt='$stem'></a><figcaption><b>$stem</b>: $capesc (<a href='$d/$stem.gp'>gnuplot script</a>)</figcaption></figure>"
+      else
+        echo "<p style='color:#a00'>figure $stem was not rendered (see $d/gnuplot.log)</p>"
+      fi
+    done < "$d/figures.tsv"
+  fi
+  echo "<details><summary>driver output</summary><pre>$(tail -n 60 "$d/log.txt" | esc)</pre></details>"
+done
+echo "</body></html>"
+} > index.html.tmp && mv index.html.tmp index.html
+
+echo "report: $(pwd)/index.html  ($npass pass, $nfail fail, $ninfo informative, ${#crashed[@]} crashed)"
+[ "$nfail" -eq 0 ] && [ ${#crashed[@]} -eq 0 ]

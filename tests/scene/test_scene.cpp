@@ -1,0 +1,162 @@
+// Scene-file validation: every bad input is refused with a message that names
+// the file, the line, the key, the value and the allowed range, and all
+// problems of one file are reported together (STYLE.md "Scenes").
+#define BOOST_TEST_MODULE scene
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/errors.hpp"
+#include "scene/schema.hpp"
+
+namespace fs = std::filesystem;
+using sedrans::InputError;
+using sedrans::scene::load_scene;
+
+namespace {
+fs::path write_scene(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "sedrans_test_scene";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string error_of(const fs::path& p, const std::vector<std::string>& sets = {}) {
+  try {
+    load_scene(p.string(), sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  BOOST_FAIL("scene " + p.string() + " was accepted but should have been refused");
+  return "";
+}
+
+bool contains(const std::string& s, const std::string& part) {
+  if (s.find(part) != std::string::npos) return true;
+  BOOST_TEST_MESSAGE("message lacks '" << part << "':\n" << s);
+  return false;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(scene_validation)
+
+BOOST_AUTO_TEST_CASE(valid_scene_fills_defaults_and_records_origin) {
+  auto p = write_scene("ok.toml", "[static_bed]\nRe_star = 100\n");
+  const auto s = load_scene(p.string());
+  BOOST_TEST(s.kind() == "static_bed");
+  BOOST_TEST(s.real("static_bed", "Re_star") == 100.0);
+  BOOST_TEST(s.real("static_bed", "phi_b") == 0.6);
+  BOOST_TEST(s.has("solver"));  // option section read by this kind, defaults filled
+  BOOST_TEST(s.str("solver", "stepper") == "rk8pd");
+  BOOST_TEST(contains(s.sections.at("static_bed").at("Re_star").origin, "ok.toml:2"));
+  BOOST_TEST(contains(s.to_toml(), "phi_b = 0.6"));
+}
+
+BOOST_AUTO_TEST_CASE(missing_file_is_refused_with_its_path) {
+  const std::string m = error_of("/nonexistent/dir/none.toml");
+  BOOST_TEST(contains(m, "/nonexistent/dir/none.toml"));
+  BOOST_TEST(contains(m, "cannot open"));
+}
+
+BOOST_AUTO_TEST_CASE(syntax_error_names_line_and_column) {
+  auto p = write_scene("syntax.toml", "[static_bed]\nRe_star = 10\nphi_b = = 0.6\n");
+  const std::string m = error_of(p);
+  BOOST_TEST(contains(m, "syntax.toml:3"));
+  BOOST_TEST(contains(m, "syntax error"));
+}
+
+BOOST_AUTO_TEST_CASE(unknown_key_gets_did_you_mean) {
+  auto p = write_scene("typo.toml", "[static_bed]\nRe_stra = 10\n");
+  const std::string m = error_of(p);
+  BOOST_TEST(contains(m, "typo.toml:2"));
+  BOOST_TEST(contains(m, "static_bed.Re_stra"));
+  BOOST_TEST(contains(m, "did you mean 'Re_star'"));
+}
+
+BOOST_AUTO_TEST_CASE(unknown_section_gets_did_you_mean) {
+  auto p = write_scene("section.toml", "[static_bd]\nRe_star = 10\n");
+  const std::string m = error_of(p);
+  BOOST_TEST(contains(m, "[static_bd]"));
+  BOOST_TEST(contains(m, "did you mean 'static_bed'"));
+}
+
+BOOST_AUTO_TEST_CASE(wrong_type_names_expected_type) {
+  auto p = write_scene("type.toml", "[static_bed]\nRe_star = \"ten\"\n");
+  const std::string m = error_of(p);
+  BOOST_TEST(contains(m, "static_bed.Re_star"));
+  BOOST_TEST(contains(m, "\"ten\""));
+  BOOST_TEST(contains(m, "expected a real number"));
+}
+
+BOOST_AUTO_TEST_CASE(nan_and_infinity_are_refused) {
+  auto p = write_scene("nan.toml", "[static_bed]\nRe_star = nan\nphi_b = inf\n");
+  const std::string m = error_of(p);
+  BOOST_TEST(contains(m, "static_bed.Re_star"));
+  BOOST_TEST(contains(m, "static_bed.phi_b"));
+  BOOST_TEST(contains(m, "not a finite number"));
+}
+
+BOOST_AUTO_TEST_CASE(out_of_range_value_names_the_allowed_range) {
+  auto p = write_scene("range.toml", "[static_bed]\nRe_star = -1\n");
+  const std::string m = error_of(p);
+  BOOST_TEST(contains(m, "range.toml:2"));
+  BOOST_TEST(contains(m, "static_bed.Re_star"));
+  BOOST_TEST(contains(m, "-1"));
+  BOOST_TEST(contains(m, "allowed (0, 1e+06]"));
+}
+
+BOOST_AUTO_TEST_CASE(all_problems_of_one_file_are_reported_together) {
+  auto p = write_scene("many.toml", "[static_bed]\nRe_star = -1\nphi_b = 0.9\nfoo = 1\n[solver]\nstepper = \"euler\"\n");
+  const std::string m = error_of(p);
+  BOOST_TEST(contains(m, "4 problems"));
+  BOOST_TEST(contains(m, "static_bed.Re_star"));
+  BOOST_TEST(contains(m, "static_bed.phi_b"));
+  BOOST_TEST(contains(m, "static_bed.foo"));
+  BOOST_TEST(contains(m, "solver.stepper"));
+}
+
+BOOST_AUTO_TEST_CASE(scene_without_a_kind_is_refused) {
+  auto p = write_scene("nokind.toml", "[solver]\nstepper = \"rk8pd\"\n");
+  const std::string m = error_of(p);
+  BOOST_TEST(contains(m, "names nothing to run"));
+}
+
+BOOST_AUTO_TEST_CASE(section_the_scene_does_not_use_is_refused) {
+  auto p = write_scene("two.toml", "[static_bed]\n[smooth_wall]\n");
+  BOOST_TEST(contains(error_of(p), "more than one thing to run"));
+}
+
+BOOST_AUTO_TEST_CASE(grid_that_cannot_resolve_the_bed_is_refused) {
+  auto p = write_scene("grid.toml", "[static_bed]\n[solver]\ndz_fraction = 2.0\n");
+  const std::string m = error_of(p);
+  BOOST_TEST(contains(m, "solver.dz_fraction"));
+  BOOST_TEST(contains(m, "cannot resolve"));
+}
+
+BOOST_AUTO_TEST_CASE(missing_profile_file_is_refused) {
+  auto p = write_scene("prof.toml", "[static_bed]\nprofile = \"file\"\nprofile_file = \"/no/such/phi.dat\"\n");
+  const std::string m = error_of(p);
+  BOOST_TEST(contains(m, "static_bed.profile_file"));
+  BOOST_TEST(contains(m, "file not found"));
+}
+
+BOOST_AUTO_TEST_CASE(set_overrides_are_checked_like_the_file) {
+  auto p = write_scene("set.toml", "[static_bed]\n");
+  const auto s = load_scene(p.string(), {"static_bed.Re_star=1000"});
+  BOOST_TEST(s.real("static_bed", "Re_star") == 1000.0);
+  BOOST_TEST(s.sections.at("static_bed").at("Re_star").origin == "--set");
+  const std::string m = error_of(p, {"static_bed.phi_b=1.5", "static_bed.Re_strr=3"});
+  BOOST_TEST(contains(m, "static_bed.phi_b"));
+  BOOST_TEST(contains(m, "did you mean 'Re_star'"));
+}
+
+BOOST_AUTO_TEST_CASE(edit_distance_is_levenshtein) {
+  BOOST_TEST(sedrans::scene::edit_distance("kitten", "sitting") == 3u);
+  BOOST_TEST(sedrans::scene::edit_distance("", "abc") == 3u);
+  BOOST_TEST(sedrans::scene::edit_distance("same", "same") == 0u);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

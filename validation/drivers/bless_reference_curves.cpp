@@ -1,0 +1,30 @@
+// `make bless`: recompute the stored reference curves and write them to
+// data/blessed/. Run only on purpose, and say why in the commit.
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "core/output.hpp"
+#include "reference_curves.hpp"
+
+int main(int argc, char** argv) {
+  const std::filesystem::path dir = argc > 1 ? argv[1] : "data/blessed";
+  try {
+    sedrans::core::ensure_writable_dir(dir);
+    std::time_t now = std::time(nullptr);
+    char date[32];
+    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+    for (bool fast : {false, true}) {
+      for (const auto& c : sedrans::validation::compute_reference_curves(fast)) {
+        const auto file = dir / (c.name + (fast ? ".ci.dat" : ".dat"));
+        sedrans::core::write_file_atomic(file, sedrans::validation::reference_curve_file(
+                                                   c, std::string("blessed by `make bless` on ") + date + (fast ? " (reduced CI set)" : "")));
+        std::cout << "blessed " << file.string() << " (" << c.x.size() << " points)\n";
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "bless: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,102 @@
+#include "driver.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+
+namespace sedrans::validation {
+
+namespace fs = std::filesystem;
+
+Driver::Driver(std::string name, int argc, char** argv) : name_(std::move(name)), t0_(std::chrono::steady_clock::now()) {
+  dir_ = fs::path("build/report") / name_;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out" && i + 1 < argc) dir_ = argv[++i];
+    else if (a == "--tier" && i + 1 < argc) tier_ = argv[++i];
+    else if (a == "--help") {
+      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|full]\n";
+      std::exit(0);
+    }
+  }
+  core::ensure_writable_dir(dir_);
+}
+
+double Driver::seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double Row::rel_error() const {
+  if (is_error_metric) return value;
+  return std::fabs(value - reference) / std::max(std::fabs(reference), 1e-300);
+}
+bool Row::informative() const { return std::isnan(tolerance); }
+bool Row::pass() const { return informative() || (std::isfinite(value) && rel_error() <= tolerance); }
+
+bool Driver::add(Row r) {
+  const bool informative = r.informative();
+  const bool pass = r.pass();
+  std::cout << (informative ? "INFO " : (pass ? "PASS " : "FAIL ")) << name_ << ": " << r.claim << ": " << r.metric
+            << " = " << core::format_double(r.value);
+  if (r.error_bar > 0) std::cout << " +- " << core::format_double(r.error_bar);
+  if (!informative && !r.is_error_metric)
+    std::cout << " vs " << core::format_double(r.reference) << " (" << r.reference_source << "), tolerance "
+              << core::format_double(r.tolerance);
+  if (r.is_error_metric)
+    std::cout << " against " << r.reference_source << ", tolerance " << core::format_double(r.tolerance);
+  std::cout << ", " << core::format_double(r.run_time_s) << " s\n";
+  rows_.push_back(std::move(r));
+  return pass;
+}
+
+void Driver::write_table(const std::string& file, const core::Table& t) const {
+  core::write_file_atomic(dir_ / file, t.to_string());
+}
+
+void Driver::add_figure(const std::string& stem, const std::string& caption, const std::string& body) {
+  std::ostringstream gp;
+  gp << "# " << caption << "\n# run in this folder: gnuplot " << stem << ".gp\n"
+     << "set terminal pngcairo size 900,620 enhanced font 'DejaVu Sans,11'\n"
+     << "set output '" << stem << ".png'\n"
+     << "set key box opaque\nset grid\n"
+     << body << "\n"
+     << "set terminal svg size 900,620 enhanced font 'DejaVu Sans,11'\n"
+     << "set output '" << stem << ".svg'\nreplot\nunset output\n";
+  core::write_file_atomic(dir_ / (stem + ".gp"), gp.str());
+  figures_.emplace_back(stem, caption);
+}
+
+namespace {
+std::string cell(double v) { return std::isnan(v) ? std::string("") : core::format_double(v); }
+std::string clean(std::string s) {
+  for (char& c : s)
+    if (c == '\t' || c == '\n') c = ' ';
+  return s;
+}
+}  // namespace
+
+int Driver::finish() {
+  std::ostringstream res;
+  res << "driver\tclaim\tmetric\tvalue\terror_bar\treference\treference_source\tpaper_value\trel_error\ttolerance\tverdict\trun_time_s\tnote\n";
+  int failures = 0;
+  for (const auto& r : rows_) {
+    const bool informative = r.informative();
+    const double rel = r.rel_error();
+    const bool pass = r.pass();
+    if (!pass) ++failures;
+    res << name_ << '\t' << clean(r.claim) << '\t' << clean(r.metric) << '\t' << cell(r.value) << '\t' << cell(r.error_bar)
+        << '\t' << ((informative && r.reference == 0) || r.is_error_metric ? std::string("") : cell(r.reference)) << '\t' << clean(r.reference_source)
+        << '\t' << cell(r.paper_value) << '\t' << (informative ? std::string("") : cell(rel)) << '\t' << cell(r.tolerance)
+        << '\t' << (informative ? "INFO" : (pass ? "PASS" : "FAIL")) << '\t' << cell(r.run_time_s) << '\t' << clean(r.note) << '\n';
+  }
+  core::write_file_atomic(dir_ / "results.tsv", res.str());
+  std::ostringstream figs;
+  for (const auto& [stem, cap] : figures_) figs << stem << '\t' << clean(cap) << '\n';
+  core::write_file_atomic(dir_ / "figures.tsv", figs.str());
+  std::cout << name_ << ": " << rows_.size() - failures << " passed, " << failures << " failed, "
+            << core::format_double(seconds_since(t0_)) << " s\n";
+  return failures ? 1 : 0;
+}
+
+}  // namespace sedrans::validation

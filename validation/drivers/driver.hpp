@@ -1,0 +1,68 @@
+#pragma once
+// Shape of a validation driver (STYLE.md): setup -> run -> model value ->
+// reference -> compare -> write data files, a self-contained gnuplot script,
+// a PASS/FAIL line with metric and tolerance, and the run time. The exit code
+// is the verdict. Output goes to DIR (one folder per driver) and is picked up
+// by report/build_report.sh:
+//   DIR/results.tsv   one row per claim (see Row)
+//   DIR/figures.tsv   figure stem, caption
+//   DIR/*.gp          gnuplot scripts (run in DIR, each writes stem.png + stem.svg)
+//   DIR/*.dat         data behind each figure
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/compare.hpp"
+#include "core/output.hpp"
+
+namespace sedrans::validation {
+
+struct Row {
+  std::string claim;       // "smooth wall, van Driest R_vD=26: log-law intercept B"
+  std::string metric;      // "B"
+  double value = 0;        // simulated / computed
+  double error_bar = 0;    // statistical or numerical uncertainty of value (0: none)
+  double reference = 0;    // model or reference value
+  std::string reference_source;  // "Lee & Moser 2015 DNS", "paper", "models/", "blessed"
+  double paper_value = 0;  // the paper's own number where it gives one (NaN: none)
+  double tolerance = 0;    // relative tolerance of the comparison (NaN: informative row)
+  double run_time_s = 0;
+  std::string note;
+  // true: `value` is itself an error measure (e.g. max relative deviation of a
+  // curve from its reference) and the claim passes if value <= tolerance.
+  bool is_error_metric = false;
+  // verdict: PASS if |value-reference| <= tolerance |reference| (or value <= tolerance)
+  double rel_error() const;
+  bool informative() const;
+  bool pass() const;
+};
+
+class Driver {
+ public:
+  Driver(std::string name, int argc, char** argv);
+  const std::filesystem::path& dir() const { return dir_; }
+  const std::string& tier() const { return tier_; }
+  bool full() const { return tier_ == "full"; }
+
+  // Record one claim; returns its verdict (true = pass or informative).
+  bool add(Row row);
+  // Write a table (gnuplot-ready) into DIR.
+  void write_table(const std::string& file, const core::Table& t) const;
+  // A figure: `body` holds gnuplot commands after the terminal is set
+  // ("set xlabel ...; plot 'a.dat' u 1:2 w l"). Written as stem.gp.
+  void add_figure(const std::string& stem, const std::string& caption, const std::string& body);
+  // Write results.tsv and figures.tsv, print the verdict lines; return the exit code.
+  int finish();
+
+  static double seconds_since(std::chrono::steady_clock::time_point t0);
+
+ private:
+  std::string name_, tier_ = "quick";
+  std::filesystem::path dir_;
+  std::vector<Row> rows_;
+  std::vector<std::pair<std::string, std::string>> figures_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+}  // namespace sedrans::validation

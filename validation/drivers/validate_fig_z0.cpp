@@ -1,0 +1,107 @@
+// Claim: hydrodynamic roughness of a static granular bed (paper section
+// "Static bed", figure fig_z0). For d u*/nu small the bed is hydrodynamically
+// smooth, z0 ~ 0.1 nu/u*; for d >> nu/u* it is rough and z0/d "seems to
+// converge to around d/5". Also the static-bed profiles (u, l, tau split).
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "driver.hpp"
+#include "fluid/static_bed.hpp"
+#include "fluid/volume_fraction.hpp"
+
+using namespace sedrans;
+
+int main(int argc, char** argv) {
+  validation::Driver drv("fig_z0", argc, argv);
+  const double nan = std::nan("");
+  fluid::SolverOptions opt;
+
+  std::vector<double> re_star;
+  const int per_decade = drv.full() ? 6 : 3;
+  for (int k = -1 * per_decade; k <= 4 * per_decade; ++k) re_star.push_back(std::pow(10.0, static_cast<double>(k) / per_decade));
+
+  // Profiles: the analytic erfc profile always; the measured DEM packing when
+  // data/bed_profile_quasi2d.dat exists.
+  struct Profile {
+    std::string name, label;
+    fluid::VolumeFraction phi;
+  };
+  std::vector<Profile> profiles{{"erfc", "analytic phi = (phi_b/2) erfc(z/0.5d), phi_b = 0.6", fluid::AnalyticVolumeFraction{}}};
+  const std::string dem_file = std::string(SEDRANS_DATA_DIR) + "/bed_profile_quasi2d.dat";
+  if (std::filesystem::exists(dem_file))
+    profiles.push_back({"dem", "measured phi(z) of a DEM packing (data/bed_profile_quasi2d.dat)",
+                        fluid::read_volume_fraction_table(dem_file)});
+
+  std::string plot = "set logscale xy\nset xlabel 'Re_* = d u_*/{/Symbol n}'\nset ylabel 'z_0/d'\nset key bottom left\n"
+                     "set xrange [0.05:2e4]\nplot 0.1/x w l lw 2 lc rgb 'black' t 'smooth wall z_0 = 0.1 {/Symbol n}/u_*'";
+  int color = 0;
+  const char* colors[] = {"red", "blue"};
+  for (const auto& prof : profiles) {
+    fluid::StaticBedCase base;
+    base.phi = prof.phi;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto pts = fluid::sweep_z0(base, re_star, opt);
+    const double t_sweep = validation::Driver::seconds_since(t0);
+    core::Table t;
+    t.title = "z0/d against Re* for a static bed, " + prof.label;
+    t.columns = {"Re_star [-]", "z0_over_d [-]", "z0_plus [-]", "z0_over_d_at_top/10 [-]", "converged [0/1]", "smooth_line 0.1/Re* [-]",
+                 "wall_s [s]", "z_start [d]"};
+    int n_conv = 0;
+    for (const auto& p : pts) {
+      t.rows.push_back({p.re_star, p.z0_over_d, p.z0_plus, p.z0_low_over_d, p.converged ? 1.0 : 0.0, p.smooth_line_over_d, p.wall_s, p.z_s});
+      n_conv += p.converged;
+    }
+    drv.write_table("z0_" + prof.name + ".dat", t);
+    const auto& lo = pts.front();
+    const auto& hi = pts.back();
+    drv.add({prof.name + " bed, smooth limit Re* = " + core::format_double(lo.re_star) + ": z0 u*/nu", "z0+", lo.z0_plus, 0, 0.1,
+             "paper (smooth wall z0 = 0.1 nu/u*)", 0.1, 0.3, lo.wall_s,
+             "a bed is not a wall: fluid penetrates lambda_b; converged: " + std::string(lo.converged ? "yes" : "no")});
+    drv.add({prof.name + " bed, rough limit Re* = " + core::format_double(hi.re_star) + ": z0/d", "z0/d", hi.z0_over_d,
+             std::fabs(hi.z0_over_d - hi.z0_low_over_d), 0.2, "paper (z0 -> ~d/5)", 0.2, nan, hi.wall_s,
+             "informative: the paper's 'seeming to converge to around d/5'; converged in z: " + std::string(hi.converged ? "yes" : "no")});
+    // Plateau: relative change of z0/d over the last decade of Re*.
+    double z0_dec = nan;
+    for (const auto& p : pts)
+      if (std::fabs(std::log10(p.re_star) - (std::log10(hi.re_star) - 1.0)) < 1e-9) z0_dec = p.z0_over_d;
+    drv.add({prof.name + " bed: change of z0/d over the last decade of Re* (plateau test)", "|dz0/z0| per decade",
+             std::fabs(hi.z0_over_d / z0_dec - 1.0), 0, 0, "", nan, nan, t_sweep,
+             "small = plateau; " + std::to_string(n_conv) + "/" + std::to_string(pts.size()) + " points converged in z"});
+    plot += ", \\\n  'z0_" + prof.name + ".dat' u 1:2 w lp pt 7 lc rgb '" + colors[color++ % 2] + "' t '" + prof.name + " bed'";
+  }
+  plot += ", \\\n  0.2 w l dt 2 lc rgb 'gray' t 'd/5 (paper)'";
+  drv.add_figure("fig_z0", "hydrodynamic roughness z0/d of a static bed against Re* = d u*/nu; smooth-wall line 0.1 nu/u*", plot);
+
+  // Profiles at the paper's Re* scale (Re = 10, Theta ~ 0.1 gives Re* ~ 3; show 10).
+  {
+    fluid::StaticBedCase c;
+    c.re_star = 10.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = fluid::solve_static_bed(c, opt);
+    const double dt = validation::Driver::seconds_since(t0);
+    core::Table t;
+    t.title = "static bed profiles at Re* = 10 (erfc phi, phi_b = 0.6), grain units";
+    t.columns = {"z [d]", "u [u*]", "l [d]", "tau_f [rho u*^2]", "tau_visc [rho u*^2]", "tau_turb [rho u*^2]", "phi/phi_b [-]"};
+    for (std::size_t i = 0; i < r.profile.size(); ++i)
+      if (r.profile.z[i] <= 10.0)
+        t.rows.push_back({r.profile.z[i], r.profile.u[i], r.profile.l[i], r.profile.tau[i], r.profile.tau_visc[i], r.profile.tau_turb[i],
+                          r.profile.phi[i] / r.phi_b});
+    drv.write_table("static_bed_re10.dat", t);
+    // Inside the bed u decays like exp(z/lambda_b): measure the slope of ln u over [z_s+0.5, z_s+2].
+    const double za = r.z_s + 0.5, zb = r.z_s + 2.0;
+    const double ua = fluid::interpolate(r.profile.z, r.profile.u, za), ub = fluid::interpolate(r.profile.z, r.profile.u, zb);
+    const double lambda_measured = (zb - za) / std::log(ub / ua);
+    drv.add({"static bed Re*=10: penetration length of u inside the bed", "lambda/d", lambda_measured, 0, r.lambda_b,
+             "lambda_b = sqrt((1-phi_b)/(18 phi_b))", nan, 0.02, dt, "fit of ln u on [z_s+0.5, z_s+2] d"});
+    drv.add({"static bed Re*=10: fluid stress far above the bed", "tau_f(top)", r.tau_top, 0, 1.0, "rho_f u*^2", nan, 1e-6, dt, ""});
+    drv.add_figure("fig_static_bed_profiles",
+                   "static bed at Re* = 10: phi/phi_b, u/u*, l/d, total, viscous and turbulent fluid stress (z = 0 where phi = phi_b/2)",
+                   "set xlabel 'profile'\nset ylabel 'z/d'\nset yrange [-3:5]\nset xrange [0:3]\nset key bottom right\n"
+                   "plot 'static_bed_re10.dat' u 7:1 w l lw 2 lc rgb 'black' t '{/Symbol f}/{/Symbol f}_b', \\\n"
+                   "  '' u ($2/5):1 w l lw 2 lc rgb 'red' t 'u/(5u_*)', '' u 3:1 w l lw 2 lc rgb 'blue' t 'l/d', \\\n"
+                   "  '' u 4:1 w l lw 2 lc rgb 'dark-green' t '{/Symbol t}^f', '' u 5:1 w l dt 2 lc rgb 'dark-green' t '{/Symbol t}^f_{/Symbol n}', \\\n"
+                   "  '' u 6:1 w l dt 3 lc rgb 'dark-green' t '{/Symbol t}^f_t'");
+  }
+  return drv.finish();
+}
