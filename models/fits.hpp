@@ -1,0 +1,157 @@
+#pragma once
+// Fits and estimators used to reduce simulation output to the paper's
+// quantities. Every fit returns parameter values with standard errors and a
+// goodness-of-fit number. Implementations (GSL) in fits.cpp.
+//
+//   fit_linear             y = intercept + slope x  (gsl_fit_linear / wlinear)
+//   fit_expo_decay_nt      n_t(t) = (n0 - n_inf) exp(-t/T_ex) + n_inf
+//                          (ExpoDecaynt, section "Exchange time vs saturation
+//                          time"), GSL nonlinear least squares, trust region
+//   fit_threshold          Theta_d from extrapolating q_sat(Theta) to zero
+//                          (section "Saturated flux"): linear in q, or in
+//                          q^{2/3} (bed load, q ~ Theta^{3/2})
+//   transport_layer        q_sat = int theta dz, z-bar = (1/q) int z theta dz,
+//                          lambda = ((1/q) int (z - z-bar)^2 theta dz)^{1/2}
+//                          (section "Transport layer", eq. after figQZ)
+//   batch_means            mean and standard error of a correlated series
+//
+// Source: Duran, Andreotti & Claudin (2012), Phys. Fluids 24, 103306.
+// Units: whatever the inputs carry (paper: t in sqrt(d/g), z in d, q in
+// d sqrt(g d), n in 1/d^2).
+// Errors: std::invalid_argument for bad input (names the argument),
+// std::runtime_error when a fit fails (singular or not converged).
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <span>
+
+namespace sedrans::models {
+
+struct LinearFit {
+  double intercept;
+  double slope;
+  double intercept_err;  // standard errors
+  double slope_err;
+  double cov_intercept_slope;
+  double chi2;      // sum of squared residuals (weighted: sum ((y - f)/sigma)^2)
+  int dof;          // points - 2
+  double chi2_dof;  // chi2 / dof; unweighted: the residual variance
+  bool weighted;
+};
+
+// Unweighted: covariance scaled by the residual variance chi2/dof.
+// Throws std::invalid_argument for < 3 points, unequal sizes, non-finite
+// values, or all x equal.
+LinearFit fit_linear(std::span<const double> x, std::span<const double> y);
+
+// Weighted by 1/sigma_y^2: covariance from the weights alone (not rescaled);
+// chi2_dof ~ 1 means the sigmas are consistent with the scatter.
+// Throws std::invalid_argument also for sigma_y <= 0.
+LinearFit fit_linear(std::span<const double> x, std::span<const double> y,
+                     std::span<const double> sigma_y);
+
+// ---- ExpoDecaynt ---------------------------------------------------------
+
+struct ExpoDecayGuess {
+  double n0;
+  double n_inf;
+  double t_ex;
+};
+
+struct ExpoDecayFit {
+  double n0, n0_err;
+  double n_inf, n_inf_err;
+  double t_ex, t_ex_err;
+  std::array<double, 9> covariance;  // row-major, order (n0, n_inf, t_ex), scaled
+  double chi2;       // sum of squared residuals
+  int dof;           // points - 3
+  double chi2_dof;   // residual variance
+  std::size_t iterations;
+};
+
+// Least squares fit of ExpoDecaynt (trust region, Levenberg-Marquardt, with
+// the analytic Jacobian). Standard errors: sqrt of the diagonal of
+// (J^T J)^{-1} * chi2/dof. Without a guess one is taken from the data
+// (first value, mean of the last tenth, 1/e crossing).
+// Throws std::invalid_argument for < 4 points, unequal sizes, non-finite
+// values, t not strictly increasing, or guess.t_ex <= 0;
+// std::runtime_error if the solver fails or T_ex comes out <= 0.
+ExpoDecayFit fit_expo_decay_nt(std::span<const double> t, std::span<const double> n_t,
+                               std::optional<ExpoDecayGuess> guess = std::nullopt);
+
+// Model function of ExpoDecaynt, for plotting and tests.
+double expo_decay_nt(double t, double n0, double n_inf, double t_ex);
+
+// ---- dynamic threshold ---------------------------------------------------
+
+enum class ThresholdFitMethod {
+  linear_q,      // q = b (Theta - Theta_d): saltation, q ~ Theta (qsatsaltation)
+  q_two_thirds,  // q^{2/3} = b (Theta - Theta_d): bed load, q ~ Theta^{3/2}
+};
+
+struct ThresholdFit {
+  double theta_d;      // zero crossing -intercept/slope of the fitted line
+  double theta_d_err;  // by first-order error propagation, incl. covariance
+  LinearFit line;      // fit of y (= q or q^{2/3}) against Theta
+  ThresholdFitMethod method;
+};
+
+// Throws std::invalid_argument as fit_linear; also for q < 0 with
+// q_two_thirds, and for a non-positive fitted slope (no zero crossing from
+// below) -> std::runtime_error.
+ThresholdFit fit_threshold(std::span<const double> theta, std::span<const double> q,
+                           ThresholdFitMethod method);
+
+// Weighted by the standard errors of q (propagated to q^{2/3} as
+// (2/3) q^{-1/3} sigma_q, which needs q > 0).
+ThresholdFit fit_threshold(std::span<const double> theta, std::span<const double> q,
+                           std::span<const double> sigma_q, ThresholdFitMethod method);
+
+// ---- transport layer -----------------------------------------------------
+
+struct TransportLayer {
+  double q_sat;    // int_{z_min}^{z_max} theta dz (normalises the moments)
+  double q_total;  // int over the whole grid (includes z < z_min)
+  double z_bar;    // transport-layer centre
+  double lambda;   // transport-layer thickness
+  // Standard errors by first-order propagation of independent errors
+  // sigma_theta of the nodes; NaN when no sigma_theta is given.
+  double q_sat_err;
+  double z_bar_err;
+  double lambda_err;
+};
+
+// Trapezoid rule on the given grid, integrals from z_min (paper: z = 0,
+// where phi = phi_b/2) to the top of the grid; theta is interpolated
+// linearly at z_min if z_min falls between nodes. The moments are
+// normalised by the same integral, so lambda is a true standard deviation.
+// Throws std::invalid_argument for < 2 points, unequal sizes, non-finite
+// values, z not strictly increasing, z_min outside [z.front, z.back), or
+// q_sat <= 0 above z_min.
+TransportLayer transport_layer(std::span<const double> z, std::span<const double> theta,
+                               double z_min = 0.0);
+
+// Same, with independent standard errors sigma_theta (>= 0) of the nodes
+// propagated to q_sat, z_bar and lambda (linearised).
+TransportLayer transport_layer(std::span<const double> z, std::span<const double> theta,
+                               std::span<const double> sigma_theta, double z_min = 0.0);
+
+// ---- batch means ---------------------------------------------------------
+
+struct BatchMeans {
+  double mean;          // mean of the samples used
+  double std_error;     // sd of the batch means / sqrt(n_batches)
+  std::size_t n_batches;
+  std::size_t batch_size;
+  std::size_t n_used;   // n_batches * batch_size; the earliest samples are dropped
+};
+
+// Batch-means estimator of the mean and its standard error for a stationary,
+// correlated series (batches must be longer than the correlation time). The
+// first (size mod n_batches) samples are discarded: the start of a series is
+// the side nearer any transient.
+// Throws std::invalid_argument for n_batches < 2, series shorter than
+// n_batches, or non-finite samples.
+BatchMeans batch_means(std::span<const double> x, std::size_t n_batches = 20);
+
+}  // namespace sedrans::models

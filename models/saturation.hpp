@@ -1,0 +1,72 @@
+#pragma once
+// Saturation transient, paper section "Saturation transient", subsection
+// "Saturation length and time".
+//
+// Bed load (grain number adapts at once; grain velocity relaxes):
+//   du^p/dt = (3 C_d^inf rho_f / (4 rho_p d)) [ (u - u^p)^2 - (mu_d/mu_s) u_d^2 ]
+//                                                              (accgrainbedload)
+//   fixed point u^p* = u - sqrt(mu_d/mu_s) u_d  (= upbedload for u/u_d = sqrt(Theta/Theta_d))
+//   T_sat = sqrt(mu_s/mu_d) 2 rho_p d / (3 C_d^inf rho_f u_d)   (linearisation)
+//   L_sat = (2/3) rho_p d / (C_d^inf rho_f) ( sqrt(mu_s/mu_d) u/u_d - 1 )
+//         = T_sat u^p*
+//
+// Saltation (grain acceleration by the wind, drag length s d):
+//   du^p/dt = (3/4) C_d^inf rho_f / (rho_p d) (u - u^p)^2      (unlabelled)
+//   L_sat propto rho_p d / (C_d^inf rho_f)                      (eq:lsatsal)
+// with an unknown prefactor c_lsat (depends on the restitution coefficient,
+// Andreotti 2004), explicit here.
+//
+// Source: Duran, Andreotti & Claudin (2012), Phys. Fluids 24, 103306.
+// Validity: constant drag coefficient C_d^inf (Reynolds-number dependence
+// neglected), Archimedes neglected; bed load: 0 <= u^p <= u (the drag term
+// is written as (u - u^p)|u - u^p|, the paper's (u - u^p)^2 in that range).
+// Units (tab:units): velocity sqrt(g d), time sqrt(d/g), length d,
+// acceleration g; s = rho_p / rho_f.
+#include <cstddef>
+#include <vector>
+
+#include "models/bedload.hpp"
+
+namespace sedrans::models {
+
+// T_sat for bed load, in sqrt(d/g). Uses u_d from eq. ud.
+double tsat_bedload(const BedloadParams& p);
+
+// Steady grain velocity u^p* = u - sqrt(mu_d/mu_s) u_d for a flow velocity u
+// (sqrt(g d)) around the grains. Throws for u < 0.
+double up_steady_bedload(const BedloadParams& p, double u);
+
+// L_sat for bed load, in d, for a flow velocity u (sqrt(g d), u >= 0).
+double lsat_bedload_u(const BedloadParams& p, double u);
+
+// L_sat for bed load at Shields number theta, using the model's undisturbed
+// flow u/u_d = sqrt(Theta/Theta_d). Throws for theta < theta_d.
+double lsat_bedload(const BedloadParams& p, double theta);
+
+// eq:lsatsal, in d: c_lsat s / C_d^inf. Throws for s <= 1, cd_inf <= 0,
+// c_lsat <= 0.
+double lsat_saltation(double s, double cd_inf, double c_lsat);
+
+// (accgrainbedload) du^p/dt in units of g, for flow velocity u and grain
+// velocity up in sqrt(g d).
+double accgrainbedload(const BedloadParams& p, double u, double up);
+
+// Saltation grain acceleration du^p/dt = (3/4)(C_d^inf/s)(u - u^p)|u - u^p|,
+// in g (d = 1).
+double accgrainsaltation(double s, double cd_inf, double u, double up);
+
+struct GrainVelocityHistory {
+  std::vector<double> t;   // sqrt(d/g), t[0] = 0
+  std::vector<double> up;  // sqrt(g d)
+};
+
+// Integrates accgrainbedload at constant flow velocity u from up(0) = up0
+// to t_end, sampled at n_out + 1 equally spaced times, with GSL's adaptive
+// Runge-Kutta-Prince-Dormand (8,9) (gsl_odeiv2), relative/absolute tolerance
+// `tol`. Throws std::invalid_argument for t_end <= 0, n_out < 1, tol <= 0;
+// std::runtime_error if the integrator fails.
+GrainVelocityHistory integrate_accgrainbedload(const BedloadParams& p, double u, double up0,
+                                               double t_end, std::size_t n_out,
+                                               double tol = 1e-12);
+
+}  // namespace sedrans::models

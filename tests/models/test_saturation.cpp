@@ -1,0 +1,110 @@
+// Saturation transient (models/saturation.hpp): T_sat, L_sat, accgrainbedload.
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "helpers.hpp"
+#include "models/bedload.hpp"
+#include "models/saturation.hpp"
+
+namespace tt = boost::test_tools;
+using namespace sedrans::models;
+using sedrans::models::test::names;
+
+namespace {
+
+// e-folding time of |up(t) - up*| found by log-linear interpolation of the
+// first sample pair that brackets |delta_0|/e.
+double e_folding_time(const GrainVelocityHistory& h, double up_star) {
+  const double d0 = std::fabs(h.up[0] - up_star);
+  const double target = std::log(d0) - 1.0;
+  for (std::size_t i = 1; i < h.t.size(); ++i) {
+    const double a = std::log(std::fabs(h.up[i - 1] - up_star));
+    const double b = std::log(std::fabs(h.up[i] - up_star));
+    if (b <= target) return h.t[i - 1] + (h.t[i] - h.t[i - 1]) * (a - target) / (a - b);
+  }
+  return std::nan("");
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(saturation)
+
+BOOST_AUTO_TEST_CASE(e_folding_time_of_accgrainbedload_equals_tsat) {
+  BedloadParams p = paper_water_bedload();
+  for (double s : {2.0, 2.65, 10.0}) {
+    p.s = s;
+    const double u = ud(p) * std::sqrt(2.0);  // Theta = 2 Theta_d
+    const double up_star = up_steady_bedload(p, u);
+    const double tsat = tsat_bedload(p);
+    for (double sign : {+1.0, -1.0}) {
+      const double up0 = up_star + sign * 1e-4 * (u - up_star);
+      const auto h = integrate_accgrainbedload(p, u, up0, 4.0 * tsat, 400);
+      BOOST_TEST(e_folding_time(h, up_star) == tsat, tt::tolerance(0.01));
+      // and the grain velocity relaxes to the fixed point
+      BOOST_TEST(std::fabs(h.up.back() - up_star) < 1e-4 * (u - up_star));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(steady_grain_velocity_is_zero_of_accgrainbedload_and_equals_upbedload) {
+  const BedloadParams p = paper_water_bedload();
+  for (double r : {1.0, 2.0, 5.0}) {
+    const double theta = r * p.theta_d;
+    const double u = ud(p) * std::sqrt(theta / p.theta_d);
+    const double up = up_steady_bedload(p, u);
+    BOOST_TEST(up == upbedload(p, theta), tt::tolerance(1e-14));
+    BOOST_TEST(std::fabs(accgrainbedload(p, u, up)) < 1e-14);
+    BOOST_TEST(accgrainbedload(p, u, up - 0.1) > 0.0);  // slower grain is accelerated
+    BOOST_TEST(accgrainbedload(p, u, up + 0.1) < 0.0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(lsat_equals_tsat_times_steady_grain_velocity) {
+  BedloadParams p = paper_water_bedload();
+  p.s = 2.65;
+  for (double r : {1.0, 1.5, 4.0}) {
+    const double theta = r * p.theta_d;
+    BOOST_TEST(lsat_bedload(p, theta) == tsat_bedload(p) * upbedload(p, theta),
+               tt::tolerance(1e-13));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bedload_saturation_scales_are_a_few_grain_units_for_water) {
+  // Paper: "T_sat on the order of few sqrt(d/g)" and, for u close to u_d,
+  // "L_sat on the order of few grain diameters".
+  const BedloadParams p = paper_water_bedload();
+  BOOST_TEST(tsat_bedload(p) == std::sqrt(6.0) * 4.0 / 6.0, tt::tolerance(1e-14));
+  BOOST_TEST(tsat_bedload(p) > 0.5);
+  BOOST_TEST(tsat_bedload(p) < 10.0);
+  BOOST_TEST(lsat_bedload_u(p, ud(p)) > 1.0);
+  BOOST_TEST(lsat_bedload_u(p, ud(p)) < 10.0);
+}
+
+BOOST_AUTO_TEST_CASE(saltation_lsat_proportional_to_drag_length_over_cd) {
+  BOOST_TEST(lsat_saltation(2000.0, 0.5, 1.0) == 4000.0, tt::tolerance(1e-14));
+  BOOST_TEST(lsat_saltation(4000.0, 0.5, 0.3) == 2.0 * lsat_saltation(2000.0, 0.5, 0.3),
+             tt::tolerance(1e-14));
+  BOOST_TEST(lsat_saltation(2000.0, 0.25, 0.3) == 2.0 * lsat_saltation(2000.0, 0.5, 0.3),
+             tt::tolerance(1e-14));
+}
+
+BOOST_AUTO_TEST_CASE(saltation_grain_acceleration_vanishes_at_fluid_velocity) {
+  BOOST_TEST(accgrainsaltation(2000.0, 0.5, 3.0, 3.0) == 0.0);
+  BOOST_TEST(accgrainsaltation(2000.0, 0.5, 3.0, 1.0) == 0.75 * 0.5 / 2000.0 * 4.0,
+             tt::tolerance(1e-14));
+  BOOST_TEST(accgrainsaltation(2000.0, 0.5, 1.0, 3.0) < 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(rejects_out_of_domain_inputs_naming_them) {
+  const BedloadParams p = paper_water_bedload();
+  BOOST_CHECK_EXCEPTION(integrate_accgrainbedload(p, 4.0, 1.0, 0.0, 10), std::invalid_argument,
+                        names("t_end"));
+  BOOST_CHECK_EXCEPTION(lsat_bedload(p, 0.01), std::invalid_argument, names("theta ="));
+  BOOST_CHECK_EXCEPTION(lsat_saltation(2000.0, 0.5, 0.0), std::invalid_argument,
+                        names("c_lsat"));
+  BOOST_CHECK_EXCEPTION(up_steady_bedload(p, -1.0), std::invalid_argument, names("u ="));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
