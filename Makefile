@@ -8,7 +8,7 @@ DEB_PACKAGES := cmake g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplo
 BENCH_PACKAGES := lammps liggghts
 REPORT_PACKAGES := chromium
 
-.PHONY: all deps build test test-all validate bench bench-deps bless report-check sanitize clean help
+.PHONY: all deps build test test-all validate bench bench-deps bless report-check sanitize fuzz clean help
 
 all: build
 
@@ -20,6 +20,7 @@ help:
 	@echo "make bless                       regenerate the stored reference curves in data/ on purpose"
 	@echo "make report-check                open the report in headless Chromium, check images and links"
 	@echo "make sanitize                    ASan+UBSan build of the unit tests, run"
+	@echo "make fuzz [FUZZ_SECONDS=60]      libFuzzer (clang) on the scene parser for a bounded time"
 
 # Install what is missing: directly as root, otherwise print the exact line and stop.
 define install_missing
@@ -71,5 +72,14 @@ sanitize: deps
 	cmake --build $(BUILD)-asan -j $(JOBS)
 	cd $(BUILD)-asan && ctest -LE slow --output-on-failure -j $(JOBS)
 
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	$(call install_missing,clang libclang-rt-14-dev)
+	CC=clang CXX=clang++ cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEDRANS_FUZZ=ON
+	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_scene
+	mkdir -p $(BUILD)-fuzz/corpus_scene_new
+	$(BUILD)-fuzz/tests/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
+	  $(BUILD)-fuzz/corpus_scene_new tests/fuzz/corpus_scene
+
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-fuzz

@@ -15,14 +15,14 @@ for d in */; do d=${d%/}; [ -f "$d/exit_code" ] && drivers+=("$d"); done
 # merged results table (header once)
 {
   printf 'driver\tclaim\tmetric\tvalue\terror_bar\treference\treference_source\tpaper_value\trel_error\ttolerance\tverdict\trun_time_s\tnote\n'
-  for d in "${drivers[@]}"; do [ -f "$d/results.tsv" ] && tail -n +2 "$d/results.tsv"; done
+  for d in "${drivers[@]}"; do if [ -f "$d/results.tsv" ]; then tail -n +2 "$d/results.tsv"; fi; done
 } > results.tsv.tmp && mv results.tsv.tmp results.tsv
 
 npass=$(awk -F'\t' 'NR>1 && $11=="PASS"' results.tsv | wc -l)
 nfail=$(awk -F'\t' 'NR>1 && $11=="FAIL"' results.tsv | wc -l)
 ninfo=$(awk -F'\t' 'NR>1 && $11=="INFO"' results.tsv | wc -l)
 crashed=()
-for d in "${drivers[@]}"; do rc=$(cat "$d/exit_code"); [ "$rc" -gt 1 ] && crashed+=("$d"); done
+for d in "${drivers[@]}"; do rc=$(cat "$d/exit_code"); if [ "$rc" -gt 1 ]; then crashed+=("$d"); fi; done
 
 {
 cat <<HTML
@@ -53,9 +53,12 @@ if [ ${#crashed[@]} -gt 0 ]; then
 fi
 echo "<h2 id='summary'>Summary</h2>"
 echo "<table><tr><th>driver</th><th>claim</th><th>metric</th><th>paper value</th><th>model / reference</th><th>source</th><th>simulated</th><th>&plusmn;</th><th>rel. error</th><th>tolerance</th><th>verdict</th><th>run time [s]</th><th>note</th></tr>"
-tail -n +2 results.tsv | esc | awk -F'\t' '{
+tail -n +2 results.tsv | esc | awk -F'\t' '
+  function f(x) { if (x == "") return ""; if (x + 0 == 0) return (x == "0" ? "0" : x); return sprintf("%.4g", x) }
+  function e(x) { if (x == "" || x + 0 == 0) return ""; return sprintf("%.2g", x) }
+  {
   printf "<tr class=\"%s\"><td><a href=\"#%s\">%s</a></td><td>%s</td><td>%s</td><td class=num>%s</td><td class=num>%s</td><td>%s</td><td class=num>%s</td><td class=num>%s</td><td class=num>%s</td><td class=num>%s</td><td class=v>%s</td><td class=num>%s</td><td>%s</td></tr>\n",
-    $11, $1, $1, $2, $3, $8, $6, $7, $4, $5, $9, $10, $11, $12, $13 }'
+    $11, $1, $1, $2, $3, f($8), f($6), $7, f($4), e($5), e($9), f($10), $11, e($12), $13 }'
 echo "</table>"
 for d in "${drivers[@]}"; do
   wall=$(cat "$d/wall_s" 2>/dev/null || echo "?")

@@ -5,6 +5,10 @@
 #include <functional>
 
 #include "core/errors.hpp"
+#include "coupling/settling.hpp"
+#include "coupling/solver.hpp"
+#include "dem/bed.hpp"
+#include "diagnostics/transport.hpp"
 #include "fluid/smooth_wall.hpp"
 #include "fluid/static_bed.hpp"
 
@@ -125,6 +129,133 @@ Job prepare_static_bed(const Scene& s) {
   };
 }
 
+
+// ---- coupled transport ------------------------------------------------------
+struct TransportCase {
+  coupling::FlowParams flow;
+  coupling::ColumnSpec column;
+  coupling::LayerSpec layers;
+  coupling::Schedule schedule;
+  dem::BedSpec bed;
+  diagnostics::TransportSpec diag;
+  double duration = 100;
+  int threads = 1;
+};
+
+Job prepare_transport(const Scene& s) {
+  TransportCase c;
+  c.flow.s = s.real("transport", "s");
+  c.flow.theta = s.real("transport", "theta");
+  c.flow.re = s.real("transport", "Re");
+  c.flow.drag.cd_inf = s.real("coupling", "cd_inf");
+  c.flow.drag.r_c = s.real("coupling", "R_u_c");
+  c.flow.closure.kappa = s.real("coupling", "kappa");
+  c.flow.closure.r_c = s.real("coupling", "R_c");
+  c.flow.validate();
+  c.duration = s.real("transport", "duration");
+  c.threads = static_cast<int>(s.integer("transport", "threads"));
+  c.schedule.fluid_interval = s.real("coupling", "fluid_interval");
+  c.schedule.averaging_time = s.real("coupling", "averaging_time");
+  c.schedule.sample_every = static_cast<int>(s.integer("coupling", "sample_every"));
+  c.schedule.relaxation = s.real("coupling", "relaxation");
+  c.schedule.mode = s.str("coupling", "feedback_mode") == "prescribed_stress" ? coupling::FeedbackMode::prescribed_stress
+                                                                              : coupling::FeedbackMode::implicit_drag;
+  c.schedule.validate();
+  c.layers.dz = s.real("coupling", "layer_dz");
+  c.layers.height = s.real("coupling", "layer_height");
+  c.layers.table_dz = std::min(0.01, c.layers.dz);
+  c.column.start_depth = s.real("coupling", "start_depth");
+  c.column.dz_fraction = s.real("coupling", "dz_fraction");
+  c.column.growth = s.real("coupling", "growth");
+  c.column.z_top = s.real("coupling", "z_top");
+  if (!(c.column.z_top > 2.0 * c.layers.height))
+    throw InputError(s.sections.at("coupling").at("z_top").origin + ": coupling.z_top = " +
+                     core::format_double(c.column.z_top) + " must exceed 2 x coupling.layer_height = " +
+                     core::format_double(2.0 * c.layers.height) + " (the log region lies above the grains)");
+  c.bed.layout = s.str("grains", "layout") == "periodic_3d" ? dem::Layout::periodic_3d : dem::Layout::quasi_2d;
+  c.bed.length_x = s.real("grains", "length");
+  c.bed.width_y = s.real("grains", "width");
+  c.bed.n_grains = static_cast<std::size_t>(s.integer("grains", "count"));
+  c.bed.polydispersity = s.real("grains", "polydispersity");
+  c.bed.seed = static_cast<std::uint64_t>(s.integer("grains", "seed"));
+  c.bed.max_time = s.real("grains", "relax_time");
+  c.bed.contact = dem::ContactModel::paper();
+  c.bed.contact.normal.k = s.real("contact", "k");
+  c.bed.contact.normal.gamma = s.real("contact", "gamma");
+  c.bed.contact.tangential.k_t = 2.0 / 7.0 * c.bed.contact.normal.k;
+  c.bed.contact.tangential.mu = s.real("contact", "mu");
+  c.bed.contact.validate();
+  c.bed.steps_per_contact = static_cast<int>(s.integer("contact", "steps_per_contact"));
+  c.bed.threads = c.threads;
+  c.diag.duration = c.duration;
+  c.diag.sample_interval = s.real("transport", "sample_interval");
+  c.diag.blocks = static_cast<int>(s.integer("transport", "blocks"));
+  c.diag.batches = static_cast<int>(s.integer("transport", "batches"));
+  c.diag.exchange_start = s.real("transport", "exchange_start");
+  c.diag.log_z_min = s.real("transport", "log_z_min");
+  c.diag.log_z_max = s.real("transport", "log_z_max");
+  const bool quiet = false;
+  return [c, quiet](const fs::path& out, core::Summary& sum) {
+    const auto t0 = std::chrono::steady_clock::now();
+    dem::BedReport rep;
+    dem::System sys = dem::prepare_bed(c.bed, &rep);
+    sys.set_threads(c.threads);
+    const auto phi0 = dem::measure_phi_profile(sys, 0.1);
+    const double t_bed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    coupling::CoupledSolver solver(sys, c.flow, c.column, c.layers, c.schedule, phi0.z_surface);
+    solver.initialise();
+    diagnostics::TransportDiagnostics diag(solver, c.diag, phi0.phi_b);
+    const long every = std::max(1L, std::lround(c.diag.sample_interval / sys.dt()));
+    solver.run(c.duration, every, [&diag](const coupling::CoupledSolver& cs) { diag.sample(cs); });
+    const auto res = diag.finish(solver);
+    diagnostics::TransportDiagnostics::write(out, res, solver, sum);
+    sum.set("s", c.flow.s);
+    sum.set("theta", c.flow.theta);
+    sum.set("Re", c.flow.re);
+    sum.set("Re_star", c.flow.re_star());
+    sum.set("u_star", c.flow.u_star());
+    sum.set("nu", c.flow.nu());
+    sum.set("grains", static_cast<long long>(sys.particles().mobile_count()));
+    sum.set("length", c.bed.length_x);
+    sum.set("duration", c.duration);
+    sum.set("dt", sys.dt());
+    sum.set("bed_relax_time", rep.settle_time);
+    sum.set("bed_wall_s", t_bed);
+    sum.set("phi_b_initial", phi0.phi_b);
+    sum.set("z_surface_initial", phi0.z_surface);
+  };
+}
+
+Job prepare_settling(const Scene& s) {
+  coupling::SettlingCase c;
+  c.flow.s = s.real("settling", "s");
+  c.flow.re = s.real("settling", "Re");
+  c.flow.drag.cd_inf = s.real("settling", "cd_inf");
+  c.flow.drag.r_c = s.real("settling", "R_u_c");
+  c.flow.validate();
+  c.diameter = s.real("settling", "diameter");
+  c.duration = s.real("settling", "duration");
+  const double tol = s.real("settling", "tolerance");
+  return [c, tol](const fs::path& out, core::Summary& sum) {
+    const auto r = coupling::run_settling(c);
+    core::Table t;
+    t.title = "single grain settling in still fluid: settling speed against time";
+    t.comments = {"s = " + core::format_double(c.flow.s) + ", Re = " + core::format_double(c.flow.re) +
+                      ", d = " + core::format_double(c.diameter),
+                  "models::settling_velocity: w = " + core::format_double(r.w_model) + " sqrt(g d)"};
+    t.columns = {"t [sqrt(d/g)]", "w [sqrt(g d)]", "w/w_model [-]"};
+    for (std::size_t i = 0; i < r.t.size(); ++i) t.rows.push_back({r.t[i], r.w[i], r.w[i] / r.w_model});
+    core::write_file_atomic(out / "settling.dat", t.to_string());
+    sum.set("w_terminal", r.w_terminal);
+    sum.set("w_model", r.w_model);
+    sum.set("rel_error", r.rel_error);
+    sum.set("tolerance", tol);
+    sum.set("pass", std::fabs(r.rel_error) <= tol);
+    sum.set("relaxation_time", r.relaxation_time);
+    sum.set("duration", r.duration);
+    sum.set("steps", static_cast<long long>(r.steps));
+  };
+}
 }  // namespace
 
 core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
@@ -133,6 +264,8 @@ core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
   Job job;
   if (kind == "smooth_wall") job = prepare_smooth_wall(scene);
   else if (kind == "static_bed") job = prepare_static_bed(scene);
+  else if (kind == "transport") job = prepare_transport(scene);
+  else if (kind == "settling") job = prepare_settling(scene);
   else throw InputError("scene kind [" + kind + "] has no runner in this build");
   core::ensure_writable_dir(opt.out_dir);
   core::write_file_atomic(opt.out_dir / "scene.resolved.toml", scene.to_toml());

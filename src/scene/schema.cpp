@@ -1,7 +1,9 @@
 #include "scene/schema.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <toml.hpp>
@@ -216,14 +218,54 @@ std::string Scene::to_toml() const {
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a folder, not a scene file; give the path of a .toml file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the scene file (missing or unreadable); check the path");
   std::stringstream buf;
   buf << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read the scene file");
+  return load_scene_text(buf.str(), path, overrides);
+}
 
+namespace {
+// TOML files are UTF-8 without control characters other than tab, LF and CR
+// (TOML 1.0, "Spec"). Checked before parsing: it gives a precise message, and
+// it keeps such bytes away from toml11 3.7, which the fuzzer caught reading
+// past its buffer on a NUL after an unterminated literal string.
+void check_encoding(const std::string& text, const std::string& path) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    auto where = [&] { return path + ":" + std::to_string(line) + ":" + std::to_string(col); };
+    if (c == '\n') {
+      ++line;
+      col = 1;
+      ++i;
+      continue;
+    }
+    if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", c);
+      throw InputError(where() + ": control character " + hex + " is not allowed in a TOML file; remove it (is this a text file?)");
+    }
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    bool ok = len > 0 && i + len <= text.size();
+    for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+    if (!ok) throw InputError(where() + ": invalid UTF-8 byte sequence; TOML files must be UTF-8 text");
+    i += len;
+    ++col;
+  }
+}
+}  // namespace
+
+Scene load_scene_text(const std::string& text, const std::string& path, const std::vector<std::string>& overrides) {
+  check_encoding(text, path);
+  for (const auto& o : overrides) check_encoding(o, "--set");
   TomlValue root;
   try {
-    std::istringstream is(buf.str());
+    std::istringstream is(text);
     root = toml::parse<toml::discard_comments, std::map, std::vector>(is, path);
   } catch (const toml::syntax_error& e) {
     const auto& loc = e.location();

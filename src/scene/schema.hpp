@@ -75,6 +75,8 @@ class Scene {
 // Parse and validate. Collects all problems of the file (and of the --set
 // overrides) and throws one InputError listing them; nothing is written.
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+// Same, from text already read; `path` names it in messages (and resolves profile files).
+Scene load_scene_text(const std::string& text, const std::string& path, const std::vector<std::string>& overrides = {});
 
 // Markdown reference of every section and key (README, `sedrans keys`).
 std::string reference_markdown();

@@ -41,6 +41,11 @@ KeySpec text(std::string name, std::string def, std::string doc) {
   k.doc = std::move(doc);
   return k;
 }
+KeySpec integer(std::string name, std::string unit, std::string def, double lo, double hi, std::string doc) {
+  KeySpec k = real(std::move(name), std::move(unit), std::move(def), lo, hi, std::move(doc));
+  k.type = KeyType::Integer;
+  return k;
+}
 constexpr double kInf = 1e308;
 
 // Closure constants shared by every fluid section (paper eq:l, eq:l2).
@@ -88,6 +93,86 @@ const std::vector<SectionSpec>& section_specs() {
     bed.uses = {"solver", "output"};
     v.push_back(bed);
 
+
+    // ---- coupled DEM-RANS transport (src/coupling, src/diagnostics) --------
+    SectionSpec tr{"transport",
+                   "Steady sediment transport: a DEM bed driven by the 1D RANS column with the grains' feedback (paper "
+                   "sections II-IV; figures fig1, figQ, figQZ, figTauZ, figUZ, figNU, figExt). Control parameters s, "
+                   "Theta, Re in the paper's units (tab:units).",
+                   true, {}};
+    tr.keys = {
+        real("s", "-", "2.0", 1.0, 1e5, "density ratio rho_p/rho_f (paper: 2 for water, 2000 for air)", true),
+        real("theta", "-", "0.3", 0.0, 10.0, "Shields number rho_f u*^2/((rho_p - rho_f) g d)", true),
+        real("Re", "-", "10.0", 0.0, 1e5, "grain Reynolds number (d/nu) sqrt((s-1) g d) (paper: 10)", true),
+        real("duration", "sqrt(d/g)", "100.0", 0.0, 1e6, "simulated time after the fluid is switched on (paper: ~1000)", true),
+        real("sample_interval", "sqrt(d/g)", "0.05", 1e-4, 100.0, "time between diagnostic samples"),
+        integer("blocks", "-", "20", 2, 1000, "time blocks of the profile averages (error bars of lambda, z0)"),
+        integer("batches", "-", "10", 2, 1000, "batch-means batches of the time series"),
+        real("exchange_start", "sqrt(d/g)", "-1.0", -1.0, 1e6, "t_E of the exchange ensemble (figExt); -1: 0.4 duration"),
+        real("log_z_min", "d", "-1.0", -1.0, 1e6, "bottom of the log region for z0; -1: max(20 d, 3 x transport-layer top)"),
+        real("log_z_max", "d", "-1.0", -1.0, 1e7, "top of the log region for z0; -1: 10 log_z_min"),
+        integer("threads", "-", "1", 1, 256, "DEM threads"),
+    };
+    tr.uses = {"grains", "contact", "coupling"};
+    v.push_back(tr);
+
+    SectionSpec st{"settling",
+                   "A single grain settling in still fluid (no contacts): terminal velocity against the models/ "
+                   "settling solution (eq:drag with CdofR against buoyant weight, eq:arch).",
+                   true, {}};
+    st.keys = {
+        real("s", "-", "2.0", 1.0, 1e5, "density ratio rho_p/rho_f", true),
+        real("Re", "-", "10.0", 0.0, 1e5, "grain Reynolds number (d/nu) sqrt((s-1) g d)", true),
+        real("diameter", "d", "1.0", 0.0, 10.0, "grain diameter", true),
+        real("duration", "sqrt(d/g)", "-1.0", -1.0, 1e6, "simulated time; -1: 12 velocity-relaxation times"),
+        real("cd_inf", "-", "0.5", 0.0, kInf, "turbulent-limit drag coefficient of CdofR", true),
+        real("R_u_c", "-", "24.0", 0.0, kInf, "transitional particle Reynolds number of CdofR"),
+        real("tolerance", "-", "0.01", 0.0, 1.0, "accepted relative error of the terminal velocity", true),
+    };
+    v.push_back(st);
+
+    SectionSpec gr{"grains", "The granular bed (src/dem/bed.hpp): periodic in x, quasi-2D (L x 1 d) or 3D.", false, {}};
+    gr.keys = {
+        choice("layout", "quasi_2d", {"quasi_2d", "periodic_3d"}, "paper: quasi-2D box L x 1 d x H"),
+        real("length", "d", "100.0", 2.0, 1e5, "domain length L, periodic (paper: 1000)"),
+        real("width", "d", "1.0", 1.0, 1e4, "width W: periodic width in 3D; must be 1 in quasi-2D"),
+        integer("count", "-", "1500", 10, 1e8, "number of mobile grains (paper: ~15000 for L = 1000 d)"),
+        real("polydispersity", "-", "0.2", 0.0, 0.5, "half-width of the uniform diameter distribution (paper: ~0.2)"),
+        integer("seed", "-", "1", 0, 9.0e15, "seed of the bed placement"),
+        real("relax_time", "sqrt(d/g)", "400.0", 1.0, 1e5, "longest relaxation of the bed under gravity before the flow starts"),
+    };
+    v.push_back(gr);
+
+    SectionSpec ct{"contact", "Contact law (src/dem/contact): linear spring-dashpot + Coulomb spring (paper values).", false, {}};
+    ct.keys = {
+        real("k", "m g/d", "5000.0", 0.0, 1e9, "normal stiffness (paper: 5000)", true),
+        real("gamma", "m sqrt(g/d)", "4.7", 0.0, 1e6, "normal damping (paper: 4.7)"),
+        real("mu", "-", "0.5", 0.0, 10.0, "Coulomb friction coefficient (paper: 0.5)"),
+        integer("steps_per_contact", "-", "50", 5, 10000, "DEM steps per binary contact time"),
+    };
+    v.push_back(ct);
+
+    SectionSpec cp{"coupling", "DEM-RANS coupling schedule, feedback layers and fluid column (src/coupling).", false, {}};
+    cp.keys = {
+        real("fluid_interval", "sqrt(d/g)", "0.1", 1e-4, 100.0, "time between column solves"),
+        real("averaging_time", "sqrt(d/g)", "1.0", 1e-4, 1e4, "exponential-moving-average time of the grain feedback"),
+        integer("sample_every", "-", "5", 1, 1e6, "DEM steps between feedback samples"),
+        real("relaxation", "-", "1.0", 0.0, 1.0, "under-relaxation of u(z) between solves", true),
+        choice("feedback_mode", "implicit_drag", {"implicit_drag", "prescribed_stress"},
+               "implicit_drag: linearised drag inside the column solve (stable); prescribed_stress: tau_f = u*^2 - tau_p "
+               "measured (explicit; unstable in the bed without strong relaxation)"),
+        real("layer_dz", "d", "0.1", 0.01, 1.0, "thickness of the feedback/profile layers"),
+        real("layer_height", "d", "60.0", 3.0, 1e5, "layers reach this height above the bed surface (air: several 100 d)"),
+        real("start_depth", "d", "5.0", 1.0, 50.0, "start of the column below the bed surface (paper: 4-5 grains)"),
+        real("dz_fraction", "-", "0.05", 1e-3, 0.5, "uniform mesh step / min(lambda_b, nu/u*)"),
+        real("growth", "-", "1.03", 1.0, 1.5, "exponential mesh ratio above the bed"),
+        real("z_top", "d", "1e4", 100.0, 1e8, "top of the column above the bed"),
+        real("cd_inf", "-", "0.5", 0.0, kInf, "turbulent-limit drag coefficient of CdofR", true),
+        real("R_u_c", "-", "24.0", 0.0, kInf, "transitional particle Reynolds number of CdofR"),
+    };
+    for (auto& k : closure_keys()) cp.keys.push_back(k);
+    v.push_back(cp);
+
     SectionSpec solver{"solver", "ODE integration of the fluid column (GSL gsl_odeiv2).", false, {}};
     solver.keys = {
         choice("stepper", "rk8pd", {"rk8pd", "rkf45", "rkck", "rk4imp", "rk2imp", "bsimp", "msbdf"},
@@ -120,6 +205,12 @@ std::vector<Problem> cross_checks(const Scene& s) {
       else if (!std::filesystem::exists(f.str))
         p.push_back({f.origin, "static_bed.profile_file", f.literal(), "file not found; give a path relative to where sedrans runs"});
     }
+  }
+  if (s.has("transport") && s.has("grains")) {
+    const auto& g = s.sections.at("grains");
+    if (g.at("layout").str == "quasi_2d" && g.at("width").real != 1.0)
+      p.push_back({g.at("width").origin, "grains.width", g.at("width").literal(),
+                   "a quasi-2D box is 1 d thick (paper: L x 1 d x H); remove width or use layout = \"periodic_3d\""});
   }
   return p;
 }

@@ -5,6 +5,7 @@
 #define BOOST_TEST_MODULE regression
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 

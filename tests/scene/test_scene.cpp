@@ -153,6 +153,26 @@ BOOST_AUTO_TEST_CASE(set_overrides_are_checked_like_the_file) {
   BOOST_TEST(contains(m, "did you mean 'Re_star'"));
 }
 
+BOOST_AUTO_TEST_CASE(control_characters_and_bad_utf8_are_refused_with_position) {
+  const std::string nul("[static_bed]\nRe_star = 1\0\n", 26);
+  std::string m;
+  try {
+    sedrans::scene::load_scene_text(nul, "nul.toml");
+  } catch (const InputError& e) {
+    m = e.what();
+  }
+  BOOST_TEST(contains(m, "nul.toml:2:12"));
+  BOOST_TEST(contains(m, "control character 0x00"));
+  m.clear();
+  try {
+    sedrans::scene::load_scene_text("[static_bed]\n# caf\xe9\n", "latin1.toml");
+  } catch (const InputError& e) {
+    m = e.what();
+  }
+  BOOST_TEST(contains(m, "latin1.toml:2:6"));
+  BOOST_TEST(contains(m, "invalid UTF-8"));
+}
+
 BOOST_AUTO_TEST_CASE(edit_distance_is_levenshtein) {
   BOOST_TEST(sedrans::scene::edit_distance("kitten", "sitting") == 3u);
   BOOST_TEST(sedrans::scene::edit_distance("", "abc") == 3u);

@@ -17,4 +17,10 @@ sedrans_add_driver(work_precision sedrans_fluid)
 
 add_executable(bless_reference_curves bless_reference_curves.cpp)
 target_link_libraries(bless_reference_curves PRIVATE sedrans_validation sedrans_fluid)
+execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short HEAD OUTPUT_VARIABLE SEDRANS_COMMIT
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SEDRANS_COMMIT)
+  set(SEDRANS_COMMIT "unknown")
+endif()
+target_compile_definitions(bless_reference_curves PRIVATE SEDRANS_COMMIT="${SEDRANS_COMMIT}")
 set_target_properties(bless_reference_curves PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/validation)

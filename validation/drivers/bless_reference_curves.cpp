@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
       for (const auto& c : sedrans::validation::compute_reference_curves(fast)) {
         const auto file = dir / (c.name + (fast ? ".ci.dat" : ".dat"));
         sedrans::core::write_file_atomic(file, sedrans::validation::reference_curve_file(
-                                                   c, std::string("blessed by `make bless` on ") + date + (fast ? " (reduced CI set)" : "")));
+                                                   c, std::string("blessed by `make bless` on ") + date + ", commit " + SEDRANS_COMMIT + (fast ? " (reduced CI set)" : "")));
         std::cout << "blessed " << file.string() << " (" << c.x.size() << " points)\n";
       }
     }

@@ -23,7 +23,7 @@ std::vector<ReferenceCurve> compute_reference_curves(bool fast) {
     c.closure.kind = kind;
     const auto r = fluid::solve_smooth_wall(c);
     ReferenceCurve rc;
-    rc.name = std::string("smooth_wall_") + std::string(fluid::closure_name(kind));
+    rc.name = kind == fluid::ClosureKind::van_driest ? "smooth_wall_van_driest" : "smooth_wall_differential";
     rc.title = "smooth wall u+(z+), closure " + std::string(fluid::closure_name(kind)) + " (kappa 0.4, R_vD 26, R_c 7)";
     rc.x_label = "z_plus";
     rc.y_label = "u_plus";

@@ -47,6 +47,11 @@ core::Table curve_table(const fluid::ColumnProfile& p, const std::string& title)
 
 }  // namespace
 
+// The paper's z0 ~ 0.1 nu/u* has one significant figure; the classical
+// intercepts B = 5.0-5.5 at kappa = 0.4 give z0+ = exp(-kappa B) = 0.11-0.135,
+// up to 35 % above 0.1. That span is the tolerance.
+const std::string kZ0Tol = "; tolerance 35 %: classical B = 5.0-5.5 at kappa = 0.4 spans z0+ = 0.11-0.135";
+
 int main(int argc, char** argv) {
   validation::Driver drv("figUwall", argc, argv);
   const double nan = std::nan("");
@@ -69,10 +74,10 @@ int main(int argc, char** argv) {
 
   // z0 ~ 0.1 nu/u* (paper, after eq:l2), the classical smooth-wall roughness.
   drv.add({"van Driest (R_vD=26): smooth-wall roughness z0 u*/nu", "z0+", vd.z0_plus, vd.b_change_last_decade * 0.4 * vd.z0_plus,
-           0.1, "paper (z0 ~ 0.1 nu/u*)", 0.1, 0.15, t_vd, "B = " + core::format_double(vd.b)});
+           0.1, "paper (z0 ~ 0.1 nu/u*)", 0.1, 0.35, t_vd, "B = " + core::format_double(vd.b) + kZ0Tol});
   drv.add({"differential eq:l (R_c=7): smooth-wall roughness z0 u*/nu", "z0+", dif.z0_plus,
-           dif.b_change_last_decade * 0.4 * dif.z0_plus, 0.1, "paper (z0 ~ 0.1 nu/u*)", 0.1, 0.15, t_dif,
-           "B = " + core::format_double(dif.b)});
+           dif.b_change_last_decade * 0.4 * dif.z0_plus, 0.1, "paper (z0 ~ 0.1 nu/u*)", 0.1, 0.35, t_dif,
+           "B = " + core::format_double(dif.b) + kZ0Tol});
   drv.add({"van Driest (R_vD=26): log-law intercept", "B", vd.b, vd.b_change_last_decade, nan, "", nan, nan, t_vd,
            "converged: " + std::string(vd.converged ? "yes" : "no")});
   drv.add({"differential eq:l (R_c=7): log-law intercept", "B", dif.b, dif.b_change_last_decade, nan, "", nan, nan, t_dif,

@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     profiles.push_back({"dem", "measured phi(z) of a DEM packing (data/bed_profile_quasi2d.dat)",
                         fluid::read_volume_fraction_table(dem_file)});
 
-  std::string plot = "set logscale xy\nset xlabel 'Re_* = d u_*/{/Symbol n}'\nset ylabel 'z_0/d'\nset key bottom left\n"
+  std::string plot = "set logscale xy\nset format y '10^{%L}'\nset xlabel 'Re_* = d u_*/{/Symbol n}'\nset ylabel 'z_0/d'\nset key bottom left\n"
                      "set xrange [0.05:2e4]\nplot 0.1/x w l lw 2 lc rgb 'black' t 'smooth wall z_0 = 0.1 {/Symbol n}/u_*'";
   int color = 0;
   const char* colors[] = {"red", "blue"};

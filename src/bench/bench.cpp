@@ -1,0 +1,332 @@
+// sedrans_bench: cost of the DEM engine on settled beds (issue 3, "Speed").
+//
+//   sedrans_bench                      full table (quasi-2D + 3D peer scene, 1/2 threads,
+//                                      memory, scaling 1e3..1e5), exports the peer scene
+//   sedrans_bench --time FILE [--steps N] [--threads T]
+//                                      time N steps of the bed in a LAMMPS data file
+//                                      (the peer scene: used by validation/perf/run_peers.sh)
+//   sedrans_bench --write-profile PATH measure phi(z) of a prepared quasi-2D bed, write it
+//
+// Timings are medians of interleaved repeats (the machine is shared).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "dem/bed.hpp"
+
+using namespace sedrans::dem;
+namespace fs = std::filesystem;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+long status_kb(const char* key) {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind(key, 0) == 0) return std::stol(line.substr(std::strlen(key)));
+  return 0;
+}
+
+double cpu_now() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+double g_last_cpu_ns = 0;  // CPU-time twin of the last time_steps (robust to a shared machine)
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The peer scene (issue 3): 15000 monodisperse spheres, 200 x 5, flat floor.
+BedSpec peer_spec() {
+  BedSpec s;
+  s.layout = Layout::periodic_3d;
+  s.length_x = 200.0;
+  s.width_y = 5.0;
+  s.n_grains = 15000;
+  s.polydispersity = 0.0;
+  s.base = Base::flat_floor;
+  s.seed = 42;
+  s.threads = 1;  // 1000-grain tiles: a second thread only adds barrier waits
+  s.rest_kinetic_energy = 1e-6;
+  return s;
+}
+
+// Paper layout: quasi-2D, polydisperse, rough base; 15000 grains in L = 1000.
+BedSpec quasi2d_spec(std::size_t n, double L) {
+  BedSpec s;
+  s.layout = Layout::quasi_2d;
+  s.length_x = L;
+  s.width_y = 1.0;
+  s.n_grains = n;
+  s.polydispersity = 0.2;
+  s.base = Base::rough_fixed_grains;
+  s.seed = 7;
+  s.threads = 1;  // 1000-grain tiles: a second thread only adds barrier waits
+  return s;
+}
+
+System from_data(const std::vector<GrainRecord>& g, const Domain& dom, const ContactModel& m) {
+  System sys(dom, m);
+  for (const auto& r : g) sys.add(r.pos, r.diameter, {}, {}, r.fixed);
+  sys.sort_spatially();
+  return sys;
+}
+
+// Copy a periodic bed `tiles` times along x.
+System tiled(const System& src, int tiles) {
+  Domain dom = src.domain();
+  const double L = dom.length_x;
+  dom.length_x = L * tiles;
+  System sys(dom, src.contact(), src.dt());
+  const Particles& p = src.particles();
+  for (int t = 0; t < tiles; ++t)
+    for (std::size_t i = 0; i < p.size(); ++i)
+      sys.add({p.pos[i].x + t * L, p.pos[i].y, p.pos[i].z}, 2 * p.pos[i].r, {}, {}, p.fixed[i]);
+  sys.sort_spatially();
+  return sys;
+}
+
+// ns per (mobile) particle-step over `steps` steps after a warm-up.
+double time_steps(System& sys, int threads, long steps) {
+  sys.set_threads(threads);
+  sys.run(20);
+  const double c0 = cpu_now(), t0 = now();
+  sys.run(steps);
+  const double t1 = now(), c1 = cpu_now();
+  g_last_cpu_ns = (c1 - c0) * 1e9 / (static_cast<double>(steps) * sys.particles().mobile_count());
+  return (t1 - t0) * 1e9 / (static_cast<double>(steps) * sys.particles().mobile_count());
+}
+
+// Head-on collision of two mean grains (no gravity): measured e and t_c with
+// dt = t_c/N, against the closed form. The accuracy study behind N = 50.
+void accuracy_study() {
+  const ContactModel m = ContactModel::paper();
+  const double tc = m.normal.contact_time(0.5), e = m.normal.restitution(0.5);
+  std::printf("accuracy study (head-on pair, paper k, gamma): N = t_c/dt, relative errors\n");
+  std::printf("%8s %14s %14s\n", "N", "err(e)", "err(t_c)");
+  for (int N : {10, 20, 50, 100, 200}) {
+    Domain dom;
+    dom.layout = Layout::periodic_3d;
+    dom.length_x = dom.width_y = 20.0;
+    dom.gravity = {0, 0, 0};
+    System sys(dom, m, tc / N);
+    sys.add({10, 10, 6.01}, 1.0, {0, 0, -1.0});
+    sys.add({10, 10, 5.0}, 1.0);
+    auto gap = [&] { return sys.particles().pos[0].z - sys.particles().pos[1].z - 1.0; };
+    double g0 = gap(), ts = -1, te = -1;
+    while (te < 0 && sys.time() < 1.0) {
+      sys.step();
+      const double g = gap();
+      if (ts < 0 && g <= 0) ts = sys.time() - sys.dt() * g / (g - g0);
+      if (ts >= 0 && g > 0 && g0 <= 0) te = sys.time() - sys.dt() * g / (g - g0);
+      g0 = g;
+    }
+    const double em = sys.particles().mot[0].vz - sys.particles().mot[1].vz;
+    std::printf("%8d %14.2e %14.2e\n", N, std::abs(em / e - 1.0), std::abs((te - ts) / tc - 1.0));
+  }
+}
+
+fs::path exe_dir() { return fs::canonical("/proc/self/exe").parent_path(); }
+
+int run_time_mode(const std::string& file, long steps, int threads) {
+  const auto grains = read_lammps_data(file);
+  Domain dom;
+  dom.layout = Layout::periodic_3d;
+  dom.length_x = 200.0;
+  dom.width_y = 5.0;
+  dom.floor_z = 0.0;
+  {  // box from the header
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream ls(line);
+      double a, b;
+      std::string k1, k2;
+      if (ls >> a >> b >> k1 >> k2) {
+        if (k1 == "xlo") dom.length_x = b - a;
+        if (k1 == "ylo") dom.width_y = b - a;
+      }
+      if (line.rfind("Atoms", 0) == 0) break;
+    }
+  }
+  System sys = from_data(grains, dom, ContactModel::paper());
+  const double ns = time_steps(sys, threads, steps);
+  std::printf("sedrans: %zu grains, %ld steps, %d thread(s), dt = %.6g, contacts/grain = %.2f, "
+              "list entries/grain = %.2f, list builds = %ld\n",
+              sys.particles().size(), steps, threads, sys.dt(),
+              2.0 * sys.contact_count() / sys.particles().size(),
+              static_cast<double>(sys.neighbor_list().pair_count()) / sys.particles().size(),
+              sys.neighbor_list().builds);
+  std::printf("sedrans_ns_per_particle_step %.2f\n", ns);
+  std::printf("sedrans_cpu_ns_per_particle_step %.2f  (process CPU time; all threads summed)\n", g_last_cpu_ns);
+  return 0;
+}
+
+int run_profile_mode(const std::string& path) {
+  BedReport rep;
+  const BedSpec spec = quasi2d_spec(15000, 1000.0);
+  System sys = prepare_bed(spec, &rep);
+  const PhiProfile prof = measure_phi_profile(sys, 0.1);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "quasi-2D bed: %zu mobile + %zu fixed grains, L = 1000 d, box thickness 1 d, "
+                "d uniform in [0.8, 1.2] d (seed %llu), rough base of fixed grains",
+                spec.n_grains, rep.fixed_grains, static_cast<unsigned long long>(spec.seed));
+  std::vector<std::string> comments{buf};
+  std::snprintf(buf, sizeof buf,
+                "contact: k = 5000, gamma = 4.7, mu = 0.5, k_t = 2/7 k, dt = t_c/50; relaxed %.1f sqrt(d/g) "
+                "to kinetic energy %.2g m g d per grain",
+                rep.settle_time, rep.kinetic_energy_per_grain);
+  comments.emplace_back(buf);
+  comments.emplace_back("written by: build/sedrans_bench --write-profile data/bed_profile_quasi2d.dat");
+  write_phi_profile(prof, path, comments);
+  std::printf("phi_b %.4f  (z_surface %.3f d), written to %s\n", prof.phi_b, prof.z_surface, path.c_str());
+  return 0;
+}
+
+int run_full() {
+  std::printf("== sedrans DEM benchmark ==\n");
+  const ContactModel m = ContactModel::paper();
+  std::printf("contact: k = %g, gamma = %g (force coefficient), mu = %g, k_t = 2/7 k = %.1f, gamma_t = 0\n",
+              m.normal.k, m.normal.gamma, m.tangential.mu, m.tangential.k_t);
+  std::printf("  pair of mean grains (m_eff = m/2): t_c = %.6f, e = %.4f\n", m.normal.contact_time(0.5),
+              m.normal.restitution(0.5));
+  std::printf("  grain on fixed base (m_eff = m):   t_c = %.6f, e = %.4f\n", m.normal.contact_time(1.0),
+              m.normal.restitution(1.0));
+  std::printf("  dt = t_c/%d = %.6g\n", default_steps_per_contact, m.normal.contact_time(0.5) / default_steps_per_contact);
+  accuracy_study();
+  const long kb0 = status_kb("VmRSS:");
+
+  // ---- 3D peer scene: a settled 1000-grain periodic tile (200/15 x 5 d)
+  // copied 15 times along x. The copies of a bed at rest, periodic in x, are
+  // a bed at rest (and settling 15000 grains directly takes minutes here).
+  const fs::path data = exe_dir() / "peer_scene.data";
+  double t0 = now();
+  BedReport rep;
+  BedSpec tile_spec = peer_spec();
+  tile_spec.n_grains = 1000;
+  tile_spec.length_x = 200.0 / 15.0;
+  const System tile3 = prepare_bed(tile_spec, &rep);
+  System bed3 = tiled(tile3, 15);
+  std::printf("\n3D peer scene: 15000 grains, 200 x 5 d, flat floor: 15 copies of a 1000-grain tile settled in "
+              "%.1f sqrt(d/g) (%ld steps, %.0f s wall, 2 threads) to KE/grain %.2g m g d\n",
+              rep.settle_time, rep.steps, now() - t0, rep.kinetic_energy_per_grain);
+  double zmax = 0;
+  for (const auto& q : bed3.particles().pos) zmax = std::max(zmax, q.z);
+  write_lammps_data(bed3, data, zmax + 10.0);
+  bed3.run(1);
+  const PhiProfile prof3 = measure_phi_profile(bed3, 0.1);
+  std::printf("  depth %.2f d, phi_b = %.3f, contacts/grain = %.2f; exported to %s\n", prof3.z_surface,
+              prof3.phi_b, 2.0 * bed3.contact_count() / 15000.0, data.c_str());
+  const auto grains = read_lammps_data(data);
+
+  // ---- quasi-2D paper bed: 15 copies of a settled 1000-grain tile (L = 1000/15 d)
+  t0 = now();
+  BedReport rep2;
+  const System tile2 = prepare_bed(quasi2d_spec(1000, 1000.0 / 15.0), &rep2);
+  System bed2 = tiled(tile2, 15);
+  bed2.run(1);
+  const PhiProfile prof2 = measure_phi_profile(bed2, 0.1);
+  std::printf("quasi-2D paper bed: 15000 grains (+%zu fixed), L = 1000 d, polydisperse +-20%%, rough base "
+              "(15 copies of a tile settled in %.1f sqrt(d/g), %.0f s wall); phi_b = %.3f, contacts/grain = %.2f\n",
+              15 * rep2.fixed_grains, rep2.settle_time, now() - t0, prof2.phi_b,
+              2.0 * bed2.contact_count() / bed2.particles().size());
+
+  // ---- timing, interleaved repeats
+  const long steps = 1000;
+  std::vector<double> t3[3], t2[3];
+  Domain dom3 = bed3.domain();
+  for (int rep_i = 0; rep_i < 3; ++rep_i) {
+    for (int th : {1, 2}) {
+      System s3 = from_data(grains, dom3, m);
+      t3[th].push_back(time_steps(s3, th, steps));
+      System s2 = tiled(bed2, 1);
+      t2[th].push_back(time_steps(s2, th, steps));
+    }
+  }
+  const long hwm = status_kb("VmHWM:");
+  std::printf("\n%-34s %12s %12s %10s\n", "ns per particle-step (median of 3)", "1 thread", "2 threads", "speed-up");
+  std::printf("%-34s %12.2f %12.2f %10.2f\n", "3D W=5d peer scene (15000)", median(t3[1]), median(t3[2]),
+              median(t3[1]) / median(t3[2]));
+  std::printf("%-34s %12.2f %12.2f %10.2f\n", "quasi-2D paper bed (15000)", median(t2[1]), median(t2[2]),
+              median(t2[1]) / median(t2[2]));
+  std::printf("sedrans_ns_per_particle_step_3d_1t %.2f\n", median(t3[1]));
+  std::printf("sedrans_ns_per_particle_step_3d_2t %.2f\n", median(t3[2]));
+  std::printf("sedrans_ns_per_particle_step_q2d_1t %.2f\n", median(t2[1]));
+  std::printf("sedrans_ns_per_particle_step_q2d_2t %.2f\n", median(t2[2]));
+  {
+    System s3 = from_data(grains, dom3, m);
+    s3.run(1);
+    const auto& nl = s3.neighbor_list();
+    const std::size_t n = s3.particles().size();
+    const double bytes = 19.0 * 8 + 1 + 4 + 16 /*floor history*/ + 4 /*row start*/ +
+                         static_cast<double>(nl.pair_count()) / n * (4 + 8 * nl.hist_dim) + 12 * 8 /*x0,y0,z0*/ / 4.0;
+    std::printf("memory: peak RSS growth %.0f bytes/grain over the whole run so far (two 15000 beds alive, "
+                "tiling copies); engine data %.0f bytes/grain (%.2f list entries/grain)\n",
+                (hwm - kb0) * 1024.0 / 30000.0, bytes, static_cast<double>(nl.pair_count()) / n);
+  }
+
+  // ---- scaling 1e3 .. 1e5 (3D W = 5d, tiles of a settled 1000-grain bed)
+  const System& tile = tile3;
+  const System& tileq = tile2;
+  std::printf("\nscaling (settled tiles of 1000 grains, 1 thread, median of 3):\n%10s %14s %14s\n", "N",
+              "3D ns/p-step", "q2D ns/p-step");
+  for (int tiles : {1, 3, 10, 30, 100}) {
+    std::vector<double> a, b;
+    const long st = std::max(50L, 200000L / (1000L * tiles));
+    for (int r = 0; r < 3; ++r) {
+      System s = tiled(tile, tiles);
+      a.push_back(time_steps(s, 1, st));
+      System q = tiled(tileq, tiles);
+      b.push_back(time_steps(q, 1, st));
+    }
+    std::printf("%10d %14.2f %14.2f\n", 1000 * tiles, median(a), median(b));
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress visible when piped
+  try {
+    std::string time_file, profile;
+    long steps = 2000;
+    int threads = 1;
+    for (int a = 1; a < argc; ++a) {
+      const std::string k = argv[a];
+      auto val = [&]() -> std::string {
+        if (a + 1 >= argc) throw sedrans::InputError("sedrans_bench: " + k + " needs a value");
+        return argv[++a];
+      };
+      if (k == "--time") time_file = val();
+      else if (k == "--steps") steps = std::stol(val());
+      else if (k == "--threads") threads = std::stoi(val());
+      else if (k == "--write-profile") profile = val();
+      else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
+                                     "' (allowed: --time FILE, --steps N, --threads T, --write-profile PATH)");
+    }
+    if (!time_file.empty()) return run_time_mode(time_file, steps, threads);
+    if (!profile.empty()) return run_profile_mode(profile);
+    return run_full();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sedrans_bench: %s\n", e.what());
+    return 1;
+  }
+}

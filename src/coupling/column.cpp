@@ -1,0 +1,316 @@
+#include "coupling/column.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "fluid/column.hpp"
+#include "fluid/static_bed.hpp"
+#include "fluid/volume_fraction.hpp"
+
+namespace sedrans::coupling {
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(8);
+  s << v;
+  return s.str();
+}
+
+// Feedback of the layers at height z, linear between layer centres; zero above
+// the grid, the first layer's values below it (the bed continues downward).
+struct Sampler {
+  const BinGrid& g;
+  const std::vector<double>& a0;
+  const std::vector<double>& a1;
+  const std::vector<double>& phi;
+  void at(double z, double& A0, double& A1, double& ph) const {
+    const double t = (z - g.z0) / g.dz - 0.5;
+    const double last = static_cast<double>(g.n) - 0.5;
+    if (t >= last) { A0 = A1 = ph = 0.0; return; }
+    if (t <= 0.0) { A0 = a0[0]; A1 = a1[0]; ph = phi[0]; return; }
+    const auto k = static_cast<std::size_t>(t);
+    const double w = t - static_cast<double>(k);
+    const std::size_t k1 = std::min(k + 1, g.n - 1);
+    A0 = a0[k] + w * (a0[k1] - a0[k]);
+    A1 = a1[k] + w * (a1[k1] - a1[k]);
+    ph = phi[k] + w * (phi[k1] - phi[k]);
+  }
+};
+
+}  // namespace
+
+CoupledColumn::CoupledColumn(const FlowParams& flow, const ColumnSpec& spec, double z_surface, const BinGrid& grid)
+    : flow_(flow), spec_(spec), nu_(flow.nu_col()), z_surface_(z_surface) {
+  flow_.validate();
+  if (!(spec.start_depth > 0.5) || !(spec.dz_fraction > 0.0 && spec.dz_fraction <= 0.5) || !(spec.growth >= 1.0) ||
+      !(spec.z_top > spec.z_lin_above))
+    throw InputError("coupled column: start_depth = " + num(spec.start_depth) + " (> 0.5 d), dz_fraction = " +
+                     num(spec.dz_fraction) + " (in (0, 0.5]), growth = " + num(spec.growth) + " (>= 1), z_top = " +
+                     num(spec.z_top) + " (> z_lin_above)");
+  // Paper's mesh: uniform in and near the bed (a fraction of the smallest of
+  // lambda_b and nu/u_*), exponential above; the step is capped at the layer
+  // thickness while grains can be there so the drag profile is resolved.
+  const double lambda_b = fluid::penetration_length(0.6);
+  const double dz_lin = spec.dz_fraction * std::min(lambda_b, nu_);
+  const double z_s = z_surface - spec.start_depth;
+  if (z_s < grid.z0)
+    throw InputError("coupled column: the start z_s = " + num(z_s) + " d lies below the feedback layers (from " +
+                     num(grid.z0) + " d); use a thicker bed or a smaller start_depth");
+  const double z_lin_end = z_surface + spec.z_lin_above;
+  const double z_top = z_surface + spec.z_top;
+  const auto nl = static_cast<std::size_t>(std::ceil((z_lin_end - z_s) / dz_lin));
+  const double h = (z_lin_end - z_s) / static_cast<double>(nl);
+  for (std::size_t i = 0; i <= nl; ++i) mesh_.push_back(z_s + h * static_cast<double>(i));
+  double step = h;
+  while (mesh_.back() < z_top) {
+    step *= spec.growth;
+    double st = step;
+    if (mesh_.back() < grid.top()) st = std::min(st, grid.dz);
+    const double next = mesh_.back() + st;
+    if (next >= z_top || z_top - next < 0.5 * st) { mesh_.push_back(z_top); break; }
+    mesh_.push_back(next);
+  }
+  // Matching height between the in-bed linear solve and the full column.
+  const double z_m = z_surface - spec.match_depth;
+  i_match_ = 1;
+  while (i_match_ + 1 < mesh_.size() && mesh_[i_match_] < z_m) ++i_match_;
+}
+
+double CoupledColumn::lambda_start(const FeedbackBins& fb) const {
+  const BinGrid& g = fb.grid();
+  const double z_s = mesh_.front();
+  double s1 = 0, sa = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < g.n; ++k) {
+    const double zc = g.centre(k);
+    if (zc < z_s - 0.5 || zc > z_s + 0.5) continue;
+    s1 += 1.0 - fb.phi()[k];
+    sa += fb.a1()[k];
+    ++n;
+  }
+  if (n == 0 || !(sa > 0.0))
+    throw NumericalError("coupled column: no grains around the start z_s = " + num(z_s) +
+                         " d; the bed must extend below the start of the fluid column");
+  return std::sqrt(nu_ * s1 / sa);
+}
+
+std::vector<double> CoupledColumn::grain_stress(const FeedbackBins& fb) const {
+  const BinGrid& g = fb.grid();
+  std::vector<double> edge(g.n + 1, 0.0);
+  for (std::size_t k = g.n; k > 0; --k)
+    edge[k - 1] = edge[k] + fb.drag()[k - 1] / (1.0 - fb.phi()[k - 1]) * g.dz;
+  std::vector<double> tp(mesh_.size());
+  for (std::size_t i = 0; i < mesh_.size(); ++i) {
+    const double t = (mesh_[i] - g.z0) / g.dz;
+    if (t <= 0.0) tp[i] = edge[0];
+    else if (t >= static_cast<double>(g.n)) tp[i] = 0.0;
+    else {
+      const auto k = static_cast<std::size_t>(t);
+      tp[i] = edge[k] + (t - static_cast<double>(k)) * (edge[k + 1] - edge[k]);
+    }
+  }
+  return tp;
+}
+
+ColumnSolution CoupledColumn::solve(const FeedbackBins& fb, FeedbackMode mode, const ColumnSolution& prev) const {
+  if (!fb.has_average()) throw NumericalError("coupled column: no feedback measured yet");
+  return mode == FeedbackMode::implicit_drag ? solve_implicit(fb, prev) : solve_prescribed(fb);
+}
+
+ColumnSolution CoupledColumn::solve_implicit(const FeedbackBins& fb, const ColumnSolution& prev) const {
+  const Sampler S{fb.grid(), fb.a0(), fb.a1(), fb.phi()};
+  const double nu = nu_;
+  const auto& cl = flow_.closure;
+  const double lam = lambda_start(fb);
+  const std::size_t nm = mesh_.size();
+  const std::size_t im = i_match_;
+  // ---- in the bed (z_s .. z_m): linear viscous balance with the linearised drag,
+  //   u' = tau/nu,  tau' = a(z) + b(z) u,  a = A0/(1-phi), b = A1/(1-phi).
+  // Shooting upward from z_s on this system is ill-conditioned: the growing
+  // mode amplifies any noise of the measured drag deep in the bed by
+  // exp((z_m - z_s)/lambda_b) ~ 1e10. The Riccati transform tau = R u + Q,
+  //   R' = b - R^2/nu,  Q' = a - R Q/nu,  R(z_s) = nu/lambda_s, Q(z_s) = 0
+  // (the paper's exponential start), is stable upward; u then follows
+  // downward from z_m (stable direction) as u = u_m Phi + Psi.
+  std::vector<double> R(im + 1), Q(im + 1), Phi(im + 1), Psi(im + 1);
+  auto ab = [&](double z, double& a, double& b) {
+    double A0, A1, ph;
+    S.at(z, A0, A1, ph);
+    a = A0 / (1.0 - ph);
+    b = A1 / (1.0 - ph);
+  };
+  {
+    double y[2] = {nu / lam, 0.0};
+    R[0] = y[0]; Q[0] = y[1];
+    auto f = [&](double z, const double* v, double* o) {
+      double a, b;
+      ab(z, a, b);
+      o[0] = b - v[0] * v[0] / nu;
+      o[1] = a - v[0] * v[1] / nu;
+    };
+    double k1[2], k2[2], k3[2], k4[2], t[2];
+    for (std::size_t i = 0; i < im; ++i) {
+      const double z = mesh_[i], h = mesh_[i + 1] - z;
+      f(z, y, k1);
+      for (int c = 0; c < 2; ++c) t[c] = y[c] + 0.5 * h * k1[c];
+      f(z + 0.5 * h, t, k2);
+      for (int c = 0; c < 2; ++c) t[c] = y[c] + 0.5 * h * k2[c];
+      f(z + 0.5 * h, t, k3);
+      for (int c = 0; c < 2; ++c) t[c] = y[c] + h * k3[c];
+      f(z + h, t, k4);
+      for (int c = 0; c < 2; ++c) y[c] += h / 6.0 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c]);
+      R[i + 1] = y[0]; Q[i + 1] = y[1];
+    }
+    // downward, trapezoid (A-stable): y_i (1 + h c_i/2) = y_{i+1} (1 - h c_{i+1}/2) - h/2 (d_i + d_{i+1})
+    Phi[im] = 1.0; Psi[im] = 0.0;
+    for (std::size_t i = im; i > 0; --i) {
+      const double h = mesh_[i] - mesh_[i - 1];
+      const double c0 = R[i - 1] / nu, c1 = R[i] / nu;
+      const double den = 1.0 + 0.5 * h * c0;
+      Phi[i - 1] = Phi[i] * (1.0 - 0.5 * h * c1) / den;
+      Psi[i - 1] = (Psi[i] * (1.0 - 0.5 * h * c1) - 0.5 * h * (Q[i - 1] + Q[i]) / nu) / den;
+    }
+  }
+  const double c_l = models::differential_length_in_bed(cl, lam, 1.0, nu);  // l = c_l u deep in the bed
+  auto rhs = [&](double z, const double* y, double* f) {
+    double a, b;
+    ab(z, a, b);
+    f[0] = models::shear_rate_from_stress(y[2], y[1], nu);
+    f[1] = models::differential_length_rate(cl, y[0], std::max(y[1], 0.0), nu);
+    f[2] = a + b * y[0];
+  };
+  // One trial: u_m at z_m. Bed part from Phi/Psi/R/Q, l integrated upward
+  // through it; then RK4 on (u, l, tau) above z_m up to node n_end.
+  auto integrate = [&](double u_m, std::size_t n_end, ColumnSolution* out) {
+    if (out) {
+      out->z.assign(mesh_.begin(), mesh_.begin() + static_cast<long>(n_end));
+      out->u.assign(n_end, 0.0); out->l.assign(n_end, 0.0); out->tau.assign(n_end, 0.0);
+    }
+    double l = c_l * std::fabs(u_m * Phi[0] + Psi[0]);
+    for (std::size_t i = 0; i <= im; ++i) {
+      const double u0 = u_m * Phi[i] + Psi[i];
+      if (out) { out->u[i] = u0; out->l[i] = l; out->tau[i] = R[i] * u0 + Q[i]; }
+      if (i == im) break;
+      const double u1 = u_m * Phi[i + 1] + Psi[i + 1], uh = 0.5 * (u0 + u1), h = mesh_[i + 1] - mesh_[i];
+      const double k1 = models::differential_length_rate(cl, u0, l, nu);
+      const double k2 = models::differential_length_rate(cl, uh, l + 0.5 * h * k1, nu);
+      const double k3 = models::differential_length_rate(cl, uh, l + 0.5 * h * k2, nu);
+      const double k4 = models::differential_length_rate(cl, u1, l + h * k3, nu);
+      l += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    double y[3] = {u_m, l, R[im] * u_m + Q[im]};
+    double k1[3], k2[3], k3[3], k4[3], t[3];
+    for (std::size_t i = im; i + 1 < n_end; ++i) {
+      const double z = mesh_[i], h = mesh_[i + 1] - z;
+      rhs(z, y, k1);
+      for (int c = 0; c < 3; ++c) t[c] = y[c] + 0.5 * h * k1[c];
+      rhs(z + 0.5 * h, t, k2);
+      for (int c = 0; c < 3; ++c) t[c] = y[c] + 0.5 * h * k2[c];
+      rhs(z + 0.5 * h, t, k3);
+      for (int c = 0; c < 3; ++c) t[c] = y[c] + h * k3[c];
+      rhs(z + h, t, k4);
+      for (int c = 0; c < 3; ++c) y[c] += h / 6.0 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c]);
+      if (out) { out->u[i + 1] = y[0]; out->l[i + 1] = y[1]; out->tau[i + 1] = y[2]; }
+    }
+    return y[2];
+  };
+  // Shooting only needs the column up to the highest grains (tau is constant above).
+  const double z_grains = fb.grid().z0 + static_cast<double>(fb.occupied_top() + 1) * fb.grid().dz;
+  std::size_t n_shoot = nm;
+  for (std::size_t i = im + 1; i < nm; ++i)
+    if (mesh_[i] > z_grains) { n_shoot = i + 1; break; }
+  int solves = 0;
+  // x = asinh(u_m/eps): logarithmic for |u_m| >> eps, either sign allowed.
+  constexpr double eps = 1e-12;
+  auto r = [&](double x) {
+    ++solves;
+    const double v = integrate(eps * std::sinh(x), n_shoot, nullptr) - 1.0;
+    return std::isfinite(v) ? v : 1e300;
+  };
+  double a = prev.ok ? std::asinh(prev.u_s / eps) : std::asinh(0.01 / eps);
+  double fa = r(a);
+  double step = prev.ok ? 0.05 : 1.0;
+  const double dir = fa > 0.0 ? -1.0 : 1.0;
+  double b = a + dir * step, fb_ = r(b);
+  for (int i = 0; i < 40 && (fa > 0.0) == (fb_ > 0.0); ++i) {
+    a = b; fa = fb_;
+    step *= 2.0;
+    b = a + dir * step;
+    fb_ = r(b);
+  }
+  if ((fa > 0.0) == (fb_ > 0.0))
+    throw NumericalError("coupled column: could not bracket u at z_m = " + num(mesh_[im]) + " d (tau_top - 1 = " +
+                         num(fb_) + " at u_m = " + num(eps * std::sinh(b)) + ")");
+  // Illinois (modified regula falsi): superlinear, keeps the bracket.
+  double x = b, fx = fb_;
+  for (int it = 0; it < spec_.max_shoot && std::fabs(fx) > spec_.shoot_tol && std::fabs(b - a) > 1e-13; ++it) {
+    x = b - fb_ * (b - a) / (fb_ - fa);
+    fx = r(x);
+    if ((fx > 0.0) != (fb_ > 0.0)) { a = b; fa = fb_; } else { fa *= 0.5; }
+    b = x; fb_ = fx;
+  }
+  if (!(std::fabs(fx) <= 1e3 * spec_.shoot_tol))
+    throw NumericalError("coupled column: shooting did not converge, tau_top - 1 = " + num(fx) + " after " +
+                         std::to_string(solves) + " solves");
+  ColumnSolution s;
+  s.tau_top = integrate(eps * std::sinh(x), nm, &s);
+  s.u_s = eps * std::sinh(x);  // (u at the matching height z_m: the shooting parameter)
+  s.lambda_s = lam;
+  s.shoot_solves = solves;
+  s.dudz.resize(nm);
+  s.dtaudz.resize(nm);
+  for (std::size_t i = 0; i < nm; ++i) {
+    double f[3];
+    const double y[3] = {s.u[i], s.l[i], s.tau[i]};
+    rhs(s.z[i], y, f);
+    s.dudz[i] = f[0];
+    s.dtaudz[i] = f[2];
+    if (!std::isfinite(s.u[i]) || !std::isfinite(s.tau[i]))
+      throw NumericalError("coupled column: non-finite solution at z = " + num(s.z[i]) + " d");
+  }
+  s.ok = true;
+  return s;
+}
+
+ColumnSolution CoupledColumn::solve_prescribed(const FeedbackBins& fb) const {
+  const auto tp = grain_stress(fb);
+  std::vector<double> tf(tp.size());
+  for (std::size_t i = 0; i < tp.size(); ++i) tf[i] = 1.0 - tp[i];
+  const double lam = lambda_start(fb);
+  const auto mesh = mesh_;
+  fluid::PrescribedStressCase c;
+  c.name = "coupled column (prescribed stress)";
+  c.nu = nu_;
+  c.closure.kind = fluid::ClosureKind::differential;
+  c.closure.differential = flow_.closure;
+  c.tau_f = [mesh, tf](double z) {
+    return fluid::interpolate(mesh, tf, std::clamp(z, mesh.front(), mesh.back()));
+  };
+  // Exponential start: tau_f = nu u_s/lambda; the measured stress deep in the
+  // bed can be ~0 or negative (noise), floored to keep the start physical.
+  const double u_s = std::max(lam * tf.front() / nu_, 1e-12);
+  c.start = fluid::bed_start(flow_.closure, 0.6, nu_, mesh.front(), u_s);
+  c.start.l = models::differential_length_in_bed(flow_.closure, lam, u_s, nu_);
+  c.grid = mesh;
+  fluid::SolverOptions o;
+  o.rel_tol = 1e-8;
+  o.abs_tol = 1e-10;
+  const auto p = fluid::solve_prescribed_stress(c, o);
+  ColumnSolution s;
+  s.z = p.z; s.u = p.u; s.l = p.l; s.tau = p.tau; s.dudz = p.dudz;
+  s.dtaudz.assign(s.z.size(), 0.0);
+  for (std::size_t i = 1; i + 1 < s.z.size(); ++i)
+    s.dtaudz[i] = (tf[i + 1] - tf[i - 1]) / (s.z[i + 1] - s.z[i - 1]);
+  s.u_s = u_s;
+  s.lambda_s = lam;
+  s.shoot_solves = 1;
+  s.tau_top = s.tau.back();
+  s.ok = true;
+  return s;
+}
+
+}  // namespace sedrans::coupling

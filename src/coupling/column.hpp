@@ -1,0 +1,90 @@
+#pragma once
+// The fluid column of the coupled run (paper eq:taufp, eq:taup, eq:tauf_u,
+// eq:l), integrated from inside the bed as the paper describes: exponential
+// start at z_s (several d below the bed surface), the paper's mesh (uniform
+// steps a fraction of min(lambda_b, nu/u_*) in and near the bed, then
+// exponentially growing steps), linear interpolation between nodes.
+//
+// Two schedules of the grain feedback (FeedbackMode):
+//  implicit (default): the stress is a state of the integration,
+//      dtau/dz = (A0(z) + A1(z) u)/(1 - phi(z))        (eq:dtauf2, linearised drag)
+//      du/dz   = 2 tau/(nu + sqrt(nu^2 + 4 l^2|tau|))  (eq:tauf_u)
+//      dl/dz   = kappa [1 - exp(-sqrt(u l/(nu R_c)))]   (eq:l)
+//    and the velocity is shot until tau = rho_f u_*^2 above the grains: the
+//    static-bed procedure of src/fluid/static_bed with the measured drag.
+//    Below z_m (match_depth under the surface) the same equations are linear
+//    (viscous, linearised drag) and are solved through a Riccati transform
+//    from the exponential start (stable; see column.cpp), so noise of the
+//    measured drag deep in the bed is not amplified by the growing mode. At a steady state the measured and linearised drags agree,
+//    so tau_f = rho_f u_*^2 - tau_p holds with the measured tau_p.
+//  prescribed: tau_f(z) = 1 - tau_p(z) from the measured mean drag (eq:taufp)
+//    handed to fluid::solve_prescribed_stress, start u_s = lambda tau_f(z_s)/nu.
+//    Explicit in the grains' drag: inside the bed the loop gain of this
+//    fixed point is ~ (depth/lambda_b)^2 >> 1 (the drag of the static grains
+//    responds instantly to u), so it oscillates and diverges unless the
+//    relaxation is below ~ (lambda_b/depth)^2; kept to show what breaks.
+// Units: column units (flow.hpp): z in d (DEM coordinates), u in u_*,
+// tau in rho_f u_*^2, nu = 1/Re_*.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "coupling/feedback.hpp"
+#include "coupling/flow.hpp"
+
+namespace sedrans::coupling {
+
+enum class FeedbackMode { implicit_drag, prescribed_stress };
+
+struct ColumnSpec {
+  double start_depth = 5.0;    // z_s = z_surface - start_depth [d] (paper: 4-5 grains)
+  double dz_fraction = 0.05;   // uniform step / min(lambda_b, nu/u_*)
+  double z_lin_above = 3.0;    // uniform mesh up to z_surface + this [d]
+  double growth = 1.03;        // exponential mesh ratio above
+  double z_top = 1e4;          // top of the column above the surface [d]
+  double match_depth = 1.5;    // z_m = z_surface - match_depth: below, the column is
+                               // solved as a linear viscous BVP (l^2 |u'| << nu there)
+  double shoot_tol = 1e-9;     // |tau_top - 1| accepted
+  int max_shoot = 80;
+};
+
+struct ColumnSolution {
+  std::vector<double> z, u, l, tau, dudz, dtaudz;  // at the mesh nodes
+  double u_s = 0, lambda_s = 0;                    // start velocity and in-bed decay length
+  int shoot_solves = 0;
+  double tau_top = 1.0;
+  bool ok = false;
+};
+
+class CoupledColumn {
+ public:
+  CoupledColumn() = default;
+  // z_surface: bed surface (phi = phi_b/2) in DEM coordinates; grid: the
+  // feedback layers (the mesh step is capped at grid.dz where grains can be).
+  CoupledColumn(const FlowParams& flow, const ColumnSpec& spec, double z_surface, const BinGrid& grid);
+
+  const std::vector<double>& mesh() const { return mesh_; }
+  double z_start() const { return mesh_.front(); }
+  double nu() const { return nu_; }
+
+  // Solve with the current averaged feedback. `previous` (may be empty/not ok)
+  // seeds the shooting. Throws NumericalError naming the case on failure.
+  ColumnSolution solve(const FeedbackBins& fb, FeedbackMode mode, const ColumnSolution& previous) const;
+
+  // tau_p(z) at the mesh nodes from the averaged mean drag (eq:taup).
+  std::vector<double> grain_stress(const FeedbackBins& fb) const;
+
+ private:
+  ColumnSolution solve_implicit(const FeedbackBins& fb, const ColumnSolution& prev) const;
+  ColumnSolution solve_prescribed(const FeedbackBins& fb) const;
+  double lambda_start(const FeedbackBins& fb) const;
+
+  FlowParams flow_;
+  ColumnSpec spec_;
+  double nu_ = 0.1;
+  double z_surface_ = 0;
+  std::vector<double> mesh_;
+  std::size_t i_match_ = 1;
+};
+
+}  // namespace sedrans::coupling

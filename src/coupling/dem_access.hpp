@@ -1,0 +1,28 @@
+#pragma once
+// The one place where the coupling touches the DEM engine's particle layout
+// (src/dem/particles.hpp is still evolving): read a grain's state, add a
+// force into the external-force view of System::step(ext).
+#include "dem/system.hpp"
+
+namespace sedrans::coupling::dem_access {
+
+struct GrainState {
+  double x, y, z, r, vx, vy, vz;
+  bool mobile;
+};
+
+inline GrainState grain(const dem::Particles& p, std::size_t i) {
+  const auto& q = p.pos[i];
+  const auto& m = p.mot[i];
+  return {q.x, q.y, q.z, q.r, m.vx, m.vy, m.vz, m.inv_mass != 0.0};
+}
+
+inline void add_force(dem::ForceView v, std::size_t i, double fx, double fy, double fz) {
+  v.load[i].fx += fx;
+  v.load[i].fy += fy;
+  v.load[i].fz += fz;
+}
+
+inline dem::ForceView make_view(std::vector<dem::Load>& buf) { return {buf.data(), buf.size()}; }
+
+}  // namespace sedrans::coupling::dem_access

@@ -1,0 +1,114 @@
+#pragma once
+// The coupled DEM-RANS solver (paper sections "Forces on particles" and
+// "Hydrodynamics"): every DEM step adds drag (eq:drag, CdofR, slip with u(z)
+// at the grain centre) and Archimedes (eq:arch) to each mobile grain through
+// System::step(ext); every fluid_interval the binned, time-averaged feedback
+// (feedback.hpp) is handed to the column (column.hpp), which is re-integrated
+// from inside the bed; u(z) and dtau_f/dz are then tabulated on a uniform
+// grid for the grains.
+//
+// Coupling schedule (Schedule), chosen for both s = 2 and s = 2000:
+//  - fluid_interval = 0.1 sqrt(d/g): well below the fastest grain response,
+//    the drag time t_drag = (4/3) s d/(C_d |w|) >~ 1 sqrt(d/g) at s = 2,
+//    so the fluid the grains see lags by much less than they need to adapt.
+//  - averaging_time = 1 sqrt(d/g) (EMA): long enough for ~10^2-10^3
+//    independent grain samples per layer in the transport layer, short
+//    against t_drag at s = 2000 (~10^2 sqrt(d/g)) and against the saturation
+//    time at s = 2 (a few sqrt(d/g), paper section "Saturation length and
+//    time"), so the averaging adds no slow mode of its own.
+//  - feedback_mode = implicit_drag: the static-bed part of the feedback is
+//    instantaneous and stiff (gain ~ (depth/lambda_b)^2 ~ 700 in the
+//    explicit prescribed-stress fixed point); the linearised drag takes it
+//    inside the column solve, so no relaxation is needed (relaxation = 1).
+// See tests/coupling (schedule suite) for what breaks when this is pushed.
+#include <chrono>
+#include <functional>
+#include <vector>
+
+#include "coupling/column.hpp"
+#include "coupling/feedback.hpp"
+#include "coupling/flow.hpp"
+#include "coupling/fluid_force.hpp"
+#include "dem/system.hpp"
+
+namespace sedrans::coupling {
+
+struct Schedule {
+  double fluid_interval = 0.1;   // [sqrt(d/g)] between column solves
+  double averaging_time = 1.0;   // [sqrt(d/g)] EMA time of the feedback
+  int sample_every = 5;          // DEM steps between feedback samples
+  double relaxation = 1.0;       // u <- u + relaxation (u_solved - u)
+  FeedbackMode mode = FeedbackMode::implicit_drag;
+  int initial_iterations = 12;   // static-bed fixed point before t = 0
+  void validate() const;
+};
+
+struct LayerSpec {
+  double dz = 0.1;          // feedback layer thickness [d]
+  double height = 60.0;     // layers reach z_surface + height [d]
+  double table_dz = 0.01;   // step of the u(z) table the grains read [d]
+};
+
+struct SolverStats {
+  long fluid_solves = 0;
+  long shoot_solves = 0;
+  double fluid_wall_s = 0;
+  double dem_wall_s = 0;
+  long grains_above_layers = 0;  // samples of grains above the top layer (drag still applied)
+};
+
+class CoupledSolver {
+ public:
+  // sys: a prepared bed (grains at rest). z_surface: bed surface (phi = phi_b/2).
+  CoupledSolver(dem::System& sys, const FlowParams& flow, const ColumnSpec& column, const LayerSpec& layers,
+                const Schedule& schedule, double z_surface);
+
+  // Static-bed fluid before t = 0 (grains held still).
+  void initialise();
+  // Advance by `duration`; `observe(*this)` is called every `observe_every` DEM steps.
+  void run(double duration, long observe_every, const std::function<void(const CoupledSolver&)>& observe);
+
+  dem::System& system() { return sys_; }
+  const dem::System& system() const { return sys_; }
+  const FlowParams& flow() const { return flow_; }
+  const FeedbackBins& feedback() const { return fb_; }
+  const CoupledColumn& column() const { return col_; }
+  const ColumnSolution& fluid() const { return sol_; }
+  const Schedule& schedule() const { return sched_; }
+  const SolverStats& stats() const { return stats_; }
+  double z_surface() const { return z_surface_; }
+  double area() const { return fb_.grid().area; }
+  // Fluid seen by a grain at height z, DEM units (u in sqrt(g d)).
+  double fluid_u(double z) const;
+  double fluid_dtau_col_dz(double z) const;
+
+  // The external force of System::step (adds drag + Archimedes).
+  void add_fluid_forces(const dem::Particles& p, dem::ForceView v, bool sample);
+  // One column solve from the averaged feedback (public for the schedule tests).
+  void update_fluid();
+  // One fixed-point pass with the grains held still: measure the feedback at
+  // the current fluid, solve the column with `mode` (and the schedule's
+  // relaxation). Returns the start velocity u_s. Used by initialise() and by
+  // the schedule tests.
+  double static_pass(FeedbackMode mode);
+  Schedule& mutable_schedule() { return sched_; }
+
+ private:
+  void tabulate();
+
+  dem::System& sys_;
+  FlowParams flow_;
+  Schedule sched_;
+  FluidForceLaw law_;
+  double z_surface_;
+  FeedbackBins fb_;
+  CoupledColumn col_;
+  ColumnSolution sol_;
+  // uniform table for the grains: u [sqrt(g d)], dtau_col/dz [rho_f u_*^2/d]
+  double t_z0_ = 0, t_dz_ = 0.01;
+  std::vector<double> t_u_, t_g_;
+  SolverStats stats_;
+  bool sample_ = false;
+};
+
+}  // namespace sedrans::coupling

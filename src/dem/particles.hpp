@@ -1,0 +1,68 @@
+#pragma once
+// Spherical grains as a structure of arrays (house style: SoA particles).
+//
+// Units (paper Table tab:units): length d (mean diameter), time sqrt(d/g),
+// mass m = mass of a grain of diameter d, force m g, torque m g d.
+// A grain of diameter d_i has mass (d_i/d)^3 (same material density) and
+// moment of inertia I = m d^2/10 (paper, after eq:motion).
+// Fixed grains (rough base) keep their mass for reporting but have zero
+// inverse mass and inverse inertia: the integrator never moves them.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "dem/vec3.hpp"
+
+namespace sedrans::dem {
+
+// Per-grain records, grouped by what the contact loop reads together: one
+// 32-byte record (position + radius) and one 64-byte cache line (velocity,
+// angular velocity, inverse mass and inertia) per neighbour, and one 64-byte
+// line of accumulated force/torque. The arrays stay separate (structure of
+// arrays at the level of fields that are used together, as HOOMD's
+// pos/vel Scalar4 arrays): splitting them into 16 scalar arrays costs ~16
+// cache lines per pair and was measured 1.4x slower at 15000 grains.
+struct alignas(32) PosRad {
+  double x, y, z, r;  // [d]
+};
+struct alignas(64) Motion {
+  double vx, vy, vz;        // [sqrt(g d)]
+  double wx, wy, wz;        // [sqrt(g/d)]
+  double inv_mass;          // 0 for fixed grains
+  double inv_inertia;       // 0 for fixed grains or frozen rotation
+};
+struct alignas(64) Load {
+  double fx, fy, fz;  // [m g]
+  double tx, ty, tz;  // [m g d]
+  double pad0, pad1;
+};
+
+struct Particles {
+  std::vector<PosRad> pos;
+  std::vector<Motion> mot;
+  std::vector<Load> load;           // accumulated in the current force evaluation
+  std::vector<double> mass;         // [m] = (d_i/d)^3
+  std::vector<std::uint8_t> fixed;  // 1: part of the rough base
+  std::vector<std::uint32_t> tag;   // insertion index, survives reordering
+
+  std::size_t size() const { return pos.size(); }
+
+  // Append a grain; returns its index. Throws InputError on a diameter <= 0.
+  std::size_t add(Vec3 position, double diameter, Vec3 vel = {}, Vec3 omega = {},
+                  bool is_fixed = false);
+  // Rotation frozen (I -> infinity): the grain slides like a block. Used by
+  // the incline test, where a free sphere would roll instead of sticking.
+  void freeze_rotation(std::size_t i) { mot[i].inv_inertia = 0.0; }
+
+  Vec3 position(std::size_t i) const { return {pos[i].x, pos[i].y, pos[i].z}; }
+  Vec3 velocity(std::size_t i) const { return {mot[i].vx, mot[i].vy, mot[i].vz}; }
+  Vec3 omega(std::size_t i) const { return {mot[i].wx, mot[i].wy, mot[i].wz}; }
+  Vec3 force(std::size_t i) const { return {load[i].fx, load[i].fy, load[i].fz}; }
+  double radius(std::size_t i) const { return pos[i].r; }
+  double diameter(std::size_t i) const { return 2.0 * pos[i].r; }
+  std::vector<double> diameters() const;
+  std::size_t mobile_count() const;
+  double max_radius() const;
+};
+
+}  // namespace sedrans::dem

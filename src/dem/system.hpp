@@ -1,0 +1,120 @@
+#pragma once
+// The DEM system: particles + domain + contact model + integrator.
+//
+// Equations of motion: paper eq:motion (gravity + contacts + external
+// per-grain forces, torques from the tangential contact forces).
+// Integrator: velocity Verlet (kick-drift-kick, symplectic for the
+// conservative part), dt = t_c/N. Contact damping and the tangential spring
+// are evaluated with the half-step velocities (as LAMMPS and LIGGGHTS do).
+// Default N = 50: see the accuracy study printed by sedrans_bench and
+// tests/dem (restitution error 0.3 % at N = 50, 0.07 % at N = 200).
+//
+// External forces (fluid drag, Archimedes, ...) enter through ONE narrow
+// interface: step(ext) calls ext(const Particles&, double t, ForceView) after
+// the contact forces of every force evaluation; ext adds into the view. The
+// contact code does not know about it.
+#include <cstddef>
+#include <vector>
+
+#include "dem/contact/contact_model.hpp"
+#include "dem/domain.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/particles.hpp"
+
+namespace sedrans::dem {
+
+// What an external-force callable may touch: add into load[i].fx.. (force
+// [m g]) and load[i].tx.. (torque [m g d]) for i < n.
+struct ForceView {
+  Load* load;
+  std::size_t n;
+};
+
+struct NoExternalForce {
+  void operator()(const Particles&, double, ForceView) const {}
+};
+
+// Default number of steps per (pair) contact time, from the accuracy study.
+inline constexpr int default_steps_per_contact = 50;
+
+class System {
+ public:
+  // dt <= 0 selects t_c(pair of mean grains)/default_steps_per_contact.
+  System(Domain domain, ContactModel contact, double dt = 0.0, double skin = 0.2);
+
+  const Particles& particles() const { return p_; }
+  // Mutable access invalidates the forces and neighbour list (rebuilt, with
+  // history carried over, before the next step).
+  Particles& mutable_particles() { ready_ = false; return p_; }
+  std::size_t add(Vec3 pos, double diameter, Vec3 vel = {}, Vec3 omega = {}, bool fixed = false) {
+    ready_ = false;
+    const std::size_t i = p_.add(pos, diameter, vel, omega, fixed);
+    floor_hist_.resize(2 * p_.size(), 0.0);
+    return i;
+  }
+
+  const Domain& domain() const { return dom_; }
+  const ContactModel& contact() const { return model_; }
+  // Change the contact law between steps (e.g. extra damping while a bed relaxes).
+  void set_contact(const ContactModel& m) { m.validate(); model_ = m; }
+  double dt() const { return dt_; }
+  double time() const { return time_; }
+  long step_count() const { return step_; }
+  void set_threads(int n) { threads_ = n < 1 ? 1 : n; }
+  int threads() const { return threads_; }
+  const NeighborList& neighbor_list() const { return nl_; }
+
+  template <class Ext>
+  void step(Ext&& ext) {
+    if (!ready_) {
+      prepare();
+      ext(static_cast<const Particles&>(p_), time_, view());
+      ready_ = true;
+    }
+    kick_drift();
+    time_ += dt_;
+    ++step_;
+    compute_forces(true);
+    ext(static_cast<const Particles&>(p_), time_, view());
+    kick();
+  }
+  void step() { step(NoExternalForce{}); }
+  template <class Ext>
+  void run(long steps, Ext&& ext) { for (long s = 0; s < steps; ++s) step(ext); }
+  void run(long steps) { run(steps, NoExternalForce{}); }
+
+  // Wrap positions, rebuild the list (history kept), compute forces at the
+  // current state without advancing the history.
+  void prepare();
+  // Reorder grains along the cell grid for memory locality (tags follow).
+  void sort_spatially();
+
+  // diagnostics [m g d], [m sqrt(g d)]
+  double kinetic_energy() const;        // translational + rotational
+  double potential_energy() const;      // gravity, relative to z = 0
+  double elastic_energy() const;        // normal + tangential springs
+  Vec3 momentum() const;
+  std::size_t contact_count() const;    // grain-grain + grain-floor contacts
+
+ private:
+  ForceView view() {
+    return {p_.load.data(), p_.size()};
+  }
+  void kick_drift();
+  void kick();
+  void compute_forces(bool advance_history);
+
+  Particles p_;
+  Domain dom_;
+  ContactModel model_;
+  double dt_;
+  NeighborList nl_;
+  std::vector<double> floor_hist_;  // 2 per grain (x, y)
+  std::vector<Load> buf_;           // per-thread force buffers
+  double time_ = 0.0;
+  long step_ = 0;
+  int threads_ = 1;
+  bool ready_ = false;
+};
+
+}  // namespace sedrans::dem

@@ -1,0 +1,379 @@
+#include "diagnostics/transport.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <span>
+
+#include "core/errors.hpp"
+#include "coupling/dem_access.hpp"
+#include "models/fits.hpp"
+
+namespace sedrans::diagnostics {
+
+namespace {
+
+Estimate from_batches(const std::vector<double>& x, std::size_t from, int batches) {
+  std::span<const double> s(x.data() + from, x.size() - from);
+  if (s.size() < static_cast<std::size_t>(2 * batches)) {
+    Estimate e;
+    if (!s.empty()) e.value = std::accumulate(s.begin(), s.end(), 0.0) / static_cast<double>(s.size());
+    e.error = NAN;
+    return e;
+  }
+  const auto b = models::batch_means(s, static_cast<std::size_t>(batches));
+  return {b.mean, b.std_error};
+}
+
+Estimate mean_err(const std::vector<double>& v) {
+  Estimate e;
+  if (v.empty()) return e;
+  const double n = static_cast<double>(v.size());
+  e.value = std::accumulate(v.begin(), v.end(), 0.0) / n;
+  if (v.size() < 2) { e.error = NAN; return e; }
+  double ss = 0;
+  for (double x : v) ss += (x - e.value) * (x - e.value);
+  e.error = std::sqrt(ss / (n - 1.0) / n);
+  return e;
+}
+
+// Height where phi falls through phi_b/2, scanning down from the top.
+double surface_of(const std::vector<double>& zc, const std::vector<double>& phi, double phi_b) {
+  const double lv = 0.5 * phi_b;
+  for (std::size_t k = phi.size() - 1; k > 0; --k)
+    if (phi[k - 1] >= lv && phi[k] < lv) return zc[k - 1] + (phi[k - 1] - lv) / (phi[k - 1] - phi[k]) * (zc[k] - zc[k - 1]);
+  return zc.front();
+}
+
+}  // namespace
+
+TransportDiagnostics::TransportDiagnostics(const coupling::CoupledSolver& s, const TransportSpec& spec, double phi_b0)
+    : spec_(spec), phi_b0_(phi_b0), area_(s.area()), t0_(s.system().time()), grid_(s.feedback().grid()) {
+  if (!(spec.duration > 0.0) || !(spec.sample_interval > 0.0) || spec.blocks < 2 || spec.batches < 2)
+    throw InputError("transport diagnostics: duration > 0, sample_interval > 0, blocks >= 2, batches >= 2 required");
+  block_len_ = spec.duration / spec.blocks;
+  blocks_.resize(static_cast<std::size_t>(spec.blocks));
+  const std::size_t nl = grid_.n, nm = s.column().mesh().size();
+  for (auto& b : blocks_) {
+    for (auto* v : {&b.vol, &b.flux, &b.u2v, &b.w2v}) v->assign(nl, 0.0);
+    for (auto* v : {&b.u, &b.l, &b.tau, &b.visc, &b.turb, &b.taup}) v->assign(nm, 0.0);
+  }
+  if (spec_.exchange_start < 0.0) spec_.exchange_start = 0.4 * spec.duration;
+}
+
+void TransportDiagnostics::sample(const coupling::CoupledSolver& s) {
+  const auto& p = s.system().particles();
+  const double t = s.system().time() - t0_;
+  auto bi = static_cast<long>(t / block_len_);
+  bi = std::clamp(bi, 0L, static_cast<long>(blocks_.size()) - 1);
+  Block& B = blocks_[static_cast<std::size_t>(bi)];
+  double su = 0, su2 = 0, sw2 = 0;
+  const double norm_theta = 1.0 / phi_b0_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto g = coupling::dem_access::grain(p, i);
+    if (!g.mobile) continue;
+    const double d = 2.0 * g.r, v = d * d * d;
+    su += v * g.vx;
+    su2 += v * g.vx * g.vx;
+    sw2 += v * g.vx * g.vz * g.vz;
+    const double V = M_PI / 6.0 * v;
+    coupling::for_each_slice(grid_, g.z, g.r, [&](std::size_t k, double w) {
+      B.vol[k] += V * w;
+      B.flux[k] += V * w * g.vx * norm_theta;
+      B.u2v[k] += V * w * g.vx * g.vx;
+      B.w2v[k] += V * w * g.vz * g.vz;
+    });
+  }
+  t_.push_back(t);
+  q_.push_back(M_PI / 6.0 * su / (area_ * phi_b0_));
+  n_.push_back(su2 > 0 ? su * su / (area_ * su2) : 0.0);
+  ub_.push_back(su != 0 ? su2 / su : 0.0);
+  w2_.push_back(su != 0 ? sw2 / su : 0.0);
+  // fluid
+  const auto& f = s.fluid();
+  const auto taup = s.column().grain_stress(s.feedback());
+  const double nu = s.column().nu();
+  for (std::size_t j = 0; j < f.z.size(); ++j) {
+    B.u[j] += f.u[j];
+    B.l[j] += f.l[j];
+    B.tau[j] += f.tau[j];
+    B.visc[j] += nu * f.dudz[j];
+    B.turb[j] += f.l[j] * f.l[j] * std::fabs(f.dudz[j]) * f.dudz[j];
+    B.taup[j] += taup[j];
+  }
+  ++B.samples;
+  // exchange ensemble (figExt)
+  if (!ens_set_ && t >= spec_.exchange_start) {
+    ens_set_ = true;
+    t_e_ = t;
+    std::uint32_t mt = 0;
+    for (auto tg : p.tag) mt = std::max(mt, tg);
+    in_e_.assign(static_cast<std::size_t>(mt) + 1, 0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto g = coupling::dem_access::grain(p, i);
+      if (g.mobile && g.vx > spec_.exchange_speed) { in_e_[p.tag[i]] = 1; ++ens_size_; }
+    }
+  }
+  if (ens_set_ && ens_size_ > 0) {
+    double a = 0, b = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!in_e_[p.tag[i]]) continue;
+      const double u = coupling::dem_access::grain(p, i).vx;
+      a += u;
+      b += u * u;
+    }
+    et_.push_back(t - t_e_);
+    ent_.push_back(b > 0 ? a * a / (area_ * b) : 0.0);
+  }
+}
+
+TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) const {
+  TransportResults r;
+  r.t = t_; r.q = q_; r.nn = n_; r.ub = ub_; r.ww = w2_;
+  r.et = et_; r.ent = ent_;
+  if (t_.size() < 8) throw NumericalError("transport diagnostics: fewer than 8 samples; run longer");
+  const double T = t_.back();
+  // steady-state detection
+  std::size_t from = t_.size() / 2;
+  for (int c = 0; c <= 6; ++c) {
+    const double ts = 0.1 * c * T;
+    const auto i0 = static_cast<std::size_t>(std::lower_bound(t_.begin(), t_.end(), ts) - t_.begin());
+    const std::size_t m = i0 + (t_.size() - i0) / 2;
+    auto half = [&](const std::vector<double>& x, std::size_t a, std::size_t b) {
+      std::vector<double> v(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(b));
+      return from_batches(v, 0, std::max(2, spec_.batches / 2));
+    };
+    bool ok = true;
+    for (const auto* x : {&q_, &n_}) {
+      const auto e1 = half(*x, i0, m), e2 = half(*x, m, t_.size());
+      if (!std::isfinite(e1.error) || !std::isfinite(e2.error) ||
+          std::fabs(e1.value - e2.value) > spec_.steady_sigma * std::hypot(e1.error, e2.error))
+        ok = false;
+    }
+    if (ok) { from = i0; r.steady = true; break; }
+  }
+  r.t_steady = t_[from];
+  r.q_sat = from_batches(q_, from, spec_.batches);
+  r.n = from_batches(n_, from, spec_.batches);
+  r.u_bar = from_batches(ub_, from, spec_.batches);
+  r.w2 = from_batches(w2_, from, spec_.batches);
+
+  // profiles over the steady blocks (a block counts if it starts after t_ss)
+  const std::size_t nl = grid_.n, nm = s.column().mesh().size();
+  std::vector<std::size_t> use;
+  for (std::size_t b = 0; b < blocks_.size(); ++b)
+    if (blocks_[b].samples > 0 && static_cast<double>(b) * block_len_ >= r.t_steady - 1e-9) use.push_back(b);
+  if (use.empty()) use.push_back(blocks_.size() - 1);
+  std::vector<double> zc(nl);
+  for (std::size_t k = 0; k < nl; ++k) zc[k] = grid_.centre(k);
+  auto layer_profiles = [&](const std::vector<std::size_t>& bl, std::vector<double>& phi, std::vector<double>& th,
+                            std::vector<double>& up, std::vector<double>& w2) {
+    long ns = 0;
+    phi.assign(nl, 0); th.assign(nl, 0); up.assign(nl, 0); w2.assign(nl, 0);
+    std::vector<double> u2(nl, 0);
+    for (auto b : bl) {
+      ns += blocks_[b].samples;
+      for (std::size_t k = 0; k < nl; ++k) {
+        phi[k] += blocks_[b].vol[k]; th[k] += blocks_[b].flux[k];
+        u2[k] += blocks_[b].u2v[k]; w2[k] += blocks_[b].w2v[k];
+      }
+    }
+    const double norm = 1.0 / (static_cast<double>(ns) * area_ * grid_.dz);
+    for (std::size_t k = 0; k < nl; ++k) {
+      const double vol = phi[k];
+      up[k] = vol > 0 ? th[k] * phi_b0_ / vol : 0.0;   // volume-weighted mean u_p
+      w2[k] = vol > 0 ? w2[k] / vol : 0.0;
+      phi[k] *= norm; th[k] *= norm;
+    }
+  };
+  layer_profiles(use, r.phi, r.theta, r.u_p, r.w2_z);
+  // phi_b: bulk mean 2.5 d to 1.5 d below the initial surface (above the fluid start)
+  double sb = 0; int cb = 0;
+  for (std::size_t k = 0; k < nl; ++k)
+    if (zc[k] > s.z_surface() - 2.5 && zc[k] < s.z_surface() - 1.5) { sb += r.phi[k]; ++cb; }
+  r.phi_b = cb ? sb / cb : phi_b0_;
+  r.z_surface = surface_of(zc, r.phi, r.phi_b);
+  r.pz.resize(nl);
+  for (std::size_t k = 0; k < nl; ++k) r.pz[k] = zc[k] - r.z_surface;
+
+  // transport layer per block and overall (theta above z = 0)
+  auto layer = [&](const std::vector<double>& th) {
+    return models::transport_layer(r.pz, th, 0.0);
+  };
+  const auto tl = layer(r.theta);
+  std::vector<double> lam, zb, qp;
+  for (auto b : use) {
+    std::vector<double> ph, th, up, w2;
+    layer_profiles({b}, ph, th, up, w2);
+    try {
+      const auto x = layer(th);
+      lam.push_back(x.lambda); zb.push_back(x.z_bar); qp.push_back(x.q_sat);
+    } catch (const std::exception&) {
+    }
+  }
+  r.lambda = {tl.lambda, mean_err(lam).error};
+  r.z_bar = {tl.z_bar, mean_err(zb).error};
+  r.q_profile = {tl.q_sat, mean_err(qp).error};
+  // top of the transport layer: 99.9 % of the flux below
+  {
+    double tot = 0, acc = 0;
+    for (std::size_t k = 0; k < nl; ++k) if (r.pz[k] > 0) tot += r.theta[k];
+    r.z_grains = r.pz.back();
+    for (std::size_t k = 0; k < nl; ++k) {
+      if (r.pz[k] <= 0) continue;
+      acc += r.theta[k];
+      if (acc >= 0.999 * tot) { r.z_grains = r.pz[k]; break; }
+    }
+  }
+
+  // fluid profiles
+  const auto& mesh = s.column().mesh();
+  auto fluid_avg = [&](const std::vector<std::size_t>& bl, std::vector<double>& u, std::vector<double>& l,
+                       std::vector<double>& tau, std::vector<double>& vi, std::vector<double>& tu,
+                       std::vector<double>& tp) {
+    long ns = 0;
+    for (auto* v : {&u, &l, &tau, &vi, &tu, &tp}) v->assign(nm, 0.0);
+    for (auto b : bl) {
+      const Block& B = blocks_[b];
+      ns += B.samples;
+      for (std::size_t j = 0; j < nm; ++j) {
+        u[j] += B.u[j]; l[j] += B.l[j]; tau[j] += B.tau[j];
+        vi[j] += B.visc[j]; tu[j] += B.turb[j]; tp[j] += B.taup[j];
+      }
+    }
+    for (auto* v : {&u, &l, &tau, &vi, &tu, &tp}) for (auto& x : *v) x /= static_cast<double>(ns);
+  };
+  fluid_avg(use, r.fu, r.fl, r.ftau, r.fvisc, r.fturb, r.ftaup);
+  r.fz.resize(nm);
+  for (std::size_t j = 0; j < nm; ++j) r.fz[j] = mesh[j] - r.z_surface;
+  // momentum check on [0, z_grains]
+  {
+    double mx = 0, ss = 0; int c = 0;
+    for (std::size_t j = 0; j < nm; ++j) {
+      if (r.fz[j] < 0 || r.fz[j] > r.z_grains) continue;
+      const double e = std::fabs(r.ftau[j] + r.ftaup[j] - 1.0);
+      mx = std::max(mx, e); ss += e * e; ++c;
+    }
+    r.momentum_residual_max = mx;
+    r.momentum_residual_rms = c ? std::sqrt(ss / c) : 0.0;
+  }
+  // z0 on the log region above the grains: ln z0 = <ln z - kappa u/u_*>
+  const double kappa = s.flow().closure.kappa;
+  r.log_z_min = spec_.log_z_min > 0 ? spec_.log_z_min : std::max(20.0, 3.0 * r.z_grains);
+  r.log_z_max = spec_.log_z_max > 0 ? spec_.log_z_max : std::min(10.0 * r.log_z_min, 0.5 * r.fz.back());
+  auto z0_of = [&](const std::vector<double>& u) {
+    double sum = 0; int c = 0;
+    for (std::size_t j = 0; j < nm; ++j)
+      if (r.fz[j] >= r.log_z_min && r.fz[j] <= r.log_z_max) { sum += std::log(r.fz[j]) - kappa * u[j]; ++c; }
+    return c ? std::exp(sum / c) : NAN;
+  };
+  std::vector<double> z0b;
+  for (auto b : use) {
+    std::vector<double> u, l, tau, vi, tu, tp;
+    fluid_avg({b}, u, l, tau, vi, tu, tp);
+    z0b.push_back(z0_of(u));
+  }
+  r.z0 = {z0_of(r.fu), mean_err(z0b).error};
+
+  // exchange time
+  r.ensemble_size = static_cast<double>(ens_size_);
+  if (et_.size() >= 8 && ens_size_ >= 5) {
+    try {
+      const auto fit = models::fit_expo_decay_nt(et_, ent_);
+      r.exchange_fitted = true;
+      r.t_ex = fit.t_ex; r.t_ex_err = fit.t_ex_err; r.n0 = fit.n0; r.n_inf = fit.n_inf;
+    } catch (const std::exception& e) {
+      r.exchange_note = e.what();
+    }
+  } else {
+    r.exchange_note = "ensemble too small or too few samples after t_E";
+  }
+  return r;
+}
+
+void TransportDiagnostics::write(const std::filesystem::path& dir, const TransportResults& r,
+                                 const coupling::CoupledSolver& s, core::Summary& sum) {
+  const auto& fl = s.flow();
+  const std::string par = "s = " + core::format_double(fl.s) + ", Theta = " + core::format_double(fl.theta) +
+                          ", Re = " + core::format_double(fl.re) + ", L = " + core::format_double(s.area()) + " d^2 area";
+  {
+    core::Table t;
+    t.title = "time series of the transport (defqsatnum, defnumn, defnumup)";
+    t.comments = {par, "steady from t = " + core::format_double(r.t_steady) + (r.steady ? "" : " (NOT detected: last half used)")};
+    t.columns = {"t [sqrt(d/g)]", "q [d sqrt(g d)]", "n [1/d^2]", "u_bar [sqrt(g d)]", "w2 [g d]"};
+    for (std::size_t i = 0; i < r.t.size(); ++i) t.rows.push_back({r.t[i], r.q[i], r.nn[i], r.ub[i], r.ww[i]});
+    core::write_file_atomic(dir / "timeseries.dat", t.to_string());
+  }
+  {
+    core::Table t;
+    t.title = "transport profiles (fig1, figQZ), steady-state average";
+    t.comments = {par, "z = 0 where phi = phi_b/2; phi_b = " + core::format_double(r.phi_b)};
+    t.columns = {"z [d]", "phi [-]", "phi/phi_b [-]", "theta [sqrt(g d)]", "u_p [sqrt(g d)]", "w2 [g d]"};
+    for (std::size_t k = 0; k < r.pz.size(); ++k)
+      t.rows.push_back({r.pz[k], r.phi[k], r.phi[k] / r.phi_b, r.theta[k], r.u_p[k], r.w2_z[k]});
+    core::write_file_atomic(dir / "transport_profile.dat", t.to_string());
+  }
+  {
+    core::Table t;
+    t.title = "fluid profiles (fig_hydro, figTauZ, figUZ), steady-state average";
+    t.comments = {par, "z = 0 where phi = phi_b/2; momentum check: tau_f + tau_p = 1 above the bed"};
+    t.columns = {"z [d]", "u [u*]", "u [sqrt(g d)]", "l [d]", "tau_f [rho_f u*^2]", "tau_visc [rho_f u*^2]",
+                 "tau_turb [rho_f u*^2]", "tau_p [rho_f u*^2]", "tau_f+tau_p [rho_f u*^2]"};
+    for (std::size_t j = 0; j < r.fz.size(); ++j)
+      t.rows.push_back({r.fz[j], r.fu[j], r.fu[j] * fl.u_star(), r.fl[j], r.ftau[j], r.fvisc[j], r.fturb[j], r.ftaup[j],
+                        r.ftau[j] + r.ftaup[j]});
+    core::write_file_atomic(dir / "fluid_profile.dat", t.to_string());
+  }
+  {
+    core::Table t;
+    t.title = "exchange-time ensemble n_t (figExt), grains with u_p > sqrt(g d)/2 at t_E";
+    t.comments = {par, r.exchange_fitted ? "ExpoDecaynt fit: T_ex = " + core::format_double(r.t_ex) + " +- " +
+                                               core::format_double(r.t_ex_err)
+                                         : "no fit: " + r.exchange_note};
+    t.columns = {"t - t_E [sqrt(d/g)]", "n_t [1/d^2]", "fit [1/d^2]"};
+    for (std::size_t i = 0; i < r.et.size(); ++i)
+      t.rows.push_back({r.et[i], r.ent[i], r.exchange_fitted ? models::expo_decay_nt(r.et[i], r.n0, r.n_inf, r.t_ex) : 0.0});
+    core::write_file_atomic(dir / "exchange.dat", t.to_string());
+  }
+  auto put = [&](const std::string& k, const Estimate& e) {
+    sum.set(k, e.value);
+    if (std::isfinite(e.error)) sum.set(k + "_err", e.error);
+  };
+  sum.set("steady", r.steady);
+  sum.set("t_steady", r.t_steady);
+  put("q_sat", r.q_sat);
+  sum.set("q_sat_over_theta_buoyant", r.q_sat.value / (fl.theta * std::sqrt(fl.s - 1.0)));
+  put("q_sat_profile", r.q_profile);
+  put("n", r.n);
+  put("u_bar", r.u_bar);
+  put("w2", r.w2);
+  put("lambda", r.lambda);
+  put("z_bar", r.z_bar);
+  put("z0", r.z0);
+  sum.set("phi_b", r.phi_b);
+  sum.set("z_surface", r.z_surface);
+  sum.set("z0_fit_z_min", r.log_z_min);
+  sum.set("z0_fit_z_max", r.log_z_max);
+  sum.set("momentum_residual_max", r.momentum_residual_max);
+  sum.set("momentum_residual_rms", r.momentum_residual_rms);
+  sum.set("momentum_check_z_max", r.z_grains);
+  sum.set("exchange_ensemble", r.ensemble_size);
+  if (r.exchange_fitted) {
+    sum.set("T_ex", r.t_ex);
+    if (std::isfinite(r.t_ex_err)) sum.set("T_ex_err", r.t_ex_err);
+    sum.set("n_t0", r.n0);
+    sum.set("n_t_inf", r.n_inf);
+  }
+  const auto& st = s.stats();
+  sum.set("fluid_solves", static_cast<long long>(st.fluid_solves));
+  sum.set("shoot_solves", static_cast<long long>(st.shoot_solves));
+  sum.set("fluid_wall_s", st.fluid_wall_s);
+  sum.set("dem_wall_s", st.dem_wall_s);
+  const double tot = st.fluid_wall_s + st.dem_wall_s;
+  sum.set("fluid_share", tot > 0 ? st.fluid_wall_s / tot : 0.0);
+  const double tsim = r.t.empty() ? 0.0 : r.t.back();
+  if (tsim > 0) sum.set("wall_s_per_time_unit", tot / tsim);
+  sum.set("grain_samples_above_layers", static_cast<long long>(st.grains_above_layers));
+}
+
+}  // namespace sedrans::diagnostics

@@ -1,0 +1,100 @@
+#pragma once
+// Diagnostics of a coupled transport run, from the paper's definitions:
+//   q_sat  = (1/(A phi_b)) sum_p V_p u_p                      (defqsatnum)
+//   n      = (sum_p v_p u_p)^2 / (A sum_p v_p u_p^2)          (defnumn)
+//   u-bar  = sum_p v_p u_p^2 / sum_p v_p u_p                  (defnumup)
+//   <w^2>  = sum_p v_p u_p w_p^2 / sum_p v_p u_p   (flux-weighted, so that
+//            the static bed does not count; figLS's "vertical energy")
+//   theta(z), phi(z): volume flux density and volume fraction per layer
+//            (fig1, figQZ), int theta dz = q_sat
+//   z-bar, lambda: models::transport_layer from z = 0 (phi = phi_b/2)
+//   u(z), l(z), tau_f, tau_visc, tau_turb (fig_hydro, figTauZ, figUZ),
+//   tau_p(z) (eq:taup) and the momentum check tau_f + tau_p = rho_f u_*^2,
+//   z0 from u = (u_*/kappa) ln(z/z0) on the log region above the grains,
+//   n_t of the ensemble of grains faster than sqrt(g d)/2 at t_E (figExt),
+//            fitted with models::fit_expo_decay_nt (ExpoDecaynt).
+// v_p = (d_p/d)^3 weights a polydisperse grain by its volume (V_p = (pi/6) v_p
+// d^3), so q_sat = (pi/6) n u-bar / phi_b holds exactly (qsatnup).
+// Error bars: batch means over the steady part of the run (models::batch_means);
+// profile-derived numbers (lambda, z-bar, z0, tau residual) from the scatter
+// of the values of the time blocks of the steady part.
+// Steady state: the earliest t_ss in {0, 0.1, ..., 0.6} T whose [t_ss, T] has
+// the means of its two halves within `steady_sigma` combined standard errors
+// for q_sat (and n); if none passes, the last half is used and steady = false.
+// Units: DEM units (tab:units); stresses in rho_f u_*^2 in the fluid table.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/output.hpp"
+#include "coupling/solver.hpp"
+
+namespace sedrans::diagnostics {
+
+struct TransportSpec {
+  double duration = 100.0;        // run length [sqrt(d/g)] (sets the time blocks)
+  double sample_interval = 0.05;  // [sqrt(d/g)] between samples
+  int blocks = 20;                // time blocks of the profile averages
+  int batches = 10;               // batch means of the time series
+  double steady_sigma = 2.0;
+  double exchange_start = -1.0;   // t_E [sqrt(d/g)]; < 0: 0.4 duration
+  double exchange_speed = 0.5;    // [sqrt(g d)] (paper: sqrt(g d)/2)
+  double log_z_min = -1.0;        // log region for z0 (above the surface) [d]; < 0: auto
+  double log_z_max = -1.0;
+};
+
+struct Estimate {
+  double value = 0, error = 0;
+};
+
+struct TransportResults {
+  bool steady = false;
+  double t_steady = 0;
+  double phi_b = 0, z_surface = 0;
+  Estimate q_sat, n, u_bar, w2, lambda, z_bar, z0, q_profile;
+  double momentum_residual_max = 0, momentum_residual_rms = 0;  // |tau_f + tau_p - 1| on [0, z_grains]
+  double z_grains = 0;            // top of the transport layer used for the check (99.9 % of q)
+  double log_z_min = 0, log_z_max = 0;
+  // exchange time
+  bool exchange_fitted = false;
+  double t_ex = 0, t_ex_err = 0, n0 = 0, n_inf = 0, ensemble_size = 0;
+  std::string exchange_note;
+  // profiles (z shifted: 0 at phi = phi_b/2)
+  std::vector<double> pz, phi, theta, u_p, w2_z;
+  std::vector<double> fz, fu, fl, ftau, fvisc, fturb, ftaup;
+  // time series
+  std::vector<double> t, q, nn, ub, ww;
+  std::vector<double> et, ent;
+};
+
+class TransportDiagnostics {
+ public:
+  TransportDiagnostics(const coupling::CoupledSolver& s, const TransportSpec& spec, double phi_b0);
+  void sample(const coupling::CoupledSolver& s);
+  TransportResults finish(const coupling::CoupledSolver& s) const;
+  // Tables (timeseries.dat, transport_profile.dat, fluid_profile.dat,
+  // exchange.dat) and the summary scalars.
+  static void write(const std::filesystem::path& dir, const TransportResults& r, const coupling::CoupledSolver& s,
+                    core::Summary& sum);
+
+ private:
+  struct Block {
+    long samples = 0;
+    std::vector<double> vol, flux, u2v, w2v;        // per layer
+    std::vector<double> u, l, tau, visc, turb, taup;  // per column node
+  };
+  TransportSpec spec_;
+  double phi_b0_, area_, t0_, block_len_;
+  coupling::BinGrid grid_;
+  std::vector<Block> blocks_;
+  std::vector<double> t_, q_, n_, ub_, w2_;
+  // exchange ensemble
+  bool ens_set_ = false;
+  double t_e_ = 0;
+  std::vector<std::uint8_t> in_e_;
+  std::vector<double> et_, ent_;
+  std::size_t ens_size_ = 0;
+};
+
+}  // namespace sedrans::diagnostics

@@ -1,0 +1,44 @@
+#pragma once
+// Work-precision study of the GSL steppers on a column solve: for each stepper
+// and tolerance (rel_tol = abs_tol = tol), the error against a tight rk8pd
+// reference, the wall time (std::chrono::steady_clock) and the number of
+// right-hand-side / Jacobian evaluations. A solve that throws NumericalError
+// is recorded as failed with its message. The studied solves run without
+// the verification of SolverOptions (verify_factor = 0), to show raw errors; (that is the expected outcome for an
+// explicit stepper on a stiff case, never a silently wrong profile).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fluid/column.hpp"
+
+namespace sedrans::fluid {
+
+// A case: given solver options, return the profile (stats = total work).
+using ColumnSolve = std::function<ColumnProfile(const SolverOptions&)>;
+
+struct WorkPrecisionPoint {
+  Stepper stepper = Stepper::rk8pd;
+  double tol = 0.0;
+  bool ok = false;
+  double error = 0.0;  // max over nodes of |u - u_ref| / |u_ref| (u_ref != 0)
+  double wall_s = 0.0;
+  long n_rhs = 0, n_jac = 0, n_steps = 0;
+  std::string failure;  // NumericalError message when !ok
+};
+
+struct WorkPrecisionStudy {
+  std::string case_name;
+  double reference_tol = 0.0;
+  double reference_wall_s = 0.0;
+  std::vector<WorkPrecisionPoint> points;
+};
+
+std::vector<double> default_tolerances();  // 1e-3, 1e-4, ..., 1e-12
+
+WorkPrecisionStudy work_precision(const std::string& case_name, const ColumnSolve& solve,
+                                  const std::vector<Stepper>& steppers = all_steppers(),
+                                  const std::vector<double>& tolerances = default_tolerances(),
+                                  double reference_tol = 1e-13, std::size_t max_steps = 2'000'000);
+
+}  // namespace sedrans::fluid

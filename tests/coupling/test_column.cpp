@@ -1,0 +1,86 @@
+// The coupled column over a static bed of DEM grains (paper "Static bed",
+// "Mobile bed"): the implicit solve reaches rho_f u_*^2 above the grains, its
+// fixed point satisfies tau_f + tau_p = rho_f u_*^2 with the measured grain
+// stress, and the validated prescribed-stress solver of src/fluid gives the
+// same velocity from that stress.
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+
+#include "fluid/column.hpp"
+#include "helpers.hpp"
+
+namespace tt = boost::test_tools;
+using namespace sedrans;
+
+namespace {
+struct StaticBed {
+  dem::System sys{test::quasi2d(20.0), dem::ContactModel::paper()};
+  double zs;
+  coupling::FlowParams flow;
+  std::unique_ptr<coupling::CoupledSolver> solver;
+  explicit StaticBed(double s = 2.0, double theta = 0.3) {
+    zs = test::hex_bed(sys, 12, 20);
+    flow.s = s;
+    flow.theta = theta;
+    coupling::LayerSpec l;
+    l.height = 20.0;
+    solver = std::make_unique<coupling::CoupledSolver>(sys, flow, coupling::ColumnSpec{}, l, coupling::Schedule{}, zs);
+    solver->initialise();
+  }
+};
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(column)
+
+BOOST_AUTO_TEST_CASE(implicit_solve_reaches_the_imposed_stress_above_the_grains) {
+  StaticBed b;
+  const auto& f = b.solver->fluid();
+  BOOST_TEST(f.tau.back() == 1.0, tt::tolerance(1e-8));
+  for (std::size_t i = 1; i < f.z.size(); ++i) BOOST_TEST_REQUIRE(f.u[i] >= f.u[i - 1] - 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(fixed_point_balances_fluid_and_grain_stress) {
+  StaticBed b;
+  const auto& f = b.solver->fluid();
+  const auto tp = b.solver->column().grain_stress(b.solver->feedback());
+  double worst = 0;
+  for (std::size_t i = 0; i < f.z.size(); ++i)
+    if (f.z[i] > b.zs - 1.0) worst = std::max(worst, std::fabs(f.tau[i] + tp[i] - 1.0));
+  BOOST_TEST_MESSAGE("max |tau_f + tau_p - 1| above z_s - 1 d: " << worst);
+  BOOST_TEST(worst < 0.02);  // cloud-in-cell vs centre drag, O((dz/lambda_b)^2/8)
+}
+
+BOOST_AUTO_TEST_CASE(prescribed_stress_solver_reproduces_the_velocity) {
+  StaticBed b;
+  const auto imp = b.solver->fluid();
+  const auto pre = b.solver->column().solve(b.solver->feedback(), coupling::FeedbackMode::prescribed_stress, imp);
+  for (double dz : {0.0, 1.0, 3.0, 30.0, 1000.0}) {
+    const double z = b.zs + dz;
+    BOOST_TEST(fluid::interpolate(pre.z, pre.u, z) == fluid::interpolate(imp.z, imp.u, z), tt::tolerance(0.03));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(velocity_decays_into_the_bed_on_the_penetration_length) {
+  StaticBed b;
+  const auto& f = b.solver->fluid();
+  // u(z - 1)/u(z - 2) deep in the bed ~ exp(1/lambda_b), lambda_b = sqrt((1-phi)/(18 phi)) ~ 0.2 d
+  const double r = fluid::interpolate(f.z, f.u, b.zs - 2.0) / fluid::interpolate(f.z, f.u, b.zs - 3.0);
+  const double lam = 1.0 / std::log(r);
+  BOOST_TEST_MESSAGE("in-bed decay length " << lam << " d, start lambda " << f.lambda_s);
+  BOOST_TEST(lam > 0.15);
+  BOOST_TEST(lam < 0.3);
+}
+
+BOOST_AUTO_TEST_CASE(log_law_holds_far_above_the_bed) {
+  StaticBed b;
+  const auto& f = b.solver->fluid();
+  const double kappa = 0.4;
+  const double z0a = std::exp(std::log(100.0) - kappa * fluid::interpolate(f.z, f.u, b.zs + 100.0));
+  const double z0b = std::exp(std::log(1000.0) - kappa * fluid::interpolate(f.z, f.u, b.zs + 1000.0));
+  BOOST_TEST(z0a == z0b, tt::tolerance(0.02));
+  BOOST_TEST(z0b > 0.01);
+  BOOST_TEST(z0b < 0.5);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

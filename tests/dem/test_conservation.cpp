@@ -1,0 +1,171 @@
+// Conservation laws and invariances of the integrator + contact loop.
+#include <boost/test/unit_test.hpp>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "dem/bed.hpp"
+#include "helpers.hpp"
+
+namespace tt = boost::test_tools;
+using namespace sedrans::dem;
+
+namespace {
+
+// A loose cloud of grains in a periodic box above a floor.
+struct Cloud {
+  std::vector<Vec3> pos, vel, om;
+  std::vector<double> d;
+};
+
+Cloud make_cloud(std::size_t n, double L, double W, bool is3d, std::uint64_t seed) {
+  Cloud c;
+  SplitMix64 rng{seed};
+  const int nx = static_cast<int>(L / 1.3), ny = is3d ? static_cast<int>(W / 1.3) : 1;
+  for (std::size_t k = 0; k < n; ++k) {
+    const int ix = k % nx, iy = (k / nx) % ny, iz = k / (nx * ny);
+    c.pos.push_back({(ix + 0.5) * L / nx, is3d ? (iy + 0.5) * W / ny : 0.0, 0.7 + 1.3 * iz});
+    c.vel.push_back({rng.uniform() - 0.5, is3d ? rng.uniform() - 0.5 : 0.0, rng.uniform() - 0.5});
+    c.om.push_back({is3d ? rng.uniform() - 0.5 : 0.0, rng.uniform() - 0.5, is3d ? rng.uniform() - 0.5 : 0.0});
+    c.d.push_back(0.9 + 0.2 * rng.uniform());
+  }
+  return c;
+}
+
+System build(const Domain& dom, const ContactModel& m, const Cloud& c, const std::vector<std::size_t>& order,
+             double shift_x = 0.0) {
+  System sys(dom, m);
+  for (std::size_t k : order)
+    sys.add({c.pos[k].x + shift_x, c.pos[k].y, c.pos[k].z}, c.d[k], c.vel[k], c.om[k]);
+  return sys;
+}
+
+std::vector<std::size_t> identity(std::size_t n) {
+  std::vector<std::size_t> v(n);
+  std::iota(v.begin(), v.end(), 0);
+  return v;
+}
+
+double total_energy(const System& s) { return s.kinetic_energy() + s.potential_energy() + s.elastic_energy(); }
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(dem_conservation)
+
+BOOST_AUTO_TEST_CASE(energy_drift_without_damping_stays_below_bound_over_1e5_steps) {
+  // frictionless, gamma = 0: a Hamiltonian system. Velocity Verlet has no
+  // shadow Hamiltonian across the kink of the force at contact onset, so each
+  // collision leaves an O(dt^2) energy error; they accumulate slowly. Stated
+  // bound: |E - E0| < 5e-3 of the initial kinetic energy over 1e5 steps at the
+  // default dt = t_c/50 (measured 2.6e-3 for this gas of 60 grains, ~1e4
+  // collisions).
+  Domain dom = test::open_box_3d(6.0, 6.0);
+  dom.gravity = {0, 0, -1};
+  dom.floor_z = 0.0;
+  ContactModel m;
+  m.normal.gamma = 0.0;
+  m.tangential.mu = 0.0;
+  const Cloud c = make_cloud(60, 6.0, 6.0, true, 7);
+  System sys = build(dom, m, c, identity(c.d.size()));
+  sys.run(1);
+  const double e0 = total_energy(sys), k0 = sys.kinetic_energy();
+  double worst = 0, worst_early = 0;
+  for (int block = 0; block < 100; ++block) {
+    sys.run(1000);
+    worst = std::max(worst, std::abs(total_energy(sys) - e0));
+    if (block < 10) worst_early = worst;
+  }
+  BOOST_TEST_MESSAGE("max |E - E0| / K0: " << worst_early / k0 << " over 1e4 steps, " << worst / k0
+                                           << " over 1e5 steps");
+  BOOST_TEST(sys.step_count() == 100001);
+  BOOST_TEST(worst / k0 < 5e-3);
+}
+
+BOOST_AUTO_TEST_CASE(momentum_is_conserved_to_round_off_in_periodic_box) {
+  // no gravity, no floor: pair forces only (friction and damping on)
+  Domain dom = test::open_box_3d(6.0, 6.0);
+  const Cloud c = make_cloud(80, 6.0, 6.0, true, 3);
+  System sys = build(dom, ContactModel{}, c, identity(c.d.size()));
+  const Vec3 p0 = sys.momentum();
+  double scale = 0;
+  for (std::size_t i = 0; i < c.d.size(); ++i) scale += std::pow(c.d[i], 3) * norm(c.vel[i]);
+  sys.run(3000);
+  BOOST_TEST(sys.contact_count() > 0u);
+  BOOST_TEST(norm(sys.momentum() - p0) / scale < 1e-13);
+  for (int threads : {2}) {
+    System s2 = build(dom, ContactModel{}, c, identity(c.d.size()));
+    s2.set_threads(threads);
+    s2.run(3000);
+    BOOST_TEST(norm(s2.momentum() - p0) / scale < 1e-13);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(trajectories_are_independent_of_particle_order) {
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    Domain dom = test::open_box_3d(8.0, 5.0);
+    dom.layout = layout;
+    dom.gravity = {0, 0, -1};
+    dom.floor_z = 0.0;
+    const bool is3d = layout == Layout::periodic_3d;
+    const Cloud c = make_cloud(is3d ? 90 : 30, 8.0, 5.0, is3d, 11);
+    const auto id = identity(c.d.size());
+    auto rev = id;
+    std::reverse(rev.begin(), rev.end());
+    SplitMix64 rng{5};
+    auto shuf = id;
+    for (std::size_t k = shuf.size() - 1; k > 0; --k) std::swap(shuf[k], shuf[rng.next() % (k + 1)]);
+    System a = build(dom, ContactModel{}, c, id);
+    a.run(4000);
+    for (const auto* order : {&rev, &shuf}) {
+      System b = build(dom, ContactModel{}, c, *order);
+      b.run(4000);
+      double worst = 0;
+      for (std::size_t k = 0; k < order->size(); ++k) {
+        const std::size_t i = (*order)[k];  // b's grain k is a's grain i
+        worst = std::max(worst, norm(a.particles().position(i) - b.particles().position(k)));
+      }
+      BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) { BOOST_TEST(worst < 1e-9); }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(trajectories_are_independent_of_periodic_image) {
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    Domain dom = test::open_box_3d(8.0, 5.0);
+    dom.layout = layout;
+    dom.gravity = {0, 0, -1};
+    dom.floor_z = 0.0;
+    const bool is3d = layout == Layout::periodic_3d;
+    const Cloud c = make_cloud(is3d ? 90 : 30, 8.0, 5.0, is3d, 13);
+    System a = build(dom, ContactModel{}, c, identity(c.d.size()));
+    System b = build(dom, ContactModel{}, c, identity(c.d.size()), 0.37 * 8.0 + 8.0);  // other image
+    // round-off of the shifted positions grows chaotically: compare after 2000 steps
+    a.run(2000);
+    b.run(2000);
+    double worst = 0;
+    for (std::size_t i = 0; i < c.d.size(); ++i) {
+      double dx = a.particles().pos[i].x + 0.37 * 8.0 - b.particles().pos[i].x;
+      dx -= 8.0 * std::round(dx / 8.0);
+      worst = std::max(worst, std::abs(dx) + std::abs(a.particles().pos[i].z - b.particles().pos[i].z));
+    }
+    BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) { BOOST_TEST(worst < 1e-8); }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(two_threads_give_the_same_trajectories_as_one) {
+  Domain dom = test::open_box_3d(8.0, 5.0);
+  dom.gravity = {0, 0, -1};
+  dom.floor_z = 0.0;
+  const Cloud c = make_cloud(90, 8.0, 5.0, true, 17);
+  System a = build(dom, ContactModel{}, c, identity(c.d.size()));
+  System b = build(dom, ContactModel{}, c, identity(c.d.size()));
+  b.set_threads(2);
+  a.run(3000);
+  b.run(3000);
+  double worst = 0;
+  for (std::size_t i = 0; i < c.d.size(); ++i)
+    worst = std::max(worst, norm(a.particles().position(i) - b.particles().position(i)));
+  BOOST_TEST(worst < 1e-9);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,12 @@
+# Corpus replay (every build) and the libFuzzer target (clang, SEDRANS_FUZZ=ON).
+add_executable(fuzz_scene_replay fuzz_scene.cpp)
+target_compile_definitions(fuzz_scene_replay PRIVATE FUZZ_REPLAY_MAIN)
+target_link_libraries(fuzz_scene_replay PRIVATE sedrans_scene)
+add_test(NAME fuzz.scene_corpus_replay COMMAND fuzz_scene_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus_scene)
+set_tests_properties(fuzz.scene_corpus_replay PROPERTIES LABELS "unit;fuzz")
+if(SEDRANS_FUZZ)
+  add_executable(fuzz_scene fuzz_scene.cpp)
+  target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_scene PRIVATE sedrans_scene)
+endif()
