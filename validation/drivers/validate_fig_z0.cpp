@@ -29,9 +29,35 @@ int main(int argc, char** argv) {
   };
   std::vector<Profile> profiles{{"erfc", "analytic phi = (phi_b/2) erfc(z/0.5d), phi_b = 0.6", fluid::AnalyticVolumeFraction{}}};
   const std::string dem_file = std::string(SEDRANS_DATA_DIR) + "/bed_profile_quasi2d.dat";
-  if (std::filesystem::exists(dem_file))
-    profiles.push_back({"dem", "measured phi(z) of a DEM packing (data/bed_profile_quasi2d.dat)",
-                        fluid::read_volume_fraction_table(dem_file)});
+  if (std::filesystem::exists(dem_file)) {
+    // The DEM table reaches down to the rough base and is noisy (layering) in
+    // the bulk; the column starts on the homogeneous-bed asymptote, so the
+    // bulk (-9 d <= z < -1.5 d: 6 d above the base up to the surface layer)
+    // is replaced by its mean phi_b and the measured surface layer is kept.
+    auto tab = fluid::read_volume_fraction_table(dem_file);
+    double sum = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < tab.z.size(); ++i)
+      if (tab.z[i] >= -9.0 && tab.z[i] < -1.5) {
+        sum += tab.phi[i];
+        ++n;
+      }
+    const double phi_b = sum / n;
+    fluid::TabulatedVolumeFraction bulk;
+    bulk.source = tab.source + " (bulk averaged)";
+    for (double z : {-20.0, -2.0}) {
+      bulk.z.push_back(z);
+      bulk.phi.push_back(phi_b);
+    }
+    for (std::size_t i = 0; i < tab.z.size(); ++i)
+      if (tab.z[i] >= -1.5) {
+        bulk.z.push_back(tab.z[i]);
+        bulk.phi.push_back(tab.phi[i]);
+      }
+    profiles.push_back({"dem", "measured phi(z) of a quasi-2D DEM packing (data/bed_profile_quasi2d.dat, phi_b = " +
+                                   core::format_double(bulk.phi.front()) + ")",
+                        bulk});
+  }
 
   std::string plot = "set logscale xy\nset format y '10^{%L}'\nset xlabel 'Re_* = d u_*/{/Symbol n}'\nset ylabel 'z_0/d'\nset key bottom left\n"
                      "set xrange [0.05:2e4]\nplot 0.1/x w l lw 2 lc rgb 'black' t 'smooth wall z_0 = 0.1 {/Symbol n}/u_*'";
