@@ -191,7 +191,7 @@ int run_profile_mode(const std::string& path) {
   std::vector<std::string> comments{buf};
   std::snprintf(buf, sizeof buf,
                 "contact: k = 5000, gamma = 4.7, mu = 0.5, k_t = 2/7 k, dt = t_c/50; relaxed %.1f sqrt(d/g) "
-                "to kinetic energy %.2g m g d per grain",
+                "to kinetic energy %.2g m g d per grain (gamma_t = 2.35 while relaxing only)",
                 rep.settle_time, rep.kinetic_energy_per_grain);
   comments.emplace_back(buf);
   comments.emplace_back("written by: build/sedrans_bench --write-profile data/bed_profile_quasi2d.dat");
@@ -225,7 +225,7 @@ int run_full() {
   const System tile3 = prepare_bed(tile_spec, &rep);
   System bed3 = tiled(tile3, 15);
   std::printf("\n3D peer scene: 15000 grains, 200 x 5 d, flat floor: 15 copies of a 1000-grain tile settled in "
-              "%.1f sqrt(d/g) (%ld steps, %.0f s wall, 2 threads) to KE/grain %.2g m g d\n",
+              "%.1f sqrt(d/g) (%ld steps, %.0f s wall, 1 thread) to KE/grain %.2g m g d\n",
               rep.settle_time, rep.steps, now() - t0, rep.kinetic_energy_per_grain);
   double zmax = 0;
   for (const auto& q : bed3.particles().pos) zmax = std::max(zmax, q.z);

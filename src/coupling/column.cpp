@@ -20,27 +20,6 @@ std::string num(double v) {
   return s.str();
 }
 
-// Feedback of the layers at height z, linear between layer centres; zero above
-// the grid, the first layer's values below it (the bed continues downward).
-struct Sampler {
-  const BinGrid& g;
-  const std::vector<double>& a0;
-  const std::vector<double>& a1;
-  const std::vector<double>& phi;
-  void at(double z, double& A0, double& A1, double& ph) const {
-    const double t = (z - g.z0) / g.dz - 0.5;
-    const double last = static_cast<double>(g.n) - 0.5;
-    if (t >= last) { A0 = A1 = ph = 0.0; return; }
-    if (t <= 0.0) { A0 = a0[0]; A1 = a1[0]; ph = phi[0]; return; }
-    const auto k = static_cast<std::size_t>(t);
-    const double w = t - static_cast<double>(k);
-    const std::size_t k1 = std::min(k + 1, g.n - 1);
-    A0 = a0[k] + w * (a0[k1] - a0[k]);
-    A1 = a1[k] + w * (a1[k1] - a1[k]);
-    ph = phi[k] + w * (phi[k1] - phi[k]);
-  }
-};
-
 }  // namespace
 
 CoupledColumn::CoupledColumn(const FlowParams& flow, const ColumnSpec& spec, double z_surface, const BinGrid& grid)
@@ -80,52 +59,64 @@ CoupledColumn::CoupledColumn(const FlowParams& flow, const ColumnSpec& spec, dou
   while (i_match_ + 1 < mesh_.size() && mesh_[i_match_] < z_m) ++i_match_;
 }
 
-double CoupledColumn::lambda_start(const FeedbackBins& fb) const {
-  const BinGrid& g = fb.grid();
+void CoupledColumn::fold(const FeedbackBins& fb, const ColumnSolution& cur, double a, ColumnFeedback& cf) const {
+  const std::size_t nm = mesh_.size(), ne = 2 * nm - 1;
+  if (!cf.ready) {
+    for (auto* v : {&cf.a0, &cf.a1, &cf.phi, &cf.drag}) v->assign(ne, 0.0);
+    a = 1.0;
+  }
+  const bool have_u = cur.ok && cur.u.size() == nm;
+  const double top = fb.grid().top();
+  std::size_t top_e = 0;
+  for (std::size_t e = 0; e < ne; ++e) {
+    const std::size_t i = e / 2;
+    const double z = e % 2 == 0 ? mesh_[i] : 0.5 * (mesh_[i] + mesh_[i + 1]);
+    if (z > top && cf.phi[e] == 0.0) continue;
+    const double D = fb.at(fb.drag(), z), G = fb.at(fb.sensitivity(), z), ph = fb.at(fb.phi(), z);
+    const double u = !have_u ? 0.0 : e % 2 == 0 ? cur.u[i] : 0.5 * (cur.u[i] + cur.u[i + 1]);
+    cf.phi[e] += a * (ph - cf.phi[e]);
+    cf.drag[e] += a * (D - cf.drag[e]);
+    cf.a1[e] += a * (G - cf.a1[e]);
+    cf.a0[e] += a * (D - G * u - cf.a0[e]);
+    if (cf.phi[e] > 0.0) top_e = e;
+  }
+  cf.top_node = std::min(nm - 1, top_e / 2 + 2);
+  cf.ready = true;
+}
+
+double CoupledColumn::lambda_start(const ColumnFeedback& cf) const {
   const double z_s = mesh_.front();
   double s1 = 0, sa = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < g.n; ++k) {
-    const double zc = g.centre(k);
-    if (zc < z_s - 0.5 || zc > z_s + 0.5) continue;
-    s1 += 1.0 - fb.phi()[k];
-    sa += fb.a1()[k];
-    ++n;
+  for (std::size_t i = 0; i < mesh_.size() && mesh_[i] <= z_s + 1.0; ++i) {
+    s1 += 1.0 - cf.phi[2 * i];
+    sa += cf.a1[2 * i];
   }
-  if (n == 0 || !(sa > 0.0))
+  if (!(sa > 0.0))
     throw NumericalError("coupled column: no grains around the start z_s = " + num(z_s) +
                          " d; the bed must extend below the start of the fluid column");
   return std::sqrt(nu_ * s1 / sa);
 }
 
-std::vector<double> CoupledColumn::grain_stress(const FeedbackBins& fb) const {
-  const BinGrid& g = fb.grid();
-  std::vector<double> edge(g.n + 1, 0.0);
-  for (std::size_t k = g.n; k > 0; --k)
-    edge[k - 1] = edge[k] + fb.drag()[k - 1] / (1.0 - fb.phi()[k - 1]) * g.dz;
-  std::vector<double> tp(mesh_.size());
-  for (std::size_t i = 0; i < mesh_.size(); ++i) {
-    const double t = (mesh_[i] - g.z0) / g.dz;
-    if (t <= 0.0) tp[i] = edge[0];
-    else if (t >= static_cast<double>(g.n)) tp[i] = 0.0;
-    else {
-      const auto k = static_cast<std::size_t>(t);
-      tp[i] = edge[k] + (t - static_cast<double>(k)) * (edge[k + 1] - edge[k]);
-    }
+std::vector<double> CoupledColumn::grain_stress(const ColumnFeedback& cf) const {
+  const std::size_t nm = mesh_.size();
+  std::vector<double> tp(nm, 0.0);
+  auto q = [&](std::size_t e) { return cf.drag[e] / (1.0 - cf.phi[e]); };
+  for (std::size_t i = nm - 1; i > 0; --i) {
+    const double h = mesh_[i] - mesh_[i - 1];
+    tp[i - 1] = tp[i] + h / 6.0 * (q(2 * i - 2) + 4.0 * q(2 * i - 1) + q(2 * i));
   }
   return tp;
 }
 
-ColumnSolution CoupledColumn::solve(const FeedbackBins& fb, FeedbackMode mode, const ColumnSolution& prev) const {
-  if (!fb.has_average()) throw NumericalError("coupled column: no feedback measured yet");
-  return mode == FeedbackMode::implicit_drag ? solve_implicit(fb, prev) : solve_prescribed(fb);
+ColumnSolution CoupledColumn::solve(const ColumnFeedback& cf, FeedbackMode mode, const ColumnSolution& prev) const {
+  if (!cf.ready) throw NumericalError("coupled column: no feedback measured yet");
+  return mode == FeedbackMode::implicit_drag ? solve_implicit(cf, prev) : solve_prescribed(cf);
 }
 
-ColumnSolution CoupledColumn::solve_implicit(const FeedbackBins& fb, const ColumnSolution& prev) const {
-  const Sampler S{fb.grid(), fb.a0(), fb.a1(), fb.phi()};
+ColumnSolution CoupledColumn::solve_implicit(const ColumnFeedback& cf, const ColumnSolution& prev) const {
   const double nu = nu_;
   const auto& cl = flow_.closure;
-  const double lam = lambda_start(fb);
+  const double lam = lambda_start(cf);
   const std::size_t nm = mesh_.size();
   const std::size_t im = i_match_;
   // ---- in the bed (z_s .. z_m): linear viscous balance with the linearised drag,
@@ -137,31 +128,31 @@ ColumnSolution CoupledColumn::solve_implicit(const FeedbackBins& fb, const Colum
   // (the paper's exponential start), is stable upward; u then follows
   // downward from z_m (stable direction) as u = u_m Phi + Psi.
   std::vector<double> R(im + 1), Q(im + 1), Phi(im + 1), Psi(im + 1);
-  auto ab = [&](double z, double& a, double& b) {
-    double A0, A1, ph;
-    S.at(z, A0, A1, ph);
-    a = A0 / (1.0 - ph);
-    b = A1 / (1.0 - ph);
+  // a, b at evaluation point e (2i: node i, 2i+1: midpoint)
+  auto ab = [&](std::size_t e, double& a, double& b) {
+    const double w = 1.0 / (1.0 - cf.phi[e]);
+    a = cf.a0[e] * w;
+    b = cf.a1[e] * w;
   };
   {
     double y[2] = {nu / lam, 0.0};
     R[0] = y[0]; Q[0] = y[1];
-    auto f = [&](double z, const double* v, double* o) {
+    auto f = [&](std::size_t e, const double* v, double* o) {
       double a, b;
-      ab(z, a, b);
+      ab(e, a, b);
       o[0] = b - v[0] * v[0] / nu;
       o[1] = a - v[0] * v[1] / nu;
     };
     double k1[2], k2[2], k3[2], k4[2], t[2];
     for (std::size_t i = 0; i < im; ++i) {
-      const double z = mesh_[i], h = mesh_[i + 1] - z;
-      f(z, y, k1);
+      const double h = mesh_[i + 1] - mesh_[i];
+      f(2 * i, y, k1);
       for (int c = 0; c < 2; ++c) t[c] = y[c] + 0.5 * h * k1[c];
-      f(z + 0.5 * h, t, k2);
+      f(2 * i + 1, t, k2);
       for (int c = 0; c < 2; ++c) t[c] = y[c] + 0.5 * h * k2[c];
-      f(z + 0.5 * h, t, k3);
+      f(2 * i + 1, t, k3);
       for (int c = 0; c < 2; ++c) t[c] = y[c] + h * k3[c];
-      f(z + h, t, k4);
+      f(2 * i + 2, t, k4);
       for (int c = 0; c < 2; ++c) y[c] += h / 6.0 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c]);
       R[i + 1] = y[0]; Q[i + 1] = y[1];
     }
@@ -176,9 +167,9 @@ ColumnSolution CoupledColumn::solve_implicit(const FeedbackBins& fb, const Colum
     }
   }
   const double c_l = models::differential_length_in_bed(cl, lam, 1.0, nu);  // l = c_l u deep in the bed
-  auto rhs = [&](double z, const double* y, double* f) {
+  auto rhs = [&](std::size_t e, const double* y, double* f) {
     double a, b;
-    ab(z, a, b);
+    ab(e, a, b);
     f[0] = models::shear_rate_from_stress(y[2], y[1], nu);
     f[1] = models::differential_length_rate(cl, y[0], std::max(y[1], 0.0), nu);
     f[2] = a + b * y[0];
@@ -205,24 +196,21 @@ ColumnSolution CoupledColumn::solve_implicit(const FeedbackBins& fb, const Colum
     double y[3] = {u_m, l, R[im] * u_m + Q[im]};
     double k1[3], k2[3], k3[3], k4[3], t[3];
     for (std::size_t i = im; i + 1 < n_end; ++i) {
-      const double z = mesh_[i], h = mesh_[i + 1] - z;
-      rhs(z, y, k1);
+      const double h = mesh_[i + 1] - mesh_[i];
+      rhs(2 * i, y, k1);
       for (int c = 0; c < 3; ++c) t[c] = y[c] + 0.5 * h * k1[c];
-      rhs(z + 0.5 * h, t, k2);
+      rhs(2 * i + 1, t, k2);
       for (int c = 0; c < 3; ++c) t[c] = y[c] + 0.5 * h * k2[c];
-      rhs(z + 0.5 * h, t, k3);
+      rhs(2 * i + 1, t, k3);
       for (int c = 0; c < 3; ++c) t[c] = y[c] + h * k3[c];
-      rhs(z + h, t, k4);
+      rhs(2 * i + 2, t, k4);
       for (int c = 0; c < 3; ++c) y[c] += h / 6.0 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c]);
       if (out) { out->u[i + 1] = y[0]; out->l[i + 1] = y[1]; out->tau[i + 1] = y[2]; }
     }
     return y[2];
   };
   // Shooting only needs the column up to the highest grains (tau is constant above).
-  const double z_grains = fb.grid().z0 + static_cast<double>(fb.occupied_top() + 1) * fb.grid().dz;
-  std::size_t n_shoot = nm;
-  for (std::size_t i = im + 1; i < nm; ++i)
-    if (mesh_[i] > z_grains) { n_shoot = i + 1; break; }
+  const std::size_t n_shoot = std::max(im + 2, std::min(nm, cf.top_node + 1));
   int solves = 0;
   // x = asinh(u_m/eps): logarithmic for |u_m| >> eps, either sign allowed.
   constexpr double eps = 1e-12;
@@ -266,7 +254,7 @@ ColumnSolution CoupledColumn::solve_implicit(const FeedbackBins& fb, const Colum
   for (std::size_t i = 0; i < nm; ++i) {
     double f[3];
     const double y[3] = {s.u[i], s.l[i], s.tau[i]};
-    rhs(s.z[i], y, f);
+    rhs(2 * i, y, f);
     s.dudz[i] = f[0];
     s.dtaudz[i] = f[2];
     if (!std::isfinite(s.u[i]) || !std::isfinite(s.tau[i]))
@@ -276,11 +264,11 @@ ColumnSolution CoupledColumn::solve_implicit(const FeedbackBins& fb, const Colum
   return s;
 }
 
-ColumnSolution CoupledColumn::solve_prescribed(const FeedbackBins& fb) const {
-  const auto tp = grain_stress(fb);
+ColumnSolution CoupledColumn::solve_prescribed(const ColumnFeedback& cf) const {
+  const auto tp = grain_stress(cf);
   std::vector<double> tf(tp.size());
   for (std::size_t i = 0; i < tp.size(); ++i) tf[i] = 1.0 - tp[i];
-  const double lam = lambda_start(fb);
+  const double lam = lambda_start(cf);
   const auto mesh = mesh_;
   fluid::PrescribedStressCase c;
   c.name = "coupled column (prescribed stress)";

@@ -48,6 +48,21 @@ struct ColumnSpec {
   int max_shoot = 80;
 };
 
+// The time-averaged, linearised feedback on the column's evaluation points:
+// index 2i is mesh node i, 2i+1 the midpoint of [z_i, z_i+1] (the points RK4
+// and Simpson use), so the column's quadrature of the drag is the same as the
+// one of the grain stress tau_p, and at a steady state
+//   A0 + A1 u = <D>  exactly  =>  tau_f + tau_p = rho_f u_*^2.
+// Exponential moving averages with weight a = fluid_interval/averaging_time:
+//   phi, D, A1 <- (1 - a) X + a X_block,  A0 <- (1 - a) A0 + a (D_b - G_b u_b),
+// u_b the column velocity during the block (nodes; mean of the two nodes at a
+// midpoint).
+struct ColumnFeedback {
+  std::vector<double> a0, a1, phi, drag;
+  std::size_t top_node = 0;  // first node above every point holding grains
+  bool ready = false;
+};
+
 struct ColumnSolution {
   std::vector<double> z, u, l, tau, dudz, dtaudz;  // at the mesh nodes
   double u_s = 0, lambda_s = 0;                    // start velocity and in-bed decay length
@@ -67,17 +82,21 @@ class CoupledColumn {
   double z_start() const { return mesh_.front(); }
   double nu() const { return nu_; }
 
-  // Solve with the current averaged feedback. `previous` (may be empty/not ok)
-  // seeds the shooting. Throws NumericalError naming the case on failure.
-  ColumnSolution solve(const FeedbackBins& fb, FeedbackMode mode, const ColumnSolution& previous) const;
+  // Fold the last block means of `fb` into the averages; `current` is the
+  // column the grains saw during the block (not ok: u = 0). a in (0, 1].
+  void fold(const FeedbackBins& fb, const ColumnSolution& current, double a, ColumnFeedback& cf) const;
 
-  // tau_p(z) at the mesh nodes from the averaged mean drag (eq:taup).
-  std::vector<double> grain_stress(const FeedbackBins& fb) const;
+  // Solve with the averaged feedback. `previous` (may be not ok) seeds the
+  // shooting. Throws NumericalError naming the case on failure.
+  ColumnSolution solve(const ColumnFeedback& cf, FeedbackMode mode, const ColumnSolution& previous) const;
+
+  // tau_p(z) at the mesh nodes from the averaged mean drag (eq:taup), Simpson.
+  std::vector<double> grain_stress(const ColumnFeedback& cf) const;
 
  private:
-  ColumnSolution solve_implicit(const FeedbackBins& fb, const ColumnSolution& prev) const;
-  ColumnSolution solve_prescribed(const FeedbackBins& fb) const;
-  double lambda_start(const FeedbackBins& fb) const;
+  ColumnSolution solve_implicit(const ColumnFeedback& cf, const ColumnSolution& prev) const;
+  ColumnSolution solve_prescribed(const ColumnFeedback& cf) const;
+  double lambda_start(const ColumnFeedback& cf) const;
 
   FlowParams flow_;
   ColumnSpec spec_;

@@ -23,6 +23,11 @@ inline void add_force(dem::ForceView v, std::size_t i, double fx, double fy, dou
   v.load[i].fz += fz;
 }
 
+inline void set_velocity(dem::Particles& p, std::size_t i, double vx, double vz) {
+  p.mot[i].vx = vx;
+  p.mot[i].vz = vz;
+}
+
 inline dem::ForceView make_view(std::vector<dem::Load>& buf) { return {buf.data(), buf.size()}; }
 
 }  // namespace sedrans::coupling::dem_access

@@ -9,12 +9,12 @@ namespace sedrans::coupling {
 
 FeedbackBins::FeedbackBins(BinGrid grid, double to_col, double u_star)
     : g_(grid), to_col_(to_col), u_star_(u_star) {
-  if (g_.n == 0 || !(g_.dz > 0.0) || !(g_.area > 0.0))
-    throw InputError("feedback bins: need n > 0 layers, dz > 0 and area > 0");
-  for (auto* v : {&vol_, &fx_, &gx_, &bx_, &phi_, &a0_, &a1_, &d_, &bd_, &bphi_}) v->assign(g_.n, 0.0);
+  if (g_.n < 2 || !(g_.dz > 0.0) || !(g_.area > 0.0))
+    throw InputError("feedback bins: need n >= 2 layers, dz > 0 and area > 0");
+  for (auto* v : {&vol_, &fx_, &gx_, &bd_, &bg_, &bphi_}) v->assign(g_.n, 0.0);
 }
 
-void FeedbackBins::add(double zc, double r, double volume, double fx, double dfx_du, double u_p) {
+void FeedbackBins::add(double zc, double r, double volume, double fx, double dfx_du) {
   for_each_slice(g_, zc, r, [&](std::size_t k, double w) { vol_[k] += volume * w; });
   // cloud-in-cell on the layer centres
   const double t = (zc - g_.z0) / g_.dz - 0.5;
@@ -22,43 +22,39 @@ void FeedbackBins::add(double zc, double r, double volume, double fx, double dfx
   if (t < 0.0 || t > last) {
     if (t > -0.5 && t < last + 0.5) {
       const std::size_t k = t < 0.0 ? 0 : g_.n - 1;
-      fx_[k] += fx; gx_[k] += dfx_du; bx_[k] += fx - dfx_du * u_p;
+      fx_[k] += fx; gx_[k] += dfx_du;
     }
     return;
   }
   auto k = static_cast<std::size_t>(t);
   if (k >= g_.n - 1) k = g_.n - 2;
   const double w1 = t - static_cast<double>(k), w0 = 1.0 - w1;
-  const double b = fx - dfx_du * u_p;
-  fx_[k] += w0 * fx; gx_[k] += w0 * dfx_du; bx_[k] += w0 * b;
-  fx_[k + 1] += w1 * fx; gx_[k + 1] += w1 * dfx_du; bx_[k + 1] += w1 * b;
+  fx_[k] += w0 * fx; gx_[k] += w0 * dfx_du;
+  fx_[k + 1] += w1 * fx; gx_[k + 1] += w1 * dfx_du;
 }
 
-void FeedbackBins::close_block(double a) {
-  if (samples_ == 0) return;
-  if (blocks_ == 0) a = 1.0;
+bool FeedbackBins::close_block() {
+  if (samples_ == 0) return false;
   const double norm = 1.0 / (static_cast<double>(samples_) * g_.area * g_.dz);
   for (std::size_t k = 0; k < g_.n; ++k) {
-    const double phi = vol_[k] * norm;
-    const double D = fx_[k] * norm * to_col_;
-    const double G = gx_[k] * norm * to_col_ * u_star_;  // per u_* of fluid velocity
-    const double B = bx_[k] * norm * to_col_;
-    bd_[k] = D;
-    bphi_[k] = phi;
-    phi_[k] += a * (phi - phi_[k]);
-    d_[k] += a * (D - d_[k]);
-    a0_[k] += a * (B - a0_[k]);
-    a1_[k] += a * (G - a1_[k]);
-    vol_[k] = fx_[k] = gx_[k] = bx_[k] = 0.0;
+    bphi_[k] = vol_[k] * norm;
+    bd_[k] = fx_[k] * norm * to_col_;
+    bg_[k] = gx_[k] * norm * to_col_ * u_star_;  // per u_* of fluid velocity
+    vol_[k] = fx_[k] = gx_[k] = 0.0;
   }
   samples_ = 0;
-  ++blocks_;
+  return true;
 }
 
-std::size_t FeedbackBins::occupied_top() const {
-  for (std::size_t k = g_.n; k > 0; --k)
-    if (phi_[k - 1] > 0.0) return k;
-  return 0;
+double FeedbackBins::at(const std::vector<double>& v, double z) const {
+  const double t = (z - g_.z0) / g_.dz - 0.5;
+  const double last = static_cast<double>(g_.n) - 0.5;
+  if (t >= last) return 0.0;
+  if (t <= 0.0) return v[0];
+  const auto k = static_cast<std::size_t>(t);
+  const std::size_t k1 = std::min(k + 1, g_.n - 1);
+  const double w = t - static_cast<double>(k);
+  return v[k] + w * (v[k1] - v[k]);
 }
 
 }  // namespace sedrans::coupling

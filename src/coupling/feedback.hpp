@@ -4,28 +4,22 @@
 //
 // Each sample adds, for every mobile grain, its volume to the layers it
 // overlaps (exact sphere-slice volumes: a bed of spheres gives a smooth
-// phi(z)), and its drag (x), its drag sensitivity dfx/du and fx - (dfx/du) u_p
-// (u_p: fluid velocity at the grain centre, where the drag was evaluated) to
-// the two layers nearest its centre (cloud-in-cell weights). A layer is the
-// slab [z_k, z_k + dz] of the horizontal area A = L x W (W = 1 d in quasi-2D).
+// phi(z)), and its drag (x) and drag sensitivity dfx/du to the two layers
+// nearest its centre (cloud-in-cell weights). A layer is the slab
+// [z_k, z_k + dz] of the horizontal area A = L x W (W = 1 d in quasi-2D).
 // Why two weightings: the drag is evaluated with u at the grain centre, and in
-// the bed u varies on lambda_b ~ 0.2 d < d/2, so spreading the drag over the
-// sphere would pair it with a fluid velocity up to ~10x off, and the column's
-// linearised drag (below) would no longer reproduce the measured one (a source
-// term that the in-bed growing mode amplifies; see tests/coupling).
+// the bed u varies on lambda_b ~ 0.2 d < d/2; spreading the drag over the
+// whole sphere would pair a grain's drag with fluid velocities up to ~10x
+// off the one it was computed with, and the column's linearised drag
+// (column.hpp) becomes a poor Jacobian: the first coupled water runs built
+// that way diverged in the start-up iterations.
 // At the end of a block (one fluid interval) the block means are
 //   phi_k = sum V_p w_pk / (n A dz)                         (volume fraction)
 //   D_k   = sum f_drag,x c_pk / (n A dz)                    (eq:F without Archimedes)
-//   G_k   = sum dfx/du c_pk / (n A dz),  B_k = sum (fx - dfx/du u_p) c_pk / (n A dz)
-// in column units (flow.hpp), and are folded into exponential moving averages
-// with weight a = fluid_interval/averaging_time ("averaging window"):
-//   X <- (1 - a) X + a X_block.
-// The averaged feedback used by the column is the linearised drag density
-//   D(z, u) = A0(z) + A1(z) u,  A0 = <B_k>,  A1 = <G_k>:
-// at a steady state D(z_k, u) equals the measured mean drag density up to the
-// cloud-in-cell interpolation error O((dz/lambda_b)^2/8).
-// The grain-borne stress (eq:taup, Archimedes included through 1/(1-phi),
-// eq:dtauf2) is tau_p(z) = int_z^inf <D>/(1 - phi) dz'.
+//   G_k   = sum dfx/du c_pk / (n A dz)
+// in column units (flow.hpp). The time averaging and the linearisation live
+// on the column's evaluation points (column.hpp, ColumnFeedback).
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -69,33 +63,28 @@ class FeedbackBins {
 
   const BinGrid& grid() const { return g_; }
   // One grain of one sample: centre zc, radius r, volume V [d^3], drag fx
-  // [m g], dfx/du [m g/sqrt(g d)], fluid velocity at the centre u_p [sqrt(g d)].
-  void add(double zc, double r, double volume, double fx, double dfx_du, double u_p);
+  // [m g], dfx/du [m g/sqrt(g d)].
+  void add(double zc, double r, double volume, double fx, double dfx_du);
   void end_sample() { ++samples_; }
   long block_samples() const { return samples_; }
-  // Close the block; a = EMA weight in (0, 1] (1 replaces the averages).
-  void close_block(double a);
+  // Close the block: the block means (column units) replace the previous
+  // ones and the raw sums restart. Returns false if the block was empty.
+  bool close_block();
 
-  // averaged, column units
-  const std::vector<double>& phi() const { return phi_; }
-  const std::vector<double>& a0() const { return a0_; }
-  const std::vector<double>& a1() const { return a1_; }
-  const std::vector<double>& drag() const { return d_; }  // <D_k>
-  // Last block means (for diagnostics), column units.
-  const std::vector<double>& block_drag() const { return bd_; }
-  const std::vector<double>& block_phi() const { return bphi_; }
-  bool has_average() const { return blocks_ > 0; }
-  // Highest layer holding grains in the averages (index + 1; 0 if none).
-  std::size_t occupied_top() const;
+  // Means of the last closed block, column units, per layer.
+  const std::vector<double>& phi() const { return bphi_; }
+  const std::vector<double>& drag() const { return bd_; }
+  const std::vector<double>& sensitivity() const { return bg_; }  // dD/du per u_*
+  // Linear interpolation between layer centres (0 above the grid, the first
+  // layer's value below it: the bed continues downward).
+  double at(const std::vector<double>& v, double z) const;
 
  private:
   BinGrid g_;
   double to_col_ = 1.0, u_star_ = 1.0;
-  std::vector<double> vol_, fx_, gx_, bx_;   // raw sums of the open block
-  std::vector<double> phi_, a0_, a1_, d_;    // EMAs
-  std::vector<double> bd_, bphi_;            // last block means
+  std::vector<double> vol_, fx_, gx_;    // raw sums of the open block
+  std::vector<double> bd_, bg_, bphi_;   // last block means
   long samples_ = 0;
-  long blocks_ = 0;
 };
 
 }  // namespace sedrans::coupling

@@ -74,7 +74,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
     dem_access::add_force(v, i, f.drag_x + f.arch_x, f.drag_y, f.drag_z + f.arch_z);
     if (sample) {
       if (g.z > top) { ++stats_.grains_above_layers; continue; }
-      fb_.add(g.z, g.r, M_PI / 6.0 * d * d * d, f.drag_x, f.ddrag_x_du, u);
+      fb_.add(g.z, g.r, M_PI / 6.0 * d * d * d, f.drag_x, f.ddrag_x_du);
     }
   }
   if (sample) fb_.end_sample();
@@ -107,8 +107,8 @@ void CoupledSolver::tabulate() {
 void CoupledSolver::update_fluid() {
   const auto t0 = std::chrono::steady_clock::now();
   const double a = std::min(1.0, sched_.fluid_interval / sched_.averaging_time);
-  fb_.close_block(a);
-  sol_ = col_.solve(fb_, sched_.mode, sol_);
+  if (fb_.close_block()) col_.fold(fb_, sol_, a, cf_);
+  sol_ = col_.solve(cf_, sched_.mode, sol_);
   tabulate();
   ++stats_.fluid_solves;
   stats_.shoot_solves += sol_.shoot_solves;
@@ -120,8 +120,9 @@ double CoupledSolver::static_pass(FeedbackMode mode) {
   const auto& p = sys_.particles();
   std::vector<dem::Load> scratch(p.size());
   add_fluid_forces(p, dem_access::make_view(scratch), true);
-  fb_.close_block(1.0);
-  sol_ = col_.solve(fb_, sol_.ok ? mode : FeedbackMode::implicit_drag, sol_);
+  fb_.close_block();
+  col_.fold(fb_, sol_, 1.0, cf_);
+  sol_ = col_.solve(cf_, sol_.ok ? mode : FeedbackMode::implicit_drag, sol_);
   tabulate();
   return sol_.u_s;
 }
@@ -138,6 +139,16 @@ void CoupledSolver::initialise() {
     us_old = us;
   }
   sched_.relaxation = keep;
+}
+
+std::size_t CoupledSolver::kick_surface(double speed) {
+  auto& p = sys_.mutable_particles();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto g = dem_access::grain(p, i);
+    if (g.mobile && g.z > z_surface_ - 0.5) { dem_access::set_velocity(p, i, speed, 0.5 * speed); ++n; }
+  }
+  return n;
 }
 
 void CoupledSolver::run(double duration, long observe_every,

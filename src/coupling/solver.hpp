@@ -7,20 +7,27 @@
 // from inside the bed; u(z) and dtau_f/dz are then tabulated on a uniform
 // grid for the grains.
 //
-// Coupling schedule (Schedule), chosen for both s = 2 and s = 2000:
-//  - fluid_interval = 0.1 sqrt(d/g): well below the fastest grain response,
-//    the drag time t_drag = (4/3) s d/(C_d |w|) >~ 1 sqrt(d/g) at s = 2,
-//    so the fluid the grains see lags by much less than they need to adapt.
-//  - averaging_time = 1 sqrt(d/g) (EMA): long enough for ~10^2-10^3
-//    independent grain samples per layer in the transport layer, short
-//    against t_drag at s = 2000 (~10^2 sqrt(d/g)) and against the saturation
-//    time at s = 2 (a few sqrt(d/g), paper section "Saturation length and
-//    time"), so the averaging adds no slow mode of its own.
-//  - feedback_mode = implicit_drag: the static-bed part of the feedback is
-//    instantaneous and stiff (gain ~ (depth/lambda_b)^2 ~ 700 in the
-//    explicit prescribed-stress fixed point); the linearised drag takes it
-//    inside the column solve, so no relaxation is needed (relaxation = 1).
-// See tests/coupling (schedule suite) for what breaks when this is pushed.
+// Coupling schedule (Schedule), one choice for both s = 2 and s = 2000:
+//  - feedback_mode = implicit_drag: the drag of the static grains responds
+//    instantly to u and is stiff (loop gain ~ (depth/lambda_b)^2 ~ 10^2-10^3
+//    in the explicit prescribed-stress fixed point); the linearised drag
+//    A0 + A1 u puts it inside the column solve (a Newton-like step), so no
+//    relaxation is needed (relaxation = 1) and the fixed point is still the
+//    measured feedback (tau_f + tau_p = rho_f u_*^2 with the measured tau_p).
+//  - fluid_interval = 0.1 sqrt(d/g): short against the grains' response,
+//    the drag time t_drag = (4/3) s d/(C_d |w|) (>~ 1 sqrt(d/g) at s = 2,
+//    ~10^2 at s = 2000) and the bed-load saturation time (a few sqrt(d/g),
+//    section "Saturation length and time"), so the lag the grains see is
+//    negligible; the cost of a solve (~1 ms) keeps the fluid <~ 10 % of a
+//    1500-grain run and ~1 % of a 15000-grain one.
+//  - averaging_time = 1 sqrt(d/g) (EMA of the block means): ~10^3 grain
+//    samples per layer in the bed-load layer, enough to make u(z) smooth,
+//    still short against the saturation and drag times, so the averaging
+//    adds no slow mode of its own.
+// What breaks when pushed (tests/coupling schedule suite, scene demos in the
+// report): explicit feedback diverges within a few solves even with
+// relaxation 0.05; update intervals of several sqrt(d/g) let the grains run
+// ahead of a stale flow (u(z) jumps at every solve).
 #include <chrono>
 #include <functional>
 #include <vector>
@@ -65,6 +72,11 @@ class CoupledSolver {
 
   // Static-bed fluid before t = 0 (grains held still).
   void initialise();
+  // Launch the surface grains (centre above z_surface - 1/2 d) with velocity
+  // (speed, speed/2): starts saltation where the flow alone cannot lift grains
+  // from a bed at rest (static threshold above the dynamic one). Returns the
+  // number of grains launched.
+  std::size_t kick_surface(double speed);
   // Advance by `duration`; `observe(*this)` is called every `observe_every` DEM steps.
   void run(double duration, long observe_every, const std::function<void(const CoupledSolver&)>& observe);
 
@@ -72,6 +84,7 @@ class CoupledSolver {
   const dem::System& system() const { return sys_; }
   const FlowParams& flow() const { return flow_; }
   const FeedbackBins& feedback() const { return fb_; }
+  const ColumnFeedback& averaged_feedback() const { return cf_; }
   const CoupledColumn& column() const { return col_; }
   const ColumnSolution& fluid() const { return sol_; }
   const Schedule& schedule() const { return sched_; }
@@ -104,6 +117,7 @@ class CoupledSolver {
   FeedbackBins fb_;
   CoupledColumn col_;
   ColumnSolution sol_;
+  ColumnFeedback cf_;
   // uniform table for the grains: u [sqrt(g d)], dtau_col/dz [rho_f u_*^2/d]
   double t_z0_ = 0, t_dz_ = 0.01;
   std::vector<double> t_u_, t_g_;

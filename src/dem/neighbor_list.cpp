@@ -27,9 +27,9 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
   const double L = dom.length_x, W = dom.width_y;
   if (L < 2.0 * cut || (is3d && W < 2.0 * cut)) {
     std::ostringstream s;
-    s << "domain: periodic length " << L << (is3d ? " / width " : "") << (is3d ? std::to_string(W) : "")
-      << " is shorter than twice the neighbour cutoff " << cut
-      << " (d_max + skin); enlarge the box";
+    s << "domain: periodic length_x = " << L;
+    if (is3d) s << " / width_y = " << W;
+    s << " is shorter than twice the neighbour cutoff " << cut << " (d_max + skin); enlarge the box";
     throw InputError(s.str());
   }
   const int nx = std::max(1, static_cast<int>(std::floor(L / cut)));

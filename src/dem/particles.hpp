@@ -21,7 +21,7 @@ namespace sedrans::dem {
 // line of accumulated force/torque. The arrays stay separate (structure of
 // arrays at the level of fields that are used together, as HOOMD's
 // pos/vel Scalar4 arrays): splitting them into 16 scalar arrays costs ~16
-// cache lines per pair and was measured 1.4x slower at 15000 grains.
+// cache lines per pair and was measured 1.2x slower at 15000 grains.
 struct alignas(32) PosRad {
   double x, y, z, r;  // [d]
 };

@@ -12,90 +12,205 @@
 namespace sedrans::dem {
 namespace {
 
-// ---- grain-grain contacts over rows [i0, i1) of the half list -------------
-// Pair kernel (n from j to i, v_rel of i relative to j at the contact point):
+// ---- grain-grain contacts over the half list --------------------------------
+// Pair law (n from j to i, v_rel of i relative to j at the contact point):
 //   v_rel = v_i - v_j - (r_i w_i + r_j w_j) x n,  v_n = v_rel.n,  v_t = v_rel - v_n n
+//   F_n = NormalLinear::force(delta, v_n), F_t = TangentialSpring (history per pair)
 //   F_i = F_n n + F_t = -F_j,   T_i = -r_i n x F_t,   T_j = -r_j n x F_t
-// `acc` receives the forces (the particles' own load array, or a per-thread buffer).
-template <bool Is3D>
-void contact_rows(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
-                  double h, std::size_t i0, std::size_t i1, Load* __restrict acc) {
+// Quasi-2D: x-z plane, rotation about y, tangent t = (n_z, -n_x), (n x t)_y = 1,
+// so v_t = (v_i - v_j).t - (r_i w_i + r_j w_j) and T_y = -r F_t for both grains.
+
+// Where a thread's contact forces go: grains below `hi` straight into the
+// load array (a thread owns the rows [lo, hi), and j > i, so no other thread
+// writes there), grains from `hi` on into a small private spill buffer that
+// is added after the loop (a spatially sorted list reaches only a few
+// hundred grains past hi).
+struct Sink {
+  Load* main;
+  std::size_t hi;
+  Load* spill;
+  Load& at(std::size_t k) const { return k < hi ? main[k] : spill[k - hi]; }
+};
+
+// ---- 3D contacts, batched: gather -> vector kernel -> scatter ------------------
+// The same pair law as contact_rows<true>, restructured so that the
+// arithmetic runs over plain arrays of touching pairs, which the compiler
+// vectorises (AVX-512 / AVX2 / SSE2 clones chosen at run time). Gather and
+// scatter stay scalar; the half list is walked in order, so results equal
+// contact_rows<true> up to the order of the force sums.
+constexpr int batch_size = 128;
+struct alignas(64) Batch3 {
+  double dx[batch_size], dy[batch_size], dz[batch_size], r2[batch_size], rs[batch_size];
+  double dvx[batch_size], dvy[batch_size], dvz[batch_size];
+  double Wx[batch_size], Wy[batch_size], Wz[batch_size];
+  double hx[batch_size], hy[batch_size], hz[batch_size];
+  double Fx[batch_size], Fy[batch_size], Fz[batch_size];
+  double cx[batch_size], cy[batch_size], cz[batch_size];
+  std::uint32_t i[batch_size], j[batch_size], k[batch_size];
+};
+
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+void batch_kernel_3d(Batch3& b, int n, const NormalLinear nl, const TangentialSpring tl, double h) {
+  for (int q = 0; q < n; ++q) {
+    const double r = std::sqrt(b.r2[q]), inv = 1.0 / r;
+    const double nx = b.dx[q] * inv, ny = b.dy[q] * inv, nz = b.dz[q] * inv;
+    const double delta = b.rs[q] - r;
+    const double Wx = b.Wx[q], Wy = b.Wy[q], Wz = b.Wz[q];
+    const double vrx = b.dvx[q] - (Wy * nz - Wz * ny);
+    const double vry = b.dvy[q] - (Wz * nx - Wx * nz);
+    const double vrz = b.dvz[q] - (Wx * ny - Wy * nx);
+    const double vn = vrx * nx + vry * ny + vrz * nz;
+    const double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
+    const double fn = nl.force(delta, vn);
+    double hx = b.hx[q], hy = b.hy[q], hz = b.hz[q], ftx, fty, ftz;
+    tl.force_3d(hx, hy, hz, nx, ny, nz, vtx, vty, vtz, h, std::abs(fn), ftx, fty, ftz);
+    b.hx[q] = hx; b.hy[q] = hy; b.hz[q] = hz;
+    b.Fx[q] = fn * nx + ftx; b.Fy[q] = fn * ny + fty; b.Fz[q] = fn * nz + ftz;
+    b.cx[q] = ny * ftz - nz * fty;
+    b.cy[q] = nz * ftx - nx * ftz;
+    b.cz[q] = nx * fty - ny * ftx;
+  }
+}
+
+void flush_batch_3d(Batch3& b, int n, const ContactModel& m, double h, const PosRad* pos, double* hist,
+                    const Sink& acc) {
+  batch_kernel_3d(b, n, m.normal, m.tangential, h);
+  for (int q = 0; q < n; ++q) {
+    const std::uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
+    double* hk = hist + 3 * k;
+    hk[0] = b.hx[q]; hk[1] = b.hy[q]; hk[2] = b.hz[q];
+    const double ri = pos[i].r, rj = pos[j].r;
+    Load& li = acc.main[i];
+    Load& lj = acc.at(j);
+    li.fx += b.Fx[q]; li.fy += b.Fy[q]; li.fz += b.Fz[q];
+    li.tx -= ri * b.cx[q]; li.ty -= ri * b.cy[q]; li.tz -= ri * b.cz[q];
+    lj.fx -= b.Fx[q]; lj.fy -= b.Fy[q]; lj.fz -= b.Fz[q];
+    lj.tx -= rj * b.cx[q]; lj.ty -= rj * b.cy[q]; lj.tz -= rj * b.cz[q];
+  }
+}
+
+void contact_rows_batched_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
+                             double h, std::size_t i0, std::size_t i1, const Sink& acc) {
   const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
-  const NormalLinear nlaw = m.normal;
-  const TangentialSpring tlaw = m.tangential;
   const PosRad* __restrict pos = p.pos.data();
   const Motion* __restrict mot = p.mot.data();
   const std::uint32_t* __restrict st = nl.start.data();
   const std::uint32_t* __restrict nb = nl.nbr.data();
   double* __restrict hist = nl.hist.data();
+  Batch3 b;
+  int n = 0;
   for (std::size_t i = i0; i < i1; ++i) {
     const std::uint32_t k0 = st[i], k1 = st[i + 1];
     if (k0 == k1) continue;
     const PosRad pi = pos[i];
-    const Motion mi = mot[i];
-    double fxi = 0, fyi = 0, fzi = 0, txi = 0, tyi = 0, tzi = 0;
+    const Motion& mi = mot[i];
+    for (std::uint32_t k = k0; k < k1; ++k) {
+      const std::uint32_t j = nb[k];
+      const PosRad& pj = pos[j];
+      double dx = pi.x - pj.x;
+      if (dx > hL) dx -= L; else if (dx < -hL) dx += L;
+      double dy = pi.y - pj.y;
+      if (dy > hW) dy -= W; else if (dy < -hW) dy += W;
+      const double dz = pi.z - pj.z;
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double rs = pi.r + pj.r;
+      // Branch-free: every listed pair fills slot n, which only touching pairs
+      // keep (n advances by `touch`); an open pair's history is cleared by the
+      // multiply. About half the listed pairs touch, so a branch here
+      // mispredicts often (measured: this form is faster).
+      const bool touch = r2 < rs * rs;
+      const double keep = touch ? 1.0 : 0.0;
+      double* hk = hist + 3 * k;
+      hk[0] *= keep; hk[1] *= keep; hk[2] *= keep;
+      const Motion& mj = mot[j];
+      b.dx[n] = dx; b.dy[n] = dy; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs;
+      b.dvx[n] = mi.vx - mj.vx; b.dvy[n] = mi.vy - mj.vy; b.dvz[n] = mi.vz - mj.vz;
+      b.Wx[n] = pi.r * mi.wx + pj.r * mj.wx;
+      b.Wy[n] = pi.r * mi.wy + pj.r * mj.wy;
+      b.Wz[n] = pi.r * mi.wz + pj.r * mj.wz;
+      b.hx[n] = hk[0]; b.hy[n] = hk[1]; b.hz[n] = hk[2];
+      b.i[n] = static_cast<std::uint32_t>(i); b.j[n] = j; b.k[n] = k;
+      n += touch ? 1 : 0;
+      if (n == batch_size) { flush_batch_3d(b, n, m, h, pos, hist, acc); n = 0; }
+    }
+  }
+  if (n) flush_batch_3d(b, n, m, h, pos, hist, acc);
+}
+
+// ---- quasi-2D contacts, batched the same way (x-z plane, rotation about y) ----
+struct alignas(64) Batch2 {
+  double dx[batch_size], dz[batch_size], r2[batch_size], rs[batch_size];
+  double dvx[batch_size], dvz[batch_size], Wy[batch_size], h[batch_size];
+  double Fx[batch_size], Fz[batch_size], ft[batch_size];
+  std::uint32_t i[batch_size], j[batch_size], k[batch_size];
+};
+
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+void batch_kernel_2d(Batch2& b, int n, const NormalLinear nl, const TangentialSpring tl, double h) {
+  for (int q = 0; q < n; ++q) {
+    const double r = std::sqrt(b.r2[q]), inv = 1.0 / r;
+    const double nx = b.dx[q] * inv, nz = b.dz[q] * inv;
+    const double delta = b.rs[q] - r;
+    const double vn = b.dvx[q] * nx + b.dvz[q] * nz;
+    const double vt = b.dvx[q] * nz - b.dvz[q] * nx - b.Wy[q];  // along t = (n_z, -n_x)
+    const double fn = nl.force(delta, vn);
+    double xi = b.h[q];
+    const double ft = tl.force_2d(xi, vt, h, std::abs(fn));
+    b.h[q] = xi;
+    b.ft[q] = ft;
+    b.Fx[q] = fn * nx + ft * nz;
+    b.Fz[q] = fn * nz - ft * nx;
+  }
+}
+
+void contact_rows_batched_2d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
+                             double h, std::size_t i0, std::size_t i1, const Sink& acc) {
+  const double L = dom.length_x, hL = 0.5 * L;
+  const PosRad* __restrict pos = p.pos.data();
+  const Motion* __restrict mot = p.mot.data();
+  const std::uint32_t* __restrict st = nl.start.data();
+  const std::uint32_t* __restrict nb = nl.nbr.data();
+  double* __restrict hist = nl.hist.data();
+  Batch2 b;
+  int n = 0;
+  auto flush = [&] {
+    batch_kernel_2d(b, n, m.normal, m.tangential, h);
+    for (int q = 0; q < n; ++q) {
+      const std::uint32_t i = b.i[q], j = b.j[q];
+      hist[b.k[q]] = b.h[q];
+      Load& li = acc.main[i];
+      Load& lj = acc.at(j);
+      li.fx += b.Fx[q]; li.fz += b.Fz[q]; li.ty -= pos[i].r * b.ft[q];
+      lj.fx -= b.Fx[q]; lj.fz -= b.Fz[q]; lj.ty -= pos[j].r * b.ft[q];
+    }
+    n = 0;
+  };
+  for (std::size_t i = i0; i < i1; ++i) {
+    const std::uint32_t k0 = st[i], k1 = st[i + 1];
+    if (k0 == k1) continue;
+    const PosRad pi = pos[i];
+    const Motion& mi = mot[i];
     for (std::uint32_t k = k0; k < k1; ++k) {
       const std::uint32_t j = nb[k];
       const PosRad& pj = pos[j];
       double dx = pi.x - pj.x;
       if (dx > hL) dx -= L; else if (dx < -hL) dx += L;
       const double dz = pi.z - pj.z;
-      double dy = 0.0;
-      if constexpr (Is3D) { dy = pi.y - pj.y; if (dy > hW) dy -= W; else if (dy < -hW) dy += W; }
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      const double rj = pj.r, rs = pi.r + rj;
-      if (r2 >= rs * rs) {
-        // contact open: forget the history (stores only when there is one)
-        if constexpr (Is3D) {
-          double* hk = hist + 3 * k;
-          if (hk[0] != 0.0 || hk[1] != 0.0 || hk[2] != 0.0) { hk[0] = 0.0; hk[1] = 0.0; hk[2] = 0.0; }
-        } else {
-          if (hist[k] != 0.0) hist[k] = 0.0;
-        }
-        continue;
-      }
+      const double r2 = dx * dx + dz * dz;
+      const double rs = pi.r + pj.r;
+      const bool touch = r2 < rs * rs;  // branch-free fill, as in the 3D loop
+      hist[k] *= touch ? 1.0 : 0.0;
       const Motion& mj = mot[j];
-      Load& lj = acc[j];
-      const double r = std::sqrt(r2), inv = 1.0 / r;
-      const double delta = rs - r;
-      if constexpr (Is3D) {
-        const double n[3] = {dx * inv, dy * inv, dz * inv};
-        const double Wx = pi.r * mi.wx + rj * mj.wx, Wy = pi.r * mi.wy + rj * mj.wy,
-                     Wz = pi.r * mi.wz + rj * mj.wz;
-        const double vrx = mi.vx - mj.vx - (Wy * n[2] - Wz * n[1]);
-        const double vry = mi.vy - mj.vy - (Wz * n[0] - Wx * n[2]);
-        const double vrz = mi.vz - mj.vz - (Wx * n[1] - Wy * n[0]);
-        const double vn = vrx * n[0] + vry * n[1] + vrz * n[2];
-        const double vt[3] = {vrx - vn * n[0], vry - vn * n[1], vrz - vn * n[2]};
-        const double fn = nlaw.force(delta, vn);
-        double ft[3];
-        tlaw.force_3d(hist + 3 * k, n, vt, h, std::abs(fn), ft);
-        const double Fx = fn * n[0] + ft[0], Fy = fn * n[1] + ft[1], Fz = fn * n[2] + ft[2];
-        const double cx = n[1] * ft[2] - n[2] * ft[1];
-        const double cy = n[2] * ft[0] - n[0] * ft[2];
-        const double cz = n[0] * ft[1] - n[1] * ft[0];
-        fxi += Fx; fyi += Fy; fzi += Fz;
-        txi -= pi.r * cx; tyi -= pi.r * cy; tzi -= pi.r * cz;
-        lj.fx -= Fx; lj.fy -= Fy; lj.fz -= Fz;
-        lj.tx -= rj * cx; lj.ty -= rj * cy; lj.tz -= rj * cz;
-      } else {
-        // x-z plane, rotation about y; tangent t = (n_z, -n_x), (n x t)_y = 1
-        const double nx = dx * inv, nz = dz * inv;
-        const double Wy = pi.r * mi.wy + rj * mj.wy;
-        const double dvx = mi.vx - mj.vx, dvz = mi.vz - mj.vz;
-        const double vn = dvx * nx + dvz * nz;
-        const double vt = dvx * nz - dvz * nx - Wy;
-        const double fn = nlaw.force(delta, vn);
-        const double ft = tlaw.force_2d(hist[k], vt, h, std::abs(fn));
-        const double Fx = fn * nx + ft * nz, Fz = fn * nz - ft * nx;
-        fxi += Fx; fzi += Fz; tyi -= pi.r * ft;
-        lj.fx -= Fx; lj.fz -= Fz; lj.ty -= rj * ft;
-      }
+      b.dx[n] = dx; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs;
+      b.dvx[n] = mi.vx - mj.vx; b.dvz[n] = mi.vz - mj.vz;
+      b.Wy[n] = pi.r * mi.wy + pj.r * mj.wy;
+      b.h[n] = hist[k];
+      b.i[n] = static_cast<std::uint32_t>(i); b.j[n] = j; b.k[n] = k;
+      n += touch ? 1 : 0;
+      if (n == batch_size) flush();
     }
-    Load& li = acc[i];
-    li.fx += fxi; li.fz += fzi; li.ty += tyi;
-    if constexpr (Is3D) { li.fy += fyi; li.tx += txi; li.tz += tzi; }
   }
+  if (n) flush();
 }
 
 // ---- body forces (gravity) and the flat frictional floor, grain i ---------
@@ -112,18 +227,10 @@ inline void body_and_floor(Particles& p, const Domain& dom, const ContactModel& 
     double* xi = fh + 2 * i;
     if (delta > 0.0) {
       const double fn = m.normal.force(delta, mo.vz);
-      const double fmax = m.tangential.mu * std::abs(fn);
-      const double kt = m.tangential.k_t, gt = m.tangential.gamma_t;
       if constexpr (Is3D) {
         const double vtx = mo.vx - r * mo.wy, vty = mo.vy + r * mo.wx;
-        xi[0] += vtx * h; xi[1] += vty * h;
-        double ftx = -kt * xi[0] - gt * vtx, fty = -kt * xi[1] - gt * vty;
-        const double f2 = ftx * ftx + fty * fty;
-        if (f2 > fmax * fmax) {
-          const double s = fmax / std::sqrt(f2);
-          ftx *= s; fty *= s;
-          xi[0] = -(ftx + gt * vtx) / kt; xi[1] = -(fty + gt * vty) / kt;
-        }
+        double hz = 0.0, ftx, fty, ftz;
+        m.tangential.force_3d(xi[0], xi[1], hz, 0.0, 0.0, 1.0, vtx, vty, 0.0, h, std::abs(fn), ftx, fty, ftz);
         fx += ftx; fy += fty; fz += fn;
         tx += r * fty; ty -= r * ftx;
       } else {
@@ -145,44 +252,50 @@ void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighb
   if (threads <= 1) {
     if (!body_done)
       for (std::size_t i = 0; i < n; ++i) body_and_floor<Is3D>(p, dom, m, fh.data(), h, i);
-    contact_rows<Is3D>(p, dom, m, nl, h, 0, n, p.load.data());
+    const Sink all{p.load.data(), n, nullptr};
+    if constexpr (Is3D) contact_rows_batched_3d(p, dom, m, nl, h, 0, n, all);
+    else contact_rows_batched_2d(p, dom, m, nl, h, 0, n, all);
     return;
   }
-  buf.resize(static_cast<std::size_t>(threads - 1) * n);
+  // contiguous row ranges holding equal numbers of pairs, and the spill
+  // window of each (grains past the range end that its pairs reach)
   const std::size_t pairs = nl.nbr.size();
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    Load* acc = p.load.data();
-    if (t > 0) {
-      acc = buf.data() + static_cast<std::size_t>(t - 1) * n;
-      std::fill(acc, acc + n, Load{0, 0, 0, 0, 0, 0, 0, 0});
-    }
-    if (!body_done) {
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) body_and_floor<Is3D>(p, dom, m, fh.data(), h, i);
-    } else {
-#pragma omp barrier
-    }
-    // contiguous row ranges holding equal numbers of pairs
+  std::vector<std::size_t> lo(threads), hi(threads), off(threads + 1, 0);
+  for (int t = 0; t < threads; ++t) {
     auto row_at = [&](int q) -> std::size_t {
-      const std::uint32_t target = static_cast<std::uint32_t>(pairs * q / nt);
+      const std::uint32_t target = static_cast<std::uint32_t>(pairs * q / threads);
       return static_cast<std::size_t>(std::lower_bound(nl.start.begin(), nl.start.end() - 1, target) -
                                       nl.start.begin());
     };
-    const std::size_t i0 = t == 0 ? 0 : row_at(t), i1 = t == nt - 1 ? n : row_at(t + 1);
-    contact_rows<Is3D>(p, dom, m, nl, h, i0, i1, acc);
-#pragma omp barrier
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      Load& l = p.load[i];
-      for (int q = 1; q < nt; ++q) {
-        const Load& b = buf[static_cast<std::size_t>(q - 1) * n + i];
-        l.fx += b.fx; l.fy += b.fy; l.fz += b.fz;
-        l.tx += b.tx; l.ty += b.ty; l.tz += b.tz;
-      }
-    }
+    lo[t] = t == 0 ? 0 : row_at(t);
+    hi[t] = t == threads - 1 ? n : row_at(t + 1);
   }
+  for (int t = 0; t < threads; ++t) {
+    std::size_t jmax = hi[t];
+    for (std::size_t i = lo[t]; i < hi[t]; ++i)
+      if (nl.start[i + 1] > nl.start[i]) jmax = std::max<std::size_t>(jmax, nl.nbr[nl.start[i + 1] - 1] + 1);
+    off[t + 1] = off[t] + (jmax - hi[t]);
+  }
+  buf.assign(off[threads], Load{0, 0, 0, 0, 0, 0, 0, 0});
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    if (!body_done) {
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) body_and_floor<Is3D>(p, dom, m, fh.data(), h, i);
+    }
+    const Sink sink{p.load.data(), hi[t], buf.data() + off[t]};
+    if constexpr (Is3D) contact_rows_batched_3d(p, dom, m, nl, h, lo[t], hi[t], sink);
+    else contact_rows_batched_2d(p, dom, m, nl, h, lo[t], hi[t], sink);
+  }
+  // spill windows, in thread order (deterministic)
+  for (int t = 0; t < threads; ++t)
+    for (std::size_t k = 0; k < off[t + 1] - off[t]; ++k) {
+      Load& l = p.load[hi[t] + k];
+      const Load& b = buf[off[t] + k];
+      l.fx += b.fx; l.fy += b.fy; l.fz += b.fz;
+      l.tx += b.tx; l.ty += b.ty; l.tz += b.tz;
+    }
 }
 
 inline double wrap(double v, double L) {
@@ -226,55 +339,68 @@ void System::compute_forces(bool advance) {
     compute_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, advance);
 }
 
+// First half-kick + drift of grain i; returns its squared displacement since
+// the last list build (NaN-safe), and starts the next force evaluation
+// (gravity + floor) while the grain is in cache.
+template <bool Is3D>
+inline double kick_drift_one(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
+                             double* fh, double dt, std::size_t i) {
+  Motion& mo = p.mot[i];
+  const double im = mo.inv_mass;
+  if (im == 0.0) { p.load[i] = Load{0, 0, 0, 0, 0, 0, 0, 0}; return 0.0; }
+  const double hdt = 0.5 * dt, L = dom.length_x, W = dom.width_y, hL = 0.5 * L, hW = 0.5 * W;
+  const double iI = mo.inv_inertia;
+  const Load f = p.load[i];
+  PosRad& q = p.pos[i];
+  mo.vx += hdt * f.fx * im;
+  mo.vz += hdt * f.fz * im;
+  mo.wy += hdt * f.ty * iI;
+  double xn = q.x + dt * mo.vx;
+  if (xn >= L) xn -= L; else if (xn < 0.0) xn += L;
+  q.x = xn;
+  q.z += dt * mo.vz;
+  double dx = xn - nl.x0[i];
+  if (dx > hL) dx -= L; else if (dx < -hL) dx += L;
+  const double dz = q.z - nl.z0[i];
+  double d2 = dx * dx + dz * dz;
+  if constexpr (Is3D) {
+    mo.vy += hdt * f.fy * im;
+    mo.wx += hdt * f.tx * iI;
+    mo.wz += hdt * f.tz * iI;
+    double yn = q.y + dt * mo.vy;
+    if (yn >= W) yn -= W; else if (yn < 0.0) yn += W;
+    q.y = yn;
+    double dy = yn - nl.y0[i];
+    if (dy > hW) dy -= W; else if (dy < -hW) dy += W;
+    d2 += dy * dy;
+  }
+  body_and_floor<Is3D>(p, dom, model, fh, dt, i);
+  return std::isnan(d2) ? HUGE_VAL : d2;
+}
+
+template <bool Is3D>
+double kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
+                      double* fh, double dt, int threads) {
+  const std::size_t n = p.size();
+  double maxd2 = 0.0;
+  if (threads <= 1) {
+    for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, kick_drift_one<Is3D>(p, dom, model, nl, fh, dt, i));
+    return maxd2;
+  }
+#pragma omp parallel for num_threads(threads) reduction(max : maxd2) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, kick_drift_one<Is3D>(p, dom, model, nl, fh, dt, i));
+  return maxd2;
+}
+
 void System::kick_drift() {
   const std::size_t n = p_.size();
-  const double hdt = 0.5 * dt_, dt = dt_;
-  const double L = dom_.length_x, W = dom_.width_y, hL = 0.5 * L, hW = 0.5 * W;
+  const double L = dom_.length_x, W = dom_.width_y;
   const bool is3d = dom_.is_3d();
-  double maxd2 = 0.0;
-  PosRad* __restrict pos = p_.pos.data();
-  Motion* __restrict mot = p_.mot.data();
-  const Load* load = p_.load.data();  // rewritten in the loop (fused body forces)
-  double* fh = floor_hist_.data();
-  const double* __restrict x0 = nl_.x0.data();
-  const double* __restrict y0 = nl_.y0.data();
-  const double* __restrict z0 = nl_.z0.data();
-#pragma omp parallel for num_threads(threads_) reduction(max : maxd2) schedule(static) if (threads_ > 1)
-  for (std::size_t i = 0; i < n; ++i) {
-    Motion& mo = mot[i];
-    const double im = mo.inv_mass;
-    if (im == 0.0) { p_.load[i] = Load{0, 0, 0, 0, 0, 0, 0, 0}; continue; }
-    const double iI = mo.inv_inertia;
-    const Load f = load[i];
-    PosRad& q = pos[i];
-    mo.vx += hdt * f.fx * im;
-    mo.vz += hdt * f.fz * im;
-    mo.wy += hdt * f.ty * iI;
-    double xn = q.x + dt * mo.vx;
-    if (xn >= L) xn -= L; else if (xn < 0.0) xn += L;
-    q.x = xn;
-    q.z += dt * mo.vz;
-    double dx = xn - x0[i];
-    if (dx > hL) dx -= L; else if (dx < -hL) dx += L;
-    const double dz = q.z - z0[i];
-    double d2 = dx * dx + dz * dz;
-    if (is3d) {
-      mo.vy += hdt * f.fy * im;
-      mo.wx += hdt * f.tx * iI;
-      mo.wz += hdt * f.tz * iI;
-      double yn = q.y + dt * mo.vy;
-      if (yn >= W) yn -= W; else if (yn < 0.0) yn += W;
-      q.y = yn;
-      double dy = yn - y0[i];
-      if (dy > hW) dy -= W; else if (dy < -hW) dy += W;
-      d2 += dy * dy;
-    }
-    if (!(d2 <= maxd2)) maxd2 = std::isnan(d2) ? HUGE_VAL : d2;
-    // fused: start the next force evaluation (gravity + floor) while the
-    // grain is in cache; compute_forces(true) then adds only the contacts
-    if (is3d) body_and_floor<true>(p_, dom_, model_, fh, dt, i);
-    else body_and_floor<false>(p_, dom_, model_, fh, dt, i);
-  }
+  PosRad* pos = p_.pos.data();
+  Motion* mot = p_.mot.data();
+  const double* z0 = nl_.z0.data();
+  const double maxd2 = is3d ? kick_drift_all<true>(p_, dom_, model_, nl_, floor_hist_.data(), dt_, threads_)
+                            : kick_drift_all<false>(p_, dom_, model_, nl_, floor_hist_.data(), dt_, threads_);
   const double half_skin = 0.5 * nl_.skin;
   if (maxd2 > half_skin * half_skin) {
     if (!std::isfinite(maxd2) || maxd2 > 1e6) {
@@ -300,28 +426,37 @@ void System::kick_drift() {
   }
 }
 
-void System::kick() {
-  const std::size_t n = p_.size();
-  const double hdt = 0.5 * dt_;
-  const bool is3d = dom_.is_3d();
-  Motion* __restrict mot = p_.mot.data();
-  const Load* __restrict load = p_.load.data();
-#pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
-  for (std::size_t i = 0; i < n; ++i) {
-    Motion& mo = mot[i];
-    const double im = mo.inv_mass;
-    if (im == 0.0) continue;
-    const double iI = mo.inv_inertia;
-    const Load& f = load[i];
-    mo.vx += hdt * f.fx * im;
-    mo.vz += hdt * f.fz * im;
-    mo.wy += hdt * f.ty * iI;
-    if (is3d) {
-      mo.vy += hdt * f.fy * im;
-      mo.wx += hdt * f.tx * iI;
-      mo.wz += hdt * f.tz * iI;
-    }
+template <bool Is3D>
+inline void kick_one(Particles& p, double hdt, std::size_t i) {
+  Motion& mo = p.mot[i];
+  const double im = mo.inv_mass;
+  if (im == 0.0) return;
+  const double iI = mo.inv_inertia;
+  const Load& f = p.load[i];
+  mo.vx += hdt * f.fx * im;
+  mo.vz += hdt * f.fz * im;
+  mo.wy += hdt * f.ty * iI;
+  if constexpr (Is3D) {
+    mo.vy += hdt * f.fy * im;
+    mo.wx += hdt * f.tx * iI;
+    mo.wz += hdt * f.tz * iI;
   }
+}
+
+template <bool Is3D>
+void kick_all(Particles& p, double hdt, int threads) {
+  const std::size_t n = p.size();
+  if (threads <= 1) {
+    for (std::size_t i = 0; i < n; ++i) kick_one<Is3D>(p, hdt, i);
+    return;
+  }
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) kick_one<Is3D>(p, hdt, i);
+}
+
+void System::kick() {
+  if (dom_.is_3d()) kick_all<true>(p_, 0.5 * dt_, threads_);
+  else kick_all<false>(p_, 0.5 * dt_, threads_);
 }
 
 void System::sort_spatially() {

@@ -6,8 +6,20 @@
 // Integrator: velocity Verlet (kick-drift-kick, symplectic for the
 // conservative part), dt = t_c/N. Contact damping and the tangential spring
 // are evaluated with the half-step velocities (as LAMMPS and LIGGGHTS do).
-// Default N = 50: see the accuracy study printed by sedrans_bench and
-// tests/dem (restitution error 0.3 % at N = 50, 0.07 % at N = 200).
+// Default N = 50, from the accuracy study printed by sedrans_bench and
+// checked in tests/dem (head-on pair, paper k and gamma): relative error of e
+// 8.5e-3 / 2.3e-3 / 5.7e-4 / 1.6e-4 and of t_c 1.2e-2 / 4.8e-3 / 1.6e-3 /
+// 3.8e-4 at N = 10 / 20 / 50 / 200; the error of e grows like eta dt, so
+// strongly damped contacts (e < 0.6) need N ~ 200 for 0.5 %.
+//
+// Usage:
+//   Domain dom;  dom.layout = Layout::quasi_2d;  dom.length_x = 100;   // or periodic_3d + width_y
+//   dom.floor_z = 0.0;                           // optional flat frictional floor
+//   System sys(dom, ContactModel::paper());      // dt = t_c/50 by default
+//   sys.add({x, y, z}, diameter, vel, omega, /*fixed=*/false);
+//   sys.run(1000);                               // or sys.step(ext) with a force hook
+//   const Particles& p = sys.particles();        // p.pos[i], p.mot[i], p.load[i]
+// Beds: see bed.hpp (prepare_bed, measure_phi_profile).
 //
 // External forces (fluid drag, Archimedes, ...) enter through ONE narrow
 // interface: step(ext) calls ext(const Particles&, double t, ForceView) after

@@ -89,9 +89,10 @@ void TransportDiagnostics::sample(const coupling::CoupledSolver& s) {
   n_.push_back(su2 > 0 ? su * su / (area_ * su2) : 0.0);
   ub_.push_back(su != 0 ? su2 / su : 0.0);
   w2_.push_back(su != 0 ? sw2 / su : 0.0);
+  u1_.push_back(s.fluid_u(s.z_surface() + 1.0) / s.flow().u_star());
   // fluid
   const auto& f = s.fluid();
-  const auto taup = s.column().grain_stress(s.feedback());
+  const auto taup = s.column().grain_stress(s.averaged_feedback());
   const double nu = s.column().nu();
   for (std::size_t j = 0; j < f.z.size(); ++j) {
     B.u[j] += f.u[j];
@@ -129,13 +130,14 @@ void TransportDiagnostics::sample(const coupling::CoupledSolver& s) {
 
 TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) const {
   TransportResults r;
-  r.t = t_; r.q = q_; r.nn = n_; r.ub = ub_; r.ww = w2_;
+  r.t = t_; r.q = q_; r.nn = n_; r.ub = ub_; r.ww = w2_; r.u1 = u1_;
   r.et = et_; r.ent = ent_;
   if (t_.size() < 8) throw NumericalError("transport diagnostics: fewer than 8 samples; run longer");
   const double T = t_.back();
   // steady-state detection
   std::size_t from = t_.size() / 2;
-  for (int c = 0; c <= 6; ++c) {
+  // the flow is switched on at t = 0, so at least the first tenth is a transient
+  for (int c = 1; c <= 6; ++c) {
     const double ts = 0.1 * c * T;
     const auto i0 = static_cast<std::size_t>(std::lower_bound(t_.begin(), t_.end(), ts) - t_.begin());
     const std::size_t m = i0 + (t_.size() - i0) / 2;
@@ -149,6 +151,21 @@ TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) 
       if (!std::isfinite(e1.error) || !std::isfinite(e2.error) ||
           std::fabs(e1.value - e2.value) > spec_.steady_sigma * std::hypot(e1.error, e2.error))
         ok = false;
+      // and no significant linear trend of the batch means over [t_ss, T]
+      const std::size_t nb = static_cast<std::size_t>(spec_.batches), len = (t_.size() - i0) / nb;
+      if (ok && len >= 2) {
+        std::vector<double> bt(nb), bm(nb);
+        for (std::size_t k = 0; k < nb; ++k) {
+          double a = 0, b = 0;
+          for (std::size_t j = i0 + k * len; j < i0 + (k + 1) * len; ++j) { a += t_[j]; b += (*x)[j]; }
+          bt[k] = a / len; bm[k] = b / len;
+        }
+        try {
+          const auto f = models::fit_linear(bt, bm);
+          if (std::fabs(f.slope) > spec_.steady_sigma * f.slope_err) ok = false;
+        } catch (const std::exception&) {
+        }
+      }
     }
     if (ok) { from = i0; r.steady = true; break; }
   }
@@ -157,6 +174,12 @@ TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) 
   r.n = from_batches(n_, from, spec_.batches);
   r.u_bar = from_batches(ub_, from, spec_.batches);
   r.w2 = from_batches(w2_, from, spec_.batches);
+  r.u_1 = from_batches(u1_, from, spec_.batches);
+  {
+    double ss = 0;
+    for (std::size_t i = from; i < u1_.size(); ++i) ss += (u1_[i] - r.u_1.value) * (u1_[i] - r.u_1.value);
+    r.u_1_sd = std::sqrt(ss / static_cast<double>(std::max<std::size_t>(1, u1_.size() - from)));
+  }
 
   // profiles over the steady blocks (a block counts if it starts after t_ss)
   const std::size_t nl = grid_.n, nm = s.column().mesh().size();
@@ -200,7 +223,12 @@ TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) 
   auto layer = [&](const std::vector<double>& th) {
     return models::transport_layer(r.pz, th, 0.0);
   };
-  const auto tl = layer(r.theta);
+  models::TransportLayer tl{};
+  try {
+    tl = layer(r.theta);
+  } catch (const std::invalid_argument&) {
+    tl = {0, 0, 0, 0, NAN, NAN, NAN};  // no flux above the surface: no transport layer
+  }
   std::vector<double> lam, zb, qp;
   for (auto b : use) {
     std::vector<double> ph, th, up, w2;
@@ -300,8 +328,8 @@ void TransportDiagnostics::write(const std::filesystem::path& dir, const Transpo
     core::Table t;
     t.title = "time series of the transport (defqsatnum, defnumn, defnumup)";
     t.comments = {par, "steady from t = " + core::format_double(r.t_steady) + (r.steady ? "" : " (NOT detected: last half used)")};
-    t.columns = {"t [sqrt(d/g)]", "q [d sqrt(g d)]", "n [1/d^2]", "u_bar [sqrt(g d)]", "w2 [g d]"};
-    for (std::size_t i = 0; i < r.t.size(); ++i) t.rows.push_back({r.t[i], r.q[i], r.nn[i], r.ub[i], r.ww[i]});
+    t.columns = {"t [sqrt(d/g)]", "q [d sqrt(g d)]", "n [1/d^2]", "u_bar [sqrt(g d)]", "w2 [g d]", "u(z_s0 + 1 d) [u*]"};
+    for (std::size_t i = 0; i < r.t.size(); ++i) t.rows.push_back({r.t[i], r.q[i], r.nn[i], r.ub[i], r.ww[i], r.u1[i]});
     core::write_file_atomic(dir / "timeseries.dat", t.to_string());
   }
   {
@@ -347,6 +375,8 @@ void TransportDiagnostics::write(const std::filesystem::path& dir, const Transpo
   put("n", r.n);
   put("u_bar", r.u_bar);
   put("w2", r.w2);
+  put("u_1d", r.u_1);
+  sum.set("u_1d_sd", r.u_1_sd);
   put("lambda", r.lambda);
   put("z_bar", r.z_bar);
   put("z0", r.z0);

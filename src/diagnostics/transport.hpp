@@ -18,9 +18,11 @@
 // Error bars: batch means over the steady part of the run (models::batch_means);
 // profile-derived numbers (lambda, z-bar, z0, tau residual) from the scatter
 // of the values of the time blocks of the steady part.
-// Steady state: the earliest t_ss in {0, 0.1, ..., 0.6} T whose [t_ss, T] has
+// Steady state: the earliest t_ss in {0.1, 0.2, ..., 0.6} T whose [t_ss, T] has
 // the means of its two halves within `steady_sigma` combined standard errors
-// for q_sat (and n); if none passes, the last half is used and steady = false.
+// and no linear trend of its batch means beyond `steady_sigma` standard
+// errors of the slope, for q_sat and n; if none passes, the last half is used
+// and steady = false.
 // Units: DEM units (tab:units); stresses in rho_f u_*^2 in the fluid table.
 #include <cstdint>
 #include <filesystem>
@@ -52,7 +54,8 @@ struct TransportResults {
   bool steady = false;
   double t_steady = 0;
   double phi_b = 0, z_surface = 0;
-  Estimate q_sat, n, u_bar, w2, lambda, z_bar, z0, q_profile;
+  Estimate q_sat, n, u_bar, w2, lambda, z_bar, z0, q_profile, u_1;
+  double u_1_sd = 0;  // standard deviation of u1 over the steady part (oscillation of the coupling)
   double momentum_residual_max = 0, momentum_residual_rms = 0;  // |tau_f + tau_p - 1| on [0, z_grains]
   double z_grains = 0;            // top of the transport layer used for the check (99.9 % of q)
   double log_z_min = 0, log_z_max = 0;
@@ -64,7 +67,7 @@ struct TransportResults {
   std::vector<double> pz, phi, theta, u_p, w2_z;
   std::vector<double> fz, fu, fl, ftau, fvisc, fturb, ftaup;
   // time series
-  std::vector<double> t, q, nn, ub, ww;
+  std::vector<double> t, q, nn, ub, ww, u1;  // u1: fluid u at 1 d above the initial surface [u_*]
   std::vector<double> et, ent;
 };
 
@@ -88,7 +91,7 @@ class TransportDiagnostics {
   double phi_b0_, area_, t0_, block_len_;
   coupling::BinGrid grid_;
   std::vector<Block> blocks_;
-  std::vector<double> t_, q_, n_, ub_, w2_;
+  std::vector<double> t_, q_, n_, ub_, w2_, u1_;
   // exchange ensemble
   bool ens_set_ = false;
   double t_e_ = 0;

@@ -140,6 +140,7 @@ struct TransportCase {
   diagnostics::TransportSpec diag;
   double duration = 100;
   int threads = 1;
+  double kick = 0;
 };
 
 Job prepare_transport(const Scene& s) {
@@ -154,6 +155,7 @@ Job prepare_transport(const Scene& s) {
   c.flow.validate();
   c.duration = s.real("transport", "duration");
   c.threads = static_cast<int>(s.integer("transport", "threads"));
+  c.kick = s.real("transport", "initial_kick");
   c.schedule.fluid_interval = s.real("coupling", "fluid_interval");
   c.schedule.averaging_time = s.real("coupling", "averaging_time");
   c.schedule.sample_every = static_cast<int>(s.integer("coupling", "sample_every"));
@@ -204,6 +206,8 @@ Job prepare_transport(const Scene& s) {
     const double t_bed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     coupling::CoupledSolver solver(sys, c.flow, c.column, c.layers, c.schedule, phi0.z_surface);
     solver.initialise();
+    const std::size_t kicked = c.kick > 0 ? solver.kick_surface(c.kick) : 0;
+    sum.set("grains_kicked", static_cast<long long>(kicked));
     diagnostics::TransportDiagnostics diag(solver, c.diag, phi0.phi_b);
     const long every = std::max(1L, std::lround(c.diag.sample_interval / sys.dt()));
     solver.run(c.duration, every, [&diag](const coupling::CoupledSolver& cs) { diag.sample(cs); });

@@ -112,6 +112,8 @@ const std::vector<SectionSpec>& section_specs() {
         real("log_z_min", "d", "-1.0", -1.0, 1e6, "bottom of the log region for z0; -1: max(20 d, 3 x transport-layer top)"),
         real("log_z_max", "d", "-1.0", -1.0, 1e7, "top of the log region for z0; -1: 10 log_z_min"),
         integer("threads", "-", "1", 1, 256, "DEM threads"),
+        real("initial_kick", "sqrt(g d)", "0.0", 0.0, 1e3,
+             "launch the surface grains at t = 0 with velocity (kick, kick/2): starts saltation below the static threshold (air)"),
     };
     tr.uses = {"grains", "contact", "coupling"};
     v.push_back(tr);

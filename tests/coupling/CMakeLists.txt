@@ -8,6 +8,17 @@ sedrans_add_boost_test(test_coupling
     test_column.cpp
     test_settling.cpp
     test_schedule.cpp
-  LIBS sedrans_diagnostics sedrans_coupling
-  SUITES fluid_force feedback column settling schedule
+    test_diagnostics.cpp
+    test_scene_keys.cpp
+  LIBS sedrans_scene sedrans_diagnostics sedrans_coupling
+  SUITES fluid_force feedback column settling schedule diagnostics_defs scene_keys
   LABELS unit)
+
+# A short coupled bed-load run to a steady state (~1 min).
+sedrans_add_boost_test(test_coupling_slow
+  SOURCES
+    test_slow_main.cpp
+    test_slow.cpp
+  LIBS sedrans_diagnostics sedrans_coupling
+  SUITES transport_water
+  LABELS slow)

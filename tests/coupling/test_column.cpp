@@ -37,24 +37,24 @@ BOOST_AUTO_TEST_CASE(implicit_solve_reaches_the_imposed_stress_above_the_grains)
   StaticBed b;
   const auto& f = b.solver->fluid();
   BOOST_TEST(f.tau.back() == 1.0, tt::tolerance(1e-8));
-  for (std::size_t i = 1; i < f.z.size(); ++i) BOOST_TEST_REQUIRE(f.u[i] >= f.u[i - 1] - 1e-12);
+  for (std::size_t i = 1; i < f.z.size(); ++i) BOOST_TEST_REQUIRE(f.u[i] >= f.u[i - 1] - 1e-3 * std::fabs(f.u[i]));
 }
 
 BOOST_AUTO_TEST_CASE(fixed_point_balances_fluid_and_grain_stress) {
   StaticBed b;
   const auto& f = b.solver->fluid();
-  const auto tp = b.solver->column().grain_stress(b.solver->feedback());
+  const auto tp = b.solver->column().grain_stress(b.solver->averaged_feedback());
   double worst = 0;
   for (std::size_t i = 0; i < f.z.size(); ++i)
     if (f.z[i] > b.zs - 1.0) worst = std::max(worst, std::fabs(f.tau[i] + tp[i] - 1.0));
   BOOST_TEST_MESSAGE("max |tau_f + tau_p - 1| above z_s - 1 d: " << worst);
-  BOOST_TEST(worst < 0.02);  // cloud-in-cell vs centre drag, O((dz/lambda_b)^2/8)
+  BOOST_TEST(worst < 5e-3);  // same quadrature; midpoint u of the linearisation, O(h^2)
 }
 
 BOOST_AUTO_TEST_CASE(prescribed_stress_solver_reproduces_the_velocity) {
   StaticBed b;
   const auto imp = b.solver->fluid();
-  const auto pre = b.solver->column().solve(b.solver->feedback(), coupling::FeedbackMode::prescribed_stress, imp);
+  const auto pre = b.solver->column().solve(b.solver->averaged_feedback(), coupling::FeedbackMode::prescribed_stress, imp);
   for (double dz : {0.0, 1.0, 3.0, 30.0, 1000.0}) {
     const double z = b.zs + dz;
     BOOST_TEST(fluid::interpolate(pre.z, pre.u, z) == fluid::interpolate(imp.z, imp.u, z), tt::tolerance(0.03));

@@ -35,49 +35,52 @@ BOOST_AUTO_TEST_CASE(layers_conserve_grain_volume_and_total_drag) {
   double vol = 0, fx = 0;
   for (int i = 0; i < 50; ++i) {
     const double z = 2.0 + 0.37 * i, r = 0.4 + 0.004 * i, V = M_PI / 6.0 * std::pow(2 * r, 3), f = 0.01 * i - 0.1;
-    fb.add(z, r, V, f, 0.2, 0.3);
+    fb.add(z, r, V, f, 0.2);
     vol += V;
     fx += f;
   }
   fb.end_sample();
-  fb.close_block(1.0);
+  fb.close_block();
   const auto& phi = fb.phi();
   const auto& D = fb.drag();
   BOOST_TEST(std::accumulate(phi.begin(), phi.end(), 0.0) * 0.1 * area == vol, tt::tolerance(1e-12));
   BOOST_TEST(std::accumulate(D.begin(), D.end(), 0.0) * 0.1 * area == to_col * fx, tt::tolerance(1e-12));
 }
 
-BOOST_AUTO_TEST_CASE(linear_drag_has_no_source_term) {
-  // f = G u_p exactly (Stokes drag on a static grain): A0 = 0 and
-  // A0 + A1 u reproduces the drag wherever u is linear across the layers.
-  FeedbackBins fb(BinGrid{0.0, 0.1, 100, 5.0}, 1.0, 1.0);
+BOOST_AUTO_TEST_CASE(cloud_in_cell_keeps_the_first_moment_of_the_drag) {
+  // sum_k D_k z_k = sum_p f_p z_p / (A dz): the drag is placed at the grains' heights.
+  const double area = 5.0;
+  FeedbackBins fb(BinGrid{0.0, 0.1, 100, area}, 1.0, 1.0);
+  double m = 0;
   for (int i = 0; i < 30; ++i) {
-    const double z = 1.0 + 0.123 * i, u = 0.5 * z;
-    fb.add(z, 0.5, 0.5, 0.8 * u, 0.8, u);
+    const double z = 1.0 + 0.123 * i, f = 0.3 + 0.01 * i;
+    fb.add(z, 0.5, 0.5, f, 0.8);
+    m += f * z;
   }
   fb.end_sample();
-  fb.close_block(1.0);
-  for (std::size_t k = 0; k < 100; ++k) {
-    BOOST_TEST(fb.a0()[k] == 0.0, tt::tolerance(1e-12));
-    const double z = fb.grid().centre(k);
-    BOOST_TEST(fb.a0()[k] + fb.a1()[k] * 0.5 * z == fb.drag()[k], tt::tolerance(1e-9));
-  }
+  fb.close_block();
+  double mk = 0;
+  for (std::size_t k = 0; k < 100; ++k) mk += fb.drag()[k] * fb.grid().centre(k);
+  BOOST_TEST(mk * area * 0.1 == m, tt::tolerance(1e-12));
 }
 
-BOOST_AUTO_TEST_CASE(moving_average_weights_blocks_by_the_schedule) {
+BOOST_AUTO_TEST_CASE(block_means_restart_after_each_block) {
   FeedbackBins fb(BinGrid{0.0, 1.0, 10, 1.0}, 1.0, 1.0);
-  fb.add(5.5, 0.3, 1.0, 2.0, 0.0, 0.0);
+  fb.add(5.5, 0.3, 1.0, 2.0, 0.0);
   fb.end_sample();
-  fb.close_block(0.25);  // the first block replaces the averages
-  BOOST_TEST(fb.drag()[5] == 2.0, tt::tolerance(1e-14));
-  fb.add(5.5, 0.3, 1.0, 6.0, 0.0, 0.0);
+  fb.add(5.5, 0.3, 1.0, 4.0, 0.0);
   fb.end_sample();
-  fb.close_block(0.25);
-  BOOST_TEST(fb.drag()[5] == 0.75 * 2.0 + 0.25 * 6.0, tt::tolerance(1e-14));
+  BOOST_TEST(fb.close_block());
+  BOOST_TEST(fb.drag()[5] == 3.0, tt::tolerance(1e-14));  // mean over the two samples
+  BOOST_TEST(!fb.close_block());                           // nothing sampled since
+  fb.add(5.5, 0.3, 1.0, 6.0, 0.0);
+  fb.end_sample();
+  fb.close_block();
+  BOOST_TEST(fb.drag()[5] == 6.0, tt::tolerance(1e-14));
 }
 
 BOOST_AUTO_TEST_CASE(empty_grid_is_refused) {
-  BOOST_CHECK_THROW(FeedbackBins(BinGrid{0.0, 0.1, 0, 1.0}, 1.0, 1.0), sedrans::InputError);
+  BOOST_CHECK_THROW(FeedbackBins(BinGrid{0.0, 0.1, 1, 1.0}, 1.0, 1.0), sedrans::InputError);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

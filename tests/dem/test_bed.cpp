@@ -1,6 +1,7 @@
 // Bed preparation, phi(z), external force hook, input errors.
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "core/errors.hpp"
@@ -54,6 +55,27 @@ BOOST_AUTO_TEST_CASE(quasi_2d_bed_relaxes_to_rest_with_plausible_volume_fraction
       const double f = prof.phi[b] + (prof.phi[b + 1] - prof.phi[b]) * (0 - prof.z[b]) / prof.dz;
       BOOST_TEST(f == prof.phi_b / 2, tt::tolerance(0.05));
     }
+}
+
+BOOST_AUTO_TEST_CASE(lammps_data_export_round_trips_positions_and_diameters) {
+  // the peer comparison reads the bed through this file in every code
+  BedSpec s;
+  s.layout = Layout::periodic_3d;
+  s.length_x = 8;
+  s.width_y = 4;
+  s.n_grains = 40;
+  const System sys = place_bed(s);
+  const auto path = std::filesystem::temp_directory_path() / "sedrans_test_bed.data";
+  write_lammps_data(sys, path, 30.0);
+  const auto g = read_lammps_data(path);
+  std::filesystem::remove(path);
+  BOOST_TEST(g.size() == sys.particles().size());
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    BOOST_TEST(g[i].pos.x == sys.particles().pos[i].x);
+    BOOST_TEST(g[i].pos.z == sys.particles().pos[i].z);
+    BOOST_TEST(g[i].diameter == sys.particles().diameter(i));
+    BOOST_TEST(g[i].fixed == (sys.particles().fixed[i] == 1));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(external_force_hook_adds_per_grain_forces) {

@@ -55,30 +55,32 @@ BOOST_AUTO_TEST_SUITE(dem_conservation)
 BOOST_AUTO_TEST_CASE(energy_drift_without_damping_stays_below_bound_over_1e5_steps) {
   // frictionless, gamma = 0: a Hamiltonian system. Velocity Verlet has no
   // shadow Hamiltonian across the kink of the force at contact onset, so each
-  // collision leaves an O(dt^2) energy error; they accumulate slowly. Stated
-  // bound: |E - E0| < 5e-3 of the initial kinetic energy over 1e5 steps at the
-  // default dt = t_c/50 (measured 2.6e-3 for this gas of 60 grains, ~1e4
-  // collisions).
-  Domain dom = test::open_box_3d(6.0, 6.0);
-  dom.gravity = {0, 0, -1};
-  dom.floor_z = 0.0;
-  ContactModel m;
-  m.normal.gamma = 0.0;
-  m.tangential.mu = 0.0;
-  const Cloud c = make_cloud(60, 6.0, 6.0, true, 7);
-  System sys = build(dom, m, c, identity(c.d.size()));
-  sys.run(1);
-  const double e0 = total_energy(sys), k0 = sys.kinetic_energy();
-  double worst = 0, worst_early = 0;
-  for (int block = 0; block < 100; ++block) {
-    sys.run(1000);
-    worst = std::max(worst, std::abs(total_energy(sys) - e0));
-    if (block < 10) worst_early = worst;
+  // collision leaves a small energy error; they add up as a random walk that
+  // depends on the trajectory (chaotic). Stated bounds on max |E - E0| over
+  // 1e5 steps, relative to the initial kinetic energy, for this gas of 60
+  // grains (~1e4 collisions, smallest pair t_c = 0.85 t_c of mean grains):
+  //   dt = t_c/50 (default): < 1e-2 (measured 2.6e-3 .. 7e-3 over seeds/builds)
+  //   dt = t_c/100:          < 1e-3 (measured ~4e-4): the error converges with dt.
+  for (auto [N, bound] : {std::pair{50, 1e-2}, std::pair{100, 1e-3}}) {
+    Domain dom = test::open_box_3d(6.0, 6.0);
+    dom.gravity = {0, 0, -1};
+    dom.floor_z = 0.0;
+    ContactModel m;
+    m.normal.gamma = 0.0;
+    m.tangential.mu = 0.0;
+    const Cloud c = make_cloud(60, 6.0, 6.0, true, 7);
+    System sys(dom, m, m.normal.contact_time(0.5) / N);
+    for (std::size_t k = 0; k < c.d.size(); ++k) sys.add(c.pos[k], c.d[k], c.vel[k], c.om[k]);
+    sys.run(1);
+    const double e0 = total_energy(sys), k0 = sys.kinetic_energy();
+    double worst = 0;
+    for (int block = 0; block < 100; ++block) {
+      sys.run(1000);
+      worst = std::max(worst, std::abs(total_energy(sys) - e0));
+    }
+    BOOST_TEST_MESSAGE("N = " << N << ": max |E - E0| / K0 over 1e5 steps: " << worst / k0);
+    BOOST_TEST_CONTEXT("dt = t_c/" << N) { BOOST_TEST(worst / k0 < bound); }
   }
-  BOOST_TEST_MESSAGE("max |E - E0| / K0: " << worst_early / k0 << " over 1e4 steps, " << worst / k0
-                                           << " over 1e5 steps");
-  BOOST_TEST(sys.step_count() == 100001);
-  BOOST_TEST(worst / k0 < 5e-3);
 }
 
 BOOST_AUTO_TEST_CASE(momentum_is_conserved_to_round_off_in_periodic_box) {

@@ -30,44 +30,44 @@ struct TangentialSpring {
   double gamma_t = 0.0;
   double mu = 0.5;  // paper: mu = 0.5
 
+  // Kernels are written select-style (no branch) so that the batched contact
+  // loops in system.cpp vectorise with them inlined.
+
   // 2D kernel (quasi-2D layout): scalar displacement along the tangent t;
   // in the x-z plane the tangent turns with n, so the history rotates exactly.
   // Returns F_t along t.
   double force_2d(double& xi, double v_t, double dt, double fn_abs) const {
-    xi += v_t * dt;
-    double ft = -k_t * xi - gamma_t * v_t;
+    const double x = xi + v_t * dt;
+    const double ft = -k_t * x - gamma_t * v_t;
     const double fmax = mu * fn_abs;
-    if (std::abs(ft) > fmax) {
-      ft = std::copysign(fmax, ft);
-      xi = -(ft + gamma_t * v_t) / k_t;
-    }
-    return ft;
+    const bool slide = std::abs(ft) > fmax;
+    const double fc = slide ? std::copysign(fmax, ft) : ft;
+    xi = slide ? -(fc + gamma_t * v_t) / k_t : x;
+    return fc;
   }
 
-  // 3D kernel. n: unit normal, vt: tangential relative velocity (already
-  // orthogonal to n), xi: history (in/out), ft: force (out).
-  void force_3d(double* xi, const double* n, const double* vt, double dt, double fn_abs,
-                double* ft) const {
+  // 3D kernel. (nx, ny, nz): unit normal; (vx, vy, vz): tangential relative
+  // velocity (orthogonal to n); (hx, hy, hz): history (in/out); (fx, fy, fz): force.
+  void force_3d(double& hx, double& hy, double& hz, double nx, double ny, double nz, double vx, double vy,
+                double vz, double dt, double fn_abs, double& fx, double& fy, double& fz) const {
     // Rotate the stored displacement with the contact: project it onto the
     // current tangent plane. The normal turns by ~|v_t| dt/d per step
     // (< 1e-4 rad), so the magnitude lost by projecting instead of rotating is
     // ~1e-8 relative per step; we skip the rescaling (saves a sqrt and a
-    // division per contact, the cost that matters here).
-    const double xn = xi[0] * n[0] + xi[1] * n[1] + xi[2] * n[2];
-    xi[0] -= xn * n[0]; xi[1] -= xn * n[1]; xi[2] -= xn * n[2];
-    xi[0] += vt[0] * dt; xi[1] += vt[1] * dt; xi[2] += vt[2] * dt;
-    ft[0] = -k_t * xi[0] - gamma_t * vt[0];
-    ft[1] = -k_t * xi[1] - gamma_t * vt[1];
-    ft[2] = -k_t * xi[2] - gamma_t * vt[2];
-    const double f2 = ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2];
+    // division per contact).
+    const double xn = hx * nx + hy * ny + hz * nz;
+    const double x = hx - xn * nx + vx * dt, y = hy - xn * ny + vy * dt, z = hz - xn * nz + vz * dt;
+    double tx = -k_t * x - gamma_t * vx, ty = -k_t * y - gamma_t * vy, tz = -k_t * z - gamma_t * vz;
+    const double f2 = tx * tx + ty * ty + tz * tz;
     const double fmax = mu * fn_abs;
-    if (f2 > fmax * fmax) {
-      const double s = fmax / std::sqrt(f2);
-      for (int c = 0; c < 3; ++c) {
-        ft[c] *= s;
-        xi[c] = -(ft[c] + gamma_t * vt[c]) / k_t;
-      }
-    }
+    const bool slide = f2 > fmax * fmax;
+    const double s = slide ? fmax / std::sqrt(f2) : 1.0;
+    tx *= s; ty *= s; tz *= s;
+    const double ik = 1.0 / k_t;
+    hx = slide ? -(tx + gamma_t * vx) * ik : x;
+    hy = slide ? -(ty + gamma_t * vy) * ik : y;
+    hz = slide ? -(tz + gamma_t * vz) * ik : z;
+    fx = tx; fy = ty; fz = tz;
   }
 };
 
