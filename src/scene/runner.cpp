@@ -5,6 +5,10 @@
 #include <functional>
 
 #include "core/errors.hpp"
+#include "core/progress.hpp"
+#include "coupling/dem_access.hpp"
+#include "diagnostics/health.hpp"
+#include "diagnostics/vtk.hpp"
 #include "coupling/settling.hpp"
 #include "coupling/solver.hpp"
 #include "dem/bed.hpp"
@@ -53,6 +57,10 @@ core::Table profile_table(const fluid::ColumnProfile& p, std::size_t n, const st
 }
 
 using Job = std::function<void(const fs::path&, core::Summary&)>;
+
+// Run-wide options the jobs read (set by run_scene before the job starts).
+thread_local const RunOptions* g_options = nullptr;
+bool quiet_run() { return g_options && g_options->quiet; }
 
 // Each prepare_* converts the scene into the solver's case (any InputError is
 // raised here, before the output folder is touched) and returns the job.
@@ -196,8 +204,8 @@ Job prepare_transport(const Scene& s) {
   c.diag.exchange_start = s.real("transport", "exchange_start");
   c.diag.log_z_min = s.real("transport", "log_z_min");
   c.diag.log_z_max = s.real("transport", "log_z_max");
-  const bool quiet = false;
-  return [c, quiet](const fs::path& out, core::Summary& sum) {
+  const double vtk_interval = s.real("transport", "vtk_interval");
+  return [c, vtk_interval](const fs::path& out, core::Summary& sum) {
     const auto t0 = std::chrono::steady_clock::now();
     dem::BedReport rep;
     dem::System sys = dem::prepare_bed(c.bed, &rep);
@@ -210,7 +218,35 @@ Job prepare_transport(const Scene& s) {
     sum.set("grains_kicked", static_cast<long long>(kicked));
     diagnostics::TransportDiagnostics diag(solver, c.diag, phi0.phi_b);
     const long every = std::max(1L, std::lround(c.diag.sample_interval / sys.dt()));
-    solver.run(c.duration, every, [&diag](const coupling::CoupledSolver& cs) { diag.sample(cs); });
+    // Blow-up detection every sample: a grain may not leave the fluid column
+    // nor fall through the base (2 d below the lowest grain of the bed).
+    diagnostics::HealthLimits lim;
+    lim.z_max = c.column.z_top;
+    {
+      double zlo = 1e300;
+      for (std::size_t i = 0; i < sys.particles().size(); ++i)
+        zlo = std::min(zlo, coupling::dem_access::grain(sys.particles(), i).z);
+      lim.z_min = zlo - 2.0;
+    }
+    core::Progress progress("transport s=" + core::format_double(c.flow.s) + " Theta=" + core::format_double(c.flow.theta),
+                            c.duration, quiet_run());
+    const double t_start = sys.time();
+    double next_vtk = t_start;
+    int vtk_index = 0;
+    if (vtk_interval > 0) core::ensure_writable_dir(out / "vtk");
+    solver.run(c.duration, every, [&](const coupling::CoupledSolver& cs) {
+      diag.sample(cs);
+      diagnostics::check_health(cs.system(), lim);
+      progress.update(cs.system().time() - t_start);
+      if (vtk_interval > 0 && cs.system().time() >= next_vtk - 1e-12) {
+        char name[32];
+        std::snprintf(name, sizeof name, "grains_%05d.vtk", vtk_index++);
+        diagnostics::write_vtk_snapshot(out / "vtk" / name, cs.system());
+        next_vtk += vtk_interval;
+      }
+    });
+    progress.finish();
+    sum.set("vtk_snapshots", static_cast<long long>(vtk_index));
     const auto res = diag.finish(solver);
     diagnostics::TransportDiagnostics::write(out, res, solver, sum);
     sum.set("s", c.flow.s);
@@ -276,6 +312,10 @@ core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
   core::Summary sum;
   sum.set("scene", scene.source);
   sum.set("kind", scene.kind());
+  g_options = &opt;
+  struct Reset {
+    ~Reset() { g_options = nullptr; }
+  } reset;
   job(opt.out_dir, sum);
   sum.set("run_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   core::write_file_atomic(opt.out_dir / "summary.json", sum.to_json());

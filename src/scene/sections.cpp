@@ -114,6 +114,8 @@ const std::vector<SectionSpec>& section_specs() {
         integer("threads", "-", "1", 1, 256, "DEM threads"),
         real("initial_kick", "sqrt(g d)", "0.0", 0.0, 1e3,
              "launch the surface grains at t = 0 with velocity (kick, kick/2): starts saltation below the static threshold (air)"),
+        real("vtk_interval", "sqrt(d/g)", "0.0", 0.0, 1e6,
+             "time between particle snapshots vtk/grains_NNNNN.vtk (legacy VTK for ParaView); 0: none"),
     };
     tr.uses = {"grains", "contact", "coupling"};
     v.push_back(tr);
