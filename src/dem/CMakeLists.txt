@@ -7,8 +7,3 @@ target_link_libraries(sedrans_dem PUBLIC sedrans_core Threads::Threads OpenMP::O
 # -fno-math-errno: sqrt becomes one instruction (no errno branch); the code
 # never reads errno.
 target_compile_options(sedrans_dem PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno)
-
-# Benchmark program (moves to the top level once the lead adds it there).
-if(NOT TARGET sedrans_bench)
-  add_subdirectory(${CMAKE_SOURCE_DIR}/src/bench ${CMAKE_BINARY_DIR}/src/bench)
-endif()

@@ -1,5 +1,7 @@
 #include "scene/runner.hpp"
 
+#include "scene/transport_case.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -138,80 +140,16 @@ Job prepare_static_bed(const Scene& s) {
 }
 
 
-// ---- coupled transport ------------------------------------------------------
-struct TransportCase {
-  coupling::FlowParams flow;
-  coupling::ColumnSpec column;
-  coupling::LayerSpec layers;
-  coupling::Schedule schedule;
-  dem::BedSpec bed;
-  diagnostics::TransportSpec diag;
-  double duration = 100;
-  int threads = 1;
-  double kick = 0;
-};
-
+// ---- coupled transport (scene -> case: transport_case.cpp) -----------------
 Job prepare_transport(const Scene& s) {
-  TransportCase c;
-  c.flow.s = s.real("transport", "s");
-  c.flow.theta = s.real("transport", "theta");
-  c.flow.re = s.real("transport", "Re");
-  c.flow.drag.cd_inf = s.real("coupling", "cd_inf");
-  c.flow.drag.r_c = s.real("coupling", "R_u_c");
-  c.flow.closure.kappa = s.real("coupling", "kappa");
-  c.flow.closure.r_c = s.real("coupling", "R_c");
-  c.flow.validate();
-  c.duration = s.real("transport", "duration");
-  c.threads = static_cast<int>(s.integer("transport", "threads"));
-  c.kick = s.real("transport", "initial_kick");
-  c.schedule.fluid_interval = s.real("coupling", "fluid_interval");
-  c.schedule.averaging_time = s.real("coupling", "averaging_time");
-  c.schedule.sample_every = static_cast<int>(s.integer("coupling", "sample_every"));
-  c.schedule.relaxation = s.real("coupling", "relaxation");
-  c.schedule.mode = s.str("coupling", "feedback_mode") == "prescribed_stress" ? coupling::FeedbackMode::prescribed_stress
-                                                                              : coupling::FeedbackMode::implicit_drag;
-  c.schedule.validate();
-  c.layers.dz = s.real("coupling", "layer_dz");
-  c.layers.height = s.real("coupling", "layer_height");
-  c.layers.table_dz = std::min(0.01, c.layers.dz);
-  c.column.start_depth = s.real("coupling", "start_depth");
-  c.column.dz_fraction = s.real("coupling", "dz_fraction");
-  c.column.growth = s.real("coupling", "growth");
-  c.column.z_top = s.real("coupling", "z_top");
-  if (!(c.column.z_top > 2.0 * c.layers.height))
-    throw InputError(s.sections.at("coupling").at("z_top").origin + ": coupling.z_top = " +
-                     core::format_double(c.column.z_top) + " must exceed 2 x coupling.layer_height = " +
-                     core::format_double(2.0 * c.layers.height) + " (the log region lies above the grains)");
-  c.bed.layout = s.str("grains", "layout") == "periodic_3d" ? dem::Layout::periodic_3d : dem::Layout::quasi_2d;
-  c.bed.length_x = s.real("grains", "length");
-  c.bed.width_y = s.real("grains", "width");
-  c.bed.n_grains = static_cast<std::size_t>(s.integer("grains", "count"));
-  c.bed.polydispersity = s.real("grains", "polydispersity");
-  c.bed.seed = static_cast<std::uint64_t>(s.integer("grains", "seed"));
-  c.bed.max_time = s.real("grains", "relax_time");
-  c.bed.contact = dem::ContactModel::paper();
-  c.bed.contact.normal.k = s.real("contact", "k");
-  c.bed.contact.normal.gamma = s.real("contact", "gamma");
-  c.bed.contact.tangential.k_t = 2.0 / 7.0 * c.bed.contact.normal.k;
-  c.bed.contact.tangential.mu = s.real("contact", "mu");
-  c.bed.contact.validate();
-  c.bed.steps_per_contact = static_cast<int>(s.integer("contact", "steps_per_contact"));
-  c.bed.threads = c.threads;
-  c.diag.duration = c.duration;
-  c.diag.sample_interval = s.real("transport", "sample_interval");
-  c.diag.blocks = static_cast<int>(s.integer("transport", "blocks"));
-  c.diag.batches = static_cast<int>(s.integer("transport", "batches"));
-  c.diag.exchange_start = s.real("transport", "exchange_start");
-  c.diag.log_z_min = s.real("transport", "log_z_min");
-  c.diag.log_z_max = s.real("transport", "log_z_max");
+  const TransportCase c = transport_case(s);
   const double vtk_interval = s.real("transport", "vtk_interval");
   return [c, vtk_interval](const fs::path& out, core::Summary& sum) {
-    const auto t0 = std::chrono::steady_clock::now();
-    dem::BedReport rep;
-    dem::System sys = dem::prepare_bed(c.bed, &rep);
-    sys.set_threads(c.threads);
-    const auto phi0 = dem::measure_phi_profile(sys, 0.1);
-    const double t_bed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    PreparedBed bed = prepare_transport_bed(c);
+    dem::System& sys = bed.sys;
+    const auto& phi0 = bed.phi0;
+    const auto& rep = bed.report;
+    const double t_bed = bed.wall_s;
     coupling::CoupledSolver solver(sys, c.flow, c.column, c.layers, c.schedule, phi0.z_surface);
     solver.initialise();
     const std::size_t kicked = c.kick > 0 ? solver.kick_surface(c.kick) : 0;
