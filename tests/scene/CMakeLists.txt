@@ -1,3 +1,8 @@
 sedrans_add_boost_test(test_scene SOURCES test_scene.cpp LIBS sedrans_scene SUITES scene_validation LABELS unit)
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:sedrans> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES LABELS "unit;cli")
+# The scene-file reference in validation/scenes/REFERENCE.md is `sedrans keys`
+# verbatim; regenerate it with: ./build/sedrans keys > validation/scenes/REFERENCE.md
+add_test(NAME cli.keys_reference_is_current
+         COMMAND sh -c "$<TARGET_FILE:sedrans> keys | diff -u ${CMAKE_SOURCE_DIR}/validation/scenes/REFERENCE.md - >&2")
+set_tests_properties(cli.keys_reference_is_current PROPERTIES LABELS "unit;cli")
