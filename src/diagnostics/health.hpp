@@ -10,7 +10,11 @@
 namespace sedrans::diagnostics {
 
 struct HealthLimits {
-  double max_overlap = 0.1;    // [d] deepest allowed grain-grain overlap (linear springs: ~ m g N / k per layer)
+  // [d] deepest allowed grain-grain overlap. Not a physics tolerance: with the
+  // paper's k = 5000 m g/d an impact at v overlaps v sqrt(m_eff/k) ~ 0.01 v d,
+  // i.e. 0.2-0.5 d for saltation impacts at 20-50 sqrt(g d) (a fact of the
+  // soft-sphere model); 0.9 d means grains are passing through each other.
+  double max_overlap = 0.9;
   double z_min = -1e300;       // [d] a grain below this has fallen through the base
   double z_max = 1e300;        // [d] a grain above this has left the fluid column
   double max_speed = 1e4;      // [sqrt(g d)] faster than any physical grain in these scenes

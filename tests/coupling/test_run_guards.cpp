@@ -41,11 +41,12 @@ BOOST_AUTO_TEST_SUITE(run_guards)
 
 BOOST_AUTO_TEST_CASE(healthy_pair_passes_the_check) {
   BOOST_TEST(error_of(pair_system(0.01), {}).empty());
+  BOOST_TEST(error_of(pair_system(-0.4), {}).empty());  // a hard saltation impact is not a blow-up
 }
 
 BOOST_AUTO_TEST_CASE(deep_overlap_is_detected_with_both_grains_named) {
-  const std::string m = error_of(pair_system(-0.3), {});
-  BOOST_TEST(m.find("overlaps grain 1 by 0.3") != std::string::npos, m);
+  const std::string m = error_of(pair_system(-0.95), {});
+  BOOST_TEST(m.find("overlaps grain 1 by 0.95") != std::string::npos, m);
   BOOST_TEST(m.find("grain 0") != std::string::npos, m);
   BOOST_TEST(m.find("likely cause") != std::string::npos, m);
 }
