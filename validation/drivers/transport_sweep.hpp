@@ -1,0 +1,184 @@
+#pragma once
+// Shared by validate_transport_water and validate_transport_air: one point of
+// a Theta sweep run through the scene layer (the same code as `sedrans run`),
+// its summary scalars and the tables it wrote, plus the small reductions the
+// two drivers both need (value at a height, log-log slope, weighted fits with
+// honest error bars).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <limits>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/compare.hpp"
+#include "core/output.hpp"
+#include "driver.hpp"
+#include "models/fits.hpp"
+#include "scene/runner.hpp"
+#include "scene/schema.hpp"
+
+namespace sedrans::validation::transport {
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Point {
+  double theta = 0;
+  std::string name;                // subfolder of the driver folder, e.g. "runs/theta_0.3"
+  std::filesystem::path dir;
+  bool ok = false;
+  std::string error;               // the run's error message when !ok
+  double wall_s = 0;               // wall time of this run (bed preparation included)
+  core::Summary summary;
+  std::vector<std::vector<double>> timeseries, transport_profile, fluid_profile, exchange;
+
+  // Summary scalar as a double (NaN when absent or not a number).
+  double get(const std::string& key) const {
+    const auto* v = summary.find(key);
+    if (!v) return kNaN;
+    if (const auto* d = std::get_if<double>(v)) return *d;
+    if (const auto* i = std::get_if<long long>(v)) return static_cast<double>(*i);
+    if (const auto* b = std::get_if<bool>(v)) return *b ? 1.0 : 0.0;
+    return kNaN;
+  }
+  // Column `c` (0-based) of a table.
+  static std::vector<double> column(const std::vector<std::vector<double>>& t, std::size_t c) {
+    std::vector<double> v;
+    v.reserve(t.size());
+    for (const auto& r : t) v.push_back(c < r.size() ? r[c] : kNaN);
+    return v;
+  }
+};
+
+// Run `scene_file` at Shields number `theta` with the overrides; output in
+// drv.dir()/runs/theta_<theta>. A run that throws is recorded (ok = false,
+// error = message) so that the driver can report it as a FAIL row and go on.
+// Flat summary.json (one "key": value per line, as core::Summary writes it)
+// back into a Summary; for --reuse-runs.
+inline core::Summary read_summary(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  core::Summary s;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto q1 = line.find('"');
+    const auto q2 = q1 == std::string::npos ? q1 : line.find('"', q1 + 1);
+    const auto colon = q2 == std::string::npos ? q2 : line.find(':', q2);
+    if (colon == std::string::npos) continue;
+    const std::string key = line.substr(q1 + 1, q2 - q1 - 1);
+    std::string v = line.substr(colon + 1);
+    while (!v.empty() && (v.back() == ',' || v.back() == ' ' || v.back() == '\r')) v.pop_back();
+    while (!v.empty() && v.front() == ' ') v.erase(v.begin());
+    if (v == "true" || v == "false") s.set(key, v == "true");
+    else if (!v.empty() && v.front() == '"') s.set(key, v.substr(1, v.size() - 2));
+    else {
+      try {
+        s.set(key, std::stod(v));
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  return s;
+}
+
+// Command-line flag --reuse-runs: take a run whose summary.json is already
+// in its folder instead of running it again (for re-plotting and re-fitting;
+// the wall time is then the stored run_time_s).
+inline bool reuse_runs(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--reuse-runs") return true;
+  return false;
+}
+
+inline Point run_point(const Driver& drv, const std::string& scene_file, double theta,
+                       const std::vector<std::string>& overrides, bool reuse = false) {
+  Point p;
+  p.theta = theta;
+  p.name = "runs/theta_" + core::format_double(theta);
+  p.dir = drv.dir() / p.name;
+  std::vector<std::string> ov = overrides;
+  ov.push_back("transport.theta=" + core::format_double(theta));
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const auto sc = scene::load_scene(scene_file, ov);
+    const bool stored = reuse && std::filesystem::exists(p.dir / "summary.json");
+    p.summary = stored ? read_summary(p.dir / "summary.json") : scene::run_scene(sc, {p.dir, true});
+    p.timeseries = core::read_table((p.dir / "timeseries.dat").string());
+    p.transport_profile = core::read_table((p.dir / "transport_profile.dat").string());
+    p.fluid_profile = core::read_table((p.dir / "fluid_profile.dat").string());
+    p.exchange = core::read_table((p.dir / "exchange.dat").string());
+    p.ok = true;
+  } catch (const std::exception& e) {
+    p.error = e.what();
+    std::cerr << "run at Theta = " << theta << " failed: " << p.error << "\n";
+  }
+  p.wall_s = Driver::seconds_since(t0);
+  if (p.ok && reuse && std::isfinite(p.get("run_time_s"))) p.wall_s = p.get("run_time_s");
+  return p;
+}
+
+// Linear interpolation of column `yc` against column `xc` at x (x increasing).
+inline double at(const std::vector<std::vector<double>>& t, std::size_t xc, std::size_t yc, double x) {
+  return core::interp_linear(Point::column(t, xc), Point::column(t, yc), x);
+}
+
+// Weighted linear fit whose standard errors are inflated by sqrt(chi2/dof)
+// when the scatter exceeds the error bars (chi2/dof > 1): batch-means errors
+// of short runs underestimate the run-to-run scatter, and a fit must not
+// claim more precision than its residuals show.
+inline models::LinearFit fit_linear_honest(std::span<const double> x, std::span<const double> y,
+                                           std::span<const double> sy) {
+  bool weights_ok = true;
+  for (double s : sy) weights_ok = weights_ok && std::isfinite(s) && s > 0;
+  models::LinearFit f = weights_ok ? models::fit_linear(x, y, sy) : models::fit_linear(x, y);
+  if (f.weighted && f.chi2_dof > 1.0) {
+    const double k = std::sqrt(f.chi2_dof);
+    f.intercept_err *= k;
+    f.slope_err *= k;
+    f.cov_intercept_slope *= f.chi2_dof;
+  }
+  return f;
+}
+
+// Same inflation for the threshold fit.
+inline models::ThresholdFit fit_threshold_honest(std::span<const double> theta, std::span<const double> q,
+                                                 std::span<const double> sq, models::ThresholdFitMethod m) {
+  bool weights_ok = true;
+  for (double s : sq) weights_ok = weights_ok && std::isfinite(s) && s > 0;
+  models::ThresholdFit f = weights_ok ? models::fit_threshold(theta, q, sq, m) : models::fit_threshold(theta, q, m);
+  if (f.line.weighted && f.line.chi2_dof > 1.0) f.theta_d_err *= std::sqrt(f.line.chi2_dof);
+  return f;
+}
+
+// Exponent b of y ~ x^b (least squares on ln y against ln x) and its error.
+inline std::pair<double, double> log_slope(std::span<const double> x, std::span<const double> y) {
+  std::vector<double> lx, ly;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (x[i] > 0 && y[i] > 0) {
+      lx.push_back(std::log(x[i]));
+      ly.push_back(std::log(y[i]));
+    }
+  if (lx.size() < 3) return {kNaN, kNaN};
+  const auto f = models::fit_linear(lx, ly);
+  return {f.slope, f.slope_err};
+}
+
+// Relative tolerance that combines a stated physics tolerance with the
+// statistical error of the measured value (2 sigma, relative to the
+// reference), in quadrature: a claim must not fail on noise alone; the error
+// bar is printed beside the value, so a pass earned by a large error bar
+// shows as such. Capped at 100 %: a value whose error bar is as large as the
+// reference itself does not confirm the claim (it FAILs unless it lies
+// within a factor 2 of the reference).
+inline double combined_tolerance(double physics_rel, double value_err, double reference) {
+  const double stat = std::isfinite(value_err) ? 2.0 * value_err / std::fabs(reference) : 0.0;
+  return std::min(1.0, std::sqrt(physics_rel * physics_rel + stat * stat));
+}
+
+}  // namespace sedrans::validation::transport

@@ -1,0 +1,488 @@
+// Claims (paper, sections "Saturated transport" and "Interpretation", air,
+// s = rho_p/rho_f = 2000, Re = 10): a Theta sweep of steady aeolian saltation
+// regenerates figQ(b), figQZ(b), figTauZ(b), figUZ(b), figZ0, the air points
+// of figNU and figUU and the air curve of fig1, each against the saltation
+// model of models/saltation.hpp and the focal-point roughness of
+// models/roughness.hpp with their parameters fitted to the runs:
+//   Theta_d ~ 0.004 from q linear in Theta (fit_threshold),
+//   q_sat/Theta flattening (q_sat ~ Theta - Theta_d, qsatsaltation),
+//   lambda ~ 50 d roughly independent of u* (figQZ b inset),
+//   mu_d ~ 1 from n linear in Theta - Theta_d (nsaltation, figNU),
+//   u-bar roughly independent of u* (upsaltation, figUU),
+//   z0 = H_f exp(-kappa U_f/u*) (z0focalpoint, figZ0),
+//   the momentum balance tau_f + tau_p = rho_f u*^2 in the transport layer.
+// Every value is measured on the runs; paper numbers appear only as the
+// reference / paper_value of a row.
+//
+// Tiers: quick (default) 4 Theta values, L = 100 d, 1500 grains, 200 sqrt(d/g)
+// each (about 90 s per run on one core; only a few to a few tens of grains
+// saltate on 100 d, so the error bars are wide); full: 8 values, the paper's
+// L = 1000 d, 15000 grains, 1000 sqrt(d/g).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "driver.hpp"
+#include "models/bedload.hpp"
+#include "models/fits.hpp"
+#include "models/roughness.hpp"
+#include "models/saltation.hpp"
+#include "transport_sweep.hpp"
+
+using namespace sedrans;
+namespace tr = sedrans::validation::transport;
+namespace fs = std::filesystem;
+
+namespace {
+std::string fmt(double v, int digits = 3) {
+  std::ostringstream o;
+  o.precision(digits);
+  o << v;
+  return o.str();
+}
+double mean_of(const std::vector<double>& v) {
+  double s = 0;
+  int c = 0;
+  for (double x : v)
+    if (std::isfinite(x)) { s += x; ++c; }
+  return c ? s / c : tr::kNaN;
+}
+// Standard error of the mean from the scatter between runs.
+double sem_of(const std::vector<double>& v) {
+  const double m = mean_of(v);
+  double ss = 0;
+  int c = 0;
+  for (double x : v)
+    if (std::isfinite(x)) { ss += (x - m) * (x - m); ++c; }
+  return c > 1 ? std::sqrt(ss / (c - 1) / c) : tr::kNaN;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  validation::Driver drv("transport_air", argc, argv);
+  const double nan = tr::kNaN;
+  const double s = 2000.0;
+  const double kappa = models::kVonKarman;
+  const std::string scene_file = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_air.toml";
+  const bool full = drv.full();
+  const std::vector<double> thetas = full ? std::vector<double>{0.006, 0.008, 0.01, 0.015, 0.02, 0.03, 0.04, 0.05}
+                                          : std::vector<double>{0.01, 0.02, 0.03, 0.05};
+  const double duration = full ? 1000.0 : 200.0;
+  std::vector<std::string> ov = {"transport.duration=" + core::format_double(duration)};
+  if (full) {
+    ov.push_back("grains.length=1000");
+    ov.push_back("grains.count=15000");
+  }
+  const std::string setup = std::string(full ? "L = 1000 d, 15000 grains" : "L = 100 d, 1500 grains") + ", " +
+                            core::format_double(duration) + " sqrt(d/g) per run, surface kicked at t = 0, tier " + drv.tier();
+
+  // ---- run the sweep -------------------------------------------------------
+  const bool reuse = tr::reuse_runs(argc, argv);
+  std::vector<tr::Point> pts;
+  for (double th : thetas) {
+    pts.push_back(tr::run_point(drv, scene_file, th, ov, reuse));
+    const auto& p = pts.back();
+    if (!p.ok)
+      drv.add({"run at Theta = " + core::format_double(th) + " completes", "run", 0, 0, 1, "sedrans run", nan, 0,
+               p.wall_s, p.error});
+  }
+  std::vector<tr::Point> ok;
+  for (auto& p : pts)
+    if (p.ok) ok.push_back(p);
+  // Wall time of the sweep (all runs) and per completed run (the run_time_s of each row).
+  double wall_total = 0, wall_max = 0, wall_ok = 0;
+  for (const auto& p : pts) {
+    wall_total += p.wall_s;
+    wall_max = std::max(wall_max, p.wall_s);
+    if (p.ok) wall_ok += p.wall_s;
+  }
+  const double wall_mean = ok.empty() ? 0 : wall_ok / static_cast<double>(ok.size());
+  if (ok.size() < 3) {
+    drv.add({"at least 3 completed runs for the fits", "runs", static_cast<double>(ok.size()), 0, 3, "sweep", nan, 0,
+             wall_total, setup});
+    return drv.finish();
+  }
+
+  std::vector<double> th, q, qe, n, ne, ub, ube, lam, lame, ustar, phib, z0, z0e;
+  for (const auto& p : ok) {
+    th.push_back(p.theta);
+    q.push_back(p.get("q_sat"));
+    qe.push_back(p.get("q_sat_err"));
+    n.push_back(p.get("n"));
+    ne.push_back(p.get("n_err"));
+    ub.push_back(p.get("u_bar"));
+    ube.push_back(p.get("u_bar_err"));
+    lam.push_back(p.get("lambda"));
+    lame.push_back(p.get("lambda_err"));
+    ustar.push_back(p.get("u_star"));
+    phib.push_back(p.get("phi_b"));
+    z0.push_back(p.get("z0"));
+    z0e.push_back(p.get("z0_err"));
+  }
+  const double phi_b = mean_of(phib);
+  int n_steady = 0;
+  for (const auto& p : ok) n_steady += p.get("steady") > 0.5 ? 1 : 0;
+  drv.add({"runs with a detected steady state (air sweep)", "steady runs / runs", static_cast<double>(n_steady), 0,
+           static_cast<double>(ok.size()), "diagnostics steady-state test", nan, nan, wall_mean,
+           setup + "; a run without one averages its last half"});
+
+  // ---- Theta_d: q linear in Theta (saltation, figQ b) ----------------------
+  double theta_d = 0.004, theta_d_err = nan, q_slope = nan, q_slope_err = nan;
+  bool have_theta_d = false;
+  try {
+    const auto f = tr::fit_threshold_honest(th, q, qe, models::ThresholdFitMethod::linear_q);
+    // A fit without a positive zero crossing keeps the paper's value for
+    // the rescaling sqrt(Theta/Theta_d) of the figures (its row still FAILs).
+    if (f.theta_d > 0) {
+      theta_d = f.theta_d;
+      theta_d_err = f.theta_d_err;
+    }
+    q_slope = f.line.slope;
+    q_slope_err = f.line.slope_err;
+    have_theta_d = f.theta_d > 0;
+    // Tolerance 30 % + 2 sigma: the paper gives "Theta_d ~ 0.004", one
+    // figure (a +-0.001 reading), extrapolated from Theta >= 0.003 on a
+    // 1000 d bed; the quick tier extrapolates from Theta >= 0.01.
+    drv.add({"dynamic threshold from q_sat linear in Theta (figQ b)", "Theta_d", f.theta_d, f.theta_d_err, 0.004,
+             "paper, section Saturated flux", 0.004, tr::combined_tolerance(0.3, f.theta_d_err, 0.004), wall_mean,
+             "weighted fit of " + std::to_string(ok.size()) + " runs, chi2/dof = " + fmt(f.line.chi2_dof) + "; " + setup});
+  } catch (const std::exception& e) {
+    drv.add({"dynamic threshold from q_sat linear in Theta (figQ b)", "Theta_d", nan, 0, 0.004, "paper", 0.004, 0.3,
+             wall_mean, std::string("fit failed: ") + e.what() + "; later fits use 0.004"});
+  }
+
+  if (!have_theta_d)
+    drv.add({"Theta_d used to rescale the figures and tau_d (fit gave none)", "Theta_d", theta_d, 0, 0, "", 0.004, nan,
+             wall_mean, "informative: the paper's value stands in for sqrt(Theta/Theta_d), tau_d and the model curves"});
+
+  // q_sat ~ Theta^b over the sweep; reference: qsatsaltation's own local
+  // exponent over the same Theta with the paper's Theta_d (-> 1, i.e.
+  // q/Theta flat, for Theta >> Theta_d).
+  {
+    std::vector<double> ym;
+    models::SaltationParams pp;
+    pp.mu_s = 1.0;  // only a_u u_d enters the exponent: any normalisation
+    pp.s = s;
+    pp.theta_d = 0.004;
+    pp.phi_b = 0.6;
+    pp.c_f = 1.0;
+    pp.a_u = 1.0;
+    for (double t : th) ym.push_back(models::qsatsaltation(pp, t));
+    const auto [b, be] = tr::log_slope(th, q);
+    const auto [bm, bme] = tr::log_slope(th, ym);
+    (void)bme;
+    // Tolerance 15 % + 2 sigma on the exponent: tells Theta^1-type growth
+    // (saltation) from Theta^{3/2} (bed load, and the u*^3 of models
+    // without feedback).
+    drv.add({"q_sat ~ Theta^b over the sweep (q_sat/Theta flattening, figQ b)", "b", b, be, bm,
+             "qsatsaltation (paper Theta_d = 0.004) at the same Theta", 1.0, tr::combined_tolerance(0.15, be, bm),
+             wall_mean, "paper_value 1 is the asymptote Theta >> Theta_d"});
+  }
+
+  // ---- mu_d from n (nsaltation, figNU) ---------------------------------------
+  double mu_d = nan, mu_d_err = nan, c_f = nan;
+  try {
+    const auto f = tr::fit_linear_honest(th, n, ne);
+    // n d^2 = (1 - 1/s)(Theta - Theta_d)/((pi/6) c_f); mu_d = c_f s/(s-1) (figNU's reading)
+    c_f = (1.0 - 1.0 / s) * 6.0 / (std::numbers::pi * f.slope);
+    mu_d = c_f * s / (s - 1.0);
+    mu_d_err = mu_d * f.slope_err / std::fabs(f.slope);
+    // Tolerance 30 % + 2 sigma: the paper quotes mu_d "~ 1" (one figure) for both regimes.
+    drv.add({"effective friction mu_d from n linear in Theta - Theta_d (nsaltation, figNU)", "mu_d", mu_d, mu_d_err,
+             1.0, "paper, section Number of transported grains", 1.0, tr::combined_tolerance(0.3, mu_d_err, 1.0),
+             wall_mean, "slope of n against Theta: " + fmt(f.slope) + " +- " + fmt(f.slope_err) + " /d^2, chi2/dof = " + fmt(f.chi2_dof)});
+  } catch (const std::exception& e) {
+    drv.add({"effective friction mu_d (nsaltation, figNU)", "mu_d", nan, 0, 1.0, "paper", 1.0, 0.3, wall_mean,
+             std::string("fit failed: ") + e.what()});
+  }
+
+  // ---- u-bar roughly independent of u* (upsaltation, figUU) ----------------
+  std::vector<double> x_ratio;
+  for (double t : th) x_ratio.push_back(std::sqrt(t / theta_d));
+  double ub_mean = mean_of(ub), ub_thr = nan;
+  try {
+    const auto f = tr::fit_linear_honest(x_ratio, ub, ube);
+    ub_thr = f.intercept + f.slope;  // at sqrt(Theta/Theta_d) = 1
+    const double rel = f.slope * (x_ratio.back() - x_ratio.front()) / ub_mean;
+    drv.add({"mean grain velocity nearly independent of u* (upsaltation, figUU)",
+             "relative change of u-bar over the sweep", rel, std::fabs(f.slope_err * (x_ratio.back() - x_ratio.front()) / ub_mean),
+             0, "", nan, nan, wall_mean,
+             "informative; u-bar from " + fmt(ub.front()) + " to " + fmt(ub.back()) + " sqrt(g d) while u* grows by " +
+                 fmt(ustar.back() / ustar.front()) + "x"});
+    drv.add({"grain velocity at the threshold against sqrt((s-1) g d) (figUU crossing)", "u-bar(Theta_d)/sqrt((s-1)gd)",
+             ub_thr / std::sqrt(s - 1.0), std::sqrt(f.intercept_err * f.intercept_err + f.slope_err * f.slope_err +
+                                                    2 * f.cov_intercept_slope) / std::sqrt(s - 1.0),
+             0, "", nan, nan, wall_mean, "informative (paper: a prefactor slightly smaller than unity, both regimes)"});
+  } catch (const std::exception& e) {
+    drv.add({"mean grain velocity nearly independent of u*", "slope", nan, 0, 0, "", nan, nan, wall_mean, e.what()});
+  }
+  // qsatsaltation with the fitted parameters: c_f from n, a_u u_d = mean u-bar.
+  models::SaltationParams fitted;
+  fitted.mu_s = 1.0;  // normalisation of u_d only: a_u is set so that a_u u_d = mean u-bar
+  fitted.s = s;
+  fitted.theta_d = theta_d;
+  fitted.phi_b = phi_b;
+  fitted.c_f = c_f;
+  fitted.a_u = ub_mean / models::ud(1.0, 0.5, s);
+  const bool model_ok = have_theta_d && std::isfinite(c_f) && c_f > 0 && ub_mean > 0;
+  {
+    double ss = 0;
+    for (std::size_t i = 0; i < th.size(); ++i) {
+      const double m = model_ok && th[i] > theta_d ? models::qsatsaltation(fitted, th[i]) : 0.0;
+      const double r = m > 0 ? (q[i] - m) / m : 1.0;
+      ss += r * r;
+    }
+    // Tolerance 30 %: the saltation model's proportionality factors are
+    // free (here c_f from n and a_u u_d from u-bar of the same runs); it
+    // ignores the u* dependence of u-bar left in the runs.
+    drv.add({"q_sat against qsatsaltation with Theta_d, c_f (from n) and a_u u_d (mean u-bar) fitted (figQ b)",
+             "rms relative deviation", std::sqrt(ss / th.size()), 0, 0, "models::qsatsaltation (fitted parameters)", nan,
+             0.3, wall_mean, "c_f = " + fmt(c_f) + ", a_u u_d = " + fmt(ub_mean) + " sqrt(g d), phi_b = " + fmt(phi_b), true});
+  }
+
+  // ---- transport layer lambda ~ 50 d (figQZ b inset) -----------------------
+  {
+    const double m = mean_of(lam), e = sem_of(lam);
+    std::string per;
+    for (std::size_t i = 0; i < th.size(); ++i) per += (i ? ", " : "") + fmt(lam[i]) + " +- " + fmt(lame[i], 2);
+    // Tolerance 50 % + 2 sigma: the paper reads "lambda ~ 50 d roughly
+    // independent of the shear velocity" off an inset.
+    drv.add({"transport-layer thickness, mean over the sweep (figQZ b inset)", "lambda/d", m, e, 50.0,
+             "paper, section Transport layer", 50.0, tr::combined_tolerance(0.5, e, 50.0), wall_mean,
+             "per run: " + per});
+  }
+
+  // ---- momentum balance ------------------------------------------------------
+  {
+    double worst = 0, worst_th = 0, rms = 0;
+    for (const auto& p : ok) {
+      const double m = p.get("momentum_residual_max");
+      if (m > worst) { worst = m; worst_th = p.theta; }
+      rms = std::max(rms, p.get("momentum_residual_rms"));
+    }
+    // Tolerance 0.05 rho_f u*^2: tau_p is the time-averaged grain stress of
+    // the same samples as tau_f, so the balance holds up to the statistical
+    // error of the averages and the lag of the feedback's moving average.
+    drv.add({"momentum balance tau_f + tau_p = rho_f u*^2 in the transport layer (all runs, worst)",
+             "max |tau_f + tau_p - 1| [rho_f u*^2]", worst, 0, 0, "exact balance (eq:taup)", nan, 0.05, wall_mean,
+             "worst at Theta = " + core::format_double(worst_th) + "; largest rms " + fmt(rms), true});
+  }
+
+  // ---- height where tau_f reaches tau_d (figTauZ b) -------------------------
+  std::vector<double> z_tau;
+  for (const auto& p : ok) {
+    const auto z = tr::Point::column(p.fluid_profile, 0), tf = tr::Point::column(p.fluid_profile, 4);
+    double zc = nan;
+    for (std::size_t j = 1; j < z.size(); ++j) {
+      if (z[j] <= 0) continue;
+      const double a = tf[j - 1] * p.theta / theta_d - 1.0, b = tf[j] * p.theta / theta_d - 1.0;
+      if (a < 0 && b >= 0) { zc = z[j - 1] + (z[j] - z[j - 1]) * (-a) / (b - a); break; }
+    }
+    z_tau.push_back(zc);
+  }
+  {
+    std::string per;
+    for (std::size_t i = 0; i < th.size(); ++i) per += (i ? ", " : "") + fmt(z_tau[i]);
+    drv.add({"height above the bed where tau_f reaches tau_d (figTauZ b), mean over the sweep", "z/d", mean_of(z_tau),
+             sem_of(z_tau), 0, "", 10.0, nan, wall_mean, "informative (paper: z ~ 10 d); per run: " + per});
+  }
+
+  // ---- focal point: z0 against u* (figZ0) and the crossing of u(z) (figUZ b)
+  double h_f = nan, u_f = nan;
+  try {
+    std::vector<double> us, zz, ze;
+    bool weights = true;
+    for (std::size_t i = 0; i < th.size(); ++i)
+      if (std::isfinite(z0[i]) && z0[i] > 0) {
+        us.push_back(ustar[i]);
+        zz.push_back(z0[i]);
+        ze.push_back(z0e[i]);
+        weights = weights && std::isfinite(z0e[i]) && z0e[i] > 0;
+      }
+    auto f = weights ? models::fit_focal_point(us, zz, ze, kappa) : models::fit_focal_point(us, zz, kappa);
+    if (weights && f.chi2_dof > 1.0) {  // scatter beyond the block error bars: inflate (as fit_linear_honest)
+      f.h_f_err *= std::sqrt(f.chi2_dof);
+      f.u_f_err *= std::sqrt(f.chi2_dof);
+    }
+    h_f = f.h_f;
+    u_f = f.u_f;
+    drv.add({"focal-point fit of z0(u*) (z0focalpoint, figZ0): focal height", "H_f/d", f.h_f, f.h_f_err, 0, "", nan, nan,
+             wall_mean, "informative (the paper gives no number); chi2/dof = " + fmt(f.chi2_dof)});
+    drv.add({"focal-point fit of z0(u*) (z0focalpoint, figZ0): focal velocity", "U_f/sqrt(g d)", f.u_f, f.u_f_err, 0, "",
+             nan, nan, wall_mean, "informative; z0 from " + fmt(zz.front()) + " to " + fmt(zz.back()) + " d"});
+  } catch (const std::exception& e) {
+    drv.add({"focal-point fit of z0(u*) (figZ0)", "H_f/d", nan, 0, 0, "", nan, nan, wall_mean,
+             std::string("fit failed: ") + e.what()});
+  }
+  {
+    // Crossing of the u(z) profiles of the lowest and highest Theta above z = 1 d.
+    const auto& a = ok.front();
+    const auto& b = ok.back();
+    const auto za = tr::Point::column(a.fluid_profile, 0), ua = tr::Point::column(a.fluid_profile, 2);
+    const auto zb = tr::Point::column(b.fluid_profile, 0), ub2 = tr::Point::column(b.fluid_profile, 2);
+    double zc = nan, uc = nan;
+    double prev = nan, zprev = nan;
+    for (std::size_t j = 0; j < za.size(); ++j) {
+      if (za[j] < 1.0) continue;
+      const double d = ua[j] - core::interp_linear(zb, ub2, za[j]);
+      if (std::isfinite(prev) && prev * d < 0) {
+        zc = zprev + (za[j] - zprev) * prev / (prev - d);
+        uc = core::interp_linear(za, ua, zc);
+        break;
+      }
+      prev = d;
+      zprev = za[j];
+    }
+    drv.add({"crossing of u(z) at the lowest and highest Theta (figUZ b focal point)", "z/d at crossing", zc, 0, 0, "",
+             nan, nan, wall_mean,
+             "informative; u there = " + fmt(uc) + " sqrt(g d); focal-point fit of z0: H_f = " + fmt(h_f) + " d, U_f = " +
+                 fmt(u_f) + " sqrt(g d); none found means the profiles do not cross above 1 d"});
+  }
+  std::vector<double> u1;
+  for (const auto& p : ok) u1.push_back(tr::at(p.fluid_profile, 0, 2, 1.0));
+  drv.add({"saltation: flow speed at z = 1 d barely follows u* (figUZ b inset)", "u(1 d) highest/lowest Theta",
+           u1.back() / u1.front(), 0, 0, "", nan, nan, wall_mean,
+           "informative; u* ratio over the sweep " + fmt(ustar.back() / ustar.front()) + " (bed load: u(1 d) ~ u*)"});
+  drv.add({"wall time per run (mean of the sweep)", "s", wall_mean, 0, 0, "", nan, nan, wall_max,
+           setup + "; longest " + fmt(wall_max) + " s, total " + fmt(wall_total) + " s"});
+
+  // ---- data files -----------------------------------------------------------
+  core::Table sw;
+  sw.title = "air sweep (s = 2000, Re = 10): steady-state values per run";
+  sw.comments = {setup, "Theta_d (this sweep) = " + core::format_double(theta_d) + " +- " + core::format_double(theta_d_err),
+                 "mu_d = " + core::format_double(mu_d) + " +- " + core::format_double(mu_d_err) +
+                     ", H_f = " + core::format_double(h_f) + ", U_f = " + core::format_double(u_f)};
+  sw.columns = {"Theta [-]",        "sqrt(Theta) [-]",     "sqrt(Theta/Theta_d) [-]", "q_sat [d sqrt(g d)]",
+                "q_sat_err",        "q/(Theta sqrt(s-1))", "q/(Theta sqrt(s-1)) err", "n [1/d^2]",
+                "n_err",            "u_bar [sqrt(g d)]",   "u_bar_err",               "u_bar/sqrt((s-1)gd)",
+                "lambda [d]",       "lambda_err",          "u(1 d) [sqrt(g d)]",      "u* [sqrt(g d)]",
+                "z0 [d]",           "z0_err",              "Theta-Theta_d [-]",       "u_bar_err/sqrt(s-1)",
+                "z(tau_f = tau_d) [d]", "wall [s]"};
+  auto fin = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  for (std::size_t i = 0; i < ok.size(); ++i) {
+    const double sc = th[i] * std::sqrt(s - 1.0);
+    sw.rows.push_back({th[i], std::sqrt(th[i]), std::sqrt(th[i] / theta_d), q[i], fin(qe[i]), q[i] / sc, fin(qe[i]) / sc,
+                       n[i], fin(ne[i]), ub[i], fin(ube[i]), ub[i] / std::sqrt(s - 1.0), lam[i], fin(lame[i]), u1[i],
+                       ustar[i], fin(z0[i]), fin(z0e[i]), th[i] - theta_d, fin(ube[i]) / std::sqrt(s - 1.0), fin(z_tau[i]),
+                       ok[i].wall_s});
+  }
+  drv.write_table("sweep.dat", sw);
+
+  core::Table md;
+  md.title = "saltation model curves (models/saltation.hpp, models/roughness.hpp)";
+  md.comments = {"fitted: Theta_d, c_f (from n), a_u u_d = mean u-bar, phi_b measured; H_f, U_f from the z0(u*) fit"};
+  md.columns = {"Theta [-]", "sqrt(Theta) [-]", "qsatsaltation fitted / (Theta sqrt(s-1))", "Theta - Theta_d",
+                "nsaltation fitted [1/d^2]", "sqrt(Theta/Theta_d)", "upsaltation fitted / sqrt(s-1)", "u* [sqrt(g d)]",
+                "z0focalpoint [d]"};
+  for (double t = 0.003; t <= 0.06; t += 0.0005) {
+    const double sc = t * std::sqrt(s - 1.0);
+    const double qf = model_ok && t > theta_d ? models::qsatsaltation(fitted, t) / sc : 0.0;
+    const double nf = model_ok ? models::nsaltation(fitted, t) : 0.0;
+    const double uf = model_ok && t >= theta_d ? models::upsaltation(fitted, t) / std::sqrt(s - 1.0) : 0.0;
+    const double us = std::sqrt(t * (s - 1.0));
+    const double zf = std::isfinite(h_f) && h_f > 0 && std::isfinite(u_f) ? models::z0focalpoint(h_f, u_f, us, kappa) : 0.0;
+    md.rows.push_back({t, std::sqrt(t), qf, t - theta_d, nf, std::sqrt(t / theta_d), uf, us, zf});
+  }
+  drv.write_table("model.dat", md);
+
+  // Water sweep of the sibling driver (same --out parent), for the figures
+  // that show both density ratios (fig1, figNU, figUU, figZ0).
+  const fs::path water = drv.dir().parent_path() / "transport_water";
+  bool have_water = false;
+  try {
+    if (fs::exists(water / "sweep.dat")) {
+      fs::copy_file(water / "sweep.dat", drv.dir() / "water_sweep.dat", fs::copy_options::overwrite_existing);
+      have_water = true;
+    }
+    const fs::path wp = water / "runs" / "theta_0.3" / "transport_profile.dat";
+    if (fs::exists(wp)) fs::copy_file(wp, drv.dir() / "water_profile.dat", fs::copy_options::overwrite_existing);
+  } catch (const std::exception&) {
+    have_water = false;
+  }
+  const bool have_water_profile = fs::exists(drv.dir() / "water_profile.dat");
+
+  // ---- figures --------------------------------------------------------------
+  const char* colors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#666666"};
+  auto label = [&](const tr::Point& p) { return "({/Symbol Q}/{/Symbol Q}_d)^{1/2} = " + fmt(std::sqrt(p.theta / theta_d), 3); };
+  auto per_run = [&](const std::string& file, const std::function<std::string(const tr::Point&)>& using_expr) {
+    std::string pl;
+    for (std::size_t i = 0; i < ok.size(); ++i)
+      pl += (i ? ", \\\n  " : "plot ") + std::string("'") + ok[i].name + "/" + file + "' u " + using_expr(ok[i]) +
+            " w l lw 2 lc rgb '" + colors[i % 8] + "' t '" + label(ok[i]) + "'";
+    return pl;
+  };
+  drv.add_figure("figQ_air",
+                 "figQ(b): rescaled saturated flux q_sat/(Theta sqrt((s-1) g d^3)) against sqrt(Theta), air (s = 2000); "
+                 "line: qsatsaltation with Theta_d = " + fmt(theta_d) + " +- " + fmt(theta_d_err, 2) + " (q linear in Theta, slope " +
+                     fmt(q_slope) + " +- " + fmt(q_slope_err, 2) + "), c_f = " + fmt(c_f) + ", a_u u_d = " + fmt(ub_mean) + " fitted",
+                 "set xlabel '{/Symbol Q}^{1/2}'\nset ylabel 'q_{sat} / ({/Symbol Q} ((s-1)gd^3)^{1/2})'\nset key bottom right\n"
+                 "set xrange [0:0.25]\nset yrange [0:*]\n"
+                 "plot 'sweep.dat' u 2:6:7 w yerrorbars pt 7 ps 1.2 lc rgb 'black' t 'sedrans', \\\n"
+                 "  'model.dat' u 2:($3 > 0 ? $3 : 1/0) w l lw 2 lc rgb 'red' t 'qsatsaltation, fitted'");
+  drv.add_figure("figQZ_air", "figQZ(b): flux density theta(z) for several sqrt(Theta/Theta_d), air (z = 0 where phi = phi_b/2)",
+                 "set xlabel 'z/d'\nset ylabel '{/Symbol J}(z) [(gd)^{1/2}]'\nset logscale y\nset format y '10^{%L}'\nset xrange [0:200]\nset key top right\n" +
+                     per_run("transport_profile.dat", [](const tr::Point&) { return std::string("1:($4 > 0 ? $4 : 1/0)"); }));
+  drv.add_figure("figQZ_air_lambda",
+                 "figQZ(b) inset: transport-layer thickness lambda against sqrt(Theta/Theta_d), air; paper: ~50 d",
+                 "set xlabel '({/Symbol Q}/{/Symbol Q}_d)^{1/2}'\nset ylabel '{/Symbol l}/d'\nset yrange [0:*]\nset key top left\n"
+                 "plot 'sweep.dat' u 3:13:14 w yerrorbars pt 7 ps 1.2 lc rgb 'black' t 'sedrans', 50 w l dt 2 lc rgb 'gray' t 'paper: 50 d'");
+  drv.add_figure("figTauZ_air",
+                 "figTauZ(b): fluid shear stress tau_f/tau_d against z, air, tau_d = Theta_d (s-1) g d with Theta_d of this sweep",
+                 "set ylabel 'z/d'\nset xlabel '{/Symbol t}^f/{/Symbol t}_d'\nset logscale y\nset yrange [0.1:1000]\nset xrange [0:*]\nset key top left\n" +
+                     per_run("fluid_profile.dat", [&](const tr::Point& p) {
+                       return "($5*" + core::format_double(p.theta / theta_d) + "):($1 > 0 ? $1 : 1/0)";
+                     }));
+  drv.add_figure("figUZ_air",
+                 "figUZ(b): flow velocity u(z) for several sqrt(Theta/Theta_d), air; the profiles meet near a focal point "
+                 "(focal-point fit of z0: H_f = " + fmt(h_f) + " d, U_f = " + fmt(u_f) + " sqrt(g d))",
+                 "set xlabel 'u/(gd)^{1/2}'\nset ylabel 'z/d'\nset logscale y\nset yrange [0.1:1000]\nset xrange [0:200]\nset key top left\n" +
+                     per_run("fluid_profile.dat", [](const tr::Point&) { return std::string("3:($1 > 0 ? $1 : 1/0)"); }) +
+                     (std::isfinite(h_f) && std::isfinite(u_f)
+                          ? ", \\\n  '+' u (" + core::format_double(u_f) + "):(" + core::format_double(h_f) +
+                                ") w p pt 3 ps 3 lc rgb 'black' t 'focal point (z0 fit)'"
+                          : std::string()));
+  drv.add_figure("figUZ_air_inset", "figUZ(b) inset: flow speed at z = 1 d against sqrt(Theta/Theta_d), air",
+                 "set xlabel '({/Symbol Q}/{/Symbol Q}_d)^{1/2}'\nset ylabel 'u(z = 1d)/(gd)^{1/2}'\nset yrange [0:*]\nset key top left\n"
+                 "plot 'sweep.dat' u 3:15 w lp pt 7 ps 1.2 lc rgb 'black' t 'sedrans'");
+  drv.add_figure("figZ0",
+                 "figZ0: roughness z0/d against u*/sqrt(g d); air runs with the focal-point fit z0focalpoint (H_f = " + fmt(h_f) +
+                     " d, U_f = " + fmt(u_f) + " sqrt(g d))" + (have_water ? "; water runs of transport_water for comparison" : ""),
+                 "set xlabel 'u_*/(gd)^{1/2}'\nset ylabel 'z_0/d'\nset logscale xy\nset key top left\n"
+                 "plot 'sweep.dat' u 16:17:18 w yerrorbars pt 7 ps 1.2 lc rgb 'black' t 'air (s = 2000)', \\\n"
+                 "  'model.dat' u 8:($9 > 0 ? $9 : 1/0) w l lw 2 lc rgb 'red' t 'z0focalpoint, fitted'" +
+                     std::string(have_water ? ", \\\n  'water_sweep.dat' u 16:20:21 w yerrorbars pt 5 ps 1.2 lc rgb 'blue' t 'water (s = 2)'" : ""));
+  drv.add_figure("figNU_air",
+                 "figNU: transported grains per unit area n d^2 against Theta - Theta_d; air with nsaltation (mu_d = " + fmt(mu_d) +
+                     " +- " + fmt(mu_d_err, 2) + ")" + (have_water ? ", water points of transport_water" : ""),
+                 "set xlabel '{/Symbol Q} - {/Symbol Q}_d'\nset ylabel 'n d^2'\nset key top left\nset logscale xy\n"
+                 "plot 'sweep.dat' u 19:8:9 w yerrorbars pt 7 ps 1.2 lc rgb 'black' t 'air (s = 2000)', \\\n"
+                 "  'model.dat' u 4:($4 > 0 ? $5 : 1/0) w l lw 2 lc rgb 'red' t 'nsaltation, fitted', \\\n"
+                 "  x*6/pi w l dt 2 lc rgb 'gray' t '{/Symbol m}_d = 1'" +
+                     std::string(have_water ? ", \\\n  'water_sweep.dat' u 22:8:9 w yerrorbars pt 5 ps 1.2 lc rgb 'blue' t 'water (s = 2)'" : ""));
+  drv.add_figure("figUU_air",
+                 "figUU: mean grain velocity u-bar/sqrt((s-1) g d) against sqrt(Theta/Theta_d); air with upsaltation (constant, fitted)" +
+                     std::string(have_water ? ", water points of transport_water" : ""),
+                 "set xlabel '({/Symbol Q}/{/Symbol Q}_d)^{1/2}'\nset ylabel 'u^p/((s-1)gd)^{1/2}'\nset key top left\nset xrange [1:*]\nset yrange [0:*]\n"
+                 "plot 'sweep.dat' u 3:12:20 w yerrorbars pt 7 ps 1.2 lc rgb 'black' t 'air (s = 2000)', \\\n"
+                 "  'model.dat' u 6:($7 > 0 ? $7 : 1/0) w l lw 2 lc rgb 'red' t 'upsaltation, fitted'" +
+                     std::string(have_water ? ", \\\n  'water_sweep.dat' u 3:12:($11/1.0) w yerrorbars pt 5 ps 1.2 lc rgb 'blue' t 'water (s = 2)'" : ""));
+  std::size_t ia = 0;
+  for (std::size_t i = 0; i < ok.size(); ++i)
+    if (std::fabs(ok[i].theta - 0.02) < std::fabs(ok[ia].theta - 0.02)) ia = i;
+  drv.add_figure("fig1_air",
+                 "fig1: flux density theta(z) (thick) and volume fraction phi(z) (thin), air at Theta = " +
+                     core::format_double(ok[ia].theta) + " (dashed)" +
+                     (have_water_profile ? "; water at Theta = 0.3 of transport_water (solid)" : ""),
+                 "set ylabel 'z/d'\nset logscale x\nset yrange [-2:150]\nset key top right\n"
+                 "set xlabel '{/Symbol J}(z) [(gd)^{1/2}], {/Symbol f}(z)'\nset xrange [1e-6:2]\nset format x '10^{%L}'\n"
+                 "plot '" + ok[ia].name + "/transport_profile.dat' u ($4 > 0 ? $4 : 1/0):1 w l lw 3 dt 2 lc rgb 'red' t '{/Symbol J}, air', \\\n"
+                 "  '' u ($2 > 0 ? $2 : 1/0):1 w l lw 1 dt 2 lc rgb 'red' t '{/Symbol f}, air'" +
+                     std::string(have_water_profile ? ", \\\n  'water_profile.dat' u ($4 > 0 ? $4 : 1/0):1 w l lw 3 lc rgb 'blue' t '{/Symbol J}, water', \\\n"
+                                                      "  '' u ($2 > 0 ? $2 : 1/0):1 w l lw 1 lc rgb 'blue' t '{/Symbol f}, water'" : ""));
+  return drv.finish();
+}
