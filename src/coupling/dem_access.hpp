@@ -28,6 +28,22 @@ inline void set_velocity(dem::Particles& p, std::size_t i, double vx, double vz)
   p.mot[i].vz = vz;
 }
 
+// Put grain i at rest (velocity and spin zero); its position is untouched, so
+// neither the forces nor the neighbour list need rebuilding.
+inline void hold(dem::Particles& p, std::size_t i) {
+  auto& m = p.mot[i];
+  m.vx = m.vy = m.vz = 0.0;
+  m.wx = m.wy = m.wz = 0.0;
+}
+
+// Move grain i (call through System::mutable_particles(): the neighbour list
+// must be rebuilt before the next step).
+inline void move_to(dem::Particles& p, std::size_t i, double x, double y, double z) {
+  p.pos[i].x = x;
+  p.pos[i].y = y;
+  p.pos[i].z = z;
+}
+
 inline dem::ForceView make_view(std::vector<dem::Load>& buf) { return {buf.data(), buf.size()}; }
 
 }  // namespace sedrans::coupling::dem_access

@@ -35,7 +35,7 @@ BinGrid make_grid(const dem::System& sys, const LayerSpec& l, double z_surface, 
 
 CoupledSolver::CoupledSolver(dem::System& sys, const FlowParams& flow, const ColumnSpec& column,
                              const LayerSpec& layers, const Schedule& schedule, double z_surface)
-    : sys_(sys), flow_(flow), sched_(schedule), law_(FluidForceLaw::from(flow)), z_surface_(z_surface),
+    : sys_(sys), flow_(flow), col_spec_(column), sched_(schedule), law_(FluidForceLaw::from(flow)), z_surface_(z_surface),
       fb_(make_grid(sys, layers, z_surface, column.start_depth), flow.force_density_to_column(), flow.u_star()),
       col_(flow, column, z_surface, fb_.grid()) {
   flow_.validate();
@@ -139,6 +139,22 @@ void CoupledSolver::initialise() {
     us_old = us;
   }
   sched_.relaxation = keep;
+}
+
+void CoupledSolver::set_theta(double theta) {
+  FlowParams f = flow_;
+  f.theta = theta;
+  f.validate();
+  flow_ = f;
+  law_ = FluidForceLaw::from(flow_);
+  const BinGrid g = fb_.grid();
+  fb_ = FeedbackBins(g, flow_.force_density_to_column(), flow_.u_star());
+  col_ = CoupledColumn(flow_, col_spec_, z_surface_, g);
+  cf_ = ColumnFeedback{};
+  sol_ = ColumnSolution{};
+  t_u_.clear();
+  t_g_.clear();
+  initialise();
 }
 
 std::size_t CoupledSolver::kick_surface(double speed) {

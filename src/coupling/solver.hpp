@@ -106,11 +106,22 @@ class CoupledSolver {
   double static_pass(FeedbackMode mode);
   Schedule& mutable_schedule() { return sched_; }
 
+  // Step change of the Shields number of a running solver (saturation
+  // transient, validate_saturation): the far-field stress rho_f u_*^2 is set
+  // to the new Theta at once. The column units (u_*, nu/u_*) change, so the
+  // feedback bins, the column mesh and the fluid forces are rebuilt, the
+  // averaged feedback restarts, and the fluid is re-solved (initialise()'s
+  // fixed point) with the grains as they are now: the RANS column is
+  // quasi-steady, so the fluid follows the new stress instantly and the
+  // grains then relax. The feedback EMA rebuilds over averaging_time.
+  void set_theta(double theta);
+
  private:
   void tabulate();
 
   dem::System& sys_;
   FlowParams flow_;
+  ColumnSpec col_spec_;
   Schedule sched_;
   FluidForceLaw law_;
   double z_surface_;

@@ -64,7 +64,7 @@ const std::vector<SectionSpec>& section_specs() {
     SectionSpec smooth{"smooth_wall",
                        "Turbulent flow over a smooth wall in wall units (paper section 'Smooth surface', figure figUwall). "
                        "Builds no grains and no coupling.",
-                       true, {}};
+                       true, {}, {}};
     smooth.keys = {
         choice("closure", "differential", {"differential", "van_driest"},
                "mixing-length closure: the paper's differential eq:l or van Driest's eq:l2"),
@@ -78,7 +78,7 @@ const std::vector<SectionSpec>& section_specs() {
     SectionSpec bed{"static_bed",
                     "Turbulent flow over and through a static granular bed (paper section 'Static bed', figure fig_z0). "
                     "The bed enters only through its volume-fraction profile phi(z). Builds no grains.",
-                    true, {}};
+                    true, {}, {}};
     bed.keys = {
         real("Re_star", "-", "10.0", 0.0, 1e6, "shear Reynolds number Re* = d u*/nu", true),
         real("phi_b", "-", "0.6", 0.0, 0.74, "bed volume fraction (random close packing ~0.64; 0.74 is the densest packing of spheres)", true),
@@ -99,7 +99,7 @@ const std::vector<SectionSpec>& section_specs() {
                    "Steady sediment transport: a DEM bed driven by the 1D RANS column with the grains' feedback (paper "
                    "sections II-IV; figures fig1, figQ, figQZ, figTauZ, figUZ, figNU, figExt). Control parameters s, "
                    "Theta, Re in the paper's units (tab:units).",
-                   true, {}};
+                   true, {}, {}};
     tr.keys = {
         real("s", "-", "2.0", 1.0, 1e5, "density ratio rho_p/rho_f (paper: 2 for water, 2000 for air)", true),
         real("theta", "-", "0.3", 0.0, 10.0, "Shields number rho_f u*^2/((rho_p - rho_f) g d)", true),
@@ -123,7 +123,7 @@ const std::vector<SectionSpec>& section_specs() {
     SectionSpec st{"settling",
                    "A single grain settling in still fluid (no contacts): terminal velocity against the models/ "
                    "settling solution (eq:drag with CdofR against buoyant weight, eq:arch).",
-                   true, {}};
+                   true, {}, {}};
     st.keys = {
         real("s", "-", "2.0", 1.0, 1e5, "density ratio rho_p/rho_f", true),
         real("Re", "-", "10.0", 0.0, 1e5, "grain Reynolds number (d/nu) sqrt((s-1) g d)", true),
@@ -135,7 +135,7 @@ const std::vector<SectionSpec>& section_specs() {
     };
     v.push_back(st);
 
-    SectionSpec gr{"grains", "The granular bed (src/dem/bed.hpp): periodic in x, quasi-2D (L x 1 d) or 3D.", false, {}};
+    SectionSpec gr{"grains", "The granular bed (src/dem/bed.hpp): periodic in x, quasi-2D (L x 1 d) or 3D.", false, {}, {}};
     gr.keys = {
         choice("layout", "quasi_2d", {"quasi_2d", "periodic_3d"}, "paper: quasi-2D box L x 1 d x H"),
         real("length", "d", "100.0", 2.0, 1e5, "domain length L, periodic (paper: 1000)"),
@@ -147,7 +147,7 @@ const std::vector<SectionSpec>& section_specs() {
     };
     v.push_back(gr);
 
-    SectionSpec ct{"contact", "Contact law (src/dem/contact): linear spring-dashpot + Coulomb spring (paper values).", false, {}};
+    SectionSpec ct{"contact", "Contact law (src/dem/contact): linear spring-dashpot + Coulomb spring (paper values).", false, {}, {}};
     ct.keys = {
         real("k", "m g/d", "5000.0", 0.0, 1e9, "normal stiffness (paper: 5000)", true),
         real("gamma", "m sqrt(g/d)", "4.7", 0.0, 1e6, "normal damping (paper: 4.7)"),
@@ -156,7 +156,7 @@ const std::vector<SectionSpec>& section_specs() {
     };
     v.push_back(ct);
 
-    SectionSpec cp{"coupling", "DEM-RANS coupling schedule, feedback layers and fluid column (src/coupling).", false, {}};
+    SectionSpec cp{"coupling", "DEM-RANS coupling schedule, feedback layers and fluid column (src/coupling).", false, {}, {}};
     cp.keys = {
         real("fluid_interval", "sqrt(d/g)", "0.1", 1e-4, 100.0, "time between column solves"),
         real("averaging_time", "sqrt(d/g)", "1.0", 1e-4, 1e4, "exponential-moving-average time of the grain feedback"),
@@ -177,7 +177,7 @@ const std::vector<SectionSpec>& section_specs() {
     for (auto& k : closure_keys()) cp.keys.push_back(k);
     v.push_back(cp);
 
-    SectionSpec solver{"solver", "ODE integration of the fluid column (GSL gsl_odeiv2).", false, {}};
+    SectionSpec solver{"solver", "ODE integration of the fluid column (GSL gsl_odeiv2).", false, {}, {}};
     solver.keys = {
         choice("stepper", "rk8pd", {"rk8pd", "rkf45", "rkck", "rk4imp", "rk2imp", "bsimp", "msbdf"},
                "GSL stepper: explicit adaptive (rk8pd, rkf45, rkck) or implicit with Jacobian (rk4imp, rk2imp, bsimp, msbdf)"),
@@ -188,7 +188,7 @@ const std::vector<SectionSpec>& section_specs() {
     };
     v.push_back(solver);
 
-    SectionSpec out{"output", "What a run writes beside summary.json.", false, {}};
+    SectionSpec out{"output", "What a run writes beside summary.json.", false, {}, {}};
     out.keys = {
         real("profile_points", "-", "400", 10, 1e6, "number of rows in the profile table (log-spaced where the column is)"),
     };

@@ -1,0 +1,287 @@
+// Claims (paper, sections "Saturated flux" and "Transport layer", figures
+// figUthS and figLS; Conclusions): the density ratio s = rho_p/rho_f controls
+// the transition from bed load to saltation.
+//  - figUthS: the dynamic threshold Theta_d (extrapolation of q_sat(Theta) to
+//    zero) "decreases rapidly with the density ratio" (0.12 at s = 2, 0.004 at
+//    s = 2000);
+//  - figLS: at Theta = 2 Theta_d the transport-layer thickness lambda is
+//    "limited by the grain size" (lambda ~ d) at small s and "scales as
+//    rho_p/rho_f d" at large s; lambda follows the hop height <w^2>/g for
+//    s >~ 10; the transition happens where <w^2> ~ g d.
+// Runs: for each s, three Shields numbers (1.5, 2, 3) x a first guess of
+// Theta_d (theta_d_guess: the paper's two end values interpolated as a power
+// of s), plus up to three runs at 1.5 x the largest one while fewer than three
+// runs keep a resolved flux (the guess can lie below the sedrans threshold:
+// the flux of a run below Theta_d dies out, and such runs are left out of
+// the fits), one bed prepared once and copied for every run; each run is the
+// coupled DEM-RANS periodic box of `sedrans run` (scenes transport_water.toml
+// for s < 10, transport_air.toml with its initial kick for s >= 10) reduced by
+// src/diagnostics/transport (q_sat, lambda, <w^2> with batch-means errors).
+// Theta_d: models::fit_threshold, q^{2/3} linear in Theta (bed load, s < 10)
+// or q linear in Theta (saltation, s >= 10), weighted by the q errors.
+// lambda and <w^2> at 2 Theta_d: linear interpolation in Theta between the
+// runs (extrapolation from the nearest two outside their range).
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <tuple>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "diagnostics/transport.hpp"
+#include "driver.hpp"
+#include "models/fits.hpp"
+#include "transport_runs.hpp"
+
+using namespace sedrans;
+
+namespace {
+
+const double kNaN = std::nan("");
+
+struct RunResult {
+  double theta = 0, q = 0, q_err = 0, lambda = 0, lambda_err = 0, w2 = 0, w2_err = 0, n = 0, u_bar = 0;
+  bool steady = false;
+  double wall_s = 0;
+};
+
+struct SPoint {
+  double s = 0;
+  std::vector<RunResult> runs, dead;  // transporting runs; runs whose flux died out
+  double theta_d = kNaN, theta_d_err = kNaN, lambda2 = kNaN, lambda2_err = kNaN, w2_2 = kNaN, w2_2_err = kNaN;
+  std::string method, note;
+  double wall_s = 0;
+};
+
+// value and error at x from (x_i, y_i, e_i), linear through the two nearest
+// bracketing points (or the two nearest ones at either end).
+std::pair<double, double> interp(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& e,
+                                 double at) {
+  if (x.size() < 2) return {kNaN, kNaN};
+  std::size_t k = 0;
+  while (k + 2 < x.size() && x[k + 1] < at) ++k;
+  const double w = (at - x[k]) / (x[k + 1] - x[k]);
+  const double v = (1 - w) * y[k] + w * y[k + 1];
+  const double ee = std::hypot((1 - w) * e[k], w * e[k + 1]);
+  return {v, ee};
+}
+
+double fin(double x) { return std::isfinite(x) ? x : 0.0; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  validation::Driver drv("density_sweep", argc, argv);
+  const bool full = drv.full();
+  const std::vector<double> s_list = full ? std::vector<double>{2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000}
+                                          : std::vector<double>{2, 10, 100};
+  const std::vector<double> factors{1.5, 2.0, 3.0};
+  const std::string len = full ? "1000" : "100", cnt = full ? "15000" : "1500";
+
+  // One bed for every run (same grains and contact law): copied per run.
+  auto base_case = validation::load_transport("transport_water.toml", {"grains.length=" + len, "grains.count=" + cnt});
+  const auto tb = std::chrono::steady_clock::now();
+  const auto bed = scene::prepare_transport_bed(base_case);
+  const double bed_s = validation::Driver::seconds_since(tb);
+
+  std::vector<SPoint> pts;
+  for (double s : s_list) {
+    SPoint sp;
+    sp.s = s;
+    const bool salt = s >= 10.0;
+    const double g = validation::theta_d_guess(s);
+    // drag time ~ s: longer runs at large s (saltation relaxes over ~ 10^2 sqrt(d/g) at s = 100)
+    const double duration = (full ? 400.0 : 100.0) * std::max(1.0, std::sqrt(s / 10.0));
+    const double layer_h = std::max(30.0, 0.3 * s);
+    auto run_one = [&](double th) {
+      std::vector<std::string> ov = {"transport.s=" + core::format_double(s), "transport.theta=" + core::format_double(th),
+                                     "transport.duration=" + core::format_double(duration),
+                                     "grains.length=" + len, "grains.count=" + cnt,
+                                     "coupling.layer_height=" + core::format_double(layer_h),
+                                     "coupling.z_top=" + std::string(s >= 1000 ? "1e5" : "1e4")};
+      if (salt) ov.push_back("transport.initial_kick=" + core::format_double(std::min(20.0, 2.0 * std::sqrt(s))));
+      const auto c = validation::load_transport(salt ? "transport_air.toml" : "transport_water.toml", ov);
+      const auto t0 = std::chrono::steady_clock::now();
+      dem::System sys = bed.sys;
+      coupling::CoupledSolver solver(sys, c.flow, c.column, c.layers, c.schedule, bed.phi0.z_surface);
+      solver.initialise();
+      if (c.kick > 0) solver.kick_surface(c.kick);
+      diagnostics::TransportDiagnostics diag(solver, c.diag, bed.phi0.phi_b);
+      const long every = std::max(1L, std::lround(c.diag.sample_interval / sys.dt()));
+      RunResult rr;
+      rr.theta = th;
+      try {
+        solver.run(c.duration, every, [&diag](const coupling::CoupledSolver& cs) { diag.sample(cs); });
+        const auto res = diag.finish(solver);
+        rr.q = res.q_sat.value; rr.q_err = res.q_sat.error;
+        rr.lambda = res.lambda.value; rr.lambda_err = res.lambda.error;
+        rr.w2 = res.w2.value; rr.w2_err = res.w2.error;
+        rr.n = res.n.value; rr.u_bar = res.u_bar.value;
+        rr.steady = res.steady;
+      } catch (const std::exception& e) {
+        sp.note += "Theta = " + core::format_double(th) + ": " + e.what() + "; ";
+        rr.q = kNaN;
+      }
+      rr.wall_s = validation::Driver::seconds_since(t0);
+      sp.wall_s += rr.wall_s;
+      std::cout << "density_sweep: s = " << s << ", Theta = " << th << ": q = " << rr.q << " +- " << rr.q_err
+                << ", lambda = " << rr.lambda << ", <w2> = " << rr.w2 << (rr.steady ? "" : " (not steady)") << ", "
+                << rr.wall_s << " s" << std::endl;
+      if (std::isfinite(rr.q)) sp.runs.push_back(rr);
+    };
+    // a run transports if its flux is resolved (> 3 standard errors and > 1e-3 d sqrt(g d));
+    // below threshold the flux dies out and the run is left out of the fits. Up to three
+    // extra runs at 1.5 x the largest Shields number make three transporting runs.
+    auto transporting = [](const RunResult& r) {
+      return std::isfinite(r.q) && r.q > 1e-3 && (!std::isfinite(r.q_err) || r.q > 3.0 * r.q_err);
+    };
+    for (double f : factors) run_one(f * g);
+    for (int extra = 0; extra < 3; ++extra) {
+      const auto nt = std::count_if(sp.runs.begin(), sp.runs.end(), transporting);
+      if (nt >= 3 || sp.runs.empty()) break;
+      double mx = 0;
+      for (const auto& r : sp.runs) mx = std::max(mx, r.theta);
+      run_one(1.5 * mx);
+    }
+    std::vector<RunResult> all = sp.runs;
+    sp.runs.clear();
+    for (const auto& r : all) (transporting(r) ? sp.runs : sp.dead).push_back(r);
+    // threshold
+    std::vector<double> th, q, qe;
+    for (const auto& r : sp.runs) {
+      th.push_back(r.theta);
+      q.push_back(std::max(r.q, 1e-12));
+      qe.push_back(std::isfinite(r.q_err) && r.q_err > 0 ? r.q_err : 0.1 * std::max(r.q, 1e-6));
+    }
+    const auto method = salt ? models::ThresholdFitMethod::linear_q : models::ThresholdFitMethod::q_two_thirds;
+    sp.method = salt ? "q linear in Theta" : "q^{2/3} linear in Theta";
+    try {
+      if (th.size() < 3) throw std::runtime_error("fewer than 3 runs");
+      const auto fit = models::fit_threshold(th, q, qe, method);
+      sp.theta_d = fit.theta_d;
+      sp.theta_d_err = fit.theta_d_err * std::sqrt(std::max(1.0, fit.line.chi2_dof));
+    } catch (const std::exception& e) {
+      sp.note += std::string("threshold fit: ") + e.what() + "; ";
+    }
+    // lambda, <w^2> at Theta = 2 Theta_d (the fitted one; the guess if the fit failed)
+    const double at = 2.0 * (std::isfinite(sp.theta_d) && sp.theta_d > 0 ? sp.theta_d : g);
+    std::vector<double> lam, lame, w2, w2e;
+    for (const auto& r : sp.runs) {
+      lam.push_back(r.lambda); lame.push_back(fin(r.lambda_err));
+      w2.push_back(r.w2); w2e.push_back(fin(r.w2_err));
+    }
+    std::tie(sp.lambda2, sp.lambda2_err) = interp(th, lam, lame, at);
+    std::tie(sp.w2_2, sp.w2_2_err) = interp(th, w2, w2e, at);
+    pts.push_back(sp);
+  }
+
+  // ---- rows -----------------------------------------------------------------
+  for (const auto& p : pts) {
+    const double paper = p.s == 2 ? 0.12 : p.s == 2000 ? 0.004 : kNaN;
+    std::string runs;
+    for (const auto& r : p.runs)
+      runs += "Theta " + core::format_double(r.theta) + ": q = " + core::format_double(r.q) + " +- " + core::format_double(fin(r.q_err)) +
+              (r.steady ? "" : " (not steady)") + "; ";
+    for (const auto& r : p.dead) runs += "Theta " + core::format_double(r.theta) + ": no transport (left out); ";
+    drv.add({"dynamic threshold at s = " + core::format_double(p.s) + " (figUthS)", "Theta_d", p.theta_d, fin(p.theta_d_err),
+             kNaN, "", paper, kNaN, p.wall_s, p.method + "; " + runs + p.note});
+    drv.add({"transport-layer thickness at Theta = 2 Theta_d, s = " + core::format_double(p.s) + " (figLS)", "lambda [d]", p.lambda2,
+             fin(p.lambda2_err), kNaN, "", kNaN, kNaN, p.wall_s, "interpolated in Theta between the runs"});
+    drv.add({"vertical energy at Theta = 2 Theta_d, s = " + core::format_double(p.s) + " (figLS)", "<w^2>/g [d]", p.w2_2,
+             fin(p.w2_2_err), kNaN, "", kNaN, kNaN, p.wall_s, "flux-weighted <w^2> (src/diagnostics/transport.hpp)"});
+  }
+  const auto& lo = pts.front();
+  const auto& hi = pts.back();
+  const double total = validation::Driver::seconds_since(tb);
+  if (std::isfinite(lo.theta_d) && std::isfinite(hi.theta_d) && lo.theta_d > 0) {
+    const double ratio = hi.theta_d / lo.theta_d;
+    drv.add({"Theta_d decreases with s (figUthS: 'decreases rapidly with the density ratio')",
+             "Theta_d(s = " + core::format_double(hi.s) + ") / Theta_d(s = 2)", ratio, 0, 1.0,
+             "paper: 0.004/0.12 = 0.033 from s = 2 to 2000", 0.004 / 0.12, 1.0, total,
+             "passes if the ratio is below 1; the paper's own ratio over s = 2-2000 is 0.033", true});
+  }
+  drv.add({"bed load: lambda ~ d at s = 2 (figLS dashed line; figQZ: d/2 to d)", "|ln(lambda / d)| / ln 2",
+           validation::factor2_metric(lo.lambda2, 1.0), 0, 1.0, "paper: lambda ~ d", kNaN, 1.0, lo.wall_s,
+           "lambda = " + core::format_double(lo.lambda2) + " d; tolerance: factor 2 (paper: 'from d/2 to d')", true});
+  // large-s slope of lambda(s)
+  std::vector<double> ls, ll;
+  for (const auto& p : pts)
+    if (p.s >= (full ? 100.0 : 10.0) && p.lambda2 > 0) { ls.push_back(std::log(p.s)); ll.push_back(std::log(p.lambda2)); }
+  double slope = kNaN, slope_err = 0;
+  if (ls.size() == 2) {
+    slope = (ll[1] - ll[0]) / (ls[1] - ls[0]);
+  } else if (ls.size() > 2) {
+    const auto f = models::fit_linear(ls, ll);
+    slope = f.slope; slope_err = f.slope_err;
+  }
+  drv.add({"saltation: lambda propto s d at large s (figLS solid line)", "d ln lambda / d ln s", slope, slope_err, 1.0,
+           "paper: lambda propto rho_p/rho_f d", 1.0, 0.5, total,
+           std::string("slope over s >= ") + (full ? "100" : "10") +
+               "; tolerance 0.5 (slope in [0.5, 1.5]): the quick tier has ~1500 grains, so at large s only a few grains saltate"});
+  // <w^2> ~ g d criterion: s where <w^2>/g crosses d, and lambda vs <w^2>/g at the largest s
+  double s_star = kNaN;
+  for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+    const double a = pts[k].w2_2, b = pts[k + 1].w2_2;
+    if (a > 0 && b > 0 && (a - 1.0) * (b - 1.0) <= 0) {
+      const double w = std::log(1.0 / a) / std::log(b / a);
+      s_star = std::exp(std::log(pts[k].s) + w * (std::log(pts[k + 1].s) - std::log(pts[k].s)));
+      break;
+    }
+  }
+  drv.add({"bed load -> saltation: s where <w^2> = g d (criterion of section 'Transport layer')", "s*", s_star, 0, kNaN, "",
+           10.0, kNaN, total,
+           std::isfinite(s_star) ? "paper: bed-load properties for s <~ 10, saltation well established above a few hundred"
+                                 : "<w^2>/g d does not cross 1 within the s range of this tier"});
+  if (hi.w2_2 > 0 && hi.lambda2 > 0)
+    drv.add({"saltation: lambda follows the hop height <w^2>/g at the largest s (figLS)", "|ln(lambda g / <w^2>)| / ln 2",
+             validation::factor2_metric(hi.lambda2, hi.w2_2), 0, 1.0, "paper figLS: the two coincide for s >~ 10", kNaN, 1.0, total,
+             "s = " + core::format_double(hi.s) + ": lambda = " + core::format_double(hi.lambda2) + " d, <w^2>/g = " +
+                 core::format_double(hi.w2_2) + " d; tolerance: factor 2 (the paper shows the two on a log scale)",
+             true});
+
+  // ---- tables and figures -----------------------------------------------------
+  core::Table t;
+  t.title = "density sweep: Theta_d and, at Theta = 2 Theta_d, lambda and <w^2>/g against s (figUthS, figLS)";
+  t.comments = {"L = " + len + " d, " + cnt + " grains, quasi-2D, Re = 10; bed prepared once in " + core::format_double(bed_s) + " s",
+                "error bars: threshold-fit standard error (scaled by sqrt(chi2/dof) when > 1); lambda, <w^2>: propagated run errors"};
+  t.columns = {"s [-]", "Theta_d [-]", "Theta_d_err [-]", "lambda [d]", "lambda_err [d]", "w2_over_g [d]", "w2_err [d]"};
+  for (const auto& p : pts)
+    t.rows.push_back({p.s, fin(p.theta_d), fin(p.theta_d_err), fin(p.lambda2), fin(p.lambda2_err), fin(p.w2_2), fin(p.w2_2_err)});
+  drv.write_table("density_sweep.dat", t);
+  core::Table r;
+  r.title = "all runs of the density sweep";
+  r.columns = {"s [-]", "Theta [-]", "q_sat [d sqrt(g d)]", "q_err", "lambda [d]", "lambda_err", "w2 [g d]", "n [1/d^2]",
+               "u_bar [sqrt(g d)]", "steady [-]", "wall [s]"};
+  for (const auto& p : pts)
+    for (const auto* v : {&p.runs, &p.dead})
+      for (const auto& x : *v)
+      r.rows.push_back({p.s, x.theta, x.q, fin(x.q_err), x.lambda, fin(x.lambda_err), x.w2, x.n, x.u_bar, x.steady ? 1.0 : 0.0, x.wall_s});
+  drv.write_table("density_runs.dat", r);
+  core::Table pp;
+  pp.title = "the paper's thresholds (section 'Saturated flux')";
+  pp.columns = {"s [-]", "Theta_d [-]"};
+  pp.rows = {{2, 0.12}, {2000, 0.004}};
+  drv.write_table("paper_threshold.dat", pp);
+
+  drv.add_figure("figUthS", "figUthS: dynamic threshold Shields number Theta_d against the density ratio s (sedrans runs, "
+                            "threshold fit with its standard error; paper values at s = 2 and 2000)",
+                 "set logscale xy\nset xlabel 's = {/Symbol r}_p/{/Symbol r}_f'\nset ylabel '{/Symbol Q}_d'\nset xrange [1:3000]\n"
+                 "plot 'density_sweep.dat' u 1:($2 > 0 ? $2 : 1/0):3 w yerr pt 7 ps 1 lc rgb 'black' t 'sedrans', \\\n"
+                 "  'paper_threshold.dat' u 1:2 w p pt 6 ps 2 lc rgb 'red' t 'paper (text)'");
+  drv.add_figure("figLS", "figLS: transport-layer thickness lambda (filled) and vertical energy <w^2>/g (open) at Theta = 2 Theta_d "
+                          "against s; dashed: lambda = d; solid: lambda = 0.025 s d (the paper's lambda ~ 50 d at s = 2000)",
+                 "set logscale xy\nset xlabel 's = {/Symbol r}_p/{/Symbol r}_f'\nset ylabel '{/Symbol l}/d,  <w^2>/(gd)'\nset xrange [1:3000]\n"
+                 "set key top left\n"
+                 "plot 'density_sweep.dat' u 1:($4 > 0 ? $4 : 1/0):5 w yerr pt 7 ps 1 lc rgb 'black' t '{/Symbol l}', \\\n"
+                 "  '' u 1:($6 > 0 ? $6 : 1/0):7 w yerr pt 6 ps 1.2 lc rgb 'blue' t '<w^2>/g', \\\n"
+                 "  1 w l dt 2 lc rgb 'gray40' t '{/Symbol l} = d', 0.025*x w l lc rgb 'gray20' t '{/Symbol l} = 0.025 s d'");
+  drv.add_figure("density_flux", "Saturated flux q_sat against Theta for each s of the sweep: the runs behind the threshold fits (Theta = 1.5, 2, 3 x the first guess of Theta_d)",
+                 "set logscale x\nset xlabel '{/Symbol Q}'\nset ylabel 'q_{sat} [d (gd)^{1/2}]'\nset logscale y\nset format y '%g'\nset key top left\n"
+                 "plot for [s in '" + [&] {
+                   std::string v;
+                   for (double s : s_list) v += core::format_double(s) + " ";
+                   return v;
+                 }() + "'] 'density_runs.dat' u ($1 == s+0 ? $2 : 1/0):3:4 w yerr pt 7 t 's = '.s");
+  return drv.finish();
+}

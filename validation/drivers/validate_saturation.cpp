@@ -1,0 +1,600 @@
+// Claims (paper, section "Saturation transient", subsection "Saturation
+// length and time", and the Conclusions' "further work": "direct
+// measurements of L_sat and T_sat"):
+//  (a) T_sat: in bed load the number of moving grains adapts at once and the
+//      grain velocity relaxes on T_sat = sqrt(mu_s/mu_d) 2 rho_p d/(3 C_d^inf
+//      rho_f u_d) (linearised accgrainbedload), "on the order of few
+//      sqrt(d/g)". Measured here: the periodic box at s = 2 is run to steady
+//      state at Theta_1, then Theta is stepped to Theta_2 and back, many times;
+//      the phase-averaged flux q(t) after each step is fitted with an
+//      exponential relaxation (the form of ExpoDecaynt, models::fit_expo_decay_nt).
+//  (b) L_sat: the flux grows downstream of an inflow of zero flux over
+//      L_sat = (2/3) rho_p d/(C_d^inf rho_f) (sqrt(mu_s/mu_d) u/u_d - 1) in bed
+//      load ("a few grain diameters"), and L_sat propto rho_p d/(C_d^inf rho_f)
+//      in saltation (eq:lsatsal, prefactor unknown). Measured here: an inflow
+//      strip (src/coupling/inflow.hpp) at the upstream end of the periodic
+//      box; q(x) time-averaged downstream is fitted with
+//      q(x) = q_sat + (q_0 - q_sat) exp(-x/L_sat) (q_0 free, expected ~ 0).
+// Model parameters (mu_s, mu_d, Theta_d) are given twice: the paper's water
+// values (models::paper_water_bedload) and values measured in (a) from the
+// plateaus at Theta_1 and Theta_2 (nbedload: n = (Theta - Theta_d)/((pi/6)
+// mu_d) -> mu_d, Theta_d; upbedload: u_bar = u_d (sqrt(Theta/Theta_d) -
+// sqrt(mu_d/mu_s)) -> u_d -> mu_s = 3 C_d^inf u_d^2/(4 (s-1)) from ud).
+// Limitation: the coupled fluid is a horizontally averaged 1D column; in (b)
+// it sees the strip, the growth region and the saturated part averaged
+// together, so the flow is homogeneous while the transport is not (the
+// paper: inhomogeneous situations need a finer implementation).
+#include <algorithm>
+#include <cstdlib>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "coupling/inflow.hpp"
+#include "driver.hpp"
+#include "models/fits.hpp"
+#include "models/saturation.hpp"
+#include "transport_runs.hpp"
+
+using namespace sedrans;
+using validation::Row;
+
+namespace {
+
+const double kNaN = std::nan("");
+
+// ---- (a) step change of Theta ---------------------------------------------
+struct StepSeries {
+  std::vector<double> tau;                 // time since the step [sqrt(d/g)]
+  std::vector<std::vector<double>> q;      // per cycle
+  std::vector<std::vector<double>> n, ub;  // per cycle
+};
+
+struct RelaxFit {
+  double t = kNaN, t_err = kNaN, q0 = kNaN, q_inf = kNaN, chi2_dof = kNaN;
+  std::vector<double> q_mean;
+  bool ok = false;
+  std::string note;
+};
+
+std::vector<double> average(const std::vector<std::vector<double>>& c, std::size_t skip) {
+  std::vector<double> m(c.front().size(), 0.0);
+  double k = 0;
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    if (j == skip) continue;
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] += c[j][i];
+    k += 1;
+  }
+  for (auto& x : m) x /= k;
+  return m;
+}
+
+RelaxFit fit_relaxation(const StepSeries& st, int which = 0) {
+  RelaxFit r;
+  StepSeries s;
+  s.tau = st.tau;
+  s.q = which == 0 ? st.q : which == 1 ? st.n : st.ub;
+  r.q_mean = average(s.q, s.q.size());
+  try {
+    const auto f = models::fit_expo_decay_nt(s.tau, r.q_mean);
+    r.t = f.t_ex;
+    r.q0 = f.n0;
+    r.q_inf = f.n_inf;
+    r.chi2_dof = f.chi2_dof;
+    std::vector<double> loo;
+    for (std::size_t j = 0; j < s.q.size(); ++j) {
+      try {
+        loo.push_back(models::fit_expo_decay_nt(s.tau, average(s.q, j), models::ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex);
+      } catch (const std::exception&) {
+      }
+    }
+    r.t_err = loo.size() + 1 >= s.q.size() && loo.size() >= 2 ? validation::jackknife_err(loo) : f.t_ex_err;
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.note = e.what();
+  }
+  return r;
+}
+
+// Plateau (second half of each half-period), one value per cycle.
+validation::MeanErr plateau(const std::vector<std::vector<double>>& c) {
+  std::vector<double> v;
+  for (const auto& x : c) {
+    double a = 0;
+    const std::size_t i0 = x.size() / 2;
+    for (std::size_t i = i0; i < x.size(); ++i) a += x[i];
+    v.push_back(a / static_cast<double>(x.size() - i0));
+  }
+  return validation::mean_err(v);
+}
+
+struct Measured {
+  models::BedloadParams p;
+  double mu_s_err = kNaN, mu_d_err = kNaN, theta_d_err = kNaN, tsat = kNaN, tsat_err = kNaN;
+  bool ok = false;
+};
+
+// mu_d, Theta_d from n at two Shields numbers (nbedload); u_d from u_bar
+// (upbedload), mu_s from ud. Errors by Monte Carlo over the plateau errors.
+Measured bedload_params(double th1, double th2, validation::MeanErr n1, validation::MeanErr n2, validation::MeanErr u1,
+                        validation::MeanErr u2, double phi_b, double cd_inf, double s) {
+  auto solve = [&](double a1, double a2, double b1, double b2, models::BedloadParams& p) {
+    const double slope = (a2 - a1) / (th2 - th1);
+    if (!(slope > 0)) return false;
+    p.mu_d = 1.0 / (M_PI / 6.0 * slope);
+    p.theta_d = th1 - a1 / slope;
+    if (!(p.theta_d > 0 && p.theta_d < th1)) return false;
+    const double u_d = (b2 - b1) * std::sqrt(p.theta_d) / (std::sqrt(th2) - std::sqrt(th1));
+    if (!(u_d > 0)) return false;
+    p.mu_s = 3.0 * cd_inf * u_d * u_d / (4.0 * (s - 1.0));
+    p.phi_b = phi_b;
+    p.cd_inf = cd_inf;
+    p.s = s;
+    return true;
+  };
+  Measured m;
+  if (!solve(n1.mean, n2.mean, u1.mean, u2.mean, m.p)) return m;
+  m.ok = true;
+  m.tsat = models::tsat_bedload(m.p);
+  std::mt19937_64 rng(12345);
+  std::normal_distribution<double> z(0.0, 1.0);
+  std::vector<double> ms, md, td, ts;
+  for (int k = 0; k < 2000; ++k) {
+    models::BedloadParams q;
+    if (!solve(n1.mean + n1.err * z(rng), n2.mean + n2.err * z(rng), u1.mean + u1.err * z(rng), u2.mean + u2.err * z(rng), q))
+      continue;
+    ms.push_back(q.mu_s); md.push_back(q.mu_d); td.push_back(q.theta_d); ts.push_back(models::tsat_bedload(q));
+  }
+  auto sd = [](const std::vector<double>& v) {
+    const auto me = validation::mean_err(v);
+    return me.err * std::sqrt(static_cast<double>(v.size()));
+  };
+  m.mu_s_err = sd(ms); m.mu_d_err = sd(md); m.theta_d_err = sd(td); m.tsat_err = sd(ts);
+  return m;
+}
+
+// ---- (b) inflow strip ------------------------------------------------------
+struct LsatRun {
+  std::vector<double> x, q, q_err;  // bin centres downstream of the strip [d], q(x) [d sqrt(g d)]
+  double l_sat = kNaN, l_err = kNaN, q_sat = kNaN, q0 = kNaN, chi2_dof = kNaN;
+  long recycled = 0;
+  double run_s = 0, t_meas = 0;
+  // bed level (volume of the grains per segment / (phi_b seg W)) at t = 0, at
+  // the start and the end of the measurement, per 5 d segment downstream
+  std::vector<double> seg_x, level0, level_m, level_e;
+  double scour = kNaN, far_change = kNaN;
+  double x10 = kNaN, q_far = kNaN;  // first x with q > 10 % of the far-field flux (mean over the downstream half)
+  bool ok = false;
+  std::string note;
+};
+
+LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& in, double spin, double meas, double bin,
+                     int batches) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LsatRun r;
+  auto bed = scene::prepare_transport_bed(c);
+  coupling::CoupledSolver solver(bed.sys, c.flow, c.column, c.layers, c.schedule, bed.phi0.z_surface);
+  solver.initialise();
+  if (c.kick > 0) solver.kick_surface(c.kick);
+  coupling::InflowStrip strip(bed.sys, in, bed.phi0.z_surface);
+  const double phi_b = bed.phi0.phi_b, L = c.bed.length_x, W = c.bed.width_y;
+  const auto nb = static_cast<std::size_t>(std::floor((L - in.width) / bin));
+  std::vector<std::vector<double>> acc(static_cast<std::size_t>(batches), std::vector<double>(nb, 0.0));
+  std::vector<long> ns(static_cast<std::size_t>(batches), 0);
+  const long every = std::max(1L, std::lround(0.05 / bed.sys.dt()));
+  long step = 0;
+  bool measuring = false;
+  double t_start = 0;
+  auto observe = [&](const coupling::CoupledSolver& cs) {
+    strip.apply(bed.sys);
+    if (!measuring || ++step % every != 0) return;
+    const double t = cs.system().time() - t_start;
+    const auto b = std::min<std::size_t>(static_cast<std::size_t>(batches) - 1, static_cast<std::size_t>(t / meas * batches));
+    const auto& p = cs.system().particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto g = coupling::dem_access::grain(p, i);
+      if (!g.mobile || strip.in_strip(g.x)) continue;
+      const auto k = static_cast<std::size_t>(strip.downstream(g.x) / bin);
+      if (k < nb) acc[b][k] += 8.0 * g.r * g.r * g.r * g.vx;
+    }
+    ++ns[b];
+  };
+  const double seg = 5.0;
+  const auto nseg = static_cast<std::size_t>(std::floor((L - in.width) / seg));
+  auto level = [&]() {
+    std::vector<double> v(nseg, 0.0);
+    const auto& p = solver.system().particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto g = coupling::dem_access::grain(p, i);
+      if (!g.mobile || strip.in_strip(g.x)) continue;
+      const auto k = static_cast<std::size_t>(strip.downstream(g.x) / seg);
+      if (k < nseg) v[k] += M_PI / 6.0 * 8.0 * g.r * g.r * g.r / (phi_b * seg * W);
+    }
+    return v;
+  };
+  r.level0 = level();
+  solver.run(spin, 1, observe);
+  r.level_m = level();
+  measuring = true;
+  t_start = solver.system().time();
+  solver.run(meas, 1, observe);
+  r.level_e = level();
+  for (std::size_t k = 0; k < nseg; ++k) r.seg_x.push_back((static_cast<double>(k) + 0.5) * seg);
+  r.recycled = strip.stats().recycled;
+  if (const char* dump = std::getenv("SEDRANS_SATURATION_DUMP")) {  // debugging aid: final grains (x z vx mobile)
+    core::Table g;
+    g.title = "grains at the end of the L_sat run";
+    g.columns = {"x [d]", "z [d]", "vx [sqrt(g d)]", "mobile [-]"};
+    const auto& p = solver.system().particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto q = coupling::dem_access::grain(p, i);
+      g.rows.push_back({q.x, q.z, q.vx, q.mobile ? 1.0 : 0.0});
+    }
+    core::write_file_atomic(dump, g.to_string());
+  }
+  r.t_meas = meas;
+  const double norm = M_PI / 6.0 / (phi_b * bin * W);
+  std::vector<std::vector<double>> qb(static_cast<std::size_t>(batches), std::vector<double>(nb));
+  for (std::size_t b = 0; b < qb.size(); ++b)
+    for (std::size_t k = 0; k < nb; ++k) qb[b][k] = ns[b] ? acc[b][k] * norm / static_cast<double>(ns[b]) : 0.0;
+  r.x.resize(nb);
+  r.q.resize(nb);
+  r.q_err.resize(nb);
+  for (std::size_t k = 0; k < nb; ++k) {
+    r.x[k] = (static_cast<double>(k) + 0.5) * bin;
+    std::vector<double> v;
+    for (const auto& q : qb) v.push_back(q[k]);
+    const auto me = validation::mean_err(v);
+    r.q[k] = me.mean;
+    r.q_err[k] = me.err;
+  }
+  auto fit = [&](const std::vector<double>& q, std::optional<models::ExpoDecayGuess> g) {
+    return models::fit_expo_decay_nt(r.x, q, g);
+  };
+  try {
+    const double q_end = r.q.back();
+    const auto f = fit(r.q, models::ExpoDecayGuess{0.0, q_end, 5.0});
+    r.l_sat = f.t_ex; r.q_sat = f.n_inf; r.q0 = f.n0; r.chi2_dof = f.chi2_dof;
+    std::vector<double> loo;
+    for (std::size_t j = 0; j < qb.size(); ++j) {
+      std::vector<double> m(nb, 0.0);
+      for (std::size_t b = 0; b < qb.size(); ++b)
+        if (b != j)
+          for (std::size_t k = 0; k < nb; ++k) m[k] += qb[b][k] / static_cast<double>(qb.size() - 1);
+      try {
+        loo.push_back(fit(m, models::ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex);
+      } catch (const std::exception&) {
+      }
+    }
+    r.l_err = loo.size() >= 2 ? validation::jackknife_err(loo) : f.t_ex_err;
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.note = e.what();
+  }
+  {
+    double a = 0;
+    int na = 0;
+    for (std::size_t k = nb / 2; k < nb; ++k) { a += r.q[k]; ++na; }
+    r.q_far = na ? a / na : kNaN;
+    for (std::size_t k = 0; k < nb; ++k)
+      if (r.q[k] > 0.1 * r.q_far) { r.x10 = r.x[k]; break; }
+  }
+  {
+    // scour: largest drop of the bed level within 3 L_sat (at least 20 d) of
+    // the strip, t = 0 -> end; far field: mean change over the last half
+    const double reach = std::max(20.0, 3.0 * (std::isfinite(r.l_sat) ? r.l_sat : 10.0));
+    double mx = 0, far = 0;
+    int nf = 0;
+    for (std::size_t k = 0; k < r.seg_x.size(); ++k) {
+      const double ch = r.level_e[k] - r.level0[k];
+      if (r.seg_x[k] < reach) mx = std::max(mx, -ch);
+      if (k >= r.seg_x.size() / 2) { far += ch; ++nf; }
+    }
+    r.scour = mx;
+    r.far_change = nf ? far / nf : kNaN;
+  }
+  r.run_s = validation::Driver::seconds_since(t0);
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  validation::Driver drv("saturation", argc, argv);
+  const bool full = drv.full();
+
+  // ---------------- (a) T_sat: step change of Theta, s = 2 ----------------
+  const double th1 = 0.2, th2 = 0.4;   // ~2 and ~4 x the sedrans water threshold (figQ, ~0.1)
+  // half-period: the first runs (15 sqrt(d/g) half-periods) showed a flux
+  // relaxation time ~ 20 sqrt(d/g), not the model's ~ 1.6: 80 gives ~ 4 times it
+  const double half = full ? 100.0 : 80.0;
+  const int cycles = full ? 16 : 4;
+  const double spin = 30.0;
+  const std::string len = full ? "1000" : "100", cnt = full ? "15000" : "1500";
+  auto ca = validation::load_transport("transport_water.toml",
+                                       {"transport.theta=" + std::to_string(th1), "grains.length=" + len, "grains.count=" + cnt});
+  const auto ta = std::chrono::steady_clock::now();
+  auto bed = scene::prepare_transport_bed(ca);
+  coupling::CoupledSolver solver(bed.sys, ca.flow, ca.column, ca.layers, ca.schedule, bed.phi0.z_surface);
+  solver.initialise();
+  const double phi_b = bed.phi0.phi_b;
+  const double dt_sample = 0.05;
+  const long every = std::max(1L, std::lround(dt_sample / bed.sys.dt()));
+  StepSeries up, down;
+  std::vector<double> tq, qq, thq;  // full time series (for the figure)
+  double t_origin = 0;
+  std::vector<double>*cur_q = nullptr, *cur_n = nullptr, *cur_u = nullptr;
+  auto obs = [&](const coupling::CoupledSolver& cs) {
+    const auto m = validation::bulk_moments(cs, phi_b);
+    tq.push_back(cs.system().time() - t_origin);
+    qq.push_back(m.q);
+    thq.push_back(cs.flow().theta);
+    if (cur_q) { cur_q->push_back(m.q); cur_n->push_back(m.n); cur_u->push_back(m.u_bar); }
+  };
+  t_origin = solver.system().time();
+  solver.run(spin, every, obs);
+  for (int c = 0; c < cycles; ++c) {
+    for (int leg = 0; leg < 2; ++leg) {
+      StepSeries& s = leg == 0 ? up : down;
+      solver.set_theta(leg == 0 ? th2 : th1);
+      s.q.emplace_back(); s.n.emplace_back(); s.ub.emplace_back();
+      cur_q = &s.q.back(); cur_n = &s.n.back(); cur_u = &s.ub.back();
+      solver.run(half, every, obs);
+      cur_q = cur_n = cur_u = nullptr;
+    }
+  }
+  const std::size_t npts = std::min(up.q.front().size(), down.q.front().size());
+  for (auto* s : {&up, &down}) {
+    for (auto* v : {&s->q, &s->n, &s->ub})
+      for (auto& x : *v) x.resize(npts);
+    for (std::size_t i = 0; i < npts; ++i) s->tau.push_back(dt_sample * static_cast<double>(i + 1));
+  }
+  const double run_a = validation::Driver::seconds_since(ta);
+  const auto fu = fit_relaxation(up), fd = fit_relaxation(down);
+  const auto fun = fit_relaxation(up, 1), fdn = fit_relaxation(down, 1);
+  const auto fuu = fit_relaxation(up, 2), fdu = fit_relaxation(down, 2);
+  const auto n1 = plateau(down.n), n2 = plateau(up.n), u1 = plateau(down.ub), u2 = plateau(up.ub);
+  const auto meas = bedload_params(th1, th2, n1, n2, u1, u2, phi_b, ca.flow.drag.cd_inf, ca.flow.s);
+  const auto paper = models::paper_water_bedload();
+  const double tsat_paper = models::tsat_bedload(paper);
+
+  const std::string setup_a = "s = 2, Re = 10, L = " + len + " d, " + cnt + " grains, Theta " + core::format_double(th1) +
+                              " <-> " + core::format_double(th2) + ", " + std::to_string(cycles) + " cycles of 2 x " +
+                              core::format_double(half) + " sqrt(d/g), phase-averaged, error bar: jackknife over cycles";
+  // combined T_sat (up and down steps, inverse-variance weighted)
+  double t_comb = kNaN, t_comb_err = kNaN;
+  if (fu.ok && fd.ok && fu.t_err > 0 && fd.t_err > 0) {
+    const double wu = 1 / (fu.t_err * fu.t_err), wd = 1 / (fd.t_err * fd.t_err);
+    t_comb = (wu * fu.t + wd * fd.t) / (wu + wd);
+    t_comb_err = 1 / std::sqrt(wu + wd);
+  }
+  drv.add({"T_sat, flux relaxation after a step up of Theta (bed load, s = 2)", "T_sat [sqrt(d/g)]", fu.t, fu.t_err, kNaN, "",
+           kNaN, kNaN, run_a, setup_a + (fu.ok ? "" : "; fit failed: " + fu.note)});
+  drv.add({"T_sat, flux relaxation after a step down of Theta (bed load, s = 2)", "T_sat [sqrt(d/g)]", fd.t, fd.t_err, kNaN, "",
+           kNaN, kNaN, run_a, setup_a + (fd.ok ? "" : "; fit failed: " + fd.note)});
+  for (const auto* f : {&fun, &fdn, &fuu, &fdu}) {
+    const bool isn = f == &fun || f == &fdn, isup = f == &fun || f == &fuu;
+    drv.add({std::string("relaxation time of ") + (isn ? "n (number of moving grains)" : "u_bar (mean grain velocity)") +
+                 " after a step " + (isup ? "up" : "down") + " of Theta",
+             isn ? "T_n [sqrt(d/g)]" : "T_u [sqrt(d/g)]", f->t, f->t_err, kNaN, "", kNaN, kNaN, run_a,
+             std::string(isn ? "the model assumes n adapts at once (T_n << T_sat)" : "the model's T_sat is the relaxation time of u_bar") +
+                 (f->ok ? "" : "; fit failed: " + f->note)});
+  }
+  {
+    double tu = kNaN;
+    if (fuu.ok && fdu.ok && fuu.t_err > 0 && fdu.t_err > 0) {
+      const double wu = 1 / (fuu.t_err * fuu.t_err), wd = 1 / (fdu.t_err * fdu.t_err);
+      tu = (wu * fuu.t + wd * fdu.t) / (wu + wd);
+    }
+    drv.add({"grain-velocity relaxation time (u_bar, up and down combined) within a factor 2 of tsat_bedload, paper parameters",
+             "|ln(T_u / T_sat,model)| / ln 2", validation::factor2_metric(tu, tsat_paper), 0, tsat_paper,
+             "models::tsat_bedload(paper_water_bedload)", kNaN, 1.0, run_a,
+             "T_u = " + validation::num3(tu) + " sqrt(d/g); the model's T_sat is derived for the grain velocity (accgrainbedload)", true});
+  }
+  {
+    const double tn = 0.5 * (fun.t + fdn.t), tu = 0.5 * (fuu.t + fdu.t);
+    drv.add({"bed-load model assumption: the number of moving grains adapts at once (T_n << T_u)", "T_n / T_u", tn / tu, 0, kNaN,
+             "", kNaN, kNaN, run_a,
+             "mean of the up and down steps; > 1 means n (erosion/deposition) is the slower process and sets the flux relaxation"});
+    core::Table t;
+    t.title = "normalised relaxation (x - x_inf)/(x_0 - x_inf) of q, n and u_bar after the steps (fitted x_0, x_inf)";
+    t.columns = {"t - t_step [sqrt(d/g)]", "q up", "n up", "u_bar up", "q down", "n down", "u_bar down"};
+    auto nz = [](const RelaxFit& f, std::size_t i) {
+      return f.ok && f.q0 != f.q_inf ? (f.q_mean[i] - f.q_inf) / (f.q0 - f.q_inf) : 0.0;
+    };
+    for (std::size_t i = 0; i < npts; ++i)
+      t.rows.push_back({up.tau[i], nz(fu, i), nz(fun, i), nz(fuu, i), nz(fd, i), nz(fdn, i), nz(fdu, i)});
+    drv.write_table("tsat_components.dat", t);
+    drv.add_figure("tsat_components",
+                   "Relaxation of the flux q, the number of moving grains n and their mean velocity u_bar after the steps of Theta "
+                   "(s = 2), each normalised by its own exponential fit, log scale: u_bar relaxes on T_u = " +
+                       validation::num3(tu) + ", n on T_n = " + validation::num3(tn) + " sqrt(d/g); model tsat_bedload " +
+                       validation::num3(tsat_paper),
+                   "set logscale y\nset yrange [0.02:1.5]\nset xlabel 't - t_{step} [(d/g)^{1/2}]'\n"
+                   "set ylabel '(x - x_{inf})/(x_0 - x_{inf})'\n"
+                   "plot 'tsat_components.dat' u 1:2 w l lw 2 lc rgb 'black' t 'q up', '' u 1:3 w l lw 2 lc rgb 'red' t 'n up', "
+                   "'' u 1:4 w l lw 2 lc rgb 'blue' t 'mean u_p up', '' u 1:5 w l dt 2 lc rgb 'black' t 'q down', "
+                   "'' u 1:6 w l dt 2 lc rgb 'red' t 'n down', '' u 1:7 w l dt 2 lc rgb 'blue' t 'mean u_p down', "
+                   "exp(-x/" + validation::num3(tsat_paper) + ") w l lc rgb 'gray50' t 'exp(-t/T_{sat,model})'");
+  }
+  drv.add({"measured T_sat (up and down steps combined) within a factor 2 of tsat_bedload, paper water parameters",
+           "|ln(T_sat / T_sat,model)| / ln 2", validation::factor2_metric(t_comb, tsat_paper), 0, tsat_paper,
+           "models::tsat_bedload(paper_water_bedload): mu_s = 6, mu_d = 1, C_d = 0.5, s = 2", kNaN, 1.0, run_a,
+           "T_sat = " + core::format_double(t_comb) + " +- " + core::format_double(t_comb_err) + " vs model " +
+               core::format_double(tsat_paper) +
+               " sqrt(d/g). Tolerance: factor 2, the model is a linearised one-grain equation (constant C_d, no "
+               "Archimedes, n adapting at once), the paper claims only 'on the order of few sqrt(d/g)'",
+           true});
+  if (meas.ok) {
+    drv.add({"bed-load mu_d measured from n at Theta_1, Theta_2 (nbedload)", "mu_d", meas.p.mu_d, meas.mu_d_err, 1.0,
+             "paper (figNU)", 1.0, kNaN, run_a, "n = " + core::format_double(n1.mean) + ", " + core::format_double(n2.mean) + " 1/d^2"});
+    drv.add({"bed-load Theta_d measured from n at Theta_1, Theta_2 (nbedload)", "Theta_d", meas.p.theta_d, meas.theta_d_err, 0.12,
+             "paper (figQ)", 0.12, kNaN, run_a, ""});
+    drv.add({"bed-load mu_s measured from u_bar at Theta_1, Theta_2 (upbedload, ud)", "mu_s", meas.p.mu_s, meas.mu_s_err, 6.0,
+             "paper", 6.0, kNaN, run_a,
+             "u_bar = " + core::format_double(u1.mean) + ", " + core::format_double(u2.mean) + " sqrt(g d)"});
+    drv.add({"measured T_sat within a factor 2 of tsat_bedload with the bed-load parameters measured here",
+             "|ln(T_sat / T_sat,model)| / ln 2", validation::factor2_metric(t_comb, meas.tsat), 0, meas.tsat,
+             "models::tsat_bedload(mu_s, mu_d, Theta_d measured in this run)", kNaN, 1.0, run_a,
+             "model T_sat = " + core::format_double(meas.tsat) + " +- " + core::format_double(meas.tsat_err) + " sqrt(d/g)", true});
+  } else {
+    drv.add({"bed-load parameters from the plateaus", "ok", 0, 0, 0, "", kNaN, kNaN, run_a,
+             "n or u_bar did not give mu_d, Theta_d, mu_s > 0 (n1 = " + core::format_double(n1.mean) +
+                 ", n2 = " + core::format_double(n2.mean) + ")"});
+  }
+  drv.add({"saturation vs exchange time: paper T_ex / measured T_sat", "T_ex,paper / T_sat", 70.0 / t_comb, 0, kNaN, "", kNaN,
+           kNaN, run_a, "paper figExt: T_ex ~ 70 sqrt(d/g), 'larger at least by one order of magnitude than the saturation time'"});
+
+  {
+    core::Table t;
+    t.title = "phase-averaged flux after a step of Theta (s = 2), with the exponential fits";
+    t.comments = {setup_a, "up: Theta " + core::format_double(th1) + " -> " + core::format_double(th2) + ", T_sat = " +
+                               core::format_double(fu.t) + " +- " + core::format_double(fu.t_err),
+                  "down: Theta " + core::format_double(th2) + " -> " + core::format_double(th1) + ", T_sat = " +
+                      core::format_double(fd.t) + " +- " + core::format_double(fd.t_err)};
+    t.columns = {"t - t_step [sqrt(d/g)]", "q_up [d sqrt(g d)]", "fit_up", "q_down [d sqrt(g d)]", "fit_down"};
+    for (std::size_t i = 0; i < npts; ++i) {
+      const double x = up.tau[i];
+      t.rows.push_back({x, fu.q_mean[i], fu.ok ? models::expo_decay_nt(x, fu.q0, fu.q_inf, fu.t) : 0.0, fd.q_mean[i],
+                        fd.ok ? models::expo_decay_nt(x, fd.q0, fd.q_inf, fd.t) : 0.0});
+    }
+    drv.write_table("tsat_relaxation.dat", t);
+    core::Table s;
+    s.title = "flux time series of the step run";
+    s.comments = {setup_a};
+    s.columns = {"t [sqrt(d/g)]", "q [d sqrt(g d)]", "Theta [-]"};
+    for (std::size_t i = 0; i < tq.size(); i += 4) s.rows.push_back({tq[i], qq[i], thq[i]});
+    drv.write_table("tsat_timeseries.dat", s);
+  }
+  const std::string tlab = "T_sat up = " + validation::num3(fu.t) + " +- " + validation::num3(fu.t_err) + ", down = " +
+                           validation::num3(fd.t) + " +- " + validation::num3(fd.t_err) + " sqrt(d/g); model tsat_bedload: " +
+                           validation::num3(tsat_paper) + " (paper parameters), " + validation::num3(meas.tsat) +
+                           " (parameters measured here)";
+  drv.add_figure("tsat_relaxation",
+                 "Direct measurement of T_sat: flux q(t) after a step of the Shields number (s = 2, Theta " +
+                     core::format_double(th1) + " <-> " + core::format_double(th2) +
+                     "), phase-averaged over the cycles, with exponential fits; " + tlab,
+                 "set xlabel 't - t_{step} [(d/g)^{1/2}]'\nset ylabel 'q [d (gd)^{1/2}]'\nset key right center\n"
+                 "plot 'tsat_relaxation.dat' u 1:2 w p pt 7 ps 0.4 lc rgb 'red' t 'step up', \\\n"
+                 "  '' u 1:3 w l lw 2 lc rgb 'dark-red' t 'fit up', \\\n"
+                 "  '' u 1:4 w p pt 7 ps 0.4 lc rgb 'blue' t 'step down', \\\n"
+                 "  '' u 1:5 w l lw 2 lc rgb 'navy' t 'fit down'");
+  drv.add_figure("tsat_timeseries", "Flux time series of the T_sat run: spin-up at Theta_1, then steps Theta_1 <-> Theta_2",
+                 "set xlabel 't [(d/g)^{1/2}]'\nset ylabel 'q [d (gd)^{1/2}]'\nset y2label '{/Symbol Q}'\nset y2tics\nset ytics nomirror\n"
+                 "plot 'tsat_timeseries.dat' u 1:2 w l lc rgb 'black' t 'q(t)', '' u 1:3 axes x1y2 w l lc rgb 'red' t '{/Symbol Q}(t)'");
+
+  // ---------------- (b) L_sat: inflow of zero flux ----------------
+  core::Table lt;
+  lt.title = "time-averaged flux q(x) downstream of an inflow strip of zero flux";
+  lt.columns = {"x [d]", "q [d sqrt(g d)]", "q_err [d sqrt(g d)]", "fit [d sqrt(g d)]", "case [-]"};
+  std::string plot = "set xlabel 'x downstream of the inflow [d]'\nset ylabel 'q(x) / q_{sat}'\nset key bottom right\nplot ";
+  struct LCase {
+    std::string name, scene;
+    double s, theta, length, spin, meas, bin;
+    int grains;
+    bool bedload;
+  };
+  std::vector<LCase> lcases;
+  // Theta = 0.3 (~2.5 Theta_d measured in (a)); the scour downstream of the strip is reported below
+  // (a first quick run at 0.25 with 120 sqrt(d/g) of averaging was dominated by the intermittency of the
+  // flux near threshold: 0.3 and 240)
+  const double thw = 0.3;
+  lcases.push_back({"water", "transport_water.toml", 2.0, thw, full ? 600.0 : 200.0, 30, full ? 600.0 : 240.0, 2.0,
+                    full ? 9000 : 3000, true});
+  if (full) {
+    // saltation-side cases: L_sat ~ c s d/C_d with c unknown (eq:lsatsal): domains of ~ 20 s d
+    for (double s : {20.0, 50.0})
+      lcases.push_back({"s = " + core::format_double(s), "transport_air.toml", s, 2.0 * validation::theta_d_guess(s), 20.0 * s,
+                        200.0, 600.0, 0.05 * s, static_cast<int>(15 * 20 * s), false});
+  }
+  int ci = 0;
+  std::vector<double> c_lsat_s, c_lsat, c_lsat_err;
+  for (const auto& lc : lcases) {
+    std::vector<std::string> ov = {"transport.s=" + core::format_double(lc.s), "transport.theta=" + core::format_double(lc.theta),
+                                   "grains.length=" + core::format_double(lc.length), "grains.count=" + std::to_string(lc.grains)};
+    if (!lc.bedload)
+      ov.push_back("coupling.layer_height=" + core::format_double(std::max(30.0, 0.3 * lc.s)));
+    const auto c = validation::load_transport(lc.scene, ov);
+    coupling::InflowSpec in;
+    in.width = 20.0;  // the frozen deposit on it grows ~ q_sat T/(phi_b width) high
+    in.bin = std::max(2.0, lc.bin);
+    const auto r = measure_lsat(c, in, lc.spin, lc.meas, lc.bin, 8);
+    const std::string setup = "s = " + core::format_double(lc.s) + ", Theta = " + core::format_double(lc.theta) + ", L = " +
+                              core::format_double(lc.length) + " d, " + std::to_string(lc.grains) + " grains, strip " +
+                              core::format_double(in.width) + " d, q(x) averaged over " + core::format_double(lc.meas) +
+                              " sqrt(d/g) after " + core::format_double(lc.spin) + ", " + std::to_string(r.recycled) +
+                              " grains recycled; error bar: jackknife over 8 time batches; fluid: horizontally averaged 1D column";
+    drv.add({"L_sat, flux growth downstream of a zero-flux inflow (" + lc.name + ")", "L_sat [d]", r.l_sat, r.l_err, kNaN, "", kNaN,
+             kNaN, r.run_s,
+             setup + "; fit q_sat = " + core::format_double(r.q_sat) + ", q_0 = " + core::format_double(r.q0) +
+                 (r.ok ? "" : "; fit failed: " + r.note) +
+                 (r.ok && !(r.l_err < r.l_sat) ? "; the fit is unconstrained (error bar >= value): see lsat_profile" : "")});
+    drv.add({"entry length: first x where q exceeds 10 % of the far-field flux (" + lc.name + ")", "x_10 [d]", r.x10, 0, kNaN, "",
+             kNaN, kNaN, r.run_s,
+             "far-field flux (mean over the downstream half) " + validation::num3(r.q_far) +
+                 " d sqrt(g d); for q_sat (1 - exp(-x/L_sat)) x_10 = 0.105 L_sat"});
+    drv.add({"bed-level drop (scour) downstream of the strip during the L_sat run (" + lc.name + ")", "scour depth [d]", r.scour, 0,
+             kNaN, "", kNaN, kNaN, r.run_s,
+             "largest drop of the bed level within 3 L_sat of the strip from t = 0 to the end; far-field change " +
+                 validation::num3(r.far_change) + " d. Grains in a scour hole sit lower in the horizontally averaged flow "
+                 "(sheltered): a scour of order d biases L_sat upward"});
+    if (lc.bedload) {
+      const double lp = models::lsat_bedload(paper, lc.theta);
+      drv.add({"measured L_sat within a factor 2 of lsat_bedload, paper water parameters (Theta = " +
+                   core::format_double(lc.theta) + ")",
+               "|ln(L_sat / L_sat,model)| / ln 2", validation::factor2_metric(r.l_sat, lp), 0, lp,
+               "models::lsat_bedload(paper_water_bedload, Theta)", kNaN, 1.0, r.run_s,
+               "L_sat = " + core::format_double(r.l_sat) + " +- " + core::format_double(r.l_err) + " d vs model " +
+                   core::format_double(lp) + " d; tolerance: factor 2 (same linearised model as T_sat; undisturbed u = u_d (Theta/Theta_d)^{1/2})",
+               true});
+      if (meas.ok && lc.theta > meas.p.theta_d) {
+        const double lm = models::lsat_bedload(meas.p, lc.theta);
+        drv.add({"measured L_sat within a factor 2 of lsat_bedload with the parameters measured in (a)",
+                 "|ln(L_sat / L_sat,model)| / ln 2", validation::factor2_metric(r.l_sat, lm), 0, lm,
+                 "models::lsat_bedload(mu_s, mu_d, Theta_d measured in (a))", kNaN, 1.0, r.run_s,
+                 "model L_sat = " + core::format_double(lm) + " d", true});
+      }
+    } else if (r.ok) {
+      const double c_fit = r.l_sat * c.flow.drag.cd_inf / lc.s;
+      c_lsat_s.push_back(lc.s); c_lsat.push_back(c_fit); c_lsat_err.push_back(r.l_err * c.flow.drag.cd_inf / lc.s);
+      drv.add({"eq:lsatsal prefactor c = L_sat C_d^inf / (s d) (" + lc.name + ")", "c_lsat", c_fit, c_lsat_err.back(), kNaN, "",
+               kNaN, kNaN, r.run_s, "the paper leaves the prefactor unknown (depends on e, Andreotti 2004)"});
+    }
+    {
+      core::Table bl;
+      bl.title = "bed level downstream of the inflow strip (" + lc.name + "): grain volume per 5 d segment / (phi_b 5 d W)";
+      bl.columns = {"x [d]", "level t=0 [d]", "level end of spin-up [d]", "level end [d]"};
+      for (std::size_t k = 0; k < r.seg_x.size(); ++k) bl.rows.push_back({r.seg_x[k], r.level0[k], r.level_m[k], r.level_e[k]});
+      drv.write_table("lsat_bed_level_" + std::to_string(ci) + ".dat", bl);
+    }
+    for (std::size_t k = 0; k < r.x.size(); ++k) {
+      const double qs = r.ok && r.q_sat > 0 ? r.q_sat : 1.0;
+      lt.rows.push_back({r.x[k], r.q[k] / qs, (std::isfinite(r.q_err[k]) ? r.q_err[k] : 0.0) / qs,
+                         r.ok ? models::expo_decay_nt(r.x[k], r.q0, r.q_sat, r.l_sat) / qs : 0.0, static_cast<double>(ci)});
+    }
+    plot += std::string(ci ? ", \\\n  " : "") + "'lsat_profile.dat' u ($5 == " + std::to_string(ci) +
+            " ? $1 : 1/0):2:3 w yerr pt 7 ps 0.5 lc " + std::to_string(ci + 1) + " t '" + lc.name + " (L_{sat} = " +
+            core::format_double(r.l_sat) + " d)', '' u ($5 == " + std::to_string(ci) + " ? $1 : 1/0):4 w l lw 2 lc " +
+            std::to_string(ci + 1) + " notitle";
+    ++ci;
+  }
+  lt.comments = {"q and fit divided by the fitted q_sat of each case; case index in the last column (0: water, s = 2)"};
+  drv.write_table("lsat_profile.dat", lt);
+  drv.add_figure("lsat_profile",
+                 "Direct measurement of L_sat: time-averaged flux q(x)/q_sat downstream of an inflow strip of zero flux, "
+                 "with the fits q_sat + (q_0 - q_sat) exp(-x/L_sat). Fluid: horizontally averaged 1D column.",
+                 plot);
+  drv.add_figure("lsat_bed_level",
+                 "Bed level downstream of the inflow strip in the water L_sat run (grain volume per 5 d segment / (phi_b 5 d W)) at "
+                 "t = 0, at the end of the spin-up and at the end: the scour where the flux grows",
+                 "set xlabel 'x downstream of the inflow [d]'\nset ylabel 'bed level [d]'\nset key bottom right\n"
+                 "plot 'lsat_bed_level_0.dat' u 1:2 w lp pt 7 ps 0.5 t 't = 0', '' u 1:3 w lp pt 7 ps 0.5 t 'end of spin-up', "
+                 "'' u 1:4 w lp pt 7 ps 0.5 t 'end'");
+  if (!full)
+    drv.add({"L_sat in saltation (eq:lsatsal prefactor)", "not run", 0, 0, 0, "", kNaN, kNaN, 0,
+             "quick tier: water only; TIER=full runs s = 20 and 50 on domains of 20 s d (L_sat ~ c s d/C_d)"});
+  return drv.finish();
+}
