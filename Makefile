@@ -73,12 +73,15 @@ sanitize: deps
 	cd $(BUILD)-asan && ctest -LE slow --output-on-failure -j $(JOBS)
 
 FUZZ_SECONDS ?= 60
+# FUZZ_RUNS=N FUZZ_SEED=S: a bounded, repeatable run (CI) instead of a timed one.
+FUZZ_RUNS ?=
+FUZZ_SEED ?= 0
 fuzz: deps
 	$(call install_missing,clang libclang-rt-14-dev)
 	CC=clang CXX=clang++ cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEDRANS_FUZZ=ON
 	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_scene
 	mkdir -p $(BUILD)-fuzz/corpus_scene_new
-	$(BUILD)-fuzz/tests/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
+	$(BUILD)-fuzz/tests/fuzz/fuzz_scene $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS),-max_total_time=$(FUZZ_SECONDS)) -seed=$(FUZZ_SEED) -max_len=4096 -timeout=10 \
 	  $(BUILD)-fuzz/corpus_scene_new tests/fuzz/corpus_scene
 
 clean:

@@ -4,7 +4,6 @@
 add_library(sedrans_fluid STATIC
   fluid.hpp
   volume_fraction.cpp
-  gsl_guard.cpp
   column.cpp
   smooth_wall.cpp
   static_bed.cpp

@@ -12,18 +12,12 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
-#include "fluid/gsl_guard.hpp"
+#include "models/gsl_scope.hpp"
 
 namespace sedrans::fluid {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 struct StepperRow {
   Stepper s;
@@ -238,9 +232,9 @@ std::string_view closure_name(ClosureKind k) {
 
 void validate(const SolverOptions& o) {
   if (!(o.rel_tol > 0.0 && o.rel_tol < 1.0))
-    throw InputError("fluid.rel_tol = " + num(o.rel_tol) + " is outside (0, 1); use e.g. 1e-8");
+    throw InputError("fluid.rel_tol = " + core::format_double(o.rel_tol) + " is outside (0, 1); use e.g. 1e-8");
   if (!(o.abs_tol >= 0.0 && o.abs_tol < 1.0))
-    throw InputError("fluid.abs_tol = " + num(o.abs_tol) + " is outside [0, 1); use e.g. 1e-8");
+    throw InputError("fluid.abs_tol = " + core::format_double(o.abs_tol) + " is outside [0, 1); use e.g. 1e-8");
   if (o.max_steps == 0) throw InputError("fluid.max_steps = 0; use e.g. 2000000");
   if (!(o.h_min_rel > 0.0)) throw InputError("fluid.h_min_rel must be > 0; use e.g. 1e-13");
 }
@@ -316,10 +310,10 @@ double verify_profile(const std::string& who, const ColumnProfile& a, const Colu
   const double e = profile_error(a, tight);
   const double limit = std::min(o.verify_error_factor * o.rel_tol, o.verify_max_error);
   if (!(e <= limit))
-    throw NumericalError(who + ": estimated global error " + num(e) + " > " + num(limit) +
+    throw NumericalError(who + ": estimated global error " + core::format_double(e) + " > " + core::format_double(limit) +
                          " (max relative change of u when the tolerances are divided by " +
-                         num(o.verify_factor) + "; stepper " + std::string(stepper_name(o.stepper)) +
-                         ", rel_tol " + num(o.rel_tol) + "); tighten the tolerance or use rk8pd");
+                         core::format_double(o.verify_factor) + "; stepper " + std::string(stepper_name(o.stepper)) +
+                         ", rel_tol " + core::format_double(o.rel_tol) + "); tighten the tolerance or use rk8pd");
   return e;
 }
 
@@ -331,7 +325,7 @@ ColumnState smooth_wall_start(const Closure& c, double nu, double z0, double tau
   s.tau = tau_w;
   if (c.kind == ClosureKind::differential) {
     if (!(z0 > 0.0))
-      throw InputError("smooth wall start: z0 = " + num(z0) +
+      throw InputError("smooth wall start: z0 = " + core::format_double(z0) +
                        " must be > 0 for the differential closure (l = 0 is a fixed point of eq:l)");
     s.l = models::differential_length_near_wall(c.differential, z0, nu, tau_w);
   } else {
@@ -358,29 +352,29 @@ ColumnProfile integrate_column(const ColumnProblem& problem, const ColumnState& 
   validate(options);
   const std::string who = "fluid column '" + problem.name + "'";
   if (!(problem.nu > 0.0) || !std::isfinite(problem.nu))
-    throw InputError(who + ": nu = " + num(problem.nu) + " must be > 0");
+    throw InputError(who + ": nu = " + core::format_double(problem.nu) + " must be > 0");
   if (z_out.size() < 2) throw InputError(who + ": the output grid needs at least 2 nodes");
   if (z_out.front() != start.z)
-    throw InputError(who + ": the grid starts at z = " + num(z_out.front()) +
-                     " but the start state is at z = " + num(start.z));
+    throw InputError(who + ": the grid starts at z = " + core::format_double(z_out.front()) +
+                     " but the start state is at z = " + core::format_double(start.z));
   for (std::size_t i = 1; i < z_out.size(); ++i)
     if (!(z_out[i] > z_out[i - 1]))
-      throw InputError(who + ": grid node " + std::to_string(i) + " (z = " + num(z_out[i]) +
+      throw InputError(who + ": grid node " + std::to_string(i) + " (z = " + core::format_double(z_out[i]) +
                        ") does not increase");
   const Layout L = layout_of(problem);
   if (!L.differential && L.bed)
     throw InputError(who + ": the van Driest closure (eq:l2) needs a wall position and cannot be "
                      "used inside a granular bed; use closure = differential (eq:l)");
   if (!L.differential && start.z < 0.0)
-    throw InputError(who + ": van Driest (eq:l2) measures z from the wall; start z = " + num(start.z) +
+    throw InputError(who + ": van Driest (eq:l2) measures z from the wall; start z = " + core::format_double(start.z) +
                      " < 0");
   if (L.bed) validate(std::get<BedDrag>(problem.stress).phi);
   if (const auto* ps = std::get_if<PrescribedStress>(&problem.stress); ps && !ps->tau_f)
     throw InputError(who + ": prescribed stress mode without a tau_f(z) function");
   if (L.differential && !(start.l > 0.0))
     throw InputError(who + ": the differential closure needs l > 0 at the start (l = 0 is a fixed "
-                     "point of eq:l); got l = " + num(start.l));
-  const GslHandlerOff gsl_handler_off;
+                     "point of eq:l); got l = " + core::format_double(start.l));
+  const models::detail::GslErrorsOff gsl_handler_off;
 
   Ctx ctx;
   ctx.p = &problem;
@@ -404,9 +398,9 @@ ColumnProfile integrate_column(const ColumnProblem& problem, const ColumnState& 
   if (!drv) throw NumericalError(who + ": GSL could not allocate the ODE driver");
 
   auto fail = [&](const std::string& what, double z) -> NumericalError {
-    return NumericalError(who + ": " + what + " at z = " + num(z) + " (stepper " +
+    return NumericalError(who + ": " + what + " at z = " + core::format_double(z) + " (stepper " +
                           std::string(stepper_name(options.stepper)) + ", rel_tol " +
-                          num(options.rel_tol) + ", abs_tol " + num(options.abs_tol) + ", closure " +
+                          core::format_double(options.rel_tol) + ", abs_tol " + core::format_double(options.abs_tol) + ", closure " +
                           std::string(closure_name(problem.closure.kind)) + ")");
   };
 
@@ -448,17 +442,17 @@ ColumnProfile integrate_column(const ColumnProblem& problem, const ColumnState& 
                        " steps (the problem is too stiff for this stepper or tolerance)",
                    z);
       if (z < z1 && std::fabs(h) < options.h_min_rel * std::max(std::fabs(z), spacing))
-        throw fail("step size underflow (h = " + num(h) + ")", z);
+        throw fail("step size underflow (h = " + core::format_double(h) + ")", z);
       for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(y[i])) throw fail("non-finite state (component " + std::to_string(i) + ")", z);
     }
     z = z1;  // evolve_apply lands exactly on z1
-    if (L.differential && y[L.i_l] < 0.0) throw fail("negative mixing length l = " + num(y[L.i_l]), z);
+    if (L.differential && y[L.i_l] < 0.0) throw fail("negative mixing length l = " + core::format_double(y[L.i_l]), z);
     record(z1);
     const double tau_prev = out.tau[k - 1], tau_now = out.tau[k];
     const double slack = options.rel_tol * std::fabs(out.u[k - 1]) + options.abs_tol * scale[0];
     if (tau_prev > 0.0 && tau_now > 0.0 && out.u[k] < out.u[k - 1] - slack)
-      throw fail("u decreases (" + num(out.u[k - 1]) + " -> " + num(out.u[k]) +
+      throw fail("u decreases (" + core::format_double(out.u[k - 1]) + " -> " + core::format_double(out.u[k]) +
                      ") although the stress is positive",
                  z1);
   }
@@ -473,15 +467,15 @@ ColumnProfile integrate_column(const ColumnProblem& problem, const ColumnState& 
 // ---- mesh and interpolation ------------------------------------------------
 std::vector<double> make_mesh(double z_start, double z_lin_end, double dz_lin, double z_top,
                               double growth) {
-  if (!(dz_lin > 0.0)) throw InputError("mesh: dz_lin = " + num(dz_lin) + " must be > 0");
+  if (!(dz_lin > 0.0)) throw InputError("mesh: dz_lin = " + core::format_double(dz_lin) + " must be > 0");
   if (!(z_lin_end > z_start))
-    throw InputError("mesh: z_lin_end = " + num(z_lin_end) + " must exceed z_start = " + num(z_start));
+    throw InputError("mesh: z_lin_end = " + core::format_double(z_lin_end) + " must exceed z_start = " + core::format_double(z_start));
   if (!(z_top >= z_lin_end))
-    throw InputError("mesh: z_top = " + num(z_top) + " must be >= z_lin_end = " + num(z_lin_end));
+    throw InputError("mesh: z_top = " + core::format_double(z_top) + " must be >= z_lin_end = " + core::format_double(z_lin_end));
   if (!(growth >= 1.0 && growth < 2.0))
-    throw InputError("mesh: growth = " + num(growth) + " is outside [1, 2); use e.g. 1.03");
+    throw InputError("mesh: growth = " + core::format_double(growth) + " is outside [1, 2); use e.g. 1.03");
   const double nlin = std::ceil((z_lin_end - z_start) / dz_lin - 1e-9);
-  if (nlin > 5e7) throw InputError("mesh: " + num(nlin) + " linear nodes; increase dz_lin");
+  if (nlin > 5e7) throw InputError("mesh: " + core::format_double(nlin) + " linear nodes; increase dz_lin");
   const auto nl = static_cast<std::size_t>(nlin);
   const double dz = (z_lin_end - z_start) / static_cast<double>(nl);
   std::vector<double> z;
@@ -505,8 +499,8 @@ double interpolate(const std::vector<double>& z, const std::vector<double>& v, d
                    Interpolation how) {
   if (z.empty() || z.size() != v.size()) throw InputError("interpolate: empty or mismatched table");
   if (zq < z.front() || zq > z.back())
-    throw InputError("interpolate: z = " + num(zq) + " outside the profile [" + num(z.front()) + ", " +
-                     num(z.back()) + "]");
+    throw InputError("interpolate: z = " + core::format_double(zq) + " outside the profile [" + core::format_double(z.front()) + ", " +
+                     core::format_double(z.back()) + "]");
   auto it = std::upper_bound(z.begin(), z.end(), zq);
   if (it == z.end()) return v.back();
   const std::size_t i = static_cast<std::size_t>(it - z.begin());

@@ -8,17 +8,12 @@
 #include <sstream>
 
 #include "core/errors.hpp"
-#include "fluid/gsl_guard.hpp"
+#include "core/output.hpp"
+#include "models/gsl_scope.hpp"
 
 namespace sedrans::fluid {
 
 namespace {
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 }  // namespace
 
 std::vector<double> log_spaced(double a, double b, int n) {
@@ -37,10 +32,10 @@ SmoothWallResult solve_smooth_wall(const SmoothWallCase& c, const SolverOptions&
   const bool diff = c.closure.kind == ClosureKind::differential;
   const double z0 = diff ? c.z_start : 0.0;
   if (diff && !(c.z_start > 0.0 && c.z_start < 1.0))
-    throw InputError("smooth wall: z_start = " + num(c.z_start) +
+    throw InputError("smooth wall: z_start = " + core::format_double(c.z_start) +
                      " z+ is outside (0, 1); the near-wall asymptote of eq:l needs z+ << 1");
   if (!(c.z_top >= 1e3))
-    throw InputError("smooth wall: z_top = " + num(c.z_top) + " z+ < 1e3 does not reach the log region");
+    throw InputError("smooth wall: z_top = " + core::format_double(c.z_top) + " z+ < 1e3 does not reach the log region");
   ColumnProblem p;
   p.name = std::string("smooth wall, ") + std::string(closure_name(c.closure.kind));
   p.nu = 1.0;
@@ -111,11 +106,11 @@ struct MinDeleter {
 RcFit fit_rc_to_van_driest(const models::VanDriest& vd, double z_min, double z_max, int n_points,
                            const SolverOptions& o, double r_c_lo, double r_c_hi) {
   if (!(z_min >= 1e-3 && z_max > z_min && z_max <= 1e5))
-    throw InputError("fit_rc_to_van_driest: z+ range [" + num(z_min) + ", " + num(z_max) +
+    throw InputError("fit_rc_to_van_driest: z+ range [" + core::format_double(z_min) + ", " + core::format_double(z_max) +
                      "] must lie in [1e-3, 1e5]");
   if (!(r_c_lo > 0.0 && r_c_hi > r_c_lo))
     throw InputError("fit_rc_to_van_driest: need 0 < r_c_lo < r_c_hi");
-  const GslHandlerOff gsl_handler_off;
+  const models::detail::GslErrorsOff gsl_handler_off;
   FitParams fp{&vd, z_min, z_max, n_points, &o};
   gsl_function F{fit_objective, &fp};
   // Brent needs f(guess) below both ends: scan a coarse grid for the guess.
@@ -130,8 +125,8 @@ RcFit fit_rc_to_van_driest(const models::VanDriest& vd, double z_min, double z_m
   }
   const double flo = fit_objective(r_c_lo, &fp), fhi = fit_objective(r_c_hi, &fp);
   if (!(fg < flo && fg < fhi))
-    throw NumericalError("fit_rc_to_van_driest: no interior minimum of the RMS in R_c in [" + num(r_c_lo) +
-                         ", " + num(r_c_hi) + "] (best " + num(guess) + ")");
+    throw NumericalError("fit_rc_to_van_driest: no interior minimum of the RMS in R_c in [" + core::format_double(r_c_lo) +
+                         ", " + core::format_double(r_c_hi) + "] (best " + core::format_double(guess) + ")");
   std::unique_ptr<gsl_min_fminimizer, MinDeleter> m(gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent));
   if (gsl_min_fminimizer_set_with_values(m.get(), &F, guess, fg, r_c_lo, flo, r_c_hi, fhi) != GSL_SUCCESS)
     throw NumericalError("fit_rc_to_van_driest: gsl_min_fminimizer_set failed");
@@ -140,7 +135,7 @@ RcFit fit_rc_to_van_driest(const models::VanDriest& vd, double z_min, double z_m
   for (r.iterations = 0; r.iterations < 100 && status == GSL_CONTINUE; ++r.iterations) {
     if (gsl_min_fminimizer_iterate(m.get()) != GSL_SUCCESS)
       throw NumericalError("fit_rc_to_van_driest: Brent iteration failed at R_c = " +
-                           num(gsl_min_fminimizer_x_minimum(m.get())));
+                           core::format_double(gsl_min_fminimizer_x_minimum(m.get())));
     status = gsl_min_test_interval(gsl_min_fminimizer_x_lower(m.get()),
                                    gsl_min_fminimizer_x_upper(m.get()), 1e-5, 1e-6);
   }

@@ -10,34 +10,29 @@
 #include <sstream>
 
 #include "core/errors.hpp"
-#include "fluid/gsl_guard.hpp"
+#include "core/output.hpp"
+#include "models/gsl_scope.hpp"
 
 namespace sedrans::fluid {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 void validate_case(const StaticBedCase& c) {
   const std::string who = "static bed '" + c.name + "': ";
   if (!(c.re_star >= 1e-3 && c.re_star <= 1e6))
-    throw InputError(who + "re_star = " + num(c.re_star) + " is outside [1e-3, 1e6]");
+    throw InputError(who + "re_star = " + core::format_double(c.re_star) + " is outside [1e-3, 1e6]");
   validate(c.phi);
   const double zb = volume_fraction_bottom(c.phi, 1e-10);
   if (!(c.z_s <= zb))
-    throw InputError(who + "z_s = " + num(c.z_s) + " d is above the homogeneous bed (phi deviates from phi_b by >1e-10 above z = " +
-                     num(zb) + "); start deeper, e.g. z_s = -5");
+    throw InputError(who + "z_s = " + core::format_double(c.z_s) + " d is above the homogeneous bed (phi deviates from phi_b by >1e-10 above z = " +
+                     core::format_double(zb) + "); start deeper, e.g. z_s = -5");
   if (!(c.z_lin_end > 0.0 && c.z_lin_end <= 50.0))
-    throw InputError(who + "z_lin_end = " + num(c.z_lin_end) + " is outside (0, 50] d");
+    throw InputError(who + "z_lin_end = " + core::format_double(c.z_lin_end) + " is outside (0, 50] d");
   if (!(c.top_factor >= 1e3))
-    throw InputError(who + "top_factor = " + num(c.top_factor) + " < 1e3 does not reach the log region");
+    throw InputError(who + "top_factor = " + core::format_double(c.top_factor) + " < 1e3 does not reach the log region");
   if (!(c.dz_fraction > 0.0 && c.dz_fraction <= 1.0))
-    throw InputError(who + "dz_fraction = " + num(c.dz_fraction) + " is outside (0, 1]");
+    throw InputError(who + "dz_fraction = " + core::format_double(c.dz_fraction) + " is outside (0, 1]");
   if (!(c.dz_min > 0.0)) throw InputError(who + "dz_min must be > 0");
   if (!(c.shoot_tol > 0.0)) throw InputError(who + "shoot_tol must be > 0");
   if (c.max_shoot_iterations < 1) throw InputError(who + "max_shoot_iterations must be >= 1");
@@ -142,9 +137,9 @@ StaticBedResult solve_static_bed_deepened(const StaticBedCase& c, const SolverOp
       return r;
     }
     if (!c.auto_deepen || k >= c.max_deepen)
-      throw NumericalError("static bed '" + c.name + "', Re* = " + num(c.re_star) + ": the start z_s = " +
-                           num(cc.z_s) + " d is not in the in-bed asymptotic regime (relative deviation " +
-                           num(r.asymptote_error) + " > asymptote_tol " + num(c.asymptote_tol) +
+      throw NumericalError("static bed '" + c.name + "', Re* = " + core::format_double(c.re_star) + ": the start z_s = " +
+                           core::format_double(cc.z_s) + " d is not in the in-bed asymptotic regime (relative deviation " +
+                           core::format_double(r.asymptote_error) + " > asymptote_tol " + core::format_double(c.asymptote_tol) +
                            "); start deeper" + (c.auto_deepen ? " (auto_deepen gave up)" : " or set auto_deepen"));
     // The deviation scales at least like sqrt(u_s) ~ exp((z_s - z)/(2 lambda_b)).
     cc.z_s -= r.lambda_b * (2.0 * std::log(r.asymptote_error / c.asymptote_tol) + 1.0);
@@ -157,7 +152,7 @@ StaticBedResult solve_static_bed_at(const StaticBedCase& c, const SolverOptions&
   const auto t0 = std::chrono::steady_clock::now();
   validate_case(c);
   validate(o);
-  const GslHandlerOff gsl_handler_off;
+  const models::detail::GslErrorsOff gsl_handler_off;
   StaticBedResult r;
   r.nu = 1.0 / c.re_star;
   r.phi_b = bed_volume_fraction(c.phi);
@@ -202,7 +197,7 @@ StaticBedResult solve_static_bed_at(const StaticBedCase& c, const SolverOptions&
   }
   if ((fa > 0.0) == (fb > 0.0))
     throw NumericalError("static bed '" + s.problem.name + "': could not bracket u_s (ln tau_top = " +
-                         num(fb) + " at ln u_s = " + num(b) + ", stepper " +
+                         core::format_double(fb) + " at ln u_s = " + core::format_double(b) + ", stepper " +
                          std::string(stepper_name(o.stepper)) + ")");
   double lo = std::min(a, b), hi = std::max(a, b);
   double root = std::fabs(fa) < std::fabs(fb) ? a : b;
@@ -218,7 +213,7 @@ StaticBedResult solve_static_bed_at(const StaticBedCase& c, const SolverOptions&
     for (int it = 0; it < c.max_shoot_iterations && status == GSL_CONTINUE; ++it) {
       if (gsl_root_fsolver_iterate(solver.get()) != GSL_SUCCESS)
         throw NumericalError("static bed '" + s.problem.name + "': Brent iteration failed near ln u_s = " +
-                             num(gsl_root_fsolver_root(solver.get())));
+                             core::format_double(gsl_root_fsolver_root(solver.get())));
       root = gsl_root_fsolver_root(solver.get());
       lo = gsl_root_fsolver_x_lower(solver.get());
       hi = gsl_root_fsolver_x_upper(solver.get());
@@ -228,16 +223,16 @@ StaticBedResult solve_static_bed_at(const StaticBedCase& c, const SolverOptions&
     }
     if (froot > accept)
       throw NumericalError("static bed '" + s.problem.name + "': shooting on u_s did not converge, |ln tau_top| = " +
-                           num(froot) + " > " + num(accept) + " after " + std::to_string(s.evaluations) +
+                           core::format_double(froot) + " > " + core::format_double(accept) + " after " + std::to_string(s.evaluations) +
                            " solves (stepper " + std::string(stepper_name(o.stepper)) + ", rel_tol " +
-                           num(o.rel_tol) + ")");
+                           core::format_double(o.rel_tol) + ")");
   }
   r.u_s = std::exp(root);
   r.shoot_iterations = s.evaluations;
   r.profile = integrate_column(s.problem, bed_start(c.closure, r.phi_b, r.nu, c.z_s, r.u_s), grid, o);
   r.tau_top = r.profile.tau.back();
   if (!(std::fabs(std::log(r.tau_top)) <= 10.0 * accept))
-    throw NumericalError("static bed '" + s.problem.name + "': tau at the top = " + num(r.tau_top) +
+    throw NumericalError("static bed '" + s.problem.name + "': tau at the top = " + core::format_double(r.tau_top) +
                          " instead of 1 (stepper " + std::string(stepper_name(o.stepper)) + ")");
   const double kappa = c.closure.kappa;
   r.z0 = log_law_z0(r.profile, r.z_top, kappa);

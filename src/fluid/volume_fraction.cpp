@@ -6,17 +6,11 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/output.hpp"
 
 namespace sedrans::fluid {
 
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
 
 // Inverse of erfc on (0, 1] by bisection (only used once per solve).
 double erfc_inverse(double y) {
@@ -57,10 +51,10 @@ TabulatedVolumeFraction read_volume_fraction_table(const std::filesystem::path& 
 void validate(const VolumeFraction& phi) {
   if (const auto* a = std::get_if<AnalyticVolumeFraction>(&phi)) {
     if (!(a->phi_b > 0.0 && a->phi_b < 0.75))
-      throw InputError("volume fraction: phi_b = " + num(a->phi_b) +
+      throw InputError("volume fraction: phi_b = " + core::format_double(a->phi_b) +
                        " is outside (0, 0.75) (random packings of spheres: 0.55-0.64)");
     if (!(a->width > 0.0 && a->width < 10.0))
-      throw InputError("volume fraction: width = " + num(a->width) +
+      throw InputError("volume fraction: width = " + core::format_double(a->width) +
                        " is outside (0, 10) d (a grain-scale surface: ~0.5)");
     return;
   }
@@ -70,16 +64,16 @@ void validate(const VolumeFraction& phi) {
     throw InputError(where + ": needs at least 2 rows of (z, phi)");
   for (std::size_t i = 0; i < t.z.size(); ++i) {
     if (!std::isfinite(t.z[i]) || !(t.phi[i] >= 0.0 && t.phi[i] < 1.0))
-      throw InputError(where + ", row " + std::to_string(i + 1) + ": phi = " + num(t.phi[i]) +
+      throw InputError(where + ", row " + std::to_string(i + 1) + ": phi = " + core::format_double(t.phi[i]) +
                        " is outside [0, 1)");
     if (i > 0 && !(t.z[i] > t.z[i - 1]))
-      throw InputError(where + ", row " + std::to_string(i + 1) + ": z = " + num(t.z[i]) +
-                       " does not increase (previous " + num(t.z[i - 1]) + ")");
+      throw InputError(where + ", row " + std::to_string(i + 1) + ": z = " + core::format_double(t.z[i]) +
+                       " does not increase (previous " + core::format_double(t.z[i - 1]) + ")");
   }
   if (!(t.phi.front() > 0.0))
     throw InputError(where + ": the first row must lie inside the bed (phi > 0)");
   if (t.phi.back() > 0.01 * t.phi.front())
-    throw InputError(where + ": the last row has phi = " + num(t.phi.back()) +
+    throw InputError(where + ": the last row has phi = " + core::format_double(t.phi.back()) +
                      " > 1% of the bed value; extend the table above the transport layer");
 }
 
@@ -125,7 +119,7 @@ double volume_fraction_bottom(const VolumeFraction& phi, double eps) {
 
 double penetration_length(double phi_b) {
   if (!(phi_b > 0.0 && phi_b < 1.0))
-    throw InputError("penetration_length: phi_b = " + num(phi_b) + " is outside (0, 1)");
+    throw InputError("penetration_length: phi_b = " + core::format_double(phi_b) + " is outside (0, 1)");
   return std::sqrt((1.0 - phi_b) / (18.0 * phi_b));
 }
 

@@ -181,4 +181,32 @@ inline double combined_tolerance(double physics_rel, double value_err, double re
   return std::min(1.0, std::sqrt(physics_rel * physics_rel + stat * stat));
 }
 
+// A Theta sweep: one run_point per Theta; a failed run becomes a FAIL row
+// naming its error. Returns every point, the completed ones, and the wall
+// times (sum over all runs, longest run, mean per completed run).
+struct Sweep {
+  std::vector<Point> all, ok;
+  double wall_total = 0, wall_max = 0, wall_mean = 0;
+};
+
+inline Sweep run_sweep(validation::Driver& drv, const std::string& scene_file, const std::vector<double>& thetas,
+                       const std::vector<std::string>& overrides, bool reuse) {
+  Sweep sw;
+  double wall_ok = 0;
+  for (double th : thetas) {
+    sw.all.push_back(run_point(drv, scene_file, th, overrides, reuse));
+    const auto& p = sw.all.back();
+    if (!p.ok)
+      drv.add({"run at Theta = " + core::format_double(th) + " completes", "run", 0, 0, 1, "sedrans run", kNaN, 0, p.wall_s, p.error});
+    sw.wall_total += p.wall_s;
+    sw.wall_max = std::max(sw.wall_max, p.wall_s);
+    if (p.ok) {
+      sw.ok.push_back(p);
+      wall_ok += p.wall_s;
+    }
+  }
+  sw.wall_mean = sw.ok.empty() ? 0 : wall_ok / static_cast<double>(sw.ok.size());
+  return sw;
+}
+
 }  // namespace sedrans::validation::transport

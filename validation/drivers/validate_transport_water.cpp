@@ -64,26 +64,9 @@ int main(int argc, char** argv) {
                             core::format_double(duration) + " sqrt(d/g) per run, tier " + drv.tier();
 
   // ---- run the sweep -------------------------------------------------------
-  const bool reuse = tr::reuse_runs(argc, argv);
-  std::vector<tr::Point> pts;
-  for (double th : thetas) {
-    pts.push_back(tr::run_point(drv, scene_file, th, ov, reuse));
-    const auto& p = pts.back();
-    if (!p.ok)
-      drv.add({"run at Theta = " + core::format_double(th) + " completes", "run", 0, 0, 1, "sedrans run", nan, 0,
-               p.wall_s, p.error});
-  }
-  std::vector<tr::Point> ok;
-  for (auto& p : pts)
-    if (p.ok) ok.push_back(p);
-  // Wall time of the sweep (all runs) and per completed run (the run_time_s of each row).
-  double wall_total = 0, wall_max = 0, wall_ok = 0;
-  for (const auto& p : pts) {
-    wall_total += p.wall_s;
-    wall_max = std::max(wall_max, p.wall_s);
-    if (p.ok) wall_ok += p.wall_s;
-  }
-  const double wall_mean = ok.empty() ? 0 : wall_ok / static_cast<double>(ok.size());
+  const auto sweep = tr::run_sweep(drv, scene_file, thetas, ov, tr::reuse_runs(argc, argv));
+  const auto& ok = sweep.ok;
+  const double wall_total = sweep.wall_total, wall_max = sweep.wall_max, wall_mean = sweep.wall_mean;
   if (ok.size() < 3) {
     drv.add({"at least 3 completed runs for the fits", "runs", static_cast<double>(ok.size()), 0, 3, "sweep", nan, 0,
              wall_total, setup});
