@@ -209,4 +209,23 @@ inline Sweep run_sweep(validation::Driver& drv, const std::string& scene_file, c
   return sw;
 }
 
+// Claim: tau_f + tau_p = rho_f u*^2 in the transport layer, worst over the
+// completed runs. Tolerance 0.05 rho_f u*^2: tau_p is the time-averaged grain
+// stress of the same samples as tau_f, so the balance holds up to the
+// statistical error of the averages and the lag of the feedback's moving average.
+inline void add_momentum_balance(validation::Driver& drv, const std::vector<Point>& ok, double run_time_s) {
+  double worst = 0, worst_th = 0, rms = 0;
+  for (const auto& p : ok) {
+    const double m = p.get("momentum_residual_max");
+    if (m > worst) {
+      worst = m;
+      worst_th = p.theta;
+    }
+    rms = std::max(rms, p.get("momentum_residual_rms"));
+  }
+  drv.add({"momentum balance tau_f + tau_p = rho_f u*^2 in the transport layer (all runs, worst)",
+           "max |tau_f + tau_p - 1| [rho_f u*^2]", worst, 0, 0, "exact balance (eq:taup)", kNaN, 0.05, run_time_s,
+           "worst at Theta = " + core::format_double(worst_th) + "; largest rms " + core::format_double(rms), true});
+}
+
 }  // namespace sedrans::validation::transport

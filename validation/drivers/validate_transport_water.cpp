@@ -275,20 +275,7 @@ int main(int argc, char** argv) {
   }
 
   // ---- momentum balance tau_f + tau_p = rho_f u*^2 ------------------------
-  {
-    double worst = 0, worst_th = 0, rms = 0;
-    for (const auto& p : ok) {
-      const double m = p.get("momentum_residual_max");
-      if (m > worst) { worst = m; worst_th = p.theta; }
-      rms = std::max(rms, p.get("momentum_residual_rms"));
-    }
-    // Tolerance 0.05 rho_f u*^2: tau_p is the time-averaged grain stress of
-    // the same samples as tau_f, so the balance holds up to the statistical
-    // error of the averages and the lag of the feedback's moving average.
-    drv.add({"momentum balance tau_f + tau_p = rho_f u*^2 in the transport layer (all runs, worst)",
-             "max |tau_f + tau_p - 1| [rho_f u*^2]", worst, 0, 0, "exact balance (eq:taup)", nan, 0.05, wall_mean,
-             "worst at Theta = " + core::format_double(worst_th) + "; largest rms " + fmt(rms), true});
-  }
+  tr::add_momentum_balance(drv, ok, wall_mean);
 
   // ---- exchange time (figExt) ----------------------------------------------
   std::vector<double> ratio_inf;
