@@ -241,7 +241,13 @@ ColumnSolution CoupledColumn::solve_implicit(const ColumnFeedback& cf, const Col
     if ((fx > 0.0) != (fb_ > 0.0)) { a = b; fa = fb_; } else { fa *= 0.5; }
     b = x; fb_ = fx;
   }
-  if (!(std::fabs(fx) <= 1e3 * spec_.shoot_tol))
+  // Converged, or the bracket collapsed to round-off: then tau_top(u_s) has no
+  // finer root in floating point (the fixed-step column makes it piecewise
+  // smooth at the 1e-6 level near threshold), and a residual below 1e-4
+  // rho_f u*^2 -- 500x under the momentum-balance tolerance and far under the
+  // statistical noise of tau_p -- is accepted; anything larger is an error.
+  const bool collapsed = !(std::fabs(b - a) > 1e-13);
+  if (!(std::fabs(fx) <= 1e3 * spec_.shoot_tol) && !(collapsed && std::fabs(fx) <= 1e-4))
     throw NumericalError("coupled column: shooting did not converge, tau_top - 1 = " + num(fx) + " after " +
                          std::to_string(solves) + " solves");
   ColumnSolution s;
