@@ -205,6 +205,22 @@ inline Sweep run_sweep(validation::Driver& drv, const std::string& scene_file, c
       wall_ok += p.wall_s;
     }
   }
+  // A run whose transport died out (q_sat below 1e-3 of the sweep's largest)
+  // sat below the threshold of this box: q = 0 is not a point of the steady
+  // flux law, so it is reported and left out of the fits.
+  double q_max = 0;
+  for (const auto& p : sw.ok) q_max = std::max(q_max, p.get("q_sat"));
+  std::vector<Point> alive;
+  for (auto& p : sw.ok) {
+    if (p.get("q_sat") < 1e-3 * q_max) {
+      drv.add({"run at Theta = " + core::format_double(p.theta) + ": transport died out, left out of the fits", "q_sat",
+               p.get("q_sat"), 0, 0, "", kNaN, kNaN, p.wall_s, "below the threshold of this box"});
+      wall_ok -= p.wall_s;
+    } else {
+      alive.push_back(std::move(p));
+    }
+  }
+  sw.ok = std::move(alive);
   sw.wall_mean = sw.ok.empty() ? 0 : wall_ok / static_cast<double>(sw.ok.size());
   return sw;
 }
