@@ -68,4 +68,17 @@ inline GrainFluidForce fluid_force(const FluidForceLaw& law, double d, double vx
   return f;
 }
 
+// The same law over a batch of grains, in plain arrays so that the compiler
+// vectorises it (fluid_force.cpp: AVX-512 / AVX2 / SSE2 clones chosen at run
+// time). Inputs: diameter d, slip w = u - u^p (wx, wy, wz), dtau_col/dz (gr);
+// outputs: total force (drag + Archimedes) fx, fy, fz and drag x-component
+// dx and sensitivity dfx/du (dfdu). Equal to fluid_force() element by
+// element (tests/coupling/test_forces.cpp checks it to 1e-15).
+struct FluidForceBatch {
+  static constexpr int size = 256;
+  alignas(64) double d[size], wx[size], wy[size], wz[size], gr[size];
+  alignas(64) double fx[size], fy[size], fz[size], dx[size], dfdu[size];
+};
+void fluid_force_batch(const FluidForceLaw& law, FluidForceBatch& b, int n);
+
 }  // namespace sedrans::coupling

@@ -63,21 +63,41 @@ double CoupledSolver::fluid_dtau_col_dz(double z) const {
 }
 
 void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, bool sample) {
+  const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n = p.size();
   const double top = fb_.grid().top();
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto g = dem_access::grain(p, i);
-    if (!g.mobile) continue;
-    const double d = 2.0 * g.r;
-    const double u = fluid_u(g.z);
-    const auto f = fluid_force(law_, d, g.vx, g.vy, g.vz, u, fluid_dtau_col_dz(g.z));
-    dem_access::add_force(v, i, f.drag_x + f.arch_x, f.drag_y, f.drag_z + f.arch_z);
-    if (sample) {
-      if (g.z > top) { ++stats_.grains_above_layers; continue; }
-      fb_.add(g.z, g.r, M_PI / 6.0 * d * d * d, f.drag_x, f.ddrag_x_du);
+  // Batches of mobile grains: gather (the fluid tables, scalar), the force
+  // law (vectorised, fluid_force_batch), scatter + feedback sample in grain order.
+  FluidForceBatch& b = batch_;
+  std::uint32_t idx[FluidForceBatch::size];
+  double zc[FluidForceBatch::size];
+  std::size_t i = 0;
+  while (i < n) {
+    int m = 0;
+    for (; i < n && m < FluidForceBatch::size; ++i) {
+      const auto g = dem_access::grain(p, i);
+      if (!g.mobile) continue;
+      idx[m] = static_cast<std::uint32_t>(i);
+      zc[m] = g.z;
+      b.d[m] = 2.0 * g.r;
+      b.wx[m] = fluid_u(g.z) - g.vx;
+      b.wy[m] = -g.vy;
+      b.wz[m] = -g.vz;
+      b.gr[m] = fluid_dtau_col_dz(g.z);
+      ++m;
+    }
+    fluid_force_batch(law_, b, m);
+    for (int q = 0; q < m; ++q) {
+      dem_access::add_force(v, idx[q], b.fx[q], b.fy[q], b.fz[q]);
+      if (sample) {
+        if (zc[q] > top) { ++stats_.grains_above_layers; continue; }
+        const double d = b.d[q];
+        fb_.add(zc[q], 0.5 * d, M_PI / 6.0 * d * d * d, b.dx[q], b.dfdu[q]);
+      }
     }
   }
   if (sample) fb_.end_sample();
+  stats_.force_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void CoupledSolver::tabulate() {

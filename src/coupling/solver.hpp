@@ -60,7 +60,8 @@ struct SolverStats {
   long fluid_solves = 0;
   long shoot_solves = 0;
   double fluid_wall_s = 0;
-  double dem_wall_s = 0;
+  double dem_wall_s = 0;    // includes force_wall_s
+  double force_wall_s = 0;  // drag + Archimedes on the grains (add_fluid_forces)
   long grains_above_layers = 0;  // samples of grains above the top layer (drag still applied)
 };
 
@@ -134,6 +135,7 @@ class CoupledSolver {
   std::vector<double> t_u_, t_g_;
   SolverStats stats_;
   bool sample_ = false;
+  FluidForceBatch batch_;  // scratch of add_fluid_forces
 };
 
 }  // namespace sedrans::coupling

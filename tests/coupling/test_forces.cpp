@@ -95,4 +95,37 @@ BOOST_AUTO_TEST_CASE(bad_flow_parameters_name_the_key) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(batch_kernel_equals_the_scalar_law) {
+  // fluid_force_batch (vectorised, used by the coupled run) against
+  // fluid_force() over slips from rest (the a = 0 Stokes limit) to
+  // saltation speeds, polydisperse diameters, s = 2 and 2000.
+  for (double s : {2.0, 2000.0}) {
+    FlowParams f;
+    f.s = s;
+    f.theta = s > 10 ? 0.02 : 0.3;
+    const FluidForceLaw law = FluidForceLaw::from(f);
+    coupling::FluidForceBatch b;
+    const int n = 200;
+    for (int q = 0; q < n; ++q) {
+      b.d[q] = 0.8 + 0.4 * ((q * 37) % 101) / 100.0;
+      const double a = q < 3 ? 0.0 : 1e-8 * std::pow(1.12, q);  // 0, then 1e-8 .. ~1e2
+      b.wx[q] = a * std::cos(0.3 * q);
+      b.wy[q] = q % 5 == 0 ? 0.0 : 0.1 * a * std::sin(0.7 * q);
+      b.wz[q] = a * std::sin(0.3 * q);
+      b.gr[q] = -0.5 + 0.01 * q;
+    }
+    coupling::fluid_force_batch(law, b, n);
+    for (int q = 0; q < n; ++q) {
+      // fluid_force takes u and the grain velocity: u = 0, v = -w
+      const auto r = coupling::fluid_force(law, b.d[q], -b.wx[q], -b.wy[q], -b.wz[q], 0.0, b.gr[q]);
+      const double scale = std::abs(r.drag_x) + std::abs(r.drag_z) + std::abs(r.arch_x) + std::abs(r.arch_z) + 1e-300;
+      BOOST_TEST(std::abs(b.fx[q] - (r.drag_x + r.arch_x)) <= 1e-15 * scale);
+      BOOST_TEST(std::abs(b.fy[q] - r.drag_y) <= 1e-15 * scale);
+      BOOST_TEST(std::abs(b.fz[q] - (r.drag_z + r.arch_z)) <= 1e-15 * scale);
+      BOOST_TEST(std::abs(b.dx[q] - r.drag_x) <= 1e-15 * scale);
+      BOOST_TEST(std::abs(b.dfdu[q] - r.ddrag_x_du) <= 1e-15 * std::abs(r.ddrag_x_du));
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

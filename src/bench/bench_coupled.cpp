@@ -1,0 +1,119 @@
+// sedrans_bench_coupled: cost of the coupled DEM-RANS run (issue 4, "Speed").
+//
+//   sedrans_bench_coupled [--length L] [--count N] [--spin T] [--time T]
+//                         [--regime water|air|both] [--threads K]
+//
+// Defaults: the paper's domain (quasi-2D, L = 1000 d, 15000 grains), the
+// transport scenes validation/scenes/transport_{water,air}.toml. Both regimes
+// start from ONE prepared bed (the bed depends on the grains and the contact
+// law only); each runs `spin` sqrt(d/g) to leave the start-up transient (air:
+// the surface grains launched by transport.initial_kick are saltating), then
+// `time` sqrt(d/g) are timed. Printed per regime: wall time per simulated
+// sqrt(d/g), the share in the fluid solve, in the per-grain fluid forces and
+// in the DEM, neighbour-list rebuilds per 1000 steps, ns per particle-step
+// all-in, and the projected wall time of the paper's run (1000 sqrt(d/g)),
+// whose target is 10 minutes on one core.
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "coupling/solver.hpp"
+#include "scene/schema.hpp"
+#include "scene/transport_case.hpp"
+
+using namespace sedrans;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Options {
+  double length = 1000, spin = 10, time = 5;
+  long count = 15000;
+  int threads = 1;
+  std::string regime = "both";
+};
+
+scene::TransportCase load_case(const std::string& name, const Options& o) {
+  const std::string path = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_" + name + ".toml";
+  const auto s = scene::load_scene(path, {"grains.length=" + std::to_string(o.length),
+                                          "grains.count=" + std::to_string(o.count),
+                                          "transport.threads=" + std::to_string(o.threads)});
+  return scene::transport_case(s);
+}
+
+void run_regime(const std::string& name, const scene::TransportCase& c, const scene::PreparedBed& bed,
+                const Options& o) {
+  dem::System sys = bed.sys;
+  coupling::CoupledSolver solver(sys, c.flow, c.column, c.layers, c.schedule, bed.phi0.z_surface);
+  solver.initialise();
+  if (c.kick > 0) solver.kick_surface(c.kick);
+  solver.run(o.spin, 0, {});
+  const auto s0 = solver.stats();
+  const long b0 = sys.neighbor_list().builds, n0 = sys.step_count();
+  const double t0 = now();
+  solver.run(o.time, 0, {});
+  const double wall = now() - t0;
+  const auto s1 = solver.stats();
+  const long steps = sys.step_count() - n0, builds = sys.neighbor_list().builds - b0;
+  const double fluid = s1.fluid_wall_s - s0.fluid_wall_s, force = s1.force_wall_s - s0.force_wall_s;
+  const double grains = static_cast<double>(sys.particles().mobile_count());
+  const double per_unit = wall / o.time;
+  std::printf("%-6s s = %-6g Theta = %-5g grains %6.0f  steps %6ld  wall %7.2f s\n", name.c_str(), c.flow.s,
+              c.flow.theta, grains, steps, wall);
+  std::printf("  wall_s_per_time_unit      %.3f\n", per_unit);
+  std::printf("  ns_per_particle_step      %.1f  (all-in)\n", 1e9 * wall / (grains * static_cast<double>(steps)));
+  std::printf("  share fluid solve         %.1f %%\n", 100.0 * fluid / wall);
+  std::printf("  share grain fluid forces  %.1f %%\n", 100.0 * force / wall);
+  std::printf("  share DEM + diagnostics   %.1f %%\n", 100.0 * (wall - fluid - force) / wall);
+  std::printf("  neighbour_builds_per_1000_steps %.1f\n", 1000.0 * static_cast<double>(builds) / static_cast<double>(steps));
+  std::printf("  paper_run_minutes         %.1f  (1000 sqrt(d/g) at %0.f grains; target 10)\n", per_unit * 1000.0 / 60.0,
+              grains);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    Options o;
+    for (int a = 1; a < argc; ++a) {
+      const std::string k = argv[a];
+      if (a + 1 >= argc) throw InputError("sedrans_bench_coupled: " + k + " needs a value");
+      const std::string v = argv[++a];
+      if (k == "--length") o.length = std::stod(v);
+      else if (k == "--count") o.count = std::stol(v);
+      else if (k == "--spin") o.spin = std::stod(v);
+      else if (k == "--time") o.time = std::stod(v);
+      else if (k == "--threads") o.threads = std::stoi(v);
+      else if (k == "--regime") o.regime = v;
+      else throw InputError("sedrans_bench_coupled: unknown option '" + k + "' (see the header of bench_coupled.cpp)");
+    }
+    if (o.regime != "water" && o.regime != "air" && o.regime != "both")
+      throw InputError("sedrans_bench_coupled: --regime " + o.regime + " (allowed water, air, both)");
+    std::printf("== sedrans coupled DEM-RANS benchmark (quasi-2D, L = %g d, %ld grains, %d thread(s)) ==\n", o.length,
+                o.count, o.threads);
+    std::printf("spin-up %g sqrt(d/g), timed %g sqrt(d/g) per regime\n", o.spin, o.time);
+    std::vector<std::string> names;
+    if (o.regime != "air") names.push_back("water");
+    if (o.regime != "water") names.push_back("air");
+    const auto first = load_case(names.front(), o);
+    const double tb = now();
+    const scene::PreparedBed bed = scene::prepare_transport_bed(first);
+    std::printf("bed prepared in %.1f s (phi_b %.3f)\n", now() - tb, bed.phi0.phi_b);
+    for (const auto& n : names) {
+      const auto c = n == names.front() ? first : load_case(n, o);
+      if (c.bed.n_grains != first.bed.n_grains || c.bed.length_x != first.bed.length_x ||
+          c.bed.polydispersity != first.bed.polydispersity || c.bed.seed != first.bed.seed)
+        throw InputError("sedrans_bench_coupled: the water and air scenes describe different beds");
+      run_regime(n, c, bed, o);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sedrans_bench_coupled: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
