@@ -13,7 +13,7 @@ REPORT_PACKAGES := chromium
 all: build
 
 help:
-	@echo "make validate [TIER=quick|full]  build and write the report to $(BUILD)/report/index.html"
+	@echo "make validate [TIER=quick|medium|full]  build and write the report to $(BUILD)/report/index.html"
 	@echo "make test                        build and run the tests (ctest, label 'slow' excluded)"
 	@echo "make test-all                    all tests, the slow ones too"
 	@echo "make bench                       performance figures (installs LAMMPS/LIGGGHTS peers when root)"

@@ -1,7 +1,7 @@
 // sedrans_bench_coupled: cost of the coupled DEM-RANS run (issue 4, "Speed").
 //
 //   sedrans_bench_coupled [--length L] [--count N] [--spin T] [--time T]
-//                         [--regime water|air|both] [--threads K]
+//                         [--regime water|air|both] [--threads K] [--sort STEPS]
 //
 // Defaults: the paper's domain (quasi-2D, L = 1000 d, 15000 grains), the
 // transport scenes validation/scenes/transport_{water,air}.toml. Both regimes
@@ -34,6 +34,7 @@ double now() {
 struct Options {
   double length = 1000, spin = 10, time = 5;
   long count = 15000;
+  long sort = -1;  // -1: the case's default
   int threads = 1;
   std::string regime = "both";
 };
@@ -49,6 +50,7 @@ scene::TransportCase load_case(const std::string& name, const Options& o) {
 void run_regime(const std::string& name, const scene::TransportCase& c, const scene::PreparedBed& bed,
                 const Options& o) {
   dem::System sys = bed.sys;
+  if (o.sort >= 0) sys.set_sort_interval(o.sort);
   coupling::CoupledSolver solver(sys, c.flow, c.column, c.layers, c.schedule, bed.phi0.z_surface);
   solver.initialise();
   if (c.kick > 0) solver.kick_surface(c.kick);
@@ -70,6 +72,7 @@ void run_regime(const std::string& name, const scene::TransportCase& c, const sc
   std::printf("  share fluid solve         %.1f %%\n", 100.0 * fluid / wall);
   std::printf("  share grain fluid forces  %.1f %%\n", 100.0 * force / wall);
   std::printf("  share DEM + diagnostics   %.1f %%\n", 100.0 * (wall - fluid - force) / wall);
+  std::printf("  spatial reorders           %ld (every %ld steps)\n", sys.sorts(), sys.sort_interval());
   std::printf("  neighbour_builds_per_1000_steps %.1f\n", 1000.0 * static_cast<double>(builds) / static_cast<double>(steps));
   std::printf("  paper_run_minutes         %.1f  (1000 sqrt(d/g) at %0.f grains; target 10)\n", per_unit * 1000.0 / 60.0,
               grains);
@@ -90,6 +93,7 @@ int main(int argc, char** argv) {
       else if (k == "--time") o.time = std::stod(v);
       else if (k == "--threads") o.threads = std::stoi(v);
       else if (k == "--regime") o.regime = v;
+      else if (k == "--sort") o.sort = std::stol(v);
       else throw InputError("sedrans_bench_coupled: unknown option '" + k + "' (see the header of bench_coupled.cpp)");
     }
     if (o.regime != "water" && o.regime != "air" && o.regime != "both")

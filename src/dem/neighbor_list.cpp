@@ -49,8 +49,10 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
     throw NumericalError(s.str());
   }
   // counting sort of particles into cells
-  std::vector<std::uint32_t> cell_of(n);
-  std::vector<std::uint32_t> cstart(static_cast<std::size_t>(ncell) + 1, 0);
+  auto& cell_of = scratch.cell_of;
+  auto& cstart = scratch.cstart;
+  cell_of.resize(n);
+  cstart.assign(static_cast<std::size_t>(ncell) + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     int ix = static_cast<int>(std::floor(p.pos[i].x / cx));
     ix = ((ix % nx) + nx) % nx;
@@ -61,17 +63,22 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
     ++cstart[cell_of[i] + 1];
   }
   for (long c = 0; c < ncell; ++c) cstart[c + 1] += cstart[c];
-  std::vector<std::uint32_t> cell_items(n);
+  auto& cell_items = scratch.cell_items;
+  cell_items.resize(n);
   {
-    std::vector<std::uint32_t> fill(cstart.begin(), cstart.end() - 1);
+    auto& fill = scratch.fill;
+    fill.assign(cstart.begin(), cstart.end() - 1);
     for (std::size_t i = 0; i < n; ++i) cell_items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
   const auto ox = axis_offsets(nx, true), oy = is3d ? axis_offsets(ny, true) : std::vector<int>{0};
   const double hL = 0.5 * L, hW = 0.5 * W;
 
-  std::vector<std::uint32_t> new_start(n + 1, 0), new_nbr;
+  auto& new_start = scratch.start;
+  auto& new_nbr = scratch.nbr;
+  auto& row = scratch.row;
+  new_start.assign(n + 1, 0);
+  new_nbr.clear();
   new_nbr.reserve(nbr.size() + n);
-  std::vector<std::uint32_t> row;
   for (std::size_t i = 0; i < n; ++i) {
     row.clear();
     const std::uint32_t c = cell_of[i];
@@ -104,7 +111,8 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
     new_start[i + 1] = static_cast<std::uint32_t>(new_nbr.size());
   }
   // carry the history over (merge walk on sorted rows)
-  std::vector<double> new_hist(new_nbr.size() * hist_dim, 0.0);
+  auto& new_hist = scratch.hist;
+  new_hist.assign(new_nbr.size() * hist_dim, 0.0);
   // (grains appended since the last build keep the history of the old rows)
   const std::size_t old_rows = start.empty() ? 0 : start.size() - 1;
   if (old_rows <= n && hist.size() == nbr.size() * hist_dim) {

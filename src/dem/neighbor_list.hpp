@@ -18,6 +18,11 @@ struct NeighborList {
   std::vector<double> hist;          // hist_dim per entry
   std::vector<double> x0, y0, z0;    // positions at the last build
   long builds = 0;
+  // scratch reused by build() (no allocation or page faults per rebuild)
+  struct Scratch {
+    std::vector<std::uint32_t> cell_of, cstart, cell_items, fill, start, nbr, row;
+    std::vector<double> hist;
+  } scratch;
 
   std::size_t pair_count() const { return nbr.size(); }
   // Rebuild from the current positions; history of pairs still listed is kept.

@@ -422,6 +422,10 @@ void System::kick_drift() {
       if (pos[i].x >= L || pos[i].x < 0.0) pos[i].x = wrap(pos[i].x, L);
       if (is3d && (pos[i].y >= W || pos[i].y < 0.0)) pos[i].y = wrap(pos[i].y, W);
     }
+    if (sort_interval_ > 0 && step_ - last_sort_step_ >= sort_interval_) {
+      reorder_keep_history();
+      last_sort_step_ = step_;
+    }
     nl_.build(p_, dom_);
   }
 }
@@ -459,10 +463,9 @@ void System::kick() {
   else kick_all<false>(p_, 0.5 * dt_, threads_);
 }
 
-void System::sort_spatially() {
-  // Order by (z-slab, y, x) cell of size ~ 1 d: neighbours end up close in
-  // memory. Contact history is dropped (call before contacts form, or on a
-  // configuration read from file, as the peers do).
+std::vector<std::size_t> System::spatial_permutation() const {
+  // Order by (x-column, z-slab, y) cell of size ~ 1 d: neighbours end up
+  // close in memory (the rows of the half list reach the next x-column).
   const std::size_t n = p_.size();
   std::vector<std::uint64_t> key(n);
   const double c = 2.0 * p_.max_radius() + nl_.skin;
@@ -475,6 +478,11 @@ void System::sort_spatially() {
   std::vector<std::size_t> perm(n);
   std::iota(perm.begin(), perm.end(), 0);
   std::stable_sort(perm.begin(), perm.end(), [&](auto a, auto b) { return key[a] < key[b]; });
+  return perm;
+}
+
+void System::apply_permutation(const std::vector<std::size_t>& perm) {
+  const std::size_t n = p_.size();
   auto apply = [&](auto& v) {
     auto old = v;
     for (std::size_t k = 0; k < n; ++k) v[k] = old[perm[k]];
@@ -485,9 +493,63 @@ void System::sort_spatially() {
   apply(p_.mass);
   apply(p_.fixed);
   apply(p_.tag);
-  nl_ = NeighborList{3, nl_.skin, {}, {}, {}, {}, {}, {}, nl_.builds};
+}
+
+void System::sort_spatially() {
+  const std::size_t n = p_.size();
+  apply_permutation(spatial_permutation());
+  nl_ = NeighborList{3, nl_.skin, {}, {}, {}, {}, {}, {}, nl_.builds, {}};
   floor_hist_.assign(2 * n, 0.0);
   ready_ = false;
+}
+
+void System::reorder_keep_history() {
+  const std::size_t n = p_.size();
+  const auto perm = spatial_permutation();
+  std::vector<std::uint32_t> inv(n);
+  for (std::size_t k = 0; k < n; ++k) inv[perm[k]] = static_cast<std::uint32_t>(k);
+  apply_permutation(perm);
+  {
+    const auto old = floor_hist_;
+    for (std::size_t k = 0; k < n; ++k) {
+      floor_hist_[2 * k] = old[2 * perm[k]];
+      floor_hist_[2 * k + 1] = old[2 * perm[k] + 1];
+    }
+  }
+  // Pair history to the new indices. A pair stored as (a, b) with a < b holds
+  // the tangential displacement of a relative to b; if the order flips, the
+  // 3D vector changes sign, the quasi-2D scalar (along t = (n_z, -n_x), n
+  // from b to a) does not: both the displacement and t flip.
+  const int hd = nl_.hist_dim;
+  if (nl_.start.size() != n + 1 || nl_.x0.size() != n) return;  // no list yet: nothing to carry
+  for (auto* v : {&nl_.x0, &nl_.y0, &nl_.z0}) {
+    const auto old = *v;
+    for (std::size_t k = 0; k < n; ++k) (*v)[k] = old[perm[k]];
+  }
+  struct Entry {
+    std::uint64_t key;
+    double h[3];
+  };
+  std::vector<Entry> e;
+  e.reserve(nl_.nbr.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t q = nl_.start[i]; q < nl_.start[i + 1]; ++q) {
+      std::uint32_t a = inv[i], b = inv[nl_.nbr[q]];
+      const double sign = a > b && hd == 3 ? -1.0 : 1.0;
+      if (a > b) std::swap(a, b);
+      Entry x{(static_cast<std::uint64_t>(a) << 32) | b, {0, 0, 0}};
+      for (int c = 0; c < hd; ++c) x.h[c] = sign * nl_.hist[q * hd + c];
+      e.push_back(x);
+    }
+  std::sort(e.begin(), e.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
+  std::fill(nl_.start.begin(), nl_.start.end(), 0u);
+  for (std::size_t q = 0; q < e.size(); ++q) {
+    ++nl_.start[(e[q].key >> 32) + 1];
+    nl_.nbr[q] = static_cast<std::uint32_t>(e[q].key & 0xffffffffu);
+    for (int c = 0; c < hd; ++c) nl_.hist[q * hd + c] = e[q].h[c];
+  }
+  for (std::size_t i = 0; i < n; ++i) nl_.start[i + 1] += nl_.start[i];
+  ++sorts_;
 }
 
 double System::kinetic_energy() const {

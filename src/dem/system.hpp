@@ -99,7 +99,21 @@ class System {
   // current state without advancing the history.
   void prepare();
   // Reorder grains along the cell grid for memory locality (tags follow).
+  // Drops the contact history (for a configuration read from file).
   void sort_spatially();
+  // Keep the memory order spatial during a run: at the first neighbour-list
+  // rebuild after every `steps` steps (0 = never, the default), the grains
+  // are reordered along the cell grid WITH their contact history (pair and
+  // floor springs carried to the new indices). Grains that travel (the
+  // transport layer wraps the periodic box many times per run) otherwise end
+  // up far in memory from their neighbours, and at 15000 grains every
+  // neighbour becomes a cache miss. Indices change; tags follow the grains.
+  void set_sort_interval(long steps) { sort_interval_ = steps < 0 ? 0 : steps; }
+  long sort_interval() const { return sort_interval_; }
+  long sorts() const { return sorts_; }
+  // The reordering itself (also callable between steps): history, floor
+  // springs and the list's reference positions follow the grains.
+  void reorder_keep_history();
 
   // diagnostics [m g d], [m sqrt(g d)]
   double kinetic_energy() const;        // translational + rotational
@@ -115,6 +129,8 @@ class System {
   void kick_drift();
   void kick();
   void compute_forces(bool advance_history);
+  std::vector<std::size_t> spatial_permutation() const;  // new index k <- old perm[k]
+  void apply_permutation(const std::vector<std::size_t>& perm);
 
   Particles p_;
   Domain dom_;
@@ -127,6 +143,7 @@ class System {
   long step_ = 0;
   int threads_ = 1;
   bool ready_ = false;
+  long sort_interval_ = 0, last_sort_step_ = 0, sorts_ = 0;
 };
 
 }  // namespace sedrans::dem

@@ -69,6 +69,7 @@ PreparedBed prepare_transport_bed(const TransportCase& c) {
   dem::BedReport rep;
   PreparedBed b{dem::prepare_bed(c.bed, &rep), {}, rep, 0};
   b.sys.set_threads(c.threads);
+  b.sys.set_sort_interval(c.sort_interval);
   b.phi0 = dem::measure_phi_profile(b.sys, 0.1);
   b.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return b;

@@ -23,6 +23,11 @@ struct TransportCase {
   double duration = 100;
   int threads = 1;
   double kick = 0;
+  // DEM steps between spatial reorderings of the grains (history kept,
+  // System::set_sort_interval): the transport layer wraps the box many times
+  // per run and its grains would otherwise scatter in memory. Cost ~1 ms per
+  // reorder at 15000 grains; changes no physics (tests/dem checks it).
+  long sort_interval = 1000;
 };
 
 // Reads sections transport, coupling, grains, contact; throws InputError

@@ -170,4 +170,46 @@ BOOST_AUTO_TEST_CASE(two_threads_give_the_same_trajectories_as_one) {
   BOOST_TEST(worst < 1e-9);
 }
 
+BOOST_AUTO_TEST_CASE(reordering_with_history_leaves_trajectories_unchanged) {
+  // System::reorder_keep_history (used by long coupled runs to keep memory
+  // order spatial) must carry every pair and floor spring to the new indices:
+  // the trajectories, followed by tag, equal those of an unsorted run to
+  // round-off. Control: sort_spatially(), which drops the history, does not.
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    Domain dom = test::open_box_3d(8.0, 5.0);
+    dom.layout = layout;
+    dom.gravity = {0.3, 0, -1};  // tilted: the springs of sticking contacts carry load
+    dom.floor_z = 0.0;
+    const bool is3d = layout == Layout::periodic_3d;
+    const Cloud c = make_cloud(is3d ? 90 : 30, 8.0, 5.0, is3d, 23);
+    SplitMix64 rng{9};
+    auto shuf = identity(c.d.size());
+    for (std::size_t k = shuf.size() - 1; k > 0; --k) std::swap(shuf[k], shuf[rng.next() % (k + 1)]);
+    System a = build(dom, ContactModel{}, c, shuf);
+    System b = build(dom, ContactModel{}, c, shuf);
+    System ctl = build(dom, ContactModel{}, c, shuf);
+    b.set_sort_interval(1);  // reorder at every rebuild, too
+    for (int block = 0; block < 40; ++block) {
+      a.run(100);
+      b.run(100);
+      ctl.run(100);
+      b.reorder_keep_history();
+      ctl.sort_spatially();
+    }
+    BOOST_TEST(b.sorts() > 40);
+    auto worst_vs_a = [&](const System& s) {
+      std::vector<std::size_t> at(c.d.size());
+      for (std::size_t k = 0; k < c.d.size(); ++k) at[s.particles().tag[k]] = k;
+      double w = 0;
+      for (std::size_t i = 0; i < c.d.size(); ++i)  // a is never reordered: index i has tag i
+        w = std::max(w, norm(a.particles().position(i) - s.particles().position(at[a.particles().tag[i]])));
+      return w;
+    };
+    BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
+      BOOST_TEST(worst_vs_a(b) < 1e-9);
+      BOOST_TEST(worst_vs_a(ctl) > 1e-6);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -16,9 +16,15 @@ Driver::Driver(std::string name, int argc, char** argv) : name_(std::move(name))
     if (a == "--out" && i + 1 < argc) dir_ = argv[++i];
     else if (a == "--tier" && i + 1 < argc) tier_ = argv[++i];
     else if (a == "--help") {
-      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|full]\n";
+      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|medium|full]\n"
+                << "  medium: the paper's domain for the drivers whose quick domain is too small (transport_air);\n"
+                << "          the other drivers run their quick tier\n";
       std::exit(0);
     }
+  }
+  if (tier_ != "quick" && tier_ != "medium" && tier_ != "full") {
+    std::cerr << name_ << ": --tier " << tier_ << ": unknown tier (allowed quick, medium, full)\n";
+    std::exit(1);
   }
   core::ensure_writable_dir(dir_);
 }

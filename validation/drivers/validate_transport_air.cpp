@@ -17,7 +17,8 @@
 // Tiers: quick (default) 4 Theta values, L = 100 d, 1500 grains, 200 sqrt(d/g)
 // each (about 90 s per run on one core; only a few to a few tens of grains
 // saltate on 100 d, so the error bars are wide); full: 8 values, the paper's
-// L = 1000 d, 15000 grains, 1000 sqrt(d/g).
+// L = 1000 d, 15000 grains, 1000 sqrt(d/g); medium: the quick tier's 4 values
+// on the paper's domain (L = 1000 d, 15000 grains), 250 sqrt(d/g) each.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -70,15 +71,18 @@ int main(int argc, char** argv) {
   const double kappa = models::kVonKarman;
   const std::string scene_file = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_air.toml";
   const bool full = drv.full();
+  // medium: the quick tier's Theta values on the paper's domain, shortened
+  // runs (L = 100 d holds only 3-8 saltating grains; about 15 min per run here)
+  const bool medium = drv.tier() == "medium";
   const std::vector<double> thetas = full ? std::vector<double>{0.006, 0.008, 0.01, 0.015, 0.02, 0.03, 0.04, 0.05}
                                           : std::vector<double>{0.01, 0.02, 0.03, 0.05};
-  const double duration = full ? 1000.0 : 200.0;
+  const double duration = full ? 1000.0 : medium ? 250.0 : 200.0;
   std::vector<std::string> ov = {"transport.duration=" + core::format_double(duration)};
-  if (full) {
+  if (full || medium) {
     ov.push_back("grains.length=1000");
     ov.push_back("grains.count=15000");
   }
-  const std::string setup = std::string(full ? "L = 1000 d, 15000 grains" : "L = 100 d, 1500 grains") + ", " +
+  const std::string setup = std::string(full || medium ? "L = 1000 d, 15000 grains" : "L = 100 d, 1500 grains") + ", " +
                             core::format_double(duration) + " sqrt(d/g) per run, surface kicked at t = 0, tier " + drv.tier();
 
   // ---- run the sweep -------------------------------------------------------
