@@ -65,6 +65,14 @@ for d in "${drivers[@]}"; do
   rc=$(cat "$d/exit_code")
   verdict=$([ "$rc" = 0 ] && echo "all claims pass" || ([ "$rc" = 1 ] && echo "some claims fail" || echo "crashed (exit $rc)"))
   echo "<h2 id='$d'>$d</h2><p>Wall time ${wall} s; ${verdict}. Data and gnuplot scripts: <a href='$d/'>$d/</a>, log: <a href='$d/log.txt'>log.txt</a>.</p>"
+  if [ -f "$d/tables.tsv" ]; then
+    while IFS=$'\t' read -r stem cap; do
+      [ -n "$stem" ] && [ -f "$d/$stem.tsv" ] || continue
+      echo "<p><b>$stem</b>: $(printf '%s' "$cap" | esc) (<a href='$d/$stem.tsv'>$stem.tsv</a>)</p><table>"
+      esc < "$d/$stem.tsv" | awk -F'\t' '{ tag = (NR == 1 ? "th" : "td"); printf "<tr>"; for (i = 1; i <= NF; ++i) printf "<%s>%s</%s>", tag, $i, tag; print "</tr>" }'
+      echo "</table>"
+    done < "$d/tables.tsv"
+  fi
   if [ -f "$d/figures.tsv" ]; then
     while IFS=$'\t' read -r stem cap; do
       [ -n "$stem" ] || continue

@@ -15,8 +15,13 @@ sedrans_add_driver(figUwall sedrans_fluid)
 sedrans_add_driver(fig_z0 sedrans_fluid)
 sedrans_add_driver(work_precision sedrans_fluid)
 
+# Blessed curves of a reduced transport run (needs the scene layer).
+add_library(sedrans_validation_transport STATIC transport_reference.cpp)
+target_link_libraries(sedrans_validation_transport PUBLIC sedrans_validation sedrans_scene)
+target_compile_definitions(sedrans_validation_transport PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 add_executable(bless_reference_curves bless_reference_curves.cpp)
-target_link_libraries(bless_reference_curves PRIVATE sedrans_validation sedrans_fluid)
+target_link_libraries(bless_reference_curves PRIVATE sedrans_validation sedrans_validation_transport sedrans_fluid)
 execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short HEAD OUTPUT_VARIABLE SEDRANS_COMMIT
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT SEDRANS_COMMIT)
@@ -35,3 +40,10 @@ sedrans_add_driver(transport_water sedrans_scene)
 target_compile_definitions(validate_transport_water PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 sedrans_add_driver(transport_air sedrans_scene)
 target_compile_definitions(validate_transport_air PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Drivers that run the `sedrans` executable itself (exit status, messages, files).
+sedrans_add_driver(extremes sedrans_scene)
+target_compile_definitions(validate_extremes PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SEDRANS_BINARY="$<TARGET_FILE:sedrans>")
+add_dependencies(validate_extremes sedrans)
+sedrans_add_driver(work_precision_transport sedrans_scene sedrans_models)
+target_compile_definitions(validate_work_precision_transport PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SEDRANS_BINARY="$<TARGET_FILE:sedrans>")
+add_dependencies(validate_work_precision_transport sedrans)

@@ -6,6 +6,7 @@
 
 #include "core/output.hpp"
 #include "reference_curves.hpp"
+#include "transport_reference.hpp"
 
 int main(int argc, char** argv) {
   const std::filesystem::path dir = argc > 1 ? argv[1] : "data/blessed";
@@ -22,6 +23,18 @@ int main(int argc, char** argv) {
         std::cout << "blessed " << file.string() << " (" << c.x.size() << " points)\n";
       }
     }
+    // Reduced transport run: seed 1's profiles, tolerances from the spread
+    // of several bed seeds (statistical; see transport_reference.hpp).
+    const auto work = std::filesystem::temp_directory_path() / "sedrans_bless_transport";
+    for (const auto& c : sedrans::validation::bless_transport_reference(work)) {
+      const auto file = dir / (c.name + ".ci.dat");
+      sedrans::core::write_file_atomic(
+          file, sedrans::validation::stat_curve_file(c, std::string("blessed by `make bless` on ") + date + ", commit " + SEDRANS_COMMIT +
+                                                            " (grains.seed = 1; tolerance from seeds 1-" +
+                                                            std::to_string(sedrans::validation::kTransportSeeds) + ")"));
+      std::cout << "blessed " << file.string() << " (" << c.x.size() << " points)\n";
+    }
+    std::filesystem::remove_all(work);
   } catch (const std::exception& e) {
     std::cerr << "bless: " << e.what() << "\n";
     return 1;

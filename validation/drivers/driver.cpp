@@ -68,6 +68,23 @@ void Driver::add_figure(const std::string& stem, const std::string& caption, con
 }
 
 namespace {
+std::string clean(std::string s);
+}
+
+void Driver::add_text_table(const std::string& stem, const std::string& caption, const std::vector<std::string>& header,
+                            const std::vector<std::vector<std::string>>& rows) {
+  std::ostringstream t;
+  for (std::size_t i = 0; i < header.size(); ++i) t << (i ? "\t" : "") << clean(header[i]);
+  t << '\n';
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) t << (i ? "\t" : "") << clean(r[i]);
+    t << '\n';
+  }
+  core::write_file_atomic(dir_ / (stem + ".tsv"), t.str());
+  tables_.emplace_back(stem, caption);
+}
+
+namespace {
 std::string cell(double v) { return std::isnan(v) ? std::string("") : core::format_double(v); }
 std::string clean(std::string s) {
   for (char& c : s)
@@ -94,6 +111,11 @@ int Driver::finish() {
   std::ostringstream figs;
   for (const auto& [stem, cap] : figures_) figs << stem << '\t' << clean(cap) << '\n';
   core::write_file_atomic(dir_ / "figures.tsv", figs.str());
+  if (!tables_.empty()) {
+    std::ostringstream tabs;
+    for (const auto& [stem, cap] : tables_) tabs << stem << '\t' << clean(cap) << '\n';
+    core::write_file_atomic(dir_ / "tables.tsv", tabs.str());
+  }
   std::cout << name_ << ": " << rows_.size() - failures << " passed, " << failures << " failed, "
             << core::format_double(seconds_since(t0_)) << " s\n";
   return failures ? 1 : 0;

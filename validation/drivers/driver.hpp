@@ -8,6 +8,8 @@
 //   DIR/figures.tsv   figure stem, caption
 //   DIR/*.gp          gnuplot scripts (run in DIR, each writes stem.png + stem.svg)
 //   DIR/*.dat         data behind each figure
+//   DIR/tables.tsv    table stem, caption (text tables shown in the report)
+//   DIR/<stem>.tsv    one text table: header line, then rows (tab-separated)
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -52,6 +54,10 @@ class Driver {
   // A figure: `body` holds gnuplot commands after the terminal is set
   // ("set xlabel ...; plot 'a.dat' u 1:2 w l"). Written as stem.gp.
   void add_figure(const std::string& stem, const std::string& caption, const std::string& body);
+  // A text table shown as an HTML table in the driver's report section
+  // (cells may hold words: outcomes, error messages). Written as stem.tsv.
+  void add_text_table(const std::string& stem, const std::string& caption, const std::vector<std::string>& header,
+                      const std::vector<std::vector<std::string>>& rows);
   // Write results.tsv and figures.tsv, print the verdict lines; return the exit code.
   int finish();
 
@@ -61,7 +67,7 @@ class Driver {
   std::string name_, tier_ = "quick";
   std::filesystem::path dir_;
   std::vector<Row> rows_;
-  std::vector<std::pair<std::string, std::string>> figures_;
+  std::vector<std::pair<std::string, std::string>> figures_, tables_;
   std::chrono::steady_clock::time_point t0_;
 };
 

@@ -1,0 +1,113 @@
+#include "transport_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <variant>
+
+#include "core/compare.hpp"
+#include "core/output.hpp"
+#include "scene/runner.hpp"
+#include "scene/schema.hpp"
+
+namespace sedrans::validation {
+
+namespace {
+
+double summary_real(const core::Summary& s, const std::string& key) {
+  const auto* v = s.find(key);
+  if (!v) throw std::runtime_error("reduced transport run: summary has no '" + key + "'");
+  if (const auto* d = std::get_if<double>(v)) return *d;
+  if (const auto* i = std::get_if<long long>(v)) return static_cast<double>(*i);
+  throw std::runtime_error("reduced transport run: summary '" + key + "' is not a number");
+}
+
+std::vector<double> column(const std::vector<std::vector<double>>& t, std::size_t c) {
+  std::vector<double> v;
+  for (const auto& r : t) v.push_back(r.at(c));
+  return v;
+}
+
+std::vector<double> grid(double a, double b, double step) {
+  std::vector<double> g;
+  for (int i = 0; a + i * step <= b + 1e-12; ++i) g.push_back(a + i * step);
+  return g;
+}
+
+StatCurve sampled(std::string name, std::string title, std::string y_label, const std::vector<double>& xs,
+                  const std::vector<double>& ys, const std::vector<double>& at) {
+  StatCurve c{std::move(name), std::move(title), "z_over_d", std::move(y_label), at, {}, {}};
+  for (double z : at) c.y.push_back(core::interp_linear(xs, ys, z));
+  return c;
+}
+
+}  // namespace
+
+std::vector<StatCurve> run_transport_reference(unsigned seed, const std::filesystem::path& dir) {
+  const std::string scene_file = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_water.toml";
+  const auto sc = scene::load_scene(scene_file, {"grains.length=20", "grains.count=300", "transport.duration=50",
+                                                 "grains.seed=" + std::to_string(seed), "transport.threads=1"});
+  const auto sum = scene::run_scene(sc, {dir, true});
+  const auto tp = core::read_table((dir / "transport_profile.dat").string());
+  const auto fp = core::read_table((dir / "fluid_profile.dat").string());
+  const std::string what = "water s = 2, Theta = 0.3, Re = 10, L = 20 d, 300 grains, 50 sqrt(d/g)";
+  std::vector<StatCurve> out;
+  // transport layer and bed surface: z = 0 where phi = phi_b/2
+  const auto zt = grid(-3.0, 5.0, 0.25);
+  out.push_back(sampled("transport_water_theta_z", "flux density theta(z) [sqrt(g d)], " + what, "theta", column(tp, 0),
+                        column(tp, 3), zt));
+  out.push_back(sampled("transport_water_phi_z", "volume fraction phi(z), " + what, "phi", column(tp, 0), column(tp, 1), zt));
+  out.push_back(sampled("transport_water_u_z", "fluid velocity u(z) [sqrt(g d)], " + what, "u", column(fp, 0), column(fp, 2),
+                        grid(-2.0, 10.0, 0.5)));
+  StatCurve s{"transport_water_scalars", "scalars 1: q_sat [d sqrt(g d)], 2: lambda [d], 3: n [1/d^2], 4: u_bar [sqrt(g d)]; " + what,
+              "index", "value", {1, 2, 3, 4}, {}, {}};
+  for (const char* k : {"q_sat", "lambda", "n", "u_bar"}) s.y.push_back(summary_real(sum, k));
+  out.push_back(std::move(s));
+  return out;
+}
+
+std::vector<StatCurve> bless_transport_reference(const std::filesystem::path& work) {
+  std::vector<std::vector<StatCurve>> runs;
+  for (int seed = 1; seed <= kTransportSeeds; ++seed)
+    runs.push_back(run_transport_reference(static_cast<unsigned>(seed), work / ("seed_" + std::to_string(seed))));
+  std::vector<StatCurve> out = runs.front();
+  for (std::size_t c = 0; c < out.size(); ++c) {
+    auto& cur = out[c];
+    const std::size_t n = cur.x.size();
+    std::vector<double> sd(n, 0.0);
+    double ymax = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double m = 0;
+      for (const auto& r : runs) m += r[c].y[i];
+      m /= static_cast<double>(runs.size());
+      double ss = 0;
+      for (const auto& r : runs) ss += (r[c].y[i] - m) * (r[c].y[i] - m);
+      sd[i] = std::sqrt(ss / static_cast<double>(runs.size() - 1));
+      ymax = std::max(ymax, std::fabs(cur.y[i]));
+    }
+    // scalars are separate quantities: no neighbour widening, atol from each value
+    const bool scalars = cur.name == "transport_water_scalars";
+    for (std::size_t i = 0; i < n; ++i) {
+      double s = sd[i];
+      if (!scalars)
+        for (std::size_t j = i >= 2 ? i - 2 : 0; j <= std::min(n - 1, i + 2); ++j) s = std::max(s, sd[j]);
+      const double atol = 1e-3 * (scalars ? std::fabs(cur.y[i]) : ymax);
+      cur.tol.push_back(kTransportSigma * std::sqrt(2.0) * s + atol);
+    }
+  }
+  return out;
+}
+
+std::string stat_curve_file(const StatCurve& c, const std::string& provenance) {
+  core::Table t;
+  t.title = c.title;
+  t.comments = {provenance,
+                "regression tolerance per point: |a - b| <= tol = " + core::format_double(kTransportSigma) +
+                    " sqrt(2) s + 1e-3 max|b|, s = standard deviation over " + std::to_string(kTransportSeeds) +
+                    " bed seeds (largest over +-2 neighbours); statistical, see data/blessed/README.md"};
+  t.columns = {c.x_label, c.y_label, "tol"};
+  for (std::size_t i = 0; i < c.x.size(); ++i) t.rows.push_back({c.x[i], c.y[i], c.tol.at(i)});
+  return t.to_string();
+}
+
+}  // namespace sedrans::validation
