@@ -1,9 +1,16 @@
 #pragma once
-// Shared by validate_transport_water and validate_transport_air: one point of
-// a Theta sweep run through the scene layer (the same code as `sedrans run`),
-// its summary scalars and the tables it wrote, plus the small reductions the
-// two drivers both need (value at a height, log-log slope, weighted fits with
-// honest error bars).
+// The one helper of the coupled-transport validation drivers:
+// - validate_transport_water / _air (and the drivers that run `sedrans`
+//   itself, cli_run.hpp): one point of a Theta sweep run through the scene
+//   layer (the same code as `sedrans run`), its summary scalars and the
+//   tables it wrote, plus the reductions they share (value at a height,
+//   log-log slope, weighted fits with honest error bars);
+// - validate_saturation / validate_density_sweep, which drive the coupled
+//   solver step by step: the scene files loaded through the scene layer, the
+//   bulk moments of the grains with the definitions of
+//   src/diagnostics/transport.hpp (defqsatnum, defnumn, defnumup,
+//   flux-weighted <w^2>), and small statistics;
+// - number formatting for captions and notes (fmt, num3).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,20 +20,33 @@
 #include <stdexcept>
 #include <limits>
 #include <span>
+#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "core/compare.hpp"
 #include "core/output.hpp"
+#include "coupling/dem_access.hpp"
+#include "coupling/solver.hpp"
 #include "driver.hpp"
 #include "models/fits.hpp"
 #include "scene/runner.hpp"
 #include "scene/schema.hpp"
+#include "scene/transport_case.hpp"
 
 namespace sedrans::validation::transport {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// `digits` significant digits, for captions and notes (values in tables use
+// core::format_double, the shortest round-trip form).
+inline std::string fmt(double v, int digits = 3) {
+  std::ostringstream o;
+  o.precision(digits);
+  o << v;
+  return o.str();
+}
 
 struct Point {
   double theta = 0;
@@ -121,6 +141,28 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
   p.wall_s = Driver::seconds_since(t0);
   if (p.ok && reuse && std::isfinite(p.get("run_time_s"))) p.wall_s = p.get("run_time_s");
   return p;
+}
+
+// Overrides and setup line of a Theta sweep in the driver's tier: quick runs
+// the scenes' own box (L = 100 d, 1500 grains), full the paper's L = 1000 d,
+// 15000 grains; `duration` per run, then `extra` overrides; `note` goes into
+// the setup line before the tier.
+struct TierSetup {
+  std::vector<std::string> overrides;
+  std::string description;
+};
+inline TierSetup tier_setup(const Driver& drv, double duration, const std::vector<std::string>& extra = {},
+                            const std::string& note = "") {
+  TierSetup t;
+  t.overrides = {"transport.duration=" + core::format_double(duration)};
+  t.overrides.insert(t.overrides.end(), extra.begin(), extra.end());
+  if (drv.full()) {
+    t.overrides.push_back("grains.length=1000");
+    t.overrides.push_back("grains.count=15000");
+  }
+  t.description = std::string(drv.full() ? "L = 1000 d, 15000 grains" : "L = 100 d, 1500 grains") + ", " +
+                  core::format_double(duration) + " sqrt(d/g) per run" + note + ", tier " + drv.tier();
+  return t;
 }
 
 // Linear interpolation of column `yc` against column `xc` at x (x increasing).
@@ -245,3 +287,80 @@ inline void add_momentum_balance(validation::Driver& drv, const std::vector<Poin
 }
 
 }  // namespace sedrans::validation::transport
+
+// ---- step-by-step drivers (validate_saturation, validate_density_sweep) ----
+namespace sedrans::validation {
+
+inline scene::TransportCase load_transport(const std::string& scene_name, const std::vector<std::string>& overrides) {
+  const std::string path = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + scene_name;
+  return scene::transport_case(scene::load_scene(path, overrides));
+}
+
+struct Moments {
+  double q = 0, n = 0, u_bar = 0, w2 = 0;
+};
+
+// q = (pi/6) sum v u/(A phi_b), n = (sum v u)^2/(A sum v u^2),
+// u_bar = sum v u^2/sum v u, <w^2> = sum v u w^2/sum v u (v = (d_p/d)^3).
+inline Moments bulk_moments(const coupling::CoupledSolver& s, double phi_b) {
+  const auto& p = s.system().particles();
+  double su = 0, su2 = 0, sw2 = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto g = coupling::dem_access::grain(p, i);
+    if (!g.mobile) continue;
+    const double v = 8.0 * g.r * g.r * g.r;
+    su += v * g.vx;
+    su2 += v * g.vx * g.vx;
+    sw2 += v * g.vx * g.vz * g.vz;
+  }
+  Moments m;
+  const double a = s.area();
+  m.q = M_PI / 6.0 * su / (a * phi_b);
+  m.n = su2 > 0 ? su * su / (a * su2) : 0.0;
+  m.u_bar = su != 0 ? su2 / su : 0.0;
+  m.w2 = su != 0 ? sw2 / su : 0.0;
+  return m;
+}
+
+struct MeanErr {
+  double mean = 0, err = 0;
+};
+// Mean and standard error of independent values (err NaN below 2 values).
+inline MeanErr mean_err(const std::vector<double>& v) {
+  MeanErr r;
+  if (v.empty()) return r;
+  for (double x : v) r.mean += x;
+  r.mean /= static_cast<double>(v.size());
+  if (v.size() < 2) { r.err = std::nan(""); return r; }
+  double ss = 0;
+  for (double x : v) ss += (x - r.mean) * (x - r.mean);
+  r.err = std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+  return r;
+}
+// Jackknife standard error of an estimator from its leave-one-out values.
+inline double jackknife_err(const std::vector<double>& loo) {
+  const double n = static_cast<double>(loo.size());
+  if (loo.size() < 2) return std::nan("");
+  double m = 0;
+  for (double x : loo) m += x;
+  m /= n;
+  double ss = 0;
+  for (double x : loo) ss += (x - m) * (x - m);
+  return std::sqrt((n - 1.0) / n * ss);
+}
+
+// The paper's dynamic threshold at the two ends of its sweep (figUthS,
+// "Saturated flux": 0.12 at s = 2, 0.004 at s = 2000), interpolated as a
+// power of s: only a first guess to place the Shields numbers of a run.
+inline double theta_d_guess(double s) {
+  const double a = std::log(0.004 / 0.12) / std::log(2000.0 / 2.0);
+  return 0.12 * std::pow(s / 2.0, a);
+}
+
+// Three significant digits, for captions and notes.
+inline std::string num3(double v) { return transport::fmt(v, 3); }
+
+// |ln(a/b)|/ln 2: <= 1 means a and b agree within a factor 2.
+inline double factor2_metric(double a, double b) { return std::fabs(std::log(a / b)) / std::log(2.0); }
+
+}  // namespace sedrans::validation

@@ -32,7 +32,7 @@
 #include "diagnostics/transport.hpp"
 #include "driver.hpp"
 #include "models/fits.hpp"
-#include "transport_runs.hpp"
+#include "transport_sweep.hpp"
 
 using namespace sedrans;
 

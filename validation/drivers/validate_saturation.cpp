@@ -37,7 +37,7 @@
 #include "driver.hpp"
 #include "models/fits.hpp"
 #include "models/saturation.hpp"
-#include "transport_runs.hpp"
+#include "transport_sweep.hpp"
 
 using namespace sedrans;
 using validation::Row;

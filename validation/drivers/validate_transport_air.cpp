@@ -36,15 +36,10 @@
 
 using namespace sedrans;
 namespace tr = sedrans::validation::transport;
+using tr::fmt;
 namespace fs = std::filesystem;
 
 namespace {
-std::string fmt(double v, int digits = 3) {
-  std::ostringstream o;
-  o.precision(digits);
-  o << v;
-  return o.str();
-}
 double mean_of(const std::vector<double>& v) {
   double s = 0;
   int c = 0;
@@ -73,13 +68,9 @@ int main(int argc, char** argv) {
   const std::vector<double> thetas = full ? std::vector<double>{0.006, 0.008, 0.01, 0.015, 0.02, 0.03, 0.04, 0.05}
                                           : std::vector<double>{0.01, 0.02, 0.03, 0.05};
   const double duration = full ? 1000.0 : 200.0;
-  std::vector<std::string> ov = {"transport.duration=" + core::format_double(duration)};
-  if (full) {
-    ov.push_back("grains.length=1000");
-    ov.push_back("grains.count=15000");
-  }
-  const std::string setup = std::string(full ? "L = 1000 d, 15000 grains" : "L = 100 d, 1500 grains") + ", " +
-                            core::format_double(duration) + " sqrt(d/g) per run, surface kicked at t = 0, tier " + drv.tier();
+  const auto ts = tr::tier_setup(drv, duration, {}, ", surface kicked at t = 0");
+  const auto& ov = ts.overrides;
+  const std::string& setup = ts.description;
 
   // ---- run the sweep -------------------------------------------------------
   const auto sweep = tr::run_sweep(drv, scene_file, thetas, ov, tr::reuse_runs(argc, argv));

@@ -31,15 +31,8 @@
 
 using namespace sedrans;
 namespace tr = sedrans::validation::transport;
+using tr::fmt;
 
-namespace {
-std::string fmt(double v, int digits = 3) {
-  std::ostringstream o;
-  o.precision(digits);
-  o << v;
-  return o.str();
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   validation::Driver drv("transport_water", argc, argv);
@@ -54,14 +47,9 @@ int main(int argc, char** argv) {
   // transients last a few 10 sqrt(d/g) here), leaving most of the run to
   // follow the decay of n_t.
   const double t_exchange = full ? 200.0 : 60.0;
-  std::vector<std::string> ov = {"transport.duration=" + core::format_double(duration),
-                                 "transport.exchange_start=" + core::format_double(t_exchange)};
-  if (full) {
-    ov.push_back("grains.length=1000");
-    ov.push_back("grains.count=15000");
-  }
-  const std::string setup = std::string(full ? "L = 1000 d, 15000 grains" : "L = 100 d, 1500 grains") + ", " +
-                            core::format_double(duration) + " sqrt(d/g) per run, tier " + drv.tier();
+  const auto ts = tr::tier_setup(drv, duration, {"transport.exchange_start=" + core::format_double(t_exchange)});
+  const auto& ov = ts.overrides;
+  const std::string& setup = ts.description;
 
   // ---- run the sweep -------------------------------------------------------
   const auto sweep = tr::run_sweep(drv, scene_file, thetas, ov, tr::reuse_runs(argc, argv));
