@@ -1,7 +1,7 @@
 // Regression of a reduced transport run against its blessed profiles in
 // data/blessed/transport_water_*.ci.dat (written only by `make bless`). The
 // run is chaotic, so each point has a statistical tolerance stored with it
-// (5 sqrt(2) seed-to-seed standard deviations + a zero threshold, see
+// (4 sqrt(2) seed-to-seed standard deviations + a zero threshold, see
 // validation/drivers/transport_reference.hpp); on a failure the worst point
 // is named with its fresh and blessed values and its tolerance.
 #define BOOST_TEST_MODULE regression_transport
@@ -47,6 +47,10 @@ BOOST_AUTO_TEST_CASE(reduced_water_run_matches_blessed_profiles_within_statistic
       << worst << " of it); largest |diff| " << max_dev << " over " << rows.size() << " points";
     BOOST_TEST(worst <= 1.0, d.str());
     BOOST_TEST_MESSAGE(d.str());
+    // Informative only: on the blessing machine (same target_clones variant)
+    // the rerun is bitwise identical; elsewhere the chaotic trajectory differs.
+    BOOST_WARN_MESSAGE(max_dev == 0.0, c.name << ": not bitwise identical to the blessed run (expected on a CPU that takes "
+                                                 "another target_clones variant; the statistical tolerance above is the test)");
   }
 }
 

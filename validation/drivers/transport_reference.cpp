@@ -45,23 +45,31 @@ StatCurve sampled(std::string name, std::string title, std::string y_label, cons
 
 std::vector<StatCurve> run_transport_reference(unsigned seed, const std::filesystem::path& dir) {
   const std::string scene_file = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_water.toml";
-  const auto sc = scene::load_scene(scene_file, {"grains.length=20", "grains.count=300", "transport.duration=50",
+  const auto sc = scene::load_scene(scene_file, {"grains.length=30", "grains.count=450", "transport.duration=60",
                                                  "grains.seed=" + std::to_string(seed), "transport.threads=1"});
   const auto sum = scene::run_scene(sc, {dir, true});
   const auto tp = core::read_table((dir / "transport_profile.dat").string());
   const auto fp = core::read_table((dir / "fluid_profile.dat").string());
-  const std::string what = "water s = 2, Theta = 0.3, Re = 10, L = 20 d, 300 grains, 50 sqrt(d/g)";
+  const std::string what = "water s = 2, Theta = 0.3, Re = 10, L = 30 d, 450 grains, 60 sqrt(d/g)";
   std::vector<StatCurve> out;
-  // transport layer and bed surface: z = 0 where phi = phi_b/2
+  // Shapes, not amplitudes: the flux density normalised by q_sat (1/d) and
+  // phi normalised by phi_b. The amplitudes (q_sat, phi_b) vary from bed to
+  // bed by ~10 % on this small box and are compared as scalars; normalised,
+  // the profiles' own seed-to-seed spread is smaller, so a change of shape
+  // (where the grains move, how deep the flow enters) is caught more tightly.
   const auto zt = grid(-3.0, 5.0, 0.25);
-  out.push_back(sampled("transport_water_theta_z", "flux density theta(z) [sqrt(g d)], " + what, "theta", column(tp, 0),
-                        column(tp, 3), zt));
-  out.push_back(sampled("transport_water_phi_z", "volume fraction phi(z), " + what, "phi", column(tp, 0), column(tp, 1), zt));
+  const double q = summary_real(sum, "q_sat"), phi_b = summary_real(sum, "phi_b");
+  std::vector<double> th = column(tp, 3), ph = column(tp, 1);
+  for (double& v : th) v /= q;
+  for (double& v : ph) v /= phi_b;
+  out.push_back(sampled("transport_water_theta_z", "flux density shape theta(z)/q_sat [1/d] (z = 0 where phi = phi_b/2), " + what,
+                        "theta_over_q_sat", column(tp, 0), th, zt));
+  out.push_back(sampled("transport_water_phi_z", "volume fraction phi(z)/phi_b, " + what, "phi_over_phi_b", column(tp, 0), ph, zt));
   out.push_back(sampled("transport_water_u_z", "fluid velocity u(z) [sqrt(g d)], " + what, "u", column(fp, 0), column(fp, 2),
                         grid(-2.0, 10.0, 0.5)));
-  StatCurve s{"transport_water_scalars", "scalars 1: q_sat [d sqrt(g d)], 2: lambda [d], 3: n [1/d^2], 4: u_bar [sqrt(g d)]; " + what,
-              "index", "value", {1, 2, 3, 4}, {}, {}};
-  for (const char* k : {"q_sat", "lambda", "n", "u_bar"}) s.y.push_back(summary_real(sum, k));
+  StatCurve s{"transport_water_scalars", "scalars 1: q_sat [d sqrt(g d)], 2: lambda [d], 3: n [1/d^2], 4: u_bar [sqrt(g d)], 5: phi_b; " + what,
+              "index", "value", {1, 2, 3, 4, 5}, {}, {}};
+  for (const char* k : {"q_sat", "lambda", "n", "u_bar", "phi_b"}) s.y.push_back(summary_real(sum, k));
   out.push_back(std::move(s));
   return out;
 }
@@ -90,7 +98,7 @@ std::vector<StatCurve> bless_transport_reference(const std::filesystem::path& wo
     for (std::size_t i = 0; i < n; ++i) {
       double s = sd[i];
       if (!scalars)
-        for (std::size_t j = i >= 2 ? i - 2 : 0; j <= std::min(n - 1, i + 2); ++j) s = std::max(s, sd[j]);
+        for (std::size_t j = i >= 1 ? i - 1 : 0; j <= std::min(n - 1, i + 1); ++j) s = std::max(s, sd[j]);
       const double atol = 1e-3 * (scalars ? std::fabs(cur.y[i]) : ymax);
       cur.tol.push_back(kTransportSigma * std::sqrt(2.0) * s + atol);
     }
@@ -104,7 +112,7 @@ std::string stat_curve_file(const StatCurve& c, const std::string& provenance) {
   t.comments = {provenance,
                 "regression tolerance per point: |a - b| <= tol = " + core::format_double(kTransportSigma) +
                     " sqrt(2) s + 1e-3 max|b|, s = standard deviation over " + std::to_string(kTransportSeeds) +
-                    " bed seeds (largest over +-2 neighbours); statistical, see data/blessed/README.md"};
+                    " bed seeds (largest over +-1 neighbour); statistical, see data/blessed/README.md"};
   t.columns = {c.x_label, c.y_label, "tol"};
   for (std::size_t i = 0; i < c.x.size(); ++i) t.rows.push_back({c.x[i], c.y[i], c.tol.at(i)});
   return t.to_string();

@@ -2,7 +2,7 @@
 // Stored (blessed) reference curves of a reduced transport run: the
 // time-averaged profiles theta(z), phi(z), u(z) and the scalars q_sat,
 // lambda, n, u-bar of a small, short water run (s = 2, Theta = 0.3, Re = 10,
-// L = 20 d, 300 grains, 50 sqrt(d/g), grains.seed = 1), a few seconds of CPU.
+// L = 30 d, 450 grains, 60 sqrt(d/g), grains.seed = 1), ~4 s of CPU.
 //
 // DEM trajectories are chaotic: a last-bit difference (another CPU takes
 // another target_clones variant of the contact kernels, another libm) grows
@@ -12,9 +12,9 @@
 // point is derived at bless time from the spread of the same case over
 // `kSeeds` bed seeds (a different seed is a different sample, as a diverged
 // trajectory is, and more so: its initial placement differs too):
-//     tol_i = kSigma sqrt(2) s_i + atol,
+//     tol_i = kSigma sqrt(2) s_i + atol,   kSigma = 4,
 // s_i the seed-to-seed standard deviation, widened to the largest over the
-// neighbours i-2..i+2 (a standard deviation from 8 samples is itself
+// neighbours i-1..i+1 (a standard deviation from 8 samples is itself
 // uncertain by ~25 %), sqrt(2) because a fresh sample is compared with one
 // stored sample, and atol = 1e-3 of the curve's largest |value| for points
 // where every seed agrees (deep in the bed, above the grains).
@@ -28,7 +28,7 @@
 namespace sedrans::validation {
 
 inline constexpr int kTransportSeeds = 8;
-inline constexpr double kTransportSigma = 5.0;
+inline constexpr double kTransportSigma = 4.0;
 
 struct StatCurve {
   std::string name;  // file stem in data/blessed/ (".ci.dat" appended)

@@ -16,7 +16,7 @@
 // crash or a silent NaN; no non-finite number is found in any output file.
 // Everything else is informative: the table is the evidence.
 //
-// Tiers: quick: L = 30 d (450 grains), 80 sqrt(d/g) per transport case
+// Tiers: quick: L = 40 d (600 grains), 150 sqrt(d/g) per transport case
 // (k = 1e6: L = 20 d, 30 sqrt(d/g), its dt is 14x smaller); full: L = 100 d,
 // 300 sqrt(d/g).
 #include <cmath>
@@ -34,6 +34,7 @@ namespace cli = sedrans::validation::cli;
 namespace {
 
 enum class Expect { result, refusal };
+constexpr Expect kRun = Expect::result;
 
 struct Case {
   std::string name;     // folder under runs/
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
   const double nan = std::nan("");
   const bool full = drv.full();
   const std::string scenes = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/";
-  const std::string L = full ? "100" : "30", N = full ? "1500" : "450", T = full ? "300" : "80";
+  const std::string L = full ? "100" : "40", N = full ? "1500" : "600", T = full ? "300" : "150";
   const std::vector<std::string> small = {"grains.length=" + L, "grains.count=" + N, "transport.duration=" + T};
   auto with = [&](std::vector<std::string> base, const std::vector<std::string>& more) {
     base.insert(base.end(), more.begin(), more.end());
@@ -80,34 +81,37 @@ int main(int argc, char** argv) {
   const std::string f = core::format_double(0.12 * 1.1);
 
   std::vector<Case> cases = {
-      {"static_re1e4", "static bed Re* = 1e4, phi_b = 0.6", "static_bed.toml", {"static_bed.Re_star=1e4"}},
+      {"static_re1e4", "static bed Re* = 1e4, phi_b = 0.6", "static_bed.toml", {"static_bed.Re_star=1e4"}, kRun, ""},
       {"static_re1e4_phi064", "static bed Re* = 1e4, phi_b = 0.64 (stiff)", "static_bed.toml",
-       {"static_bed.Re_star=1e4", "static_bed.phi_b=0.64"}},
-      {"static_re1e6", "static bed Re* = 1e6 (largest accepted)", "static_bed.toml", {"static_bed.Re_star=1e6"}},
+       {"static_bed.Re_star=1e4", "static_bed.phi_b=0.64"}, kRun, ""},
+      {"static_re1e6", "static bed Re* = 1e6 (largest accepted)", "static_bed.toml", {"static_bed.Re_star=1e6"}, kRun, ""},
       {"static_phi074", "static bed phi_b = 0.74 (densest sphere packing, largest accepted)", "static_bed.toml",
-       {"static_bed.phi_b=0.74"}},
+       {"static_bed.phi_b=0.74"}, kRun, ""},
       {"static_phi075", "static bed phi_b = 0.75 (denser than any sphere packing)", "static_bed.toml",
        {"static_bed.phi_b=0.75"}, Expect::refusal, "static_bed.phi_b"},
-      {"water_reference", "water s = 2, Theta = 0.3 (reference for the rows below)", "transport_water.toml", small},
-      {"s_1.1", "s = 1.1, Theta = 0.3", "transport_water.toml", with(small, {"transport.s=1.1"})},
+      {"water_reference", "water s = 2, Theta = 0.3 (reference for the rows below)", "transport_water.toml", small, kRun, ""},
+      {"s_1.1", "s = 1.1, Theta = 0.3", "transport_water.toml", with(small, {"transport.s=1.1"}), kRun, ""},
       {"s_1e4", "s = 1e4, Theta = 0.02, kicked (saltation; air-scene column)", "transport_air.toml",
-       with(small, {"transport.s=1e4", "transport.theta=0.02"})},
+       with(small, {"transport.s=1e4", "transport.theta=0.02"}), kRun, ""},
       {"theta_1.1_theta_d", "water Theta = 1.1 Theta_d = " + f + " (paper Theta_d = 0.12)", "transport_water.toml",
-       with(small, {"transport.theta=" + f})},
-      {"theta_1", "water Theta = 1", "transport_water.toml", with(small, {"transport.theta=1"})},
+       with(small, {"transport.theta=" + f}), kRun, ""},
+      {"theta_1.5_theta_d", "water Theta = 1.5 Theta_d = 0.18", "transport_water.toml", with(small, {"transport.theta=0.18"}), kRun, ""},
+      {"theta_1", "water Theta = 1", "transport_water.toml", with(small, {"transport.theta=1"}), kRun, ""},
       {"k_1e6", "water k_n = 1e6 m g/d, gamma = " + cell(g_stiff) + " (same e), dt = t_c/50", "transport_water.toml",
        {"grains.length=20", "grains.count=300", std::string("transport.duration=") + (full ? "100" : "30"),
-        "grains.relax_time=" + std::string(full ? "400" : "100"), "contact.k=1e6", "contact.gamma=" + core::format_double(g_stiff)}},
+        "grains.relax_time=" + std::string(full ? "400" : "100"), "contact.k=1e6", "contact.gamma=" + core::format_double(g_stiff)}, kRun, ""},
       {"e_0.1", "water e = 0.1 (gamma = " + cell(g_e01) + ")", "transport_water.toml",
-       with(small, {"contact.gamma=" + core::format_double(g_e01)})},
+       with(small, {"contact.gamma=" + core::format_double(g_e01)}), kRun, ""},
       {"e_0.99", "water e = 0.99 (gamma = " + cell(g_e099) + ")", "transport_water.toml",
-       with(small, {"contact.gamma=" + core::format_double(g_e099)})},
+       with(small, {"contact.gamma=" + core::format_double(g_e099)}), kRun, ""},
       {"spc_5", "water steps_per_contact = 5 (dt = t_c/5, the largest accepted dt)", "transport_water.toml",
-       with(small, {"contact.steps_per_contact=5"})},
+       with(small, {"contact.steps_per_contact=5"}), kRun, ""},
       {"spc_4", "water steps_per_contact = 4 (dt above the accepted limit)", "transport_water.toml",
        with(small, {"contact.steps_per_contact=4"}), Expect::refusal, "contact.steps_per_contact"},
       {"dilute", "very dilute: 10 grains on L = 200 d (water, Theta = 0.3)", "transport_water.toml",
-       {"grains.length=200", "grains.count=10", "transport.duration=" + T}},
+       {"grains.length=200", "grains.count=10", "transport.duration=" + T}, kRun, ""},
+      {"thin_bed", "dilute: a bed ~1.5 d thick, 160 grains on L = 100 d, fluid column from 1 d below the surface", "transport_water.toml",
+       {"grains.length=100", "grains.count=160", "transport.duration=" + T, "coupling.start_depth=1"}, kRun, ""},
       {"dense_packing", "dense initial packing phi_b = 0.7 requested (no such key)", "transport_water.toml",
        with(small, {"grains.phi_b=0.7"}), Expect::refusal, "phi_b"},
   };
@@ -134,7 +138,10 @@ int main(int argc, char** argv) {
       if (!acceptable) ++bad_refusals, bad_list += c.name + " ";
     } else {
       acceptable = (r.exit_status == 0 && r.has_summary) || r.exit_status == 3;
-      outcome = r.exit_status == 0 ? (transport ? (r.get("steady") > 0.5 ? "converged, steady" : "ran, no steady state detected")
+      // q_sat within 3 error bars of 0: the bed is below the threshold of this box.
+      const bool died = transport && r.exit_status == 0 && std::fabs(r.get("q_sat")) <= 3.0 * r.get("q_sat_err");
+      outcome = died ? "ran; transport died out (q_sat = 0 within 3 sigma)"
+                : r.exit_status == 0 ? (transport ? (r.get("steady") > 0.5 ? "converged, steady" : "ran, no steady state detected")
                                                 : (r.get("z0_converged") > 0.5 ? "converged" : "ran, z0 not converged"))
                 : r.exit_status == 3 ? "stopped: numerical failure (exit 3)"
                                      : "FAILED (exit " + std::to_string(r.exit_status) + ")";
