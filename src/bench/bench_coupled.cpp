@@ -2,6 +2,7 @@
 //
 //   sedrans_bench_coupled [--length L] [--count N] [--spin T] [--time T]
 //                         [--regime water|air|both] [--threads K] [--sort STEPS]
+//                         [--bed FILE]   (prepared bed cached in FILE: read if present)
 //
 // Defaults: the paper's domain (quasi-2D, L = 1000 d, 15000 grains), the
 // transport scenes validation/scenes/transport_{water,air}.toml. Both regimes
@@ -15,11 +16,13 @@
 // whose target is 10 minutes on one core.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/errors.hpp"
 #include "coupling/solver.hpp"
+#include "dem/bed.hpp"
 #include "scene/schema.hpp"
 #include "scene/transport_case.hpp"
 
@@ -37,7 +40,32 @@ struct Options {
   long sort = -1;  // -1: the case's default
   int threads = 1;
   std::string regime = "both";
+  std::string bed_file;  // cache of the prepared bed (LAMMPS data file)
 };
+
+// The prepared bed, from the cache file when it exists (same grains in the
+// same order, at rest; the springs of the bed at rest start from zero),
+// otherwise prepared and written to it.
+scene::PreparedBed load_or_prepare_bed(const scene::TransportCase& c, const Options& o) {
+  if (o.bed_file.empty() || !std::filesystem::exists(o.bed_file)) {
+    auto b = scene::prepare_transport_bed(c);
+    if (!o.bed_file.empty()) dem::write_lammps_data(b.sys, o.bed_file, b.phi0.z_surface + 10.0);
+    return b;
+  }
+  const dem::System shape = dem::place_bed(c.bed);
+  const auto recs = dem::read_lammps_data(o.bed_file);
+  if (recs.size() != shape.particles().size())
+    throw InputError("sedrans_bench_coupled: " + o.bed_file + " holds " + std::to_string(recs.size()) +
+                     " grains, the scene " + std::to_string(shape.particles().size()) + ": delete the file");
+  dem::System sys(shape.domain(), shape.contact(), shape.dt(), shape.neighbor_list().skin);
+  const double y = shape.particles().pos[0].y;
+  for (const auto& r : recs)
+    sys.add({r.pos.x, sys.domain().is_3d() ? r.pos.y : y, r.pos.z}, r.diameter, {}, {}, r.fixed);
+  sys.set_threads(c.threads);
+  sys.set_sort_interval(c.sort_interval);
+  auto phi0 = dem::measure_phi_profile(sys, 0.1);
+  return scene::PreparedBed{std::move(sys), std::move(phi0), {}, 0.0};
+}
 
 scene::TransportCase load_case(const std::string& name, const Options& o) {
   const std::string path = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_" + name + ".toml";
@@ -94,6 +122,7 @@ int main(int argc, char** argv) {
       else if (k == "--threads") o.threads = std::stoi(v);
       else if (k == "--regime") o.regime = v;
       else if (k == "--sort") o.sort = std::stol(v);
+      else if (k == "--bed") o.bed_file = v;
       else throw InputError("sedrans_bench_coupled: unknown option '" + k + "' (see the header of bench_coupled.cpp)");
     }
     if (o.regime != "water" && o.regime != "air" && o.regime != "both")
@@ -106,7 +135,7 @@ int main(int argc, char** argv) {
     if (o.regime != "water") names.push_back("air");
     const auto first = load_case(names.front(), o);
     const double tb = now();
-    const scene::PreparedBed bed = scene::prepare_transport_bed(first);
+    const scene::PreparedBed bed = load_or_prepare_bed(first, o);
     std::printf("bed prepared in %.1f s (phi_b %.3f)\n", now() - tb, bed.phi0.phi_b);
     for (const auto& n : names) {
       const auto c = n == names.front() ? first : load_case(n, o);
