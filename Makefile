@@ -61,6 +61,7 @@ bench-deps:
 
 bench: build bench-deps
 	$(BUILD)/sedrans_bench
+	$(BUILD)/sedrans_bench_coupled --bed $(BUILD)/bench_coupled_bed.data
 	@if [ -x validation/perf/run_peers.sh ]; then bash validation/perf/run_peers.sh $(BUILD); fi
 
 report-check: validate

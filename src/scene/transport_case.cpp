@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
@@ -54,6 +55,23 @@ TransportCase transport_case(const Scene& s) {
   c.bed.contact.validate();
   c.bed.steps_per_contact = static_cast<int>(s.integer("contact", "steps_per_contact"));
   c.bed.threads = c.threads;
+  {
+    // The fluid column starts coupling.start_depth below the bed surface and
+    // needs grains there (paper: the column starts inside the bed). Even at
+    // random close packing (phi = 0.64) the grains must make a bed at least
+    // that thick, or the run would stop at its first fluid solve.
+    const double w = c.bed.layout == dem::Layout::periodic_3d ? c.bed.width_y : 1.0;
+    const double h = static_cast<double>(c.bed.n_grains) * (M_PI / 6.0) / (c.bed.length_x * w * 0.64);
+    if (h < c.column.start_depth) {
+      const auto need = static_cast<long long>(std::ceil(c.column.start_depth * c.bed.length_x * w * 0.64 / (M_PI / 6.0)));
+      throw InputError(s.sections.at("grains").at("count").origin + ": grains.count = " +
+                       std::to_string(c.bed.n_grains) + " makes a bed at most " + core::format_double(h) +
+                       " d thick on grains.length = " + core::format_double(c.bed.length_x) +
+                       " d, thinner than coupling.start_depth = " + core::format_double(c.column.start_depth) +
+                       " d where the fluid column starts: use grains.count >= " + std::to_string(need) +
+                       " or a smaller coupling.start_depth");
+    }
+  }
   c.diag.duration = c.duration;
   c.diag.sample_interval = s.real("transport", "sample_interval");
   c.diag.blocks = static_cast<int>(s.integer("transport", "blocks"));

@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "scene/schema.hpp"
+#include "scene/transport_case.hpp"
 
 namespace fs = std::filesystem;
 using sedrans::InputError;
@@ -134,6 +135,28 @@ BOOST_AUTO_TEST_CASE(grid_that_cannot_resolve_the_bed_is_refused) {
   const std::string m = error_of(p);
   BOOST_TEST(contains(m, "solver.dz_fraction"));
   BOOST_TEST(contains(m, "cannot resolve"));
+}
+
+BOOST_AUTO_TEST_CASE(bed_thinner_than_the_fluid_start_depth_is_refused) {
+  // 10 grains on 200 d cannot reach coupling.start_depth = 5 d below the
+  // surface: refused when the scene is converted (before anything runs),
+  // naming the key, its origin and the smallest count that works.
+  auto p = write_scene("thin.toml", "[transport]\ns = 2.0\ntheta = 0.3\n[grains]\nlength = 200.0\ncount = 10\n");
+  const auto sc = load_scene(p.string());
+  std::string m;
+  try {
+    sedrans::scene::transport_case(sc);
+  } catch (const InputError& e) {
+    m = e.what();
+  }
+  BOOST_TEST(contains(m, "thin.toml:6"));
+  BOOST_TEST(contains(m, "grains.count = 10"));
+  BOOST_TEST(contains(m, "coupling.start_depth = 5"));
+  BOOST_TEST(contains(m, "grains.count >= 1223"));
+  // the shipped scenes pass the same check
+  for (const char* f : {"transport_water.toml", "transport_air.toml"})
+    BOOST_CHECK_NO_THROW(sedrans::scene::transport_case(
+        load_scene(std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + f)));
 }
 
 BOOST_AUTO_TEST_CASE(missing_profile_file_is_refused) {

@@ -9,7 +9,8 @@
 //   Theta_d, water) and Theta = 1, k_n = 1e6 m g/d (dt follows t_c/50),
 //   restitution e = 0.1 and e = 0.99, the smallest accepted
 //   steps_per_contact (5) and a refused 4 (dt above the stability limit),
-//   a very dilute bed (10 grains on 200 d) and a dense initial packing
+//   a very dilute bed (10 grains on 200 d: refused, thinner than the fluid
+//   column's start depth) and a dense initial packing
 //   (no scene key places grains: the refusal of the key is the outcome).
 // Claims (PASS/FAIL): every refusal exits 2 naming the key; every run ends
 // with a result (exit 0) or a stated numerical failure (exit 3), never a
@@ -109,7 +110,7 @@ int main(int argc, char** argv) {
       {"spc_4", "water steps_per_contact = 4 (dt above the accepted limit)", "transport_water.toml",
        with(small, {"contact.steps_per_contact=4"}), Expect::refusal, "contact.steps_per_contact"},
       {"dilute", "very dilute: 10 grains on L = 200 d (water, Theta = 0.3)", "transport_water.toml",
-       {"grains.length=200", "grains.count=10", "transport.duration=" + T}, kRun, ""},
+       {"grains.length=200", "grains.count=10", "transport.duration=" + T}, Expect::refusal, "grains.count"},
       {"thin_bed", "dilute: a bed ~1.5 d thick, 160 grains on L = 100 d, fluid column from 1 d below the surface", "transport_water.toml",
        {"grains.length=100", "grains.count=160", "transport.duration=" + T, "coupling.start_depth=1"}, kRun, ""},
       {"dense_packing", "dense initial packing phi_b = 0.7 requested (no such key)", "transport_water.toml",
@@ -202,7 +203,7 @@ int main(int argc, char** argv) {
 
   drv.add({"refusals: every out-of-range or unknown input exits 2 with a message naming the key", "cases not refused",
            static_cast<double>(bad_refusals), 0, 0, "scene checker", nan, 0, cpu_total,
-           bad_refusals ? "not refused or key not named: " + bad_list : "phi_b = 0.75, steps_per_contact = 4, grains.phi_b", true});
+           bad_refusals ? "not refused or key not named: " + bad_list : "phi_b = 0.75, steps_per_contact = 4, grains.phi_b, a 10-grain bed thinner than coupling.start_depth", true});
   drv.add({"runs end with a result (exit 0) or a stated numerical failure (exit 3), never a crash", "runs failing otherwise",
            static_cast<double>(bad_runs), 0, 0, "sedrans exit status", nan, 0, cpu_total,
            bad_runs ? bad_list : "all " + std::to_string(cases.size()) + " cases", true});
