@@ -23,6 +23,11 @@
 #include <cstddef>
 #include <vector>
 
+namespace sedrans::core {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace sedrans::core
+
 namespace sedrans::coupling {
 
 struct BinGrid {
@@ -78,6 +83,11 @@ class FeedbackBins {
   // Linear interpolation between layer centres (0 above the grid, the first
   // layer's value below it: the bed continues downward).
   double at(const std::vector<double>& v, double z) const;
+
+  // Checkpoint (coupling/solver_io.cpp): the open block's raw sums, the last
+  // block means and the sample count; load() checks the grid matches.
+  void save(core::CheckpointWriter& w) const;
+  void load(core::CheckpointReader& r);
 
  private:
   BinGrid g_;

@@ -169,22 +169,29 @@ std::size_t CoupledSolver::kick_surface(double speed) {
 
 void CoupledSolver::run(double duration, long observe_every,
                         const std::function<void(const CoupledSolver&)>& observe) {
+  run_steps(0, std::lround(duration / sys_.dt()), observe_every, observe, {});
+}
+
+long CoupledSolver::run_steps(long done, long total, long observe_every,
+                              const std::function<void(const CoupledSolver&)>& observe,
+                              const std::function<bool(long)>& after) {
   if (!sol_.ok) initialise();
   const double dt = sys_.dt();
   const long per_update = std::max(1L, std::lround(sched_.fluid_interval / dt));
-  const long total = std::lround(duration / dt);
   auto ext = [this](const dem::Particles& p, double, dem::ForceView v) {
     add_fluid_forces(p, v, sample_);
     sample_ = false;
   };
-  for (long s = 1; s <= total; ++s) {
+  for (long s = done + 1; s <= total; ++s) {
     const auto t0 = std::chrono::steady_clock::now();
     sample_ = (sys_.step_count() + 1) % sched_.sample_every == 0;
     sys_.step(ext);
     stats_.dem_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (observe && observe_every > 0 && s % observe_every == 0) observe(*this);
     if (s % per_update == 0) update_fluid();
+    if (after && !after(s)) return s;
   }
+  return total;
 }
 
 }  // namespace sedrans::coupling

@@ -38,6 +38,11 @@
 #include "coupling/fluid_force.hpp"
 #include "dem/system.hpp"
 
+namespace sedrans::core {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace sedrans::core
+
 namespace sedrans::coupling {
 
 struct Schedule {
@@ -79,6 +84,14 @@ class CoupledSolver {
   std::size_t kick_surface(double speed);
   // Advance by `duration`; `observe(*this)` is called every `observe_every` DEM steps.
   void run(double duration, long observe_every, const std::function<void(const CoupledSolver&)>& observe);
+  // The same loop over steps s = done + 1 .. total of a run of `total` steps
+  // (run() is run_steps(0, lround(duration/dt), ...)); after every step,
+  // `after(s)` is called last and a false return stops the run there. A run
+  // stopped after step s and continued with done = s from a restored state
+  // does what the uninterrupted run does (checkpoints, scene/runner.cpp).
+  // Returns the last step done.
+  long run_steps(long done, long total, long observe_every,
+                 const std::function<void(const CoupledSolver&)>& observe, const std::function<bool(long)>& after);
 
   dem::System& system() { return sys_; }
   const dem::System& system() const { return sys_; }
@@ -115,6 +128,13 @@ class CoupledSolver {
   // quasi-steady, so the fluid follows the new stress instantly and the
   // grains then relax. The feedback EMA rebuilds over averaging_time.
   void set_theta(double theta);
+
+  // Checkpoint (solver_io.cpp): feedback bins, averaged feedback, the column
+  // solution (the next solve's start guess), the u(z) tables and the
+  // counters. The column mesh and flow are rebuilt from the scene; load()
+  // checks that they match the checkpoint's (theta, mesh size, grid).
+  void save(core::CheckpointWriter& w) const;
+  void load(core::CheckpointReader& r);
 
  private:
   void tabulate();

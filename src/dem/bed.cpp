@@ -11,13 +11,7 @@
 
 namespace sedrans::dem {
 
-System place_bed(const BedSpec& spec) {
-  if (spec.n_grains == 0 || !(spec.polydispersity >= 0.0 && spec.polydispersity < 0.5)) {
-    std::ostringstream s;
-    s << "bed: n_grains = " << spec.n_grains << " (allowed >= 1), polydispersity = " << spec.polydispersity
-      << " (allowed 0 <= p < 0.5)";
-    throw InputError(s.str());
-  }
+System bed_system(const BedSpec& spec) {
   Domain dom;
   dom.layout = spec.layout;
   dom.length_x = spec.length_x;
@@ -26,6 +20,17 @@ System place_bed(const BedSpec& spec) {
   const double dt = spec.contact.normal.contact_time(0.5) / spec.steps_per_contact;
   System sys(dom, spec.contact, dt, spec.skin);
   sys.set_threads(spec.threads);
+  return sys;
+}
+
+System place_bed(const BedSpec& spec) {
+  if (spec.n_grains == 0 || !(spec.polydispersity >= 0.0 && spec.polydispersity < 0.5)) {
+    std::ostringstream s;
+    s << "bed: n_grains = " << spec.n_grains << " (allowed >= 1), polydispersity = " << spec.polydispersity
+      << " (allowed 0 <= p < 0.5)";
+    throw InputError(s.str());
+  }
+  System sys = bed_system(spec);
   SplitMix64 rng{spec.seed};
   const double p = spec.polydispersity;
   auto draw_d = [&] { return 1.0 - p + 2.0 * p * rng.uniform(); };

@@ -66,6 +66,9 @@ struct SplitMix64 {
 };
 
 // Build the domain + grains of `spec` (not yet relaxed).
+// The empty system of a bed (domain, contact law, dt, skin, threads): what
+// place_bed fills, and what a checkpoint is loaded into.
+System bed_system(const BedSpec& spec);
 System place_bed(const BedSpec& spec);
 // place_bed + relaxation to rest; velocities are zeroed at the end.
 System prepare_bed(const BedSpec& spec, BedReport* report = nullptr);

@@ -33,6 +33,11 @@
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 
+namespace sedrans::core {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace sedrans::core
+
 namespace sedrans::dem {
 
 // What an external-force callable may touch: add into load[i].fx.. (force
@@ -107,6 +112,15 @@ class System {
   double elastic_energy() const;        // normal + tangential springs
   Vec3 momentum() const;
   std::size_t contact_count() const;    // grain-grain + grain-floor contacts
+
+  // Checkpoint (system_io.cpp): the whole dynamic state (grains, neighbour
+  // list with contact history, floor history, time, step, whether the forces
+  // are current), so that the step after load() does exactly what the step
+  // after save() would have done. load() replaces the grains of a system
+  // built with the same domain, contact law and dt; it checks the data
+  // (sizes, indices, finiteness) and throws InputError naming the field.
+  void save(core::CheckpointWriter& w) const;
+  void load(core::CheckpointReader& r);
 
  private:
   ForceView view() {

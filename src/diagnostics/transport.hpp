@@ -32,6 +32,11 @@
 #include "core/output.hpp"
 #include "coupling/solver.hpp"
 
+namespace sedrans::core {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace sedrans::core
+
 namespace sedrans::diagnostics {
 
 struct TransportSpec {
@@ -80,6 +85,11 @@ class TransportDiagnostics {
   // exchange.dat) and the summary scalars.
   static void write(const std::filesystem::path& dir, const TransportResults& r, const coupling::CoupledSolver& s,
                     core::Summary& sum);
+  // Checkpoint (transport_io.cpp): the time series, block sums and the
+  // exchange ensemble so far; load() checks the blocks fit the scene's and
+  // the ensemble fits the grains of `s` (restored first).
+  void save(core::CheckpointWriter& w) const;
+  void load(core::CheckpointReader& r, const coupling::CoupledSolver& s);
 
  private:
   struct Block {

@@ -1,0 +1,125 @@
+// Checkpoint of dem::System (declared in system.hpp; format: core/checkpoint.hpp).
+// Everything a step reads is saved as it lies in memory: the particle arrays
+// (load[] too: when the forces are current the next step starts from them),
+// the neighbour list exactly (its order fixes the order of the force sums,
+// so a rebuilt list would give a different, if equally valid, trajectory),
+// the floor history, time, step count and the ready flag. The per-thread
+// force buffers are scratch and are not saved.
+#include <cmath>
+#include <string>
+
+#include "core/checkpoint.hpp"
+#include "dem/system.hpp"
+
+namespace sedrans::dem {
+
+void System::save(core::CheckpointWriter& w) const {
+  w.begin_section("dem");
+  w.put("layout", static_cast<std::uint8_t>(dom_.is_3d() ? 1 : 0));
+  w.put("length_x", dom_.length_x);
+  w.put("width_y", dom_.width_y);
+  w.put("dt", dt_);
+  w.put("skin", nl_.skin);
+  w.put("pos", p_.pos);
+  w.put("mot", p_.mot);
+  w.put("load", p_.load);
+  w.put("mass", p_.mass);
+  w.put("fixed", p_.fixed);
+  w.put("tag", p_.tag);
+  w.put("nl_hist_dim", static_cast<std::int64_t>(nl_.hist_dim));
+  w.put("nl_start", nl_.start);
+  w.put("nl_nbr", nl_.nbr);
+  w.put("nl_hist", nl_.hist);
+  w.put("nl_x0", nl_.x0);
+  w.put("nl_y0", nl_.y0);
+  w.put("nl_z0", nl_.z0);
+  w.put("nl_builds", static_cast<std::int64_t>(nl_.builds));
+  w.put("floor_hist", floor_hist_);
+  w.put("time", time_);
+  w.put("step", static_cast<std::int64_t>(step_));
+  w.put("ready", ready_);
+  w.end_section();
+}
+
+namespace {
+template <class T>
+bool all_finite(const std::vector<T>& v) {
+  for (const auto& x : v) {
+    const double* d = reinterpret_cast<const double*>(&x);
+    for (std::size_t k = 0; k < sizeof(T) / sizeof(double); ++k)
+      if (!std::isfinite(d[k])) return false;
+  }
+  return true;
+}
+}  // namespace
+
+void System::load(core::CheckpointReader& r) {
+  r.begin_section("dem");
+  auto mismatch = [&](const std::string& what, double got, double want) {
+    r.fail("scene mismatch: " + what + " = " + std::to_string(got) + " in the checkpoint, " + std::to_string(want) +
+           " in the scene");
+  };
+  const auto layout = r.get<std::uint8_t>("layout");
+  if (layout != (dom_.is_3d() ? 1 : 0)) mismatch("layout (1: periodic_3d)", layout, dom_.is_3d() ? 1 : 0);
+  if (const double v = r.get<double>("length_x"); v != dom_.length_x) mismatch("grains.length", v, dom_.length_x);
+  if (const double v = r.get<double>("width_y"); v != dom_.width_y) mismatch("grains.width", v, dom_.width_y);
+  if (const double v = r.get<double>("dt"); v != dt_) mismatch("DEM time step", v, dt_);
+  if (const double v = r.get<double>("skin"); v != nl_.skin) mismatch("neighbour skin", v, nl_.skin);
+  Particles p;
+  p.pos = r.get_vector<PosRad>("pos");
+  const std::size_t n = p.pos.size();
+  p.mot = r.get_vector<Motion>("mot", n);
+  p.load = r.get_vector<Load>("load", n);
+  p.mass = r.get_vector<double>("mass", n);
+  p.fixed = r.get_vector<std::uint8_t>("fixed", n);
+  p.tag = r.get_vector<std::uint32_t>("tag", n);
+  if (!all_finite(p.pos) || !all_finite(p.mot) || !all_finite(p.load) || !all_finite(p.mass))
+    r.fail("a grain has a non-finite position, velocity, force or mass (a checkpoint is only written from a healthy state)");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(p.pos[i].r > 0.0) || p.tag[i] >= n)
+      r.fail("grain " + std::to_string(i) + " has radius " + std::to_string(p.pos[i].r) + " and tag " +
+             std::to_string(p.tag[i]) + " (allowed r > 0, tag < " + std::to_string(n) + ")");
+  NeighborList nl;
+  nl.skin = nl_.skin;
+  const auto hd = r.get<std::int64_t>("nl_hist_dim");
+  if (hd != (dom_.is_3d() ? 3 : 1)) r.fail("neighbour list history dimension " + std::to_string(hd) + " does not fit the layout");
+  nl.hist_dim = static_cast<int>(hd);
+  nl.start = r.get_vector<std::uint32_t>("nl_start");
+  if (!nl.start.empty() && nl.start.size() != n + 1)
+    r.fail("neighbour list has " + std::to_string(nl.start.size()) + " row starts for " + std::to_string(n) + " grains");
+  nl.nbr = r.get_vector<std::uint32_t>("nl_nbr");
+  if (!nl.start.empty()) {
+    if (nl.start.front() != 0 || nl.start.back() != nl.nbr.size())
+      r.fail("neighbour list rows do not cover its " + std::to_string(nl.nbr.size()) + " entries");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (nl.start[i + 1] < nl.start[i]) r.fail("neighbour list row " + std::to_string(i) + " has a negative length");
+      for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+        if (nl.nbr[k] <= i || nl.nbr[k] >= n)
+          r.fail("neighbour list entry " + std::to_string(k) + " of grain " + std::to_string(i) + " names grain " +
+                 std::to_string(nl.nbr[k]) + " (allowed " + std::to_string(i + 1) + ".." + std::to_string(n - 1) + ")");
+    }
+  } else if (!nl.nbr.empty()) {
+    r.fail("neighbour list has entries but no rows");
+  }
+  nl.hist = r.get_vector<double>("nl_hist", nl.nbr.size() * static_cast<std::size_t>(nl.hist_dim));
+  const std::size_t nx0 = nl.start.empty() ? 0 : n;
+  nl.x0 = r.get_vector<double>("nl_x0", nx0);
+  nl.y0 = r.get_vector<double>("nl_y0", nx0);
+  nl.z0 = r.get_vector<double>("nl_z0", nx0);
+  nl.builds = static_cast<long>(r.get<std::int64_t>("nl_builds"));
+  auto fh = r.get_vector<double>("floor_hist", 2 * n);
+  const double t = r.get<double>("time");
+  const auto st = r.get<std::int64_t>("step");
+  const bool ready = r.get_flag("ready");
+  if (!std::isfinite(t) || st < 0) r.fail("time " + std::to_string(t) + " or step " + std::to_string(st) + " out of range");
+  if (ready && nl.start.empty() && n > 0) r.fail("forces marked current but no neighbour list");
+  r.end_section();
+  p_ = std::move(p);
+  nl_ = std::move(nl);
+  floor_hist_ = std::move(fh);
+  time_ = t;
+  step_ = static_cast<long>(st);
+  ready_ = ready;
+}
+
+}  // namespace sedrans::dem
