@@ -1,10 +1,13 @@
 #include "scene/runner.hpp"
 
 #include "scene/transport_case.hpp"
+#include "scene/transport_checkpoint.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <iostream>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "core/progress.hpp"
@@ -63,6 +66,15 @@ using Job = std::function<void(const fs::path&, core::Summary&)>;
 // Run-wide options the jobs read (set by run_scene before the job starts).
 thread_local const RunOptions* g_options = nullptr;
 bool quiet_run() { return g_options && g_options->quiet; }
+
+// A run time for messages: 6 digits (t - t_start carries the round-off of
+// the summed steps, 2.0000000000002 for 2).
+std::string short_time(double t) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", t);
+  return b;
+}
+
 
 // Each prepare_* converts the scene into the solver's case (any InputError is
 // raised here, before the output folder is touched) and returns the job.
@@ -141,52 +153,133 @@ Job prepare_static_bed(const Scene& s) {
 
 
 // ---- coupled transport (scene -> case: transport_case.cpp) -----------------
+// Checkpoints (transport_checkpoint.hpp): after every checkpoint_interval of
+// simulated time, and when the run is stopped early (SIGINT/SIGTERM through
+// RunOptions::interrupt, or the testing option stop_after), the state is
+// written to DIR/checkpoint.bin, only after the health check has passed, so
+// a blow-up never replaces the last good checkpoint. A resumed run continues
+// the same step loop (CoupledSolver::run_steps) from the saved step.
 Job prepare_transport(const Scene& s) {
   const TransportCase c = transport_case(s);
   const double vtk_interval = s.real("transport", "vtk_interval");
-  return [c, vtk_interval](const fs::path& out, core::Summary& sum) {
-    PreparedBed bed = prepare_transport_bed(c);
-    dem::System& sys = bed.sys;
-    const auto& phi0 = bed.phi0;
-    const auto& rep = bed.report;
-    const double t_bed = bed.wall_s;
-    coupling::CoupledSolver solver(sys, c.flow, c.column, c.layers, c.schedule, phi0.z_surface);
-    solver.initialise();
-    const std::size_t kicked = c.kick > 0 ? solver.kick_surface(c.kick) : 0;
-    sum.set("grains_kicked", static_cast<long long>(kicked));
-    diagnostics::TransportDiagnostics diag(solver, c.diag, phi0.phi_b);
+  const double ckpt_interval = s.real("transport", "checkpoint_interval");
+  const std::uint64_t hash = scene_hash(s);
+  const std::string source = s.source;
+  return [c, vtk_interval, ckpt_interval, hash, source](const fs::path& out, core::Summary& sum) {
+    const RunOptions& opt = *g_options;
+    const fs::path ckpt_path = out / "checkpoint.bin";
+    RestoredTransport run;
+    TransportRunState& st = run.state;
+    if (opt.resume) {
+      core::CheckpointExpect ex;
+      ex.scene_hash = hash;
+      auto reader = core::CheckpointReader::from_file(ckpt_path, ex);
+      run = restore_transport(c, reader);
+      if (!quiet_run())
+        std::cerr << "sedrans: resuming " << ckpt_path.string() << " at t = " << run.sys->time() - st.t_start << " of "
+                  << c.duration << " sqrt(d/g)\n";
+    } else {
+      PreparedBed bed = prepare_transport_bed(c);
+      run.sys = std::make_unique<dem::System>(std::move(bed.sys));
+      st.source = source;
+      st.z_surface = bed.phi0.z_surface;
+      st.phi_b = bed.phi0.phi_b;
+      st.bed_relax_time = bed.report.settle_time;
+      st.bed_wall_s = bed.wall_s;
+      run.solver = std::make_unique<coupling::CoupledSolver>(*run.sys, c.flow, c.column, c.layers, c.schedule, st.z_surface);
+      run.solver->initialise();
+      st.kicked = c.kick > 0 ? static_cast<long long>(run.solver->kick_surface(c.kick)) : 0;
+      run.diag = std::make_unique<diagnostics::TransportDiagnostics>(*run.solver, c.diag, st.phi_b);
+      // Blow-up detection every sample: a grain may not leave the fluid column
+      // nor fall through the base (2 d below the lowest grain of the bed).
+      double zlo = 1e300;
+      for (std::size_t i = 0; i < run.sys->particles().size(); ++i)
+        zlo = std::min(zlo, coupling::dem_access::grain(run.sys->particles(), i).z);
+      st.z_min = zlo - 2.0;
+      st.t_start = run.sys->time();
+      st.next_vtk = st.t_start;
+      st.steps_total = std::llround(c.duration / run.sys->dt());
+    }
+    dem::System& sys = *run.sys;
+    coupling::CoupledSolver& solver = *run.solver;
+    diagnostics::TransportDiagnostics& diag = *run.diag;
+    sum.set("scene", st.source);
+    sum.set("grains_kicked", st.kicked);
     const long every = std::max(1L, std::lround(c.diag.sample_interval / sys.dt()));
-    // Blow-up detection every sample: a grain may not leave the fluid column
-    // nor fall through the base (2 d below the lowest grain of the bed).
     diagnostics::HealthLimits lim;
     lim.z_max = c.column.z_top;
-    {
-      double zlo = 1e300;
-      for (std::size_t i = 0; i < sys.particles().size(); ++i)
-        zlo = std::min(zlo, coupling::dem_access::grain(sys.particles(), i).z);
-      lim.z_min = zlo - 2.0;
-    }
+    lim.z_min = st.z_min;
     core::Progress progress("transport s=" + core::format_double(c.flow.s) + " Theta=" + core::format_double(c.flow.theta),
                             c.duration, quiet_run());
-    const double t_start = sys.time();
-    double next_vtk = t_start;
-    int vtk_index = 0;
     if (vtk_interval > 0) core::ensure_writable_dir(out / "vtk");
-    solver.run(c.duration, every, [&](const coupling::CoupledSolver& cs) {
+    const long ckpt_every = ckpt_interval > 0 ? std::max(1L, std::lround(ckpt_interval / sys.dt())) : 0;
+    double ckpt_wall = 0, last_ckpt_t = -1;
+    bool stopped = false, injected = false;
+    auto write_checkpoint = [&](long step) {
+      const auto t0 = std::chrono::steady_clock::now();
+      diagnostics::check_health(sys, lim);  // never save a bad state over a good one
+      st.steps_done = step;
+      const std::string bytes = transport_checkpoint(hash, st, solver, diag);
+      core::write_file_atomic(ckpt_path, bytes);
+      last_ckpt_t = sys.time() - st.t_start;
+      const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ckpt_wall += w;
+      if (!quiet_run())
+        std::cerr << "\nsedrans: checkpoint at t = " << short_time(last_ckpt_t) << " sqrt(d/g): " << bytes.size() << " bytes, "
+                  << std::lround(w * 1e3) << " ms\n";
+    };
+    const double half_dt = 0.5 * sys.dt();
+    auto observe = [&](const coupling::CoupledSolver& cs) {
       diag.sample(cs);
       diagnostics::check_health(cs.system(), lim);
-      progress.update(cs.system().time() - t_start);
-      if (vtk_interval > 0 && cs.system().time() >= next_vtk - 1e-12) {
+      progress.update(cs.system().time() - st.t_start);
+      if (vtk_interval > 0 && cs.system().time() >= st.next_vtk - 1e-12) {
         char name[32];
-        std::snprintf(name, sizeof name, "grains_%05d.vtk", vtk_index++);
+        std::snprintf(name, sizeof name, "grains_%05d.vtk", static_cast<int>(st.vtk_index++));
         diagnostics::write_vtk_snapshot(out / "vtk" / name, cs.system());
-        next_vtk += vtk_interval;
+        st.next_vtk += vtk_interval;
       }
-    });
+    };
+    auto after = [&](long step) {
+      const double t = sys.time() - st.t_start;
+      stopped = (opt.interrupt && *opt.interrupt != 0) || (opt.stop_after >= 0 && t >= opt.stop_after - half_dt);
+      if ((ckpt_every > 0 && step % ckpt_every == 0) || (stopped && step < st.steps_total)) write_checkpoint(step);
+      if (!injected && opt.inject_blowup_at >= 0 && t >= opt.inject_blowup_at - half_dt) {
+        injected = true;
+        auto& p = sys.mutable_particles();
+        for (std::size_t i = 0; i < p.size(); ++i)
+          if (p.mot[i].inv_mass > 0) { p.mot[i].vx = std::numeric_limits<double>::quiet_NaN(); break; }
+      }
+      return !stopped;
+    };
+    long done = 0;
+    try {
+      done = solver.run_steps(static_cast<long>(st.steps_done), static_cast<long>(st.steps_total), every, observe, after);
+    } catch (const NumericalError& e) {
+      if (last_ckpt_t < 0 && !opt.resume) throw;
+      const double tk = last_ckpt_t >= 0 ? last_ckpt_t : -1;
+      throw NumericalError(std::string(e.what()) + "; the last good checkpoint " + ckpt_path.string() +
+                           (tk >= 0 ? " (t = " + short_time(tk) + " sqrt(d/g))" : std::string(" (the one resumed from)")) +
+                           " is kept: sedrans run --resume " + out.string() + " continues from it");
+    }
+    const bool complete = done >= st.steps_total;
     progress.finish();
-    sum.set("vtk_snapshots", static_cast<long long>(vtk_index));
-    const auto res = diag.finish(solver);
-    diagnostics::TransportDiagnostics::write(out, res, solver, sum);
+    sum.set("complete", complete);
+    if (!complete) sum.set("stopped_at_t", sys.time() - st.t_start);
+    sum.set("vtk_snapshots", st.vtk_index);
+    if (complete) {
+      const auto res = diag.finish(solver);
+      diagnostics::TransportDiagnostics::write(out, res, solver, sum);
+    } else {
+      // outputs so far, where the few samples allow them (a block without
+      // samples has no profile); the checkpoint is written either way
+      try {
+        const auto res = diag.finish(solver);
+        diagnostics::TransportDiagnostics::write(out, res, solver, sum);
+      } catch (const NumericalError& e) {
+        if (!quiet_run()) std::cerr << "sedrans: outputs so far not written (" << e.what() << ")\n";
+      }
+    }
     sum.set("s", c.flow.s);
     sum.set("theta", c.flow.theta);
     sum.set("Re", c.flow.re);
@@ -197,10 +290,11 @@ Job prepare_transport(const Scene& s) {
     sum.set("length", c.bed.length_x);
     sum.set("duration", c.duration);
     sum.set("dt", sys.dt());
-    sum.set("bed_relax_time", rep.settle_time);
-    sum.set("bed_wall_s", t_bed);
-    sum.set("phi_b_initial", phi0.phi_b);
-    sum.set("z_surface_initial", phi0.z_surface);
+    sum.set("bed_relax_time", st.bed_relax_time);
+    sum.set("bed_wall_s", st.bed_wall_s);
+    sum.set("phi_b_initial", st.phi_b);
+    sum.set("z_surface_initial", st.z_surface);
+    sum.set("checkpoint_wall_s", ckpt_wall);
   };
 }
 
@@ -245,8 +339,11 @@ core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
   else if (kind == "transport") job = prepare_transport(scene);
   else if (kind == "settling") job = prepare_settling(scene);
   else throw InputError("scene kind [" + kind + "] has no runner in this build");
+  if (opt.resume && kind != "transport")
+    throw InputError(scene.source + ": --resume continues transport runs only; a [" + kind +
+                     "] scene finishes in seconds and writes no checkpoint");
   core::ensure_writable_dir(opt.out_dir);
-  core::write_file_atomic(opt.out_dir / "scene.resolved.toml", scene.to_toml());
+  if (!opt.resume) core::write_file_atomic(opt.out_dir / "scene.resolved.toml", scene.to_toml());
   core::Summary sum;
   sum.set("scene", scene.source);
   sum.set("kind", scene.kind());

@@ -116,6 +116,9 @@ const std::vector<SectionSpec>& section_specs() {
              "launch the surface grains at t = 0 with velocity (kick, kick/2): starts saltation below the static threshold (air)"),
         real("vtk_interval", "sqrt(d/g)", "0.0", 0.0, 1e6,
              "time between particle snapshots vtk/grains_NNNNN.vtk (legacy VTK for ParaView); 0: none"),
+        real("checkpoint_interval", "sqrt(d/g)", "50.0", 0.0, 1e6,
+             "time between checkpoints DIR/checkpoint.bin (continue with sedrans run --resume DIR; also written on "
+             "SIGINT/SIGTERM); 0: none"),
     };
     tr.uses = {"grains", "contact", "coupling"};
     v.push_back(tr);

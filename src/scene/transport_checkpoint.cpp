@@ -1,0 +1,77 @@
+#include "scene/transport_checkpoint.hpp"
+
+#include <cmath>
+
+#include "dem/bed.hpp"
+
+namespace sedrans::scene {
+
+std::uint64_t scene_hash(const Scene& s) {
+  std::string canon;
+  for (const auto& [sec, keys] : s.sections)
+    for (const auto& [key, v] : keys) canon += sec + "." + key + " = " + v.literal() + "\n";
+  return core::fnv1a64(canon);
+}
+
+std::string transport_checkpoint(std::uint64_t hash, const TransportRunState& st, const coupling::CoupledSolver& solver,
+                                 const diagnostics::TransportDiagnostics& diag) {
+  core::CheckpointWriter w;
+  w.begin_section("runner");
+  w.put("source", st.source);
+  w.put("steps_done", static_cast<std::int64_t>(st.steps_done));
+  w.put("steps_total", static_cast<std::int64_t>(st.steps_total));
+  w.put("z_surface", st.z_surface);
+  w.put("phi_b", st.phi_b);
+  w.put("bed_relax_time", st.bed_relax_time);
+  w.put("bed_wall_s", st.bed_wall_s);
+  w.put("kicked", static_cast<std::int64_t>(st.kicked));
+  w.put("z_min", st.z_min);
+  w.put("t_start", st.t_start);
+  w.put("next_vtk", st.next_vtk);
+  w.put("vtk_index", static_cast<std::int64_t>(st.vtk_index));
+  w.end_section();
+  solver.system().save(w);
+  solver.save(w);
+  diag.save(w);
+  return w.finish(hash);
+}
+
+RestoredTransport restore_transport(const TransportCase& c, core::CheckpointReader& r) {
+  RestoredTransport out;
+  TransportRunState& st = out.state;
+  r.begin_section("runner");
+  st.source = r.get_string("source");
+  st.steps_done = r.get<std::int64_t>("steps_done");
+  st.steps_total = r.get<std::int64_t>("steps_total");
+  st.z_surface = r.get<double>("z_surface");
+  st.phi_b = r.get<double>("phi_b");
+  st.bed_relax_time = r.get<double>("bed_relax_time");
+  st.bed_wall_s = r.get<double>("bed_wall_s");
+  st.kicked = r.get<std::int64_t>("kicked");
+  st.z_min = r.get<double>("z_min");
+  st.t_start = r.get<double>("t_start");
+  st.next_vtk = r.get<double>("next_vtk");
+  st.vtk_index = r.get<std::int64_t>("vtk_index");
+  if (st.steps_done < 1 || st.steps_done > st.steps_total)
+    r.fail("steps done " + std::to_string(st.steps_done) + " of " + std::to_string(st.steps_total) + " (out of range)");
+  if (!(st.phi_b > 0.0 && st.phi_b < 1.0) || !std::isfinite(st.z_surface) || !std::isfinite(st.z_min) ||
+      !std::isfinite(st.t_start) || !std::isfinite(st.next_vtk) || st.vtk_index < 0 || st.vtk_index > 99999 ||
+      st.kicked < 0)
+    r.fail("runner state out of range (phi_b " + std::to_string(st.phi_b) + ", z_surface " + std::to_string(st.z_surface) +
+           ", vtk index " + std::to_string(st.vtk_index) + ")");
+  r.end_section();
+  out.sys = std::make_unique<dem::System>(dem::bed_system(c.bed));
+  out.sys->load(r);
+  const long long total = std::llround(c.duration / out.sys->dt());
+  if (st.steps_total != total)
+    r.fail("scene mismatch: the checkpoint's run has " + std::to_string(st.steps_total) + " steps, the scene's " +
+           std::to_string(total));
+  out.solver = std::make_unique<coupling::CoupledSolver>(*out.sys, c.flow, c.column, c.layers, c.schedule, st.z_surface);
+  out.solver->load(r);
+  out.diag = std::make_unique<diagnostics::TransportDiagnostics>(*out.solver, c.diag, st.phi_b);
+  out.diag->load(r, *out.solver);
+  r.expect_end();
+  return out;
+}
+
+}  // namespace sedrans::scene

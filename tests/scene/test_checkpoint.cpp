@@ -1,0 +1,317 @@
+// Checkpoints (issue 6 "Robust runs"): the container refuses every damaged
+// or foreign file with a message naming the file, what is wrong and the
+// byte; a transport run stopped at a checkpoint and resumed writes exactly
+// the files of an uninterrupted run; a blow-up keeps the last good
+// checkpoint.
+#define BOOST_TEST_MODULE checkpoint
+#include <boost/test/unit_test.hpp>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/checkpoint.hpp"
+#include "core/errors.hpp"
+#include "core/output.hpp"
+#include "scene/runner.hpp"
+#include "scene/schema.hpp"
+#include "scene/transport_checkpoint.hpp"
+
+namespace fs = std::filesystem;
+using namespace sedrans;
+
+namespace {
+
+struct Rec {
+  double a;
+  std::uint32_t b;
+};
+
+std::string sample_file(std::uint64_t hash = 42) {
+  core::CheckpointWriter w;
+  w.begin_section("first");
+  w.put("x", 1.5);
+  w.put("n", static_cast<std::int64_t>(-7));
+  w.put("flag", true);
+  w.put("v", std::vector<double>{1.0, 2.0, 3.0});
+  w.end_section();
+  w.begin_section("second");
+  w.put("name", std::string("bed"));
+  w.put("recs", std::vector<Rec>{{0.25, 3}, {0.5, 9}});
+  w.put("bytes", std::vector<std::uint8_t>{});
+  w.end_section();
+  return w.finish(hash);
+}
+
+void read_all(core::CheckpointReader& r) {
+  r.begin_section("first");
+  (void)r.get<double>("x");
+  (void)r.get<std::int64_t>("n");
+  (void)r.get_flag("flag");
+  (void)r.get_vector<double>("v");
+  r.end_section();
+  r.begin_section("second");
+  (void)r.get_string("name");
+  (void)r.get_vector<Rec>("recs");
+  (void)r.get_vector<std::uint8_t>("bytes");
+  r.end_section();
+  r.expect_end();
+}
+
+std::string refusal(const std::string& bytes, core::CheckpointExpect ex = {42, true, true, true}) {
+  try {
+    core::CheckpointReader r(bytes, "test.bin", ex);
+    read_all(r);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+// summary.json without the wall-clock keys (not reproducible by nature)
+std::string summary_without_timing(const fs::path& p) {
+  std::istringstream in(slurp(p));
+  std::string line, out;
+  while (std::getline(in, line))
+    if (!has(line, "wall_s") && !has(line, "run_time_s") && !has(line, "fluid_share") && !has(line, "wall_s_per"))
+      out += line + "\n";
+  return out;
+}
+
+// A small water scene (200 grains, L = 20 d): a few seconds per run.
+const std::vector<std::string> small_sets{"grains.length=20",        "grains.count=200",
+                                          "transport.duration=4",    "coupling.layer_height=10",
+                                          "grains.seed=11",          "transport.checkpoint_interval=1",
+                                          "transport.sample_interval=0.05"};
+std::string water_scene() { return std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_water.toml"; }
+
+scene::RunOptions options(const fs::path& dir) {
+  scene::RunOptions o;
+  o.out_dir = dir;
+  o.quiet = true;
+  return o;
+}
+
+core::Summary resume(const fs::path& dir) {
+  auto o = options(dir);
+  o.resume = true;
+  return scene::run_scene(scene::load_scene((dir / "scene.resolved.toml").string()), o);
+}
+
+bool complete(const core::Summary& s) {
+  const auto* v = s.find("complete");
+  return v && std::get<bool>(*v);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(checkpoint_format)
+
+BOOST_AUTO_TEST_CASE(round_trip_returns_every_value) {
+  core::CheckpointReader r(sample_file(), "test.bin", {42, true, true, true});
+  BOOST_TEST(r.scene_hash() == 42u);
+  BOOST_TEST(r.version() == core::program_version());
+  r.begin_section("first");
+  BOOST_TEST(r.get<double>("x") == 1.5);
+  BOOST_TEST(r.get<std::int64_t>("n") == -7);
+  BOOST_TEST(r.get_flag("flag"));
+  BOOST_TEST((r.get_vector<double>("v", 3) == std::vector<double>{1.0, 2.0, 3.0}));
+  r.end_section();
+  r.begin_section("second");
+  BOOST_TEST(r.get_string("name") == "bed");
+  const auto recs = r.get_vector<Rec>("recs");
+  BOOST_TEST(recs.size() == 2u);
+  BOOST_TEST(recs[1].a == 0.5);
+  BOOST_TEST(recs[1].b == 9u);
+  BOOST_TEST(r.get_vector<std::uint8_t>("bytes").empty());
+  r.end_section();
+  r.expect_end();
+}
+
+BOOST_AUTO_TEST_CASE(bad_magic_is_refused_at_byte_0) {
+  std::string b = sample_file();
+  b[0] = 'X';
+  const auto m = refusal(b);
+  BOOST_TEST(has(m, "checkpoint test.bin: bad magic"), m);
+  BOOST_TEST(has(m, "at byte 0"), m);
+  BOOST_TEST(has(refusal(""), "empty file"));
+}
+
+BOOST_AUTO_TEST_CASE(other_format_version_is_refused) {
+  std::string b = sample_file();
+  const std::uint32_t v = 99;
+  std::memcpy(b.data() + 12, &v, 4);
+  const auto m = refusal(b);
+  BOOST_TEST(has(m, "format version 99, this program reads version 1"), m);
+}
+
+BOOST_AUTO_TEST_CASE(other_program_version_is_refused) {
+  std::string b = sample_file();
+  const std::size_t at = b.find(core::program_version());
+  BOOST_REQUIRE(at != std::string::npos);
+  b[at] = b[at] == '9' ? '8' : '9';
+  const auto m = refusal(b);
+  BOOST_TEST(has(m, "written by sedrans"), m);
+  BOOST_TEST(has(m, std::string("this is sedrans ") + core::program_version()), m);
+}
+
+BOOST_AUTO_TEST_CASE(flipped_payload_byte_fails_the_checksum) {
+  const std::string good = sample_file();
+  for (std::size_t k = good.size() - 30; k < good.size(); ++k) {
+    std::string b = good;
+    b[k] = static_cast<char>(b[k] ^ 0x10);
+    const auto m = refusal(b);
+    BOOST_TEST(has(m, "payload checksum mismatch"), "byte " << k << ": " << m);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(every_truncation_is_refused_with_the_file_named) {
+  const std::string good = sample_file();
+  BOOST_TEST(refusal(good).empty());
+  for (std::size_t k = 0; k < good.size(); ++k) {
+    const auto m = refusal(good.substr(0, k));
+    BOOST_TEST(has(m, "checkpoint test.bin: "), "length " << k << ": " << m);
+  }
+  BOOST_TEST(has(refusal(good.substr(0, good.size() - 1)), "truncated"));
+  BOOST_TEST(has(refusal(good + "x"), "unexpected bytes after the payload"));
+}
+
+BOOST_AUTO_TEST_CASE(foreign_scene_hash_is_refused) {
+  const auto m = refusal(sample_file(43));
+  BOOST_TEST(has(m, "foreign checkpoint"), m);
+  BOOST_TEST(has(m, "0x000000000000002b"), m);
+}
+
+BOOST_AUTO_TEST_CASE(garbled_payload_is_refused_by_name_without_the_checksum) {
+  // the fuzz target's mode: the decoders themselves must refuse garbage
+  std::string b = sample_file();
+  const std::size_t at = b.find("recs");
+  b[at] = 'X';
+  const auto m = refusal(b, {42, true, true, false});
+  BOOST_TEST(has(m, "expected field 'recs', found 'Xecs' in section 'second'"), m);
+  std::string c = sample_file();
+  const std::size_t v = c.find('v', c.find("flag") + 4);  // the item name "v"
+  std::uint64_t huge = ~0ULL / 2;
+  std::memcpy(c.data() + v + 1 + 1 + 4, &huge, 8);  // its element count
+  const auto m2 = refusal(c, {42, true, true, false});
+  BOOST_TEST(has(m2, "truncated: field 'v' in section 'first' claims"), m2);
+}
+
+BOOST_AUTO_TEST_CASE(scene_hash_ignores_origins_but_not_values) {
+  const auto a = scene::load_scene(water_scene(), small_sets);
+  const fs::path dir = fs::temp_directory_path() / "sedrans_test_ckpt_hash";
+  fs::create_directories(dir);
+  core::write_file_atomic(dir / "scene.resolved.toml", a.to_toml());
+  const auto b = scene::load_scene((dir / "scene.resolved.toml").string());
+  BOOST_TEST(scene::scene_hash(a) == scene::scene_hash(b));
+  auto sets = small_sets;
+  sets.push_back("transport.theta=0.31");
+  BOOST_TEST(scene::scene_hash(a) != scene::scene_hash(scene::load_scene(water_scene(), sets)));
+  fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(checkpoint_resume)
+
+BOOST_AUTO_TEST_CASE(resumed_run_is_bit_identical_and_bad_checkpoints_are_refused) {
+  const fs::path root = fs::temp_directory_path() / "sedrans_test_ckpt_resume";
+  fs::remove_all(root);
+  const auto sc = scene::load_scene(water_scene(), small_sets);
+  // A: uninterrupted
+  BOOST_TEST(complete(scene::run_scene(sc, options(root / "a"))));
+  // B: stopped at t = 1.5 (between two checkpoints), then resumed
+  auto ob = options(root / "b");
+  ob.stop_after = 1.5;
+  const auto sb = scene::run_scene(sc, ob);
+  BOOST_TEST(!complete(sb));
+  BOOST_REQUIRE(fs::exists(root / "b" / "checkpoint.bin"));
+  fs::copy_file(root / "b" / "checkpoint.bin", root / "b_checkpoint_at_1.5.bin");
+  BOOST_TEST(complete(resume(root / "b")));
+  // C: a blow-up at t = 2.5 keeps the checkpoint of t = 2; resuming from it
+  // (without the fault) completes the run
+  auto oc = options(root / "c");
+  oc.inject_blowup_at = 2.5;
+  std::string blowup;
+  try {
+    scene::run_scene(sc, oc);
+  } catch (const NumericalError& e) {
+    blowup = e.what();
+  }
+  BOOST_TEST(has(blowup, "the last good checkpoint"), blowup);
+  // checkpoints fall on whole steps: round(1/dt) steps = 1.00013 sqrt(d/g)
+  BOOST_TEST(has(blowup, "(t = 2.000"), blowup);
+  BOOST_TEST(has(blowup, "is kept: sedrans run --resume"), blowup);
+  BOOST_TEST(complete(resume(root / "c")));
+
+  int compared = 0;
+  for (const auto& e : fs::directory_iterator(root / "a")) {
+    const auto f = e.path().filename();
+    if (f.extension() != ".dat" && f != "scene.resolved.toml") continue;
+    ++compared;
+    const std::string a = slurp(e.path());
+    BOOST_TEST((a == slurp(root / "b" / f)), f << " differs after stop + resume");
+    BOOST_TEST((a == slurp(root / "c" / f)), f << " differs after blow-up + resume");
+  }
+  BOOST_TEST(compared >= 5);
+  const std::string sa = summary_without_timing(root / "a" / "summary.json");
+  BOOST_TEST(has(sa, "\"q_sat\""));
+  BOOST_TEST(sa == summary_without_timing(root / "b" / "summary.json"));
+  BOOST_TEST(sa == summary_without_timing(root / "c" / "summary.json"));
+
+  // D: a corrupt checkpoint (one payload byte flipped) is refused; the
+  // results in the folder are untouched
+  fs::create_directories(root / "d");
+  for (const char* f : {"scene.resolved.toml", "summary.json"}) fs::copy_file(root / "b" / f, root / "d" / f);
+  std::string bytes = slurp(root / "b_checkpoint_at_1.5.bin");
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x01);
+  core::write_file_atomic(root / "d" / "checkpoint.bin", bytes);
+  const std::string before = slurp(root / "d" / "summary.json");
+  std::string m;
+  try {
+    resume(root / "d");
+  } catch (const InputError& e) {
+    m = e.what();
+  }
+  BOOST_TEST(has(m, (root / "d" / "checkpoint.bin").string() + ": payload checksum mismatch"), m);
+  BOOST_TEST(slurp(root / "d" / "summary.json") == before);
+  // E: a foreign checkpoint (the scene differs in one key) is refused
+  fs::create_directories(root / "e");
+  fs::copy_file(root / "b_checkpoint_at_1.5.bin", root / "e" / "checkpoint.bin");
+  auto sets = small_sets;
+  sets.push_back("transport.theta=0.31");
+  core::write_file_atomic(root / "e" / "scene.resolved.toml", scene::load_scene(water_scene(), sets).to_toml());
+  m.clear();
+  try {
+    resume(root / "e");
+  } catch (const InputError& e) {
+    m = e.what();
+  }
+  BOOST_TEST(has(m, "foreign checkpoint: written for a different scene"), m);
+  BOOST_TEST(!fs::exists(root / "e" / "summary.json"));
+  // a scene kind without checkpoints is refused by name
+  m.clear();
+  try {
+    auto o = options(root / "f");
+    o.resume = true;
+    scene::run_scene(scene::load_scene(std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/static_bed.toml"), o);
+  } catch (const InputError& e) {
+    m = e.what();
+  }
+  BOOST_TEST(has(m, "--resume continues transport runs only"), m);
+  fs::remove_all(root);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
