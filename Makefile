@@ -20,7 +20,7 @@ help:
 	@echo "make bless                       regenerate the stored reference curves in data/ on purpose"
 	@echo "make report-check                open the report in headless Chromium, check images and links"
 	@echo "make sanitize                    ASan+UBSan build of the unit tests, run"
-	@echo "make fuzz [FUZZ_SECONDS=60]      libFuzzer (clang) on the scene parser for a bounded time"
+	@echo "make fuzz [FUZZ_SECONDS=60]      libFuzzer (clang) on the scene parser and the checkpoint reader, bounded"
 
 # Install what is missing: directly as root, otherwise print the exact line and stop.
 define install_missing
@@ -74,15 +74,21 @@ sanitize: deps
 
 FUZZ_SECONDS ?= 60
 # FUZZ_RUNS=N FUZZ_SEED=S: a bounded, repeatable run (CI) instead of a timed one.
+# Two targets, one after the other: the scene parser (FUZZ_RUNS inputs, or
+# FUZZ_SECONDS) and the checkpoint reader (FUZZ_CKPT_RUNS, default a third of
+# FUZZ_RUNS: an input there restores a whole run, ~10x the cost of a scene).
 FUZZ_RUNS ?=
+FUZZ_CKPT_RUNS ?= $(if $(FUZZ_RUNS),$(shell expr $(FUZZ_RUNS) / 3),)
 FUZZ_SEED ?= 0
 fuzz: deps
 	$(call install_missing,clang libclang-rt-14-dev)
 	CC=clang CXX=clang++ cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEDRANS_FUZZ=ON
-	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_scene
-	mkdir -p $(BUILD)-fuzz/corpus_scene_new
+	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_scene fuzz_checkpoint
+	mkdir -p $(BUILD)-fuzz/corpus_scene_new $(BUILD)-fuzz/corpus_checkpoint_new
 	$(BUILD)-fuzz/tests/fuzz/fuzz_scene $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS),-max_total_time=$(FUZZ_SECONDS)) -seed=$(FUZZ_SEED) -max_len=4096 -timeout=10 \
 	  $(BUILD)-fuzz/corpus_scene_new tests/fuzz/corpus_scene
+	$(BUILD)-fuzz/tests/fuzz/fuzz_checkpoint $(if $(FUZZ_CKPT_RUNS),-runs=$(FUZZ_CKPT_RUNS),-max_total_time=$(FUZZ_SECONDS)) -seed=$(FUZZ_SEED) -max_len=65536 -timeout=10 \
+	  $(BUILD)-fuzz/corpus_checkpoint_new tests/fuzz/corpus_checkpoint
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-fuzz
