@@ -164,8 +164,10 @@ int main(int argc, char** argv) {
     opt.interrupt = &g_signal;
     opt.stop_after = stop_after;
     opt.inject_blowup_at = blowup_at;
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    if (scene.kind() == "transport") {  // the only kind that checkpoints; the others stop at once
+      std::signal(SIGINT, on_signal);
+      std::signal(SIGTERM, on_signal);
+    }
     const auto summary = sedrans::scene::run_scene(scene, opt);
     if (!quiet) std::cerr << "sedrans: wrote " << (opt.out_dir / "summary.json").string() << "\n";
     const auto* complete = summary.find("complete");

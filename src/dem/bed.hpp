@@ -65,10 +65,10 @@ struct SplitMix64 {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 };
 
-// Build the domain + grains of `spec` (not yet relaxed).
 // The empty system of a bed (domain, contact law, dt, skin, threads): what
 // place_bed fills, and what a checkpoint is loaded into.
 System bed_system(const BedSpec& spec);
+// Build the domain + grains of `spec` (not yet relaxed).
 System place_bed(const BedSpec& spec);
 // place_bed + relaxation to rest; velocities are zeroed at the end.
 System prepare_bed(const BedSpec& spec, BedReport* report = nullptr);
