@@ -91,8 +91,9 @@ void System::load(core::CheckpointReader& r) {
   if (!nl.start.empty()) {
     if (nl.start.front() != 0 || nl.start.back() != nl.nbr.size())
       r.fail("neighbour list rows do not cover its " + std::to_string(nl.nbr.size()) + " entries");
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i)  // all rows first: a later row must not be read past the list
       if (nl.start[i + 1] < nl.start[i]) r.fail("neighbour list row " + std::to_string(i) + " has a negative length");
+    for (std::size_t i = 0; i < n; ++i) {
       for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
         if (nl.nbr[k] <= i || nl.nbr[k] >= n)
           r.fail("neighbour list entry " + std::to_string(k) + " of grain " + std::to_string(i) + " names grain " +
