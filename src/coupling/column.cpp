@@ -241,6 +241,29 @@ ColumnSolution CoupledColumn::solve_implicit(const ColumnFeedback& cf, const Col
     if ((fx > 0.0) != (fb_ > 0.0)) { a = b; fa = fb_; } else { fa *= 0.5; }
     b = x; fb_ = fx;
   }
+  // Bisection fallback on the bracket Illinois kept. Illinois stalls when
+  // tau_top(u_m) is very steep and asymmetric in the bracket: a thick layer of
+  // grains slower than the fluid above a nearly stagnant, laminar near-bed
+  // flow (saltation start-up at large s) amplifies the growing mode of
+  //   tau' = A1 u/(1 - phi),  u' = tau/(nu + l^2|u'|)
+  // by ~ exp(int sqrt(b/nu_t) dz) ~ 1e7-1e8 from z_m to the top, and a far
+  // end of the bracket can hold tau_top - 1 ~ -1e9 (viscous column, l frozen
+  // where u < 0). tau_top is still continuous and monotonic there, so halving
+  // the bracket converges to the floating-point resolution of u_m. Only runs
+  // where Illinois failed the acceptance test below: every solve accepted
+  // before is unchanged. Seen once in the s = 1e4, Theta = 0.02 start-up
+  // (validate_extremes s_1e4): root u_m = -6.698e-5 u_* with
+  // dtau_top/du_m ~ 1.3e8 (tau_top - 1 = -1.1e9 at u_m = -1e-3, +56 at +1e-3);
+  // Illinois left tau_top - 1 = 0.07 after 80 steps, 25 bisections reach 4e-10.
+  int bisections = 0;
+  if (!(std::fabs(fx) <= 1e3 * spec_.shoot_tol) && !(!(std::fabs(b - a) > 1e-13) && std::fabs(fx) <= 1e-4)) {
+    const bool a_pos = fa > 0.0;  // (fa may be Illinois-scaled: only its sign is used)
+    for (int it = 0; it < 200 && std::fabs(fx) > spec_.shoot_tol && std::fabs(b - a) > 1e-13; ++it, ++bisections) {
+      const double m = 0.5 * (a + b), fm = r(m);
+      if (std::fabs(fm) < std::fabs(fx)) { x = m; fx = fm; }
+      if ((fm > 0.0) == a_pos) a = m; else b = m;
+    }
+  }
   // Converged, or the bracket collapsed to round-off: then tau_top(u_s) has no
   // finer root in floating point (the fixed-step column makes it piecewise
   // smooth at the 1e-6 level near threshold), and a residual below 1e-4
@@ -249,12 +272,15 @@ ColumnSolution CoupledColumn::solve_implicit(const ColumnFeedback& cf, const Col
   const bool collapsed = !(std::fabs(b - a) > 1e-13);
   if (!(std::fabs(fx) <= 1e3 * spec_.shoot_tol) && !(collapsed && std::fabs(fx) <= 1e-4))
     throw NumericalError("coupled column: shooting did not converge, tau_top - 1 = " + num(fx) + " after " +
-                         std::to_string(solves) + " solves");
+                         std::to_string(solves) + " solves (" + std::to_string(bisections) +
+                         " of them bisections; bracket u_m in [" + num(eps * std::sinh(std::min(a, b))) + ", " +
+                         num(eps * std::sinh(std::max(a, b))) + "] at z_m = " + num(mesh_[im]) + " d)");
   ColumnSolution s;
   s.tau_top = integrate(eps * std::sinh(x), nm, &s);
   s.u_s = eps * std::sinh(x);  // (u at the matching height z_m: the shooting parameter)
   s.lambda_s = lam;
   s.shoot_solves = solves;
+  s.shoot_bisections = bisections;
   s.dudz.resize(nm);
   s.dtaudz.resize(nm);
   for (std::size_t i = 0; i < nm; ++i) {

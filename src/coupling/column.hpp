@@ -67,6 +67,7 @@ struct ColumnSolution {
   std::vector<double> z, u, l, tau, dudz, dtaudz;  // at the mesh nodes
   double u_s = 0, lambda_s = 0;                    // start velocity and in-bed decay length
   int shoot_solves = 0;
+  int shoot_bisections = 0;  // solves of the bisection fallback (0: Illinois converged)
   double tau_top = 1.0;
   bool ok = false;
 };

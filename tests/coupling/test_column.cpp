@@ -83,4 +83,65 @@ BOOST_AUTO_TEST_CASE(log_law_holds_far_above_the_bed) {
   BOOST_TEST(z0b < 0.5);
 }
 
+// The s = 1e4, Theta = 0.02 saltation start-up (validate_extremes s_1e4) in
+// reduced form: a static bed (phi_b = 0.6, noisy linearised drag A0 in the
+// bed, as measured) under a layer 30-109 d above the surface of kicked grains
+// slower than the fluid (A0 = -0.068, A1 = 0.047 per d: they take ~5 rho_f u_*^2
+// at u = 0). The grains then carry almost all the stress, the near-bed flow
+// is nearly stagnant and laminar (tau_f ~ 0.01 at the surface), the root u_m
+// is ~ -5e-5 u_* and tau_top(u_m) is ~1e8 steep: Illinois alone stalls (the
+// run stopped with "shooting did not converge"); the bisection fallback must
+// find the same root from any seed.
+BOOST_AUTO_TEST_CASE(shooting_converges_under_a_thick_slow_saltation_layer) {
+  coupling::FlowParams flow;
+  flow.s = 1e4;
+  flow.theta = 0.02;
+  coupling::ColumnSpec spec;
+  spec.z_top = 1e5;
+  const double zs = 15.0;
+  coupling::BinGrid g;
+  g.z0 = 9.0;
+  g.dz = 0.1;
+  g.n = 6100;
+  g.area = 40.0;
+  const coupling::CoupledColumn col(flow, spec, zs, g);
+  const auto& m = col.mesh();
+  const std::size_t ne = 2 * m.size() - 1;
+  coupling::ColumnFeedback cf;
+  for (auto* v : {&cf.a0, &cf.a1, &cf.phi, &cf.drag}) v->assign(ne, 0.0);
+  std::size_t top = 0;
+  for (std::size_t e = 0; e < ne; ++e) {
+    const double z = e % 2 == 0 ? m[e / 2] : 0.5 * (m[e / 2] + m[e / 2 + 1]);
+    const double ph = 0.3 * std::erfc((z - zs) / 0.7);
+    const bool salt = z > zs + 30.0 && z < zs + 109.0;
+    if (ph < 1e-12 && !salt) continue;
+    cf.phi[e] = std::max(ph, 1e-4);
+    cf.a1[e] = 10.0 * ph + (salt ? 0.047 : 0.0);
+    cf.a0[e] = 0.003 * (ph / 0.6) * std::sin(37.0 * z + 3.0 * std::sin(11.0 * z)) + (salt ? -0.068 : 0.0);
+    cf.drag[e] = cf.a0[e];
+    top = e;
+  }
+  cf.top_node = std::min(m.size() - 1, top / 2 + 2);
+  cf.ready = true;
+
+  const auto f = col.solve(cf, coupling::FeedbackMode::implicit_drag, coupling::ColumnSolution{});
+  BOOST_TEST_MESSAGE("u_m = " << f.u_s << " u_*, " << f.shoot_solves << " solves, " << f.shoot_bisections
+                              << " bisections, tau_top - 1 = " << f.tau_top - 1.0);
+  BOOST_TEST(f.shoot_bisections > 0);  // the reduced state does defeat Illinois
+  BOOST_TEST(f.tau.back() == 1.0, tt::tolerance(1e-8));
+  const double tau_surface = fluid::interpolate(f.z, f.u, zs) > 0.0 ? fluid::interpolate(f.z, f.tau, zs) : -1.0;
+  BOOST_TEST(tau_surface > 0.0);
+  BOOST_TEST(tau_surface < 0.05);  // the slow grains take > 95 % of the stress
+  // the same root from a seed at it (Illinois) and from a distant one
+  for (double seed : {f.u_s, 0.3}) {
+    coupling::ColumnSolution prev;
+    prev.ok = true;
+    prev.u_s = seed;
+    const auto g2 = col.solve(cf, coupling::FeedbackMode::implicit_drag, prev);
+    BOOST_TEST(g2.tau.back() == 1.0, tt::tolerance(1e-8));
+    for (double dz : {0.0, 10.0, 60.0, 200.0})
+      BOOST_TEST(fluid::interpolate(g2.z, g2.u, zs + dz) == fluid::interpolate(f.z, f.u, zs + dz), tt::tolerance(1e-5));
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
