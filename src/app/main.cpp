@@ -152,6 +152,7 @@ int main(int argc, char** argv) {
     }
     const auto scene = sedrans::scene::load_scene(scene_path, sets);
     if (cmd == "check") {
+      sedrans::scene::check_scene(scene);
       std::cout << scene.to_toml();
       std::cerr << scene_path << ": ok (" << scene.kind() << ")\n";
       return 0;

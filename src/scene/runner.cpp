@@ -330,15 +330,24 @@ Job prepare_settling(const Scene& s) {
 }
 }  // namespace
 
+namespace {
+// Scene -> job: every conversion and cross-key check, nothing run or written.
+Job prepare_job(const Scene& scene) {
+  const std::string kind = scene.kind();
+  if (kind == "smooth_wall") return prepare_smooth_wall(scene);
+  if (kind == "static_bed") return prepare_static_bed(scene);
+  if (kind == "transport") return prepare_transport(scene);
+  if (kind == "settling") return prepare_settling(scene);
+  throw InputError("scene kind [" + kind + "] has no runner in this build");
+}
+}  // namespace
+
+void check_scene(const Scene& scene) { (void)prepare_job(scene); }
+
 core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string kind = scene.kind();
-  Job job;
-  if (kind == "smooth_wall") job = prepare_smooth_wall(scene);
-  else if (kind == "static_bed") job = prepare_static_bed(scene);
-  else if (kind == "transport") job = prepare_transport(scene);
-  else if (kind == "settling") job = prepare_settling(scene);
-  else throw InputError("scene kind [" + kind + "] has no runner in this build");
+  Job job = prepare_job(scene);
   if (opt.resume && kind != "transport")
     throw InputError(scene.source + ": --resume continues transport runs only; a [" + kind +
                      "] scene finishes in seconds and writes no checkpoint");

@@ -34,4 +34,9 @@ struct RunOptions {
 // has "complete" = false (true at the end of the run).
 core::Summary run_scene(const Scene& scene, const RunOptions& options);
 
+// The checks run_scene does before it runs anything (conversion of the scene
+// into its components, the cross-key checks of each kind): throws
+// InputError; `sedrans check` calls it.
+void check_scene(const Scene& scene);
+
 }  // namespace sedrans::scene

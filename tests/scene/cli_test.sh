@@ -41,6 +41,10 @@ check "unwritable folder is named" "grep -q 'afile/sub' $tmp/err2.txt"
 "$exe" frobnicate 2>/dev/null; check "unknown command exits 1" "[ $? = 1 ]"
 "$exe" check "$src/validation/scenes/static_bed.toml" > "$tmp/resolved.toml" 2>/dev/null
 check "check prints the resolved scene" "grep -q 'phi_b = 0.6' $tmp/resolved.toml"
+"$exe" check "$src/validation/scenes/transport_water.toml" --set grains.count=10 --set grains.length=200 \
+  > /dev/null 2> "$tmp/thin.txt"; rc=$?
+check "check runs the cross-key checks: a bed thinner than start_depth exits 2" "[ $rc = 2 ]"
+check "the thin-bed message names grains.count and the fix" "grep -q 'grains.count >= 1223' $tmp/thin.txt"
 
 # ---- checkpoints and --resume (issue 6) ----------------------------------
 # A 200-grain water run (a few seconds): uninterrupted, then stopped by a real
