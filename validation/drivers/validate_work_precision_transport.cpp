@@ -15,8 +15,10 @@
 // per cent; 5 % on lambda: lambda is a profile moment read from 20 time
 // blocks and the paper reads it off figQZ to one figure.
 //
+// Also the time step for a steady flux: q_sat at dt = t_c/N, N = 10 ... 100.
+//
 // Tiers: quick: L = 25, 50, 100, 200 d x T = 50, 100, 200 sqrt(d/g) (12 runs,
-// ~5 min CPU); full: L = 50 ... 800 d x T = 100 ... 800.
+// ~5 min CPU) + 4 dt runs (~2 min CPU); full: L = 50 ... 800 d x T = 100 ... 800.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -162,8 +164,82 @@ int main(int argc, char** argv) {
                "informative; " + setting(&s) + "; meets 2 %: " + (s.qe / s.q <= tol_q ? "yes" : "no") + "; lambda rel. err " +
                    num(s.lame / s.lam, 2)});
     }
+
+  // ---- dt = t_c/N for a steady flux ------------------------------------------
+  // The contact-law study (validate_collisions) fixes N from e and t_c of one
+  // collision; here the same knob on the quantity the users want: q_sat of
+  // the water run (L = 100 d, T = 100 sqrt(d/g)) for N = 10, 20, 50 (the
+  // default) and 100 (the reference). Differences are compared with the
+  // combined batch-means error: below it, dt is not what limits q_sat.
+  {
+    const std::vector<int> Ns = {10, 20, 50, 100};
+    struct DtRun {
+      int N;
+      cli::Result r;
+      double q = 0, qe = 0;
+      bool ok = false;
+    };
+    std::vector<DtRun> dr;
+    double cpu_dt = 0;
+    const double Ldt = 100, Tdt = 100;
+    for (int N : Ns) {
+      DtRun x{N, {}, 0, 0, false};
+      x.r = cli::run(scene, drv.dir() / "runs_dt" / ("N" + std::to_string(N)),
+                     {"grains.length=" + core::format_double(Ldt), "grains.count=" + core::format_double(15.0 * Ldt),
+                      "transport.duration=" + core::format_double(t_transient + Tdt),
+                      "contact.steps_per_contact=" + std::to_string(N)});
+      cpu_dt += x.r.cpu_s;
+      x.ok = x.r.exit_status == 0 && x.r.has_summary;
+      if (x.ok) {
+        x.q = x.r.get("q_sat");
+        x.qe = x.r.get("q_sat_err");
+      } else {
+        drv.add({"run N = " + std::to_string(N) + " completes", "exit status", static_cast<double>(x.r.exit_status), 0, 0,
+                 "sedrans run", nan, 0, x.r.cpu_s, x.r.message()});
+      }
+      dr.push_back(std::move(x));
+    }
+    const DtRun* dref = dr.back().ok ? &dr.back() : nullptr;
+    if (dref) {
+      core::Table td;
+      td.title = "q_sat against dt = t_c/N, water s = 2, Theta = 0.3, L = 100 d, T = 100 sqrt(d/g)";
+      td.comments = {"reference: N = " + std::to_string(dref->N) + ", q_sat = " + num(dref->q) + " +- " + num(dref->qe, 2)};
+      td.columns = {"N [-]", "CPU [s]", "q_sat [d sqrt(gd)]", "q_sat_err", "|q - q_ref|/q_ref [-]", "combined rel. error [-]"};
+      int cheapest = -1;
+      double cheapest_cpu = 0;
+      for (const auto& x : dr) {
+        if (!x.ok) continue;
+        const double dev = std::fabs(x.q - dref->q) / dref->q;
+        const double comb = std::hypot(x.qe, &x == dref ? 0.0 : dref->qe) / dref->q;
+        td.rows.push_back({static_cast<double>(x.N), x.r.cpu_s, x.q, x.qe, dev, comb});
+        drv.add({"steady flux at dt = t_c/" + std::to_string(x.N) + ": deviation of q_sat from N = " + std::to_string(dref->N),
+                 "|q - q_ref|/q_ref", dev, comb, 0, "run at N = " + std::to_string(dref->N), nan, nan, x.r.cpu_s,
+                 "informative; q_sat = " + num(x.q) + " +- " + num(x.qe, 2) + "; " +
+                     (dev <= 2.0 * comb ? "within" : "OUTSIDE") + " 2 sigma of the combined batch-means error"});
+        if (&x != dref && dev <= 2.0 * comb && dev <= tol_q && (cheapest < 0 || x.r.cpu_s < cheapest_cpu)) {
+          cheapest = x.N;
+          cheapest_cpu = x.r.cpu_s;
+        }
+      }
+      drv.write_table("wp_transport_dt.dat", td);
+      drv.add({"cheapest dt = t_c/N whose q_sat agrees with N = 100 (2 sigma and 2 %)", "N", cheapest < 0 ? nan : cheapest, 0, 0, "",
+               nan, nan, cpu_dt,
+               cheapest < 0 ? "none of N = 10, 20, 50" :
+                              "informative; the default N = 50 is set by the collision study (e and t_c within 0.5 %: "
+                              "validate_collisions); the flux alone would allow N = " + std::to_string(cheapest) +
+                              " at " + num(cheapest_cpu) + " s CPU"});
+      drv.add_figure("wp_transport_dt",
+                     "q_{sat} against the time step dt = t_c/N (water, L = 100 d, T = 100 sqrt(d/g)): deviation from N = 100 "
+                     "(points) and combined batch-means error (line) against CPU time",
+                     "set logscale xy\nset xlabel 'CPU time [s]'\nset ylabel 'relative deviation of q_{sat}'\n"
+                     "plot 'wp_transport_dt.dat' u 2:($5 > 0 ? $5 : 1/0):(sprintf('N = %d', $1)) w labels point pt 7 offset 0,1 t "
+                     "'|q - q_{N=100}|/q_{N=100}', 'wp_transport_dt.dat' u 2:6 w lp pt 6 t 'combined batch-means error', " +
+                         core::format_double(tol_q) + " w l dt 2 lc rgb 'black' t '2 %'");
+    }
+    cpu_total += cpu_dt;
+  }
   drv.add({"CPU time of the work-precision sweep", "s", cpu_total, 0, 0, "", nan, nan, cpu_total,
-           std::to_string(runs.size()) + " runs, tier " + drv.tier()});
+           std::to_string(runs.size()) + " (L, T) runs + 4 dt runs, tier " + drv.tier()});
 
   // Figures: one line per L (points along it: T), against CPU time.
   auto plot = [&](int col_err, int col_dev, double tol, const std::string& what) {
