@@ -30,6 +30,16 @@ using namespace sedrans;
 
 namespace {
 
+std::string loadavg() {
+  std::FILE* f = std::fopen("/proc/loadavg", "r");
+  if (!f) return "n/a";
+  char buf[64] = {0};
+  const bool ok = std::fgets(buf, sizeof buf, f) != nullptr;
+  std::fclose(f);
+  std::string s = ok ? std::string(buf) : "n/a";
+  return s.substr(0, s.find(' ', s.find(' ', s.find(' ') + 1) + 1));  // 1, 5, 15 min
+}
+
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -102,6 +112,7 @@ void run_regime(const std::string& name, const scene::TransportCase& c, const sc
   std::printf("  share DEM + diagnostics   %.1f %%\n", 100.0 * (wall - fluid - force) / wall);
   std::printf("  spatial reorders           %ld (every %ld steps)\n", sys.sorts(), sys.sort_interval());
   std::printf("  neighbour_builds_per_1000_steps %.1f\n", 1000.0 * static_cast<double>(builds) / static_cast<double>(steps));
+  std::printf("  load average (1/5/15 min) at the end: %s (this machine has 2 cores)\n", loadavg().c_str());
   std::printf("  paper_run_minutes         %.1f  (1000 sqrt(d/g) at %0.f grains; target 10)\n", per_unit * 1000.0 / 60.0,
               grains);
 }
