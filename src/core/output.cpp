@@ -118,13 +118,21 @@ std::string json_escape(const std::string& s) {
 std::string Summary::to_json() const {
   std::ostringstream os;
   os << "{\n";
+  std::string undetermined;
   for (std::size_t i = 0; i < items_.size(); ++i) {
     const auto& [k, v] = items_[i];
     os << "  \"" << json_escape(k) << "\": ";
     if (auto d = std::get_if<double>(&v)) {
-      if (!std::isfinite(*d))
-        throw NumericalError("summary value '" + k + "' is not finite; refusing to write it");
-      os << format_double(*d);
+      // A quantity a run could not determine (e.g. z0 with no column points
+      // in its log window) is written as null and listed under
+      // "undetermined": a NaN never reaches the file, and the rest of a long
+      // run's summary is not lost for it.
+      if (!std::isfinite(*d)) {
+        os << "null";
+        undetermined += (undetermined.empty() ? "" : " ") + k;
+      } else {
+        os << format_double(*d);
+      }
     } else if (auto n = std::get_if<long long>(&v)) {
       os << *n;
     } else if (auto b = std::get_if<bool>(&v)) {
@@ -132,8 +140,9 @@ std::string Summary::to_json() const {
     } else {
       os << '"' << json_escape(std::get<std::string>(v)) << '"';
     }
-    os << (i + 1 < items_.size() ? ",\n" : "\n");
+    os << (i + 1 < items_.size() || !undetermined.empty() ? ",\n" : "\n");
   }
+  if (!undetermined.empty()) os << "  \"undetermined\": \"" << json_escape(undetermined) << "\"\n";
   os << "}\n";
   return os.str();
 }

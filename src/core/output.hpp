@@ -31,7 +31,9 @@ class Summary {
   using Value = std::variant<double, long long, bool, std::string>;
   void set(const std::string& key, Value v);
   const Value* find(const std::string& key) const;
-  std::string to_json() const;        // non-finite numbers are refused
+  // Non-finite numbers are written as null and their keys listed in a last
+  // entry "undetermined" (space-separated); a NaN never reaches the file.
+  std::string to_json() const;
  private:
   std::vector<std::pair<std::string, Value>> items_;
 };

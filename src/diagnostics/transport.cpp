@@ -302,6 +302,11 @@ TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) 
     z0b.push_back(z0_of(u));
   }
   r.z0 = {z0_of(r.fu), mean_err(z0b).error};
+  if (!std::isfinite(r.z0.value))
+    r.z0_note = "no column point in the log window z = " + core::format_double(r.log_z_min) + " .. " +
+                core::format_double(r.log_z_max) + " d (3 x the top of the transport layer, " +
+                core::format_double(r.z_grains) + " d, up to half the column profile): set transport.log_z_min/max "
+                "or a higher coupling.layer_height";
 
   // exchange time
   r.ensemble_size = static_cast<double>(ens_size_);
@@ -380,6 +385,7 @@ void TransportDiagnostics::write(const std::filesystem::path& dir, const Transpo
   put("lambda", r.lambda);
   put("z_bar", r.z_bar);
   put("z0", r.z0);
+  if (!r.z0_note.empty()) sum.set("z0_note", r.z0_note);
   sum.set("phi_b", r.phi_b);
   sum.set("z_surface", r.z_surface);
   sum.set("z0_fit_z_min", r.log_z_min);

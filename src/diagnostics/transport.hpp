@@ -64,6 +64,7 @@ struct TransportResults {
   double momentum_residual_max = 0, momentum_residual_rms = 0;  // |tau_f + tau_p - 1| on [0, z_grains]
   double z_grains = 0;            // top of the transport layer used for the check (99.9 % of q)
   double log_z_min = 0, log_z_max = 0;
+  std::string z0_note;  // why z0 is undetermined (empty when it is)
   // exchange time
   bool exchange_fitted = false;
   double t_ex = 0, t_ex_err = 0, n0 = 0, n_inf = 0, ensemble_size = 0;

@@ -1,0 +1,63 @@
+// core/output: what reaches a file. A summary keeps every determined value
+// when one is not (NaN -> null, listed under "undetermined"); a table with a
+// non-finite entry is refused; an atomic write leaves no temporary behind.
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/output.hpp"
+
+namespace fs = std::filesystem;
+using namespace sedrans;
+
+BOOST_AUTO_TEST_SUITE(core_output)
+
+BOOST_AUTO_TEST_CASE(summary_writes_undetermined_values_as_null_and_keeps_the_rest) {
+  core::Summary s;
+  s.set("q_sat", 0.61);
+  s.set("z0", std::numeric_limits<double>::quiet_NaN());
+  s.set("z0_err", std::numeric_limits<double>::infinity());
+  s.set("steady", true);
+  const std::string j = s.to_json();
+  BOOST_TEST(j.find("\"q_sat\": 0.61") != std::string::npos);
+  BOOST_TEST(j.find("\"z0\": null") != std::string::npos);
+  BOOST_TEST(j.find("\"z0_err\": null") != std::string::npos);
+  BOOST_TEST(j.find("\"undetermined\": \"z0 z0_err\"") != std::string::npos);
+  BOOST_TEST(j.find("nan") == std::string::npos);
+  BOOST_TEST(j.find("inf") == std::string::npos);
+  // valid JSON shape: the entry before "undetermined" ends with a comma, the last does not
+  BOOST_TEST(j.find("\"steady\": true,\n  \"undetermined\"") != std::string::npos);
+  BOOST_TEST(j.find("\"z0 z0_err\"\n}") != std::string::npos);
+  core::Summary ok;
+  ok.set("a", 1.0);
+  BOOST_TEST(ok.to_json() == "{\n  \"a\": 1\n}\n");
+}
+
+BOOST_AUTO_TEST_CASE(table_with_a_non_finite_entry_is_refused) {
+  core::Table t;
+  t.columns = {"z", "u"};
+  t.rows = {{0.0, 1.0}, {1.0, std::numeric_limits<double>::quiet_NaN()}};
+  BOOST_CHECK_THROW(t.to_string(), NumericalError);
+}
+
+BOOST_AUTO_TEST_CASE(atomic_write_replaces_the_file_and_leaves_no_temporary) {
+  const fs::path dir = fs::temp_directory_path() / "sedrans_test_output";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  core::write_file_atomic(dir / "a.txt", "first\n");
+  core::write_file_atomic(dir / "a.txt", "second\n");
+  std::ifstream in(dir / "a.txt");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  BOOST_TEST(ss.str() == "second\n");
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) { (void)e; ++files; }
+  BOOST_TEST(files == 1);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
