@@ -226,6 +226,46 @@ inline double combined_tolerance(double physics_rel, double value_err, double re
   return std::min(1.0, std::sqrt(physics_rel * physics_rel + stat * stat));
 }
 
+// The dynamic threshold of a sweep (figQ): fit_threshold_honest by `method`,
+// one PASS/FAIL row against the paper's value (tolerance physics_rel + 2
+// sigma) and, when the fit gives no positive zero crossing, an INFO row
+// saying that the paper's value stands in for the rescaling of the figures.
+struct SweepThreshold {
+  double theta_d = kNaN, theta_d_err = kNaN;  // the paper's value when not fitted
+  double slope = kNaN, slope_err = kNaN;      // of the fitted line
+  bool fitted = false;
+};
+inline SweepThreshold add_threshold_rows(Driver& drv, const std::string& claim, models::ThresholdFitMethod method,
+                                         std::span<const double> th, std::span<const double> q,
+                                         std::span<const double> qe, double paper, double physics_rel,
+                                         double wall_mean, const std::string& setup) {
+  SweepThreshold r;
+  r.theta_d = paper;
+  try {
+    const auto f = fit_threshold_honest(th, q, qe, method);
+    // A fit without a positive zero crossing keeps the paper's value for
+    // the rescaling sqrt(Theta/Theta_d) of the figures (its row still FAILs).
+    if (f.theta_d > 0) {
+      r.theta_d = f.theta_d;
+      r.theta_d_err = f.theta_d_err;
+    }
+    r.slope = f.line.slope;
+    r.slope_err = f.line.slope_err;
+    r.fitted = f.theta_d > 0;
+    drv.add({claim, "Theta_d", f.theta_d, f.theta_d_err, paper, "paper, section Saturated flux", paper,
+             combined_tolerance(physics_rel, f.theta_d_err, paper), wall_mean,
+             "weighted fit of " + std::to_string(th.size()) + " runs, chi2/dof = " + fmt(f.line.chi2_dof) + "; " + setup});
+  } catch (const std::exception& e) {
+    drv.add({claim, "Theta_d", kNaN, 0, paper, "paper", paper, physics_rel, wall_mean,
+             std::string("fit failed: ") + e.what() + "; later fits use " + core::format_double(paper)});
+  }
+  if (!r.fitted)
+    drv.add({"Theta_d used to rescale the figures and tau_d (fit gave none)", "Theta_d", r.theta_d, 0, 0, "", paper, kNaN,
+             wall_mean, "informative: the paper's value stands in for sqrt(Theta/Theta_d), tau_d and the model curves"});
+  return r;
+}
+
+
 // A Theta sweep: one run_point per Theta; a failed run becomes a FAIL row
 // naming its error. Returns every point, the completed ones, and the wall
 // times (sum over all runs, longest run, mean per completed run).

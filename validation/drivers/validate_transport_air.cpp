@@ -110,33 +110,13 @@ int main(int argc, char** argv) {
            setup + "; a run without one averages its last half"});
 
   // ---- Theta_d: q linear in Theta (saltation, figQ b) ----------------------
-  double theta_d = 0.004, theta_d_err = nan, q_slope = nan, q_slope_err = nan;
-  bool have_theta_d = false;
-  try {
-    const auto f = tr::fit_threshold_honest(th, q, qe, models::ThresholdFitMethod::linear_q);
-    // A fit without a positive zero crossing keeps the paper's value for
-    // the rescaling sqrt(Theta/Theta_d) of the figures (its row still FAILs).
-    if (f.theta_d > 0) {
-      theta_d = f.theta_d;
-      theta_d_err = f.theta_d_err;
-    }
-    q_slope = f.line.slope;
-    q_slope_err = f.line.slope_err;
-    have_theta_d = f.theta_d > 0;
-    // Tolerance 30 % + 2 sigma: the paper gives "Theta_d ~ 0.004", one
-    // figure (a +-0.001 reading), extrapolated from Theta >= 0.003 on a
-    // 1000 d bed; the quick tier extrapolates from Theta >= 0.01.
-    drv.add({"dynamic threshold from q_sat linear in Theta (figQ b)", "Theta_d", f.theta_d, f.theta_d_err, 0.004,
-             "paper, section Saturated flux", 0.004, tr::combined_tolerance(0.3, f.theta_d_err, 0.004), wall_mean,
-             "weighted fit of " + std::to_string(ok.size()) + " runs, chi2/dof = " + fmt(f.line.chi2_dof) + "; " + setup});
-  } catch (const std::exception& e) {
-    drv.add({"dynamic threshold from q_sat linear in Theta (figQ b)", "Theta_d", nan, 0, 0.004, "paper", 0.004, 0.3,
-             wall_mean, std::string("fit failed: ") + e.what() + "; later fits use 0.004"});
-  }
-
-  if (!have_theta_d)
-    drv.add({"Theta_d used to rescale the figures and tau_d (fit gave none)", "Theta_d", theta_d, 0, 0, "", 0.004, nan,
-             wall_mean, "informative: the paper's value stands in for sqrt(Theta/Theta_d), tau_d and the model curves"});
+  // Tolerance 30 % + 2 sigma: the paper gives "Theta_d ~ 0.004", one
+  // figure (a +-0.001 reading), extrapolated from Theta >= 0.003 on a
+  // 1000 d bed; the quick tier extrapolates from Theta >= 0.01.
+  const auto thr = tr::add_threshold_rows(drv, "dynamic threshold from q_sat linear in Theta (figQ b)",
+                                          models::ThresholdFitMethod::linear_q, th, q, qe, 0.004, 0.3, wall_mean, setup);
+  const double theta_d = thr.theta_d, theta_d_err = thr.theta_d_err, q_slope = thr.slope, q_slope_err = thr.slope_err;
+  const bool have_theta_d = thr.fitted;
 
   // q_sat ~ Theta^b over the sweep; reference: qsatsaltation's own local
   // exponent over the same Theta with the paper's Theta_d (-> 1, i.e.

@@ -85,32 +85,14 @@ int main(int argc, char** argv) {
            setup + "; a run without one averages its last half"});
 
   // ---- Theta_d: q^{2/3} linear in Theta (bed load, figQ a) -----------------
-  double theta_d = 0.12, theta_d_err = nan;
-  bool have_theta_d = false;
-  try {
-    const auto f = tr::fit_threshold_honest(th, q, qe, models::ThresholdFitMethod::q_two_thirds);
-    // A fit without a positive zero crossing keeps the paper's value for
-    // the rescaling sqrt(Theta/Theta_d) of the figures (its row still FAILs).
-    if (f.theta_d > 0) {
-      theta_d = f.theta_d;
-      theta_d_err = f.theta_d_err;
-    }
-    have_theta_d = f.theta_d > 0;
-    // Tolerance 20 % + 2 sigma: the paper gives Theta_d ~ 0.12 to one or two
-    // figures from its own extrapolation (a 0.01-0.02 reading error), on a
-    // 1000 d bed; the quick tier's 100 d bed and a different random packing
-    // move the threshold by some per cent.
-    drv.add({"dynamic threshold from q_sat^{2/3} linear in Theta (figQ a)", "Theta_d", f.theta_d, f.theta_d_err, 0.12,
-             "paper, section Saturated flux", 0.12, tr::combined_tolerance(0.2, f.theta_d_err, 0.12), wall_mean,
-             "weighted fit of " + std::to_string(ok.size()) + " runs, chi2/dof = " + fmt(f.line.chi2_dof) + "; " + setup});
-  } catch (const std::exception& e) {
-    drv.add({"dynamic threshold from q_sat^{2/3} linear in Theta (figQ a)", "Theta_d", nan, 0, 0.12, "paper", 0.12, 0.2,
-             wall_mean, std::string("fit failed: ") + e.what() + "; later fits use 0.12"});
-  }
-
-  if (!have_theta_d)
-    drv.add({"Theta_d used to rescale the figures and tau_d (fit gave none)", "Theta_d", theta_d, 0, 0, "", 0.12, nan,
-             wall_mean, "informative: the paper's value stands in for sqrt(Theta/Theta_d), tau_d and the model curves"});
+  // Tolerance 20 % + 2 sigma: the paper gives Theta_d ~ 0.12 to one or two
+  // figures from its own extrapolation (a 0.01-0.02 reading error), on a
+  // 1000 d bed; the quick tier's 100 d bed and a different random packing
+  // move the threshold by some per cent.
+  const auto thr = tr::add_threshold_rows(drv, "dynamic threshold from q_sat^{2/3} linear in Theta (figQ a)",
+                                          models::ThresholdFitMethod::q_two_thirds, th, q, qe, 0.12, 0.2, wall_mean, setup);
+  const double theta_d = thr.theta_d, theta_d_err = thr.theta_d_err;
+  const bool have_theta_d = thr.fitted;
 
   // ---- mu_d from n linear in Theta - Theta_d (figNU) ------------------------
   double mu_d = nan, mu_d_err = nan;
