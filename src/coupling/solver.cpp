@@ -71,19 +71,35 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
   FluidForceBatch& b = batch_;
   std::uint32_t idx[FluidForceBatch::size];
   double zc[FluidForceBatch::size];
+  // the tables of fluid_u() and fluid_dtau_col_dz(), read with one index
+  const double* tu = t_u_.data();
+  const double* tg = t_g_.data();
+  const std::size_t nt = t_u_.size();
   std::size_t i = 0;
   while (i < n) {
     int m = 0;
     for (; i < n && m < FluidForceBatch::size; ++i) {
       const auto g = dem_access::grain(p, i);
       if (!g.mobile) continue;
+      double u = 0.0, gr = 0.0;  // below the column start: fluid at rest
+      const double t = (g.z - t_z0_) / t_dz_;
+      if (t > 0.0 && nt > 0) {
+        const auto k = static_cast<std::size_t>(t);
+        if (k + 1 < nt) {
+          const double w = t - static_cast<double>(k);
+          u = tu[k] + w * (tu[k + 1] - tu[k]);
+          gr = tg[k] + w * (tg[k + 1] - tg[k]);
+        } else {
+          u = fluid_u(g.z);  // above the table: the log-z interpolation of the solution
+        }
+      }
       idx[m] = static_cast<std::uint32_t>(i);
       zc[m] = g.z;
       b.d[m] = 2.0 * g.r;
-      b.wx[m] = fluid_u(g.z) - g.vx;
+      b.wx[m] = u - g.vx;
       b.wy[m] = -g.vy;
       b.wz[m] = -g.vz;
-      b.gr[m] = fluid_dtau_col_dz(g.z);
+      b.gr[m] = gr;
       ++m;
     }
     fluid_force_batch(law_, b, m);

@@ -48,30 +48,42 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
       << "); a grain has escaped far from the bed";
     throw NumericalError(s.str());
   }
-  // counting sort of particles into cells
+  // Counting sort of the grains into cells; each grain's cell coordinates are
+  // kept (no integer division in the pair search), and the candidates are
+  // copied in cell order so that the search streams through memory.
   auto& cell_of = scratch.cell_of;
   auto& cstart = scratch.cstart;
+  auto& cxyz = scratch.cxyz;
   cell_of.resize(n);
+  cxyz.resize(3 * n);
   cstart.assign(static_cast<std::size_t>(ncell) + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     int ix = static_cast<int>(std::floor(p.pos[i].x / cx));
     ix = ((ix % nx) + nx) % nx;
     int iy = 0;
     if (is3d) { iy = static_cast<int>(std::floor(p.pos[i].y / cy)); iy = ((iy % ny) + ny) % ny; }
-    int iz = std::clamp(static_cast<int>(std::floor((p.pos[i].z - zmin) / cut)), 0, nz - 1);
+    const int iz = std::clamp(static_cast<int>(std::floor((p.pos[i].z - zmin) / cut)), 0, nz - 1);
+    cxyz[3 * i] = ix; cxyz[3 * i + 1] = iy; cxyz[3 * i + 2] = iz;
     cell_of[i] = static_cast<std::uint32_t>((static_cast<long>(iz) * ny + iy) * nx + ix);
     ++cstart[cell_of[i] + 1];
   }
   for (long c = 0; c < ncell; ++c) cstart[c + 1] += cstart[c];
   auto& cell_items = scratch.cell_items;
+  auto& cpos = scratch.cpos;
   cell_items.resize(n);
+  cpos.resize(n);
   {
     auto& fill = scratch.fill;
     fill.assign(cstart.begin(), cstart.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t k = fill[cell_of[i]]++;
+      cell_items[k] = static_cast<std::uint32_t>(i);  // increasing within a cell
+      cpos[k] = p.pos[i];
+    }
   }
   const auto ox = axis_offsets(nx, true), oy = is3d ? axis_offsets(ny, true) : std::vector<int>{0};
   const double hL = 0.5 * L, hW = 0.5 * W;
+  const bool x_run = nx >= 3;  // the three x-cells of a stencil row are adjacent unless they wrap
 
   auto& new_start = scratch.start;
   auto& new_nbr = scratch.nbr;
@@ -79,35 +91,64 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
   new_start.assign(n + 1, 0);
   new_nbr.clear();
   new_nbr.reserve(nbr.size() + n);
+  const std::uint32_t* items = cell_items.data();
+  const PosRad* cp = cpos.data();
   for (std::size_t i = 0; i < n; ++i) {
-    row.clear();
-    const std::uint32_t c = cell_of[i];
-    const int ix = static_cast<int>(c % nx), iy = static_cast<int>((c / nx) % ny),
-              iz = static_cast<int>(c / (static_cast<long>(nx) * ny));
+    const int ix = cxyz[3 * i], iy = cxyz[3 * i + 1], iz = cxyz[3 * i + 2];
+    const PosRad pi = p.pos[i];
+    const bool fixed_i = p.fixed[i] != 0;
+    const double rci = pi.r + skin;
+    // candidates in item range [a, b), appended branch-free (the tests are
+    // unpredictable: about half the candidates have j < i, most are too far)
+    std::size_t m = 0;
+    auto scan = [&](std::uint32_t a, std::uint32_t b) {
+      if (row.size() < m + (b - a)) row.resize(m + (b - a) + 32);
+      std::uint32_t* out = row.data();
+      for (std::uint32_t k = a; k < b; ++k) {
+        const std::uint32_t j = items[k];
+        double ddx = pi.x - cp[k].x;
+        ddx = ddx > hL ? ddx - L : (ddx < -hL ? ddx + L : ddx);
+        double ddy = 0;
+        if (is3d) { ddy = pi.y - cp[k].y; ddy = ddy > hW ? ddy - W : (ddy < -hW ? ddy + W : ddy); }
+        const double ddz = pi.z - cp[k].z;
+        const double rc = rci + cp[k].r;
+        const bool keep = (j > i) & (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc);
+        out[m] = j;
+        m += keep ? 1 : 0;
+      }
+    };
     for (int dz = -1; dz <= 1; ++dz) {
       const int jz = iz + dz;
       if (jz < 0 || jz >= nz) continue;
       for (int dy : oy) {
-        const int jy = ((iy + dy) % ny + ny) % ny;
-        for (int dx : ox) {
-          const int jx = ((ix + dx) % nx + nx) % nx;
-          const long cc = (static_cast<long>(jz) * ny + jy) * nx + jx;
-          for (std::uint32_t k = cstart[cc]; k < cstart[cc + 1]; ++k) {
-            const std::uint32_t j = cell_items[k];
-            if (j <= i || (p.fixed[i] && p.fixed[j])) continue;
-            double ddx = p.pos[i].x - p.pos[j].x;
-            if (ddx > hL) ddx -= L; else if (ddx < -hL) ddx += L;
-            double ddy = 0;
-            if (is3d) { ddy = p.pos[i].y - p.pos[j].y; if (ddy > hW) ddy -= W; else if (ddy < -hW) ddy += W; }
-            const double ddz = p.pos[i].z - p.pos[j].z;
-            const double rc = p.pos[i].r + p.pos[j].r + skin;
-            if (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc) row.push_back(j);
+        int jy = iy + dy;
+        if (jy < 0) jy += ny; else if (jy >= ny) jy -= ny;
+        const long base = (static_cast<long>(jz) * ny + jy) * nx;
+        if (x_run && ix >= 1 && ix + 1 < nx) {
+          scan(cstart[base + ix - 1], cstart[base + ix + 2]);
+        } else {
+          for (int dx : ox) {
+            int jx = ix + dx;
+            if (jx < 0) jx += nx; else if (jx >= nx) jx -= nx;
+            scan(cstart[base + jx], cstart[base + jx + 1]);
           }
         }
       }
     }
-    std::sort(row.begin(), row.end());
-    new_nbr.insert(new_nbr.end(), row.begin(), row.end());
+    if (fixed_i) {  // no pairs between two base grains
+      std::size_t w = 0;
+      for (std::size_t a = 0; a < m; ++a)
+        if (!p.fixed[row[a]]) row[w++] = row[a];
+      m = w;
+    }
+    // rows are short (a few entries): insertion sort
+    for (std::size_t a = 1; a < m; ++a) {
+      const std::uint32_t v = row[a];
+      std::size_t b = a;
+      for (; b > 0 && row[b - 1] > v; --b) row[b] = row[b - 1];
+      row[b] = v;
+    }
+    new_nbr.insert(new_nbr.end(), row.begin(), row.begin() + static_cast<std::ptrdiff_t>(m));
     new_start[i + 1] = static_cast<std::uint32_t>(new_nbr.size());
   }
   // carry the history over (merge walk on sorted rows)

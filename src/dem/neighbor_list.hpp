@@ -21,6 +21,8 @@ struct NeighborList {
   // scratch reused by build() (no allocation or page faults per rebuild)
   struct Scratch {
     std::vector<std::uint32_t> cell_of, cstart, cell_items, fill, start, nbr, row;
+    std::vector<std::int32_t> cxyz;  // cell coordinates per grain
+    std::vector<PosRad> cpos;        // positions in cell order
     std::vector<double> hist;
   } scratch;
 
