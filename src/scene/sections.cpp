@@ -155,7 +155,16 @@ const std::vector<SectionSpec>& section_specs() {
         real("k", "m g/d", "5000.0", 0.0, 1e9, "normal stiffness (paper: 5000)", true),
         real("gamma", "m sqrt(g/d)", "4.7", 0.0, 1e6, "normal damping (paper: 4.7)"),
         real("mu", "-", "0.5", 0.0, 10.0, "Coulomb friction coefficient (paper: 0.5)"),
-        integer("steps_per_contact", "-", "50", 5, 10000, "DEM steps per binary contact time"),
+        // 20: the cheapest N whose errors of e and t_c, averaged over the pairs
+        // of a 20 % polydisperse bed and over contact onset phases, are within
+        // 0.5 % (validate_collisions, "polydisperse pairs": e 0.33 %, t_c
+        // 0.50 %; N = 25: 0.24 %, 0.38 %); q_sat of the water run is within its
+        // batch-means error of N = 100 from N = 10 on
+        // (validate_work_precision_transport). The DEM engine's own default
+        // (dem::default_steps_per_contact = 50, the peer scene) is unchanged.
+        integer("steps_per_contact", "-", "20", 5, 10000,
+                "DEM steps per binary contact time of two mean grains (20: cheapest N with e and t_c within 0.5 % "
+                "on average over a 20 % polydisperse bed; see validate_collisions)"),
     };
     v.push_back(ct);
 

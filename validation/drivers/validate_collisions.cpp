@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     drv.add({who + " head-on, default dt = t_c/50: error of the contact duration", "rel. error of t_c", at50.err_tc, 0, 0,
              "linear spring-dashpot closed form", nan, tol, at50.cpu_s, "", true});
     drv.add({who + ": cheapest N = t_c/dt with both errors <= 0.5 %", "N", static_cast<double>(cheapest), 0, 0, "", nan, nan, 0,
-             "the default N = 50 leaves a margin for polydisperse pairs (smaller m_eff, shorter t_c)"});
+             "pairs of mean grains only; the polydisperse study below sets the transport scene default"});
   }
   drv.add_figure("wp_collisions",
                  "work-precision of the contact law: relative error of the restitution e and the contact duration t_c of a head-on "
@@ -82,6 +82,74 @@ int main(int argc, char** argv) {
                  "  'wp_grain-floor.dat' u 4:2 w lp pt 6 dt 2 lc rgb 'red' t 'e, grain-floor', \\\n"
                  "  '' u 4:3 w lp pt 4 dt 2 lc rgb 'blue' t 't_c, grain-floor', \\\n"
                  "  0.005 w l dt 3 lc rgb 'black' t '0.5 %'");
+
+  // Polydisperse beds (transport scenes: diameters uniform in [0.8, 1.2] d)
+  // at one dt = t_c(mean pair)/N: the small pairs have a shorter t_c (fewer
+  // steps per contact) and a stronger damping rate. The error of one
+  // collision also depends on where in a step the contact starts (an O(dt)
+  // error of the first and last step), so each pair is collided at 16 onset
+  // phases (impact speeds 1 .. 1.56: the same e and t_c, other phases). The
+  // mean over pairs and phases is what a bed's many collisions average to;
+  // the maximum is one unlucky collision. The transport default
+  // contact.steps_per_contact is the cheapest N whose mean errors of e and
+  // t_c are within 0.5 %.
+  {
+    struct Pair {
+      double d0, d1;
+      bool fixed;
+    };
+    const std::vector<Pair> pairs{{1.0, 1.0, false}, {0.8, 0.8, false}, {0.8, 1.2, false}, {0.8, 1.2, true},
+                                  {0.8, 0.0, false}, {1.0, 0.0, false}, {1.2, 1.2, false}};
+    const double tc_mean = paper.normal.contact_time(0.5);
+    core::Table t;
+    t.title = "polydisperse pairs (d = 0.8 .. 1.2, fixed base grain, floor) at dt = t_c(mean pair)/N, 16 onset phases each";
+    t.columns = {"N [-]", "mean_rel_err_e [-]", "max_rel_err_e [-]", "mean_rel_err_tc [-]", "max_rel_err_tc [-]",
+                 "cpu_s_per_collision [s]"};
+    int cheapest = -1;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int n : {10, 15, 20, 25, 30, 40, 50, 100}) {
+      double se = 0, st = 0, me = 0, mt = 0, cpu = 0;
+      int count = 0;
+      for (const auto& q : pairs) {
+        const double m0 = q.d0 * q.d0 * q.d0, m1 = q.d1 <= 0.0 || q.fixed ? 0.0 : q.d1 * q.d1 * q.d1;
+        const double meff = m1 > 0.0 ? m0 * m1 / (m0 + m1) : m0;
+        const double tc = paper.normal.contact_time(meff), e = paper.normal.restitution(meff);
+        const int steps = static_cast<int>(std::lround(tc / (tc_mean / n)));  // steps of this pair's contact
+        for (int ph = 0; ph < 16; ++ph) {
+          const auto c0 = std::chrono::steady_clock::now();
+          const auto c = dem::collide(paper, q.d0, q.d1, q.fixed, 1.0 + 0.0371 * ph, 0.0, steps);
+          cpu += validation::Driver::seconds_since(c0);
+          const double ee = std::fabs(c.restitution / e - 1.0), et = std::fabs(c.contact_time / tc - 1.0);
+          se += ee; st += et; me = std::max(me, ee); mt = std::max(mt, et);
+          ++count;
+        }
+      }
+      se /= count;
+      st /= count;
+      t.rows.push_back({static_cast<double>(n), se, me, st, mt, cpu / count});
+      if (cheapest < 0 && std::max(se, st) <= tol) cheapest = n;
+      drv.add({"polydisperse pairs, dt = t_c(mean pair)/" + std::to_string(n) + ": mean error of e over pairs and onset phases",
+               "mean rel. error of e", se, 0, 0, "closed form per pair", nan, nan, cpu / count,
+               "max " + core::format_double(me) + "; t_c: mean " + core::format_double(st) + ", max " + core::format_double(mt), true});
+    }
+    drv.write_table("wp_polydisperse.dat", t);
+    drv.add_figure("wp_polydisperse",
+                   "contact law in a 20 % polydisperse bed: relative error of e and t_c against the closed form of each pair "
+                   "(0.8-0.8, 0.8-1.2, 1-1, 1.2-1.2, 0.8 on a fixed 1.2, 0.8 and 1 on the floor; 16 contact onset phases each), "
+                   "mean (lines) and maximum (points) over pairs and phases, at dt = t_c(mean pair)/N; dashed: 0.5 %",
+                   "set logscale xy\nset format y '10^{%L}'\nset xlabel 'N = t_c(mean pair)/dt'\nset ylabel 'relative error'\n"
+                   "set key top right\n"
+                   "plot 'wp_polydisperse.dat' u 1:2 w lp pt 7 lc rgb 'red' t 'e, mean', '' u 1:3 w p pt 6 lc rgb 'red' t 'e, max', \\\n"
+                   "  '' u 1:4 w lp pt 5 lc rgb 'blue' t 't_c, mean', '' u 1:5 w p pt 4 lc rgb 'blue' t 't_c, max', \\\n"
+                   "  0.005 w l dt 3 lc rgb 'black' t '0.5 %'");
+    const int transport_default = std::stoi(scene::find_section("contact")->find("steps_per_contact")->default_value);
+    drv.add({"polydisperse pairs: cheapest N with mean errors of e and t_c <= 0.5 % (the transport default "
+             "contact.steps_per_contact)",
+             "N", static_cast<double>(cheapest), 0, static_cast<double>(transport_default),
+             "scene default contact.steps_per_contact", nan, 1e-12, validation::Driver::seconds_since(t0),
+             "the scene default is " + std::to_string(transport_default) + "; the engine default (peer scene, tests) stays " +
+                 std::to_string(dem::default_steps_per_contact)});
+  }
 
   // Extreme contacts, with the matching time step (dt = t_c/50 of that law).
   struct Extreme {

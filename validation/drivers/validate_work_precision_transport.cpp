@@ -168,11 +168,11 @@ int main(int argc, char** argv) {
   // ---- dt = t_c/N for a steady flux ------------------------------------------
   // The contact-law study (validate_collisions) fixes N from e and t_c of one
   // collision; here the same knob on the quantity the users want: q_sat of
-  // the water run (L = 100 d, T = 100 sqrt(d/g)) for N = 10, 20, 50 (the
-  // default) and 100 (the reference). Differences are compared with the
+  // the water run (L = 100 d, T = 100 sqrt(d/g)) for N = 10, 20 (the
+  // scene default), 25, 50 (the engine default) and 100 (the reference). Differences are compared with the
   // combined batch-means error: below it, dt is not what limits q_sat.
   {
-    const std::vector<int> Ns = {10, 20, 50, 100};
+    const std::vector<int> Ns = {10, 20, 25, 50, 100};
     struct DtRun {
       int N;
       cli::Result r;
@@ -224,10 +224,10 @@ int main(int argc, char** argv) {
       drv.write_table("wp_transport_dt.dat", td);
       drv.add({"cheapest dt = t_c/N whose q_sat agrees with N = 100 (2 sigma and 2 %)", "N", cheapest < 0 ? nan : cheapest, 0, 0, "",
                nan, nan, cpu_dt,
-               cheapest < 0 ? "none of N = 10, 20, 50" :
-                              "informative; the default N = 50 is set by the collision study (e and t_c within 0.5 %: "
-                              "validate_collisions); the flux alone would allow N = " + std::to_string(cheapest) +
-                              " at " + num(cheapest_cpu) + " s CPU"});
+               cheapest < 0 ? "none of N = 10, 20, 25, 50" :
+                              "informative; the scene default N = 20 is set by the collision study (e and t_c within 0.5 % "
+                              "on average over a polydisperse bed: validate_collisions); the flux alone would allow N = " +
+                                  std::to_string(cheapest) + " at " + num(cheapest_cpu) + " s CPU"});
       drv.add_figure("wp_transport_dt",
                      "q_{sat} against the time step dt = t_c/N (water, L = 100 d, T = 100 sqrt(d/g)): deviation from N = 100 "
                      "(points) and combined batch-means error (line) against CPU time",
