@@ -32,6 +32,27 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
     s << " is shorter than twice the neighbour cutoff " << cut << " (d_max + skin); enlarge the box";
     throw InputError(s.str());
   }
+  // per-grain skins from the velocities at the build
+  const double s_slow = 0.5 * skin;
+  auto& sk = scratch.sk;
+  sk.assign(n, s_slow);
+  double s_top = s_slow;
+  std::size_t fast = 0;
+  // a pair's cutoff 2 r_max + s_i + s_j stays below half the periodic box
+  const double half_box = 0.5 * (is3d ? std::min(L, W) : L);
+  const double s_cap = std::max(s_slow, std::min(max_skin, 0.5 * (half_box - 2.0 * rmax) - 1e-9));
+  if (fast_time > 0.0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p.mot[i].inv_mass == 0.0) continue;
+      const auto& m = p.mot[i];
+      const double v = std::sqrt(m.vx * m.vx + m.vy * m.vy + m.vz * m.vz) * fast_time;
+      if (v > s_slow) {
+        sk[i] = std::min(v, s_cap);
+        s_top = std::max(s_top, sk[i]);
+        ++fast;
+      }
+    }
+  }
   const int nx = std::max(1, static_cast<int>(std::floor(L / cut)));
   const int ny = is3d ? std::max(1, static_cast<int>(std::floor(W / cut))) : 1;
   double zmin = 0, zmax = 0;
@@ -72,6 +93,7 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
   auto& cpos = scratch.cpos;
   cell_items.resize(n);
   cpos.resize(n);
+  scratch.skc.resize(n);
   {
     auto& fill = scratch.fill;
     fill.assign(cstart.begin(), cstart.end() - 1);
@@ -79,11 +101,62 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
       const std::uint32_t k = fill[cell_of[i]]++;
       cell_items[k] = static_cast<std::uint32_t>(i);  // increasing within a cell
       cpos[k] = p.pos[i];
+      scratch.skc[k] = sk[i];
     }
   }
   const auto ox = axis_offsets(nx, true), oy = is3d ? axis_offsets(ny, true) : std::vector<int>{0};
   const double hL = 0.5 * L, hW = 0.5 * W;
   const bool x_run = nx >= 3;  // the three x-cells of a stencil row are adjacent unless they wrap
+
+  // Wide stencil of the fast grains: the pairs beyond the +-1 cells (those
+  // within are found by the main loop), each once (from the lower index when
+  // both grains are fast: both stencils reach the pair), as (min, max).
+  auto& extra = scratch.extra;
+  extra.clear();
+  if (fast > 0) {
+    const double cmin = is3d ? std::min({cx, cy, cut}) : std::min(cx, cut);
+    auto wrapped = [](int a, int b, int m) { const int d = std::abs(a - b); return std::min(d, m - d); };
+    std::vector<int> xs, ys;
+    for (std::size_t f = 0; f < n; ++f) {
+      if (!(sk[f] > s_slow)) continue;
+      const int R = static_cast<int>(std::ceil((2.0 * rmax + sk[f] + s_top) / cmin));
+      if (R <= 1) continue;
+      const int ix = cxyz[3 * f], iy = cxyz[3 * f + 1], iz = cxyz[3 * f + 2];
+      auto axis = [&](std::vector<int>& out, int c, int m) {
+        out.clear();
+        if (2 * R + 1 >= m) { for (int a = 0; a < m; ++a) out.push_back(a); return; }
+        for (int d = -R; d <= R; ++d) out.push_back(((c + d) % m + m) % m);
+      };
+      axis(xs, ix, nx);
+      if (is3d) axis(ys, iy, ny); else ys.assign(1, 0);
+      const PosRad pf = p.pos[f];
+      for (int jz = std::max(0, iz - R); jz <= std::min(nz - 1, iz + R); ++jz)
+        for (int jy : ys)
+          for (int jx : xs) {
+            // covered by the main loop's +-1 stencil (axis_offsets: every cell when the axis has < 3)
+            const bool cov_x = nx < 3 || wrapped(jx, ix, nx) <= 1;
+            const bool cov_y = !is3d || ny < 3 || wrapped(jy, iy, ny) <= 1;
+            if (cov_x && cov_y && std::abs(jz - iz) <= 1) continue;
+            const long cc = (static_cast<long>(jz) * ny + jy) * nx + jx;
+            for (std::uint32_t k = cstart[cc]; k < cstart[cc + 1]; ++k) {
+              const std::uint32_t j = cell_items[k];
+              if (j == f || (sk[j] > s_slow && j < f) || (p.fixed[f] && p.fixed[j])) continue;
+              double ddx = pf.x - cpos[k].x;
+              ddx = ddx > hL ? ddx - L : (ddx < -hL ? ddx + L : ddx);
+              double ddy = 0;
+              if (is3d) { ddy = pf.y - cpos[k].y; ddy = ddy > hW ? ddy - W : (ddy < -hW ? ddy + W : ddy); }
+              const double ddz = pf.z - cpos[k].z;
+              const double rc = pf.r + sk[f] + cpos[k].r + sk[j];
+              if (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc) {
+                const std::uint64_t a = std::min<std::uint64_t>(f, j), b = std::max<std::uint64_t>(f, j);
+                extra.push_back(a << 32 | b);
+              }
+            }
+          }
+    }
+    std::sort(extra.begin(), extra.end());
+  }
+  std::size_t next_extra = 0;
 
   auto& new_start = scratch.start;
   auto& new_nbr = scratch.nbr;
@@ -97,7 +170,8 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
     const int ix = cxyz[3 * i], iy = cxyz[3 * i + 1], iz = cxyz[3 * i + 2];
     const PosRad pi = p.pos[i];
     const bool fixed_i = p.fixed[i] != 0;
-    const double rci = pi.r + skin;
+    const double rci = pi.r + sk[i];
+    const double* skc = scratch.skc.data();
     // candidates in item range [a, b), appended branch-free (the tests are
     // unpredictable: about half the candidates have j < i, most are too far)
     std::size_t m = 0;
@@ -111,7 +185,7 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
         double ddy = 0;
         if (is3d) { ddy = pi.y - cp[k].y; ddy = ddy > hW ? ddy - W : (ddy < -hW ? ddy + W : ddy); }
         const double ddz = pi.z - cp[k].z;
-        const double rc = rci + cp[k].r;
+        const double rc = rci + cp[k].r + skc[k];
         const bool keep = (j > i) & (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc);
         out[m] = j;
         m += keep ? 1 : 0;
@@ -134,6 +208,10 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
           }
         }
       }
+    }
+    for (; next_extra < extra.size() && (extra[next_extra] >> 32) == i; ++next_extra) {
+      if (row.size() < m + 1) row.resize(m + 33);
+      row[m++] = static_cast<std::uint32_t>(extra[next_extra] & 0xffffffffu);
     }
     if (fixed_i) {  // no pairs between two base grains
       std::size_t w = 0;
@@ -172,8 +250,11 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
   start.swap(new_start);
   nbr.swap(new_nbr);
   hist.swap(new_hist);
-  x0.resize(n); y0.resize(n); z0.resize(n);
-  for (std::size_t i = 0; i < n; ++i) { x0[i] = p.pos[i].x; y0[i] = p.pos[i].y; z0[i] = p.pos[i].z; }
+  x0.resize(n); y0.resize(n); z0.resize(n); inv_s2.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x0[i] = p.pos[i].x; y0[i] = p.pos[i].y; z0[i] = p.pos[i].z;
+    inv_s2[i] = 1.0 / (sk[i] * sk[i]);
+  }
   ++builds;
 }
 

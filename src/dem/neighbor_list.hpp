@@ -10,9 +10,23 @@
 
 namespace sedrans::dem {
 
+// Per-grain skins (adaptive): a pair (i, j) is listed when its gap is below
+// s_i + s_j, and the list is rebuilt as soon as one grain has moved by more
+// than its own s_i since the build. Then a pair left out cannot touch before
+// the next build (its gap shrank by at most s_i + s_j). Slow grains get
+// s_i = skin/2 (the usual half skin of a Verlet list); a fast grain gets
+// s_i = |v_i| fast_time, up to max_skin, so that a saltating grain (tens of
+// sqrt(g d) in air) no longer forces a rebuild every few steps: the bed's
+// pairs are the same as with the uniform skin, and the few fast grains, in
+// the dilute layer, have a few more candidates, found by a wider stencil.
+// The forces are the same either way (only touching pairs act), so the
+// trajectories do not depend on the skins beyond the timing of rebuilds.
 struct NeighborList {
   int hist_dim = 3;                  // 1 in quasi-2D (scalar along the tangent), 3 in 3D
-  double skin = 0.2;                 // [d]
+  double skin = 0.2;                 // [d] pair skin of two slow grains (s_i = skin/2 each)
+  double fast_time = 0.0;            // [sqrt(d/g)] s_i = |v_i| fast_time for fast grains (0: uniform skin)
+  double max_skin = 1.0;             // [d] cap of s_i
+  std::vector<double> inv_s2;        // 1/s_i^2 of the last build, per grain (rebuild when |dx_i|^2 inv_s2 > 1)
   std::vector<std::uint32_t> start;  // CSR row starts, size N+1
   std::vector<std::uint32_t> nbr;    // j > i
   std::vector<double> hist;          // hist_dim per entry
@@ -23,6 +37,9 @@ struct NeighborList {
     std::vector<std::uint32_t> cell_of, cstart, cell_items, fill, start, nbr, row;
     std::vector<std::int32_t> cxyz;  // cell coordinates per grain
     std::vector<PosRad> cpos;        // positions in cell order
+    std::vector<double> sk;          // s_i of the build
+    std::vector<double> skc;         // s_i in cell order
+    std::vector<std::uint64_t> extra;  // pairs (i << 32 | j) found by the wide stencil of fast grains
     std::vector<double> hist;
   } scratch;
 

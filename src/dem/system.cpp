@@ -317,6 +317,7 @@ System::System(Domain domain, ContactModel contact, double dt, double skin)
   }
   nl_.skin = skin;
   if (dt_ <= 0.0) dt_ = model_.normal.contact_time(0.5) / default_steps_per_contact;
+  nl_.fast_time = fast_skin_steps * dt_;
 }
 
 void System::prepare() {
@@ -375,7 +376,8 @@ inline double kick_drift_one(Particles& p, const Domain& dom, const ContactModel
     d2 += dy * dy;
   }
   body_and_floor<Is3D>(p, dom, model, fh, dt, i);
-  return std::isnan(d2) ? HUGE_VAL : d2;
+  const double r = d2 * nl.inv_s2[i];  // > 1: moved beyond its own skin
+  return std::isnan(r) ? HUGE_VAL : r;
 }
 
 template <bool Is3D>
@@ -401,9 +403,9 @@ void System::kick_drift() {
   const double* z0 = nl_.z0.data();
   const double maxd2 = is3d ? kick_drift_all<true>(p_, dom_, model_, nl_, floor_hist_.data(), dt_, threads_)
                             : kick_drift_all<false>(p_, dom_, model_, nl_, floor_hist_.data(), dt_, threads_);
-  const double half_skin = 0.5 * nl_.skin;
-  if (maxd2 > half_skin * half_skin) {
-    if (!std::isfinite(maxd2) || maxd2 > 1e6) {
+  if (maxd2 > 1.0) {  // (maxd2: the largest squared displacement in units of the grain's skin)
+    const double s_big = std::max(nl_.max_skin, 0.5 * nl_.skin);
+    if (!std::isfinite(maxd2) || maxd2 * s_big * s_big > 1e6) {
       // find the culprit for the message
       for (std::size_t i = 0; i < n; ++i) {
         const PosRad& q = pos[i];
@@ -498,7 +500,12 @@ void System::apply_permutation(const std::vector<std::size_t>& perm) {
 void System::sort_spatially() {
   const std::size_t n = p_.size();
   apply_permutation(spatial_permutation());
-  nl_ = NeighborList{3, nl_.skin, {}, {}, {}, {}, {}, {}, nl_.builds, {}};
+  NeighborList fresh;
+  fresh.skin = nl_.skin;
+  fresh.fast_time = nl_.fast_time;
+  fresh.max_skin = nl_.max_skin;
+  fresh.builds = nl_.builds;
+  nl_ = std::move(fresh);
   floor_hist_.assign(2 * n, 0.0);
   ready_ = false;
 }
@@ -522,7 +529,7 @@ void System::reorder_keep_history() {
   // from b to a) does not: both the displacement and t flip.
   const int hd = nl_.hist_dim;
   if (nl_.start.size() != n + 1 || nl_.x0.size() != n) return;  // no list yet: nothing to carry
-  for (auto* v : {&nl_.x0, &nl_.y0, &nl_.z0}) {
+  for (auto* v : {&nl_.x0, &nl_.y0, &nl_.z0, &nl_.inv_s2}) {
     const auto old = *v;
     for (std::size_t k = 0; k < n; ++k) (*v)[k] = old[perm[k]];
   }

@@ -53,6 +53,10 @@ struct NoExternalForce {
 
 // Default number of steps per (pair) contact time, from the accuracy study.
 inline constexpr int default_steps_per_contact = 50;
+// Adaptive neighbour skins (neighbor_list.hpp): a fast grain's skin covers
+// this many steps of its motion at the list build (rebuilds caused by
+// saltating grains every ~25 steps instead of every few).
+inline constexpr int fast_skin_steps = 25;
 
 class System {
  public:
@@ -114,6 +118,10 @@ class System {
   // up far in memory from their neighbours, and at 15000 grains every
   // neighbour becomes a cache miss. Indices change; tags follow the grains.
   void set_sort_interval(long steps) { sort_interval_ = steps < 0 ? 0 : steps; }
+  // Adaptive neighbour skins (neighbor_list.hpp): a grain's skin covers
+  // `time` of its motion at the build (default fast_skin_steps dt; 0 = the
+  // uniform skin/2 for every grain). Takes effect at the next list build.
+  void set_fast_skin_time(double time) { nl_.fast_time = time < 0 ? 0 : time; }
   long sort_interval() const { return sort_interval_; }
   long sorts() const { return sorts_; }
   // The reordering itself (also callable between steps): history, floor

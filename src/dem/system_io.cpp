@@ -33,6 +33,7 @@ void System::save(core::CheckpointWriter& w) const {
   w.put("nl_x0", nl_.x0);
   w.put("nl_y0", nl_.y0);
   w.put("nl_z0", nl_.z0);
+  w.put("nl_inv_s2", nl_.inv_s2);
   w.put("nl_builds", static_cast<std::int64_t>(nl_.builds));
   w.put("floor_hist", floor_hist_);
   w.put("time", time_);
@@ -110,6 +111,12 @@ void System::load(core::CheckpointReader& r) {
   nl.x0 = r.get_vector<double>("nl_x0", nx0);
   nl.y0 = r.get_vector<double>("nl_y0", nx0);
   nl.z0 = r.get_vector<double>("nl_z0", nx0);
+  nl.inv_s2 = r.get_vector<double>("nl_inv_s2", nx0);
+  for (std::size_t i = 0; i < nl.inv_s2.size(); ++i)
+    if (!(nl.inv_s2[i] > 0.0) || !std::isfinite(nl.inv_s2[i]))
+      r.fail("neighbour skin of grain " + std::to_string(i) + " is not positive and finite");
+  nl.fast_time = nl_.fast_time;
+  nl.max_skin = nl_.max_skin;
   nl.builds = static_cast<long>(r.get<std::int64_t>("nl_builds"));
   auto fh = r.get_vector<double>("floor_hist", 2 * n);
   const double t = r.get<double>("time");

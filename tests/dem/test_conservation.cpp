@@ -212,4 +212,42 @@ BOOST_AUTO_TEST_CASE(reordering_with_history_leaves_trajectories_unchanged) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(adaptive_skins_leave_trajectories_unchanged) {
+  // Per-grain skins (neighbor_list.hpp) only change which non-touching pairs
+  // are listed and when the list is rebuilt: grains shot at 30 sqrt(g d)
+  // through a settling cloud (saltation-like) must follow the same
+  // trajectories, to the last bit, as with the uniform skin, with fewer
+  // rebuilds. Fast grains must find partners beyond the +-1 cells (the wide
+  // stencil), including another fast grain and across the periodic boundary.
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    const bool is3d = layout == Layout::periodic_3d;
+    Domain dom = test::open_box_3d(12.0, 6.0);
+    dom.layout = layout;
+    dom.floor_z = 0.0;
+    Cloud c = make_cloud(is3d ? 150 : 40, 12.0, 6.0, is3d, 31);
+    for (std::size_t k = 0; k < c.vel.size(); k += 7)  // every 7th grain fast, some head-on
+      c.vel[k] = {(k % 2 ? 30.0 : -30.0), is3d ? 3.0 : 0.0, (k % 3 ? -5.0 : 5.0)};
+    System uni = build(dom, ContactModel{}, c, identity(c.d.size()));
+    System ada = build(dom, ContactModel{}, c, identity(c.d.size()));
+    uni.set_fast_skin_time(0.0);
+    long contacts = 0;
+    for (int block = 0; block < 30; ++block) {
+      uni.run(100);
+      ada.run(100);
+      contacts += static_cast<long>(ada.contact_count());
+    }
+    double worst = 0;
+    for (std::size_t i = 0; i < c.d.size(); ++i)
+      worst = std::max({worst, norm(uni.particles().position(i) - ada.particles().position(i)),
+                        norm(uni.particles().velocity(i) - ada.particles().velocity(i))});
+    BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
+      BOOST_TEST(contacts > 0);
+      BOOST_TEST(worst == 0.0);
+      BOOST_TEST(ada.neighbor_list().builds < 0.75 * uni.neighbor_list().builds);  // measured: 126/237, 129/431
+      BOOST_TEST_MESSAGE((is3d ? "3D" : "quasi-2D") << ": list builds uniform " << uni.neighbor_list().builds
+                                                      << ", adaptive " << ada.neighbor_list().builds);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

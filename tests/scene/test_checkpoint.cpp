@@ -154,7 +154,7 @@ BOOST_AUTO_TEST_CASE(other_format_version_is_refused) {
   const std::uint32_t v = 99;
   std::memcpy(b.data() + 12, &v, 4);
   const auto m = refusal(b);
-  BOOST_TEST(has(m, "format version 99, this program reads version 1"), m);
+  BOOST_TEST(has(m, "format version 99, this program reads version " + std::to_string(core::checkpoint_format_version)), m);
 }
 
 BOOST_AUTO_TEST_CASE(other_program_version_is_refused) {
