@@ -18,7 +18,7 @@
 // Also the time step for a steady flux: q_sat at dt = t_c/N, N = 10 ... 100.
 //
 // Tiers: quick: L = 25, 50, 100, 200 d x T = 50, 100, 200 sqrt(d/g) (12 runs,
-// ~5 min CPU) + 4 dt runs (~2 min CPU); full: L = 50 ... 800 d x T = 100 ... 800.
+// ~3 min CPU) + 5 dt runs on L = 200 d, T = 200 (~3.5 min CPU); full: L = 50 ... 800 d x T = 100 ... 800.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
   // ---- dt = t_c/N for a steady flux ------------------------------------------
   // The contact-law study (validate_collisions) fixes N from e and t_c of one
   // collision; here the same knob on the quantity the users want: q_sat of
-  // the water run (L = 100 d, T = 100 sqrt(d/g)) for N = 10, 20 (the
+  // the water run (L = 200 d, T = 200 sqrt(d/g)) for N = 10, 20 (the
   // scene default), 25, 50 (the engine default) and 100 (the reference). Differences are compared with the
   // combined batch-means error: below it, dt is not what limits q_sat.
   {
@@ -181,7 +181,11 @@ int main(int argc, char** argv) {
     };
     std::vector<DtRun> dr;
     double cpu_dt = 0;
-    const double Ldt = 100, Tdt = 100;
+    // L = 200, T = 200: on L = 100, T = 100 two runs of the same N and
+    // statistics (other rebuild timings) differed by ~10 %, 3x their
+    // batch-means errors (the bed relaxes on T_ex ~ 70 sqrt(d/g)), too noisy
+    // to see dt at the few-per-cent level.
+    const double Ldt = 200, Tdt = 200;
     for (int N : Ns) {
       DtRun x{N, {}, 0, 0, false};
       x.r = cli::run(scene, drv.dir() / "runs_dt" / ("N" + std::to_string(N)),
@@ -202,7 +206,7 @@ int main(int argc, char** argv) {
     const DtRun* dref = dr.back().ok ? &dr.back() : nullptr;
     if (dref) {
       core::Table td;
-      td.title = "q_sat against dt = t_c/N, water s = 2, Theta = 0.3, L = 100 d, T = 100 sqrt(d/g)";
+      td.title = "q_sat against dt = t_c/N, water s = 2, Theta = 0.3, L = 200 d, T = 200 sqrt(d/g)";
       td.comments = {"reference: N = " + std::to_string(dref->N) + ", q_sat = " + num(dref->q) + " +- " + num(dref->qe, 2)};
       td.columns = {"N [-]", "CPU [s]", "q_sat [d sqrt(gd)]", "q_sat_err", "|q - q_ref|/q_ref [-]", "combined rel. error [-]"};
       int cheapest = -1;
@@ -229,7 +233,7 @@ int main(int argc, char** argv) {
                               "on average over a polydisperse bed: validate_collisions); the flux alone would allow N = " +
                                   std::to_string(cheapest) + " at " + num(cheapest_cpu) + " s CPU"});
       drv.add_figure("wp_transport_dt",
-                     "q_{sat} against the time step dt = t_c/N (water, L = 100 d, T = 100 sqrt(d/g)): deviation from N = 100 "
+                     "q_{sat} against the time step dt = t_c/N (water, L = 200 d, T = 200 sqrt(d/g)): deviation from N = 100 "
                      "(points) and combined batch-means error (line) against CPU time",
                      "set logscale xy\nset xlabel 'CPU time [s]'\nset ylabel 'relative deviation of q_{sat}'\n"
                      "plot 'wp_transport_dt.dat' u 2:($5 > 0 ? $5 : 1/0):(sprintf('N = %d', $1)) w labels point pt 7 offset 0,1 t "
@@ -239,7 +243,7 @@ int main(int argc, char** argv) {
     cpu_total += cpu_dt;
   }
   drv.add({"CPU time of the work-precision sweep", "s", cpu_total, 0, 0, "", nan, nan, cpu_total,
-           std::to_string(runs.size()) + " (L, T) runs + 4 dt runs, tier " + drv.tier()});
+           std::to_string(runs.size()) + " (L, T) runs + 5 dt runs, tier " + drv.tier()});
 
   // Figures: one line per L (points along it: T), against CPU time.
   auto plot = [&](int col_err, int col_dev, double tol, const std::string& what) {
