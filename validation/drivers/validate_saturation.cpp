@@ -161,6 +161,7 @@ struct LsatRun {
   std::vector<double> x, q, q_err;  // bin centres downstream of the strip [d], q(x) [d sqrt(g d)]
   double l_sat = kNaN, l_err = kNaN, q_sat = kNaN, q0 = kNaN, chi2_dof = kNaN;
   long recycled = 0;
+  int loo_rejected = 0;  // leave-one-out fits left out of the jackknife (ran away or failed)
   double run_s = 0, t_meas = 0;
   // bed level (volume of the grains per segment / (phi_b seg W)) at t = 0, at
   // the start and the end of the measurement, per 5 d segment downstream
@@ -265,8 +266,14 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
         if (b != j)
           for (std::size_t k = 0; k < nb; ++k) m[k] += qb[b][k] / static_cast<double>(qb.size() - 1);
       try {
-        loo.push_back(fit(m, models::ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex);
+        // A leave-one-out fit whose length leaves (0, x_max) has run away
+        // (seen: 1e9 d when the flux saturates within the first bins), and
+        // one such value made the jackknife error 6e8 d: such fits are left
+        // out and counted in the note.
+        const double l = fit(m, models::ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex;
+        if (l > 0.0 && l < r.x.back()) loo.push_back(l); else ++r.loo_rejected;
       } catch (const std::exception&) {
+        ++r.loo_rejected;
       }
     }
     r.l_err = loo.size() >= 2 ? validation::jackknife_err(loo) : f.t_ex_err;
@@ -531,6 +538,7 @@ int main(int argc, char** argv) {
              kNaN, r.run_s,
              setup + "; fit q_sat = " + core::format_double(r.q_sat) + ", q_0 = " + core::format_double(r.q0) +
                  (r.ok ? "" : "; fit failed: " + r.note) +
+                 (r.loo_rejected ? "; " + std::to_string(r.loo_rejected) + " of 8 leave-one-out fits left the domain or failed" : "") +
                  (r.ok && !(r.l_err < r.l_sat) ? "; the fit is unconstrained (error bar >= value): see lsat_profile" : "")});
     drv.add({"entry length: first x where q exceeds 10 % of the far-field flux (" + lc.name + ")", "x_10 [d]", r.x10, 0, kNaN, "",
              kNaN, kNaN, r.run_s,
