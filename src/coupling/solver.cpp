@@ -44,21 +44,20 @@ CoupledSolver::CoupledSolver(dem::System& sys, const FlowParams& flow, const Col
 }
 
 double CoupledSolver::fluid_u(double z) const {
-  const double t = (z - t_z0_) / t_dz_;
-  if (t <= 0.0 || t_u_.empty()) return 0.0;  // below the start: u ~ u_s exp(-|dz|/lambda) ~ 0
-  const auto k = static_cast<std::size_t>(t);
-  if (k + 1 >= t_u_.size())
+  std::size_t k = 0;
+  double w = 0;
+  const int where = table_locate(z, k, w);
+  if (where < 0) return 0.0;  // below the start: u ~ u_s exp(-|dz|/lambda) ~ 0
+  if (where > 0)
     return flow_.u_star() * fluid::interpolate(sol_.z, sol_.u, std::min(z, sol_.z.back()), fluid::Interpolation::log_z);
-  const double w = t - static_cast<double>(k);
   return t_u_[k] + w * (t_u_[k + 1] - t_u_[k]);
 }
 
 double CoupledSolver::fluid_dtau_col_dz(double z) const {
-  const double t = (z - t_z0_) / t_dz_;
-  if (t <= 0.0 || t_g_.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(t);
-  if (k + 1 >= t_g_.size()) return 0.0;  // above the layers there are no grains to push the fluid
-  const double w = t - static_cast<double>(k);
+  std::size_t k = 0;
+  double w = 0;
+  // above the layers there are no grains to push the fluid
+  if (table_locate(z, k, w) != 0) return 0.0;
   return t_g_[k] + w * (t_g_[k + 1] - t_g_[k]);
 }
 
@@ -71,27 +70,22 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
   FluidForceBatch& b = batch_;
   std::uint32_t idx[FluidForceBatch::size];
   double zc[FluidForceBatch::size];
-  // the tables of fluid_u() and fluid_dtau_col_dz(), read with one index
-  const double* tu = t_u_.data();
-  const double* tg = t_g_.data();
-  const std::size_t nt = t_u_.size();
   std::size_t i = 0;
   while (i < n) {
     int m = 0;
     for (; i < n && m < FluidForceBatch::size; ++i) {
       const auto g = dem_access::grain(p, i);
       if (!g.mobile) continue;
+      // fluid_u() and fluid_dtau_col_dz() with one table lookup
       double u = 0.0, gr = 0.0;  // below the column start: fluid at rest
-      const double t = (g.z - t_z0_) / t_dz_;
-      if (t > 0.0 && nt > 0) {
-        const auto k = static_cast<std::size_t>(t);
-        if (k + 1 < nt) {
-          const double w = t - static_cast<double>(k);
-          u = tu[k] + w * (tu[k + 1] - tu[k]);
-          gr = tg[k] + w * (tg[k + 1] - tg[k]);
-        } else {
-          u = fluid_u(g.z);  // above the table: the log-z interpolation of the solution
-        }
+      std::size_t k = 0;
+      double w = 0;
+      const int where = table_locate(g.z, k, w);
+      if (where == 0) {
+        u = t_u_[k] + w * (t_u_[k + 1] - t_u_[k]);
+        gr = t_g_[k] + w * (t_g_[k + 1] - t_g_[k]);
+      } else if (where > 0) {
+        u = fluid_u(g.z);  // above the table: the log-z interpolation of the solution
       }
       idx[m] = static_cast<std::uint32_t>(i);
       zc[m] = g.z;

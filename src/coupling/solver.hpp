@@ -139,6 +139,18 @@ class CoupledSolver {
 
  private:
   void tabulate();
+  // Where z falls in the uniform table: -1 below its start (or no table:
+  // fluid at rest), 0 inside (interpolate between k and k + 1 with weight w),
+  // +1 above its last interval. The one lookup of fluid_u, fluid_dtau_col_dz
+  // and the per-grain loop of add_fluid_forces.
+  int table_locate(double z, std::size_t& k, double& w) const {
+    const double t = (z - t_z0_) / t_dz_;
+    if (t <= 0.0 || t_u_.empty()) return -1;
+    k = static_cast<std::size_t>(t);
+    if (k + 1 >= t_u_.size()) return 1;
+    w = t - static_cast<double>(k);
+    return 0;
+  }
 
   dem::System& sys_;
   FlowParams flow_;

@@ -24,6 +24,13 @@ struct Collision {
   Vec3 w_after;         // its angular velocity
 };
 
+// Reduced mass m_eff [m] of grain 0 (diameter d0) against grain 1 (d1), or
+// against a fixed grain or the floor (fixed1, or d1 <= 0: m_eff = m_0).
+inline double collision_reduced_mass(double d0, double d1, bool fixed1) {
+  const double m0 = d0 * d0 * d0, m1 = d1 <= 0.0 || fixed1 ? 0.0 : d1 * d1 * d1;
+  return m1 > 0 ? m0 * m1 / (m0 + m1) : m0;
+}
+
 // Grain 0 (diameter d0) hits grain 1 (diameter d1, or a fixed grain, or the
 // floor when d1 <= 0) head-on or obliquely, with no gravity. The normal is z.
 inline Collision collide(const ContactModel& m, double d0, double d1, bool fixed1, double vn0, double vt0,
@@ -33,9 +40,7 @@ inline Collision collide(const ContactModel& m, double d0, double d1, bool fixed
   const bool floor = d1 <= 0.0;
   if (floor) dom.floor_z = 0.0;
   // m_eff of this collision, for the step size only
-  const double m0 = d0 * d0 * d0, m1 = floor || fixed1 ? 0.0 : d1 * d1 * d1;
-  const double meff = m1 > 0 ? m0 * m1 / (m0 + m1) : m0;
-  const double tc = m.normal.contact_time(meff);
+  const double tc = m.normal.contact_time(collision_reduced_mass(d0, d1, fixed1));
   System sys(dom, m, tc / steps_per_tc);
   const double gap0 = 0.01;
   const double zc = floor ? 0.5 * d0 + gap0 : 5.0 + 0.5 * (d0 + d1) + gap0;

@@ -16,6 +16,19 @@ std::vector<int> axis_offsets(int n, bool periodic) {
   return {0};
 }
 
+// Whether grains a and b (positions, radii, skins s_a, s_b) are within
+// r_a + r_b + s_a + s_b, minimum image in x (and y in 3D).
+inline bool within_skins(const PosRad& a, double s_a, const PosRad& b, double s_b, bool is3d, double L, double W) {
+  const double hL = 0.5 * L, hW = 0.5 * W;
+  double dx = a.x - b.x;
+  dx = dx > hL ? dx - L : (dx < -hL ? dx + L : dx);
+  double dy = 0;
+  if (is3d) { dy = a.y - b.y; dy = dy > hW ? dy - W : (dy < -hW ? dy + W : dy); }
+  const double dz = a.z - b.z;
+  const double rc = a.r + s_a + b.r + s_b;
+  return dx * dx + dy * dy + dz * dz < rc * rc;
+}
+
 }  // namespace
 
 void NeighborList::build(const Particles& p, const Domain& dom) {
@@ -105,7 +118,6 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
     }
   }
   const auto ox = axis_offsets(nx, true), oy = is3d ? axis_offsets(ny, true) : std::vector<int>{0};
-  const double hL = 0.5 * L, hW = 0.5 * W;
   const bool x_run = nx >= 3;  // the three x-cells of a stencil row are adjacent unless they wrap
 
   // Wide stencil of the fast grains: the pairs beyond the +-1 cells (those
@@ -141,13 +153,7 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
             for (std::uint32_t k = cstart[cc]; k < cstart[cc + 1]; ++k) {
               const std::uint32_t j = cell_items[k];
               if (j == f || (sk[j] > s_slow && j < f) || (p.fixed[f] && p.fixed[j])) continue;
-              double ddx = pf.x - cpos[k].x;
-              ddx = ddx > hL ? ddx - L : (ddx < -hL ? ddx + L : ddx);
-              double ddy = 0;
-              if (is3d) { ddy = pf.y - cpos[k].y; ddy = ddy > hW ? ddy - W : (ddy < -hW ? ddy + W : ddy); }
-              const double ddz = pf.z - cpos[k].z;
-              const double rc = pf.r + sk[f] + cpos[k].r + sk[j];
-              if (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc) {
+              if (within_skins(pf, sk[f], cpos[k], sk[j], is3d, L, W)) {
                 const std::uint64_t a = std::min<std::uint64_t>(f, j), b = std::max<std::uint64_t>(f, j);
                 extra.push_back(a << 32 | b);
               }
@@ -166,12 +172,12 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
   new_nbr.reserve(nbr.size() + n);
   const std::uint32_t* items = cell_items.data();
   const PosRad* cp = cpos.data();
+  const double* skc = scratch.skc.data();
   for (std::size_t i = 0; i < n; ++i) {
     const int ix = cxyz[3 * i], iy = cxyz[3 * i + 1], iz = cxyz[3 * i + 2];
     const PosRad pi = p.pos[i];
     const bool fixed_i = p.fixed[i] != 0;
-    const double rci = pi.r + sk[i];
-    const double* skc = scratch.skc.data();
+    const double si = sk[i];
     // candidates in item range [a, b), appended branch-free (the tests are
     // unpredictable: about half the candidates have j < i, most are too far)
     std::size_t m = 0;
@@ -180,13 +186,7 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
       std::uint32_t* out = row.data();
       for (std::uint32_t k = a; k < b; ++k) {
         const std::uint32_t j = items[k];
-        double ddx = pi.x - cp[k].x;
-        ddx = ddx > hL ? ddx - L : (ddx < -hL ? ddx + L : ddx);
-        double ddy = 0;
-        if (is3d) { ddy = pi.y - cp[k].y; ddy = ddy > hW ? ddy - W : (ddy < -hW ? ddy + W : ddy); }
-        const double ddz = pi.z - cp[k].z;
-        const double rc = rci + cp[k].r + skc[k];
-        const bool keep = (j > i) & (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc);
+        const bool keep = (j > i) & within_skins(pi, si, cp[k], skc[k], is3d, L, W);
         out[m] = j;
         m += keep ? 1 : 0;
       }

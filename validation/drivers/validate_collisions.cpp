@@ -111,8 +111,7 @@ int main(int argc, char** argv) {
       double se = 0, st = 0, me = 0, mt = 0, cpu = 0;
       int count = 0;
       for (const auto& q : pairs) {
-        const double m0 = q.d0 * q.d0 * q.d0, m1 = q.d1 <= 0.0 || q.fixed ? 0.0 : q.d1 * q.d1 * q.d1;
-        const double meff = m1 > 0.0 ? m0 * m1 / (m0 + m1) : m0;
+        const double meff = dem::collision_reduced_mass(q.d0, q.d1, q.fixed);
         const double tc = paper.normal.contact_time(meff), e = paper.normal.restitution(meff);
         const int steps = static_cast<int>(std::lround(tc / (tc_mean / n)));  // steps of this pair's contact
         for (int ph = 0; ph < 16; ++ph) {

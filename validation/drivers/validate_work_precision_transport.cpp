@@ -62,6 +62,17 @@ int main(int argc, char** argv) {
   const double t_transient = 30.0;
   const double tol_q = 0.02, tol_lam = 0.05;
 
+  // One water run of the scene on a box of length L (15 grains per d) for
+  // t_transient + T, with extra --set keys; true when it left a summary.
+  auto run_box = [&](const std::filesystem::path& out, double L, double T, std::vector<std::string> extra,
+                     cli::Result& r) {
+    std::vector<std::string> sets{"grains.length=" + core::format_double(L), "grains.count=" + core::format_double(15.0 * L),
+                                  "transport.duration=" + core::format_double(t_transient + T)};
+    sets.insert(sets.end(), extra.begin(), extra.end());
+    r = cli::run(scene, out, sets);
+    return r.exit_status == 0 && r.has_summary;
+  };
+
   std::vector<Setting> runs;
   double cpu_total = 0;
   for (double L : Ls)
@@ -69,19 +80,15 @@ int main(int argc, char** argv) {
       Setting s;
       s.L = L;
       s.T = T;
-      const double D = t_transient + T;
-      s.r = cli::run(scene, drv.dir() / "runs" / ("L" + core::format_double(L) + "_T" + core::format_double(T)),
-                     {"grains.length=" + core::format_double(L), "grains.count=" + core::format_double(15.0 * L),
-                      "transport.duration=" + core::format_double(D)});
+      s.ok = run_box(drv.dir() / "runs" / ("L" + core::format_double(L) + "_T" + core::format_double(T)), L, T, {}, s.r);
       cpu_total += s.r.cpu_s;
-      s.ok = s.r.exit_status == 0 && s.r.has_summary;
       if (s.ok) {
         s.q = s.r.get("q_sat");
         s.qe = s.r.get("q_sat_err");
         s.lam = s.r.get("lambda");
         s.lame = s.r.get("lambda_err");
         s.steady = s.r.get("steady") > 0.5;
-        s.t_avg = D - s.r.get("t_steady");
+        s.t_avg = t_transient + T - s.r.get("t_steady");
       } else {
         drv.add({"run L = " + core::format_double(L) + " d, T = " + core::format_double(T) + " completes", "exit status",
                  static_cast<double>(s.r.exit_status), 0, 0, "sedrans run", nan, 0, s.r.cpu_s, s.r.message()});
@@ -188,12 +195,9 @@ int main(int argc, char** argv) {
     const double Ldt = 200, Tdt = 200;
     for (int N : Ns) {
       DtRun x{N, {}, 0, 0, false};
-      x.r = cli::run(scene, drv.dir() / "runs_dt" / ("N" + std::to_string(N)),
-                     {"grains.length=" + core::format_double(Ldt), "grains.count=" + core::format_double(15.0 * Ldt),
-                      "transport.duration=" + core::format_double(t_transient + Tdt),
-                      "contact.steps_per_contact=" + std::to_string(N)});
+      x.ok = run_box(drv.dir() / "runs_dt" / ("N" + std::to_string(N)), Ldt, Tdt,
+                     {"contact.steps_per_contact=" + std::to_string(N)}, x.r);
       cpu_dt += x.r.cpu_s;
-      x.ok = x.r.exit_status == 0 && x.r.has_summary;
       if (x.ok) {
         x.q = x.r.get("q_sat");
         x.qe = x.r.get("q_sat_err");
