@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <sstream>
 
@@ -25,6 +27,17 @@ namespace {
 // writes there), grains from `hi` on into a small private spill buffer that
 // is added after the loop (a spatially sorted list reaches only a few
 // hundred grains past hi).
+// x if keep, else +0, without a branch. About half the listed pairs touch,
+// so a branch here mispredicts often; written as `x *= keep ? 1 : 0` the
+// compiler still emitted one (seen in the profile of the quasi-2D loop).
+inline double keep_or_zero(double x, bool keep) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  b &= -static_cast<std::uint64_t>(keep);
+  std::memcpy(&x, &b, sizeof b);
+  return x;
+}
+
 struct Sink {
   Load* main;
   std::size_t hi;
@@ -115,13 +128,12 @@ void contact_rows_batched_3d(const Particles& p, const Domain& dom, const Contac
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double rs = pi.r + pj.r;
       // Branch-free: every listed pair fills slot n, which only touching pairs
-      // keep (n advances by `touch`); an open pair's history is cleared by the
-      // multiply. About half the listed pairs touch, so a branch here
-      // mispredicts often (measured: this form is faster).
+      // keep (n advances by `touch`); an open pair's history is cleared.
       const bool touch = r2 < rs * rs;
-      const double keep = touch ? 1.0 : 0.0;
       double* hk = hist + 3 * k;
-      hk[0] *= keep; hk[1] *= keep; hk[2] *= keep;
+      hk[0] = keep_or_zero(hk[0], touch);
+      hk[1] = keep_or_zero(hk[1], touch);
+      hk[2] = keep_or_zero(hk[2], touch);
       const Motion& mj = mot[j];
       b.dx[n] = dx; b.dy[n] = dy; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs;
       b.dvx[n] = mi.vx - mj.vx; b.dvy[n] = mi.vy - mj.vy; b.dvz[n] = mi.vz - mj.vz;
@@ -199,7 +211,7 @@ void contact_rows_batched_2d(const Particles& p, const Domain& dom, const Contac
       const double r2 = dx * dx + dz * dz;
       const double rs = pi.r + pj.r;
       const bool touch = r2 < rs * rs;  // branch-free fill, as in the 3D loop
-      hist[k] *= touch ? 1.0 : 0.0;
+      hist[k] = keep_or_zero(hist[k], touch);
       const Motion& mj = mot[j];
       b.dx[n] = dx; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs;
       b.dvx[n] = mi.vx - mj.vx; b.dvz[n] = mi.vz - mj.vz;
