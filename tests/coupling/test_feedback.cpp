@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "coupling/feedback.hpp"
@@ -25,6 +26,25 @@ BOOST_AUTO_TEST_CASE(sphere_slice_weights_sum_to_one_and_are_symmetric) {
       });
       BOOST_TEST(sum == 1.0, tt::tolerance(1e-12));
       if (std::fabs(std::fmod(zc - r, 0.1)) < 1e-12) BOOST_TEST(first == last, tt::tolerance(1e-9));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(binned_volumes_equal_the_slice_weights_layer_by_layer) {
+  // FeedbackBins::add computes each slice from its own faces (vectorised);
+  // it must give for_each_slice's weights in every layer, also for spheres
+  // cut by the bottom or the top of the grid.
+  const BinGrid g{0.0, 0.1, 40, 1.0};
+  for (double zc : {0.2, 1.05, 2.3217, 3.9, 4.3}) {
+    for (double r : {0.05, 0.4, 0.6}) {
+      FeedbackBins fb(g, 1.0, 1.0);
+      fb.add(zc, r, 1.0, 0.0, 0.0);
+      fb.end_sample();
+      fb.close_block();
+      std::vector<double> want(g.n, 0.0);
+      for_each_slice(g, zc, r, [&](std::size_t k, double w) { want[k] = w; });
+      for (std::size_t k = 0; k < g.n; ++k)
+        BOOST_TEST(fb.phi()[k] * g.area * g.dz == want[k], tt::tolerance(1e-12));
     }
   }
 }
