@@ -112,6 +112,10 @@ void run_regime(const std::string& name, const scene::TransportCase& c, const sc
   std::printf("  share DEM + diagnostics   %.1f %%\n", 100.0 * (wall - fluid - force) / wall);
   std::printf("  spatial reorders           %ld (every %ld steps)\n", sys.sorts(), sys.sort_interval());
   std::printf("  neighbour_builds_per_1000_steps %.1f\n", 1000.0 * static_cast<double>(builds) / static_cast<double>(steps));
+  std::printf("  listed pairs per grain    %.2f  (half list, at the end)\n",
+              static_cast<double>(sys.neighbor_list().nbr.size()) / grains);
+  std::printf("  contacts per grain        %.2f  (grain-grain + floor, at the end)\n",
+              static_cast<double>(sys.contact_count()) / grains);
   std::printf("  load average (1/5/15 min) at the end: %s (this machine has 2 cores)\n", loadavg().c_str());
   std::printf("  paper_run_minutes         %.1f  (1000 sqrt(d/g) at %0.f grains; target 10)\n", per_unit * 1000.0 / 60.0,
               grains);

@@ -333,6 +333,7 @@ System::System(Domain domain, ContactModel contact, double dt, double skin)
 }
 
 void System::prepare() {
+  finish_kick();
   const std::size_t n = p_.size();
   floor_hist_.resize(2 * n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -352,10 +353,25 @@ void System::compute_forces(bool advance) {
     compute_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, advance);
 }
 
+// Half-kick of one mobile grain: v += dt/2 f/m, w += dt/2 T/I.
+template <bool Is3D>
+inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double iI) {
+  mo.vx += hdt * f.fx * im;
+  mo.vz += hdt * f.fz * im;
+  mo.wy += hdt * f.ty * iI;
+  if constexpr (Is3D) {
+    mo.vy += hdt * f.fy * im;
+    mo.wx += hdt * f.tx * iI;
+    mo.wz += hdt * f.tz * iI;
+  }
+}
+
 // First half-kick + drift of grain i; returns its squared displacement since
 // the last list build (NaN-safe), and starts the next force evaluation
 // (gravity + floor) while the grain is in cache.
-template <bool Is3D>
+// Pending: the last step's second half-kick (the same forces) comes first,
+// as kick_one() would have done it.
+template <bool Is3D, bool Pending>
 inline double kick_drift_one(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
                              double* fh, double dt, std::size_t i) {
   Motion& mo = p.mot[i];
@@ -365,9 +381,8 @@ inline double kick_drift_one(Particles& p, const Domain& dom, const ContactModel
   const double iI = mo.inv_inertia;
   const Load f = p.load[i];
   PosRad& q = p.pos[i];
-  mo.vx += hdt * f.fx * im;
-  mo.vz += hdt * f.fz * im;
-  mo.wy += hdt * f.ty * iI;
+  if constexpr (Pending) kick_grain<Is3D>(mo, f, hdt, im, iI);
+  kick_grain<Is3D>(mo, f, hdt, im, iI);
   double xn = q.x + dt * mo.vx;
   if (xn >= L) xn -= L; else if (xn < 0.0) xn += L;
   q.x = xn;
@@ -377,9 +392,6 @@ inline double kick_drift_one(Particles& p, const Domain& dom, const ContactModel
   const double dz = q.z - nl.z0[i];
   double d2 = dx * dx + dz * dz;
   if constexpr (Is3D) {
-    mo.vy += hdt * f.fy * im;
-    mo.wx += hdt * f.tx * iI;
-    mo.wz += hdt * f.tz * iI;
     double yn = q.y + dt * mo.vy;
     if (yn >= W) yn -= W; else if (yn < 0.0) yn += W;
     q.y = yn;
@@ -392,17 +404,19 @@ inline double kick_drift_one(Particles& p, const Domain& dom, const ContactModel
   return std::isnan(r) ? HUGE_VAL : r;
 }
 
-template <bool Is3D>
+template <bool Is3D, bool Pending>
 double kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
                       double* fh, double dt, int threads) {
   const std::size_t n = p.size();
   double maxd2 = 0.0;
   if (threads <= 1) {
-    for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, kick_drift_one<Is3D>(p, dom, model, nl, fh, dt, i));
+    for (std::size_t i = 0; i < n; ++i)
+      maxd2 = std::max(maxd2, kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i));
     return maxd2;
   }
 #pragma omp parallel for num_threads(threads) reduction(max : maxd2) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, kick_drift_one<Is3D>(p, dom, model, nl, fh, dt, i));
+  for (std::size_t i = 0; i < n; ++i)
+    maxd2 = std::max(maxd2, kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i));
   return maxd2;
 }
 
@@ -413,8 +427,14 @@ void System::kick_drift() {
   PosRad* pos = p_.pos.data();
   Motion* mot = p_.mot.data();
   const double* z0 = nl_.z0.data();
-  const double maxd2 = is3d ? kick_drift_all<true>(p_, dom_, model_, nl_, floor_hist_.data(), dt_, threads_)
-                            : kick_drift_all<false>(p_, dom_, model_, nl_, floor_hist_.data(), dt_, threads_);
+  double* fh = floor_hist_.data();
+  const bool pending = kick_pending_;
+  const double maxd2 =
+      is3d ? (pending ? kick_drift_all<true, true>(p_, dom_, model_, nl_, fh, dt_, threads_)
+                      : kick_drift_all<true, false>(p_, dom_, model_, nl_, fh, dt_, threads_))
+           : (pending ? kick_drift_all<false, true>(p_, dom_, model_, nl_, fh, dt_, threads_)
+                      : kick_drift_all<false, false>(p_, dom_, model_, nl_, fh, dt_, threads_));
+  kick_pending_ = false;
   if (maxd2 > 1.0) {  // (maxd2: the largest squared displacement in units of the grain's skin)
     const double s_big = std::max(nl_.max_skin, 0.5 * nl_.skin);
     if (!std::isfinite(maxd2) || maxd2 * s_big * s_big > 1e6) {
@@ -449,16 +469,7 @@ inline void kick_one(Particles& p, double hdt, std::size_t i) {
   Motion& mo = p.mot[i];
   const double im = mo.inv_mass;
   if (im == 0.0) return;
-  const double iI = mo.inv_inertia;
-  const Load& f = p.load[i];
-  mo.vx += hdt * f.fx * im;
-  mo.vz += hdt * f.fz * im;
-  mo.wy += hdt * f.ty * iI;
-  if constexpr (Is3D) {
-    mo.vy += hdt * f.fy * im;
-    mo.wx += hdt * f.tx * iI;
-    mo.wz += hdt * f.tz * iI;
-  }
+  kick_grain<Is3D>(mo, p.load[i], hdt, im, mo.inv_inertia);
 }
 
 template <bool Is3D>
@@ -472,9 +483,10 @@ void kick_all(Particles& p, double hdt, int threads) {
   for (std::size_t i = 0; i < n; ++i) kick_one<Is3D>(p, hdt, i);
 }
 
-void System::kick() {
+void System::kick() const {
   if (dom_.is_3d()) kick_all<true>(p_, 0.5 * dt_, threads_);
   else kick_all<false>(p_, 0.5 * dt_, threads_);
+  kick_pending_ = false;
 }
 
 std::vector<std::size_t> System::spatial_permutation() const {
@@ -510,6 +522,7 @@ void System::apply_permutation(const std::vector<std::size_t>& perm) {
 }
 
 void System::sort_spatially() {
+  finish_kick();
   const std::size_t n = p_.size();
   apply_permutation(spatial_permutation());
   NeighborList fresh;
@@ -523,6 +536,7 @@ void System::sort_spatially() {
 }
 
 void System::reorder_keep_history() {
+  finish_kick();
   const std::size_t n = p_.size();
   const auto perm = spatial_permutation();
   std::vector<std::uint32_t> inv(n);
@@ -572,6 +586,7 @@ void System::reorder_keep_history() {
 }
 
 double System::kinetic_energy() const {
+  finish_kick();
   double e = 0.0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (p_.mot[i].inv_mass == 0.0) continue;
@@ -622,6 +637,7 @@ double System::elastic_energy() const {
 }
 
 Vec3 System::momentum() const {
+  finish_kick();
   Vec3 m;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (p_.mot[i].inv_mass == 0.0) continue;

@@ -63,11 +63,14 @@ class System {
   // dt <= 0 selects t_c(pair of mean grains)/default_steps_per_contact.
   System(Domain domain, ContactModel contact, double dt = 0.0, double skin = 0.2);
 
-  const Particles& particles() const { return p_; }
+  // The grains at the current time (velocities at the full step: a pending
+  // second half-kick is applied first, see step()).
+  const Particles& particles() const { finish_kick(); return p_; }
   // Mutable access invalidates the forces and neighbour list (rebuilt, with
   // history carried over, before the next step).
-  Particles& mutable_particles() { ready_ = false; return p_; }
+  Particles& mutable_particles() { finish_kick(); ready_ = false; return p_; }
   std::size_t add(Vec3 pos, double diameter, Vec3 vel = {}, Vec3 omega = {}, bool fixed = false) {
+    finish_kick();
     ready_ = false;
     const std::size_t i = p_.add(pos, diameter, vel, omega, fixed);
     floor_hist_.resize(2 * p_.size(), 0.0);
@@ -85,6 +88,13 @@ class System {
   int threads() const { return threads_; }
   const NeighborList& neighbor_list() const { return nl_; }
 
+  // One velocity-Verlet step. The second half-kick (v += dt/2 f/m with the
+  // forces just computed) is left pending and done in the next step's first
+  // pass over the grains, before that step's own half-kick with the same
+  // forces: one pass over the velocities and forces per step less (the same
+  // operations in the same order, so trajectories are bit-identical). Any
+  // access to the grains between steps (particles(), diagnostics, save())
+  // completes it first.
   template <class Ext>
   void step(Ext&& ext) {
     if (!ready_) {
@@ -97,7 +107,7 @@ class System {
     ++step_;
     compute_forces(true);
     ext(static_cast<const Particles&>(p_), time_, view());
-    kick();
+    kick_pending_ = true;
   }
   void step() { step(NoExternalForce{}); }
   template <class Ext>
@@ -149,12 +159,16 @@ class System {
     return {p_.load.data(), p_.size()};
   }
   void kick_drift();
-  void kick();
+  void kick() const;  // the pending second half-kick (touches only the mutable grains)
+  void finish_kick() const {
+    if (kick_pending_) kick();
+  }
   void compute_forces(bool advance_history);
   std::vector<std::size_t> spatial_permutation() const;  // new index k <- old perm[k]
   void apply_permutation(const std::vector<std::size_t>& perm);
 
-  Particles p_;
+  // mutable: a const accessor may complete the pending half-kick (finish_kick)
+  mutable Particles p_;
   Domain dom_;
   ContactModel model_;
   double dt_;
@@ -165,6 +179,7 @@ class System {
   long step_ = 0;
   int threads_ = 1;
   bool ready_ = false;
+  mutable bool kick_pending_ = false;  // second half-kick of the last step not yet applied
   long sort_interval_ = 0, last_sort_step_ = 0, sorts_ = 0;
 };
 

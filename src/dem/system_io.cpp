@@ -14,6 +14,7 @@
 namespace sedrans::dem {
 
 void System::save(core::CheckpointWriter& w) const {
+  finish_kick();  // velocities at the full step
   w.begin_section("dem");
   w.put("layout", static_cast<std::uint8_t>(dom_.is_3d() ? 1 : 0));
   w.put("length_x", dom_.length_x);
@@ -137,6 +138,7 @@ void System::load(core::CheckpointReader& r) {
   time_ = t;
   step_ = static_cast<long>(st);
   ready_ = ready;
+  kick_pending_ = false;  // the saved velocities are at the full step
   sort_interval_ = static_cast<long>(sort_interval);
   last_sort_step_ = static_cast<long>(last_sort);
   sorts_ = static_cast<long>(sorts);

@@ -250,4 +250,38 @@ BOOST_AUTO_TEST_CASE(adaptive_skins_leave_trajectories_unchanged) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(pending_half_kick_is_invisible) {
+  // System::step leaves its second half-kick pending and does it in the
+  // next step's first pass (system.hpp); any access between steps completes
+  // it. A run whose grains are read after every step (the kick completed
+  // every step) must follow the same trajectories, to the last bit, as one
+  // run in blocks without any access, in both layouts.
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    const bool is3d = layout == Layout::periodic_3d;
+    Domain dom = test::open_box_3d(12.0, 6.0);
+    dom.layout = layout;
+    dom.floor_z = 0.0;
+    Cloud c = make_cloud(is3d ? 150 : 40, 12.0, 6.0, is3d, 17);
+    System lazy = build(dom, ContactModel{}, c, identity(c.d.size()));
+    System eager = build(dom, ContactModel{}, c, identity(c.d.size()));
+    double ke = 0;
+    for (int s = 0; s < 2000; ++s) {
+      eager.step();
+      ke += eager.kinetic_energy();  // completes the half-kick
+    }
+    lazy.run(2000);
+    double worst = 0;
+    for (std::size_t i = 0; i < c.d.size(); ++i)
+      worst = std::max({worst, norm(lazy.particles().position(i) - eager.particles().position(i)),
+                        norm(lazy.particles().velocity(i) - eager.particles().velocity(i)),
+                        norm(lazy.particles().omega(i) - eager.particles().omega(i))});
+    BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
+      BOOST_TEST(ke > 0.0);
+      BOOST_TEST(lazy.contact_count() > 0u);
+      BOOST_TEST(worst == 0.0);
+      BOOST_TEST(lazy.kinetic_energy() == eager.kinetic_energy());
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
