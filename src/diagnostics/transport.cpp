@@ -9,6 +9,8 @@
 #include "coupling/dem_access.hpp"
 #include "models/fits.hpp"
 
+#include <gsl/gsl_cdf.h>
+
 namespace sedrans::diagnostics {
 
 namespace {
@@ -128,47 +130,67 @@ void TransportDiagnostics::sample(const coupling::CoupledSolver& s) {
   }
 }
 
+SteadyState detect_steady(const std::vector<double>& t, const std::vector<double>& x1, const std::vector<double>& x2,
+                          int batches, double alpha) {
+  SteadyState out;
+  const std::size_t ns = t.size();
+  out.from = ns / 2;
+  if (ns < 8 || x1.size() != ns || x2.size() != ns || batches < 4) return out;
+  const double T = t.back();
+  const int hb = std::max(2, batches / 2);  // batches per half
+  const double a = 0.5 * alpha / 6.0;       // two-sided, six tests
+  const double crit_halves = gsl_cdf_tdist_Qinv(a, 2.0 * (hb - 1));
+  const double crit_trend = gsl_cdf_tdist_Qinv(a, static_cast<double>(batches - 2));
+  // the flow is switched on at t = 0, so at least the first tenth is a transient
+  for (int c = 1; c <= 6; ++c) {
+    const double ts = 0.1 * c * T;
+    const auto i0 = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), ts) - t.begin());
+    const std::size_t m = i0 + (ns - i0) / 2;
+    auto half = [&](const std::vector<double>& x, std::size_t lo, std::size_t hi) {
+      std::vector<double> v(x.begin() + static_cast<long>(lo), x.begin() + static_cast<long>(hi));
+      return from_batches(v, 0, hb);
+    };
+    bool ok = true;
+    for (const auto* x : {&x1, &x2}) {
+      const auto e1 = half(*x, i0, m), e2 = half(*x, m, ns);
+      if (!std::isfinite(e1.error) || !std::isfinite(e2.error) ||
+          std::fabs(e1.value - e2.value) > crit_halves * std::hypot(e1.error, e2.error))
+        ok = false;
+      // the first fifth against the second half (Geweke's comparison: an
+      // initial transient sits in the first fifth, where the halves dilute it)
+      const auto e0 = half(*x, i0, i0 + (ns - i0) / 5);
+      if (!std::isfinite(e0.error) || std::fabs(e0.value - e2.value) > crit_halves * std::hypot(e0.error, e2.error))
+        ok = false;
+      // and no significant linear trend of the batch means over [t_ss, T]
+      const auto nb = static_cast<std::size_t>(batches), len = (ns - i0) / nb;
+      if (ok && len >= 2) {
+        std::vector<double> bt(nb), bm(nb);
+        for (std::size_t k = 0; k < nb; ++k) {
+          double sa = 0, sb = 0;
+          for (std::size_t j = i0 + k * len; j < i0 + (k + 1) * len; ++j) { sa += t[j]; sb += (*x)[j]; }
+          bt[k] = sa / static_cast<double>(len);
+          bm[k] = sb / static_cast<double>(len);
+        }
+        try {
+          const auto f = models::fit_linear(bt, bm);
+          if (std::fabs(f.slope) > crit_trend * f.slope_err) ok = false;
+        } catch (const std::exception&) {
+        }
+      }
+    }
+    if (ok) { out.from = i0; out.steady = true; return out; }
+  }
+  return out;
+}
+
 TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) const {
   TransportResults r;
   r.t = t_; r.q = q_; r.nn = n_; r.ub = ub_; r.ww = w2_; r.u1 = u1_;
   r.et = et_; r.ent = ent_;
   if (t_.size() < 8) throw NumericalError("transport diagnostics: fewer than 8 samples; run longer");
-  const double T = t_.back();
-  // steady-state detection
-  std::size_t from = t_.size() / 2;
-  // the flow is switched on at t = 0, so at least the first tenth is a transient
-  for (int c = 1; c <= 6; ++c) {
-    const double ts = 0.1 * c * T;
-    const auto i0 = static_cast<std::size_t>(std::lower_bound(t_.begin(), t_.end(), ts) - t_.begin());
-    const std::size_t m = i0 + (t_.size() - i0) / 2;
-    auto half = [&](const std::vector<double>& x, std::size_t a, std::size_t b) {
-      std::vector<double> v(x.begin() + static_cast<long>(a), x.begin() + static_cast<long>(b));
-      return from_batches(v, 0, std::max(2, spec_.batches / 2));
-    };
-    bool ok = true;
-    for (const auto* x : {&q_, &n_}) {
-      const auto e1 = half(*x, i0, m), e2 = half(*x, m, t_.size());
-      if (!std::isfinite(e1.error) || !std::isfinite(e2.error) ||
-          std::fabs(e1.value - e2.value) > spec_.steady_sigma * std::hypot(e1.error, e2.error))
-        ok = false;
-      // and no significant linear trend of the batch means over [t_ss, T]
-      const std::size_t nb = static_cast<std::size_t>(spec_.batches), len = (t_.size() - i0) / nb;
-      if (ok && len >= 2) {
-        std::vector<double> bt(nb), bm(nb);
-        for (std::size_t k = 0; k < nb; ++k) {
-          double a = 0, b = 0;
-          for (std::size_t j = i0 + k * len; j < i0 + (k + 1) * len; ++j) { a += t_[j]; b += (*x)[j]; }
-          bt[k] = a / len; bm[k] = b / len;
-        }
-        try {
-          const auto f = models::fit_linear(bt, bm);
-          if (std::fabs(f.slope) > spec_.steady_sigma * f.slope_err) ok = false;
-        } catch (const std::exception&) {
-        }
-      }
-    }
-    if (ok) { from = i0; r.steady = true; break; }
-  }
+  const SteadyState ss = detect_steady(t_, q_, n_, spec_.batches, spec_.steady_alpha);
+  const std::size_t from = ss.from;
+  r.steady = ss.steady;
   r.t_steady = t_[from];
   r.q_sat = from_batches(q_, from, spec_.batches);
   r.n = from_batches(n_, from, spec_.batches);

@@ -18,11 +18,18 @@
 // Error bars: batch means over the steady part of the run (models::batch_means);
 // profile-derived numbers (lambda, z-bar, z0, tau residual) from the scatter
 // of the values of the time blocks of the steady part.
-// Steady state: the earliest t_ss in {0.1, 0.2, ..., 0.6} T whose [t_ss, T] has
-// the means of its two halves within `steady_sigma` combined standard errors
-// and no linear trend of its batch means beyond `steady_sigma` standard
-// errors of the slope, for q_sat and n; if none passes, the last half is used
-// and steady = false.
+// Steady state (detect_steady): the earliest t_ss in {0.1, 0.2, ..., 0.6} T
+// whose [t_ss, T] passes three tests for q_sat and for n: the means of its
+// two halves agree, the mean of its first fifth agrees with that of its
+// second half (Geweke's comparison: an initial transient sits in the first
+// fifth, where the halves dilute it), and its 10 batch means have no linear
+// trend. Each test is at the Student-t critical value of its degrees of
+// freedom (5 batches a part: 8; 10 batch means: 8) for a false-alarm
+// probability `steady_alpha` over the six tests together (Bonferroni); if
+// none passes, the last half is used and steady = false. (Before: the two
+// tests at a fixed 2 standard errors, i.e. ~8 % tests with so few batches,
+// six of them; on synthetic stationary series of a paper run's length
+// 26 % lost the first start, 3 % now; tests/coupling/test_diagnostics.cpp.)
 // Units: DEM units (tab:units); stresses in rho_f u_*^2 in the fluid table.
 #include <cstdint>
 #include <filesystem>
@@ -44,7 +51,7 @@ struct TransportSpec {
   double sample_interval = 0.05;  // [sqrt(d/g)] between samples
   int blocks = 20;                // time blocks of the profile averages
   int batches = 10;               // batch means of the time series
-  double steady_sigma = 2.0;
+  double steady_alpha = 0.05;     // false-alarm probability of the steadiness tests together
   double exchange_start = -1.0;   // t_E [sqrt(d/g)]; < 0: 0.4 duration
   double exchange_speed = 0.5;    // [sqrt(g d)] (paper: sqrt(g d)/2)
   double log_z_min = -1.0;        // log region for z0 (above the surface) [d]; < 0: auto
@@ -76,6 +83,15 @@ struct TransportResults {
   std::vector<double> t, q, nn, ub, ww, u1;  // u1: fluid u at 1 d above the initial surface [u_*]
   std::vector<double> et, ent;
 };
+
+// The steady-state test of the header comment on a time series t (sorted)
+// with the two quantities x1 and x2 (q_sat and n) sampled at t.
+struct SteadyState {
+  bool steady = false;
+  std::size_t from = 0;  // first sample of the steady part (the last half when !steady)
+};
+SteadyState detect_steady(const std::vector<double>& t, const std::vector<double>& x1, const std::vector<double>& x2,
+                          int batches, double alpha);
 
 class TransportDiagnostics {
  public:
