@@ -55,8 +55,12 @@ struct NoExternalForce {
 inline constexpr int default_steps_per_contact = 50;
 // Adaptive neighbour skins (neighbor_list.hpp): a fast grain's skin covers
 // this many steps of its motion at the list build (rebuilds caused by
-// saltating grains every ~25 steps instead of every few).
-inline constexpr int fast_skin_steps = 25;
+// saltating grains every tens of steps instead of every few). 50 rather than
+// 25: list builds per 1000 steps 40 -> 23 (water) and 80 -> 65 (air, start
+// of saltation), wall time of the paper-domain coupled bench 4 % lower in
+// both regimes (5 interleaved rounds, 9 of 10 pairs); trajectories do not
+// depend on it (only touching pairs act).
+inline constexpr int fast_skin_steps = 50;
 
 class System {
  public:
