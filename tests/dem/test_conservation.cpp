@@ -32,6 +32,14 @@ Cloud make_cloud(std::size_t n, double L, double W, bool is3d, std::uint64_t see
   return c;
 }
 
+// The 12 d x 6 d box with a flat floor of the skin and half-kick tests.
+Domain floor_box(Layout layout) {
+  Domain dom = test::open_box_3d(12.0, 6.0);
+  dom.layout = layout;
+  dom.floor_z = 0.0;
+  return dom;
+}
+
 System build(const Domain& dom, const ContactModel& m, const Cloud& c, const std::vector<std::size_t>& order,
              double shift_x = 0.0) {
   System sys(dom, m);
@@ -221,9 +229,7 @@ BOOST_AUTO_TEST_CASE(adaptive_skins_leave_trajectories_unchanged) {
   // stencil), including another fast grain and across the periodic boundary.
   for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
     const bool is3d = layout == Layout::periodic_3d;
-    Domain dom = test::open_box_3d(12.0, 6.0);
-    dom.layout = layout;
-    dom.floor_z = 0.0;
+    const Domain dom = floor_box(layout);
     Cloud c = make_cloud(is3d ? 150 : 40, 12.0, 6.0, is3d, 31);
     for (std::size_t k = 0; k < c.vel.size(); k += 7)  // every 7th grain fast, some head-on
       c.vel[k] = {(k % 2 ? 30.0 : -30.0), is3d ? 3.0 : 0.0, (k % 3 ? -5.0 : 5.0)};
@@ -258,9 +264,7 @@ BOOST_AUTO_TEST_CASE(pending_half_kick_is_invisible) {
   // run in blocks without any access, in both layouts.
   for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
     const bool is3d = layout == Layout::periodic_3d;
-    Domain dom = test::open_box_3d(12.0, 6.0);
-    dom.layout = layout;
-    dom.floor_z = 0.0;
+    const Domain dom = floor_box(layout);
     Cloud c = make_cloud(is3d ? 150 : 40, 12.0, 6.0, is3d, 17);
     System lazy = build(dom, ContactModel{}, c, identity(c.d.size()));
     System eager = build(dom, ContactModel{}, c, identity(c.d.size()));
