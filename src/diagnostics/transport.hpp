@@ -26,10 +26,12 @@
 // trend. Each test is at the Student-t critical value of its degrees of
 // freedom (5 batches a part: 8; 10 batch means: 8) for a false-alarm
 // probability `steady_alpha` over the six tests together (Bonferroni); if
-// none passes, the last half is used and steady = false. (Before: the two
-// tests at a fixed 2 standard errors, i.e. ~8 % tests with so few batches,
-// six of them; on synthetic stationary series of a paper run's length
-// 26 % lost the first start, 3 % now; tests/coupling/test_diagnostics.cpp.)
+// none passes, the last half is used and steady = false. (Before: halves and
+// trend only, at a fixed 2 standard errors, i.e. ~8 % tests with so few
+// batches, four of them. On synthetic stationary series of a paper run's
+// length, thresholds of ~2 standard errors lose the first start in about a
+// quarter of the series, these critical values in 3 %;
+// tests/coupling/test_diagnostics.cpp.)
 // Units: DEM units (tab:units); stresses in rho_f u_*^2 in the fluid table.
 #include <cstdint>
 #include <filesystem>
