@@ -44,7 +44,11 @@ struct ColumnSpec {
   double z_top = 1e4;          // top of the column above the surface [d]
   double match_depth = 1.5;    // z_m = z_surface - match_depth: below, the column is
                                // solved as a linear viscous BVP (l^2 |u'| << nu there)
-  double shoot_tol = 1e-9;     // |tau_top - 1| accepted
+  // |tau_top - 1| accepted [rho_f u*^2]: 5e5 times under the momentum-balance
+  // tolerance (0.05) and under the ~1e-6 roughness of tau_top(u_m) on the
+  // fixed-step mesh (solve_implicit); 1e-9 before: air, developed saltation,
+  // 7.18 -> 6.67 trials per solve (1e-6: 6.39).
+  double shoot_tol = 1e-7;
   int max_shoot = 80;
 };
 
@@ -68,6 +72,7 @@ struct ColumnSolution {
   double u_s = 0, lambda_s = 0;                    // start velocity and in-bed decay length
   int shoot_solves = 0;
   int shoot_bisections = 0;  // solves of the bisection fallback (0: Illinois converged)
+  double shoot_slope = 0;    // d tau_top/dx at the root, x = asinh(u_m/1e-12) (0: none); seeds the next solve
   double tau_top = 1.0;
   bool ok = false;
 };

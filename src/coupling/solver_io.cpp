@@ -79,6 +79,7 @@ void CoupledSolver::save(core::CheckpointWriter& w) const {
   w.put("sol_lambda_s", sol_.lambda_s);
   w.put("sol_shoot_solves", static_cast<std::int64_t>(sol_.shoot_solves));
   w.put("sol_tau_top", sol_.tau_top);
+  w.put("sol_shoot_slope", sol_.shoot_slope);
   w.put("sol_ok", sol_.ok);
   w.put("table_z0", t_z0_);
   w.put("table_dz", t_dz_);
@@ -130,6 +131,7 @@ void CoupledSolver::load(core::CheckpointReader& r) {
   sol.lambda_s = r.get<double>("sol_lambda_s");
   sol.shoot_solves = static_cast<int>(r.get<std::int64_t>("sol_shoot_solves"));
   sol.tau_top = r.get<double>("sol_tau_top");
+  sol.shoot_slope = r.get<double>("sol_shoot_slope");
   sol.ok = r.get_flag("sol_ok");
   require(r, !sol.ok || ns == nm, "column solution marked ok with " + std::to_string(ns) + " nodes, the column has " +
                                       std::to_string(nm));

@@ -58,8 +58,12 @@ inline constexpr int default_steps_per_contact = 50;
 // saltating grains every tens of steps instead of every few). 50 rather than
 // 25: list builds per 1000 steps 40 -> 23 (water) and 80 -> 65 (air, start
 // of saltation), wall time of the paper-domain coupled bench 4 % lower in
-// both regimes (5 interleaved rounds, 9 of 10 pairs); trajectories do not
-// depend on it (only touching pairs act).
+// both regimes (5 interleaved rounds, 9 of 10 pairs). Without spatial
+// sorting trajectories do not depend on it (only touching pairs act; test
+// adaptive_skins_leave_trajectories_unchanged); with sorting
+// (set_sort_interval) the reorder waits for a rebuild, so the grain order,
+// hence the round-off of the force sums, follows the rebuild times, and runs
+// agree statistically, not bit for bit.
 inline constexpr int fast_skin_steps = 50;
 
 class System {

@@ -128,7 +128,7 @@ BOOST_AUTO_TEST_CASE(shooting_converges_under_a_thick_slow_saltation_layer) {
   BOOST_TEST_MESSAGE("u_m = " << f.u_s << " u_*, " << f.shoot_solves << " solves, " << f.shoot_bisections
                               << " bisections, tau_top - 1 = " << f.tau_top - 1.0);
   BOOST_TEST(f.shoot_bisections > 0);  // the reduced state does defeat Illinois
-  BOOST_TEST(f.tau.back() == 1.0, tt::tolerance(1e-8));
+  BOOST_TEST(f.tau.back() == 1.0, tt::tolerance(2 * spec.shoot_tol));
   const double tau_surface = fluid::interpolate(f.z, f.u, zs) > 0.0 ? fluid::interpolate(f.z, f.tau, zs) : -1.0;
   BOOST_TEST(tau_surface > 0.0);
   BOOST_TEST(tau_surface < 0.05);  // the slow grains take > 95 % of the stress
@@ -138,7 +138,7 @@ BOOST_AUTO_TEST_CASE(shooting_converges_under_a_thick_slow_saltation_layer) {
     prev.ok = true;
     prev.u_s = seed;
     const auto g2 = col.solve(cf, coupling::FeedbackMode::implicit_drag, prev);
-    BOOST_TEST(g2.tau.back() == 1.0, tt::tolerance(1e-8));
+    BOOST_TEST(g2.tau.back() == 1.0, tt::tolerance(2 * spec.shoot_tol));
     for (double dz : {0.0, 10.0, 60.0, 200.0})
       BOOST_TEST(fluid::interpolate(g2.z, g2.u, zs + dz) == fluid::interpolate(f.z, f.u, zs + dz), tt::tolerance(1e-5));
   }
