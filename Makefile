@@ -4,6 +4,7 @@
 BUILD  ?= build
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 TIER   ?= quick
+RESUME ?=
 DEB_PACKAGES := cmake g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplot-nox libtoml11-dev
 BENCH_PACKAGES := lammps liggghts
 REPORT_PACKAGES := chromium
@@ -14,6 +15,7 @@ all: build
 
 help:
 	@echo "make validate [TIER=quick|medium|full]  build and write the report to $(BUILD)/report/index.html"
+	@echo "make validate TIER=full RESUME=1 keep finished runs, resume interrupted ones (a tier over several sittings)"
 	@echo "make test                        build and run the tests (ctest, label 'slow' excluded)"
 	@echo "make test-all                    all tests, the slow ones too"
 	@echo "make bench                       performance figures (installs LAMMPS/LIGGGHTS peers when root)"
@@ -51,7 +53,7 @@ test-all: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 validate: build
-	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) -j $(JOBS) report
+	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) RESUME=$(RESUME) -j $(JOBS) report
 
 bless: build
 	$(MAKE) -f report/report.mk BUILD=$(BUILD) bless

@@ -3,6 +3,12 @@
 # top-level `make validate` and `make bless`.
 BUILD ?= build
 TIER  ?= quick
+# RESUME=1: keep each driver's folder and pass --reuse-runs: the drivers that
+# sweep scene runs (transport_water, transport_air, density_sweep) take the
+# runs already complete for the same scene and resume interrupted ones from
+# their checkpoints (a tier longer than one sitting: rerun the same command).
+RESUME ?=
+REUSE_FLAG := $(if $(filter 1 yes true,$(RESUME)),--reuse-runs,)
 R     := $(BUILD)/report
 BIN   := $(BUILD)/validation
 DRIVERS := $(patsubst $(BIN)/validate_%,%,$(wildcard $(BIN)/validate_*))
@@ -14,10 +20,10 @@ report: $(addprefix run-,$(DRIVERS))
 
 # A driver's verdict (exit code) is recorded, not fatal: the report shows it.
 $(addprefix run-,$(DRIVERS)): run-%:
-	@rm -rf $(R)/$* && mkdir -p $(R)/$*
+	@$(if $(REUSE_FLAG),,rm -rf $(R)/$* && )mkdir -p $(R)/$*
 	@echo "validate: $* ($(TIER) tier)"
 	@start=$$(date +%s.%N); \
-	 $(BIN)/validate_$* --out $(R)/$* --tier $(TIER) > $(R)/$*/log.txt 2>&1; rc=$$?; \
+	 $(BIN)/validate_$* --out $(R)/$* --tier $(TIER) $(REUSE_FLAG) > $(R)/$*/log.txt 2>&1; rc=$$?; \
 	 echo $$rc > $(R)/$*/exit_code; \
 	 echo "$$start $$(date +%s.%N)" | awk '{printf "%.2f\n", $$2-$$1}' > $(R)/$*/wall_s; \
 	 grep -E '^(PASS|FAIL) ' $(R)/$*/log.txt | sed 's/^/  /' || true; \

@@ -44,13 +44,17 @@ CoupledColumn::CoupledColumn(const FlowParams& flow, const ColumnSpec& spec, dou
   const auto nl = static_cast<std::size_t>(std::ceil((z_lin_end - z_s) / dz_lin));
   const double h = (z_lin_end - z_s) / static_cast<double>(nl);
   for (std::size_t i = 0; i <= nl; ++i) mesh_.push_back(z_s + h * static_cast<double>(i));
+  // Each step is `growth` times the one before; the cap holds the step, not
+  // only the node (capped, the growth restarts from grid.dz above the
+  // layers: an uncapped counter grown through thousands of capped steps
+  // had put the next node straight at z_top, leaving no mesh between the
+  // layer top and z_top for the log region and z0).
   double step = h;
   while (mesh_.back() < z_top) {
     step *= spec.growth;
-    double st = step;
-    if (mesh_.back() < grid.top()) st = std::min(st, grid.dz);
-    const double next = mesh_.back() + st;
-    if (next >= z_top || z_top - next < 0.5 * st) { mesh_.push_back(z_top); break; }
+    if (mesh_.back() < grid.top()) step = std::min(step, grid.dz);
+    const double next = mesh_.back() + step;
+    if (next >= z_top || z_top - next < 0.5 * step) { mesh_.push_back(z_top); break; }
     mesh_.push_back(next);
   }
   // Matching height between the in-bed linear solve and the full column.

@@ -83,6 +83,45 @@ BOOST_AUTO_TEST_CASE(log_law_holds_far_above_the_bed) {
   BOOST_TEST(z0b < 0.5);
 }
 
+BOOST_AUTO_TEST_CASE(mesh_steps_are_capped_in_the_layers_and_grow_geometrically_above) {
+  // The paper's mesh (column.cpp): fine in and near the bed, steps capped at
+  // the layer thickness where grains can be, then growing by `growth` per
+  // step up to z_top. Air scene proportions: layers 600 d high (6000 capped
+  // steps), z_top = 1e5 d. Above the layers the mesh must keep resolving the
+  // log region (z0 is fitted there): once the growth ran on under the cap,
+  // and the node after the layers was z_top itself.
+  coupling::FlowParams flow;
+  flow.s = 2000;
+  flow.theta = 0.02;
+  coupling::ColumnSpec spec;
+  spec.z_top = 1e5;
+  const double zs = 15.0;
+  coupling::BinGrid g;
+  g.z0 = 9.0;
+  g.dz = 0.1;
+  g.n = 6070;  // up to z_surface + 600 d
+  g.area = 1000.0;
+  const coupling::CoupledColumn col(flow, spec, zs, g);
+  const auto& m = col.mesh();
+  std::size_t above = 0;
+  double prev = 0;
+  for (std::size_t i = 1; i < m.size(); ++i) {
+    const double h = m[i] - m[i - 1];
+    BOOST_TEST_REQUIRE(h > 0.0);
+    if (m[i - 1] < g.top()) {
+      BOOST_TEST_REQUIRE(h <= g.dz * (1 + 1e-12));
+    } else if (i + 1 < m.size()) {  // (the last step ends at z_top)
+      BOOST_TEST_REQUIRE(h <= spec.growth * prev * (1 + 1e-12), "step " << h << " after " << prev << " at z = " << m[i - 1]);
+      ++above;
+    }
+    prev = h;
+  }
+  // geometric steps from 0.1 d: ln(1 + (z_top - top)(growth - 1)/0.1)/ln(growth) ~ 348 nodes
+  const double expect = std::log(1.0 + (zs + spec.z_top - g.top()) * (spec.growth - 1.0) / g.dz) / std::log(spec.growth);
+  BOOST_TEST(static_cast<double>(above) == expect, tt::tolerance(0.02));
+  BOOST_TEST(m.back() == zs + spec.z_top, tt::tolerance(1e-12));
+}
+
 // The s = 1e4, Theta = 0.02 saltation start-up (validate_extremes s_1e4) in
 // reduced form: a static bed (phi_b = 0.6, noisy linearised drag A0 in the
 // bed, as measured) under a layer 30-109 d above the surface of kicked grains

@@ -4,3 +4,6 @@ sedrans_add_boost_test(test_regression SOURCES test_regression.cpp LIBS sedrans_
 # statistical tolerances (validation/drivers/transport_reference.hpp).
 sedrans_add_boost_test(test_regression_transport SOURCES test_regression_transport.cpp LIBS sedrans_validation_transport
                        SUITES blessed_transport LABELS regression)
+# Sweeps over several sittings: resume an interrupted run, reuse a complete one.
+sedrans_add_boost_test(test_sweep_resume SOURCES test_sweep_resume.cpp LIBS sedrans_validation_transport
+                       SUITES sweep_resume LABELS regression)

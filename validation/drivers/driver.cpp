@@ -16,7 +16,7 @@ Driver::Driver(std::string name, int argc, char** argv) : name_(std::move(name))
     if (a == "--out" && i + 1 < argc) dir_ = argv[++i];
     else if (a == "--tier" && i + 1 < argc) tier_ = argv[++i];
     else if (a == "--help") {
-      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|medium|full]\n"
+      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|medium|full] [--reuse-runs]\n"
                 << "  medium: the paper's domain for the drivers whose quick domain is too small (transport_air);\n"
                 << "          the other drivers run their quick tier\n";
       std::exit(0);

@@ -34,6 +34,7 @@
 #include "scene/runner.hpp"
 #include "scene/schema.hpp"
 #include "scene/transport_case.hpp"
+#include "scene/transport_checkpoint.hpp"
 
 namespace sedrans::validation::transport {
 
@@ -107,28 +108,56 @@ inline core::Summary read_summary(const std::filesystem::path& file) {
   return s;
 }
 
-// Command-line flag --reuse-runs: take a run whose summary.json is already
-// in its folder instead of running it again (for re-plotting and re-fitting;
-// the wall time is then the stored run_time_s).
+// Command-line flag --reuse-runs (make validate RESUME=1): take a run whose
+// folder holds a complete summary.json instead of running it again, and
+// continue one that holds a checkpoint but no complete summary (a driver
+// stopped mid-run: the run resumes bit-identically from its last
+// checkpoint). For re-plotting and re-fitting, and for tiers longer than one
+// sitting; the wall time of a reused run is its stored run_time_s.
 inline bool reuse_runs(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     if (std::string(argv[i]) == "--reuse-runs") return true;
   return false;
 }
 
+// What --reuse-runs does with the folder of a run: the stored result, a
+// resume from the checkpoint, or a fresh run.
+enum class Stored { none, complete, checkpoint };
+inline Stored stored_run(const std::filesystem::path& dir) {
+  if (std::filesystem::exists(dir / "summary.json")) {
+    const auto s = read_summary(dir / "summary.json");
+    const auto* c = s.find("complete");
+    const auto* b = c ? std::get_if<bool>(c) : nullptr;
+    if (b && *b) return Stored::complete;
+  }
+  return std::filesystem::exists(dir / "checkpoint.bin") && std::filesystem::exists(dir / "scene.resolved.toml")
+             ? Stored::checkpoint
+             : Stored::none;
+}
+
+// `name`: the run's subfolder (default runs/theta_<theta>).
 inline Point run_point(const Driver& drv, const std::string& scene_file, double theta,
-                       const std::vector<std::string>& overrides, bool reuse = false) {
+                       const std::vector<std::string>& overrides, bool reuse = false, const std::string& name = "") {
   Point p;
   p.theta = theta;
-  p.name = "runs/theta_" + core::format_double(theta);
+  p.name = name.empty() ? "runs/theta_" + core::format_double(theta) : name;
   p.dir = drv.dir() / p.name;
   std::vector<std::string> ov = overrides;
   ov.push_back("transport.theta=" + core::format_double(theta));
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const auto sc = scene::load_scene(scene_file, ov);
-    const bool stored = reuse && std::filesystem::exists(p.dir / "summary.json");
-    p.summary = stored ? read_summary(p.dir / "summary.json") : scene::run_scene(sc, {p.dir, true});
+    Stored st = reuse ? stored_run(p.dir) : Stored::none;
+    // only a run of this very scene (same resolved scene hash: another tier's
+    // or an older scene's run is run again)
+    if (st != Stored::none &&
+        scene::scene_hash(scene::load_scene((p.dir / "scene.resolved.toml").string())) != scene::scene_hash(sc)) {
+      std::cout << p.dir.string() << " holds a run of another scene: run again" << std::endl;
+      st = Stored::none;
+    }
+    if (st == Stored::checkpoint) std::cout << "resuming " << p.dir.string() << " from its checkpoint" << std::endl;
+    p.summary = st == Stored::complete ? read_summary(p.dir / "summary.json")
+                                       : scene::run_scene(sc, {p.dir, true, st == Stored::checkpoint});
     p.timeseries = core::read_table((p.dir / "timeseries.dat").string());
     p.transport_profile = core::read_table((p.dir / "transport_profile.dat").string());
     p.fluid_profile = core::read_table((p.dir / "fluid_profile.dat").string());

@@ -13,8 +13,8 @@
 // of s), plus up to three runs at 1.5 x the largest one while fewer than three
 // runs keep a resolved flux (the guess can lie below the sedrans threshold:
 // the flux of a run below Theta_d dies out, and such runs are left out of
-// the fits), one bed prepared once and copied for every run; each run is the
-// coupled DEM-RANS periodic box of `sedrans run` (scenes transport_water.toml
+// the fits); each run is a `sedrans run` of the coupled DEM-RANS periodic
+// box in its own folder (run_point; scenes transport_water.toml
 // for s < 10, transport_air.toml with its initial kick for s >= 10) reduced by
 // src/diagnostics/transport (q_sat, lambda, <w^2> with batch-means errors).
 // Theta_d: models::fit_threshold, q^{2/3} linear in Theta (bed load, s < 10)
@@ -79,11 +79,14 @@ int main(int argc, char** argv) {
   const std::vector<double> factors{1.5, 2.0, 3.0};
   const std::string len = full ? "1000" : "100", cnt = full ? "15000" : "1500";
 
-  // One bed for every run (same grains and contact law): copied per run.
-  auto base_case = validation::load_transport("transport_water.toml", {"grains.length=" + len, "grains.count=" + cnt});
+  // Each run is a `sedrans run` of its scene in its own folder
+  // runs/s_<s>/theta_<Theta> (tr::run_point: checkpoints, and with
+  // --reuse-runs a complete run is taken as it is and an interrupted one
+  // resumed, so the full tier can span several sittings).
+  const bool reuse = validation::transport::reuse_runs(argc, argv);
+  const std::string scenes = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/";
   const auto tb = std::chrono::steady_clock::now();
-  const auto bed = scene::prepare_transport_bed(base_case);
-  const double bed_s = validation::Driver::seconds_since(tb);
+  double bed_s = 0;  // bed preparation, summed over the runs
 
   std::vector<SPoint> pts;
   for (double s : s_list) {
@@ -91,39 +94,35 @@ int main(int argc, char** argv) {
     sp.s = s;
     const bool salt = s >= 10.0;
     const double g = validation::theta_d_guess(s);
-    // drag time ~ s: longer runs at large s (saltation relaxes over ~ 10^2 sqrt(d/g) at s = 100)
-    const double duration = (full ? 400.0 : 100.0) * std::max(1.0, std::sqrt(s / 10.0));
+    // drag time ~ s: longer runs at large s (saltation relaxes over ~ 10^2
+    // sqrt(d/g) at s = 100), up to the paper's run length of 1000 sqrt(d/g)
+    // (the paper-domain air run, s = 2000, is steady from t = 100 of 1000)
+    const double duration = std::min(1000.0, (full ? 400.0 : 100.0) * std::max(1.0, std::sqrt(s / 10.0)));
     const double layer_h = std::max(30.0, 0.3 * s);
     auto run_one = [&](double th) {
-      std::vector<std::string> ov = {"transport.s=" + core::format_double(s), "transport.theta=" + core::format_double(th),
+      std::vector<std::string> ov = {"transport.s=" + core::format_double(s),
                                      "transport.duration=" + core::format_double(duration),
                                      "grains.length=" + len, "grains.count=" + cnt,
                                      "coupling.layer_height=" + core::format_double(layer_h),
                                      "coupling.z_top=" + std::string(s >= 1000 ? "1e5" : "1e4")};
       if (salt) ov.push_back("transport.initial_kick=" + core::format_double(std::min(20.0, 2.0 * std::sqrt(s))));
-      const auto c = validation::load_transport(salt ? "transport_air.toml" : "transport_water.toml", ov);
-      const auto t0 = std::chrono::steady_clock::now();
-      dem::System sys = bed.sys;
-      coupling::CoupledSolver solver(sys, c.flow, c.column, c.layers, c.schedule, bed.phi0.z_surface);
-      solver.initialise();
-      if (c.kick > 0) solver.kick_surface(c.kick);
-      diagnostics::TransportDiagnostics diag(solver, c.diag, bed.phi0.phi_b);
-      const long every = std::max(1L, std::lround(c.diag.sample_interval / sys.dt()));
+      const auto pt = validation::transport::run_point(
+          drv, scenes + (salt ? "transport_air.toml" : "transport_water.toml"), th, ov, reuse,
+          "runs/s_" + core::format_double(s) + "/theta_" + core::format_double(th));
       RunResult rr;
       rr.theta = th;
-      try {
-        solver.run(c.duration, every, [&diag](const coupling::CoupledSolver& cs) { diag.sample(cs); });
-        const auto res = diag.finish(solver);
-        rr.q = res.q_sat.value; rr.q_err = res.q_sat.error;
-        rr.lambda = res.lambda.value; rr.lambda_err = res.lambda.error;
-        rr.w2 = res.w2.value; rr.w2_err = res.w2.error;
-        rr.n = res.n.value; rr.u_bar = res.u_bar.value;
-        rr.steady = res.steady;
-      } catch (const std::exception& e) {
-        sp.note += "Theta = " + core::format_double(th) + ": " + e.what() + "; ";
+      if (pt.ok) {
+        rr.q = pt.get("q_sat"); rr.q_err = pt.get("q_sat_err");
+        rr.lambda = pt.get("lambda"); rr.lambda_err = pt.get("lambda_err");
+        rr.w2 = pt.get("w2"); rr.w2_err = pt.get("w2_err");
+        rr.n = pt.get("n"); rr.u_bar = pt.get("u_bar");
+        rr.steady = pt.get("steady") > 0.5;
+        if (std::isfinite(pt.get("bed_wall_s"))) bed_s += pt.get("bed_wall_s");
+      } else {
+        sp.note += "Theta = " + core::format_double(th) + ": " + pt.error + "; ";
         rr.q = kNaN;
       }
-      rr.wall_s = validation::Driver::seconds_since(t0);
+      rr.wall_s = pt.wall_s;
       sp.wall_s += rr.wall_s;
       std::cout << "density_sweep: s = " << s << ", Theta = " << th << ": q = " << rr.q << " +- " << rr.q_err
                 << ", lambda = " << rr.lambda << ", <w2> = " << rr.w2 << (rr.steady ? "" : " (not steady)") << ", "
@@ -243,7 +242,7 @@ int main(int argc, char** argv) {
   // ---- tables and figures -----------------------------------------------------
   core::Table t;
   t.title = "density sweep: Theta_d and, at Theta = 2 Theta_d, lambda and <w^2>/g against s (figUthS, figLS)";
-  t.comments = {"L = " + len + " d, " + cnt + " grains, quasi-2D, Re = 10; bed prepared once in " + core::format_double(bed_s) + " s",
+  t.comments = {"L = " + len + " d, " + cnt + " grains, quasi-2D, Re = 10; bed preparation " + core::format_double(bed_s) + " s in all (each run prepares the same seeded bed)",
                 "error bars: threshold-fit standard error (scaled by sqrt(chi2/dof) when > 1); lambda, <w^2>: propagated run errors"};
   t.columns = {"s [-]", "Theta_d [-]", "Theta_d_err [-]", "lambda [d]", "lambda_err [d]", "w2_over_g [d]", "w2_err [d]"};
   for (const auto& p : pts)
