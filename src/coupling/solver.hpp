@@ -20,10 +20,19 @@
 //    section "Saturation length and time"), so the lag the grains see is
 //    negligible; the cost of a solve (~1 ms) keeps the fluid <~ 10 % of a
 //    1500-grain run and ~1 % of a 15000-grain one.
+//    The air scene (transport_air.toml) solves every 0.2 sqrt(d/g): still
+//    10^2-10^3 times shorter than its drag and saturation times, and it halves
+//    the solve's share of a developed-saltation run (~7.5 % at 0.1, perf).
 //  - averaging_time = 1 sqrt(d/g) (EMA of the block means): ~10^3 grain
 //    samples per layer in the bed-load layer, enough to make u(z) smooth,
 //    still short against the saturation and drag times, so the averaging
 //    adds no slow mode of its own.
+//  - sample_every = 10 DEM steps (t_c/2 at N = 20): samples 5 steps apart
+//    saw the same grain configuration (a bed grain moves ~1e-3 d, a grain
+//    at the fluid speed of the bed-load layer ~0.01 d between them), and the
+//    sphere-slice binning of every grain is ~1/3 of a step's cost: 10 steps
+//    halve the sampling share (6.3 % of a developed air run, perf) with the
+//    same information.
 // What breaks when pushed (tests/coupling schedule suite, scene demos in the
 // report): explicit feedback diverges within a few solves even with
 // relaxation 0.05; update intervals of several sqrt(d/g) let the grains run
@@ -48,7 +57,7 @@ namespace sedrans::coupling {
 struct Schedule {
   double fluid_interval = 0.1;   // [sqrt(d/g)] between column solves
   double averaging_time = 1.0;   // [sqrt(d/g)] EMA time of the feedback
-  int sample_every = 5;          // DEM steps between feedback samples
+  int sample_every = 10;         // DEM steps between feedback samples
   double relaxation = 1.0;       // u <- u + relaxation (u_solved - u)
   FeedbackMode mode = FeedbackMode::implicit_drag;
   int initial_iterations = 12;   // static-bed fixed point before t = 0

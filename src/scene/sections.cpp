@@ -172,7 +172,7 @@ const std::vector<SectionSpec>& section_specs() {
     cp.keys = {
         real("fluid_interval", "sqrt(d/g)", "0.1", 1e-4, 100.0, "time between column solves"),
         real("averaging_time", "sqrt(d/g)", "1.0", 1e-4, 1e4, "exponential-moving-average time of the grain feedback"),
-        integer("sample_every", "-", "5", 1, 1e6, "DEM steps between feedback samples"),
+        integer("sample_every", "-", "10", 1, 1e6, "DEM steps between feedback samples"),
         real("relaxation", "-", "1.0", 0.0, 1.0, "under-relaxation of u(z) between solves", true),
         choice("feedback_mode", "implicit_drag", {"implicit_drag", "prescribed_stress"},
                "implicit_drag: linearised drag inside the column solve (stable); prescribed_stress: tau_f = u*^2 - tau_p "
