@@ -29,6 +29,25 @@ struct StaticBed {
     solver->initialise();
   }
 };
+// A saltation-scale column at Theta = 0.02: bed surface at z = 15 d,
+// feedback layers of 0.1 d from z = 9 d (`layers` of them), z_top = 1e5 d.
+struct TallColumn {
+  coupling::ColumnSpec spec;
+  coupling::BinGrid grid;
+  double zs = 15.0;
+  coupling::CoupledColumn col;
+  TallColumn(double s, std::size_t layers, double area) {
+    coupling::FlowParams flow;
+    flow.s = s;
+    flow.theta = 0.02;
+    spec.z_top = 1e5;
+    grid.z0 = 9.0;
+    grid.dz = 0.1;
+    grid.n = layers;
+    grid.area = area;
+    col = coupling::CoupledColumn(flow, spec, zs, grid);
+  }
+};
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(column)
@@ -90,18 +109,11 @@ BOOST_AUTO_TEST_CASE(mesh_steps_are_capped_in_the_layers_and_grow_geometrically_
   // steps), z_top = 1e5 d. Above the layers the mesh must keep resolving the
   // log region (z0 is fitted there): once the growth ran on under the cap,
   // and the node after the layers was z_top itself.
-  coupling::FlowParams flow;
-  flow.s = 2000;
-  flow.theta = 0.02;
-  coupling::ColumnSpec spec;
-  spec.z_top = 1e5;
-  const double zs = 15.0;
-  coupling::BinGrid g;
-  g.z0 = 9.0;
-  g.dz = 0.1;
-  g.n = 6070;  // up to z_surface + 600 d
-  g.area = 1000.0;
-  const coupling::CoupledColumn col(flow, spec, zs, g);
+  const TallColumn t(2000, 6070, 1000.0);  // layers up to z_surface + 600 d
+  const auto& spec = t.spec;
+  const auto& g = t.grid;
+  const double zs = t.zs;
+  const auto& col = t.col;
   const auto& m = col.mesh();
   std::size_t above = 0;
   double prev = 0;
@@ -132,18 +144,10 @@ BOOST_AUTO_TEST_CASE(mesh_steps_are_capped_in_the_layers_and_grow_geometrically_
 // run stopped with "shooting did not converge"); the bisection fallback must
 // find the same root from any seed.
 BOOST_AUTO_TEST_CASE(shooting_converges_under_a_thick_slow_saltation_layer) {
-  coupling::FlowParams flow;
-  flow.s = 1e4;
-  flow.theta = 0.02;
-  coupling::ColumnSpec spec;
-  spec.z_top = 1e5;
-  const double zs = 15.0;
-  coupling::BinGrid g;
-  g.z0 = 9.0;
-  g.dz = 0.1;
-  g.n = 6100;
-  g.area = 40.0;
-  const coupling::CoupledColumn col(flow, spec, zs, g);
+  const TallColumn t(1e4, 6100, 40.0);
+  const auto& spec = t.spec;
+  const double zs = t.zs;
+  const auto& col = t.col;
   const auto& m = col.mesh();
   const std::size_t ne = 2 * m.size() - 1;
   coupling::ColumnFeedback cf;
