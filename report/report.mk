@@ -19,16 +19,26 @@ report: $(addprefix run-,$(DRIVERS))
 	@bash report/build_report.sh $(R) $(TIER)
 
 # A driver's verdict (exit code) is recorded, not fatal: the report shows it.
+# With RESUME=1 a driver that already finished in this tier (its exit_code
+# and tier files, written when it ends) is kept as it is, with the commit it
+# ran at (commit file); one that did not finish runs again, its sweep runs
+# reused or resumed (--reuse-runs).
+COMMIT := $(shell git rev-parse --short HEAD 2>/dev/null || echo unknown)
 $(addprefix run-,$(DRIVERS)): run-%:
 	@$(if $(REUSE_FLAG),,rm -rf $(R)/$* && )mkdir -p $(R)/$*
-	@echo "validate: $* ($(TIER) tier)"
-	@start=$$(date +%s.%N); \
-	 $(BIN)/validate_$* --out $(R)/$* --tier $(TIER) $(REUSE_FLAG) > $(R)/$*/log.txt 2>&1; rc=$$?; \
-	 echo $$rc > $(R)/$*/exit_code; \
-	 echo "$$start $$(date +%s.%N)" | awk '{printf "%.2f\n", $$2-$$1}' > $(R)/$*/wall_s; \
-	 grep -E '^(PASS|FAIL) ' $(R)/$*/log.txt | sed 's/^/  /' || true; \
-	 [ $$rc -le 1 ] || { echo "  $* crashed (exit $$rc), see $(R)/$*/log.txt"; tail -5 $(R)/$*/log.txt; }
-	@cd $(R)/$* && for g in *.gp; do [ -f "$$g" ] || continue; gnuplot "$$g" >> gnuplot.log 2>&1 || echo "  gnuplot failed on $*/$$g"; done
+	@if [ -n "$(REUSE_FLAG)" ] && [ -f $(R)/$*/exit_code ] && [ "$$(cat $(R)/$*/tier 2>/dev/null)" = "$(TIER)" ]; then \
+	   echo "validate: $* kept: finished earlier in the $(TIER) tier (exit $$(cat $(R)/$*/exit_code), commit $$(cat $(R)/$*/commit 2>/dev/null), $$(cat $(R)/$*/wall_s) s)"; \
+	 else \
+	   rm -f $(R)/$*/exit_code $(R)/$*/tier; \
+	   echo "validate: $* ($(TIER) tier)"; \
+	   start=$$(date +%s.%N); \
+	   $(BIN)/validate_$* --out $(R)/$* --tier $(TIER) $(REUSE_FLAG) > $(R)/$*/log.txt 2>&1; rc=$$?; \
+	   echo "$$start $$(date +%s.%N)" | awk '{printf "%.2f\n", $$2-$$1}' > $(R)/$*/wall_s; \
+	   echo $(COMMIT) > $(R)/$*/commit; echo $(TIER) > $(R)/$*/tier; echo $$rc > $(R)/$*/exit_code; \
+	   grep -E '^(PASS|FAIL) ' $(R)/$*/log.txt | sed 's/^/  /' || true; \
+	   [ $$rc -le 1 ] || { echo "  $* crashed (exit $$rc), see $(R)/$*/log.txt"; tail -5 $(R)/$*/log.txt; }; \
+	   cd $(R)/$* && for g in *.gp; do [ -f "$$g" ] || continue; gnuplot "$$g" >> gnuplot.log 2>&1 || echo "  gnuplot failed on $*/$$g"; done; \
+	 fi
 
 bless:
 	@$(BIN)/bless_reference_curves $(CURDIR)/data/blessed
