@@ -64,6 +64,7 @@ bench-deps:
 bench: build bench-deps
 	$(BUILD)/sedrans_bench
 	$(BUILD)/sedrans_bench_coupled --bed $(BUILD)/bench_coupled_bed.data
+	bash validation/perf/developed_window.sh $(BUILD)
 	@if [ -x validation/perf/run_peers.sh ]; then bash validation/perf/run_peers.sh $(BUILD); fi
 
 report-check: validate
