@@ -30,7 +30,7 @@ struct NeighborList {
   // and with a 1 d cap they triggered 99 % of the rebuilds (one every 12.4
   // steps); with 5 d the rebuilds come every 38 steps (now mostly from bed
   // grains set moving by impacts), listed pairs +0.03 %, and the build's share
-  // of the run falls from 16 % (perf) to ~5 %. (The pair cutoff is also kept
+  // of the run falls from 16 % to 6 % (perf). (The pair cutoff is also kept
   // below half the periodic box, see build().)
   double max_skin = 5.0;
   std::vector<double> inv_s2;        // 1/s_i^2 of the last build, per grain (rebuild when |dx_i|^2 inv_s2 > 1)
