@@ -17,8 +17,8 @@ Driver::Driver(std::string name, int argc, char** argv) : name_(std::move(name))
     else if (a == "--tier" && i + 1 < argc) tier_ = argv[++i];
     else if (a == "--help") {
       std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|medium|full] [--reuse-runs]\n"
-                << "  medium: the paper's domain for the drivers whose quick domain is too small (transport_air);\n"
-                << "          the other drivers run their quick tier\n";
+                << "  medium: the same as quick (kept as a name: transport_air, once the only difference,\n"
+                << "          runs on the paper's domain in every tier)\n";
       std::exit(0);
     }
   }

@@ -14,11 +14,13 @@
 // Every value is measured on the runs; paper numbers appear only as the
 // reference / paper_value of a row.
 //
-// Tiers: quick (default) 4 Theta values, L = 100 d, 1500 grains, 200 sqrt(d/g)
-// each (about 90 s per run on one core; only a few to a few tens of grains
-// saltate on 100 d, so the error bars are wide); full: 8 values, the paper's
-// L = 1000 d, 15000 grains, 1000 sqrt(d/g); medium: the quick tier's 4 values
-// on the paper's domain (L = 1000 d, 15000 grains), 250 sqrt(d/g) each.
+// Tiers: quick (default) 4 Theta values on the paper's domain (L = 1000 d,
+// 15000 grains), 250 sqrt(d/g) each (about 2 min per run on one core; the
+// scene's own 100 d box holds only 3-8 saltating grains, too few for a
+// steady state or a fit: in the quick tiers that used it, it let
+// transport die out at Theta = 0.01 and failed the flux-law rows by
+// chance); medium: the same as quick (kept as a name); full: 8 values,
+// 1000 sqrt(d/g) each.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -66,13 +68,11 @@ int main(int argc, char** argv) {
   const double kappa = models::kVonKarman;
   const std::string scene_file = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_air.toml";
   const bool full = drv.full();
-  // medium: the quick tier's Theta values on the paper's domain, shortened
-  // runs (L = 100 d holds only 3-8 saltating grains; about 15 min per run here)
-  const bool medium = drv.tier() == "medium";
+  // every tier on the paper's domain (L = 100 d holds only 3-8 saltating grains)
   const std::vector<double> thetas = full ? std::vector<double>{0.006, 0.008, 0.01, 0.015, 0.02, 0.03, 0.04, 0.05}
                                           : std::vector<double>{0.01, 0.02, 0.03, 0.05};
-  const double duration = full ? 1000.0 : medium ? 250.0 : 200.0;
-  const auto ts = tr::tier_setup(drv, duration, {}, ", surface kicked at t = 0", medium);
+  const double duration = full ? 1000.0 : 250.0;
+  const auto ts = tr::tier_setup(drv, duration, {}, ", surface kicked at t = 0", true);
   const auto& ov = ts.overrides;
   const std::string& setup = ts.description;
 
