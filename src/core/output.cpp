@@ -43,6 +43,15 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
   }
 }
 
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path.string() + ": cannot open (missing or unreadable)");
+  std::stringstream b;
+  b << in.rdbuf();
+  if (in.bad()) throw IoError(path.string() + ": read error");
+  return b.str();
+}
+
 void ensure_writable_dir(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);

@@ -13,6 +13,10 @@ namespace sedrans::core {
 // Write `content` to `path` atomically (tmp + fsync + rename).
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
+// The whole file as bytes; throws IoError naming the file when it cannot be
+// opened or read.
+std::string read_file(const std::filesystem::path& path);
+
 // Make sure `dir` exists and is writable; throws IoError naming the folder.
 void ensure_writable_dir(const std::filesystem::path& dir);
 

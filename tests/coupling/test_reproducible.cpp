@@ -4,22 +4,16 @@
 #include <boost/test/unit_test.hpp>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
+#include "core/output.hpp"
 #include "scene/runner.hpp"
 #include "scene/schema.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
+std::string slurp(const fs::path& p) { return sedrans::core::read_file(p); }
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(reproducibility)

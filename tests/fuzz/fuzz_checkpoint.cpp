@@ -47,17 +47,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
 #ifdef FUZZ_REPLAY_MAIN
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
+
+#include "core/output.hpp"
 int main(int argc, char** argv) {
   int n = 0, restored = 0;
   for (int i = 1; i < argc; ++i)
     for (const auto& e : std::filesystem::directory_iterator(argv[i])) {
-      std::ifstream in(e.path(), std::ios::binary);
-      std::stringstream b;
-      b << in.rdbuf();
-      const std::string s = b.str();
+      const std::string s = sedrans::core::read_file(e.path());
       LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
       try {  // the valid checkpoints of the corpus must restore
         sedrans::core::CheckpointReader r(s, e.path().string(), {target().hash, true, true, true});

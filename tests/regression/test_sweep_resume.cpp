@@ -9,24 +9,18 @@
 #include <boost/test/unit_test.hpp>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <unistd.h>
 
+#include "core/output.hpp"
 #include "transport_sweep.hpp"
 
 namespace tr = sedrans::validation::transport;
 
 namespace {
-std::string slurp(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const std::filesystem::path& f) { return sedrans::core::read_file(f); }
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(sweep_resume)

@@ -8,7 +8,6 @@
 
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -73,12 +72,7 @@ std::string refusal(const std::string& bytes, core::CheckpointExpect ex = {42, t
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
+std::string slurp(const fs::path& p) { return sedrans::core::read_file(p); }
 
 // summary.json without the wall-clock keys (not reproducible by nature)
 std::string summary_without_timing(const fs::path& p) {

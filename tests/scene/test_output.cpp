@@ -5,9 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
@@ -51,10 +49,7 @@ BOOST_AUTO_TEST_CASE(atomic_write_replaces_the_file_and_leaves_no_temporary) {
   fs::create_directories(dir);
   core::write_file_atomic(dir / "a.txt", "first\n");
   core::write_file_atomic(dir / "a.txt", "second\n");
-  std::ifstream in(dir / "a.txt");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  BOOST_TEST(ss.str() == "second\n");
+  BOOST_TEST(core::read_file(dir / "a.txt") == "second\n");
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir)) { (void)e; ++files; }
   BOOST_TEST(files == 1);

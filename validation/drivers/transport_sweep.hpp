@@ -121,14 +121,18 @@ inline bool reuse_runs(int argc, char** argv) {
 }
 
 // What --reuse-runs does with the folder of a run: the stored result, a
-// resume from the checkpoint, or a fresh run.
+// resume from the checkpoint, or a fresh run. For a complete run the summary
+// read here is handed back through `complete` (when given).
 enum class Stored { none, complete, checkpoint };
-inline Stored stored_run(const std::filesystem::path& dir) {
+inline Stored stored_run(const std::filesystem::path& dir, core::Summary* complete = nullptr) {
   if (std::filesystem::exists(dir / "summary.json")) {
-    const auto s = read_summary(dir / "summary.json");
+    auto s = read_summary(dir / "summary.json");
     const auto* c = s.find("complete");
     const auto* b = c ? std::get_if<bool>(c) : nullptr;
-    if (b && *b) return Stored::complete;
+    if (b && *b) {
+      if (complete) *complete = std::move(s);
+      return Stored::complete;
+    }
   }
   return std::filesystem::exists(dir / "checkpoint.bin") && std::filesystem::exists(dir / "scene.resolved.toml")
              ? Stored::checkpoint
@@ -147,7 +151,8 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const auto sc = scene::load_scene(scene_file, ov);
-    Stored st = reuse ? stored_run(p.dir) : Stored::none;
+    core::Summary stored;
+    Stored st = reuse ? stored_run(p.dir, &stored) : Stored::none;
     // only a run of this very scene (same resolved scene hash: another tier's
     // or an older scene's run is run again)
     if (st != Stored::none &&
@@ -156,8 +161,7 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
       st = Stored::none;
     }
     if (st == Stored::checkpoint) std::cout << "resuming " << p.dir.string() << " from its checkpoint" << std::endl;
-    p.summary = st == Stored::complete ? read_summary(p.dir / "summary.json")
-                                       : scene::run_scene(sc, {p.dir, true, st == Stored::checkpoint});
+    p.summary = st == Stored::complete ? std::move(stored) : scene::run_scene(sc, {p.dir, true, st == Stored::checkpoint});
     p.timeseries = core::read_table((p.dir / "timeseries.dat").string());
     p.transport_profile = core::read_table((p.dir / "transport_profile.dat").string());
     p.fluid_profile = core::read_table((p.dir / "fluid_profile.dat").string());

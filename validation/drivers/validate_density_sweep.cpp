@@ -29,7 +29,6 @@
 #include <string>
 #include <vector>
 
-#include "diagnostics/transport.hpp"
 #include "driver.hpp"
 #include "models/fits.hpp"
 #include "transport_sweep.hpp"
