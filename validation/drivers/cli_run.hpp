@@ -19,6 +19,8 @@
 
 #include "core/output.hpp"
 #include "driver.hpp"
+#include "scene/schema.hpp"
+#include "scene/transport_checkpoint.hpp"
 #include "transport_sweep.hpp"
 
 namespace sedrans::validation::cli {
@@ -59,9 +61,41 @@ inline double children_cpu_s() {
          1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
+// A complete run of the same resolved scene (scene hash) already in `dir`
+// (make validate RESUME=1): its summary, and the CPU time recorded beside it
+// (file cpu_s; the stored wall time where that is missing).
+inline bool stored(const std::string& scene, const std::filesystem::path& dir, const std::vector<std::string>& sets,
+                   Result& r) {
+  core::Summary s;
+  if (transport::stored_run(dir, &s) != transport::Stored::complete || !std::filesystem::exists(dir / "scene.resolved.toml"))
+    return false;
+  try {
+    if (scene::scene_hash(scene::load_scene((dir / "scene.resolved.toml").string())) !=
+        scene::scene_hash(scene::load_scene(scene, sets)))
+      return false;
+  } catch (const std::exception&) {
+    return false;
+  }
+  r.dir = dir;
+  r.exit_status = 0;
+  r.has_summary = true;
+  r.summary = std::move(s);
+  r.output = "reused the complete run in " + dir.string();
+  r.wall_s = r.get("run_time_s");
+  r.cpu_s = r.wall_s;
+  try {
+    r.cpu_s = std::stod(core::read_file(dir / "cpu_s"));
+  } catch (const std::exception&) {
+  }
+  return true;
+}
+
 // `sedrans run SCENE --out DIR --quiet --set ...`; DIR is emptied first.
-inline Result run(const std::string& scene, const std::filesystem::path& dir, const std::vector<std::string>& sets) {
+// reuse: take a complete run of the same scene in DIR instead (stored()).
+inline Result run(const std::string& scene, const std::filesystem::path& dir, const std::vector<std::string>& sets,
+                  bool reuse = false) {
   Result r;
+  if (reuse && stored(scene, dir, sets, r)) return r;
   r.dir = dir;
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
@@ -82,6 +116,7 @@ inline Result run(const std::string& scene, const std::filesystem::path& dir, co
   }
   r.wall_s = Driver::seconds_since(t0);
   r.cpu_s = children_cpu_s() - cpu0;
+  if (std::filesystem::exists(dir, ec)) core::write_file_atomic(dir / "cpu_s", core::format_double(r.cpu_s) + "\n");
   if (std::filesystem::exists(dir / "summary.json")) {
     r.has_summary = true;
     r.summary = transport::read_summary(dir / "summary.json");

@@ -15,10 +15,11 @@
 // per cent; 5 % on lambda: lambda is a profile moment read from 20 time
 // blocks and the paper reads it off figQZ to one figure.
 //
-// Also the time step for a steady flux: q_sat at dt = t_c/N, N = 10 ... 100.
+// Also the time step for a steady flux: q_sat at dt = t_c/N, N = 5 ... 100.
 //
 // Tiers: quick: L = 25, 50, 100, 200 d x T = 50, 100, 200 sqrt(d/g) (12 runs,
-// ~3 min CPU) + 5 dt runs on L = 200 d, T = 200 (~3.5 min CPU); full: L = 50 ... 800 d x T = 100 ... 800.
+// ~3 min CPU) + 10 dt runs on L = 200 d, T = 200 (5 N x 2 seeds, ~7 min CPU);
+// full: L = 50 ... 800 d x T = 100 ... 800, and 4 seeds per N.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -29,6 +30,8 @@
 #include "cli_run.hpp"
 #include "driver.hpp"
 #include "models/fits.hpp"
+#include "scene/schema.hpp"
+#include "scene/transport_checkpoint.hpp"
 
 using namespace sedrans;
 namespace cli = sedrans::validation::cli;
@@ -64,13 +67,22 @@ int main(int argc, char** argv) {
 
   // One water run of the scene on a box of length L (15 grains per d) for
   // t_transient + T, with extra --set keys; true when it left a summary.
-  auto run_box = [&](const std::filesystem::path& out, double L, double T, std::vector<std::string> extra,
-                     cli::Result& r) {
+  // RESUME=1 (--reuse-runs): a complete run of the same scene in its folder is
+  // taken as it is (cli::stored), so the full tier can span sittings.
+  const bool reuse = validation::transport::reuse_runs(argc, argv);
+  auto box_sets = [&](double L, double T, const std::vector<std::string>& extra) {
     std::vector<std::string> sets{"grains.length=" + core::format_double(L), "grains.count=" + core::format_double(15.0 * L),
                                   "transport.duration=" + core::format_double(t_transient + T)};
     sets.insert(sets.end(), extra.begin(), extra.end());
-    r = cli::run(scene, out, sets);
+    return sets;
+  };
+  auto run_box = [&](const std::filesystem::path& out, double L, double T, const std::vector<std::string>& extra,
+                     cli::Result& r) {
+    r = cli::run(scene, out, box_sets(L, T, extra), reuse);
     return r.exit_status == 0 && r.has_summary;
+  };
+  auto hash_of = [&](double L, double T, const std::vector<std::string>& extra) {
+    return scene::scene_hash(scene::load_scene(scene, box_sets(L, T, extra)));
   };
 
   std::vector<Setting> runs;
@@ -175,79 +187,149 @@ int main(int argc, char** argv) {
   // ---- dt = t_c/N for a steady flux ------------------------------------------
   // The contact-law study (validate_collisions) fixes N from e and t_c of one
   // collision; here the same knob on the quantity the users want: q_sat of
-  // the water run (L = 200 d, T = 200 sqrt(d/g)) for N = 10, 20 (the
-  // scene default), 25, 50 (the engine default) and 100 (the reference). Differences are compared with the
-  // combined batch-means error: below it, dt is not what limits q_sat.
+  // the water run (L = 200 d, T = 200 sqrt(d/g)) at N = 5 (the largest dt
+  // the scene accepts), 10, 20 (the scene default), 50 (the engine default)
+  // and 100, each N in `reps` replicas (independent beds: grains.seed).
+  //
+  // Why replicas: one run's batch-means error underestimates its true error.
+  // The bed relaxes on T_ex ~ 70-90 sqrt(d/g) (figExt), comparable to T, so
+  // the batches are correlated: at commit c9a04bf the five single runs at
+  // N = 10, 20, 25, 50 all lay 6-9 % above the N = 100 run, 3-4 times their
+  // combined batch-means errors, with no trend in N among themselves.
+  //
+  // Model: the dt error of the contact law is first order in dt (t_c and e
+  // of one collision converge as 1/N, wp_grain-grain.dat of
+  // validate_collisions), so q(N) = q_inf + a/N, fitted by least squares
+  // over every run. The run-to-run error is taken from the data, the larger
+  // of the fit's residual scatter and the scatter between replicas of the
+  // same N (pooled), so it neither trusts the batch means nor hides a lack
+  // of fit. The dt bias at N is a/N; it is below the tolerance at 2 sigma
+  // when (|a| + 2 sigma_a)/N <= tol_q q_inf, which gives the cheapest N.
   {
-    const std::vector<int> Ns = {10, 20, 25, 50, 100};
+    const std::vector<int> Ns = {5, 10, 20, 50, 100};
+    const int reps = full ? 4 : 2;
+    const int scene_default = std::stoi(scene::find_section("contact")->find("steps_per_contact")->default_value);
     struct DtRun {
-      int N;
+      int N = 0, rep = 0;
       cli::Result r;
       double q = 0, qe = 0;
       bool ok = false;
     };
     std::vector<DtRun> dr;
     double cpu_dt = 0;
-    // L = 200, T = 200: on L = 100, T = 100 two runs of the same N and
-    // statistics (other rebuild timings) differed by ~10 %, 3x their
-    // batch-means errors (the bed relaxes on T_ex ~ 70 sqrt(d/g)), too noisy
-    // to see dt at the few-per-cent level.
     const double Ldt = 200, Tdt = 200;
-    for (int N : Ns) {
-      DtRun x{N, {}, 0, 0, false};
-      x.ok = run_box(drv.dir() / "runs_dt" / ("N" + std::to_string(N)), Ldt, Tdt,
-                     {"contact.steps_per_contact=" + std::to_string(N)}, x.r);
-      cpu_dt += x.r.cpu_s;
-      if (x.ok) {
-        x.q = x.r.get("q_sat");
-        x.qe = x.r.get("q_sat_err");
-      } else {
-        drv.add({"run N = " + std::to_string(N) + " completes", "exit status", static_cast<double>(x.r.exit_status), 0, 0,
-                 "sedrans run", nan, 0, x.r.cpu_s, x.r.message()});
-      }
-      dr.push_back(std::move(x));
-    }
-    const DtRun* dref = dr.back().ok ? &dr.back() : nullptr;
-    if (dref) {
-      core::Table td;
-      td.title = "q_sat against dt = t_c/N, water s = 2, Theta = 0.3, L = 200 d, T = 200 sqrt(d/g)";
-      td.comments = {"reference: N = " + std::to_string(dref->N) + ", q_sat = " + num(dref->q) + " +- " + num(dref->qe, 2)};
-      td.columns = {"N [-]", "CPU [s]", "q_sat [d sqrt(gd)]", "q_sat_err", "|q - q_ref|/q_ref [-]", "combined rel. error [-]"};
-      int cheapest = -1;
-      double cheapest_cpu = 0;
-      for (const auto& x : dr) {
-        if (!x.ok) continue;
-        const double dev = std::fabs(x.q - dref->q) / dref->q;
-        const double comb = std::hypot(x.qe, &x == dref ? 0.0 : dref->qe) / dref->q;
-        td.rows.push_back({static_cast<double>(x.N), x.r.cpu_s, x.q, x.qe, dev, comb});
-        drv.add({"steady flux at dt = t_c/" + std::to_string(x.N) + ": deviation of q_sat from N = " + std::to_string(dref->N),
-                 "|q - q_ref|/q_ref", dev, comb, 0, "run at N = " + std::to_string(dref->N), nan, nan, x.r.cpu_s,
-                 "informative; q_sat = " + num(x.q) + " +- " + num(x.qe, 2) + "; " +
-                     (dev <= 2.0 * comb ? "within" : "OUTSIDE") + " 2 sigma of the combined batch-means error"});
-        if (&x != dref && dev <= 2.0 * comb && dev <= tol_q && (cheapest < 0 || x.r.cpu_s < cheapest_cpu)) {
-          cheapest = x.N;
-          cheapest_cpu = x.r.cpu_s;
+    // The (L, T) grid holds L = Ldt, T = Tdt at the scene's defaults, i.e.
+    // N = scene default, seed 1: that run is taken from the grid, not repeated.
+    const Setting* same = nullptr;
+    for (const auto& g : runs)
+      if (g.ok && g.L == Ldt && g.T == Tdt) same = &g;
+    const auto same_hash = same ? hash_of(Ldt, Tdt, {}) : 0;
+    for (int N : Ns)
+      for (int k = 0; k < reps; ++k) {
+        DtRun x;
+        x.N = N;
+        x.rep = k;
+        const std::vector<std::string> extra{"contact.steps_per_contact=" + std::to_string(N), "grains.seed=" + std::to_string(k + 1)};
+        if (same && hash_of(Ldt, Tdt, extra) == same_hash) {
+          x.r = same->r;
+          x.ok = true;
+        } else {
+          x.ok = run_box(drv.dir() / "runs_dt" / ("N" + std::to_string(N) + "_seed" + std::to_string(k + 1)), Ldt, Tdt, extra, x.r);
+          cpu_total += x.r.cpu_s;  // (a run taken from the grid is counted there)
         }
+        cpu_dt += x.r.cpu_s;
+        if (x.ok) {
+          x.q = x.r.get("q_sat");
+          x.qe = x.r.get("q_sat_err");
+          x.ok = std::isfinite(x.q) && std::isfinite(x.qe);
+        } else {
+          drv.add({"run N = " + std::to_string(N) + ", seed " + std::to_string(k + 1) + " completes", "exit status",
+                   static_cast<double>(x.r.exit_status), 0, 0, "sedrans run", nan, 0, x.r.cpu_s, x.r.message()});
+        }
+        dr.push_back(std::move(x));
       }
+    std::vector<double> xs, ys;
+    double ss_within = 0, mean_batch_err2 = 0;
+    int dof_within = 0;
+    for (int N : Ns) {
+      std::vector<double> v;
+      for (const auto& x : dr)
+        if (x.ok && x.N == N) { v.push_back(x.q); xs.push_back(1.0 / N); ys.push_back(x.q); mean_batch_err2 += x.qe * x.qe; }
+      if (v.size() >= 2) {
+        const auto me = validation::mean_err(v);
+        for (double q : v) ss_within += (q - me.mean) * (q - me.mean);
+        dof_within += static_cast<int>(v.size()) - 1;
+      }
+    }
+    bool fitted = false;
+    models::LinearFit f{};
+    if (xs.size() >= 4) {
+      try {
+        f = models::fit_linear(xs, ys);
+        fitted = std::isfinite(f.slope) && f.intercept > 0;
+      } catch (const std::exception&) {
+      }
+    }
+    if (!fitted) {
+      drv.add({"dt study: q_sat = q_inf + a/N fitted", "runs", static_cast<double>(xs.size()), 0, 0, "", nan, nan, cpu_dt,
+               "too few completed runs (or a failed fit) for the dt study"});
+    } else {
+      const double s_fit = std::sqrt(f.chi2_dof);
+      const double s_within = dof_within > 0 ? std::sqrt(ss_within / dof_within) : nan;
+      const double s_run = std::isfinite(s_within) ? std::max(s_fit, s_within) : s_fit;
+      const double scale = s_fit > 0 ? s_run / s_fit : 1.0;  // fit errors scaled to the run-to-run error used
+      const double a = f.slope, a_err = f.slope_err * scale, q_inf = f.intercept, q_inf_err = f.intercept_err * scale;
+      const double batch_rms = std::sqrt(mean_batch_err2 / static_cast<double>(xs.size()));
+      auto bound = [&](double N) { return (std::fabs(a) + 2.0 * a_err) / N / q_inf; };  // 2-sigma bias bound, relative
+      int cheapest = -1;
+      for (int N : Ns)
+        if (bound(N) <= tol_q) { cheapest = N; break; }
+      const double n_star = (std::fabs(a) + 2.0 * a_err) / (tol_q * q_inf);
+      core::Table td;
+      td.title = "q_sat against dt = t_c/N, water s = 2, Theta = 0.3, L = 200 d, T = 200 sqrt(d/g), " + std::to_string(reps) +
+                 " replicas (seeds) per N";
+      td.comments = {"fit q = q_inf + a/N over all runs: q_inf = " + num(q_inf) + " +- " + num(q_inf_err, 2) + ", a = " + num(a) +
+                         " +- " + num(a_err, 2) + " (errors from the run-to-run scatter " + num(s_run, 2) + ")",
+                     "columns 6-7: the fit's dt bias a/N relative to q_inf and its 2-sigma bound (|a| + 2 sigma_a)/N/q_inf"};
+      td.columns = {"N [-]", "seed [-]", "CPU [s]", "q_sat [d sqrt(gd)]", "q_sat batch-means err", "bias a/N/q_inf [-]",
+                    "2-sigma bias bound [-]", "|q - q_inf|/q_inf [-]"};
+      for (const auto& x : dr)
+        if (x.ok)
+          td.rows.push_back({static_cast<double>(x.N), static_cast<double>(x.rep + 1), x.r.cpu_s, x.q, x.qe, a / x.N / q_inf,
+                             bound(x.N), std::fabs(x.q - q_inf) / q_inf});
       drv.write_table("wp_transport_dt.dat", td);
-      drv.add({"cheapest dt = t_c/N whose q_sat agrees with N = 100 (2 sigma and 2 %)", "N", cheapest < 0 ? nan : cheapest, 0, 0, "",
-               nan, nan, cpu_dt,
-               cheapest < 0 ? "none of N = 10, 20, 25, 50" :
-                              "informative; the scene default N = 20 is set by the collision study (e and t_c within 0.5 % "
-                              "on average over a polydisperse bed: validate_collisions); the flux alone would allow N = " +
-                                  std::to_string(cheapest) + " at " + num(cheapest_cpu) + " s CPU"});
+      const std::string fit_note = "q_inf = " + num(q_inf) + " +- " + num(q_inf_err, 2) + ", a = " + num(a) + " +- " + num(a_err, 2) +
+                                   " from " + std::to_string(xs.size()) + " runs (" + std::to_string(reps) + " seeds x N = 5, 10, 20, 50, 100)";
+      drv.add({"steady flux: dt error of q_sat, q(N) = q_inf + a/N: relative first-order coefficient a/q_inf", "a/q_inf", a / q_inf,
+               a_err / q_inf, 0, "", nan, nan, cpu_dt, "informative; " + fit_note});
+      drv.add({"steady flux: run-to-run scatter of q_sat (L = 200 d, T = 200 sqrt(d/g)) against the runs' own batch-means error",
+               "scatter / batch-means error", s_run / batch_rms, 0, 0, "", nan, nan, cpu_dt,
+               "informative; scatter " + num(s_run / q_inf, 2) + " of q (residuals of the fit: " + num(s_fit / q_inf, 2) +
+                   ", between seeds of one N: " + num(s_within / q_inf, 2) + "), batch-means error " + num(batch_rms / q_inf, 2) +
+                   ": above 1, the batch means underestimate the error of a run this long"});
+      drv.add({"cheapest dt = t_c/N on the grid whose dt bias of q_sat is below 2 % (2 sigma)", "N", cheapest < 0 ? nan : cheapest, 0,
+               0, "", nan, nan, cpu_dt,
+               (cheapest < 0 ? std::string("none of N = 5 ... 100 resolves it at this statistical error; ")
+                             : std::string("informative; ")) +
+                   "continuous bound N >= " + num(n_star, 2) + "; " + fit_note});
+      drv.add({"scene default dt = t_c/" + std::to_string(scene_default) +
+                   " (set by the collision study): 2-sigma bound of the dt bias of q_sat within 2 %",
+               "bias bound / 2 %", bound(scene_default) / tol_q, 0, 0, "models: q(N) = q_inf + a/N fitted here", nan, 1.0, cpu_dt,
+               "bias a/N = " + num(100 * a / scene_default / q_inf, 2) + " %, bound " + num(100 * bound(scene_default), 2) + " %; " +
+                   fit_note,
+               true});
       drv.add_figure("wp_transport_dt",
-                     "q_{sat} against the time step dt = t_c/N (water, L = 200 d, T = 200 sqrt(d/g)): deviation from N = 100 "
-                     "(points) and combined batch-means error (line) against CPU time",
-                     "set logscale xy\nset xlabel 'CPU time [s]'\nset ylabel 'relative deviation of q_{sat}'\n"
-                     "plot 'wp_transport_dt.dat' u 2:($5 > 0 ? $5 : 1/0):(sprintf('N = %d', $1)) w labels point pt 7 offset 0,1 t "
-                     "'|q - q_{N=100}|/q_{N=100}', 'wp_transport_dt.dat' u 2:6 w lp pt 6 t 'combined batch-means error', " +
+                     "dt = t_c/N for a steady flux (water, L = 200 d, T = 200 sqrt(d/g), " + std::to_string(reps) +
+                         " seeds per N): each run's deviation from the fitted q_inf (points) and the 2-sigma bound of the fitted dt "
+                         "bias a/N (line) against CPU time; dashed: 2 %",
+                     "set logscale xy\nset xlabel 'CPU time of one run [s]'\nset ylabel 'relative deviation of q_{sat}'\nset key left bottom\n"
+                     "plot 'wp_transport_dt.dat' u 3:($8 > 0 ? $8 : 1/0) w p pt 7 t '|q - q_{inf}|/q_{inf}, one run', "
+                     "'' u 3:($2 == 1 ? $7 : 1/0):(sprintf('N = %d', $1)) w labels offset 0,1 notitle, '' u 3:7 w lp pt 6 t 'bound of the dt bias (2 sigma)', " +
                          core::format_double(tol_q) + " w l dt 2 lc rgb 'black' t '2 %'");
     }
-    cpu_total += cpu_dt;
   }
   drv.add({"CPU time of the work-precision sweep", "s", cpu_total, 0, 0, "", nan, nan, cpu_total,
-           std::to_string(runs.size()) + " (L, T) runs + 5 dt runs, tier " + drv.tier()});
+           std::to_string(runs.size()) + " (L, T) runs + the dt runs, tier " + drv.tier()});
 
   // Figures: one line per L (points along it: T), against CPU time.
   auto plot = [&](int col_err, int col_dev, double tol, const std::string& what) {
