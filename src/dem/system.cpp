@@ -46,11 +46,14 @@ struct Sink {
 };
 
 // ---- 3D contacts, batched: gather -> vector kernel -> scatter ------------------
-// The same pair law as contact_rows<true>, restructured so that the
-// arithmetic runs over plain arrays of touching pairs, which the compiler
-// vectorises (AVX-512 / AVX2 / SSE2 clones chosen at run time). Gather and
-// scatter stay scalar; the half list is walked in order, so results equal
-// contact_rows<true> up to the order of the force sums.
+// The pair law above, arranged so that the arithmetic runs over plain arrays
+// of touching pairs, which the compiler vectorises (AVX-512 / AVX2 / SSE2
+// clones chosen at run time). Gather and scatter stay scalar. The walk over
+// the half list (in order) fills only the geometry of each listed pair and
+// clears the history of an open one; velocities and histories are gathered
+// at the flush, for the touching pairs alone (about 45 % of the listed pairs
+// of a settled bed do not touch). Forces are summed in list order, whatever
+// the batching.
 constexpr int batch_size = 128;
 struct alignas(64) Batch3 {
   double dx[batch_size], dy[batch_size], dz[batch_size], r2[batch_size], rs[batch_size];
@@ -85,8 +88,21 @@ void batch_kernel_3d(Batch3& b, int n, const NormalLinear nl, const TangentialSp
   }
 }
 
-void flush_batch_3d(Batch3& b, int n, const ContactModel& m, double h, const PosRad* pos, double* hist,
-                    const Sink& acc) {
+void flush_batch_3d(Batch3& b, int n, const ContactModel& m, double h, const PosRad* pos, const Motion* mot,
+                    double* hist, const Sink& acc) {
+  // velocities and histories of the touching pairs only
+  for (int q = 0; q < n; ++q) {
+    const std::uint32_t i = b.i[q], j = b.j[q];
+    const Motion& mi = mot[i];
+    const Motion& mj = mot[j];
+    const double ri = pos[i].r, rj = pos[j].r;
+    b.dvx[q] = mi.vx - mj.vx; b.dvy[q] = mi.vy - mj.vy; b.dvz[q] = mi.vz - mj.vz;
+    b.Wx[q] = ri * mi.wx + rj * mj.wx;
+    b.Wy[q] = ri * mi.wy + rj * mj.wy;
+    b.Wz[q] = ri * mi.wz + rj * mj.wz;
+    const double* hk = hist + 3 * b.k[q];
+    b.hx[q] = hk[0]; b.hy[q] = hk[1]; b.hz[q] = hk[2];
+  }
   batch_kernel_3d(b, n, m.normal, m.tangential, h);
   for (int q = 0; q < n; ++q) {
     const std::uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
@@ -116,7 +132,6 @@ void contact_rows_batched_3d(const Particles& p, const Domain& dom, const Contac
     const std::uint32_t k0 = st[i], k1 = st[i + 1];
     if (k0 == k1) continue;
     const PosRad pi = pos[i];
-    const Motion& mi = mot[i];
     for (std::uint32_t k = k0; k < k1; ++k) {
       const std::uint32_t j = nb[k];
       const PosRad& pj = pos[j];
@@ -134,22 +149,20 @@ void contact_rows_batched_3d(const Particles& p, const Domain& dom, const Contac
       hk[0] = keep_or_zero(hk[0], touch);
       hk[1] = keep_or_zero(hk[1], touch);
       hk[2] = keep_or_zero(hk[2], touch);
-      const Motion& mj = mot[j];
       b.dx[n] = dx; b.dy[n] = dy; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs;
-      b.dvx[n] = mi.vx - mj.vx; b.dvy[n] = mi.vy - mj.vy; b.dvz[n] = mi.vz - mj.vz;
-      b.Wx[n] = pi.r * mi.wx + pj.r * mj.wx;
-      b.Wy[n] = pi.r * mi.wy + pj.r * mj.wy;
-      b.Wz[n] = pi.r * mi.wz + pj.r * mj.wz;
-      b.hx[n] = hk[0]; b.hy[n] = hk[1]; b.hz[n] = hk[2];
       b.i[n] = static_cast<std::uint32_t>(i); b.j[n] = j; b.k[n] = k;
       n += touch ? 1 : 0;
-      if (n == batch_size) { flush_batch_3d(b, n, m, h, pos, hist, acc); n = 0; }
+      if (n == batch_size) { flush_batch_3d(b, n, m, h, pos, mot, hist, acc); n = 0; }
     }
   }
-  if (n) flush_batch_3d(b, n, m, h, pos, hist, acc);
+  if (n) flush_batch_3d(b, n, m, h, pos, mot, hist, acc);
 }
 
 // ---- quasi-2D contacts, batched the same way (x-z plane, rotation about y) ----
+// Here the velocities are gathered in the walk itself: moving them to the
+// flush, as in 3D, gave no gain (coupled water bench, 4 interleaved pairs:
+// 1.01, 1.21, 1.09, 0.85 x the time of this form); the 2D pair carries fewer
+// fields.
 struct alignas(64) Batch2 {
   double dx[batch_size], dz[batch_size], r2[batch_size], rs[batch_size];
   double dvx[batch_size], dvz[batch_size], Wy[batch_size], h[batch_size];
