@@ -77,6 +77,21 @@ struct Point {
   }
 };
 
+// Summary scalar `key` of every point, in order (NaN where absent), and the
+// points' Shields numbers: the columns a sweep driver fits.
+inline std::vector<double> values(const std::vector<Point>& pts, const std::string& key) {
+  std::vector<double> v;
+  v.reserve(pts.size());
+  for (const auto& p : pts) v.push_back(p.get(key));
+  return v;
+}
+inline std::vector<double> thetas(const std::vector<Point>& pts) {
+  std::vector<double> v;
+  v.reserve(pts.size());
+  for (const auto& p : pts) v.push_back(p.theta);
+  return v;
+}
+
 // Run `scene_file` at Shields number `theta` with the overrides; output in
 // drv.dir()/runs/theta_<theta>. A run that throws is recorded (ok = false,
 // error = message) so that the driver can report it as a FAIL row and go on.

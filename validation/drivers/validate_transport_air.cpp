@@ -86,22 +86,13 @@ int main(int argc, char** argv) {
     return drv.finish();
   }
 
-  std::vector<double> th, q, qe, n, ne, ub, ube, lam, lame, ustar, phib, z0, z0e;
-  for (const auto& p : ok) {
-    th.push_back(p.theta);
-    q.push_back(p.get("q_sat"));
-    qe.push_back(p.get("q_sat_err"));
-    n.push_back(p.get("n"));
-    ne.push_back(p.get("n_err"));
-    ub.push_back(p.get("u_bar"));
-    ube.push_back(p.get("u_bar_err"));
-    lam.push_back(p.get("lambda"));
-    lame.push_back(p.get("lambda_err"));
-    ustar.push_back(p.get("u_star"));
-    phib.push_back(p.get("phi_b"));
-    z0.push_back(p.get("z0"));
-    z0e.push_back(p.get("z0_err"));
-  }
+  const auto th = tr::thetas(ok);
+  const auto q = tr::values(ok, "q_sat"), qe = tr::values(ok, "q_sat_err");
+  const auto n = tr::values(ok, "n"), ne = tr::values(ok, "n_err");
+  const auto ub = tr::values(ok, "u_bar"), ube = tr::values(ok, "u_bar_err");
+  const auto lam = tr::values(ok, "lambda"), lame = tr::values(ok, "lambda_err");
+  const auto ustar = tr::values(ok, "u_star"), phib = tr::values(ok, "phi_b");
+  const auto z0 = tr::values(ok, "z0"), z0e = tr::values(ok, "z0_err");
   const double phi_b = mean_of(phib);
   int n_steady = 0;
   for (const auto& p : ok) n_steady += p.get("steady") > 0.5 ? 1 : 0;
