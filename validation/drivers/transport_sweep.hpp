@@ -91,6 +91,14 @@ inline std::vector<double> thetas(const std::vector<Point>& pts) {
   for (const auto& p : pts) v.push_back(p.theta);
   return v;
 }
+// The columns both transport sweeps fit, one entry per run.
+struct SweepColumns {
+  std::vector<double> th, q, qe, n, ne, ub, ube, lam, lame, ustar, phib, z0, z0e;
+  explicit SweepColumns(const std::vector<Point>& p)
+      : th(thetas(p)), q(values(p, "q_sat")), qe(values(p, "q_sat_err")), n(values(p, "n")), ne(values(p, "n_err")),
+        ub(values(p, "u_bar")), ube(values(p, "u_bar_err")), lam(values(p, "lambda")), lame(values(p, "lambda_err")),
+        ustar(values(p, "u_star")), phib(values(p, "phi_b")), z0(values(p, "z0")), z0e(values(p, "z0_err")) {}
+};
 
 // Run `scene_file` at Shields number `theta` with the overrides; output in
 // drv.dir()/runs/theta_<theta>. A run that throws is recorded (ok = false,
