@@ -134,7 +134,24 @@ int main(int argc, char** argv) {
     auto transporting = [](const RunResult& r) {
       return std::isfinite(r.q) && r.q > 1e-3 && (!std::isfinite(r.q_err) || r.q > 3.0 * r.q_err);
     };
-    for (double f : factors) run_one(f * g);
+    // Highest Shields number first. The flux grows with Theta, so below a run
+    // whose flux died out the lower planned values would die out too: each
+    // would cost a full run for a point the fits leave out (the guess
+    // undershoots our thresholds at s >= 20, where 1.5 and 2 x the guess died
+    // out in the first full sweep); they are skipped, named in the note, and
+    // the extra runs above take their place.
+    double dead_at = -1;
+    for (auto f = factors.rbegin(); f != factors.rend(); ++f) {
+      const double th = *f * g;
+      if (dead_at > 0 && th < dead_at) {
+        sp.note += "Theta = " + core::format_double(th) + " not run (below Theta = " + core::format_double(dead_at) +
+                   ", whose flux died out); ";
+        continue;
+      }
+      const std::size_t before = sp.runs.size();
+      run_one(th);
+      if (sp.runs.size() > before && !transporting(sp.runs.back())) dead_at = th;
+    }
     for (int extra = 0; extra < 3; ++extra) {
       const auto nt = std::count_if(sp.runs.begin(), sp.runs.end(), transporting);
       if (nt >= 3 || sp.runs.empty()) break;
@@ -143,6 +160,7 @@ int main(int argc, char** argv) {
       run_one(1.5 * mx);
     }
     std::vector<RunResult> all = sp.runs;
+    std::sort(all.begin(), all.end(), [](const RunResult& a, const RunResult& b) { return a.theta < b.theta; });
     sp.runs.clear();
     for (const auto& r : all) (transporting(r) ? sp.runs : sp.dead).push_back(r);
     // threshold
