@@ -512,9 +512,13 @@ int main(int argc, char** argv) {
   lcases.push_back({"water", "transport_water.toml", 2.0, thw, full ? 600.0 : 200.0, 30, full ? 600.0 : 240.0, 2.0,
                     full ? 9000 : 3000, true});
   if (full) {
-    // saltation-side cases: L_sat ~ c s d/C_d with c unknown (eq:lsatsal): domains of ~ 20 s d
+    // saltation-side cases: L_sat ~ c s d/C_d with c unknown (eq:lsatsal): domains of ~ 20 s d,
+    // at about twice our dynamic threshold. theta_d_guess (the paper's two end points joined in
+    // log-log) undershoots our thresholds at intermediate s by 2-2.5x (quick density sweep:
+    // Theta_d(10) = 0.099 against 0.054, Theta_d(100) = 0.041 against 0.017; full sweep: the flux
+    // died out at s = 20, Theta = 0.077 = 2 x the guess), so 5 x the guess, not 2 x.
     for (double s : {20.0, 50.0})
-      lcases.push_back({"s = " + core::format_double(s), "transport_air.toml", s, 2.0 * validation::theta_d_guess(s), 20.0 * s,
+      lcases.push_back({"s = " + core::format_double(s), "transport_air.toml", s, 5.0 * validation::theta_d_guess(s), 20.0 * s,
                         200.0, 600.0, 0.05 * s, static_cast<int>(15 * 20 * s), false});
   }
   int ci = 0;
