@@ -100,9 +100,6 @@ struct SweepColumns {
         ustar(values(p, "u_star")), phib(values(p, "phi_b")), z0(values(p, "z0")), z0e(values(p, "z0_err")) {}
 };
 
-// Run `scene_file` at Shields number `theta` with the overrides; output in
-// drv.dir()/runs/theta_<theta>. A run that throws is recorded (ok = false,
-// error = message) so that the driver can report it as a FAIL row and go on.
 // Flat summary.json (one "key": value per line, as core::Summary writes it)
 // back into a Summary; for --reuse-runs.
 inline core::Summary read_summary(const std::filesystem::path& file) {
@@ -162,7 +159,9 @@ inline Stored stored_run(const std::filesystem::path& dir, core::Summary* comple
              : Stored::none;
 }
 
-// `name`: the run's subfolder (default runs/theta_<theta>).
+// Run `scene_file` at Shields number `theta` with the overrides; output in
+// drv.dir()/<name> (default runs/theta_<theta>). A run that throws is recorded (ok = false,
+// error = message) so that the driver can report it as a FAIL row and go on.
 inline Point run_point(const Driver& drv, const std::string& scene_file, double theta,
                        const std::vector<std::string>& overrides, bool reuse = false, const std::string& name = "") {
   Point p;

@@ -25,22 +25,30 @@
 // together, so the flow is homogeneous while the transport is not (the
 // paper: inhomogeneous situations need a finer implementation).
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <iostream>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "core/compare.hpp"
+#include "core/output.hpp"
 #include "coupling/inflow.hpp"
 #include "driver.hpp"
 #include "models/fits.hpp"
 #include "models/saturation.hpp"
+#include "scene/schema.hpp"
+#include "scene/transport_checkpoint.hpp"
 #include "transport_sweep.hpp"
 
 using namespace sedrans;
 using validation::Row;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -307,6 +315,146 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
   return r;
 }
 
+// ---- parts kept between sittings (make validate RESUME=1: --reuse-runs) -----
+// Each part of this driver (the step run of (a), each L_sat case of (b)) is
+// one long in-process run. It writes its raw data to runs/<part>/ and, last,
+// a file `key` naming all that defines it: the hash of the resolved scene
+// and the driver's settings for the part. With --reuse-runs a part whose key
+// matches is read back instead of run again, so an interrupted full tier
+// (about 0.7 CPU-hours here) loses at most the part it was in.
+std::string part_key(const std::string& scene_name, const std::vector<std::string>& ov, const std::string& settings) {
+  const auto sc = scene::load_scene(std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + scene_name, ov);
+  char h[32];
+  std::snprintf(h, sizeof h, "%016llx", static_cast<unsigned long long>(scene::scene_hash(sc)));
+  return std::string(h) + " " + settings + "\n";
+}
+bool part_stored(const fs::path& dir, const std::string& key) {
+  try {
+    return core::read_file(dir / "key") == key;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+double value_of(const core::Summary& s, const std::string& k) {
+  const auto* v = s.find(k);
+  if (!v) return kNaN;
+  if (const auto* d = std::get_if<double>(v)) return *d;
+  if (const auto* i = std::get_if<long long>(v)) return static_cast<double>(*i);
+  if (const auto* b = std::get_if<bool>(v)) return *b ? 1.0 : 0.0;
+  return kNaN;
+}
+// Writes the files, then the key. A table with a non-finite value is not
+// kept (core::Table refuses it): the part then simply runs again next time.
+void keep_part(const fs::path& dir, const std::string& key, const std::vector<std::pair<std::string, core::Table>>& tables,
+               const core::Summary& scalars) {
+  try {
+    std::vector<std::pair<std::string, std::string>> text;
+    for (const auto& [name, t] : tables) text.emplace_back(name, t.to_string());
+    fs::create_directories(dir);
+    for (const auto& [name, body] : text) core::write_file_atomic(dir / name, body);
+    core::write_file_atomic(dir / "part.json", scalars.to_json());
+    core::write_file_atomic(dir / "key", key);
+  } catch (const std::exception& e) {
+    std::cout << "saturation: " << dir.string() << " not kept (" << e.what() << ")" << std::endl;
+  }
+}
+
+struct StepRun {
+  StepSeries up, down;              // per cycle, npts samples each (tau filled by the caller)
+  std::vector<double> tq, qq, thq;  // full time series
+  double phi_b = kNaN, run_s = 0;
+};
+void keep_steps(const fs::path& dir, const std::string& key, const StepRun& r) {
+  core::Table t;
+  t.title = "raw samples of the T_sat step run, part (a) of validate_saturation (kept for --reuse-runs)";
+  t.columns = {"leg [0 up, 1 down]", "cycle [-]", "q [d sqrt(g d)]", "n [1/d^2]", "u_bar [sqrt(g d)]"};
+  for (int leg = 0; leg < 2; ++leg) {
+    const StepSeries& s = leg == 0 ? r.up : r.down;
+    for (std::size_t c = 0; c < s.q.size(); ++c)
+      for (std::size_t i = 0; i < s.q[c].size(); ++i)
+        t.rows.push_back({static_cast<double>(leg), static_cast<double>(c), s.q[c][i], s.n[c][i], s.ub[c][i]});
+  }
+  core::Table ts;
+  ts.title = "flux time series of the step run";
+  ts.columns = {"t [sqrt(d/g)]", "q [d sqrt(g d)]", "Theta [-]"};
+  for (std::size_t i = 0; i < r.tq.size(); ++i) ts.rows.push_back({r.tq[i], r.qq[i], r.thq[i]});
+  core::Summary m;
+  m.set("phi_b", r.phi_b);
+  m.set("run_s", r.run_s);
+  keep_part(dir, key, {{"steps.dat", t}, {"series.dat", ts}}, m);
+}
+bool stored_steps(const fs::path& dir, const std::string& key, StepRun& r) {
+  if (!part_stored(dir, key)) return false;
+  try {
+    StepRun x;
+    for (const auto& row : core::read_table((dir / "steps.dat").string())) {
+      StepSeries& s = row.at(0) == 0.0 ? x.up : x.down;
+      const auto c = static_cast<std::size_t>(row.at(1));
+      while (s.q.size() <= c) { s.q.emplace_back(); s.n.emplace_back(); s.ub.emplace_back(); }
+      s.q[c].push_back(row.at(2));
+      s.n[c].push_back(row.at(3));
+      s.ub[c].push_back(row.at(4));
+    }
+    for (const auto& row : core::read_table((dir / "series.dat").string())) {
+      x.tq.push_back(row.at(0));
+      x.qq.push_back(row.at(1));
+      x.thq.push_back(row.at(2));
+    }
+    const auto m = validation::transport::read_summary(dir / "part.json");
+    x.phi_b = value_of(m, "phi_b");
+    x.run_s = value_of(m, "run_s");
+    if (x.up.q.empty() || x.down.q.empty() || !std::isfinite(x.phi_b)) return false;
+    r = std::move(x);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+void keep_lsat(const fs::path& dir, const std::string& key, const LsatRun& r) {
+  core::Table pr;
+  pr.title = "q(x) of an L_sat case, part (b) of validate_saturation (kept for --reuse-runs)";
+  pr.columns = {"x [d]", "q [d sqrt(g d)]", "q_err [d sqrt(g d)]"};
+  for (std::size_t k = 0; k < r.x.size(); ++k) pr.rows.push_back({r.x[k], r.q[k], r.q_err[k]});
+  core::Table lv;
+  lv.title = "bed level per segment: t = 0, start and end of the measurement";
+  lv.columns = {"x [d]", "level_0 [d]", "level_m [d]", "level_e [d]"};
+  for (std::size_t k = 0; k < r.seg_x.size(); ++k) lv.rows.push_back({r.seg_x[k], r.level0[k], r.level_m[k], r.level_e[k]});
+  core::Summary m;
+  m.set("l_sat", r.l_sat); m.set("l_err", r.l_err); m.set("q_sat", r.q_sat); m.set("q0", r.q0);
+  m.set("chi2_dof", r.chi2_dof); m.set("recycled", static_cast<long long>(r.recycled));
+  m.set("loo_rejected", static_cast<long long>(r.loo_rejected)); m.set("run_s", r.run_s); m.set("t_meas", r.t_meas);
+  m.set("scour", r.scour); m.set("far_change", r.far_change); m.set("x10", r.x10); m.set("q_far", r.q_far);
+  m.set("ok", r.ok); m.set("note", r.note);
+  keep_part(dir, key, {{"profile.dat", pr}, {"levels.dat", lv}}, m);
+}
+bool stored_lsat(const fs::path& dir, const std::string& key, LsatRun& r) {
+  if (!part_stored(dir, key)) return false;
+  try {
+    LsatRun x;
+    for (const auto& row : core::read_table((dir / "profile.dat").string())) {
+      x.x.push_back(row.at(0)); x.q.push_back(row.at(1)); x.q_err.push_back(row.at(2));
+    }
+    for (const auto& row : core::read_table((dir / "levels.dat").string())) {
+      x.seg_x.push_back(row.at(0)); x.level0.push_back(row.at(1)); x.level_m.push_back(row.at(2)); x.level_e.push_back(row.at(3));
+    }
+    const auto m = validation::transport::read_summary(dir / "part.json");
+    x.l_sat = value_of(m, "l_sat"); x.l_err = value_of(m, "l_err"); x.q_sat = value_of(m, "q_sat"); x.q0 = value_of(m, "q0");
+    x.chi2_dof = value_of(m, "chi2_dof"); x.recycled = std::lround(value_of(m, "recycled"));
+    x.loo_rejected = static_cast<int>(std::lround(value_of(m, "loo_rejected")));
+    x.run_s = value_of(m, "run_s"); x.t_meas = value_of(m, "t_meas"); x.scour = value_of(m, "scour");
+    x.far_change = value_of(m, "far_change"); x.x10 = value_of(m, "x10"); x.q_far = value_of(m, "q_far");
+    x.ok = value_of(m, "ok") > 0.5;
+    if (const auto* n = m.find("note"))
+      if (const auto* str = std::get_if<std::string>(n)) x.note = *str;
+    if (x.x.empty()) return false;
+    r = std::move(x);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -321,45 +469,69 @@ int main(int argc, char** argv) {
   const int cycles = full ? 16 : 4;
   const double spin = 30.0;
   const std::string len = full ? "1000" : "100", cnt = full ? "15000" : "1500";
-  auto ca = validation::load_transport("transport_water.toml",
-                                       {"transport.theta=" + std::to_string(th1), "grains.length=" + len, "grains.count=" + cnt});
-  const auto ta = std::chrono::steady_clock::now();
-  auto bed = scene::prepare_transport_bed(ca);
-  coupling::CoupledSolver solver(bed.sys, ca.flow, ca.column, ca.layers, ca.schedule, bed.phi0.z_surface);
-  solver.initialise();
-  const double phi_b = bed.phi0.phi_b;
+  const bool reuse = validation::transport::reuse_runs(argc, argv);
+  const std::vector<std::string> ova = {"transport.theta=" + std::to_string(th1), "grains.length=" + len, "grains.count=" + cnt};
+  auto ca = validation::load_transport("transport_water.toml", ova);
   const double dt_sample = 0.05;
-  const long every = std::max(1L, std::lround(dt_sample / bed.sys.dt()));
-  StepSeries up, down;
-  std::vector<double> tq, qq, thq;  // full time series (for the figure)
-  double t_origin = 0;
-  std::vector<double>*cur_q = nullptr, *cur_n = nullptr, *cur_u = nullptr;
-  auto obs = [&](const coupling::CoupledSolver& cs) {
-    const auto m = validation::bulk_moments(cs, phi_b);
-    tq.push_back(cs.system().time() - t_origin);
-    qq.push_back(m.q);
-    thq.push_back(cs.flow().theta);
-    if (cur_q) { cur_q->push_back(m.q); cur_n->push_back(m.n); cur_u->push_back(m.u_bar); }
-  };
-  t_origin = solver.system().time();
-  solver.run(spin, every, obs);
-  for (int c = 0; c < cycles; ++c) {
-    for (int leg = 0; leg < 2; ++leg) {
-      StepSeries& s = leg == 0 ? up : down;
-      solver.set_theta(leg == 0 ? th2 : th1);
-      s.q.emplace_back(); s.n.emplace_back(); s.ub.emplace_back();
-      cur_q = &s.q.back(); cur_n = &s.n.back(); cur_u = &s.ub.back();
-      solver.run(half, every, obs);
-      cur_q = cur_n = cur_u = nullptr;
+  StepRun sa;
+  const fs::path dir_a = drv.dir() / "runs" / "tsat_steps";
+  const std::string key_a = part_key("transport_water.toml", ova,
+                                     "steps Theta " + core::format_double(th1) + " <-> " + core::format_double(th2) + ", half " +
+                                         core::format_double(half) + ", cycles " + std::to_string(cycles) + ", spin " +
+                                         core::format_double(spin) + ", sample " + core::format_double(dt_sample));
+  if (reuse && stored_steps(dir_a, key_a, sa)) {
+    std::cout << "saturation: step run (a) taken from " << dir_a.string() << std::endl;
+  } else {
+    const auto ta = std::chrono::steady_clock::now();
+    auto bed = scene::prepare_transport_bed(ca);
+    coupling::CoupledSolver solver(bed.sys, ca.flow, ca.column, ca.layers, ca.schedule, bed.phi0.z_surface);
+    solver.initialise();
+    sa.phi_b = bed.phi0.phi_b;
+    const double phi_b = sa.phi_b;
+    const long every = std::max(1L, std::lround(dt_sample / bed.sys.dt()));
+    StepSeries& up = sa.up;
+    StepSeries& down = sa.down;
+    std::vector<double>& tq = sa.tq;
+    std::vector<double>& qq = sa.qq;
+    std::vector<double>& thq = sa.thq;
+    double t_origin = 0;
+    std::vector<double>*cur_q = nullptr, *cur_n = nullptr, *cur_u = nullptr;
+    auto obs = [&](const coupling::CoupledSolver& cs) {
+      const auto m = validation::bulk_moments(cs, phi_b);
+      tq.push_back(cs.system().time() - t_origin);
+      qq.push_back(m.q);
+      thq.push_back(cs.flow().theta);
+      if (cur_q) { cur_q->push_back(m.q); cur_n->push_back(m.n); cur_u->push_back(m.u_bar); }
+    };
+    t_origin = solver.system().time();
+    solver.run(spin, every, obs);
+    for (int c = 0; c < cycles; ++c) {
+      for (int leg = 0; leg < 2; ++leg) {
+        StepSeries& s = leg == 0 ? up : down;
+        solver.set_theta(leg == 0 ? th2 : th1);
+        s.q.emplace_back(); s.n.emplace_back(); s.ub.emplace_back();
+        cur_q = &s.q.back(); cur_n = &s.n.back(); cur_u = &s.ub.back();
+        solver.run(half, every, obs);
+        cur_q = cur_n = cur_u = nullptr;
+      }
     }
+    const std::size_t n_min = std::min(up.q.front().size(), down.q.front().size());
+    for (auto* s : {&up, &down})
+      for (auto* v : {&s->q, &s->n, &s->ub})
+        for (auto& x : *v) x.resize(n_min);
+    sa.run_s = validation::Driver::seconds_since(ta);
+    keep_steps(dir_a, key_a, sa);
   }
+  StepSeries& up = sa.up;
+  StepSeries& down = sa.down;
+  const std::vector<double>& tq = sa.tq;
+  const std::vector<double>& qq = sa.qq;
+  const std::vector<double>& thq = sa.thq;
+  const double phi_b = sa.phi_b;
   const std::size_t npts = std::min(up.q.front().size(), down.q.front().size());
-  for (auto* s : {&up, &down}) {
-    for (auto* v : {&s->q, &s->n, &s->ub})
-      for (auto& x : *v) x.resize(npts);
+  for (auto* s : {&up, &down})
     for (std::size_t i = 0; i < npts; ++i) s->tau.push_back(dt_sample * static_cast<double>(i + 1));
-  }
-  const double run_a = validation::Driver::seconds_since(ta);
+  const double run_a = sa.run_s;
   const auto fu = fit_relaxation(up), fd = fit_relaxation(down);
   const auto fun = fit_relaxation(up, 1), fdn = fit_relaxation(down, 1);
   const auto fuu = fit_relaxation(up, 2), fdu = fit_relaxation(down, 2);
@@ -532,7 +704,18 @@ int main(int argc, char** argv) {
     coupling::InflowSpec in;
     in.width = 20.0;  // the frozen deposit on it grows ~ q_sat T/(phi_b width) high
     in.bin = std::max(2.0, lc.bin);
-    const auto r = measure_lsat(c, in, lc.spin, lc.meas, lc.bin, 8);
+    const fs::path dir_b = drv.dir() / "runs" / ("lsat_s" + core::format_double(lc.s));
+    const std::string key_b = part_key(lc.scene, ov,
+                                       "lsat strip " + core::format_double(in.width) + ", bin " + core::format_double(in.bin) +
+                                           ", spin " + core::format_double(lc.spin) + ", meas " + core::format_double(lc.meas) +
+                                           ", profile bin " + core::format_double(lc.bin) + ", batches 8");
+    LsatRun r;
+    if (reuse && stored_lsat(dir_b, key_b, r)) {
+      std::cout << "saturation: L_sat case " << lc.name << " taken from " << dir_b.string() << std::endl;
+    } else {
+      r = measure_lsat(c, in, lc.spin, lc.meas, lc.bin, 8);
+      keep_lsat(dir_b, key_b, r);
+    }
     const std::string setup = "s = " + core::format_double(lc.s) + ", Theta = " + core::format_double(lc.theta) + ", L = " +
                               core::format_double(lc.length) + " d, " + std::to_string(lc.grains) + " grains, strip " +
                               core::format_double(in.width) + " d, q(x) averaged over " + core::format_double(lc.meas) +
