@@ -9,13 +9,14 @@ DEB_PACKAGES := cmake g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplo
 BENCH_PACKAGES := lammps liggghts
 REPORT_PACKAGES := chromium
 
-.PHONY: all deps build test test-all validate bench bench-deps bless report-check sanitize fuzz clean help
+.PHONY: all deps build test test-all validate validate-status bench bench-deps bless report-check sanitize fuzz clean help
 
 all: build
 
 help:
 	@echo "make validate [TIER=quick|medium|full]  build and write the report to $(BUILD)/report/index.html"
 	@echo "make validate TIER=full RESUME=1 keep finished runs, resume interrupted ones (a tier over several sittings)"
+	@echo "make validate-status             where a long tier stands: drivers finished, runs to resume, not started"
 	@echo "make test                        build and run the tests (ctest, label 'slow' excluded)"
 	@echo "make test-all                    all tests, the slow ones too"
 	@echo "make bench                       performance figures (installs LAMMPS/LIGGGHTS peers when root)"
@@ -54,6 +55,11 @@ test-all: build
 
 validate: build
 	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) RESUME=$(RESUME) -j $(JOBS) report
+
+# Where a long tier stands (TIER=full over several sittings): finished
+# drivers, runs complete and to resume, drivers not started.
+validate-status:
+	@bash report/tier_status.sh $(BUILD)/report $(BUILD)/validation
 
 bless: build
 	$(MAKE) -f report/report.mk BUILD=$(BUILD) bless

@@ -3,6 +3,7 @@
 # a driver that ended with exit 0 or 1 (claims passed / some failed) in the
 # same tier is kept; one that crashed or was killed (exit >= 2), ran in
 # another tier or never finished runs again. A fake driver counts its runs.
+# Also what report/tier_status.sh (make validate-status) says of it.
 # usage: resume_make_test.sh SOURCE_DIR
 set -euo pipefail
 src=$1
@@ -39,4 +40,17 @@ step full 4 "crashed (exit 3, a stated numerical failure of the driver): run aga
 rm -f "$tmp/report/fake/exit_code"
 FAKE_RC=0 step full 5 "stopped before it ended (no exit_code): run again"
 step full 5 "then kept"
+# make validate-status reads the same files
+status=$(bash "$src/report/tier_status.sh" "$tmp/report" "$tmp/validation")
+if echo "$status" | grep -Eq '^fake +full +finished, all claims pass'; then
+  echo "ok: tier_status.sh reports the driver as finished"
+else
+  echo "FAIL: tier_status.sh:"; echo "$status"; fails=$((fails + 1))
+fi
+echo 143 > "$tmp/report/fake/exit_code"
+if bash "$src/report/tier_status.sh" "$tmp/report" | grep -Eq '^fake +full +ended with exit 143: runs again'; then
+  echo "ok: tier_status.sh reports a killed driver as to run again"
+else
+  echo "FAIL: tier_status.sh on a killed driver"; fails=$((fails + 1))
+fi
 [ "$fails" -eq 0 ] || exit 1
