@@ -49,6 +49,16 @@ inline std::string fmt(double v, int digits = 3) {
   return o.str();
 }
 
+// A summary scalar as a double (NaN when absent or not a number).
+inline double summary_value(const core::Summary& s, const std::string& key) {
+  const auto* v = s.find(key);
+  if (!v) return kNaN;
+  if (const auto* d = std::get_if<double>(v)) return *d;
+  if (const auto* i = std::get_if<long long>(v)) return static_cast<double>(*i);
+  if (const auto* b = std::get_if<bool>(v)) return *b ? 1.0 : 0.0;
+  return kNaN;
+}
+
 struct Point {
   double theta = 0;
   std::string name;                // subfolder of the driver folder, e.g. "runs/theta_0.3"
@@ -60,14 +70,7 @@ struct Point {
   std::vector<std::vector<double>> timeseries, transport_profile, fluid_profile, exchange;
 
   // Summary scalar as a double (NaN when absent or not a number).
-  double get(const std::string& key) const {
-    const auto* v = summary.find(key);
-    if (!v) return kNaN;
-    if (const auto* d = std::get_if<double>(v)) return *d;
-    if (const auto* i = std::get_if<long long>(v)) return static_cast<double>(*i);
-    if (const auto* b = std::get_if<bool>(v)) return *b ? 1.0 : 0.0;
-    return kNaN;
-  }
+  double get(const std::string& key) const { return summary_value(summary, key); }
   // Column `c` (0-based) of a table.
   static std::vector<double> column(const std::vector<std::vector<double>>& t, std::size_t c) {
     std::vector<double> v;

@@ -335,14 +335,7 @@ bool part_stored(const fs::path& dir, const std::string& key) {
     return false;
   }
 }
-double value_of(const core::Summary& s, const std::string& k) {
-  const auto* v = s.find(k);
-  if (!v) return kNaN;
-  if (const auto* d = std::get_if<double>(v)) return *d;
-  if (const auto* i = std::get_if<long long>(v)) return static_cast<double>(*i);
-  if (const auto* b = std::get_if<bool>(v)) return *b ? 1.0 : 0.0;
-  return kNaN;
-}
+double value_of(const core::Summary& s, const std::string& k) { return validation::transport::summary_value(s, k); }
 // Writes the files, then the key. A table with a non-finite value is not
 // kept (core::Table refuses it): the part then simply runs again next time.
 void keep_part(const fs::path& dir, const std::string& key, const std::vector<std::pair<std::string, core::Table>>& tables,
