@@ -7,6 +7,9 @@ sedrans_add_boost_test(test_regression_transport SOURCES test_regression_transpo
 # Sweeps over several sittings: resume an interrupted run, reuse a complete one.
 sedrans_add_boost_test(test_sweep_resume SOURCES test_sweep_resume.cpp LIBS sedrans_validation_transport
                        SUITES sweep_resume LABELS regression)
+# When a direct L_sat measurement (validate_saturation) is a result.
+sedrans_add_boost_test(test_lsat_verdict SOURCES test_lsat_verdict.cpp LIBS sedrans_validation_transport
+                       SUITES lsat_verdict LABELS unit)
 # ... and at the level of whole drivers: make validate RESUME=1 keeps a driver
 # that finished (exit 0/1) in the same tier, reruns a crashed or killed one.
 add_test(NAME resume.make_keeps_finished_drivers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_make_test.sh ${CMAKE_SOURCE_DIR})

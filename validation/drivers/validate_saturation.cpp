@@ -44,6 +44,7 @@
 #include "models/saturation.hpp"
 #include "scene/schema.hpp"
 #include "scene/transport_checkpoint.hpp"
+#include "lsat_verdict.hpp"
 #include "transport_sweep.hpp"
 
 using namespace sedrans;
@@ -313,6 +314,15 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
   }
   r.run_s = validation::Driver::seconds_since(t0);
   return r;
+}
+
+// Whether the profile of an L_sat case determines L_sat (lsat_verdict.hpp).
+std::string lsat_undetermined(const LsatRun& r, double bin) {
+  validation::LsatFit f;
+  f.ok = r.ok; f.failure = r.note; f.bin = bin;
+  f.x_max = r.x.empty() ? 0.0 : r.x.back() + 0.5 * bin;
+  f.l_sat = r.l_sat; f.l_err = r.l_err; f.x10 = r.x10; f.q_far = r.q_far;
+  return validation::lsat_undetermined(f);
 }
 
 // ---- parts kept between sittings (make validate RESUME=1: --reuse-runs) -----
@@ -714,12 +724,16 @@ int main(int argc, char** argv) {
                               core::format_double(in.width) + " d, q(x) averaged over " + core::format_double(lc.meas) +
                               " sqrt(d/g) after " + core::format_double(lc.spin) + ", " + std::to_string(r.recycled) +
                               " grains recycled; error bar: jackknife over 8 time batches; fluid: horizontally averaged 1D column";
-    drv.add({"L_sat, flux growth downstream of a zero-flux inflow (" + lc.name + ")", "L_sat [d]", r.l_sat, r.l_err, kNaN, "", kNaN,
+    // an undetermined L_sat is reported without a value (empty cell, the
+    // factor-2 rows below FAIL) and with the reason; the stored part keeps the raw fit
+    const std::string undetermined = lsat_undetermined(r, in.bin);
+    const bool determined = undetermined.empty();
+    const double l_val = determined ? r.l_sat : kNaN, l_bar = determined ? r.l_err : kNaN;
+    drv.add({"L_sat, flux growth downstream of a zero-flux inflow (" + lc.name + ")", "L_sat [d]", l_val, l_bar, kNaN, "", kNaN,
              kNaN, r.run_s,
-             setup + "; fit q_sat = " + core::format_double(r.q_sat) + ", q_0 = " + core::format_double(r.q0) +
-                 (r.ok ? "" : "; fit failed: " + r.note) +
-                 (r.loo_rejected ? "; " + std::to_string(r.loo_rejected) + " of 8 leave-one-out fits left the domain or failed" : "") +
-                 (r.ok && !(r.l_err < r.l_sat) ? "; the fit is unconstrained (error bar >= value): see lsat_profile" : "")});
+             (determined ? "" : "undetermined: " + undetermined + ". ") + setup +
+                 (r.ok ? "; fit q_sat = " + core::format_double(r.q_sat) + ", q_0 = " + core::format_double(r.q0) : "") +
+                 (r.loo_rejected ? "; " + std::to_string(r.loo_rejected) + " of 8 leave-one-out fits left the domain or failed" : "")});
     drv.add({"entry length: first x where q exceeds 10 % of the far-field flux (" + lc.name + ")", "x_10 [d]", r.x10, 0, kNaN, "",
              kNaN, kNaN, r.run_s,
              "far-field flux (mean over the downstream half) " + validation::num3(r.q_far) +
@@ -733,19 +747,20 @@ int main(int argc, char** argv) {
       const double lp = models::lsat_bedload(paper, lc.theta);
       drv.add({"measured L_sat within a factor 2 of lsat_bedload, paper water parameters (Theta = " +
                    core::format_double(lc.theta) + ")",
-               "|ln(L_sat / L_sat,model)| / ln 2", validation::factor2_metric(r.l_sat, lp), 0, lp,
+               "|ln(L_sat / L_sat,model)| / ln 2", determined ? validation::factor2_metric(r.l_sat, lp) : kNaN, 0, lp,
                "models::lsat_bedload(paper_water_bedload, Theta)", kNaN, 1.0, r.run_s,
-               "L_sat = " + core::format_double(r.l_sat) + " +- " + core::format_double(r.l_err) + " d vs model " +
+               (determined ? "L_sat = " + core::format_double(r.l_sat) + " +- " + core::format_double(r.l_err) + " d"
+                           : std::string("L_sat undetermined (see the L_sat row)")) + " vs model " +
                    core::format_double(lp) + " d; tolerance: factor 2 (same linearised model as T_sat; undisturbed u = u_d (Theta/Theta_d)^{1/2})",
                true});
       if (meas.ok && lc.theta > meas.p.theta_d) {
         const double lm = models::lsat_bedload(meas.p, lc.theta);
         drv.add({"measured L_sat within a factor 2 of lsat_bedload with the parameters measured in (a)",
-                 "|ln(L_sat / L_sat,model)| / ln 2", validation::factor2_metric(r.l_sat, lm), 0, lm,
+                 "|ln(L_sat / L_sat,model)| / ln 2", determined ? validation::factor2_metric(r.l_sat, lm) : kNaN, 0, lm,
                  "models::lsat_bedload(mu_s, mu_d, Theta_d measured in (a))", kNaN, 1.0, r.run_s,
                  "model L_sat = " + core::format_double(lm) + " d", true});
       }
-    } else if (r.ok) {
+    } else if (determined) {
       const double c_fit = r.l_sat * c.flow.drag.cd_inf / lc.s;
       c_lsat_s.push_back(lc.s); c_lsat.push_back(c_fit); c_lsat_err.push_back(r.l_err * c.flow.drag.cd_inf / lc.s);
       drv.add({"eq:lsatsal prefactor c = L_sat C_d^inf / (s d) (" + lc.name + ")", "c_lsat", c_fit, c_lsat_err.back(), kNaN, "",
@@ -759,17 +774,21 @@ int main(int argc, char** argv) {
       drv.write_table("lsat_bed_level_" + std::to_string(ci) + ".dat", bl);
     }
     for (std::size_t k = 0; k < r.x.size(); ++k) {
-      const double qs = r.ok && r.q_sat > 0 ? r.q_sat : 1.0;
+      // undetermined: q over its far-field mean, no fit curve (column 4 repeats column 2)
+      const double qs = determined && r.q_sat > 0 ? r.q_sat : (r.q_far > 0 ? r.q_far : 1.0);
       lt.rows.push_back({r.x[k], r.q[k] / qs, (std::isfinite(r.q_err[k]) ? r.q_err[k] : 0.0) / qs,
-                         r.ok ? models::expo_decay_nt(r.x[k], r.q0, r.q_sat, r.l_sat) / qs : 0.0, static_cast<double>(ci)});
+                         determined ? models::expo_decay_nt(r.x[k], r.q0, r.q_sat, r.l_sat) / qs : r.q[k] / qs,
+                         static_cast<double>(ci)});
     }
     plot += std::string(ci ? ", \\\n  " : "") + "'lsat_profile.dat' u ($5 == " + std::to_string(ci) +
-            " ? $1 : 1/0):2:3 w yerr pt 7 ps 0.5 lc " + std::to_string(ci + 1) + " t '" + lc.name + " (L_{sat} = " +
-            core::format_double(r.l_sat) + " d)', '' u ($5 == " + std::to_string(ci) + " ? $1 : 1/0):4 w l lw 2 lc " +
-            std::to_string(ci + 1) + " notitle";
+            " ? $1 : 1/0):2:3 w yerr pt 7 ps 0.5 lc " + std::to_string(ci + 1) + " t '" + lc.name +
+            (determined ? " (L_{sat} = " + validation::num3(r.l_sat) + " d)'" : " (L_{sat} undetermined; q / far-field q)'");
+    if (determined)
+      plot += ", '' u ($5 == " + std::to_string(ci) + " ? $1 : 1/0):4 w l lw 2 lc " + std::to_string(ci + 1) + " notitle";
     ++ci;
   }
-  lt.comments = {"q and fit divided by the fitted q_sat of each case; case index in the last column (0: water, s = 2)"};
+  lt.comments = {"q and fit divided by the fitted q_sat of each case (by the far-field mean where L_sat is undetermined; "
+                 "the fit column then repeats q); case index in the last column (0: water, s = 2)"};
   drv.write_table("lsat_profile.dat", lt);
   drv.add_figure("lsat_profile",
                  "Direct measurement of L_sat: time-averaged flux q(x)/q_sat downstream of an inflow strip of zero flux, "
