@@ -9,7 +9,7 @@ DEB_PACKAGES := cmake g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplo
 BENCH_PACKAGES := lammps liggghts
 REPORT_PACKAGES := chromium
 
-.PHONY: all deps build test test-all validate validate-status bench bench-deps bless report-check sanitize fuzz clean help
+.PHONY: all deps build test test-all validate validate-status validate-save bench bench-deps bless report-check sanitize fuzz clean help
 
 all: build
 
@@ -17,6 +17,7 @@ help:
 	@echo "make validate [TIER=quick|medium|full]  build and write the report to $(BUILD)/report/index.html"
 	@echo "make validate TIER=full RESUME=1 keep finished runs, resume interrupted ones (a tier over several sittings)"
 	@echo "make validate-status             where a long tier stands: drivers finished, runs to resume, not started"
+	@echo "make validate-save               keep the full tier's finished drivers and complete runs in data/full_tier/ (commit it)"
 	@echo "make test                        build and run the tests (ctest, label 'slow' excluded)"
 	@echo "make test-all                    all tests, the slow ones too"
 	@echo "make bench                       performance figures (installs LAMMPS/LIGGGHTS peers when root)"
@@ -54,7 +55,16 @@ test-all: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 validate: build
+	@if [ "$(TIER)" = full ] && [ -n "$(RESUME)" ]; then bash report/tier_restore.sh $(FULL_STORE) $(BUILD)/report; fi
 	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) RESUME=$(RESUME) -j $(JOBS) report
+
+# The full tier is longer than a sitting (and than a machine's life here):
+# validate-save keeps its finished drivers and complete runs in the
+# repository (data/full_tier/, commit it); make validate TIER=full RESUME=1
+# puts them back first (report/tier_restore.sh) and continues.
+FULL_STORE := data/full_tier/report
+validate-save:
+	bash report/tier_save.sh $(BUILD)/report $(FULL_STORE) full
 
 # Where a long tier stands (TIER=full over several sittings): finished
 # drivers, runs complete and to resume, drivers not started.

@@ -23,13 +23,15 @@ report: $(addprefix run-,$(DRIVERS))
 # and tier files, written when it ends, exit 0 or 1: its claims passed or
 # some failed) is kept as it is, with the commit it ran at (commit file); one
 # that did not finish, crashed or was killed (exit >= 2) runs again, its
-# sweep runs reused or resumed (--reuse-runs).
+# sweep runs reused or resumed (--reuse-runs). A kept driver restored from
+# data/full_tier/ (images are not stored) has its figures rendered again.
 COMMIT := $(shell git rev-parse --short HEAD 2>/dev/null || echo unknown)
 $(addprefix run-,$(DRIVERS)): run-%:
 	@$(if $(REUSE_FLAG),,rm -rf $(R)/$* && )mkdir -p $(R)/$*
 	@if [ -n "$(REUSE_FLAG)" ] && [ -f $(R)/$*/exit_code ] && [ "$$(cat $(R)/$*/exit_code)" -le 1 ] 2>/dev/null && \
 	    [ "$$(cat $(R)/$*/tier 2>/dev/null)" = "$(TIER)" ]; then \
 	   echo "validate: $* kept: finished earlier in the $(TIER) tier (exit $$(cat $(R)/$*/exit_code), commit $$(cat $(R)/$*/commit 2>/dev/null), $$(cat $(R)/$*/wall_s) s)"; \
+	   cd $(R)/$* && for g in *.gp; do [ -f "$$g" ] && [ ! -f "$${g%.gp}.png" ] || continue; gnuplot "$$g" >> gnuplot.log 2>&1 || echo "  gnuplot failed on $*/$$g"; done; \
 	 else \
 	   rm -f $(R)/$*/exit_code $(R)/$*/tier; \
 	   echo "validate: $* ($(TIER) tier)"; \

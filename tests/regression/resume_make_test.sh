@@ -3,7 +3,9 @@
 # a driver that ended with exit 0 or 1 (claims passed / some failed) in the
 # same tier is kept; one that crashed or was killed (exit >= 2), ran in
 # another tier or never finished runs again. A fake driver counts its runs.
-# Also what report/tier_status.sh (make validate-status) says of it.
+# Also what report/tier_status.sh (make validate-status) says of it, and the
+# round trip through the repository (report/tier_save.sh, tier_restore.sh:
+# make validate-save, then a fresh clone's make validate TIER=full RESUME=1).
 # usage: resume_make_test.sh SOURCE_DIR
 set -euo pipefail
 src=$1
@@ -53,4 +55,38 @@ if bash "$src/report/tier_status.sh" "$tmp/report" | grep -Eq '^fake +full +ende
 else
   echo "FAIL: tier_status.sh on a killed driver"; fails=$((fails + 1))
 fi
+echo 0 > "$tmp/report/fake/exit_code"
+check() {  # check CONDITION WHAT
+  if eval "$1"; then echo "ok: $2"; else echo "FAIL: $2"; fails=$((fails + 1)); fi
+}
+# the finished driver has a figure; an unfinished sweep driver has a complete
+# run, a run that holds only a checkpoint, and a kept part
+R="$tmp/report"
+printf "set terminal dumb\nset output 'fig.png'\nplot x\n" > "$R/fake/fig.gp"
+echo image > "$R/fake/fig.png"; echo log > "$R/fake/gnuplot.log"; echo 1 2 > "$R/fake/fig.dat"
+mkdir -p "$R/sweep/runs/a" "$R/sweep/runs/b" "$R/sweep/runs/part"
+echo started > "$R/sweep/log.txt"
+printf '{\n  "complete": true,\n  "q_sat": 0.5\n}\n' > "$R/sweep/runs/a/summary.json"
+echo scene > "$R/sweep/runs/a/scene.resolved.toml"; echo ts > "$R/sweep/runs/a/timeseries.dat"
+echo bin > "$R/sweep/runs/a/checkpoint.bin"; echo prof > "$R/sweep/runs/a/fluid_profile.dat"
+printf '{\n  "complete": false\n}\n' > "$R/sweep/runs/b/summary.json"; echo bin > "$R/sweep/runs/b/checkpoint.bin"
+echo k > "$R/sweep/runs/part/key"; echo raw > "$R/sweep/runs/part/steps.dat"
+S="$tmp/store/report"
+(cd "$src" && bash report/tier_save.sh "$R" "$S" full) > "$tmp/save.log" 2>&1 || { echo "FAIL: tier_save.sh"; cat "$tmp/save.log"; fails=$((fails + 1)); }
+check '[ -f "$S/fake/fig.gp" ] && [ -f "$S/fake/fig.dat" ] && [ -f "$S/fake/exit_code" ]' "save: a finished driver is kept whole"
+check '[ ! -e "$S/fake/fig.png" ] && [ ! -e "$S/fake/gnuplot.log" ]' "save: without its images and gnuplot log"
+check '[ -f "$S/sweep/runs/a/summary.json" ] && [ -f "$S/sweep/runs/a/fluid_profile.dat" ]' "save: a complete run of an unfinished driver is kept"
+check '[ ! -e "$S/sweep/runs/a/checkpoint.bin" ] && [ ! -e "$S/sweep/runs/a/timeseries.dat" ]' "save: without checkpoint and time series"
+check '[ ! -e "$S/sweep/runs/b" ] && [ ! -e "$S/sweep/log.txt" ]' "save: a run that is not complete, and the unfinished driver's own files, are not"
+check '[ -f "$S/sweep/runs/part/steps.dat" ]' "save: a kept part (key file) is kept"
+check 'grep -q "	full	1	1	1	" "$tmp/store/SITTINGS.tsv"' "save: the sitting is recorded (1 driver, 1 run, 1 part)"
+# a fresh machine: the report folder is gone; restore, then make keeps the
+# driver and renders its figure again; a file already there is not overwritten
+rm -rf "$R"
+mkdir -p "$R/sweep/runs/a"; echo newer > "$R/sweep/runs/a/fluid_profile.dat"
+bash "$src/report/tier_restore.sh" "$S" "$R" > /dev/null
+check '[ -f "$R/fake/exit_code" ] && [ -f "$R/sweep/runs/part/steps.dat" ]' "restore: the stored state is back"
+check '[ "$(cat "$R/sweep/runs/a/fluid_profile.dat")" = newer ]' "restore: a file already in the report folder is not overwritten"
+step full 5 "restored finished driver: kept, not run again"
+check 'grep -q "+---" "$R/fake/fig.png" 2>/dev/null' "restored finished driver: its figure rendered again"
 [ "$fails" -eq 0 ] || exit 1

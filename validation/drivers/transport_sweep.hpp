@@ -187,7 +187,8 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
     }
     if (st == Stored::checkpoint) std::cout << "resuming " << p.dir.string() << " from its checkpoint" << std::endl;
     p.summary = st == Stored::complete ? std::move(stored) : scene::run_scene(sc, {p.dir, true, st == Stored::checkpoint});
-    p.timeseries = core::read_table((p.dir / "timeseries.dat").string());
+    // a run kept in data/full_tier/ has no timeseries.dat (report/tier_save.sh)
+    if (std::filesystem::exists(p.dir / "timeseries.dat")) p.timeseries = core::read_table((p.dir / "timeseries.dat").string());
     p.transport_profile = core::read_table((p.dir / "transport_profile.dat").string());
     p.fluid_profile = core::read_table((p.dir / "fluid_profile.dat").string());
     p.exchange = core::read_table((p.dir / "exchange.dat").string());
