@@ -53,7 +53,7 @@ for d in "$R"/*/; do
 done
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 sittings="$(dirname "$S")/SITTINGS.tsv"
-[ -f "$sittings" ] || printf 'date\tcommit\ttier\tdrivers_finished\truns_complete_in_unfinished\tparts_kept\tstore_kB\n' > "$sittings"
+[ -f "$sittings" ] || printf 'date\tsaved_at_commit\ttier\tdrivers_finished\truns_complete_in_unfinished\tparts_kept\tstore_kB\n' > "$sittings"
 kb=$(du -sk "$S" | cut -f1)
 printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%Y-%m-%dT%H:%MZ)" "$commit" "$TIER" "$finished" "$runs" "$parts" "$kb" >> "$sittings"
 echo "tier_save: $finished drivers finished, $runs complete runs and $parts parts of unfinished drivers kept in $S ($kb kB)"
