@@ -21,6 +21,17 @@
 // (column.hpp); it sees the strip and the growth region averaged with the
 // saturated part, so the flow is homogeneous in x while the transport is not
 // (the paper: inhomogeneous situations need a finer implementation).
+// Known failure (2026-12-16, quick water case, s = 2, L = 200 d): with the
+// strip the flux dies out in the whole box within about 50 sqrt(d/g), at
+// Theta = 0.3, 0.5 and 0.8 alike, while the same bed without the strip
+// transports steadily from rest (Theta = 0.3: ~80 moving grains; 0.8: ~500).
+// Taking the held grains out of the fluid forces and the feedback, or holding
+// only those above z_cut, slows the decay but does not stop it. So L_sat is
+// not measured yet: validate_saturation reports it undetermined ("the flux
+// died out during the measurement"). Not understood; under suspicion: the held
+// grains act as an infinitely massive anchor for the surface layer through
+// the contacts of the quasi-2D packing, and the frozen grains caught in mid-air
+// trap the incoming ones.
 // Units: DEM units (tab:units).
 #include <cstddef>
 #include <cstdint>

@@ -61,4 +61,15 @@ BOOST_AUTO_TEST_CASE(negative_lengths_failed_fits_and_dead_flux_are_undetermined
   BOOST_TEST(!has(no_entry, "nan"));
 }
 
+BOOST_AUTO_TEST_CASE(a_flux_that_dies_out_or_is_not_resolved_gives_no_l_sat_whatever_the_fit) {
+  auto f = fit(15.7, 0.9, 1.0);  // the quick tier of 5a104cf: a good-looking fit of a dead flux
+  f.far_first = 0.004; f.far_last = 0.0001; f.q_far_err = 0.0005;
+  BOOST_TEST(has(v::lsat_undetermined(f), "died out"));
+  f.far_last = 0.003;                 // steady enough
+  f.q_far = 0.001;                    // but within 3 standard errors of zero
+  BOOST_TEST(has(v::lsat_undetermined(f), "not resolved"));
+  f.q_far = 0.3; f.q_far_err = 0.01; f.far_first = 0.31; f.far_last = 0.29;
+  BOOST_TEST(v::lsat_undetermined(f).empty());
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -26,6 +26,8 @@ struct LsatFit {
   double l_sat = NAN, l_err = NAN;  // fitted length and its error bar [d]
   double x10 = NAN;       // centre of the first bin with q > 10 % of q_far [d]
   double q_far = NAN;     // far-field flux: mean over the downstream half
+  double q_far_err = NAN; // its standard error over the time batches (NaN: not known)
+  double far_first = NAN, far_last = NAN;  // its mean over the first and the last quarter of the batches
 };
 
 // u such that a bin [0, u L] averages 10 % of q_sat for q_sat (1 - exp(-x/L)):
@@ -42,6 +44,16 @@ inline double first_bin_ten_percent_u() {
 // Empty if the fit determines L_sat; otherwise why not, in words (no "nan"
 // in the words: they go to results.tsv).
 inline std::string lsat_undetermined(const LsatFit& f) {
+  // A profile of a flux that died out during the measurement, or that is not
+  // resolved, is no saturation profile whatever the fit gives (quick tier of
+  // 5a104cf: 15.7 +- 0.9 d fitted to a far-field flux of 0.0006, a thousandth
+  // of the periodic box's flux at the same Theta: transport had stopped).
+  if (std::isfinite(f.far_first) && std::isfinite(f.far_last) && f.far_first > 0.0 && f.far_last < 0.5 * f.far_first)
+    return "the flux died out during the measurement (far-field flux " + num3(f.far_first) + " in the first quarter, " +
+           num3(f.far_last) + " in the last)";
+  if (std::isfinite(f.q_far_err) && !(f.q_far > 3.0 * f.q_far_err))
+    return "the far-field flux is not resolved (" + (std::isfinite(f.q_far) ? num3(f.q_far) : std::string("undefined")) +
+           " +- " + num3(f.q_far_err) + ")";
   if (!f.ok) return "the fit failed (" + f.failure + ")";
   if (!(f.x_max > 0.0)) return "no bins downstream of the strip";
   std::string why;

@@ -31,6 +31,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <string>
@@ -177,6 +178,9 @@ struct LsatRun {
   std::vector<double> seg_x, level0, level_m, level_e;
   double scour = kNaN, far_change = kNaN;
   double x10 = kNaN, q_far = kNaN;  // first x with q > 10 % of the far-field flux (mean over the downstream half)
+  // far-field flux: its standard error over the time batches, and its mean
+  // over the first and the last quarter of the batches (a flux that dies out)
+  double q_far_err = kNaN, far_first = kNaN, far_last = kNaN;
   bool ok = false;
   std::string note;
 };
@@ -295,6 +299,18 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
     int na = 0;
     for (std::size_t k = nb / 2; k < nb; ++k) { a += r.q[k]; ++na; }
     r.q_far = na ? a / na : kNaN;
+    std::vector<double> fb;  // downstream-half mean per time batch
+    for (const auto& q : qb) {
+      double f = 0;
+      for (std::size_t k = nb / 2; k < nb; ++k) f += q[k];
+      fb.push_back(na ? f / na : kNaN);
+    }
+    if (fb.size() >= 4) {
+      const std::size_t m = fb.size() / 4;
+      r.q_far_err = validation::mean_err(fb).err;
+      r.far_first = std::accumulate(fb.begin(), fb.begin() + static_cast<long>(m), 0.0) / static_cast<double>(m);
+      r.far_last = std::accumulate(fb.end() - static_cast<long>(m), fb.end(), 0.0) / static_cast<double>(m);
+    }
     for (std::size_t k = 0; k < nb; ++k)
       if (r.q[k] > 0.1 * r.q_far) { r.x10 = r.x[k]; break; }
   }
@@ -322,6 +338,7 @@ std::string lsat_undetermined(const LsatRun& r, double bin) {
   f.ok = r.ok; f.failure = r.note; f.bin = bin;
   f.x_max = r.x.empty() ? 0.0 : r.x.back() + 0.5 * bin;
   f.l_sat = r.l_sat; f.l_err = r.l_err; f.x10 = r.x10; f.q_far = r.q_far;
+  f.q_far_err = r.q_far_err; f.far_first = r.far_first; f.far_last = r.far_last;
   return validation::lsat_undetermined(f);
 }
 
@@ -428,6 +445,7 @@ void keep_lsat(const fs::path& dir, const std::string& key, const LsatRun& r) {
   m.set("chi2_dof", r.chi2_dof); m.set("recycled", static_cast<long long>(r.recycled));
   m.set("loo_rejected", static_cast<long long>(r.loo_rejected)); m.set("run_s", r.run_s); m.set("t_meas", r.t_meas);
   m.set("scour", r.scour); m.set("far_change", r.far_change); m.set("x10", r.x10); m.set("q_far", r.q_far);
+  m.set("q_far_err", r.q_far_err); m.set("far_first", r.far_first); m.set("far_last", r.far_last);
   m.set("ok", r.ok); m.set("note", r.note);
   keep_part(dir, key, {{"profile.dat", pr}, {"levels.dat", lv}}, m);
 }
@@ -447,6 +465,7 @@ bool stored_lsat(const fs::path& dir, const std::string& key, LsatRun& r) {
     x.loo_rejected = static_cast<int>(std::lround(value_of(m, "loo_rejected")));
     x.run_s = value_of(m, "run_s"); x.t_meas = value_of(m, "t_meas"); x.scour = value_of(m, "scour");
     x.far_change = value_of(m, "far_change"); x.x10 = value_of(m, "x10"); x.q_far = value_of(m, "q_far");
+    x.q_far_err = value_of(m, "q_far_err"); x.far_first = value_of(m, "far_first"); x.far_last = value_of(m, "far_last");
     x.ok = value_of(m, "ok") > 0.5;
     if (const auto* n = m.find("note"))
       if (const auto* str = std::get_if<std::string>(n)) x.note = *str;
@@ -711,7 +730,7 @@ int main(int argc, char** argv) {
     const std::string key_b = part_key(lc.scene, ov,
                                        "lsat strip " + core::format_double(in.width) + ", bin " + core::format_double(in.bin) +
                                            ", spin " + core::format_double(lc.spin) + ", meas " + core::format_double(lc.meas) +
-                                           ", profile bin " + core::format_double(lc.bin) + ", batches 8");
+                                           ", profile bin " + core::format_double(lc.bin) + ", batches 8, batch far-field fluxes");
     LsatRun r;
     if (reuse && stored_lsat(dir_b, key_b, r)) {
       std::cout << "saturation: L_sat case " << lc.name << " taken from " << dir_b.string() << std::endl;
