@@ -21,17 +21,19 @@
 // (column.hpp); it sees the strip and the growth region averaged with the
 // saturated part, so the flow is homogeneous in x while the transport is not
 // (the paper: inhomogeneous situations need a finer implementation).
-// Known failure (2026-12-16, quick water case, s = 2, L = 200 d): with the
-// strip the flux dies out in the whole box within about 50 sqrt(d/g), at
-// Theta = 0.3, 0.5 and 0.8 alike, while the same bed without the strip
-// transports steadily from rest (Theta = 0.3: ~80 moving grains; 0.8: ~500).
-// Taking the held grains out of the fluid forces and the feedback, or holding
-// only those above z_cut, slows the decay but does not stop it. So L_sat is
-// not measured yet: validate_saturation reports it undetermined ("the flux
-// died out during the measurement"). Not understood; under suspicion: the held
-// grains act as an infinitely massive anchor for the surface layer through
-// the contacts of the quasi-2D packing, and the frozen grains caught in mid-air
-// trap the incoming ones.
+// Known failure (2026-12-16, the quick water case: s = 2, L = 200 d, 3000
+// grains, strip 20 d): with the strip the flux dies out in the whole box
+// within 30-50 sqrt(d/g), at Theta = 0.3, 0.5, 0.8 and 1.5 alike. At 1.5
+// the grains entrained at the start (137 moving, spread over the box) travel
+// downstream as one wave into the strip, and none are entrained after them,
+// not even far from the strip. The same bed without the strip (no kick)
+// goes from 170 to 970 moving grains in 90 sqrt(d/g): there the flux grows by
+// impacts. Taking the held grains out of the fluid forces and the feedback,
+// or holding only those above z_cut, slows the decay at Theta = 0.3 but does
+// not stop it. Cause not found: the strip acts on the whole box, not only
+// where the flux should grow. Until it is, L_sat is not measured:
+// validate_saturation reports it undetermined ("the flux died out during the
+// measurement").
 // Units: DEM units (tab:units).
 #include <cstddef>
 #include <cstdint>
