@@ -56,7 +56,7 @@ test-all: build
 
 validate: build
 	@if [ "$(TIER)" = full ] && [ -n "$(RESUME)" ]; then bash report/tier_restore.sh $(FULL_STORE) $(BUILD)/report; fi
-	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) RESUME=$(RESUME) -j $(JOBS) report
+	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) RESUME=$(RESUME) DRIVER_JOBS=$(JOBS) -j $(JOBS) report
 
 # The full tier is longer than a sitting (and than a machine's life here):
 # validate-save keeps its finished drivers and complete runs in the

@@ -9,6 +9,10 @@ TIER  ?= quick
 # their checkpoints (a tier longer than one sitting: rerun the same command).
 RESUME ?=
 REUSE_FLAG := $(if $(filter 1 yes true,$(RESUME)),--reuse-runs,)
+# Independent runs a sweep driver may run at a time (--jobs; density_sweep:
+# its density ratios in threads). Oversubscribing the cores while other
+# drivers run costs little; it keeps them busy when the sweep runs alone.
+DRIVER_JOBS ?= 1
 R     := $(BUILD)/report
 BIN   := $(BUILD)/validation
 DRIVERS := $(patsubst $(BIN)/validate_%,%,$(wildcard $(BIN)/validate_*))
@@ -36,7 +40,7 @@ $(addprefix run-,$(DRIVERS)): run-%:
 	   rm -f $(R)/$*/exit_code $(R)/$*/tier; \
 	   echo "validate: $* ($(TIER) tier)"; \
 	   start=$$(date +%s.%N); \
-	   $(BIN)/validate_$* --out $(R)/$* --tier $(TIER) $(REUSE_FLAG) > $(R)/$*/log.txt 2>&1; rc=$$?; \
+	   $(BIN)/validate_$* --out $(R)/$* --tier $(TIER) $(REUSE_FLAG) --jobs $(DRIVER_JOBS) > $(R)/$*/log.txt 2>&1; rc=$$?; \
 	   echo "$$start $$(date +%s.%N)" | awk '{printf "%.2f\n", $$2-$$1}' > $(R)/$*/wall_s; \
 	   echo $(COMMIT) > $(R)/$*/commit; echo $(TIER) > $(R)/$*/tier; echo $$rc > $(R)/$*/exit_code; \
 	   grep -E '^(PASS|FAIL) ' $(R)/$*/log.txt | sed 's/^/  /' || true; \

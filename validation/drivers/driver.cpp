@@ -1,6 +1,7 @@
 #include "driver.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <sstream>
@@ -15,8 +16,19 @@ Driver::Driver(std::string name, int argc, char** argv) : name_(std::move(name))
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) dir_ = argv[++i];
     else if (a == "--tier" && i + 1 < argc) tier_ = argv[++i];
+    else if (a == "--jobs" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 64) {
+        std::cerr << name_ << ": --jobs " << v << ": not a whole number in [1, 64]\n";
+        std::exit(2);
+      }
+      jobs_ = static_cast<int>(n);
+    }
     else if (a == "--help") {
-      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|medium|full] [--reuse-runs]\n"
+      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|medium|full] [--reuse-runs] [--jobs N]\n"
+                << "  --jobs N: independent runs at a time in the sweep drivers that can (density_sweep)\n"
                 << "  medium: the same as quick (kept as a name: transport_air, once the only difference,\n"
                 << "          runs on the paper's domain in every tier)\n";
       std::exit(0);

@@ -46,6 +46,8 @@ class Driver {
   const std::filesystem::path& dir() const { return dir_; }
   const std::string& tier() const { return tier_; }
   bool full() const { return tier_ == "full"; }
+  // --jobs N: how many independent runs a sweep driver may run at a time (default 1)
+  int jobs() const { return jobs_; }
 
   // Record one claim; returns its verdict (true = pass or informative).
   bool add(Row row);
@@ -65,6 +67,7 @@ class Driver {
 
  private:
   std::string name_, tier_ = "quick";
+  int jobs_ = 1;
   std::filesystem::path dir_;
   std::vector<Row> rows_;
   std::vector<std::pair<std::string, std::string>> figures_, tables_;

@@ -22,6 +22,10 @@
 // lambda and <w^2> at 2 Theta_d: linear interpolation in Theta between the
 // runs (extrapolation from the nearest two outside their range).
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <sstream>
+#include <thread>
 #include <chrono>
 #include <iostream>
 #include <tuple>
@@ -87,8 +91,12 @@ int main(int argc, char** argv) {
   const auto tb = std::chrono::steady_clock::now();
   double bed_s = 0;  // bed preparation, summed over the runs
 
-  std::vector<SPoint> pts;
-  for (double s : s_list) {
+  // One density ratio: its runs (planned from the highest Theta down, extra
+  // ones where a flux died out) and its fits. The density ratios are
+  // independent: --jobs N runs N of them at a time, in threads (each run is
+  // one-threaded and touches only its own folder; the DEM and fluid keep no
+  // global state). The costliest (largest s) start first.
+  auto one_s = [&](double s, double& bed_part) {
     SPoint sp;
     sp.s = s;
     const bool salt = s >= 10.0;
@@ -116,16 +124,18 @@ int main(int argc, char** argv) {
         rr.w2 = pt.get("w2"); rr.w2_err = pt.get("w2_err");
         rr.n = pt.get("n"); rr.u_bar = pt.get("u_bar");
         rr.steady = pt.get("steady") > 0.5;
-        if (std::isfinite(pt.get("bed_wall_s"))) bed_s += pt.get("bed_wall_s");
+        if (std::isfinite(pt.get("bed_wall_s"))) bed_part += pt.get("bed_wall_s");
       } else {
         sp.note += "Theta = " + core::format_double(th) + ": " + pt.error + "; ";
         rr.q = kNaN;
       }
       rr.wall_s = pt.wall_s;
       sp.wall_s += rr.wall_s;
-      std::cout << "density_sweep: s = " << s << ", Theta = " << th << ": q = " << rr.q << " +- " << rr.q_err
-                << ", lambda = " << rr.lambda << ", <w2> = " << rr.w2 << (rr.steady ? "" : " (not steady)") << ", "
-                << rr.wall_s << " s" << std::endl;
+      std::ostringstream line;  // one write per line: the threads' lines do not interleave
+      line << "density_sweep: s = " << s << ", Theta = " << th << ": q = " << rr.q << " +- " << rr.q_err
+           << ", lambda = " << rr.lambda << ", <w2> = " << rr.w2 << (rr.steady ? "" : " (not steady)") << ", "
+           << rr.wall_s << " s\n";
+      std::cout << line.str() << std::flush;
       if (std::isfinite(rr.q)) sp.runs.push_back(rr);
     };
     // a run transports if its flux is resolved (> 3 standard errors and > 1e-3 d sqrt(g d));
@@ -189,8 +199,31 @@ int main(int argc, char** argv) {
     }
     std::tie(sp.lambda2, sp.lambda2_err) = interp(th, lam, lame, at);
     std::tie(sp.w2_2, sp.w2_2_err) = interp(th, w2, w2e, at);
-    pts.push_back(sp);
+    return sp;
+  };
+  std::vector<SPoint> pts(s_list.size());
+  std::vector<double> bed_parts(s_list.size(), 0.0);
+  std::vector<std::exception_ptr> failed(s_list.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    for (std::size_t n; (n = next++) < s_list.size();) {
+      const std::size_t k = s_list.size() - 1 - n;  // largest s first
+      try {
+        pts[k] = one_s(s_list[k], bed_parts[k]);
+      } catch (...) {
+        failed[k] = std::current_exception();
+      }
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int j = 1; j < std::min<int>(drv.jobs(), static_cast<int>(s_list.size())); ++j) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
   }
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
+  for (double b : bed_parts) bed_s += b;
 
   // ---- rows -----------------------------------------------------------------
   for (const auto& p : pts) {
