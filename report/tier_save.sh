@@ -3,7 +3,9 @@
 # the machine (make validate-save; the full tier takes about 3.6 hours of
 # wall time on this 2-core machine, longer than a sitting, and a sitting's
 # machine does not outlive it). Copies into STORE (data/full_tier/report):
-#   - every driver that finished in the tier (exit 0/1): its whole folder;
+#   - every driver that finished in the tier (exit 0/1): its folder, and of
+#     its runs/ the files its gnuplot scripts read plus each run's
+#     summary.json and scene.resolved.toml;
 #   - of the others, the complete runs (summary.json with "complete": true,
 #     their scene.resolved.toml and profiles) and the kept parts (a folder
 #     with a `key` file: saturation's step run and L_sat cases).
@@ -34,7 +36,16 @@ for d in "$R"/*/; do
   name=$(basename "$d")
   [ -f "$d/log.txt" ] || continue
   if [ "$(cat "$d/tier" 2>/dev/null)" = "$TIER" ] && [ "$(cat "$d/exit_code" 2>/dev/null)" -le 1 ] 2>/dev/null; then
-    while IFS= read -r -d '' f; do copy "$f"; done < <(find "$d" -type f -print0)
+    # its runs/ only as far as the report needs them: the files its gnuplot
+    # scripts read, and each run's summary and resolved scene (provenance)
+    while IFS= read -r -d '' f; do
+      rel=${f#"$d"/}
+      case "$rel" in
+        runs/*/summary.json | runs/*/scene.resolved.toml | runs/*/key | runs/*/part.json | runs/*/cpu_s) ;;
+        runs/*) grep -qsF "$rel" "$d"/*.gp || continue ;;
+      esac
+      copy "$f"
+    done < <(find "$d" -type f -print0)
     finished=$((finished + 1))
     continue
   fi
