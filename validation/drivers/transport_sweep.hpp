@@ -185,6 +185,15 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
       std::cout << p.dir.string() << " holds a run of another scene: run again" << std::endl;
       st = Stored::none;
     }
+    // a complete run kept without the profiles the drivers read (a finished
+    // driver's run in data/full_tier/, report/tier_save.sh) is run again
+    if (st == Stored::complete)
+      for (const char* f : {"transport_profile.dat", "fluid_profile.dat", "exchange.dat"})
+        if (!std::filesystem::exists(p.dir / f)) {
+          std::cout << p.dir.string() << " lacks " << f << ": run again" << std::endl;
+          st = Stored::none;
+          break;
+        }
     if (st == Stored::checkpoint) std::cout << "resuming " << p.dir.string() << " from its checkpoint" << std::endl;
     p.summary = st == Stored::complete ? std::move(stored) : scene::run_scene(sc, {p.dir, true, st == Stored::checkpoint});
     // a run kept in data/full_tier/ has no timeseries.dat (report/tier_save.sh)
