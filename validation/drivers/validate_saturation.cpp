@@ -691,7 +691,7 @@ int main(int argc, char** argv) {
   core::Table lt;
   lt.title = "time-averaged flux q(x) downstream of an inflow strip of zero flux";
   lt.columns = {"x [d]", "q [d sqrt(g d)]", "q_err [d sqrt(g d)]", "fit [d sqrt(g d)]", "case [-]"};
-  std::string plot = "set xlabel 'x downstream of the inflow [d]'\nset ylabel 'q(x) / q_{sat}'\nset key bottom right\nplot ";
+  std::string plot = "set xlabel 'x downstream of the inflow [d]'\nset ylabel 'q(x) / q_{sat} (fitted, or far-field mean)'\nset key bottom right\nplot ";
   struct LCase {
     std::string name, scene;
     double s, theta, length, spin, meas, bin;
