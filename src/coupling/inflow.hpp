@@ -28,10 +28,14 @@
 // downstream as one wave into the strip, and none are entrained after them,
 // not even far from the strip. The same bed without the strip (no kick)
 // goes from 170 to 970 moving grains in 90 sqrt(d/g): there the flux grows by
-// impacts. Taking the held grains out of the fluid forces and the feedback,
-// or holding only those above z_cut, slows the decay at Theta = 0.3 but does
-// not stop it. Cause not found: the strip acts on the whole box, not only
-// where the flux should grow. Until it is, L_sat is not measured:
+// impacts. What dies is the flow: at Theta = 1.5 the fluid velocity 1 d
+// above the bed falls from 5.1 to 1.0 sqrt(g d) (CoupledSolver::fluid_u) within 30
+// sqrt(d/g) with the strip, and stays at 5.1-5.7 without it. Taking the
+// strip's grains out of the fluid forces and the feedback does not change
+// that (5.1 -> 0.8), nor does holding only the grains above z_cut (Theta =
+// 0.3). So some momentum sink outside the strip grows; it has not been found
+// (a pile of resting grains against the strip's upstream side is not seen in
+// the bed level). Until it is, L_sat is not measured:
 // validate_saturation reports it undetermined ("the flux died out during the
 // measurement").
 // Units: DEM units (tab:units).
