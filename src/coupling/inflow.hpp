@@ -33,9 +33,18 @@
 // sqrt(d/g) with the strip, and stays at 5.1-5.7 without it. Taking the
 // strip's grains out of the fluid forces and the feedback does not change
 // that (5.1 -> 0.8), nor does holding only the grains above z_cut (Theta =
-// 0.3). So some momentum sink outside the strip grows; it has not been found
-// (a pile of resting grains against the strip's upstream side is not seen in
-// the bed level). Until it is, L_sat is not measured:
+// 0.3). And with the fluid frozen at its initial profile (fluid_interval =
+// 100: u = 7.3 sqrt(g d) 1 d above the bed throughout) the flux dies all the
+// same (97 -> 1 moving grains): the cause is granular, the slower flow
+// follows from it. Holding only the grains more than 2 d above the bed
+// surface (cut = 2, the flying ones) keeps the transport alive (170 -> 490
+// moving at Theta = 1.5; it then decays slowly, 280 at t + 66, as the drag of
+// the held grains slows the flow to 3.1 sqrt(g d)), but then the strip's own
+// bed is eroded and the inflow is no longer of zero flux. So: held bed
+// grains pin the whole quasi-2D packing (its top layer cannot creep between
+// the two faces of the strip, and entrainment in these runs needs that
+// creep or impacts). A zero-flux inflow that does not pin the bed (and keeps
+// held grains out of the fluid) is the next step; not done. Until it is, L_sat is not measured:
 // validate_saturation reports it undetermined ("the flux died out during the
 // measurement").
 // Units: DEM units (tab:units).
