@@ -56,7 +56,7 @@ bool Driver::add(Row r) {
   const bool informative = r.informative();
   const bool pass = r.pass();
   std::cout << (informative ? "INFO " : (pass ? "PASS " : "FAIL ")) << name_ << ": " << r.claim << ": " << r.metric
-            << " = " << core::format_double(r.value);
+            << " = " << (std::isnan(r.value) ? std::string("no value") : core::format_double(r.value));
   if (r.error_bar > 0) std::cout << " +- " << core::format_double(r.error_bar);
   if (!informative && !r.is_error_metric)
     std::cout << " vs " << core::format_double(r.reference) << " (" << r.reference_source << "), tolerance "
