@@ -13,7 +13,9 @@ BIN=${2:-}
 printf '%-26s %-8s %-44s %s\n' driver tier state runs
 for d in "$R"/*/; do
   name=$(basename "$d")
-  [ -f "$d/log.txt" ] || continue
+  # a folder without log.txt was restored from data/full_tier/ (its complete
+  # runs only): the driver has not run here yet
+  [ -f "$d/log.txt" ] || [ -d "$d/runs" ] || continue
   tier=$(cat "$d/tier" 2>/dev/null || echo -)
   if [ -f "$d/exit_code" ]; then
     rc=$(cat "$d/exit_code")
@@ -23,8 +25,10 @@ for d in "$R"/*/; do
       *) state="ended with exit $rc: runs again" ;;
     esac
     state="$state ($(cat "$d/commit" 2>/dev/null || echo ?), $(cat "$d/wall_s" 2>/dev/null || echo ?) s)"
-  else
+  elif [ -f "$d/log.txt" ]; then
     state="not finished"
+  else
+    state="restored, not run here yet"
   fi
   if [ -f "$d/exit_code" ] && [ "$(cat "$d/exit_code")" -le 1 ] 2>/dev/null; then
     printf '%-26s %-8s %s\n' "$name" "$tier" "$state"
@@ -48,6 +52,6 @@ if [ -n "$BIN" ]; then
   for b in "$BIN"/validate_*; do
     [ -x "$b" ] || continue
     name=${b##*/validate_}
-    [ -f "$R/$name/log.txt" ] || printf '%-26s %-8s %s\n' "$name" - "not started"
+    [ -f "$R/$name/log.txt" ] || [ -d "$R/$name/runs" ] || printf '%-26s %-8s %s\n' "$name" - "not started"
   done
 fi

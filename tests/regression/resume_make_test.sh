@@ -91,6 +91,8 @@ mkdir -p "$R/sweep/runs/a"; echo newer > "$R/sweep/runs/a/fluid_profile.dat"
 bash "$src/report/tier_restore.sh" "$S" "$R" > /dev/null
 check '[ -f "$R/fake/exit_code" ] && [ -f "$R/sweep/runs/part/steps.dat" ]' "restore: the stored state is back"
 check '[ "$(cat "$R/sweep/runs/a/fluid_profile.dat")" = newer ]' "restore: a file already in the report folder is not overwritten"
+check 'bash "$src/report/tier_status.sh" "$R" "$tmp/validation" | grep -Eq "^sweep +- +restored, not run here yet +1 complete, 0 to resume"' \
+  "status: an unfinished driver restored with its complete runs is named, with its runs"
 step full 5 "restored finished driver: kept, not run again"
 check 'grep -q "+---" "$R/fake/fig.png" 2>/dev/null' "restored finished driver: its figure rendered again"
 [ "$fails" -eq 0 ] || exit 1
