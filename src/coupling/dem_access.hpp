@@ -44,6 +44,17 @@ inline void move_to(dem::Particles& p, std::size_t i, double x, double y, double
   p.pos[i].z = z;
 }
 
+// Take grain i out of the simulation (call through
+// System::mutable_particles()): it becomes a fixed grain at rest at (x, z),
+// which the integrator never moves and the fluid never sees (the zero-flux
+// inflow, inflow.hpp, parks the grains it catches above the flow).
+inline void park(dem::Particles& p, std::size_t i, double x, double z) {
+  p.pos[i].x = x;
+  p.pos[i].z = z;
+  p.mot[i] = dem::Motion{0, 0, 0, 0, 0, 0, 0, 0};
+  p.fixed[i] = 1;
+}
+
 inline dem::ForceView make_view(std::vector<dem::Load>& buf) { return {buf.data(), buf.size()}; }
 
 }  // namespace sedrans::coupling::dem_access

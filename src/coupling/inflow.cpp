@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -13,90 +14,150 @@ void InflowSpec::validate(double length_x) const {
   std::ostringstream e;
   if (!(width > 0.0 && width < 0.5 * length_x)) e << "width = " << width << " (allowed (0, L/2) d); ";
   if (!(x0 >= 0.0 && x0 < length_x)) e << "x0 = " << x0 << " (allowed [0, L) d); ";
+  if (!(catch_length >= 0.0 && catch_length < 0.25 * length_x))
+    e << "catch_length = " << catch_length << " (allowed [0, L/4) d); ";
   if (!(cut > -1.0 && cut < 3.0)) e << "cut = " << cut << " (allowed (-1, 3) d); ";
-  if (!(recycle_interval > 0.0)) e << "recycle_interval = " << recycle_interval << " (allowed > 0 sqrt(d/g)); ";
-  if (!(bin >= 1.0 && bin < 0.25 * length_x)) e << "bin = " << bin << " (allowed [1, L/4) d); ";
+  if (!(v_catch > 0.0)) e << "v_catch = " << v_catch << " (allowed > 0 sqrt(g d)); ";
+  if (!(fixed_depth >= 0.0)) e << "fixed_depth = " << fixed_depth << " (allowed >= 0 d); ";
   if (!e.str().empty()) throw InputError("inflow strip: " + e.str());
 }
 
-InflowStrip::InflowStrip(dem::System& sys, const InflowSpec& spec, double z_surface)
-    : p_(&sys.mutable_particles()), spec_(spec), z_surface_(z_surface), z_cut_(z_surface + spec.cut),
-      length_(sys.domain().length_x) {
+InflowStrip::InflowStrip(CoupledSolver& solver, const InflowSpec& spec)
+    : spec_(spec), length_(solver.system().domain().length_x) {
   spec_.validate(length_);
-  recycle_every_ = std::max(1L, std::lround(spec_.recycle_interval / sys.dt()));
+  z_cut_ = solver.z_surface() + spec_.cut;
+  z_park_ = solver.feedback().grid().top() + 10.0;
+  spacing_ = 1.5 * 2.0 * std::max(0.5, solver.system().particles().max_radius());
+  per_row_ = std::max(1L, static_cast<long>(std::floor(length_ / spacing_)));
+  solver.set_still_band(spec_.x0, spec_.width);
+  auto& p = solver.system().mutable_particles();
+  const double z_fix = solver.z_surface() - spec_.fixed_depth;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto g = dem_access::grain(p, i);
+    if (g.mobile && g.z < z_fix && (in_strip(g.x) || in_catch_zone(g.x))) {
+      dem_access::park(p, i, g.x, g.z);  // fixed where it is
+      ++stats_.fixed;
+    }
+  }
 }
 
-bool InflowStrip::in_strip(double x) const {
-  double u = std::fmod(x - spec_.x0, length_);
-  if (u < 0.0) u += length_;
-  return u < spec_.width;
-}
-
-double InflowStrip::downstream(double x) const {
-  double u = std::fmod(x - spec_.x0 - spec_.width, length_);
-  if (u < 0.0) u += length_;
+namespace {
+double periodic_offset(double x, double from, double L) {
+  double u = std::fmod(x - from, L);
+  if (u < 0.0) u += L;
   return u;
 }
+}  // namespace
 
-void InflowStrip::apply(dem::System& sys) {
-  auto& p = *p_;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto g = dem_access::grain(p, i);
-    if (!g.mobile || !in_strip(g.x)) continue;
-    dem_access::hold(p, i);
-    ++stats_.held;
-  }
-  if (spec_.refill && ++steps_ % recycle_every_ == 0) recycle(sys);
+bool InflowStrip::in_strip(double x) const { return periodic_offset(x, spec_.x0, length_) < spec_.width; }
+
+bool InflowStrip::in_catch_zone(double x) const {
+  return periodic_offset(x, spec_.x0 - spec_.catch_length, length_) < spec_.catch_length + 0.5 * spec_.width;
 }
 
-void InflowStrip::recycle(dem::System& sys) {
-  auto& p = *p_;
-  std::vector<std::size_t> out;
+double InflowStrip::downstream(double x) const { return periodic_offset(x, spec_.x0 + spec_.width, length_); }
+
+void InflowStrip::apply(dem::System& sys) {
+  const auto& p = sys.particles();
+  out_.clear();
+  const double v2 = spec_.v_catch * spec_.v_catch;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto g = dem_access::grain(p, i);
-    if (g.mobile && in_strip(g.x) && g.z > z_cut_) out.push_back(i);
+    if (!g.mobile || !in_catch_zone(g.x)) continue;
+    if (g.z > z_cut_ || g.vx * g.vx + g.vy * g.vy + g.vz * g.vz > v2) out_.push_back(i);
   }
-  if (out.empty()) return;
-  // bed volume below z_cut per x-bin downstream of the strip
-  const double span = length_ - spec_.width;
-  const auto nb = static_cast<std::size_t>(std::floor(span / spec_.bin));
-  const double bw = span / static_cast<double>(nb);
-  std::vector<double> vol(nb, 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto g = dem_access::grain(p, i);
-    if (!g.mobile || g.z > z_cut_ || in_strip(g.x)) continue;
-    const auto k = std::min(nb - 1, static_cast<std::size_t>(downstream(g.x) / bw));
-    vol[k] += g.r * g.r * g.r;
-  }
-  auto& pm = sys.mutable_particles();  // positions change: rebuild before the next step
-  for (std::size_t i : out) {
-    const std::size_t k = static_cast<std::size_t>(std::min_element(vol.begin(), vol.end()) - vol.begin());
-    rng_ ^= rng_ << 13; rng_ ^= rng_ >> 7; rng_ ^= rng_ << 17;  // xorshift64
-    const double u01 = static_cast<double>(rng_ >> 11) * 0x1.0p-53;
-    double x = spec_.x0 + spec_.width + (static_cast<double>(k) + u01) * bw;
-    x = std::fmod(x, length_);
+  if (out_.empty()) return;
+  auto& pm = sys.mutable_particles();
+  for (std::size_t i : out_) {
+    const long k = stats_.caught;
+    const double x = spacing_ * (0.5 + static_cast<double>(k % per_row_));
+    const double z = z_park_ + spacing_ * static_cast<double>(k / per_row_);
+    dem_access::park(pm, i, x, z);
     const double r = pm.pos[i].r;
-    // on top of every grain whose sphere overlaps the vertical line through x
-    double z = z_surface_ - 2.0;
-    for (std::size_t j = 0; j < pm.size(); ++j) {
-      if (j == i) continue;
-      double dx = std::fabs(pm.pos[j].x - x);
-      dx = std::min(dx, length_ - dx);
-      const double rr = pm.pos[j].r + r;
-      if (dx >= rr) continue;
-      double dy = 0.0;
-      if (sys.domain().is_3d()) {
-        dy = std::fabs(pm.pos[j].y - pm.pos[i].y);
-        dy = std::min(dy, sys.domain().width_y - dy);
-        if (dx * dx + dy * dy >= rr * rr) continue;
-      }
-      z = std::max(z, pm.pos[j].z + std::sqrt(rr * rr - dx * dx - dy * dy) + 0.01);
-    }
-    dem_access::move_to(pm, i, x, pm.pos[i].y, z);
-    dem_access::hold(pm, i);
-    vol[k] += r * r * r;
-    ++stats_.recycled;
+    stats_.caught_volume += 4.0 / 3.0 * M_PI * r * r * r;
+    ++stats_.caught;
   }
+}
+
+void FeederSpec::validate(double length_x) const {
+  std::ostringstream e;
+  if (!(segment >= 1.0 && segment <= 0.25 * length_x)) e << "segment = " << segment << " (allowed [1, L/4] d); ";
+  if (!(interval > 0.0)) e << "interval = " << interval << " (allowed > 0 sqrt(d/g)); ";
+  if (!(max_rate > 0.0)) e << "max_rate = " << max_rate << " (allowed > 0 d/sqrt(d/g)); ";
+  if (!e.str().empty()) throw InputError("bed feeder: " + e.str());
+}
+
+BedFeeder::BedFeeder(dem::System& sys, const InflowStrip& strip, double z_surface, double phi_b, const FeederSpec& spec)
+    : spec_(spec), z_surface_(z_surface), phi_b_(phi_b), length_(sys.domain().length_x),
+      width_(sys.domain().is_3d() ? sys.domain().width_y : 1.0) {
+  spec_.validate(length_);
+  if (!(phi_b > 0.0 && phi_b < 1.0)) throw InputError("bed feeder: phi_b must be in (0, 1)");
+  nseg_ = static_cast<std::size_t>(std::max(1.0, std::floor(length_ / spec_.segment)));
+  every_ = std::max(1L, std::lround(spec_.interval / sys.dt()));
+  const auto& p = sys.particles();
+  v0_ = volumes(p);
+  lift_.assign(nseg_, 0.0);
+  fed_.assign(nseg_, 0);
+  for (std::size_t k = 0; k < nseg_; ++k) {
+    const double xc = (static_cast<double>(k) + 0.5) * length_ / static_cast<double>(nseg_);
+    fed_[k] = strip.in_strip(xc) || strip.in_catch_zone(xc) ? 0 : 1;
+  }
+  z0_.assign(p.size(), std::nan(""));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.fixed[i] && p.pos[i].z < z_surface_) z0_.at(p.tag[i]) = p.pos[i].z;
+}
+
+std::vector<double> BedFeeder::volumes(const dem::Particles& p) const {
+  std::vector<double> v(nseg_, 0.0);
+  const double seg = length_ / static_cast<double>(nseg_);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto g = dem_access::grain(p, i);
+    if (!g.mobile) continue;
+    const auto k = std::min(nseg_ - 1, static_cast<std::size_t>(std::max(0.0, g.x) / seg));
+    v[k] += 4.0 / 3.0 * M_PI * g.r * g.r * g.r;
+  }
+  return v;
+}
+
+void BedFeeder::apply(dem::System& sys) {
+  if (++steps_ % every_ != 0) return;
+  const double seg = length_ / static_cast<double>(nseg_);
+  const auto v = volumes(sys.particles());
+  const double step_max = spec_.max_rate * sys.dt() * static_cast<double>(every_);
+  for (std::size_t k = 0; k < nseg_; ++k) {
+    if (!fed_[k]) continue;
+    const double target = std::max(0.0, (v0_[k] - v[k]) / (phi_b_ * seg * width_));
+    lift_[k] = std::clamp(target, lift_[k] - step_max, lift_[k] + step_max);
+  }
+  ++updates_;
+  const auto& p = sys.particles();
+  bool moved = false;
+  for (std::size_t i = 0; i < p.size() && !moved; ++i) {
+    const double z0 = z0_[p.tag[i]];
+    if (std::isfinite(z0) && std::fabs(z0 + lift_at(p.pos[i].x) - p.pos[i].z) > 1e-4) moved = true;
+  }
+  if (!moved) return;
+  auto& pm = sys.mutable_particles();
+  for (std::size_t i = 0; i < pm.size(); ++i) {
+    const double z0 = z0_[pm.tag[i]];
+    if (std::isfinite(z0)) pm.pos[i].z = z0 + lift_at(pm.pos[i].x);
+  }
+}
+
+double BedFeeder::lift_at(double x) const {
+  // linear between segment centres (periodic)
+  const double t = x / (length_ / static_cast<double>(nseg_)) - 0.5;
+  const double f = std::floor(t);
+  const double w = t - f;
+  const auto n = static_cast<long>(nseg_);
+  const long k0 = ((static_cast<long>(f) % n) + n) % n, k1 = (k0 + 1) % n;
+  return (1.0 - w) * lift_[static_cast<std::size_t>(k0)] + w * lift_[static_cast<std::size_t>(k1)];
+}
+
+double BedFeeder::max_lift() const { return *std::max_element(lift_.begin(), lift_.end()); }
+
+double BedFeeder::mean_lift() const {
+  return std::accumulate(lift_.begin(), lift_.end(), 0.0) / static_cast<double>(lift_.size());
 }
 
 }  // namespace sedrans::coupling

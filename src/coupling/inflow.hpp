@@ -1,99 +1,156 @@
 #pragma once
 // Inflow of zero flux in the periodic box (direct measurement of L_sat,
 // paper section "Saturation length and time" and the Conclusions' "further
-// work"): a strip x in [x0, x0 + width) at the upstream end where every
-// mobile grain is held at rest every step. Grains arriving through the
-// periodic boundary stop there and pile up on the strip (a frozen deposit).
-// With refill = true, the grains of the strip above z_cut = z_surface + cut
-// are instead taken out every recycle_interval and dropped at rest onto the
-// top of the bed at the most eroded place downstream (the x-bin, bin d wide,
-// with the least grain volume below z_cut). Caveat, seen in the first water
-// runs: above the threshold a grain at rest on top of the bed is entrained at
-// once, so the refill acts as a source of flux where the bed is most eroded
-// rather than as a supply of bed from below; it does not stop the scour
-// downstream of the strip. validate_saturation uses refill = false and a
-// measuring time short enough for the scour to stay shallow.
-// Either way no grain leaves the strip at its downstream edge:
-// q(x0 + width) = 0. The bed where the flux grows erodes (scour): a grain in
-// a scour hole sits deeper in the horizontally averaged flow than the bed
-// surface and is sheltered, so the scour depth must stay well below d.
+// work"): a sink that takes out of the simulation every grain in transport
+// that reaches the upstream end of the measuring region, and a strip of still
+// fluid on which the flux starts from zero.
+//
+//   ... growth region ... | catch zone | strip (still fluid)        | growth region ...
+//                          x0 - catch   x0        x0 + width/2       x0 + width
+//                         <------ grains caught ------>
+//
+// - The strip x in [x0, x0 + width) lies in a band of still fluid
+//   (CoupledSolver::set_still_band): its grains feel the fluid at rest, so the
+//   flow does not erode the strip's own bed, and they are left out of the
+//   feedback. Its bed is neither held nor fixed.
+// - Catch zone x in [x0 - catch_length, x0 + width/2): a mobile grain there
+//   that moves faster than v_catch, or whose centre is higher than z_surface
+//   + cut, is caught: it is parked at rest as a fixed grain on a sparse
+//   lattice above the fluid layers (no contact, no fluid force, no feedback).
+//   Flux arriving through the periodic boundary, rolling or flying, ends
+//   there; so no grain in transport crosses the strip and q(x0 + width) = 0.
+// - Downstream of the strip the flux grows from zero (the growth region).
+// What the sink costs: the grains it catches leave the box, at the rate of the
+// saturated flux, so the growth region loses bed at q_sat, by mass balance
+// mostly where the flux grows (the scour). With the horizontally averaged
+// fluid a scour hole is fatal to the measurement: its grains sit below the
+// mean bed surface, in flow that is nearly still, and are not entrained, so
+// the growth moves downstream as the hole widens. Seen (quick water case,
+// Theta = 0.3, 240 sqrt(d/g)): scour 2.7 d, and q(x) grew linearly over the
+// whole 175 d, to 1.1, above the periodic box's 0.4-0.8. Hence BedFeeder
+// below: the bed is fed from below, as by a piston, at the rate it loses
+// grains, so its level stays where it was.
+// Why a sink. Two earlier forms failed (2026-12-16/17, quick water case,
+// s = 2, L = 200 d, 3000 grains, strip 20 d; validation/probes/probe_lsat):
+//  1. every mobile grain of the strip held at rest (a frozen deposit): the
+//     flux died out in the whole box within 30-50 sqrt(d/g), at Theta = 0.3,
+//     0.5, 0.8 and 1.5 alike. The arriving grains stop against the strip's
+//     upstream face and pile up outside it, in the flow (at Theta = 1.5 a
+//     ramp 7 d high within 40 sqrt(d/g)); the horizontally averaged column
+//     feels that static pile over the whole box, the fluid 1 d above the bed
+//     falls from 5 to 0.8 sqrt(g d), and transport stops everywhere;
+//  2. held only above the bed surface, the strip in still fluid: the same
+//     pile forms, the same death (u 4.6 -> 0.8 at Theta = 1.5; 3.3 -> 1.5 at
+//     0.5, moving grains 80 -> 10);
+//  3. (refill) the grains of the strip put back on top of the most eroded
+//     place downstream: a grain at rest on top of the bed is entrained at
+//     once, so the refill acted as a source of flux.
+// With the sink the transport lives: at Theta = 0.3 the far-field flux holds
+// at 0.7-0.95 d sqrt(g d) for 270 sqrt(d/g) (periodic box: 0.4-0.8), at 0.5
+// at 2.0-2.5; the flux 0-10 d downstream of the strip is 0.001-0.25.
 // Limitation: the coupled fluid is a horizontally averaged 1D column
-// (column.hpp); it sees the strip and the growth region averaged with the
-// saturated part, so the flow is homogeneous in x while the transport is not
-// (the paper: inhomogeneous situations need a finer implementation).
-// Known failure (2026-12-16, the quick water case: s = 2, L = 200 d, 3000
-// grains, strip 20 d): with the strip the flux dies out in the whole box
-// within 30-50 sqrt(d/g), at Theta = 0.3, 0.5, 0.8 and 1.5 alike. At 1.5
-// the grains entrained at the start (137 moving, spread over the box) travel
-// downstream as one wave into the strip, and none are entrained after them,
-// not even far from the strip. The same bed without the strip (no kick)
-// goes from 170 to 970 moving grains in 90 sqrt(d/g): there the flux grows by
-// impacts. What dies is the flow: at Theta = 1.5 the fluid velocity 1 d
-// above the bed falls from 5.1 to 1.0 sqrt(g d) (CoupledSolver::fluid_u) within 30
-// sqrt(d/g) with the strip, and stays at 5.1-5.7 without it. Taking the
-// strip's grains out of the fluid forces and the feedback does not change
-// that (5.1 -> 0.8), nor does holding only the grains above z_cut (Theta =
-// 0.3). And with the fluid frozen at its initial profile (fluid_interval =
-// 100: u = 7.3 sqrt(g d) 1 d above the bed throughout) the flux dies all the
-// same (97 -> 1 moving grains): the cause is granular, the slower flow
-// follows from it. Holding only the grains more than 2 d above the bed
-// surface (cut = 2, the flying ones) keeps the transport alive (170 -> 490
-// moving at Theta = 1.5; it then decays slowly, 280 at t + 66, as the drag of
-// the held grains slows the flow to 3.1 sqrt(g d)), but then the strip's own
-// bed is eroded and the inflow is no longer of zero flux. So: held bed
-// grains pin the whole quasi-2D packing (its top layer cannot creep between
-// the two faces of the strip, and entrainment in these runs needs that
-// creep or impacts). A zero-flux inflow that does not pin the bed (and keeps
-// held grains out of the fluid) is the next step; not done. Until it is, L_sat is not measured:
-// validate_saturation reports it undetermined ("the flux died out during the
-// measurement").
+// (column.hpp); the growth region and the saturated part are averaged
+// together, so the flow is homogeneous in x while the transport is not (the
+// paper: inhomogeneous situations need a finer implementation).
 // Units: DEM units (tab:units).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-#include "dem/system.hpp"
+#include "coupling/solver.hpp"
 
 namespace sedrans::coupling {
 
 struct InflowSpec {
-  double x0 = 0.0;                 // upstream edge of the strip [d]
-  double width = 10.0;             // [d]
-  double cut = 0.5;                // z_cut - z_surface [d]
-  double recycle_interval = 0.1;   // [sqrt(d/g)]
-  double bin = 2.0;                // x-bins for the refill site [d]
-  bool refill = false;             // recycle the grains above z_cut (see above)
+  double x0 = 0.0;            // upstream edge of the strip [d]
+  double width = 20.0;        // strip of still fluid [d]
+  double catch_length = 5.0;  // catch zone upstream of the strip [d]
+  double cut = 0.5;           // grains higher than z_surface + cut are caught [d]
+  double v_catch = 0.3;       // grains faster than this are caught [sqrt(g d)]
+  // The bed of the strip and the catch zone deeper than this below z_surface
+  // is made fixed at construction: without it the sink digs a hole into its
+  // own bed (grains slumping into the catch zone move and are caught), which
+  // the bed upstream slides into [d]
+  double fixed_depth = 0.5;
   void validate(double length_x) const;
 };
 
 struct InflowStats {
-  long held = 0;       // grain-steps held at rest in the strip
-  long recycled = 0;   // grains taken out of the strip and put back downstream
+  long fixed = 0;              // bed grains of the strip and catch zone made fixed at construction
+  long caught = 0;             // grains taken out (parked)
+  double caught_volume = 0.0;  // their volume [d^3]
 };
 
 class InflowStrip {
  public:
-  // Keeps a reference to sys's particles: holding a grain at rest changes no
-  // position, so it is done through that reference without invalidating the
-  // neighbour list; a recycle goes through mutable_particles() (rebuild).
-  InflowStrip(dem::System& sys, const InflowSpec& spec, double z_surface);
-  // Call after every DEM step (an observer with observe_every = 1).
+  // Sets the solver's still-fluid band over the strip and fixes the deep bed
+  // of the strip and catch zone (fixed_depth). Grains are parked at
+  // z_park = top of the solver's fluid layers + 10 d, rows 1.5 x the largest
+  // diameter apart.
+  InflowStrip(CoupledSolver& solver, const InflowSpec& spec);
+  // Call after every DEM step (an observer with observe_every = 1): catches
+  // the grains of the catch zone that are in transport. A catch changes
+  // positions, so it goes through mutable_particles() (list rebuilt before
+  // the next step); a step without one touches nothing.
   void apply(dem::System& sys);
   const InflowStats& stats() const { return stats_; }
   const InflowSpec& spec() const { return spec_; }
   // Distance downstream of the strip's end of a point x (periodic) [d].
   double downstream(double x) const;
   bool in_strip(double x) const;
+  bool in_catch_zone(double x) const;
+  double z_park() const { return z_park_; }
 
  private:
-  void recycle(dem::System& sys);
-
-  dem::Particles* p_;
   InflowSpec spec_;
-  double z_surface_, z_cut_, length_;
-  long steps_ = 0, recycle_every_ = 1;
-  std::uint64_t rng_ = 0x2545F4914F6CDD1DULL;
+  double z_cut_, z_park_, length_, spacing_;
+  long per_row_ = 1;
   InflowStats stats_;
+  std::vector<std::size_t> out_;  // scratch
+};
+
+// Bed fed from below (see above): the box is cut into segments (segment d
+// long); every `interval` the grain volume of each segment (mobile grains)
+// is compared with its value at construction, and the fixed base grains
+// under it are raised by the deficit in bed height, (V_0 - V)/(phi_b
+// segment W), interpolated linearly between segment centres, never below
+// where they started, by at most max_rate d per sqrt(d/g). The base follows
+// the deficit down as well as up: raised only (a ratchet), it followed the
+// fluctuations of the segment volumes (grains in transport, bedforms) and
+// overshot, mean lift 1.6 d where the grains taken out called for 1.1. A base that
+// moves changes positions: the neighbour list is rebuilt at each update that
+// moves a base grain by more than 1e-4 d. The parked grains (above the flow)
+// are not base grains: only fixed grains below z_surface are. Segments whose
+// centre lies in the strip or the catch zone are never raised: there a raised
+// bed would push its top grains above the cut into the sink, which would take
+// them and call for more lift (seen: the whole bed lifted out, 15 d, within
+// 80 sqrt(d/g)).
+struct FeederSpec {
+  double segment = 5.0;    // [d]
+  double interval = 0.05;  // [sqrt(d/g)] between updates
+  double max_rate = 0.2;   // [d / sqrt(d/g)] fastest lift of a base grain
+  void validate(double length_x) const;
+};
+
+class BedFeeder {
+ public:
+  BedFeeder(dem::System& sys, const InflowStrip& strip, double z_surface, double phi_b, const FeederSpec& spec = {});
+  // Call after every DEM step; acts every spec.interval.
+  void apply(dem::System& sys);
+  double max_lift() const;   // largest lift of a segment so far [d]
+  double lift_at(double x) const;  // lift of the base at x, interpolated between segment centres [d]
+  double mean_lift() const;  // mean over the segments [d]
+  long updates() const { return updates_; }
+
+ private:
+  std::vector<double> volumes(const dem::Particles& p) const;
+  FeederSpec spec_;
+  double z_surface_, phi_b_, length_, width_;
+  std::size_t nseg_ = 1;
+  long every_ = 1, steps_ = 0, updates_ = 0;
+  std::vector<double> v0_, lift_;  // per segment: volume at construction [d^3], lift [d]
+  std::vector<std::uint8_t> fed_;  // per segment: 1 in the growth region (raised), 0 in the strip or catch zone
+  std::vector<double> z0_;         // per tag: height at construction (base grains), NaN otherwise
 };
 
 }  // namespace sedrans::coupling

@@ -21,6 +21,9 @@ void Schedule::validate() const {
 }
 
 namespace {
+// Marks a grain of the still band in the batch (no feedback sample).
+constexpr double kNoSample = -1e300;
+
 BinGrid make_grid(const dem::System& sys, const LayerSpec& l, double z_surface, double start_depth) {
   if (!(l.dz > 0.0 && l.dz <= 1.0) || !(l.height > 2.0) || !(l.table_dz > 0.0 && l.table_dz <= l.dz))
     throw InputError("coupling layers: dz in (0, 1] d, height > 2 d and 0 < table_dz <= dz are required");
@@ -61,6 +64,25 @@ double CoupledSolver::fluid_dtau_col_dz(double z) const {
   return t_g_[k] + w * (t_g_[k + 1] - t_g_[k]);
 }
 
+void CoupledSolver::set_still_band(double x0, double width) {
+  const double L = sys_.domain().length_x;
+  if (!(width >= 0.0 && width < L) || !(x0 >= 0.0 && x0 < L)) {
+    std::ostringstream e;
+    e << "still-fluid band: x0 = " << x0 << " (allowed [0, L) d), width = " << width << " (allowed [0, L) d), L = " << L;
+    throw InputError(e.str());
+  }
+  band_x0_ = x0;
+  band_w_ = width;
+}
+
+bool CoupledSolver::in_still_band(double x) const {
+  if (!(band_w_ > 0.0)) return false;
+  const double L = sys_.domain().length_x;
+  double u = std::fmod(x - band_x0_, L);
+  if (u < 0.0) u += L;
+  return u < band_w_;
+}
+
 void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, bool sample) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n = p.size();
@@ -80,7 +102,8 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
       double u = 0.0, gr = 0.0;  // below the column start: fluid at rest
       std::size_t k = 0;
       double w = 0;
-      const int where = table_locate(g.z, k, w);
+      const bool still = band_w_ > 0.0 && in_still_band(g.x);
+      const int where = still ? -1 : table_locate(g.z, k, w);
       if (where == 0) {
         u = t_u_[k] + w * (t_u_[k + 1] - t_u_[k]);
         gr = t_g_[k] + w * (t_g_[k + 1] - t_g_[k]);
@@ -88,7 +111,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
         u = fluid_u(g.z);  // above the table: the log-z interpolation of the solution
       }
       idx[m] = static_cast<std::uint32_t>(i);
-      zc[m] = g.z;
+      zc[m] = still ? kNoSample : g.z;
       b.d[m] = 2.0 * g.r;
       b.wx[m] = u - g.vx;
       b.wy[m] = -g.vy;
@@ -100,6 +123,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
     for (int q = 0; q < m; ++q) {
       dem_access::add_force(v, idx[q], b.fx[q], b.fy[q], b.fz[q]);
       if (sample) {
+        if (zc[q] == kNoSample) continue;  // in the still band: not part of the feedback
         if (zc[q] > top) { ++stats_.grains_above_layers; continue; }
         const double d = b.d[q];
         fb_.add(zc[q], 0.5 * d, M_PI / 6.0 * d * d * d, b.dx[q], b.dfdu[q]);

@@ -139,6 +139,16 @@ class CoupledSolver {
   // grains then relax. The feedback EMA rebuilds over averaging_time.
   void set_theta(double theta);
 
+  // A band of still fluid, x in [x0, x0 + width) (periodic in x): the grains
+  // there feel the fluid at rest (u = 0 and no stress-gradient force, so
+  // their drag only opposes their own motion; Archimedes' buoyancy stays)
+  // and are left out of the feedback. The zero-flux inflow of the L_sat
+  // measurement (inflow.hpp) puts its strip in such a band, so that the
+  // flow does not erode the strip's own bed. width = 0 (the default): none.
+  // Not in the checkpoint: the caller that set it sets it again.
+  void set_still_band(double x0, double width);
+  bool in_still_band(double x) const;
+
   // Checkpoint (solver_io.cpp): feedback bins, averaged feedback, the column
   // solution (the next solve's start guess), the u(z) tables and the
   // counters. The column mesh and flow are rebuilt from the scene; load()
@@ -175,6 +185,7 @@ class CoupledSolver {
   double t_z0_ = 0, t_dz_ = 0.01;
   std::vector<double> t_u_, t_g_;
   SolverStats stats_;
+  double band_x0_ = 0, band_w_ = 0;  // still-fluid band (width 0: none)
   bool sample_ = false;
   FluidForceBatch batch_;  // scratch of add_fluid_forces
 };

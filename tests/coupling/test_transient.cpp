@@ -1,5 +1,6 @@
 // Controls for the saturation transients (validate_saturation): a step change
-// of the Shields number of a running solver, and the inflow strip of zero flux.
+// of the Shields number of a running solver, and the inflow of zero flux
+// (sink + strip of still fluid, inflow.hpp).
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
@@ -42,44 +43,93 @@ BOOST_AUTO_TEST_CASE(set_theta_gives_the_fluid_of_a_solver_built_at_the_new_thet
   BOOST_CHECK_THROW(stepped.solver->set_theta(-1.0), InputError);
 }
 
-BOOST_AUTO_TEST_CASE(inflow_strip_holds_its_grains_and_with_refill_recycles_those_above_the_cut) {
+BOOST_AUTO_TEST_CASE(inflow_sink_parks_the_grains_in_transport_that_reach_the_strip_and_leaves_the_bed) {
   Bed b(0.3);
   auto& sys = b.sys;
   coupling::InflowSpec in;
-  in.width = 5.0;
-  in.recycle_interval = sys.dt();  // recycle at every apply
-  in.refill = true;
-  coupling::InflowStrip strip(sys, in, b.zs);
-  auto& p = sys.mutable_particles();
-  // a bed grain in the strip, moving
-  std::size_t bed_grain = p.size();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (strip.in_strip(p.pos[i].x) && p.pos[i].z < b.zs) { bed_grain = i; break; }
-  BOOST_REQUIRE(bed_grain < p.size());
-  p.mot[bed_grain].vx = 1.0;
-  // a grain above the cut in the strip (arrived through the periodic boundary)
-  const std::size_t flyer = sys.add({2.0, 0.5, b.zs + 3.0}, 1.0, {3.0, 0.0, 0.5});
-  coupling::InflowStrip strip2(sys, in, b.zs);  // after add: the particle arrays may have moved
-  strip2.apply(sys);
-  const auto& q = sys.particles();
-  BOOST_TEST(q.mot[bed_grain].vx == 0.0);
-  BOOST_TEST(strip2.stats().recycled == 1);
-  BOOST_TEST(!strip2.in_strip(q.pos[flyer].x));
-  BOOST_TEST(q.mot[flyer].vx == 0.0);
-  BOOST_TEST(q.mot[flyer].vz == 0.0);
-  // no overlap with any other grain
-  for (std::size_t j = 0; j < q.size(); ++j) {
-    if (j == flyer) continue;
-    const double dx = q.pos[j].x - q.pos[flyer].x, dz = q.pos[j].z - q.pos[flyer].z;
-    BOOST_TEST(std::hypot(dx, dz) >= q.pos[j].r + q.pos[flyer].r);
+  in.x0 = 20.0;
+  in.width = 10.0;  // catch zone [15, 25), strip [20, 30), growth region from 30 on
+  const std::size_t rolling = sys.add({16.0, 0.5, b.zs + 0.3}, 1.0, {1.0, 0.0, 0.0});   // catch zone, moving
+  const std::size_t flyer = sys.add({23.0, 0.5, b.zs + 3.0}, 1.0, {3.0, 0.0, 0.5});     // strip's upstream half, high
+  const std::size_t late = sys.add({27.0, 0.5, b.zs + 3.0}, 1.0, {3.0, 0.0, 0.5});      // strip's downstream half
+  const std::size_t free_ = sys.add({35.0, 0.5, b.zs + 3.0}, 1.0, {3.0, 0.0, 0.5});     // growth region
+  std::size_t resting = sys.particles().size();  // a bed grain of the catch zone, at rest
+  {
+    const auto& p = sys.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.fixed[i] == 0 && p.pos[i].x > 16.0 && p.pos[i].x < 19.0 && p.pos[i].z < b.zs - 1.0) { resting = i; break; }
   }
+  BOOST_REQUIRE(resting < sys.particles().size());
+  coupling::CoupledSolver solver(sys, coupling::FlowParams{}, coupling::ColumnSpec{}, coupling::LayerSpec{},
+                                 coupling::Schedule{}, b.zs);
+  coupling::InflowStrip strip(solver, in);
+  BOOST_TEST(strip.in_catch_zone(15.5));
+  BOOST_TEST(strip.in_catch_zone(24.9));
+  BOOST_TEST(!strip.in_catch_zone(25.1));
+  BOOST_TEST(!strip.in_catch_zone(14.9));
+  BOOST_TEST(strip.downstream(30.0) == 0.0);
+  BOOST_TEST(strip.downstream(10.0) == 20.0);  // periodic: 40 - 30 + 10
+  const auto before = sys.particles().pos[resting];
+  strip.apply(sys);
+  const auto& q = sys.particles();
+  BOOST_TEST(strip.stats().caught == 2);
+  BOOST_TEST(strip.stats().caught_volume == 2.0 * M_PI / 6.0, tt::tolerance(1e-12));
+  for (std::size_t i : {rolling, flyer}) {
+    BOOST_TEST(q.fixed[i] == 1);
+    BOOST_TEST(q.mot[i].inv_mass == 0.0);
+    BOOST_TEST(q.mot[i].vx == 0.0);
+    BOOST_TEST(q.pos[i].z >= strip.z_park());
+  }
+  // parked grains touch nothing
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    if (j == rolling) continue;
+    const double dx = q.pos[j].x - q.pos[rolling].x, dz = q.pos[j].z - q.pos[rolling].z;
+    BOOST_TEST(std::hypot(dx, dz) > q.pos[j].r + q.pos[rolling].r);
+  }
+  for (std::size_t i : {late, free_}) {
+    BOOST_TEST(q.fixed[i] == 0);
+    BOOST_TEST(q.mot[i].vx == 3.0);
+  }
+  BOOST_TEST(q.fixed[resting] == 0);
+  BOOST_TEST(q.pos[resting].x == before.x);
+  BOOST_TEST(q.pos[resting].z == before.z);
+  // a second pass catches nothing new; the run goes on with the parked grains still
+  strip.apply(sys);
+  BOOST_TEST(strip.stats().caught == 2);
+  const double zp = q.pos[flyer].z;
+  solver.run(0.05, 1, [&](const coupling::CoupledSolver&) { strip.apply(sys); });
+  BOOST_TEST(sys.particles().pos[flyer].z == zp);
 }
 
-BOOST_AUTO_TEST_CASE(inflow_strip_refuses_a_strip_wider_than_half_the_box) {
+BOOST_AUTO_TEST_CASE(grains_in_the_still_band_feel_the_fluid_at_rest) {
+  Bed b(0.3);
+  auto& sys = b.sys;
+  const std::size_t in_band = sys.add({5.0, 0.5, b.zs + 2.0}, 1.0);
+  const std::size_t outside = sys.add({25.0, 0.5, b.zs + 2.0}, 1.0);
+  b.solver->set_still_band(0.0, 10.0);
+  BOOST_TEST(b.solver->in_still_band(9.9));
+  BOOST_TEST(!b.solver->in_still_band(10.1));
+  std::vector<dem::Load> buf(sys.particles().size(), dem::Load{});
+  b.solver->add_fluid_forces(sys.particles(), coupling::dem_access::make_view(buf), false);
+  BOOST_TEST(buf[in_band].fx == 0.0);   // at rest in still fluid: no drag, no stress-gradient force
+  BOOST_TEST(buf[outside].fx > 0.1);    // the flow drags it downstream
+  BOOST_TEST(buf[in_band].fz == buf[outside].fz, tt::tolerance(1e-12));  // Archimedes either way
+  BOOST_TEST(buf[in_band].fz > 0.0);
+  BOOST_CHECK_THROW(b.solver->set_still_band(0.0, 50.0), InputError);
+  BOOST_CHECK_THROW(b.solver->set_still_band(-1.0, 5.0), InputError);
+}
+
+BOOST_AUTO_TEST_CASE(inflow_sink_refuses_a_strip_wider_than_half_the_box_and_bad_catch_settings) {
   Bed b(0.3);
   coupling::InflowSpec in;
   in.width = 30.0;
-  BOOST_CHECK_THROW(coupling::InflowStrip(b.sys, in, b.zs), InputError);
+  BOOST_CHECK_THROW(coupling::InflowStrip(*b.solver, in), InputError);
+  in.width = 10.0;
+  in.catch_length = 15.0;
+  BOOST_CHECK_THROW(coupling::InflowStrip(*b.solver, in), InputError);
+  in.catch_length = 5.0;
+  in.v_catch = 0.0;
+  BOOST_CHECK_THROW(coupling::InflowStrip(*b.solver, in), InputError);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

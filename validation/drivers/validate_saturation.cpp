@@ -12,8 +12,9 @@
 //      L_sat = (2/3) rho_p d/(C_d^inf rho_f) (sqrt(mu_s/mu_d) u/u_d - 1) in bed
 //      load ("a few grain diameters"), and L_sat propto rho_p d/(C_d^inf rho_f)
 //      in saltation (eq:lsatsal, prefactor unknown). Measured here: an inflow
-//      strip (src/coupling/inflow.hpp) at the upstream end of the periodic
-//      box; q(x) time-averaged downstream is fitted with
+//      of zero flux in the periodic box (src/coupling/inflow.hpp: a sink takes
+//      out the grains in transport that arrive at a strip of still fluid);
+//      q(x) time-averaged downstream of the strip is fitted with
 //      q(x) = q_sat + (q_0 - q_sat) exp(-x/L_sat) (q_0 free, expected ~ 0).
 // Model parameters (mu_s, mu_d, Theta_d) are given twice: the paper's water
 // values (models::paper_water_bedload) and values measured in (a) from the
@@ -170,14 +171,18 @@ Measured bedload_params(double th1, double th2, validation::MeanErr n1, validati
 struct LsatRun {
   std::vector<double> x, q, q_err;  // bin centres downstream of the strip [d], q(x) [d sqrt(g d)]
   double l_sat = kNaN, l_err = kNaN, q_sat = kNaN, q0 = kNaN, chi2_dof = kNaN;
-  long recycled = 0;
+  long caught = 0;          // grains taken out by the inflow sink
+  double caught_volume = 0;  // their volume [d^3]
+  double max_lift = kNaN, mean_lift = kNaN;  // base raised by the bed feeder (inflow.hpp), largest and mean [d]
   int loo_rejected = 0;  // leave-one-out fits left out of the jackknife (ran away or failed)
   double run_s = 0, t_meas = 0;
-  // bed level (volume of the grains per segment / (phi_b seg W)) at t = 0, at
-  // the start and the end of the measurement, per 5 d segment downstream
+  // bed level (volume of the grains per segment / (phi_b seg W), plus the lift
+  // of the base under the segment's centre by the bed feeder) at t = 0, at the
+  // start and the end of the measurement, per 5 d segment downstream
   std::vector<double> seg_x, level0, level_m, level_e;
   double scour = kNaN, far_change = kNaN;
   double x10 = kNaN, q_far = kNaN;  // first x with q > 10 % of the far-field flux (mean over the downstream half)
+  double x50 = kNaN;  // first x with q > 50 % of the far-field flux
   // far-field flux: its standard error over the time batches, and its mean
   // over the first and the last quarter of the batches (a flux that dies out)
   double q_far_err = kNaN, far_first = kNaN, far_last = kNaN;
@@ -193,9 +198,12 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
   coupling::CoupledSolver solver(bed.sys, c.flow, c.column, c.layers, c.schedule, bed.phi0.z_surface);
   solver.initialise();
   if (c.kick > 0) solver.kick_surface(c.kick);
-  coupling::InflowStrip strip(bed.sys, in, bed.phi0.z_surface);
+  coupling::InflowStrip strip(solver, in);
+  coupling::BedFeeder feeder(bed.sys, strip, bed.phi0.z_surface, bed.phi0.phi_b);
   const double phi_b = bed.phi0.phi_b, L = c.bed.length_x, W = c.bed.width_y;
-  const auto nb = static_cast<std::size_t>(std::floor((L - in.width) / bin));
+  // the growth region ends where the catch zone begins
+  const double span = L - in.width - in.catch_length;
+  const auto nb = static_cast<std::size_t>(std::floor(span / bin));
   std::vector<std::vector<double>> acc(static_cast<std::size_t>(batches), std::vector<double>(nb, 0.0));
   std::vector<long> ns(static_cast<std::size_t>(batches), 0);
   const long every = std::max(1L, std::lround(0.05 / bed.sys.dt()));
@@ -204,29 +212,33 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
   double t_start = 0;
   auto observe = [&](const coupling::CoupledSolver& cs) {
     strip.apply(bed.sys);
+    feeder.apply(bed.sys);
     if (!measuring || ++step % every != 0) return;
     const double t = cs.system().time() - t_start;
     const auto b = std::min<std::size_t>(static_cast<std::size_t>(batches) - 1, static_cast<std::size_t>(t / meas * batches));
     const auto& p = cs.system().particles();
     for (std::size_t i = 0; i < p.size(); ++i) {
       const auto g = coupling::dem_access::grain(p, i);
-      if (!g.mobile || strip.in_strip(g.x)) continue;
+      if (!g.mobile || strip.downstream(g.x) >= span) continue;
       const auto k = static_cast<std::size_t>(strip.downstream(g.x) / bin);
       if (k < nb) acc[b][k] += 8.0 * g.r * g.r * g.r * g.vx;
     }
     ++ns[b];
   };
   const double seg = 5.0;
-  const auto nseg = static_cast<std::size_t>(std::floor((L - in.width) / seg));
+  const auto nseg = static_cast<std::size_t>(std::floor(span / seg));
   auto level = [&]() {
     std::vector<double> v(nseg, 0.0);
     const auto& p = solver.system().particles();
     for (std::size_t i = 0; i < p.size(); ++i) {
       const auto g = coupling::dem_access::grain(p, i);
-      if (!g.mobile || strip.in_strip(g.x)) continue;
+      if (!g.mobile || strip.downstream(g.x) >= span) continue;
       const auto k = static_cast<std::size_t>(strip.downstream(g.x) / seg);
       if (k < nseg) v[k] += M_PI / 6.0 * 8.0 * g.r * g.r * g.r / (phi_b * seg * W);
     }
+    // the base under the segment centre, raised by the feeder
+    for (std::size_t k = 0; k < nseg; ++k)
+      v[k] += feeder.lift_at(std::fmod(in.x0 + in.width + (static_cast<double>(k) + 0.5) * seg, L));
     return v;
   };
   r.level0 = level();
@@ -237,7 +249,10 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
   solver.run(meas, 1, observe);
   r.level_e = level();
   for (std::size_t k = 0; k < nseg; ++k) r.seg_x.push_back((static_cast<double>(k) + 0.5) * seg);
-  r.recycled = strip.stats().recycled;
+  r.caught = strip.stats().caught;
+  r.caught_volume = strip.stats().caught_volume;
+  r.max_lift = feeder.max_lift();
+  r.mean_lift = feeder.mean_lift();
   if (const char* dump = std::getenv("SEDRANS_SATURATION_DUMP")) {  // debugging aid: final grains (x z vx mobile)
     core::Table g;
     g.title = "grains at the end of the L_sat run";
@@ -265,12 +280,38 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
     r.q[k] = me.mean;
     r.q_err[k] = me.err;
   }
+  {
+    // far-field flux: the downstream-half mean, per time batch and overall
+    // (the mean of the batch means is the mean of r.q over the same bins)
+    std::vector<double> fb;
+    for (const auto& q : qb) {
+      double f = 0;
+      for (std::size_t k = nb / 2; k < nb; ++k) f += q[k];
+      fb.push_back(nb - nb / 2 ? f / static_cast<double>(nb - nb / 2) : kNaN);
+    }
+    r.q_far = fb.empty() ? kNaN : std::accumulate(fb.begin(), fb.end(), 0.0) / static_cast<double>(fb.size());
+    if (fb.size() >= 4) {
+      const std::size_t m = fb.size() / 4;
+      r.q_far_err = validation::mean_err(fb).err;
+      r.far_first = std::accumulate(fb.begin(), fb.begin() + static_cast<long>(m), 0.0) / static_cast<double>(m);
+      r.far_last = std::accumulate(fb.end() - static_cast<long>(m), fb.end(), 0.0) / static_cast<double>(m);
+    }
+    for (std::size_t k = 0; k < nb; ++k)
+      if (r.q[k] > 0.1 * r.q_far) { r.x10 = r.x[k]; break; }
+    for (std::size_t k = 0; k < nb; ++k)
+      if (r.q[k] > 0.5 * r.q_far) { r.x50 = r.x[k]; break; }
+  }
+  // L_sat: the length of the relaxation towards saturation (eq:l's flux
+  // equation, dq/dx = (q_sat - q)/L_sat), fitted over the whole profile with
+  // q_0 free. The profile need not be of that form near the inflow (quick
+  // water case with the sink: q grows about linearly to q_sat over ~45 d,
+  // then overshoots by ~10 %); x_10 and x_50 are reported beside it.
   auto fit = [&](const std::vector<double>& q, std::optional<models::ExpoDecayGuess> g) {
     return models::fit_expo_decay_nt(r.x, q, g);
   };
   try {
     const double q_end = r.q.back();
-    const auto f = fit(r.q, models::ExpoDecayGuess{0.0, q_end, 5.0});
+    const auto f = fit(r.q, models::ExpoDecayGuess{0.0, q_end, 10.0});
     r.l_sat = f.t_ex; r.q_sat = f.n_inf; r.q0 = f.n0; r.chi2_dof = f.chi2_dof;
     std::vector<double> loo;
     for (std::size_t j = 0; j < qb.size(); ++j) {
@@ -293,26 +334,6 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
     r.ok = true;
   } catch (const std::exception& e) {
     r.note = e.what();
-  }
-  {
-    double a = 0;
-    int na = 0;
-    for (std::size_t k = nb / 2; k < nb; ++k) { a += r.q[k]; ++na; }
-    r.q_far = na ? a / na : kNaN;
-    std::vector<double> fb;  // downstream-half mean per time batch
-    for (const auto& q : qb) {
-      double f = 0;
-      for (std::size_t k = nb / 2; k < nb; ++k) f += q[k];
-      fb.push_back(na ? f / na : kNaN);
-    }
-    if (fb.size() >= 4) {
-      const std::size_t m = fb.size() / 4;
-      r.q_far_err = validation::mean_err(fb).err;
-      r.far_first = std::accumulate(fb.begin(), fb.begin() + static_cast<long>(m), 0.0) / static_cast<double>(m);
-      r.far_last = std::accumulate(fb.end() - static_cast<long>(m), fb.end(), 0.0) / static_cast<double>(m);
-    }
-    for (std::size_t k = 0; k < nb; ++k)
-      if (r.q[k] > 0.1 * r.q_far) { r.x10 = r.x[k]; break; }
   }
   {
     // scour: largest drop of the bed level within 3 L_sat (at least 20 d) of
@@ -442,9 +463,12 @@ void keep_lsat(const fs::path& dir, const std::string& key, const LsatRun& r) {
   for (std::size_t k = 0; k < r.seg_x.size(); ++k) lv.rows.push_back({r.seg_x[k], r.level0[k], r.level_m[k], r.level_e[k]});
   core::Summary m;
   m.set("l_sat", r.l_sat); m.set("l_err", r.l_err); m.set("q_sat", r.q_sat); m.set("q0", r.q0);
-  m.set("chi2_dof", r.chi2_dof); m.set("recycled", static_cast<long long>(r.recycled));
+  m.set("chi2_dof", r.chi2_dof); m.set("caught", static_cast<long long>(r.caught));
+  m.set("caught_volume", r.caught_volume);
+  m.set("max_lift", r.max_lift); m.set("mean_lift", r.mean_lift);
   m.set("loo_rejected", static_cast<long long>(r.loo_rejected)); m.set("run_s", r.run_s); m.set("t_meas", r.t_meas);
   m.set("scour", r.scour); m.set("far_change", r.far_change); m.set("x10", r.x10); m.set("q_far", r.q_far);
+  m.set("x50", r.x50);
   m.set("q_far_err", r.q_far_err); m.set("far_first", r.far_first); m.set("far_last", r.far_last);
   m.set("ok", r.ok); m.set("note", r.note);
   keep_part(dir, key, {{"profile.dat", pr}, {"levels.dat", lv}}, m);
@@ -461,10 +485,13 @@ bool stored_lsat(const fs::path& dir, const std::string& key, LsatRun& r) {
     }
     const auto m = validation::transport::read_summary(dir / "part.json");
     x.l_sat = value_of(m, "l_sat"); x.l_err = value_of(m, "l_err"); x.q_sat = value_of(m, "q_sat"); x.q0 = value_of(m, "q0");
-    x.chi2_dof = value_of(m, "chi2_dof"); x.recycled = std::lround(value_of(m, "recycled"));
+    x.chi2_dof = value_of(m, "chi2_dof"); x.caught = std::lround(value_of(m, "caught"));
+    x.caught_volume = value_of(m, "caught_volume");
+    x.max_lift = value_of(m, "max_lift"); x.mean_lift = value_of(m, "mean_lift");
     x.loo_rejected = static_cast<int>(std::lround(value_of(m, "loo_rejected")));
     x.run_s = value_of(m, "run_s"); x.t_meas = value_of(m, "t_meas"); x.scour = value_of(m, "scour");
     x.far_change = value_of(m, "far_change"); x.x10 = value_of(m, "x10"); x.q_far = value_of(m, "q_far");
+    x.x50 = value_of(m, "x50");
     x.q_far_err = value_of(m, "q_far_err"); x.far_first = value_of(m, "far_first"); x.far_last = value_of(m, "far_last");
     x.ok = value_of(m, "ok") > 0.5;
     if (const auto* n = m.find("note"))
@@ -699,11 +726,13 @@ int main(int argc, char** argv) {
     bool bedload;
   };
   std::vector<LCase> lcases;
-  // Theta = 0.3 (~2.5 Theta_d measured in (a)); the scour downstream of the strip is reported below
+  // Theta = 0.3 (~2.5 Theta_d measured in (a)); the scour downstream of the strip is reported below.
+  // 240 sqrt(d/g) in both tiers: the sink takes out bed at q_sat, so a longer run digs a deeper scour
+  // (600 in the full tier, before the sink, would take out ~2.5 times as much)
   // (a first quick run at 0.25 with 120 sqrt(d/g) of averaging was dominated by the intermittency of the
   // flux near threshold: 0.3 and 240)
   const double thw = 0.3;
-  lcases.push_back({"water", "transport_water.toml", 2.0, thw, full ? 600.0 : 200.0, 30, full ? 600.0 : 240.0, 2.0,
+  lcases.push_back({"water", "transport_water.toml", 2.0, thw, full ? 600.0 : 200.0, 30, 240.0, 2.0,
                     full ? 9000 : 3000, true});
   if (full) {
     // saltation-side cases: L_sat ~ c s d/C_d with c unknown (eq:lsatsal): domains of ~ 20 s d,
@@ -724,11 +753,13 @@ int main(int argc, char** argv) {
       ov.push_back("coupling.layer_height=" + core::format_double(std::max(30.0, 0.3 * lc.s)));
     const auto c = validation::load_transport(lc.scene, ov);
     coupling::InflowSpec in;
-    in.width = 20.0;  // the frozen deposit on it grows ~ q_sat T/(phi_b width) high
-    in.bin = std::max(2.0, lc.bin);
+    in.width = 20.0;  // still fluid; its upstream half and 5 d before it catch the arriving flux
     const fs::path dir_b = drv.dir() / "runs" / ("lsat_s" + core::format_double(lc.s));
     const std::string key_b = part_key(lc.scene, ov,
-                                       "lsat strip " + core::format_double(in.width) + ", bin " + core::format_double(in.bin) +
+                                       "lsat sink: strip " + core::format_double(in.width) + ", catch " +
+                                           core::format_double(in.catch_length) + ", cut " + core::format_double(in.cut) +
+                                           ", v_catch " + core::format_double(in.v_catch) +
+                                           ", fixed " + core::format_double(in.fixed_depth) + ", fed from below" +
                                            ", spin " + core::format_double(lc.spin) + ", meas " + core::format_double(lc.meas) +
                                            ", profile bin " + core::format_double(lc.bin) + ", batches 8, batch far-field fluxes");
     LsatRun r;
@@ -741,22 +772,27 @@ int main(int argc, char** argv) {
     const std::string setup = "s = " + core::format_double(lc.s) + ", Theta = " + core::format_double(lc.theta) + ", L = " +
                               core::format_double(lc.length) + " d, " + std::to_string(lc.grains) + " grains, strip " +
                               core::format_double(in.width) + " d, q(x) averaged over " + core::format_double(lc.meas) +
-                              " sqrt(d/g) after " + core::format_double(lc.spin) + ", " + std::to_string(r.recycled) +
-                              " grains recycled; error bar: jackknife over 8 time batches; fluid: horizontally averaged 1D column";
+                              " sqrt(d/g) after " + core::format_double(lc.spin) + ", " + std::to_string(r.caught) +
+                              " grains caught by the inflow sink (" + validation::num3(r.caught_volume) +
+                              " d^3), bed fed from below by up to " + validation::num3(r.max_lift) + " d (mean " +
+                              validation::num3(r.mean_lift) + " d); error bar: jackknife over 8 time batches; fluid: horizontally averaged 1D column";
     // an undetermined L_sat is reported without a value (empty cell, the
     // factor-2 rows below FAIL) and with the reason; the stored part keeps the raw fit
-    const std::string undetermined = lsat_undetermined(r, in.bin);
+    const std::string undetermined = lsat_undetermined(r, lc.bin);
     const bool determined = undetermined.empty();
     const double l_val = determined ? r.l_sat : kNaN, l_bar = determined ? r.l_err : kNaN;
     drv.add({"L_sat, flux growth downstream of a zero-flux inflow (" + lc.name + ")", "L_sat [d]", l_val, l_bar, kNaN, "", kNaN,
              kNaN, r.run_s,
              (determined ? "" : "undetermined: " + undetermined + ". ") + setup +
-                 (r.ok ? "; fit q_sat = " + core::format_double(r.q_sat) + ", q_0 = " + core::format_double(r.q0) : "") +
+                 (r.ok ? "; fit q_sat = " + validation::num3(r.q_sat) + ", q_0 = " + validation::num3(r.q0) : "") +
                  (r.loo_rejected ? "; " + std::to_string(r.loo_rejected) + " of 8 leave-one-out fits left the domain or failed" : "")});
     drv.add({"entry length: first x where q exceeds 10 % of the far-field flux (" + lc.name + ")", "x_10 [d]", r.x10, 0, kNaN, "",
              kNaN, kNaN, r.run_s,
              "far-field flux (mean over the downstream half) " + validation::num3(r.q_far) +
                  " d sqrt(g d); for q_sat (1 - exp(-x/L_sat)) x_10 = 0.105 L_sat"});
+    drv.add({"entry length: first x where q exceeds 50 % of the far-field flux (" + lc.name + ")", "x_50 [d]", r.x50, 0, kNaN, "",
+             kNaN, kNaN, r.run_s,
+             "for q_sat (1 - exp(-x/L_sat)) x_50 = 0.69 L_sat"});
     drv.add({"bed-level drop (scour) downstream of the strip during the L_sat run (" + lc.name + ")", "scour depth [d]", r.scour, 0,
              kNaN, "", kNaN, kNaN, r.run_s,
              "largest drop of the bed level within 3 L_sat of the strip from t = 0 to the end; far-field change " +
@@ -787,7 +823,8 @@ int main(int argc, char** argv) {
     }
     {
       core::Table bl;
-      bl.title = "bed level downstream of the inflow strip (" + lc.name + "): grain volume per 5 d segment / (phi_b 5 d W)";
+      bl.title = "bed level downstream of the inflow strip (" + lc.name +
+                 "): grain volume per 5 d segment / (phi_b 5 d W) + lift of the base by the bed feeder";
       bl.columns = {"x [d]", "level t=0 [d]", "level end of spin-up [d]", "level end [d]"};
       for (std::size_t k = 0; k < r.seg_x.size(); ++k) bl.rows.push_back({r.seg_x[k], r.level0[k], r.level_m[k], r.level_e[k]});
       drv.write_table("lsat_bed_level_" + std::to_string(ci) + ".dat", bl);
@@ -814,8 +851,9 @@ int main(int argc, char** argv) {
                  "with the fits q_sat + (q_0 - q_sat) exp(-x/L_sat). Fluid: horizontally averaged 1D column.",
                  plot);
   drv.add_figure("lsat_bed_level",
-                 "Bed level downstream of the inflow strip in the water L_sat run (grain volume per 5 d segment / (phi_b 5 d W)) at "
-                 "t = 0, at the end of the spin-up and at the end: the scour where the flux grows",
+                 "Bed level downstream of the inflow strip in the water L_sat run (grain volume per 5 d segment / (phi_b 5 d W), "
+                 "plus the lift of the base by the bed feeder, which feeds the bed from below where the flux takes grains away) at "
+                 "t = 0, at the end of the spin-up and at the end",
                  "set xlabel 'x downstream of the inflow [d]'\nset ylabel 'bed level [d]'\nset key bottom right\n"
                  "plot 'lsat_bed_level_0.dat' u 1:2 w lp pt 7 ps 0.5 t 't = 0', '' u 1:3 w lp pt 7 ps 0.5 t 'end of spin-up', "
                  "'' u 1:4 w lp pt 7 ps 0.5 t 'end'");
