@@ -47,7 +47,10 @@
 //     once, so the refill acted as a source of flux.
 // With the sink the transport lives: at Theta = 0.3 the far-field flux holds
 // at 0.7-0.95 d sqrt(g d) for 270 sqrt(d/g) (periodic box: 0.4-0.8), at 0.5
-// at 2.0-2.5; the flux 0-10 d downstream of the strip is 0.001-0.25.
+// at 2.0-2.5; the flux 0-10 d downstream of the strip is 0.001-0.25. With
+// the bed feeder too (quick tier, validate_saturation): the bed level stays
+// within 0.12 d of where it started downstream of the strip (the base rose by
+// up to 11.6 d where the flux grows, 1.3 d on average), and L_sat = 23 +- 9 d.
 // Limitation: the coupled fluid is a horizontally averaged 1D column
 // (column.hpp); the growth region and the saturated part are averaged
 // together, so the flow is homogeneous in x while the transport is not (the

@@ -53,13 +53,20 @@ BOOST_AUTO_TEST_CASE(inflow_sink_parks_the_grains_in_transport_that_reach_the_st
   const std::size_t flyer = sys.add({23.0, 0.5, b.zs + 3.0}, 1.0, {3.0, 0.0, 0.5});     // strip's upstream half, high
   const std::size_t late = sys.add({27.0, 0.5, b.zs + 3.0}, 1.0, {3.0, 0.0, 0.5});      // strip's downstream half
   const std::size_t free_ = sys.add({35.0, 0.5, b.zs + 3.0}, 1.0, {3.0, 0.0, 0.5});     // growth region
-  std::size_t resting = sys.particles().size();  // a bed grain of the catch zone, at rest
+  // bed grains of the catch zone at rest: one of the top layer (stays mobile), one deeper than
+  // fixed_depth (made fixed where it is, so that the sink cannot dig into the bed)
+  std::size_t resting = sys.particles().size(), deep = resting;
   {
     const auto& p = sys.particles();
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.fixed[i] == 0 && p.pos[i].x > 16.0 && p.pos[i].x < 19.0 && p.pos[i].z < b.zs - 1.0) { resting = i; break; }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.fixed[i] != 0 || p.pos[i].x < 16.0 || p.pos[i].x > 19.0) continue;
+      if (p.pos[i].z > b.zs - 0.5 && p.pos[i].z < b.zs) resting = i;
+      if (p.pos[i].z < b.zs - 2.0) deep = i;
+    }
   }
   BOOST_REQUIRE(resting < sys.particles().size());
+  BOOST_REQUIRE(deep < sys.particles().size());
+  const auto deep_at = sys.particles().pos[deep];
   coupling::CoupledSolver solver(sys, coupling::FlowParams{}, coupling::ColumnSpec{}, coupling::LayerSpec{},
                                  coupling::Schedule{}, b.zs);
   coupling::InflowStrip strip(solver, in);
@@ -90,6 +97,9 @@ BOOST_AUTO_TEST_CASE(inflow_sink_parks_the_grains_in_transport_that_reach_the_st
     BOOST_TEST(q.fixed[i] == 0);
     BOOST_TEST(q.mot[i].vx == 3.0);
   }
+  BOOST_TEST(strip.stats().fixed > 20);
+  BOOST_TEST(q.fixed[deep] == 1);
+  BOOST_TEST(q.pos[deep].z == deep_at.z);
   BOOST_TEST(q.fixed[resting] == 0);
   BOOST_TEST(q.pos[resting].x == before.x);
   BOOST_TEST(q.pos[resting].z == before.z);
@@ -99,6 +109,54 @@ BOOST_AUTO_TEST_CASE(inflow_sink_parks_the_grains_in_transport_that_reach_the_st
   const double zp = q.pos[flyer].z;
   solver.run(0.05, 1, [&](const coupling::CoupledSolver&) { strip.apply(sys); });
   BOOST_TEST(sys.particles().pos[flyer].z == zp);
+}
+
+BOOST_AUTO_TEST_CASE(bed_feeder_raises_the_base_by_the_deficit_at_its_rate_only_in_the_growth_region) {
+  Bed b(0.3);
+  auto& sys = b.sys;
+  std::vector<std::size_t> base;
+  for (int i = 0; i < 40; ++i) base.push_back(sys.add({i + 0.5, 0.5, -0.5}, 1.0, {}, {}, true));
+  coupling::InflowSpec in;
+  in.x0 = 20.0;
+  in.width = 10.0;  // strip [20, 30), catch zone [15, 25): segments centred at 17.5, 22.5, 27.5 are not fed
+  coupling::InflowStrip strip(*b.solver, in);
+  coupling::FeederSpec fs;  // 5 d segments, updates every 0.05, at most 0.2 d per sqrt(d/g)
+  const double phi_b = 0.6;
+  coupling::BedFeeder feeder(sys, strip, b.zs, phi_b, fs);
+  // take the top three layers of the segment [5, 10) out
+  double removed = 0;
+  {
+    auto& p = sys.mutable_particles();
+    long k = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.fixed[i] == 0 && p.pos[i].x >= 5.0 && p.pos[i].x < 10.0 && p.pos[i].z > b.zs - 3.0) {
+        coupling::dem_access::park(p, i, 1.5 * static_cast<double>(k), 100.0);
+        ++k;
+        removed += M_PI / 6.0;
+      }
+    BOOST_REQUIRE(k > 10);
+  }
+  const double target = removed / (phi_b * 5.0);
+  const long every = std::lround(fs.interval / sys.dt());
+  const double per_update = fs.max_rate * sys.dt() * static_cast<double>(every);
+  BOOST_REQUIRE(target > 3.0 * per_update);
+  for (long s = 0; s < every; ++s) feeder.apply(sys);
+  BOOST_TEST(feeder.updates() == 1);
+  BOOST_TEST(feeder.lift_at(7.5) == per_update, tt::tolerance(1e-12));  // rate-limited
+  const long needed = static_cast<long>(std::ceil(target / per_update)) + 2;
+  for (long s = 0; s < needed * every; ++s) feeder.apply(sys);
+  BOOST_TEST(feeder.lift_at(7.5) == target, tt::tolerance(1e-12));
+  BOOST_TEST(feeder.max_lift() == target, tt::tolerance(1e-12));
+  BOOST_TEST(sys.particles().pos[base[7]].z == -0.5 + target, tt::tolerance(1e-12));  // the grain under the centre
+  BOOST_TEST(sys.particles().pos[base[5]].z == -0.5 + 0.6 * target, tt::tolerance(1e-12));  // x = 5.5, 3/5 of the way from 2.5
+  for (double x : {17.5, 22.5, 27.5, 32.5}) BOOST_TEST(feeder.lift_at(x) == 0.0);  // strip, catch zone; nothing taken
+  BOOST_TEST(sys.particles().pos[base[32]].z == -0.5);
+  // twice the volume put back: the base comes down again, and no lower than it started
+  for (int k = 0; k < 2 * static_cast<int>(std::lround(removed / (M_PI / 6.0))); ++k)
+    sys.add({5.0 + 0.1 * k, 0.5, b.zs + 2.0 + 1.1 * k}, 1.0);
+  for (long s = 0; s < (needed + 2) * every; ++s) feeder.apply(sys);
+  BOOST_TEST(feeder.lift_at(7.5) == 0.0);
+  BOOST_TEST(sys.particles().pos[base[7]].z == -0.5);
 }
 
 BOOST_AUTO_TEST_CASE(grains_in_the_still_band_feel_the_fluid_at_rest) {

@@ -784,7 +784,8 @@ int main(int argc, char** argv) {
     drv.add({"L_sat, flux growth downstream of a zero-flux inflow (" + lc.name + ")", "L_sat [d]", l_val, l_bar, kNaN, "", kNaN,
              kNaN, r.run_s,
              (determined ? "" : "undetermined: " + undetermined + ". ") + setup +
-                 (r.ok ? "; fit q_sat = " + validation::num3(r.q_sat) + ", q_0 = " + validation::num3(r.q0) : "") +
+                 (r.ok ? "; fit q_sat = " + validation::num3(r.q_sat) + ", q_0 = " + validation::num3(r.q0) +
+                             ", chi2/dof = " + validation::num3(r.chi2_dof) : "") +
                  (r.loo_rejected ? "; " + std::to_string(r.loo_rejected) + " of 8 leave-one-out fits left the domain or failed" : "")});
     drv.add({"entry length: first x where q exceeds 10 % of the far-field flux (" + lc.name + ")", "x_10 [d]", r.x10, 0, kNaN, "",
              kNaN, kNaN, r.run_s,
