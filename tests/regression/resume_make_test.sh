@@ -66,6 +66,7 @@ printf "set terminal dumb\nset output 'fig.png'\nplot x\n" > "$R/fake/fig.gp"
 echo image > "$R/fake/fig.png"; echo log > "$R/fake/gnuplot.log"; echo 1 2 > "$R/fake/fig.dat"
 mkdir -p "$R/fake/runs/r1"; echo "plot 'runs/r1/used.dat'" >> "$R/fake/fig.gp"
 for f in used.dat unused.dat summary.json; do echo x > "$R/fake/runs/r1/$f"; done
+mkdir -p "$R/fake/runs/p1"; echo k > "$R/fake/runs/p1/key"; echo raw > "$R/fake/runs/p1/steps.dat"
 mkdir -p "$R/sweep/runs/a" "$R/sweep/runs/b" "$R/sweep/runs/part"
 echo started > "$R/sweep/log.txt"
 printf '{\n  "complete": true,\n  "q_sat": 0.5\n}\n' > "$R/sweep/runs/a/summary.json"
@@ -74,11 +75,18 @@ echo bin > "$R/sweep/runs/a/checkpoint.bin"; echo prof > "$R/sweep/runs/a/fluid_
 printf '{\n  "complete": false\n}\n' > "$R/sweep/runs/b/summary.json"; echo bin > "$R/sweep/runs/b/checkpoint.bin"
 echo k > "$R/sweep/runs/part/key"; echo raw > "$R/sweep/runs/part/steps.dat"
 S="$tmp/store/report"
+# stored by an earlier save, while the driver was unfinished: a complete run its figure does not read
+mkdir -p "$S/fake/runs/r0" "$S/fake/runs/r1"
+echo old > "$S/fake/runs/r0/fluid_profile.dat"; echo old > "$S/fake/runs/r1/unused.dat"
 (cd "$src" && bash report/tier_save.sh "$R" "$S" full) > "$tmp/save.log" 2>&1 || { echo "FAIL: tier_save.sh"; cat "$tmp/save.log"; fails=$((fails + 1)); }
 check '[ -f "$S/fake/fig.gp" ] && [ -f "$S/fake/fig.dat" ] && [ -f "$S/fake/exit_code" ]' "save: a finished driver is kept whole"
 check '[ ! -e "$S/fake/fig.png" ] && [ ! -e "$S/fake/gnuplot.log" ]' "save: without its images and gnuplot log"
 check '[ -f "$S/fake/runs/r1/used.dat" ] && [ -f "$S/fake/runs/r1/summary.json" ] && [ ! -e "$S/fake/runs/r1/unused.dat" ]' \
   "save: of a finished driver's runs, the files its figures read and the summaries only"
+check '[ ! -e "$S/fake/runs/r0" ] && [ ! -e "$S/fake/runs/r1/unused.dat" ] && [ -f "$S/fake/runs/r1/used.dat" ]' \
+  "save: a finished driver's stored files it no longer needs are pruned (and empty folders with them)"
+check 'grep -q "2 stale files" "$tmp/save.log"' "save: it says how many it pruned"
+check '[ -f "$S/fake/runs/p1/steps.dat" ] && [ -f "$S/fake/runs/p1/key" ]' "save: a finished driver's kept part is kept whole"
 check '[ -f "$S/sweep/runs/a/summary.json" ] && [ -f "$S/sweep/runs/a/fluid_profile.dat" ]' "save: a complete run of an unfinished driver is kept"
 check '[ ! -e "$S/sweep/runs/a/checkpoint.bin" ] && [ ! -e "$S/sweep/runs/a/timeseries.dat" ]' "save: without checkpoint and time series"
 check '[ ! -e "$S/sweep/runs/b" ] && [ ! -e "$S/sweep/log.txt" ]' "save: a run that is not complete, and the unfinished driver's own files, are not"
