@@ -816,6 +816,21 @@ int main(int argc, char** argv) {
                  "models::lsat_bedload(mu_s, mu_d, Theta_d measured in (a))", kNaN, 1.0, r.run_s,
                  "model L_sat = " + core::format_double(lm) + " d", true});
       }
+      // Kinematic cross-check of the two direct measurements: a flux that
+      // relaxes in time on T_sat, carried by grains at u_bar, relaxes in space
+      // on ~ u_bar T_sat. u_bar at this Theta: between the plateaus of (a),
+      // linear in sqrt(Theta) (upbedload's form).
+      const double wq = (std::sqrt(lc.theta) - std::sqrt(th1)) / (std::sqrt(th2) - std::sqrt(th1));
+      const double ub = u1.mean + wq * (u2.mean - u1.mean);
+      const double ub_err = std::hypot((1.0 - wq) * u1.err, wq * u2.err);
+      const double lk = ub * t_comb, lk_err = lk * std::hypot(ub_err / ub, t_comb_err / t_comb);
+      if (determined && std::isfinite(lk) && lk > 0.0)
+        drv.add({"L_sat against the kinematic estimate u_bar T_sat (both measured here)", "L_sat / (u_bar T_sat)", r.l_sat / lk,
+                 (r.l_sat / lk) * std::hypot(r.l_err / r.l_sat, lk_err / lk), kNaN, "", kNaN, kNaN, r.run_s,
+                 "u_bar(Theta = " + core::format_double(lc.theta) + ") = " + validation::num3(ub) + " +- " +
+                     validation::num3(ub_err) + " sqrt(g d) (plateaus of (a), linear in sqrt(Theta)), T_sat = " +
+                     validation::num3(t_comb) + " sqrt(d/g): u_bar T_sat = " + validation::num3(lk) + " +- " +
+                     validation::num3(lk_err) + " d"});
     } else if (determined) {
       const double c_fit = r.l_sat * c.flow.drag.cd_inf / lc.s;
       c_lsat_s.push_back(lc.s); c_lsat.push_back(c_fit); c_lsat_err.push_back(r.l_err * c.flow.drag.cd_inf / lc.s);
