@@ -1,7 +1,9 @@
 #pragma once
 // Shared fixtures of the coupling tests: a static hexagonal bed of mobile
-// grains (no relaxation needed: the tests hold the grains still).
+// grains (no relaxation needed: the tests hold the grains still), and a
+// poured, relaxed bed under water with its coupled solver (the runs).
 #include <cmath>
+#include <memory>
 
 #include "coupling/solver.hpp"
 #include "dem/bed.hpp"
@@ -27,5 +29,29 @@ inline dem::Domain quasi2d(double length) {
   d.length_x = length;
   return d;
 }
+
+// A poured and relaxed quasi-2D bed (dem::prepare_bed) under water, s = 2,
+// at Shields number theta, with its coupled solver initialised (static-bed
+// fluid); the feedback layers reach 20 d above the surface.
+struct WaterRun {
+  dem::System sys;
+  dem::PhiProfile phi0;
+  std::unique_ptr<coupling::CoupledSolver> solver;
+  WaterRun(double length, int grains, double theta) : sys(bed(length, grains)), phi0(dem::measure_phi_profile(sys, 0.1)) {
+    coupling::FlowParams f;
+    f.s = 2.0;
+    f.theta = theta;
+    coupling::LayerSpec l;
+    l.height = 20.0;
+    solver = std::make_unique<coupling::CoupledSolver>(sys, f, coupling::ColumnSpec{}, l, coupling::Schedule{}, phi0.z_surface);
+    solver->initialise();
+  }
+  static dem::System bed(double length, int grains) {
+    dem::BedSpec b;
+    b.length_x = length;
+    b.n_grains = grains;
+    return dem::prepare_bed(b);
+  }
+};
 
 }  // namespace sedrans::test

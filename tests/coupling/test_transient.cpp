@@ -8,6 +8,7 @@
 
 #include "coupling/dem_access.hpp"
 #include "coupling/inflow.hpp"
+#include "dem/bed.hpp"
 #include "helpers.hpp"
 
 namespace tt = boost::test_tools;
@@ -177,7 +178,7 @@ BOOST_AUTO_TEST_CASE(grains_in_the_still_band_feel_the_fluid_at_rest) {
   BOOST_CHECK_THROW(b.solver->set_still_band(-1.0, 5.0), InputError);
 }
 
-BOOST_AUTO_TEST_CASE(inflow_sink_refuses_a_strip_wider_than_half_the_box_and_bad_catch_settings) {
+BOOST_AUTO_TEST_CASE(inflow_sink_and_bed_feeder_refuse_bad_settings_naming_them) {
   Bed b(0.3);
   coupling::InflowSpec in;
   in.width = 30.0;
@@ -188,6 +189,72 @@ BOOST_AUTO_TEST_CASE(inflow_sink_refuses_a_strip_wider_than_half_the_box_and_bad
   in.catch_length = 5.0;
   in.v_catch = 0.0;
   BOOST_CHECK_THROW(coupling::InflowStrip(*b.solver, in), InputError);
+  in.v_catch = 0.3;
+  in.fixed_depth = -1.0;
+  BOOST_CHECK_THROW(coupling::InflowStrip(*b.solver, in), InputError);
+  in.fixed_depth = 0.5;
+  const coupling::InflowStrip strip(*b.solver, in);
+  coupling::FeederSpec fs;
+  fs.segment = 0.5;  // below a grain
+  BOOST_CHECK_THROW(coupling::BedFeeder(b.sys, strip, b.zs, 0.6, fs), InputError);
+  fs.segment = 5.0;
+  fs.max_rate = 0.0;
+  BOOST_CHECK_THROW(coupling::BedFeeder(b.sys, strip, b.zs, 0.6, fs), InputError);
+  fs.max_rate = 0.2;
+  BOOST_CHECK_THROW(coupling::BedFeeder(b.sys, strip, b.zs, 1.2, fs), InputError);  // phi_b outside (0, 1)
+}
+
+// A short coupled run (~15 s): the inflow's purpose. The first design, a strip
+// of held grains, killed the transport in the whole box within 50 sqrt(d/g).
+BOOST_AUTO_TEST_CASE(flux_grows_from_zero_downstream_of_the_inflow_sink_and_stays_alive) {
+  test::WaterRun w(100.0, 1500, 0.5);
+  auto& sys = w.sys;
+  auto& solver = *w.solver;
+  const auto& phi0 = w.phi0;
+  coupling::InflowStrip strip(solver, coupling::InflowSpec{});  // strip [0, 20), catch zone [95, 100) + [0, 10)
+  coupling::BedFeeder feeder(sys, strip, phi0.z_surface, phi0.phi_b);
+  const double span = 100.0 - 20.0 - 5.0;
+  // flux over [0, 10) and [span/2, span) downstream of the strip, per third of the measurement
+  double near[3] = {0, 0, 0}, far[3] = {0, 0, 0};
+  long n[3] = {0, 0, 0};
+  const double spin = 20.0, meas = 60.0;
+  bool measuring = false;
+  double t0 = 0;
+  auto observe = [&](const coupling::CoupledSolver& cs) {
+    strip.apply(sys);
+    feeder.apply(sys);
+    if (!measuring) return;
+    const auto third = std::min(2, static_cast<int>(3.0 * (cs.system().time() - t0) / meas));
+    const auto& p = cs.system().particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto g = coupling::dem_access::grain(p, i);
+      if (!g.mobile) continue;
+      const double x = strip.downstream(g.x), v = M_PI / 6.0 * 8.0 * g.r * g.r * g.r * g.vx / phi0.phi_b;
+      if (x < 10.0) near[third] += v / 10.0;
+      else if (x >= 0.5 * span && x < span) far[third] += v / (0.5 * span);
+    }
+    ++n[third];
+  };
+  solver.run(spin, 1, observe);
+  measuring = true;
+  t0 = sys.time();
+  solver.run(meas, 1, observe);
+  double q_near = 0, q_far = 0;
+  for (int k = 0; k < 3; ++k) {
+    BOOST_REQUIRE(n[k] > 0);
+    near[k] /= static_cast<double>(n[k]);
+    far[k] /= static_cast<double>(n[k]);
+    q_near += near[k] / 3.0;
+    q_far += far[k] / 3.0;
+  }
+  BOOST_TEST_MESSAGE("inflow sink: q 0-10 d " << q_near << ", far " << far[0] << " / " << far[1] << " / " << far[2]
+                                               << " (thirds), caught " << strip.stats().caught << ", base lift max "
+                                               << feeder.max_lift() << " mean " << feeder.mean_lift());
+  BOOST_TEST(q_far > 0.3);                 // transport lives (periodic box at Theta = 0.5: ~2)
+  BOOST_TEST(far[2] > 0.5 * far[0]);       // and does not die out
+  BOOST_TEST(q_near < 0.5 * q_far);        // the flux starts from far below saturation
+  BOOST_TEST(strip.stats().caught > 10);   // the sink took the arriving flux
+  BOOST_TEST(feeder.mean_lift() < 3.0);    // the bed was fed, within reason
 }
 
 BOOST_AUTO_TEST_SUITE_END()
