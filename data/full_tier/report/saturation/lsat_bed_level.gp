@@ -1,4 +1,4 @@
-# Bed level downstream of the inflow strip in the water L_sat run (grain volume per 5 d segment / (phi_b 5 d W)) at t = 0, at the end of the spin-up and at the end: the scour where the flux grows
+# Bed level downstream of the inflow strip in the water L_sat run (grain volume per 5 d segment / (phi_b 5 d W), plus the lift of the base by the bed feeder, which feeds the bed from below where the flux takes grains away) at t = 0, at the end of the spin-up and at the end
 # run in this folder: gnuplot lsat_bed_level.gp
 set terminal pngcairo size 900,620 enhanced font 'DejaVu Sans,11'
 set output 'lsat_bed_level.png'

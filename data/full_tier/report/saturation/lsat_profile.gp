@@ -5,9 +5,9 @@ set output 'lsat_profile.png'
 set key box opaque
 set grid
 set xlabel 'x downstream of the inflow [d]'
-set ylabel 'q(x) / q_{sat}'
+set ylabel 'q(x) / q_{sat} (fitted, or far-field mean)'
 set key bottom right
-plot 'lsat_profile.dat' u ($5 == 0 ? $1 : 1/0):2:3 w yerr pt 7 ps 0.5 lc 1 t 'water (L_{sat} undetermined; q / far-field q)', \
+plot 'lsat_profile.dat' u ($5 == 0 ? $1 : 1/0):2:3 w yerr pt 7 ps 0.5 lc 1 t 'water (L_{sat} = 41.9 d)', '' u ($5 == 0 ? $1 : 1/0):4 w l lw 2 lc 1 notitle, \
   'lsat_profile.dat' u ($5 == 1 ? $1 : 1/0):2:3 w yerr pt 7 ps 0.5 lc 2 t 's = 20 (L_{sat} undetermined; q / far-field q)', \
   'lsat_profile.dat' u ($5 == 2 ? $1 : 1/0):2:3 w yerr pt 7 ps 0.5 lc 3 t 's = 50 (L_{sat} undetermined; q / far-field q)'
 set terminal svg size 900,620 enhanced font 'DejaVu Sans,11'
