@@ -51,6 +51,13 @@
 // the bed feeder too (quick tier, validate_saturation): the bed level stays
 // within 0.12 d of where it started downstream of the strip (the base rose by
 // up to 11.6 d where the flux grows, 1.3 d on average), and L_sat = 23 +- 9 d.
+// Open: past its maximum the time-averaged flux falls again downstream, by
+// 15-30 % over the last 50-70 d before the catch zone (quick and full water
+// cases), and the bed there rises (up to 2.9 d over the full run): grains
+// deposit upstream of the sink. Catching on the strip only by speed (not in
+// the 5 d before it, whose bed grains slump towards the sink) does not change
+// it (quick case: q 0.84 -> 0.64 of q_sat from x = 100 to 173 d, L_sat 22.3
+// +- 6.3 d). Not explained; it lowers the far-field mean used by the verdicts.
 // Limitation: the coupled fluid is a horizontally averaged 1D column
 // (column.hpp); the growth region and the saturated part are averaged
 // together, so the flow is homogeneous in x while the transport is not (the
