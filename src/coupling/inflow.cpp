@@ -130,16 +130,19 @@ void BedFeeder::apply(dem::System& sys) {
     lift_[k] = std::clamp(target, lift_[k] - step_max, lift_[k] + step_max);
   }
   ++updates_;
+  // base grains: those recorded at construction (a grain added since has a
+  // tag past the record and is not one)
+  auto z0_of = [&](std::uint32_t tag) { return tag < z0_.size() ? z0_[tag] : std::nan(""); };
   const auto& p = sys.particles();
   bool moved = false;
   for (std::size_t i = 0; i < p.size() && !moved; ++i) {
-    const double z0 = z0_[p.tag[i]];
+    const double z0 = z0_of(p.tag[i]);
     if (std::isfinite(z0) && std::fabs(z0 + lift_at(p.pos[i].x) - p.pos[i].z) > 1e-4) moved = true;
   }
   if (!moved) return;
   auto& pm = sys.mutable_particles();
   for (std::size_t i = 0; i < pm.size(); ++i) {
-    const double z0 = z0_[pm.tag[i]];
+    const double z0 = z0_of(pm.tag[i]);
     if (std::isfinite(z0)) pm.pos[i].z = z0 + lift_at(pm.pos[i].x);
   }
 }
