@@ -102,7 +102,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
       double u = 0.0, gr = 0.0;  // below the column start: fluid at rest
       std::size_t k = 0;
       double w = 0;
-      const bool still = band_w_ > 0.0 && in_still_band(g.x);
+      const bool still = in_still_band(g.x);
       const int where = still ? -1 : table_locate(g.z, k, w);
       if (where == 0) {
         u = t_u_[k] + w * (t_u_[k + 1] - t_u_[k]);

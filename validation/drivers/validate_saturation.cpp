@@ -219,8 +219,9 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
     const auto& p = cs.system().particles();
     for (std::size_t i = 0; i < p.size(); ++i) {
       const auto g = coupling::dem_access::grain(p, i);
-      if (!g.mobile || strip.downstream(g.x) >= span) continue;
-      const auto k = static_cast<std::size_t>(strip.downstream(g.x) / bin);
+      const double x = strip.downstream(g.x);
+      if (!g.mobile || x >= span) continue;
+      const auto k = static_cast<std::size_t>(x / bin);
       if (k < nb) acc[b][k] += 8.0 * g.r * g.r * g.r * g.vx;
     }
     ++ns[b];
@@ -232,8 +233,9 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
     const auto& p = solver.system().particles();
     for (std::size_t i = 0; i < p.size(); ++i) {
       const auto g = coupling::dem_access::grain(p, i);
-      if (!g.mobile || strip.downstream(g.x) >= span) continue;
-      const auto k = static_cast<std::size_t>(strip.downstream(g.x) / seg);
+      const double x = strip.downstream(g.x);
+      if (!g.mobile || x >= span) continue;
+      const auto k = static_cast<std::size_t>(x / seg);
       if (k < nseg) v[k] += M_PI / 6.0 * 8.0 * g.r * g.r * g.r / (phi_b * seg * W);
     }
     // the base under the segment centre, raised by the feeder
