@@ -41,21 +41,14 @@ InflowStrip::InflowStrip(CoupledSolver& solver, const InflowSpec& spec)
   }
 }
 
-namespace {
-double periodic_offset(double x, double from, double L) {
-  double u = std::fmod(x - from, L);
-  if (u < 0.0) u += L;
-  return u;
-}
-}  // namespace
-
-bool InflowStrip::in_strip(double x) const { return periodic_offset(x, spec_.x0, length_) < spec_.width; }
+using dem::Domain;
+bool InflowStrip::in_strip(double x) const { return Domain::periodic_offset(x, spec_.x0, length_) < spec_.width; }
 
 bool InflowStrip::in_catch_zone(double x) const {
-  return periodic_offset(x, spec_.x0 - spec_.catch_length, length_) < spec_.catch_length + 0.5 * spec_.width;
+  return Domain::periodic_offset(x, spec_.x0 - spec_.catch_length, length_) < spec_.catch_length + 0.5 * spec_.width;
 }
 
-double InflowStrip::downstream(double x) const { return periodic_offset(x, spec_.x0 + spec_.width, length_); }
+double InflowStrip::downstream(double x) const { return Domain::periodic_offset(x, spec_.x0 + spec_.width, length_); }
 
 void InflowStrip::apply(dem::System& sys) {
   const auto& p = sys.particles();

@@ -77,10 +77,7 @@ void CoupledSolver::set_still_band(double x0, double width) {
 
 bool CoupledSolver::in_still_band(double x) const {
   if (!(band_w_ > 0.0)) return false;
-  const double L = sys_.domain().length_x;
-  double u = std::fmod(x - band_x0_, L);
-  if (u < 0.0) u += L;
-  return u < band_w_;
+  return sys_.domain().offset_x(x, band_x0_) < band_w_;
 }
 
 void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, bool sample) {

@@ -162,6 +162,25 @@ BOOST_AUTO_TEST_CASE(trajectories_are_independent_of_periodic_image) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(periodic_offset_is_the_downstream_distance_in_every_image) {
+  // Domain::offset_x: where a point lies downstream of a window start, used by
+  // the inflow strip, its catch zone and the still-fluid band (coupling/).
+  Domain dom;
+  dom.length_x = 10.0;
+  for (double from : {0.0, 2.5, 9.75})
+    for (double u : {0.0, 0.25, 3.0, 9.5})
+      for (int image : {-3, -1, 0, 1, 4}) {
+        const double x = from + u + image * 10.0;
+        BOOST_TEST_CONTEXT("from " << from << " u " << u << " image " << image) {
+          BOOST_TEST(std::abs(dom.offset_x(x, from) - u) < 1e-12);
+        }
+      }
+  // always in [0, L), also a hair below a window start
+  const double v = dom.offset_x(2.5 - 1e-17, 2.5);
+  BOOST_TEST((v >= 0.0 && v < 10.0));
+  BOOST_TEST(dom.offset_x(-1e-300, 0.0) < 10.0);
+}
+
 BOOST_AUTO_TEST_CASE(two_threads_give_the_same_trajectories_as_one) {
   Domain dom = test::open_box_3d(8.0, 5.0);
   dom.gravity = {0, 0, -1};
