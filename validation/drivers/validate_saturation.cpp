@@ -36,6 +36,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/compare.hpp"
@@ -168,9 +169,12 @@ Measured bedload_params(double th1, double th2, validation::MeanErr n1, validati
 }
 
 // ---- (b) inflow strip ------------------------------------------------------
-struct LsatRun {
+// The verdict's inputs (ok, failure, bin, x_max, l_sat, l_err, x10, q_far,
+// q_far_err, far_first, far_last) are the LsatFit part: lsat_undetermined
+// reads the run itself.
+struct LsatRun : validation::LsatFit {
   std::vector<double> x, q, q_err;  // bin centres downstream of the strip [d], q(x) [d sqrt(g d)]
-  double l_sat = kNaN, l_err = kNaN, q_sat = kNaN, q0 = kNaN, chi2_dof = kNaN;
+  double q_sat = kNaN, q0 = kNaN, chi2_dof = kNaN;
   long caught = 0;          // grains taken out by the inflow sink
   double caught_volume = 0;  // their volume [d^3]
   double max_lift = kNaN, mean_lift = kNaN;  // base raised by the bed feeder (inflow.hpp), largest and mean [d]
@@ -181,13 +185,16 @@ struct LsatRun {
   // start and the end of the measurement, per 5 d segment downstream
   std::vector<double> seg_x, level0, level_m, level_e;
   double scour = kNaN, far_change = kNaN;
-  double x10 = kNaN, q_far = kNaN;  // first x with q > 10 % of the far-field flux (mean over the downstream half)
+  // x10 (LsatFit): first x with q > 10 % of the far-field flux q_far (mean over the downstream half)
   double x50 = kNaN;  // first x with q > 50 % of the far-field flux
-  // far-field flux: its standard error over the time batches, and its mean
-  // over the first and the last quarter of the batches (a flux that dies out)
-  double q_far_err = kNaN, far_first = kNaN, far_last = kNaN;
-  bool ok = false;
-  std::string note;
+  // far-field flux: its standard error over the time batches (q_far_err), and
+  // its mean over the first and the last quarter of the batches (far_first,
+  // far_last: a flux that dies out) are in LsatFit
+  // the profile's range, for the verdict: bin width and downstream end of the last bin
+  void set_range(double bin_width) {
+    bin = bin_width;
+    x_max = x.empty() ? 0.0 : x.back() + 0.5 * bin_width;
+  }
 };
 
 LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& in, double spin, double meas, double bin,
@@ -335,7 +342,7 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
     r.l_err = loo.size() >= 2 ? validation::jackknife_err(loo) : f.t_ex_err;
     r.ok = true;
   } catch (const std::exception& e) {
-    r.note = e.what();
+    r.failure = e.what();
   }
   {
     // scour: largest drop of the bed level within 3 L_sat (at least 20 d) of
@@ -355,15 +362,6 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
   return r;
 }
 
-// Whether the profile of an L_sat case determines L_sat (lsat_verdict.hpp).
-std::string lsat_undetermined(const LsatRun& r, double bin) {
-  validation::LsatFit f;
-  f.ok = r.ok; f.failure = r.note; f.bin = bin;
-  f.x_max = r.x.empty() ? 0.0 : r.x.back() + 0.5 * bin;
-  f.l_sat = r.l_sat; f.l_err = r.l_err; f.x10 = r.x10; f.q_far = r.q_far;
-  f.q_far_err = r.q_far_err; f.far_first = r.far_first; f.far_last = r.far_last;
-  return validation::lsat_undetermined(f);
-}
 
 // ---- parts kept between sittings (make validate RESUME=1: --reuse-runs) -----
 // Each part of this driver (the step run of (a), each L_sat case of (b)) is
@@ -454,6 +452,16 @@ bool stored_steps(const fs::path& dir, const std::string& key, StepRun& r) {
   }
 }
 
+// The scalars of an L_sat case in part.json, one list for writing and reading.
+constexpr std::pair<const char*, double LsatRun::*> kLsatScalars[] = {
+    {"l_sat", &LsatRun::l_sat},         {"l_err", &LsatRun::l_err},         {"q_sat", &LsatRun::q_sat},
+    {"q0", &LsatRun::q0},               {"chi2_dof", &LsatRun::chi2_dof},   {"caught_volume", &LsatRun::caught_volume},
+    {"max_lift", &LsatRun::max_lift},   {"mean_lift", &LsatRun::mean_lift}, {"run_s", &LsatRun::run_s},
+    {"t_meas", &LsatRun::t_meas},       {"scour", &LsatRun::scour},         {"far_change", &LsatRun::far_change},
+    {"x10", &LsatRun::x10},             {"q_far", &LsatRun::q_far},         {"x50", &LsatRun::x50},
+    {"q_far_err", &LsatRun::q_far_err}, {"far_first", &LsatRun::far_first}, {"far_last", &LsatRun::far_last},
+};
+
 void keep_lsat(const fs::path& dir, const std::string& key, const LsatRun& r) {
   core::Table pr;
   pr.title = "q(x) of an L_sat case, part (b) of validate_saturation (kept for --reuse-runs)";
@@ -464,15 +472,10 @@ void keep_lsat(const fs::path& dir, const std::string& key, const LsatRun& r) {
   lv.columns = {"x [d]", "level_0 [d]", "level_m [d]", "level_e [d]"};
   for (std::size_t k = 0; k < r.seg_x.size(); ++k) lv.rows.push_back({r.seg_x[k], r.level0[k], r.level_m[k], r.level_e[k]});
   core::Summary m;
-  m.set("l_sat", r.l_sat); m.set("l_err", r.l_err); m.set("q_sat", r.q_sat); m.set("q0", r.q0);
-  m.set("chi2_dof", r.chi2_dof); m.set("caught", static_cast<long long>(r.caught));
-  m.set("caught_volume", r.caught_volume);
-  m.set("max_lift", r.max_lift); m.set("mean_lift", r.mean_lift);
-  m.set("loo_rejected", static_cast<long long>(r.loo_rejected)); m.set("run_s", r.run_s); m.set("t_meas", r.t_meas);
-  m.set("scour", r.scour); m.set("far_change", r.far_change); m.set("x10", r.x10); m.set("q_far", r.q_far);
-  m.set("x50", r.x50);
-  m.set("q_far_err", r.q_far_err); m.set("far_first", r.far_first); m.set("far_last", r.far_last);
-  m.set("ok", r.ok); m.set("note", r.note);
+  for (const auto& [name, field] : kLsatScalars) m.set(name, r.*field);
+  m.set("caught", static_cast<long long>(r.caught));
+  m.set("loo_rejected", static_cast<long long>(r.loo_rejected));
+  m.set("ok", r.ok); m.set("note", r.failure);  // (key "note": the parts stored so far)
   keep_part(dir, key, {{"profile.dat", pr}, {"levels.dat", lv}}, m);
 }
 bool stored_lsat(const fs::path& dir, const std::string& key, LsatRun& r) {
@@ -486,18 +489,12 @@ bool stored_lsat(const fs::path& dir, const std::string& key, LsatRun& r) {
       x.seg_x.push_back(row.at(0)); x.level0.push_back(row.at(1)); x.level_m.push_back(row.at(2)); x.level_e.push_back(row.at(3));
     }
     const auto m = validation::transport::read_summary(dir / "part.json");
-    x.l_sat = value_of(m, "l_sat"); x.l_err = value_of(m, "l_err"); x.q_sat = value_of(m, "q_sat"); x.q0 = value_of(m, "q0");
-    x.chi2_dof = value_of(m, "chi2_dof"); x.caught = std::lround(value_of(m, "caught"));
-    x.caught_volume = value_of(m, "caught_volume");
-    x.max_lift = value_of(m, "max_lift"); x.mean_lift = value_of(m, "mean_lift");
+    for (const auto& [name, field] : kLsatScalars) x.*field = value_of(m, name);
+    x.caught = std::lround(value_of(m, "caught"));
     x.loo_rejected = static_cast<int>(std::lround(value_of(m, "loo_rejected")));
-    x.run_s = value_of(m, "run_s"); x.t_meas = value_of(m, "t_meas"); x.scour = value_of(m, "scour");
-    x.far_change = value_of(m, "far_change"); x.x10 = value_of(m, "x10"); x.q_far = value_of(m, "q_far");
-    x.x50 = value_of(m, "x50");
-    x.q_far_err = value_of(m, "q_far_err"); x.far_first = value_of(m, "far_first"); x.far_last = value_of(m, "far_last");
     x.ok = value_of(m, "ok") > 0.5;
     if (const auto* n = m.find("note"))
-      if (const auto* str = std::get_if<std::string>(n)) x.note = *str;
+      if (const auto* str = std::get_if<std::string>(n)) x.failure = *str;
     if (x.x.empty()) return false;
     r = std::move(x);
     return true;
@@ -780,7 +777,8 @@ int main(int argc, char** argv) {
                               validation::num3(r.mean_lift) + " d); error bar: jackknife over 8 time batches; fluid: horizontally averaged 1D column";
     // an undetermined L_sat is reported without a value (empty cell, the
     // factor-2 rows below FAIL) and with the reason; the stored part keeps the raw fit
-    const std::string undetermined = lsat_undetermined(r, lc.bin);
+    r.set_range(lc.bin);
+    const std::string undetermined = validation::lsat_undetermined(r);
     const bool determined = undetermined.empty();
     const double l_val = determined ? r.l_sat : kNaN, l_bar = determined ? r.l_err : kNaN;
     drv.add({"L_sat, flux growth downstream of a zero-flux inflow (" + lc.name + ")", "L_sat [d]", l_val, l_bar, kNaN, "", kNaN,
