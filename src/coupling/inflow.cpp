@@ -23,12 +23,12 @@ void InflowSpec::validate(double length_x) const {
 }
 
 InflowStrip::InflowStrip(CoupledSolver& solver, const InflowSpec& spec)
-    : spec_(spec), length_(solver.system().domain().length_x) {
-  spec_.validate(length_);
+    : spec_(spec), domain_(solver.system().domain()) {
+  spec_.validate(domain_.length_x);
   z_cut_ = solver.z_surface() + spec_.cut;
   z_park_ = solver.feedback().grid().top() + 10.0;
   spacing_ = 1.5 * 2.0 * std::max(0.5, solver.system().particles().max_radius());
-  per_row_ = std::max(1L, static_cast<long>(std::floor(length_ / spacing_)));
+  per_row_ = std::max(1L, static_cast<long>(std::floor(domain_.length_x / spacing_)));
   solver.set_still_band(spec_.x0, spec_.width);
   auto& p = solver.system().mutable_particles();
   const double z_fix = solver.z_surface() - spec_.fixed_depth;
@@ -41,14 +41,13 @@ InflowStrip::InflowStrip(CoupledSolver& solver, const InflowSpec& spec)
   }
 }
 
-using dem::Domain;
-bool InflowStrip::in_strip(double x) const { return Domain::periodic_offset(x, spec_.x0, length_) < spec_.width; }
+bool InflowStrip::in_strip(double x) const { return domain_.offset_x(x, spec_.x0) < spec_.width; }
 
 bool InflowStrip::in_catch_zone(double x) const {
-  return Domain::periodic_offset(x, spec_.x0 - spec_.catch_length, length_) < spec_.catch_length + 0.5 * spec_.width;
+  return domain_.offset_x(x, spec_.x0 - spec_.catch_length) < spec_.catch_length + 0.5 * spec_.width;
 }
 
-double InflowStrip::downstream(double x) const { return Domain::periodic_offset(x, spec_.x0 + spec_.width, length_); }
+double InflowStrip::downstream(double x) const { return domain_.offset_x(x, spec_.x0 + spec_.width); }
 
 void InflowStrip::apply(dem::System& sys) {
   const auto& p = sys.particles();

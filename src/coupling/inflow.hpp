@@ -113,7 +113,8 @@ class InflowStrip {
 
  private:
   InflowSpec spec_;
-  double z_cut_, z_park_, length_, spacing_;
+  dem::Domain domain_;  // the box (periodic in x) the strip's windows are offsets in
+  double z_cut_, z_park_, spacing_;
   long per_row_ = 1;
   InflowStats stats_;
   std::vector<std::size_t> out_;  // scratch

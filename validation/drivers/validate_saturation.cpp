@@ -185,11 +185,7 @@ struct LsatRun : validation::LsatFit {
   // start and the end of the measurement, per 5 d segment downstream
   std::vector<double> seg_x, level0, level_m, level_e;
   double scour = kNaN, far_change = kNaN;
-  // x10 (LsatFit): first x with q > 10 % of the far-field flux q_far (mean over the downstream half)
-  double x50 = kNaN;  // first x with q > 50 % of the far-field flux
-  // far-field flux: its standard error over the time batches (q_far_err), and
-  // its mean over the first and the last quarter of the batches (far_first,
-  // far_last: a flux that dies out) are in LsatFit
+  double x50 = kNaN;  // first x with q > 50 % of the far-field flux (x10, q_far: LsatFit)
   // the profile's range, for the verdict: bin width and downstream end of the last bin
   void set_range(double bin_width) {
     bin = bin_width;
@@ -361,7 +357,6 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
   r.run_s = validation::Driver::seconds_since(t0);
   return r;
 }
-
 
 // ---- parts kept between sittings (make validate RESUME=1: --reuse-runs) -----
 // Each part of this driver (the step run of (a), each L_sat case of (b)) is

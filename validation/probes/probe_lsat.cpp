@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
     feeder.emplace(bed.sys, *strip, bed.phi0.z_surface, bed.phi0.phi_b, fs);
   }
   const coupling::InflowSpec in = strip ? strip->spec() : coupling::InflowSpec{};
-  auto downstream = [&](double x) { return sedrans::dem::Domain::periodic_offset(x, in.x0 + in.width, L); };
+  const auto& domain = bed.sys.domain();
+  auto downstream = [&](double x) { return domain.offset_x(x, in.x0 + in.width); };
   const double zs = bed.phi0.z_surface, phi_b = bed.phi0.phi_b, span = L - in.width;
   const long every = std::max(1L, std::lround(every_t / bed.sys.dt()));
   long step = 0;
