@@ -11,8 +11,9 @@
 //
 // - The strip x in [x0, x0 + width) lies in a band of still fluid
 //   (CoupledSolver::set_still_band): its grains feel the fluid at rest, so the
-//   flow does not erode the strip's own bed, and they are left out of the
-//   feedback. Its bed is neither held nor fixed.
+//   flow does not erode the strip's own bed; with one fluid column they are
+//   left out of the feedback, with segments (LayerSpec::segments) they are
+//   the bed under the strip's columns. Its bed is neither held nor fixed.
 // - Catch zone x in [x0 - catch_length, x0 + width/2): a mobile grain there
 //   that moves faster than v_catch, or whose centre is higher than z_surface
 //   + cut, is caught: it is parked at rest as a fixed grain on a sparse
@@ -58,10 +59,12 @@
 // the 5 d before it, whose bed grains slump towards the sink) does not change
 // it (quick case: q 0.84 -> 0.64 of q_sat from x = 100 to 173 d, L_sat 22.3
 // +- 6.3 d). Not explained; it lowers the far-field mean used by the verdicts.
-// Limitation: the coupled fluid is a horizontally averaged 1D column
-// (column.hpp); the growth region and the saturated part are averaged
-// together, so the flow is homogeneous in x while the transport is not (the
-// paper: inhomogeneous situations need a finer implementation).
+// The fluid: with one horizontally averaged 1D column (column.hpp) the
+// growth region and the saturated part are averaged together, so the flow is
+// homogeneous in x while the transport is not; validate_saturation therefore
+// runs a column per x segment (LayerSpec::segments, local equilibrium). Still
+// no streamwise momentum transport (the paper: inhomogeneous situations need
+// a finer implementation).
 // Units: DEM units (tab:units).
 #include <cstddef>
 #include <cstdint>

@@ -27,41 +27,79 @@ constexpr double kNoSample = -1e300;
 BinGrid make_grid(const dem::System& sys, const LayerSpec& l, double z_surface, double start_depth) {
   if (!(l.dz > 0.0 && l.dz <= 1.0) || !(l.height > 2.0) || !(l.table_dz > 0.0 && l.table_dz <= l.dz))
     throw InputError("coupling layers: dz in (0, 1] d, height > 2 d and 0 < table_dz <= dz are required");
+  const double L = sys.domain().length_x;
+  if (l.segments < 1 || !(L / l.segments >= 2.0)) {
+    std::ostringstream e;
+    e << "coupling layers: segments = " << l.segments << " (allowed 1 to L/2 = " << std::floor(L / 2.0)
+      << ": a segment must be at least 2 d long)";
+    throw InputError(e.str());
+  }
   BinGrid g;
   g.dz = l.dz;
   g.z0 = std::floor((z_surface - start_depth - 1.0) / l.dz) * l.dz;
   g.n = static_cast<std::size_t>(std::ceil((z_surface + l.height - g.z0) / l.dz));
-  g.area = sys.domain().length_x * sys.domain().width_y;  // A = L x 1 d in quasi-2D
+  // A = L x 1 d in quasi-2D; a segment's bins hold its share of the box
+  g.area = l.segments == 1 ? L * sys.domain().width_y : L / l.segments * sys.domain().width_y;
   return g;
 }
 }  // namespace
 
 CoupledSolver::CoupledSolver(dem::System& sys, const FlowParams& flow, const ColumnSpec& column,
                              const LayerSpec& layers, const Schedule& schedule, double z_surface)
-    : sys_(sys), flow_(flow), col_spec_(column), sched_(schedule), law_(FluidForceLaw::from(flow)), z_surface_(z_surface),
-      fb_(make_grid(sys, layers, z_surface, column.start_depth), flow.force_density_to_column(), flow.u_star()),
-      col_(flow, column, z_surface, fb_.grid()) {
+    : sys_(sys), flow_(flow), col_spec_(column), sched_(schedule), law_(FluidForceLaw::from(flow)), z_surface_(z_surface) {
+  const BinGrid g = make_grid(sys, layers, z_surface, column.start_depth);
+  col_ = CoupledColumn(flow, column, z_surface, g);
+  seg_.resize(static_cast<std::size_t>(layers.segments));
+  seg_len_ = sys.domain().length_x / static_cast<double>(layers.segments);
+  reset_segments(g);
   flow_.validate();
   sched_.validate();
   t_dz_ = layers.table_dz;
 }
 
-double CoupledSolver::fluid_u(double z) const {
+void CoupledSolver::reset_segments(const BinGrid& g) {
+  for (auto& sg : seg_) sg = Segment{FeedbackBins(g, flow_.force_density_to_column(), flow_.u_star()), {}, {}, {}, {}};
+}
+
+std::size_t CoupledSolver::segment_of(double x) const {
+  const auto k = static_cast<std::size_t>(sys_.domain().offset_x(x, 0.0) / seg_len_);
+  return std::min(k, seg_.size() - 1);  // offset a rounding hair below L
+}
+
+double CoupledSolver::segment_u(const Segment& sg, double z) const {
   std::size_t k = 0;
   double w = 0;
   const int where = table_locate(z, k, w);
   if (where < 0) return 0.0;  // below the start: u ~ u_s exp(-|dz|/lambda) ~ 0
   if (where > 0)
-    return flow_.u_star() * fluid::interpolate(sol_.z, sol_.u, std::min(z, sol_.z.back()), fluid::Interpolation::log_z);
-  return t_u_[k] + w * (t_u_[k + 1] - t_u_[k]);
+    return flow_.u_star() * fluid::interpolate(sg.sol.z, sg.sol.u, std::min(z, sg.sol.z.back()), fluid::Interpolation::log_z);
+  return sg.t_u[k] + w * (sg.t_u[k + 1] - sg.t_u[k]);
 }
 
-double CoupledSolver::fluid_dtau_col_dz(double z) const {
+double CoupledSolver::segment_dtau(const Segment& sg, double z) const {
   std::size_t k = 0;
   double w = 0;
   // above the layers there are no grains to push the fluid
   if (table_locate(z, k, w) != 0) return 0.0;
-  return t_g_[k] + w * (t_g_[k + 1] - t_g_[k]);
+  return sg.t_g[k] + w * (sg.t_g[k + 1] - sg.t_g[k]);
+}
+
+double CoupledSolver::fluid_u(double z) const {
+  if (seg_.size() == 1) return segment_u(seg_.front(), z);
+  double s = 0;
+  for (const auto& sg : seg_) s += segment_u(sg, z);
+  return s / static_cast<double>(seg_.size());
+}
+
+double CoupledSolver::fluid_dtau_col_dz(double z) const {
+  if (seg_.size() == 1) return segment_dtau(seg_.front(), z);
+  double s = 0;
+  for (const auto& sg : seg_) s += segment_dtau(sg, z);
+  return s / static_cast<double>(seg_.size());
+}
+
+double CoupledSolver::fluid_u_at(double x, double z) const {
+  return segment_u(seg_.size() == 1 ? seg_.front() : seg_[segment_of(x)], z);
 }
 
 void CoupledSolver::set_still_band(double x0, double width) {
@@ -83,32 +121,74 @@ bool CoupledSolver::in_still_band(double x) const {
 void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, bool sample) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n = p.size();
-  const double top = fb_.grid().top();
+  const double top = seg_.front().fb.grid().top(), bottom = seg_.front().fb.grid().z0;
+  const bool single = seg_.size() == 1;
   // Batches of mobile grains: gather (the fluid tables, scalar), the force
   // law (vectorised, fluid_force_batch), scatter + feedback sample in grain order.
   FluidForceBatch& b = batch_;
   std::uint32_t idx[FluidForceBatch::size];
   double zc[FluidForceBatch::size];
+  bool moves[FluidForceBatch::size];  // mobile: gets the force (segmented samples fixed grains too)
+  std::uint32_t sa[FluidForceBatch::size];  // segmented: each grain's segment
+  FluidForceBatch& bs = band_batch_;  // the band grains of a sample at their segments' fluid
   std::size_t i = 0;
   while (i < n) {
-    int m = 0;
+    int m = 0, ns = 0;
     for (; i < n && m < FluidForceBatch::size; ++i) {
       const auto g = dem_access::grain(p, i);
-      if (!g.mobile) continue;
+      // Segmented, a fixed grain under the top of the layers (the base the
+      // bed feeder raises, the fixed bed of the inflow strip; not the parked
+      // grains above the flow) is part of its segments' bed: sampled at rest,
+      // no force. With one column the fixed grains are left out, as they
+      // always were (there they lie below the column start, but for the
+      // inflow's strip and the fed base, whose share of the box's column is small).
+      if (!g.mobile && (single || !sample || !(g.z < top && g.z + g.r > bottom))) continue;
       // fluid_u() and fluid_dtau_col_dz() with one table lookup
       double u = 0.0, gr = 0.0;  // below the column start: fluid at rest
       std::size_t k = 0;
       double w = 0;
       const bool still = in_still_band(g.x);
-      const int where = still ? -1 : table_locate(g.z, k, w);
-      if (where == 0) {
-        u = t_u_[k] + w * (t_u_[k + 1] - t_u_[k]);
-        gr = t_g_[k] + w * (t_g_[k + 1] - t_g_[k]);
-      } else if (where > 0) {
-        u = fluid_u(g.z);  // above the table: the log-z interpolation of the solution
+      if (single) {
+        const int where = still ? -1 : table_locate(g.z, k, w);
+        if (where == 0) {
+          const Segment& sg = seg_.front();
+          u = sg.t_u[k] + w * (sg.t_u[k + 1] - sg.t_u[k]);
+          gr = sg.t_g[k] + w * (sg.t_g[k + 1] - sg.t_g[k]);
+        } else if (where > 0) {
+          u = segment_u(seg_.front(), g.z);  // above the table: the log-z interpolation of the solution
+        }
+      } else {
+        const std::size_t a = segment_of(g.x);
+        sa[m] = static_cast<std::uint32_t>(a);
+        const Segment& sg = seg_[a];
+        const int where = table_locate(g.z, k, w);
+        if (where == 0) {
+          u = sg.t_u[k] + w * (sg.t_u[k + 1] - sg.t_u[k]);
+          gr = sg.t_g[k] + w * (sg.t_g[k + 1] - sg.t_g[k]);
+        } else if (where > 0) {
+          u = segment_u(sg, g.z);
+        }
+        // A grain of the still band feels the fluid at rest (as with one
+        // column), but its drag at the fluid of its segment enters the
+        // segment's feedback (second batch below): the column above the strip
+        // is then that of a bed at rest (the inflow), not of clear fluid.
+        if (still) {
+          if (sample) {
+            const int j = ns++;
+            band_[j] = m;
+            bs.d[j] = 2.0 * g.r;
+            bs.wx[j] = u - g.vx;
+            bs.wy[j] = -g.vy;
+            bs.wz[j] = -g.vz;
+            bs.gr[j] = gr;
+          }
+          u = 0.0;
+          gr = 0.0;
+        }
       }
       idx[m] = static_cast<std::uint32_t>(i);
-      zc[m] = still ? kNoSample : g.z;
+      moves[m] = g.mobile;
+      zc[m] = still && single ? kNoSample : g.z;
       b.d[m] = 2.0 * g.r;
       b.wx[m] = u - g.vx;
       b.wy[m] = -g.vy;
@@ -117,65 +197,81 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
       ++m;
     }
     fluid_force_batch(law_, b, m);
+    if (ns > 0) {
+      // the band grains' drag at their segments' fluid replaces the at-rest one in the sample
+      fluid_force_batch(law_, bs, ns);
+      for (int j = 0; j < ns; ++j) {
+        b.dx[band_[j]] = bs.dx[j];
+        b.dfdu[band_[j]] = bs.dfdu[j];
+      }
+    }
     for (int q = 0; q < m; ++q) {
-      dem_access::add_force(v, idx[q], b.fx[q], b.fy[q], b.fz[q]);
+      if (moves[q]) dem_access::add_force(v, idx[q], b.fx[q], b.fy[q], b.fz[q]);
       if (sample) {
         if (zc[q] == kNoSample) continue;  // in the still band: not part of the feedback
         if (zc[q] > top) { ++stats_.grains_above_layers; continue; }
         const double d = b.d[q];
-        fb_.add(zc[q], 0.5 * d, M_PI / 6.0 * d * d * d, b.dx[q], b.dfdu[q]);
+        seg_[single ? 0 : sa[q]].fb.add(zc[q], 0.5 * d, M_PI / 6.0 * d * d * d, b.dx[q], b.dfdu[q]);
       }
     }
   }
-  if (sample) fb_.end_sample();
+  if (sample)
+    for (auto& sg : seg_) sg.fb.end_sample();
   stats_.force_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void CoupledSolver::tabulate() {
-  const auto& g = fb_.grid();
-  t_z0_ = sol_.z.front();
+void CoupledSolver::tabulate(Segment& sg) {
+  const auto& g = sg.fb.grid();
+  const auto& sol = sg.sol;
+  t_z0_ = sol.z.front();  // the same for every segment (shared mesh)
   const auto nt = static_cast<std::size_t>(std::ceil((g.top() - t_z0_) / t_dz_)) + 1;
   std::vector<double> u(nt), gr(nt);
   std::size_t j = 0;
   for (std::size_t k = 0; k < nt; ++k) {
     const double z = t_z0_ + t_dz_ * static_cast<double>(k);
-    while (j + 2 < sol_.z.size() && sol_.z[j + 1] < z) ++j;
-    const double w = std::clamp((z - sol_.z[j]) / (sol_.z[j + 1] - sol_.z[j]), 0.0, 1.0);
-    u[k] = flow_.u_star() * (sol_.u[j] + w * (sol_.u[j + 1] - sol_.u[j]));
-    gr[k] = sol_.dtaudz[j] + w * (sol_.dtaudz[j + 1] - sol_.dtaudz[j]);
+    while (j + 2 < sol.z.size() && sol.z[j + 1] < z) ++j;
+    const double w = std::clamp((z - sol.z[j]) / (sol.z[j + 1] - sol.z[j]), 0.0, 1.0);
+    u[k] = flow_.u_star() * (sol.u[j] + w * (sol.u[j + 1] - sol.u[j]));
+    gr[k] = sol.dtaudz[j] + w * (sol.dtaudz[j + 1] - sol.dtaudz[j]);
   }
   const double om = sched_.relaxation;
-  if (om < 1.0 && t_u_.size() == nt) {
+  if (om < 1.0 && sg.t_u.size() == nt) {
     for (std::size_t k = 0; k < nt; ++k) {
-      u[k] = t_u_[k] + om * (u[k] - t_u_[k]);
-      gr[k] = t_g_[k] + om * (gr[k] - t_g_[k]);
+      u[k] = sg.t_u[k] + om * (u[k] - sg.t_u[k]);
+      gr[k] = sg.t_g[k] + om * (gr[k] - sg.t_g[k]);
     }
   }
-  t_u_ = std::move(u);
-  t_g_ = std::move(gr);
+  sg.t_u = std::move(u);
+  sg.t_g = std::move(gr);
 }
 
 void CoupledSolver::update_fluid() {
   const auto t0 = std::chrono::steady_clock::now();
   const double a = std::min(1.0, sched_.fluid_interval / sched_.averaging_time);
-  if (fb_.close_block()) col_.fold(fb_, sol_, a, cf_);
-  sol_ = col_.solve(cf_, sched_.mode, sol_);
-  tabulate();
+  for (auto& sg : seg_) {
+    if (sg.fb.close_block()) col_.fold(sg.fb, sg.sol, a, sg.cf);
+    sg.sol = col_.solve(sg.cf, sched_.mode, sg.sol);
+    tabulate(sg);
+    stats_.shoot_solves += sg.sol.shoot_solves;
+  }
   ++stats_.fluid_solves;
-  stats_.shoot_solves += sol_.shoot_solves;
   stats_.fluid_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double CoupledSolver::static_pass(FeedbackMode mode) {
+std::vector<double> CoupledSolver::static_pass(FeedbackMode mode) {
   sys_.prepare();
   const auto& p = sys_.particles();
   std::vector<dem::Load> scratch(p.size());
   add_fluid_forces(p, dem_access::make_view(scratch), true);
-  fb_.close_block();
-  col_.fold(fb_, sol_, 1.0, cf_);
-  sol_ = col_.solve(cf_, sol_.ok ? mode : FeedbackMode::implicit_drag, sol_);
-  tabulate();
-  return sol_.u_s;
+  std::vector<double> us;
+  for (auto& sg : seg_) {
+    sg.fb.close_block();
+    col_.fold(sg.fb, sg.sol, 1.0, sg.cf);
+    sg.sol = col_.solve(sg.cf, sg.sol.ok ? mode : FeedbackMode::implicit_drag, sg.sol);
+    tabulate(sg);
+    us.push_back(sg.sol.u_s);
+  }
+  return us;
 }
 
 void CoupledSolver::initialise() {
@@ -183,10 +279,13 @@ void CoupledSolver::initialise() {
   // u alone, so a few fixed-point passes (each a full implicit solve) converge.
   const double keep = sched_.relaxation;
   sched_.relaxation = 1.0;
-  double us_old = 0.0;
+  std::vector<double> us_old;
   for (int it = 0; it < sched_.initial_iterations; ++it) {
-    const double us = static_pass(FeedbackMode::implicit_drag);
-    if (us_old > 0.0 && std::fabs(us / us_old - 1.0) < 1e-10) break;
+    const auto us = static_pass(FeedbackMode::implicit_drag);
+    bool done = us_old.size() == us.size();
+    for (std::size_t k = 0; done && k < us.size(); ++k)
+      done = us_old[k] > 0.0 && std::fabs(us[k] / us_old[k] - 1.0) < 1e-10;
+    if (done) break;
     us_old = us;
   }
   sched_.relaxation = keep;
@@ -198,13 +297,9 @@ void CoupledSolver::set_theta(double theta) {
   f.validate();
   flow_ = f;
   law_ = FluidForceLaw::from(flow_);
-  const BinGrid g = fb_.grid();
-  fb_ = FeedbackBins(g, flow_.force_density_to_column(), flow_.u_star());
+  const BinGrid g = seg_.front().fb.grid();
   col_ = CoupledColumn(flow_, col_spec_, z_surface_, g);
-  cf_ = ColumnFeedback{};
-  sol_ = ColumnSolution{};
-  t_u_.clear();
-  t_g_.clear();
+  reset_segments(g);
   initialise();
 }
 
@@ -226,7 +321,7 @@ void CoupledSolver::run(double duration, long observe_every,
 long CoupledSolver::run_steps(long done, long total, long observe_every,
                               const std::function<void(const CoupledSolver&)>& observe,
                               const std::function<bool(long)>& after) {
-  if (!sol_.ok) initialise();
+  if (!seg_.front().sol.ok) initialise();
   const double dt = sys_.dt();
   const long per_update = std::max(1L, std::lround(sched_.fluid_interval / dt));
   auto ext = [this](const dem::Particles& p, double, dem::ForceView v) {

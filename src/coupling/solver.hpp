@@ -68,6 +68,25 @@ struct LayerSpec {
   double dz = 0.1;          // feedback layer thickness [d]
   double height = 60.0;     // layers reach z_surface + height [d]
   double table_dz = 0.01;   // step of the u(z) table the grains read [d]
+  // Columns along x (1: the paper's horizontally averaged column). With
+  // segments = M > 1 the box is cut into M equal segments of length L/M, each
+  // with its own feedback bins and column (local equilibrium: the fluid of a
+  // segment balances the far-field stress rho_f u_*^2 with the grains of that
+  // segment alone; no streamwise momentum transport). A grain belongs to the
+  // segment its centre is in: it sees that column's u(z) and dtau/dz, and
+  // its drag and volume go to that segment's bins. (Linear weights in x to
+  // the two nearest segment centres were tried first: a grain's drag then
+  // depends on its neighbour's fluid but is linearised in its own, and a bed
+  // with a 3-layer hole in one of four segments drove the fluid deep in the
+  // next segments backwards, u = -0.15 sqrt(g d) 5 d under the surface, and
+  // changed the fluid of the segment opposite: tests/coupling/test_segments.)
+  // For boxes that are not homogeneous in x: the L_sat measurement
+  // downstream of a zero-flux inflow (validate_saturation), where a single
+  // column averages the unsaturated entry with the saturated far field and
+  // so drives the whole box with a faster fluid than a periodic box at the
+  // same Theta. Set by the caller (not a scene key); segmented solvers have
+  // no checkpoint and no transport profiles (both refuse with an InputError).
+  int segments = 1;
 };
 
 struct SolverStats {
@@ -106,27 +125,33 @@ class CoupledSolver {
   dem::System& system() { return sys_; }
   const dem::System& system() const { return sys_; }
   const FlowParams& flow() const { return flow_; }
-  const FeedbackBins& feedback() const { return fb_; }
-  const ColumnFeedback& averaged_feedback() const { return cf_; }
+  // The column of segment k (LayerSpec::segments; the only one, k = 0, by default).
+  const FeedbackBins& feedback(std::size_t k = 0) const { return seg_.at(k).fb; }
+  const ColumnFeedback& averaged_feedback(std::size_t k = 0) const { return seg_.at(k).cf; }
+  const ColumnSolution& fluid(std::size_t k = 0) const { return seg_.at(k).sol; }
+  std::size_t segments() const { return seg_.size(); }
+  double segment_length() const { return seg_len_; }
   const CoupledColumn& column() const { return col_; }
-  const ColumnSolution& fluid() const { return sol_; }
   const Schedule& schedule() const { return sched_; }
   const SolverStats& stats() const { return stats_; }
   double z_surface() const { return z_surface_; }
-  double area() const { return fb_.grid().area; }
-  // Fluid seen by a grain at height z, DEM units (u in sqrt(g d)).
+  double area() const { return sys_.domain().length_x * sys_.domain().width_y; }  // L W [d^2]
+  // Fluid seen by a grain at height z, DEM units (u in sqrt(g d)): the
+  // column's, or with segments the mean over the segments.
   double fluid_u(double z) const;
   double fluid_dtau_col_dz(double z) const;
+  // Fluid seen by a grain at (x, z): the column of the segment x is in.
+  double fluid_u_at(double x, double z) const;
 
   // The external force of System::step (adds drag + Archimedes).
   void add_fluid_forces(const dem::Particles& p, dem::ForceView v, bool sample);
   // One column solve from the averaged feedback (public for the schedule tests).
   void update_fluid();
   // One fixed-point pass with the grains held still: measure the feedback at
-  // the current fluid, solve the column with `mode` (and the schedule's
-  // relaxation). Returns the start velocity u_s. Used by initialise() and by
-  // the schedule tests.
-  double static_pass(FeedbackMode mode);
+  // the current fluid, solve the column(s) with `mode` (and the schedule's
+  // relaxation). Returns the start velocity u_s of each segment. Used by
+  // initialise() and by the schedule tests.
+  std::vector<double> static_pass(FeedbackMode mode);
   Schedule& mutable_schedule() { return sched_; }
 
   // Step change of the Shields number of a running solver (saturation
@@ -142,7 +167,8 @@ class CoupledSolver {
   // A band of still fluid, x in [x0, x0 + width) (periodic in x): the grains
   // there feel the fluid at rest (u = 0 and no stress-gradient force, so
   // their drag only opposes their own motion; Archimedes' buoyancy stays)
-  // and are left out of the feedback. The zero-flux inflow of the L_sat
+  // and are left out of the feedback (segmented: they are sampled with their
+  // drag at their segments' fluid, so the strip's columns have a bed). The zero-flux inflow of the L_sat
   // measurement (inflow.hpp) puts its strip in such a band, so that the
   // flow does not erode the strip's own bed. width = 0 (the default): none.
   // Not in the checkpoint: the caller that set it sets it again.
@@ -153,23 +179,39 @@ class CoupledSolver {
   // solution (the next solve's start guess), the u(z) tables and the
   // counters. The column mesh and flow are rebuilt from the scene; load()
   // checks that they match the checkpoint's (theta, mesh size, grid).
+  // A segmented solver refuses both (InputError).
   void save(core::CheckpointWriter& w) const;
   void load(core::CheckpointReader& r);
 
  private:
-  void tabulate();
+  // One column of the fluid: its feedback bins, their time average, its
+  // solution and the uniform u(z) table the grains read: u [sqrt(g d)],
+  // dtau_col/dz [rho_f u_*^2/d]. All segments share the column mesh, so
+  // their tables start at the same z and have the same length.
+  struct Segment {
+    FeedbackBins fb;
+    ColumnFeedback cf;
+    ColumnSolution sol;
+    std::vector<double> t_u, t_g;
+  };
+  void tabulate(Segment& sg);
+  void reset_segments(const BinGrid& g);
   // Where z falls in the uniform table: -1 below its start (or no table:
   // fluid at rest), 0 inside (interpolate between k and k + 1 with weight w),
   // +1 above its last interval. The one lookup of fluid_u, fluid_dtau_col_dz
   // and the per-grain loop of add_fluid_forces.
   int table_locate(double z, std::size_t& k, double& w) const {
     const double t = (z - t_z0_) / t_dz_;
-    if (t <= 0.0 || t_u_.empty()) return -1;
+    if (t <= 0.0 || seg_.front().t_u.empty()) return -1;
     k = static_cast<std::size_t>(t);
-    if (k + 1 >= t_u_.size()) return 1;
+    if (k + 1 >= seg_.front().t_u.size()) return 1;
     w = t - static_cast<double>(k);
     return 0;
   }
+  // The segment x is in (periodic): [k L/M, (k + 1) L/M).
+  std::size_t segment_of(double x) const;
+  double segment_u(const Segment& sg, double z) const;
+  double segment_dtau(const Segment& sg, double z) const;
 
   dem::System& sys_;
   FlowParams flow_;
@@ -177,17 +219,16 @@ class CoupledSolver {
   Schedule sched_;
   FluidForceLaw law_;
   double z_surface_;
-  FeedbackBins fb_;
   CoupledColumn col_;
-  ColumnSolution sol_;
-  ColumnFeedback cf_;
-  // uniform table for the grains: u [sqrt(g d)], dtau_col/dz [rho_f u_*^2/d]
-  double t_z0_ = 0, t_dz_ = 0.01;
-  std::vector<double> t_u_, t_g_;
+  std::vector<Segment> seg_;
+  double seg_len_ = 0;  // L / segments [d]
+  double t_z0_ = 0, t_dz_ = 0.01;  // start and step of the u(z) tables
   SolverStats stats_;
   double band_x0_ = 0, band_w_ = 0;  // still-fluid band (width 0: none)
   bool sample_ = false;
   FluidForceBatch batch_;  // scratch of add_fluid_forces
+  FluidForceBatch band_batch_;  // scratch: still-band grains of a segmented sample
+  int band_[FluidForceBatch::size] = {};  // their places in batch_
 };
 
 }  // namespace sedrans::coupling

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/checkpoint.hpp"
+#include "core/errors.hpp"
 #include "coupling/solver.hpp"
 
 namespace sedrans::coupling {
@@ -61,7 +62,20 @@ void FeedbackBins::load(core::CheckpointReader& r) {
   samples_ = static_cast<long>(samples);
 }
 
+namespace {
+void refuse_segmented(std::size_t segments) {
+  if (segments > 1)
+    throw InputError("coupled solver checkpoint: a fluid of " + std::to_string(segments) +
+                     " segments (LayerSpec::segments) has no checkpoint format; only the horizontally averaged "
+                     "column (1 segment) is saved and restored");
+}
+}  // namespace
+
 void CoupledSolver::save(core::CheckpointWriter& w) const {
+  refuse_segmented(seg_.size());
+  const Segment& sg = seg_.front();
+  const auto& cf_ = sg.cf;
+  const auto& sol_ = sg.sol;
   w.begin_section("coupled_solver");
   w.put("theta", flow_.theta);
   w.put("z_surface", z_surface_);
@@ -83,18 +97,20 @@ void CoupledSolver::save(core::CheckpointWriter& w) const {
   w.put("sol_ok", sol_.ok);
   w.put("table_z0", t_z0_);
   w.put("table_dz", t_dz_);
-  w.put("table_u", t_u_);
-  w.put("table_g", t_g_);
+  w.put("table_u", sg.t_u);
+  w.put("table_g", sg.t_g);
   w.put("fluid_solves", static_cast<std::int64_t>(stats_.fluid_solves));
   w.put("shoot_solves", static_cast<std::int64_t>(stats_.shoot_solves));
   w.put("fluid_wall_s", stats_.fluid_wall_s);
   w.put("dem_wall_s", stats_.dem_wall_s);
   w.put("grains_above_layers", static_cast<std::int64_t>(stats_.grains_above_layers));
   w.end_section();
-  fb_.save(w);
+  sg.fb.save(w);
 }
 
 void CoupledSolver::load(core::CheckpointReader& r) {
+  refuse_segmented(seg_.size());
+  Segment& sg = seg_.front();
   r.begin_section("coupled_solver");
   const double theta = r.get<double>("theta"), zs = r.get<double>("z_surface");
   require(r, theta == flow_.theta, "scene mismatch: Shields number " + std::to_string(theta) + " in the checkpoint, " +
@@ -151,12 +167,12 @@ void CoupledSolver::load(core::CheckpointReader& r) {
   st.dem_wall_s = r.get<double>("dem_wall_s");
   st.grains_above_layers = static_cast<long>(r.get<std::int64_t>("grains_above_layers"));
   r.end_section();
-  fb_.load(r);
-  cf_ = std::move(cf);
-  sol_ = std::move(sol);
+  sg.fb.load(r);
+  sg.cf = std::move(cf);
+  sg.sol = std::move(sol);
   t_z0_ = tz0;
-  t_u_ = std::move(tu);
-  t_g_ = std::move(tg);
+  sg.t_u = std::move(tu);
+  sg.t_g = std::move(tg);
   stats_ = st;
 }
 

@@ -51,6 +51,9 @@ double surface_of(const std::vector<double>& zc, const std::vector<double>& phi,
 
 TransportDiagnostics::TransportDiagnostics(const coupling::CoupledSolver& s, const TransportSpec& spec, double phi_b0)
     : spec_(spec), phi_b0_(phi_b0), area_(s.area()), t0_(s.system().time()), grid_(s.feedback().grid()) {
+  if (s.segments() > 1)
+    throw InputError("transport diagnostics: the profiles are horizontal averages of one fluid column; this solver has " +
+                     std::to_string(s.segments()) + " segments (LayerSpec::segments = 1 is required)");
   if (!(spec.duration > 0.0) || !(spec.sample_interval > 0.0) || spec.blocks < 2 || spec.batches < 2)
     throw InputError("transport diagnostics: duration > 0, sample_interval > 0, blocks >= 2, batches >= 2 required");
   block_len_ = spec.duration / spec.blocks;

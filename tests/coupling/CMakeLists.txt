@@ -13,8 +13,9 @@ sedrans_add_boost_test(test_coupling
     test_run_guards.cpp
     test_reproducible.cpp
     test_transient.cpp
+    test_segments.cpp
   LIBS sedrans_scene sedrans_diagnostics sedrans_coupling
-  SUITES fluid_force feedback column settling schedule diagnostics_defs scene_keys run_guards reproducibility transient
+  SUITES fluid_force feedback column settling schedule diagnostics_defs scene_keys run_guards reproducibility transient segments
   LABELS unit)
 
 # A short coupled bed-load run to a steady state (~1 min).

@@ -28,6 +28,7 @@ struct LsatFit {
   double q_far = NAN;     // far-field flux: mean over the downstream half
   double q_far_err = NAN; // its standard error over the time batches (NaN: not known)
   double far_first = NAN, far_last = NAN;  // its mean over the first and the last quarter of the batches
+  double fit_x0 = 0;      // start of the fitted range [d] (0: the whole profile; saltation: x_50)
 };
 
 // u such that a bin [0, u L] averages 10 % of q_sat for q_sat (1 - exp(-x/L)):
@@ -57,8 +58,10 @@ inline std::string lsat_undetermined(const LsatFit& f) {
   if (!f.ok) return "the fit failed (" + f.failure + ")";
   if (!(f.x_max > 0.0)) return "no bins downstream of the strip";
   std::string why;
-  if (!(f.l_sat > 0.0 && f.l_sat < f.x_max))
-    why = "the fitted length " + num3(f.l_sat) + " d lies outside the measured range (0, " + num3(f.x_max) + " d)";
+  const double range = f.x_max - f.fit_x0;  // the fit's own range
+  if (!(f.l_sat > 0.0 && f.l_sat < range))
+    why = "the fitted length " + num3(f.l_sat) + " d lies outside the measured range (0, " + num3(range) + " d" +
+          (f.fit_x0 > 0.0 ? " fitted from x = " + num3(f.fit_x0) + " d" : std::string()) + ")";
   else if (!(f.l_err < f.l_sat))
     why = "the fit does not constrain it (" + num3(f.l_sat) + " +- " + num3(f.l_err) + " d)";
   else

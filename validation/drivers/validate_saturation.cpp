@@ -15,16 +15,21 @@
 //      of zero flux in the periodic box (src/coupling/inflow.hpp: a sink takes
 //      out the grains in transport that arrive at a strip of still fluid);
 //      q(x) time-averaged downstream of the strip is fitted with
-//      q(x) = q_sat + (q_0 - q_sat) exp(-x/L_sat) (q_0 free, expected ~ 0).
+//      q(x) = q_sat + (q_0 - q_sat) exp(-x/L_sat) (q_0 free, expected ~ 0;
+//      saltation: from x_50 on, x measured from x_50, see measure_lsat).
 // Model parameters (mu_s, mu_d, Theta_d) are given twice: the paper's water
 // values (models::paper_water_bedload) and values measured in (a) from the
 // plateaus at Theta_1 and Theta_2 (nbedload: n = (Theta - Theta_d)/((pi/6)
 // mu_d) -> mu_d, Theta_d; upbedload: u_bar = u_d (sqrt(Theta/Theta_d) -
 // sqrt(mu_d/mu_s)) -> u_d -> mu_s = 3 C_d^inf u_d^2/(4 (s-1)) from ud).
-// Limitation: the coupled fluid is a horizontally averaged 1D column; in (b)
-// it sees the strip, the growth region and the saturated part averaged
-// together, so the flow is homogeneous while the transport is not (the
-// paper: inhomogeneous situations need a finer implementation).
+// The fluid of (b): one 1D column per x segment (LayerSpec::segments, local
+// equilibrium, no streamwise momentum transport), so that the fluid over the
+// entry is that of a bed without transport and the far field that of the
+// periodic box at the same Theta. One horizontally averaged column (the
+// paper's, and this driver's until the tenth session) sees the strip, the
+// growth region and the saturated part averaged together: the flow is
+// homogeneous while the transport is not. Still a limitation: the paper
+// notes that inhomogeneous situations need a finer fluid (2D RANS).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -193,12 +198,17 @@ struct LsatRun : validation::LsatFit {
   }
 };
 
+// segment: length of the fluid's x segments (LayerSpec::segments; 0: one
+// horizontally averaged column). tail: fit only the approach to saturation,
+// from x_50 on (saltation, see below).
 LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& in, double spin, double meas, double bin,
-                     int batches) {
+                     int batches, double segment, bool tail) {
   const auto t0 = std::chrono::steady_clock::now();
   LsatRun r;
   auto bed = scene::prepare_transport_bed(c);
-  coupling::CoupledSolver solver(bed.sys, c.flow, c.column, c.layers, c.schedule, bed.phi0.z_surface);
+  coupling::LayerSpec layers = c.layers;
+  if (segment > 0.0) layers.segments = std::max(1, static_cast<int>(std::lround(c.bed.length_x / segment)));
+  coupling::CoupledSolver solver(bed.sys, c.flow, c.column, layers, c.schedule, bed.phi0.z_surface);
   solver.initialise();
   if (c.kick > 0) solver.kick_surface(c.kick);
   coupling::InflowStrip strip(solver, in);
@@ -307,16 +317,29 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
       if (r.q[k] > 0.5 * r.q_far) { r.x50 = r.x[k]; break; }
   }
   // L_sat: the length of the relaxation towards saturation (eq:l's flux
-  // equation, dq/dx = (q_sat - q)/L_sat), fitted over the whole profile with
-  // q_0 free. The profile need not be of that form near the inflow (quick
-  // water case with the sink: q grows about linearly to q_sat over ~45 d,
-  // then overshoots by ~10 %); x_10 and x_50 are reported beside it.
+  // equation, dq/dx = (q_sat - q)/L_sat), fitted with q_0 free. Bed load:
+  // over the whole profile. The profile need not be of that form near the
+  // inflow (quick water case with the sink: q grows about linearly to q_sat
+  // over ~45 d, then overshoots by ~10 %); x_10 and x_50 are reported beside
+  // it. Saltation (tail): from a zero flux the flux first grows by the splash
+  // avalanche, each grain ejecting more (a sigmoid, not a relaxation: the
+  // full-tier s = 20 and 50 profiles of the ninth session, fitted whole, gave
+  // lengths of 1e3 and 5e10 d); the linear relaxation eq:lsatsal describes
+  // is its approach to saturation, fitted from x_50 on with x measured from x_50.
+  std::size_t k0 = 0;
+  if (tail && std::isfinite(r.x50)) {
+    while (k0 < nb && r.x[k0] < r.x50) ++k0;
+    r.fit_x0 = r.x50;
+  }
+  std::vector<double> xf;
+  for (std::size_t k = k0; k < nb; ++k) xf.push_back(r.x[k] - r.fit_x0);
+  auto part = [&](const std::vector<double>& q) { return std::vector<double>(q.begin() + static_cast<long>(k0), q.end()); };
   auto fit = [&](const std::vector<double>& q, std::optional<models::ExpoDecayGuess> g) {
-    return models::fit_expo_decay_nt(r.x, q, g);
+    return models::fit_expo_decay_nt(xf, part(q), g);
   };
   try {
     const double q_end = r.q.back();
-    const auto f = fit(r.q, models::ExpoDecayGuess{0.0, q_end, 10.0});
+    const auto f = fit(r.q, models::ExpoDecayGuess{tail ? r.q[k0] : 0.0, q_end, 10.0});
     r.l_sat = f.t_ex; r.q_sat = f.n_inf; r.q0 = f.n0; r.chi2_dof = f.chi2_dof;
     std::vector<double> loo;
     for (std::size_t j = 0; j < qb.size(); ++j) {
@@ -330,7 +353,7 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
         // one such value made the jackknife error 6e8 d: such fits are left
         // out and counted in the note.
         const double l = fit(m, models::ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex;
-        if (l > 0.0 && l < r.x.back()) loo.push_back(l); else ++r.loo_rejected;
+        if (l > 0.0 && !xf.empty() && l < xf.back()) loo.push_back(l); else ++r.loo_rejected;
       } catch (const std::exception&) {
         ++r.loo_rejected;
       }
@@ -452,6 +475,7 @@ constexpr std::pair<const char*, double LsatRun::*> kLsatScalars[] = {
     {"l_sat", &LsatRun::l_sat},         {"l_err", &LsatRun::l_err},         {"q_sat", &LsatRun::q_sat},
     {"q0", &LsatRun::q0},               {"chi2_dof", &LsatRun::chi2_dof},   {"caught_volume", &LsatRun::caught_volume},
     {"max_lift", &LsatRun::max_lift},   {"mean_lift", &LsatRun::mean_lift}, {"run_s", &LsatRun::run_s},
+    {"fit_x0", &LsatRun::fit_x0},
     {"t_meas", &LsatRun::t_meas},       {"scour", &LsatRun::scour},         {"far_change", &LsatRun::far_change},
     {"x10", &LsatRun::x10},             {"q_far", &LsatRun::q_far},         {"x50", &LsatRun::x50},
     {"q_far_err", &LsatRun::q_far_err}, {"far_first", &LsatRun::far_first}, {"far_last", &LsatRun::far_last},
@@ -718,6 +742,7 @@ int main(int argc, char** argv) {
     double s, theta, length, spin, meas, bin;
     int grains;
     bool bedload;
+    double segment;  // length of the fluid's x segments [d] (measure_lsat)
   };
   std::vector<LCase> lcases;
   // Theta = 0.3 (~2.5 Theta_d measured in (a)); the scour downstream of the strip is reported below.
@@ -726,17 +751,27 @@ int main(int argc, char** argv) {
   // (a first quick run at 0.25 with 120 sqrt(d/g) of averaging was dominated by the intermittency of the
   // flux near threshold: 0.3 and 240)
   const double thw = 0.3;
+  // The fluid: one column per 10 d segment (LayerSpec::segments, local
+  // equilibrium), short against L_sat. One horizontally averaged column (the
+  // ninth session) averaged the unsaturated entry with the far field: the
+  // whole box ran under a faster fluid, and the full-tier far field (L = 600 d)
+  // sat at q = 0.70 against the periodic box's 0.586 at the same Theta.
   lcases.push_back({"water", "transport_water.toml", 2.0, thw, full ? 600.0 : 200.0, 30, 240.0, 2.0,
-                    full ? 9000 : 3000, true});
+                    full ? 9000 : 3000, true, 10.0});
   if (full) {
     // saltation-side cases: L_sat ~ c s d/C_d with c unknown (eq:lsatsal): domains of ~ 20 s d,
     // at about twice our dynamic threshold. theta_d_guess (the paper's two end points joined in
     // log-log) undershoots our thresholds at intermediate s by 2-2.5x (quick density sweep:
     // Theta_d(10) = 0.099 against 0.054, Theta_d(100) = 0.041 against 0.017; full sweep: the flux
     // died out at s = 20, Theta = 0.077 = 2 x the guess), so 5 x the guess, not 2 x.
-    for (double s : {20.0, 50.0})
-      lcases.push_back({"s = " + core::format_double(s), "transport_air.toml", s, 5.0 * validation::theta_d_guess(s), 20.0 * s,
-                        200.0, 600.0, 0.05 * s, static_cast<int>(15 * 20 * s), false});
+    // Domains: 20 s d (the ninth session) left both fluxes still growing at the
+    // end (x_50 = 128 d of 375 at s = 20, 621 of 975 at s = 50): 50 s d at
+    // s = 20, 40 s d at s = 50 (cost). Fluid segments of s/2 d, 15 grains per d.
+    for (double s : {20.0, 50.0}) {
+      const double len = (s < 30.0 ? 50.0 : 40.0) * s;
+      lcases.push_back({"s = " + core::format_double(s), "transport_air.toml", s, 5.0 * validation::theta_d_guess(s), len,
+                        200.0, 600.0, 0.05 * s, static_cast<int>(15 * len), false, 0.5 * s});
+    }
   }
   int ci = 0;
   std::vector<double> c_lsat_s, c_lsat, c_lsat_err;
@@ -755,12 +790,14 @@ int main(int argc, char** argv) {
                                            ", v_catch " + core::format_double(in.v_catch) +
                                            ", fixed " + core::format_double(in.fixed_depth) + ", fed from below" +
                                            ", spin " + core::format_double(lc.spin) + ", meas " + core::format_double(lc.meas) +
-                                           ", profile bin " + core::format_double(lc.bin) + ", batches 8, batch far-field fluxes");
+                                           ", profile bin " + core::format_double(lc.bin) + ", batches 8, batch far-field fluxes" +
+                                           ", fluid segments " + core::format_double(lc.segment) + " d" +
+                                           (lc.bedload ? ", whole-profile fit" : ", fit from x_50"));
     LsatRun r;
     if (reuse && stored_lsat(dir_b, key_b, r)) {
       std::cout << "saturation: L_sat case " << lc.name << " taken from " << dir_b.string() << std::endl;
     } else {
-      r = measure_lsat(c, in, lc.spin, lc.meas, lc.bin, 8);
+      r = measure_lsat(c, in, lc.spin, lc.meas, lc.bin, 8, lc.segment, !lc.bedload);
       keep_lsat(dir_b, key_b, r);
     }
     const std::string setup = "s = " + core::format_double(lc.s) + ", Theta = " + core::format_double(lc.theta) + ", L = " +
@@ -769,7 +806,10 @@ int main(int argc, char** argv) {
                               " sqrt(d/g) after " + core::format_double(lc.spin) + ", " + std::to_string(r.caught) +
                               " grains caught by the inflow sink (" + validation::num3(r.caught_volume) +
                               " d^3), bed fed from below by up to " + validation::num3(r.max_lift) + " d (mean " +
-                              validation::num3(r.mean_lift) + " d); error bar: jackknife over 8 time batches; fluid: horizontally averaged 1D column";
+                              validation::num3(r.mean_lift) + " d); error bar: jackknife over 8 time batches; fluid: one 1D column per " +
+                              core::format_double(lc.segment) + " d segment (local equilibrium)" +
+                              (lc.bedload ? "" : "; fitted from x_50 = " + validation::num3(r.fit_x0) +
+                                                     " d on (the approach to saturation, after the splash avalanche)");
     // an undetermined L_sat is reported without a value (empty cell, the
     // factor-2 rows below FAIL) and with the reason; the stored part keeps the raw fit
     r.set_range(lc.bin);
@@ -792,7 +832,7 @@ int main(int argc, char** argv) {
     drv.add({"bed-level drop (scour) downstream of the strip during the L_sat run (" + lc.name + ")", "scour depth [d]", r.scour, 0,
              kNaN, "", kNaN, kNaN, r.run_s,
              "largest drop of the bed level within 3 L_sat of the strip from t = 0 to the end; far-field change " +
-                 validation::num3(r.far_change) + " d. Grains in a scour hole sit lower in the horizontally averaged flow "
+                 validation::num3(r.far_change) + " d. Grains in a scour hole sit lower in their segment's horizontally averaged flow "
                  "(sheltered): a scour of order d biases L_sat upward"});
     if (lc.bedload) {
       const double lp = models::lsat_bedload(paper, lc.theta);
@@ -844,22 +884,26 @@ int main(int argc, char** argv) {
       // undetermined: q over its far-field mean, no fit curve (column 4 repeats column 2)
       const double qs = determined && r.q_sat > 0 ? r.q_sat : (r.q_far > 0 ? r.q_far : 1.0);
       lt.rows.push_back({r.x[k], r.q[k] / qs, (std::isfinite(r.q_err[k]) ? r.q_err[k] : 0.0) / qs,
-                         determined ? models::expo_decay_nt(r.x[k], r.q0, r.q_sat, r.l_sat) / qs : r.q[k] / qs,
+                         determined && r.x[k] >= r.fit_x0 ? models::expo_decay_nt(r.x[k] - r.fit_x0, r.q0, r.q_sat, r.l_sat) / qs
+                                                          : r.q[k] / qs,
                          static_cast<double>(ci)});
     }
     plot += std::string(ci ? ", \\\n  " : "") + "'lsat_profile.dat' u ($5 == " + std::to_string(ci) +
             " ? $1 : 1/0):2:3 w yerr pt 7 ps 0.5 lc " + std::to_string(ci + 1) + " t '" + lc.name +
             (determined ? " (L_{sat} = " + validation::num3(r.l_sat) + " d)'" : " (L_{sat} undetermined; q / far-field q)'");
-    if (determined)
-      plot += ", '' u ($5 == " + std::to_string(ci) + " ? $1 : 1/0):4 w l lw 2 lc " + std::to_string(ci + 1) + " notitle";
+    if (determined)  // the fit curve over its own range (saltation: from x_50 on)
+      plot += ", '' u ($5 == " + std::to_string(ci) + " && $1 >= " + core::format_double(r.fit_x0) +
+              " ? $1 : 1/0):4 w l lw 2 lc " + std::to_string(ci + 1) + " notitle";
     ++ci;
   }
   lt.comments = {"q and fit divided by the fitted q_sat of each case (by the far-field mean where L_sat is undetermined; "
-                 "the fit column then repeats q); case index in the last column (0: water, s = 2)"};
+                 "the fit column then repeats q, as it does upstream of a saltation fit's start x_50); case index in the "
+                 "last column (0: water, s = 2)"};
   drv.write_table("lsat_profile.dat", lt);
   drv.add_figure("lsat_profile",
                  "Direct measurement of L_sat: time-averaged flux q(x)/q_sat downstream of an inflow strip of zero flux, "
-                 "with the fits q_sat + (q_0 - q_sat) exp(-x/L_sat). Fluid: horizontally averaged 1D column.",
+                 "with the fits q_sat + (q_0 - q_sat) exp(-x/L_sat) (saltation: from x_50 on, x measured from there). "
+                 "Fluid: one 1D column per x segment (local equilibrium).",
                  plot);
   drv.add_figure("lsat_bed_level",
                  "Bed level downstream of the inflow strip in the water L_sat run (grain volume per 5 d segment / (phi_b 5 d W), "
