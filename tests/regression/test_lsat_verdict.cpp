@@ -42,6 +42,16 @@ BOOST_AUTO_TEST_CASE(the_runaway_fits_of_the_full_tier_are_undetermined_with_the
   BOOST_TEST(has(s50, "L_sat < 11.7 d"));  // 2.5 / 0.2146
 }
 
+BOOST_AUTO_TEST_CASE(a_fit_from_x50_on_is_judged_on_its_own_range) {
+  // saltation: fitted from x_50 = 400 d of a 975 d profile, so lengths up to 575 d are in range
+  auto f = fit(500.0, 100.0, 150.0, 2.5, 975.0);
+  f.fit_x0 = 400.0;
+  BOOST_TEST(v::lsat_undetermined(f).empty());
+  f.l_sat = 600.0;  // inside (0, x_max), outside the fit's (0, x_max - x_50)
+  const auto w = v::lsat_undetermined(f);
+  BOOST_TEST(has(w, "outside the measured range (0, 575 d fitted from x = 400 d)"));
+}
+
 BOOST_AUTO_TEST_CASE(the_first_bin_bound_solves_the_bin_average) {
   const double u = v::first_bin_ten_percent_u();
   BOOST_TEST(1.0 - (1.0 - std::exp(-u)) / u == 0.1, boost::test_tools::tolerance(1e-9));

@@ -15,11 +15,14 @@
 // per cent; 5 % on lambda: lambda is a profile moment read from 20 time
 // blocks and the paper reads it off figQZ to one figure.
 //
-// Also the time step for a steady flux: q_sat at dt = t_c/N, N = 5 ... 100.
+// Also the time step for a steady flux: q_sat at dt = t_c/N, N = 5 ... 50
+// (quick) or 100 (full).
 //
 // Tiers: quick: L = 25, 50, 100, 200 d x T = 50, 100, 200 sqrt(d/g) (12 runs,
-// ~3 min CPU) + 10 dt runs on L = 200 d, T = 200 (5 N x 2 seeds, ~7 min CPU);
-// full: L = 50 ... 800 d x T = 100 ... 800, and 4 seeds per N.
+// ~4 min CPU) + 8 dt runs on L = 200 d, T = 200 (N = 5, 10, 20, 50 x 2 seeds,
+// ~4 min CPU on the 2-core machine of 2026-12-17; N = 100 took 513 s of the
+// 1237 s of the whole driver there, and put the quick tier at 34.5 min);
+// full: L = 50 ... 800 d x T = 100 ... 800, N = 5 ... 100 and 4 seeds per N.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -189,7 +192,7 @@ int main(int argc, char** argv) {
   // collision; here the same knob on the quantity the users want: q_sat of
   // the water run (L = 200 d, T = 200 sqrt(d/g)) at N = 5 (the largest dt
   // the scene accepts), 10, 20 (the scene default), 50 (the engine default)
-  // and 100, each N in `reps` replicas (independent beds: grains.seed).
+  // and 100 (full tier only), each N in `reps` replicas (independent beds: grains.seed).
   //
   // Why replicas: one run's batch-means error underestimates its true error.
   // The bed relaxes on T_ex ~ 70-90 sqrt(d/g) (figExt), comparable to T, so
@@ -206,7 +209,9 @@ int main(int argc, char** argv) {
   // of fit. The dt bias at N is a/N; it is below the tolerance at 2 sigma
   // when (|a| + 2 sigma_a)/N <= tol_q q_inf, which gives the cheapest N.
   {
-    const std::vector<int> Ns = {5, 10, 20, 50, 100};
+    const std::vector<int> Ns = full ? std::vector<int>{5, 10, 20, 50, 100} : std::vector<int>{5, 10, 20, 50};
+    std::string ns_list;
+    for (int N : Ns) ns_list += (ns_list.empty() ? "" : ", ") + std::to_string(N);
     const int reps = full ? 4 : 2;
     const int scene_default = std::stoi(scene::find_section("contact")->find("steps_per_contact")->default_value);
     struct DtRun {
@@ -299,7 +304,7 @@ int main(int argc, char** argv) {
                              bound(x.N), std::fabs(x.q - q_inf) / q_inf});
       drv.write_table("wp_transport_dt.dat", td);
       const std::string fit_note = "q_inf = " + num(q_inf) + " +- " + num(q_inf_err, 2) + ", a = " + num(a) + " +- " + num(a_err, 2) +
-                                   " from " + std::to_string(xs.size()) + " runs (" + std::to_string(reps) + " seeds x N = 5, 10, 20, 50, 100)";
+                                   " from " + std::to_string(xs.size()) + " runs (" + std::to_string(reps) + " seeds x N = " + ns_list + ")";
       drv.add({"steady flux: dt error of q_sat, q(N) = q_inf + a/N: relative first-order coefficient a/q_inf", "a/q_inf", a / q_inf,
                a_err / q_inf, 0, "", nan, nan, cpu_dt, "informative; " + fit_note});
       drv.add({"steady flux: run-to-run scatter of q_sat (L = 200 d, T = 200 sqrt(d/g)) against the runs' own batch-means error",
@@ -309,7 +314,7 @@ int main(int argc, char** argv) {
                    ": above 1, the batch means underestimate the error of a run this long"});
       drv.add({"cheapest dt = t_c/N on the grid whose dt bias of q_sat is below 2 % (2 sigma)", "N", cheapest < 0 ? nan : cheapest, 0,
                0, "", nan, nan, cpu_dt,
-               (cheapest < 0 ? std::string("none of N = 5 ... 100 resolves it at this statistical error; ")
+               (cheapest < 0 ? "none of N = " + ns_list + " resolves it at this statistical error; "
                              : std::string("informative; ")) +
                    "continuous bound N >= " + num(n_star, 2) + "; " + fit_note});
       drv.add({"scene default dt = t_c/" + std::to_string(scene_default) +
