@@ -59,6 +59,13 @@
 // the 5 d before it, whose bed grains slump towards the sink) does not change
 // it (quick case: q 0.84 -> 0.64 of q_sat from x = 100 to 173 d, L_sat 22.3
 // +- 6.3 d). Not explained; it lowers the far-field mean used by the verdicts.
+// With the segmented fluid (validate_saturation since 2026-12-17, 10 d
+// segments) the fall is smaller (full water case: 0.73 at x = 521 d, 0.63 at
+// 561) and L_sat no longer depends on the domain: 13.8 +- 2.0 d (L = 200 d)
+// and 16.5 +- 2.0 d (L = 600 d), against 23 and 42 d with one column. The
+// far field still lies above the periodic box at the same Theta (full: 0.688
+// +- 0.004 against 0.586 +- 0.002), as it did with one column (0.70), so that
+// excess does not come from averaging the fluid over the box. Open.
 // The fluid: with one horizontally averaged 1D column (column.hpp) the
 // growth region and the saturated part are averaged together, so the flow is
 // homogeneous in x while the transport is not; validate_saturation therefore

@@ -766,16 +766,34 @@ int main(int argc, char** argv) {
     // died out at s = 20, Theta = 0.077 = 2 x the guess), so 5 x the guess, not 2 x.
     // Domains: 20 s d (the ninth session) left both fluxes still growing at the
     // end (x_50 = 128 d of 375 at s = 20, 621 of 975 at s = 50): 50 s d at
-    // s = 20, 40 s d at s = 50 (cost). Fluid segments of s/2 d, 15 grains per d.
+    // s = 20, 30 s d at s = 50 (cost: ~40 CPU-minutes on this machine, 60
+    // fluid segments). Fluid segments of s/2 d, 15 grains per d.
     for (double s : {20.0, 50.0}) {
-      const double len = (s < 30.0 ? 50.0 : 40.0) * s;
+      const double len = (s < 30.0 ? 50.0 : 30.0) * s;
       lcases.push_back({"s = " + core::format_double(s), "transport_air.toml", s, 5.0 * validation::theta_d_guess(s), len,
                         200.0, 600.0, 0.05 * s, static_cast<int>(15 * len), false, 0.5 * s});
     }
   }
   int ci = 0;
   std::vector<double> c_lsat_s, c_lsat, c_lsat_err;
+  // SEDRANS_SATURATION_LSAT_CASE=<name> ("water", "s = 20", ...): run that L_sat
+  // case only, e.g. in a second folder beside a running driver, whose
+  // runs/lsat_s<s>/ part is then copied into the main folder and taken by a
+  // --reuse-runs rerun there (the per-point route of the sweep drivers).
+  const char* only_case = std::getenv("SEDRANS_SATURATION_LSAT_CASE");
+  if (only_case) {
+    bool known = false;
+    for (const auto& lc : lcases) known = known || lc.name == only_case;
+    if (!known) {
+      std::cerr << "saturation: SEDRANS_SATURATION_LSAT_CASE = '" << only_case << "' names no L_sat case of the "
+                << (full ? "full" : "quick") << " tier (";
+      for (const auto& lc : lcases) std::cerr << "'" << lc.name << "' ";
+      std::cerr << ")" << std::endl;
+      return 2;
+    }
+  }
   for (const auto& lc : lcases) {
+    if (only_case && lc.name != only_case) continue;
     std::vector<std::string> ov = {"transport.s=" + core::format_double(lc.s), "transport.theta=" + core::format_double(lc.theta),
                                    "grains.length=" + core::format_double(lc.length), "grains.count=" + std::to_string(lc.grains)};
     if (!lc.bedload)
