@@ -932,6 +932,6 @@ int main(int argc, char** argv) {
                  "'' u 1:4 w lp pt 7 ps 0.5 t 'end'");
   if (!full)
     drv.add({"L_sat in saltation (eq:lsatsal prefactor)", "not run", 0, 0, 0, "", kNaN, kNaN, 0,
-             "quick tier: water only; TIER=full runs s = 20 and 50 on domains of 20 s d (L_sat ~ c s d/C_d)"});
+             "quick tier: water only; TIER=full runs s = 20 and 50 on domains of 50 s d and 30 s d (L_sat ~ c s d/C_d)"});
   return drv.finish();
 }
