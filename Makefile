@@ -9,7 +9,7 @@ DEB_PACKAGES := cmake g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplo
 BENCH_PACKAGES := lammps liggghts
 REPORT_PACKAGES := chromium
 
-.PHONY: all deps build test test-all validate validate-status validate-save bench bench-deps bless report-check sanitize fuzz clean help
+.PHONY: all deps build build-drivers test test-all validate validate-status validate-save bench bench-deps bless report-check sanitize fuzz clean help
 
 all: build
 
@@ -54,7 +54,11 @@ test: build
 test-all: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-validate: build
+# validate builds only the drivers (target validation_drivers), not the tests
+build-drivers: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target validation_drivers
+
+validate: build-drivers
 	@if [ "$(TIER)" = full ] && [ -n "$(RESUME)" ]; then bash report/tier_restore.sh $(FULL_STORE) $(BUILD)/report; fi
 	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) RESUME=$(RESUME) DRIVER_JOBS=$(JOBS) -j $(JOBS) report
 

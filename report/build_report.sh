@@ -6,6 +6,7 @@
 set -euo pipefail
 R=${1:?report folder}
 TIER=${2:-quick}
+FIGS="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/paper_figures.tsv"
 cd "$R"
 esc() { sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g'; }
 
@@ -51,6 +52,27 @@ HTML
 if [ ${#crashed[@]} -gt 0 ]; then
   echo "<p style='color:#a00'><b>Drivers that crashed:</b> ${crashed[*]} (see their logs below).</p>"
 fi
+# Figures of the paper: each paper figure (report/paper_figures.tsv), the
+# report figures that regenerate it, and the verdicts of the claims on it.
+echo "<h2 id='paper_figures'>Figures of the paper</h2>"
+echo "<table><tr><th>paper</th><th>what it shows</th><th>report figures</th><th>claims: pass / fail / informative</th><th>verdict</th></tr>"
+nmissing=0
+while IFS=$'\t' read -r label what stems re; do
+  [ -n "$label" ] && [ "${label:0:1}" != "#" ] || continue
+  links=""
+  for st in $stems; do
+    png=$(ls -- */"$st.png" 2>/dev/null | head -1 || true)
+    if [ -n "$png" ]; then links+="<a href='$png'>$st</a> "; else links+="<span style='color:#a00'>$st (missing)</span> "; nmissing=$((nmissing + 1)); fi
+  done
+  read -r np nf ni < <(awk -F'\t' -v L="$label" -v re="$re" '
+    function names(s,   i, c) { while ((i = index(s, L)) > 0) { c = substr(s, i + length(L), 1); if (c !~ /[A-Za-z0-9_]/) return 1; s = substr(s, i + length(L)) } return 0 }
+    NR > 1 && (names($2) || (re != "" && ($1 "\t" $2) ~ re)) { n[$11]++ }
+    END { printf "%d %d %d\n", n["PASS"], n["FAIL"], n["INFO"] }' results.tsv)
+  if [ "$nf" -gt 0 ]; then v=FAIL; vt="fails ($nf)"; elif [ "$np" -gt 0 ]; then v=PASS; vt=pass; elif [ "$ni" -gt 0 ]; then v=INFO; vt=informative; else v=INFO; vt="figure only"; fi
+  echo "<tr class='$v'><td>$label</td><td>$(printf '%s' "$what" | esc)</td><td>$links</td><td class=num>$np / $nf / $ni</td><td class=v>$vt</td></tr>"
+done < "$FIGS"
+echo "</table>"
+[ "$nmissing" -eq 0 ] || echo "<p style='color:#a00'><b>$nmissing report figures of the paper are missing</b> (a driver crashed or was not run).</p>"
 echo "<h2 id='summary'>Summary</h2>"
 echo "<table><tr><th>driver</th><th>claim</th><th>metric</th><th>paper value</th><th>model / reference</th><th>source</th><th>simulated</th><th>&plusmn;</th><th>rel. error</th><th>tolerance</th><th>verdict</th><th>run time [s]</th><th>note</th></tr>"
 tail -n +2 results.tsv | esc | awk -F'\t' '

@@ -16,10 +16,16 @@ DRIVER_JOBS ?= 1
 R     := $(BUILD)/report
 BIN   := $(BUILD)/validation
 DRIVERS := $(patsubst $(BIN)/validate_%,%,$(wildcard $(BIN)/validate_*))
+# make -j starts prerequisites in the order listed: the longest drivers of
+# the quick tier first (their last measured wall times, longest first), so
+# that the short ones fill the other core at the end instead of the longest
+# starting last.
+LONGEST_FIRST := transport_air work_precision_transport saturation density_sweep transport_water extremes work_precision
+ORDERED := $(filter $(DRIVERS),$(LONGEST_FIRST)) $(filter-out $(LONGEST_FIRST),$(DRIVERS))
 
 .PHONY: report bless $(addprefix run-,$(DRIVERS))
 
-report: $(addprefix run-,$(DRIVERS))
+report: $(addprefix run-,$(ORDERED))
 	@bash report/build_report.sh $(R) $(TIER)
 
 # A driver's verdict (exit code) is recorded, not fatal: the report shows it.

@@ -39,7 +39,7 @@ BinGrid make_grid(const dem::System& sys, const LayerSpec& l, double z_surface, 
   g.z0 = std::floor((z_surface - start_depth - 1.0) / l.dz) * l.dz;
   g.n = static_cast<std::size_t>(std::ceil((z_surface + l.height - g.z0) / l.dz));
   // A = L x 1 d in quasi-2D; a segment's bins hold its share of the box
-  g.area = l.segments == 1 ? L * sys.domain().width_y : L / l.segments * sys.domain().width_y;
+  g.area = L / l.segments * sys.domain().width_y;
   return g;
 }
 }  // namespace
@@ -84,18 +84,32 @@ double CoupledSolver::segment_dtau(const Segment& sg, double z) const {
   return sg.t_g[k] + w * (sg.t_g[k + 1] - sg.t_g[k]);
 }
 
-double CoupledSolver::fluid_u(double z) const {
-  if (seg_.size() == 1) return segment_u(seg_.front(), z);
+void CoupledSolver::segment_at(const Segment& sg, double z, double& u, double& gr) const {
+  std::size_t k = 0;
+  double w = 0;
+  const int where = table_locate(z, k, w);
+  if (where == 0) {
+    u = sg.t_u[k] + w * (sg.t_u[k + 1] - sg.t_u[k]);
+    gr = sg.t_g[k] + w * (sg.t_g[k + 1] - sg.t_g[k]);
+  } else if (where > 0) {
+    u = segment_u(sg, z);  // above the table: the log-z interpolation of the solution
+  }
+}
+
+template <class F>
+double CoupledSolver::mean_over_segments(F&& f) const {
+  if (seg_.size() == 1) return f(seg_.front());
   double s = 0;
-  for (const auto& sg : seg_) s += segment_u(sg, z);
+  for (const auto& sg : seg_) s += f(sg);
   return s / static_cast<double>(seg_.size());
 }
 
+double CoupledSolver::fluid_u(double z) const {
+  return mean_over_segments([&](const Segment& sg) { return segment_u(sg, z); });
+}
+
 double CoupledSolver::fluid_dtau_col_dz(double z) const {
-  if (seg_.size() == 1) return segment_dtau(seg_.front(), z);
-  double s = 0;
-  for (const auto& sg : seg_) s += segment_dtau(sg, z);
-  return s / static_cast<double>(seg_.size());
+  return mean_over_segments([&](const Segment& sg) { return segment_dtau(sg, z); });
 }
 
 double CoupledSolver::fluid_u_at(double x, double z) const {
@@ -145,29 +159,13 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
       if (!g.mobile && (single || !sample || !(g.z < top && g.z + g.r > bottom))) continue;
       // fluid_u() and fluid_dtau_col_dz() with one table lookup
       double u = 0.0, gr = 0.0;  // below the column start: fluid at rest
-      std::size_t k = 0;
-      double w = 0;
       const bool still = in_still_band(g.x);
       if (single) {
-        const int where = still ? -1 : table_locate(g.z, k, w);
-        if (where == 0) {
-          const Segment& sg = seg_.front();
-          u = sg.t_u[k] + w * (sg.t_u[k + 1] - sg.t_u[k]);
-          gr = sg.t_g[k] + w * (sg.t_g[k + 1] - sg.t_g[k]);
-        } else if (where > 0) {
-          u = segment_u(seg_.front(), g.z);  // above the table: the log-z interpolation of the solution
-        }
+        if (!still) segment_at(seg_.front(), g.z, u, gr);
       } else {
         const std::size_t a = segment_of(g.x);
         sa[m] = static_cast<std::uint32_t>(a);
-        const Segment& sg = seg_[a];
-        const int where = table_locate(g.z, k, w);
-        if (where == 0) {
-          u = sg.t_u[k] + w * (sg.t_u[k + 1] - sg.t_u[k]);
-          gr = sg.t_g[k] + w * (sg.t_g[k + 1] - sg.t_g[k]);
-        } else if (where > 0) {
-          u = segment_u(sg, g.z);
-        }
+        segment_at(seg_[a], g.z, u, gr);
         // A grain of the still band feels the fluid at rest (as with one
         // column), but its drag at the fluid of its segment enters the
         // segment's feedback (second batch below): the column above the strip

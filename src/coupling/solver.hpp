@@ -212,6 +212,11 @@ class CoupledSolver {
   std::size_t segment_of(double x) const;
   double segment_u(const Segment& sg, double z) const;
   double segment_dtau(const Segment& sg, double z) const;
+  // u and dtau/dz of one segment at z with one table lookup (left as they
+  // are below the column start)
+  void segment_at(const Segment& sg, double z, double& u, double& gr) const;
+  template <class F>
+  double mean_over_segments(F&& f) const;
 
   dem::System& sys_;
   FlowParams flow_;

@@ -14,3 +14,6 @@ sedrans_add_boost_test(test_lsat_verdict SOURCES test_lsat_verdict.cpp LIBS sedr
 # that finished (exit 0/1) in the same tier, reruns a crashed or killed one.
 add_test(NAME resume.make_keeps_finished_drivers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_make_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(resume.make_keeps_finished_drivers PROPERTIES LABELS regression)
+# The report's table of the paper's figures (report/build_report.sh).
+add_test(NAME report.paper_figures_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_figures_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(report.paper_figures_table PROPERTIES LABELS regression)

@@ -4,8 +4,13 @@ add_library(sedrans_validation STATIC driver.cpp reference_curves.cpp)
 target_include_directories(sedrans_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sedrans_validation PUBLIC sedrans_core sedrans_fluid)
 
+# `make validate` builds this target only (the drivers and the `sedrans`
+# executable two of them run), not the tests, benches and probes.
+add_custom_target(validation_drivers)
+
 function(sedrans_add_driver name)
   add_executable(validate_${name} validate_${name}.cpp)
+  add_dependencies(validation_drivers validate_${name})
   target_link_libraries(validate_${name} PRIVATE sedrans_validation ${ARGN})
   target_compile_definitions(validate_${name} PRIVATE SEDRANS_DATA_DIR="${SEDRANS_DATA_DIR}")
   set_target_properties(validate_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/validation)
