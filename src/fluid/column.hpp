@@ -47,6 +47,10 @@ Stepper stepper_from_name(std::string_view name);
 bool stepper_is_implicit(Stepper s);
 const std::vector<Stepper>& all_steppers();
 
+// The library default is a tight reference setting (the figUwall driver,
+// the coupled column's prescribed-stress solve). Scene files default to the
+// setting validate_work_precision chooses ([solver] in scene/sections.cpp:
+// rkck, rel_tol 1e-8: about half rk8pd's work at the same accuracy target).
 struct SolverOptions {
   Stepper stepper = Stepper::rk8pd;
   double rel_tol = 1e-10;

@@ -36,9 +36,35 @@ struct WorkPrecisionStudy {
 
 std::vector<double> default_tolerances();  // 1e-3, 1e-4, ..., 1e-12
 
+// abs_tol > 0: every point uses that absolute tolerance (a scene's own
+// pair rel_tol, abs_tol); 0: abs_tol = tol.
 WorkPrecisionStudy work_precision(const std::string& case_name, const ColumnSolve& solve,
                                   const std::vector<Stepper>& steppers = all_steppers(),
                                   const std::vector<double>& tolerances = default_tolerances(),
-                                  double reference_tol = 1e-13, std::size_t max_steps = 2'000'000);
+                                  double reference_tol = 1e-13, std::size_t max_steps = 2'000'000,
+                                  double abs_tol = 0.0);
+
+// The default a work-precision study picks among steppers at one tolerance:
+// of the steppers whose every case solved (ok) within `target` (max relative
+// error of u), the one of least work, work = right-hand-side plus Jacobian
+// evaluations summed over the cases (deterministic, unlike wall time; the
+// Jacobian is analytic, about one right-hand side). Steppers within
+// `tie` (relative) of the least work count as equally cheap; of those, the
+// one with the smaller largest error wins. Each study must hold points at
+// `tol`; InputError otherwise.
+struct StepperWork {
+  Stepper stepper = Stepper::rk8pd;
+  bool feasible = false;      // ok and within target in every case
+  long work = 0;              // rhs + Jacobian evaluations over the cases
+  double max_error = 0.0;     // over the cases (ok ones)
+};
+struct StepperChoice {
+  Stepper stepper = Stepper::rk8pd;
+  bool found = false;               // some stepper was feasible
+  std::vector<StepperWork> table;   // every stepper of the studies, in their order
+  const StepperWork* find(Stepper s) const;
+};
+StepperChoice choose_stepper(const std::vector<WorkPrecisionStudy>& studies, double tol, double target,
+                             double tie = 0.01);
 
 }  // namespace sedrans::fluid

@@ -191,7 +191,7 @@ const std::vector<SectionSpec>& section_specs() {
 
     SectionSpec solver{"solver", "ODE integration of the fluid column (GSL gsl_odeiv2).", false, {}, {}};
     solver.keys = {
-        choice("stepper", "rk8pd", {"rk8pd", "rkf45", "rkck", "rk4imp", "rk2imp", "bsimp", "msbdf"},
+        choice("stepper", "rkck", {"rk8pd", "rkf45", "rkck", "rk4imp", "rk2imp", "bsimp", "msbdf"},
                "GSL stepper: explicit adaptive (rk8pd, rkf45, rkck) or implicit with Jacobian (rk4imp, rk2imp, bsimp, msbdf)"),
         real("rel_tol", "-", "1e-8", 1e-14, 0.1, "relative error tolerance per step"),
         real("abs_tol", "-", "1e-12", 0.0, 0.1, "absolute error tolerance per step", true),

@@ -128,4 +128,59 @@ BOOST_AUTO_TEST_CASE(verification_flags_a_stepper_far_above_its_tolerance) {
   BOOST_TEST(solve_static_bed(c, off).error_estimate == 0.0);
 }
 
+namespace {
+WorkPrecisionPoint pt(Stepper s, double tol, bool ok, double err, long rhs, long jac = 0) {
+  WorkPrecisionPoint p;
+  p.stepper = s;
+  p.tol = tol;
+  p.ok = ok;
+  p.error = err;
+  p.n_rhs = rhs;
+  p.n_jac = jac;
+  return p;
+}
+WorkPrecisionStudy study_of(const std::string& name, std::vector<WorkPrecisionPoint> pts) {
+  WorkPrecisionStudy s;
+  s.case_name = name;
+  s.points = std::move(pts);
+  return s;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(choose_stepper_takes_least_work_over_every_case) {
+  // rkf45 is cheapest in case a but misses the target in case b; msbdf's
+  // Jacobians count as work; rk8pd does twice the work of rkck.
+  const std::vector<WorkPrecisionStudy> st{
+      study_of("a", {pt(Stepper::rkf45, 1e-8, true, 1e-9, 50), pt(Stepper::rkck, 1e-8, true, 1e-9, 100),
+                     pt(Stepper::rk8pd, 1e-8, true, 1e-12, 200), pt(Stepper::msbdf, 1e-8, true, 1e-7, 60, 60),
+                     pt(Stepper::rkck, 1e-4, true, 1e-5, 10)}),
+      study_of("b", {pt(Stepper::rkf45, 1e-8, true, 2e-6, 50), pt(Stepper::rkck, 1e-8, true, 3e-9, 100),
+                     pt(Stepper::rk8pd, 1e-8, true, 1e-12, 200), pt(Stepper::msbdf, 1e-8, false, 0.0, 0, 0),
+                     pt(Stepper::rkck, 1e-4, true, 1e-5, 10)})};
+  const auto c = choose_stepper(st, 1e-8, 1e-6);
+  BOOST_TEST(c.found);
+  BOOST_TEST(fluid::stepper_name(c.stepper) == "rkck");
+  BOOST_TEST(c.table.size() == 4u);  // the points at tol 1e-8 only
+  BOOST_TEST(c.find(Stepper::rkck)->work == 200);
+  BOOST_TEST(c.find(Stepper::rk8pd)->work == 400);
+  BOOST_TEST(!c.find(Stepper::rkf45)->feasible);  // 2e-6 > target in case b
+  BOOST_TEST(!c.find(Stepper::msbdf)->feasible);  // failed in case b
+  BOOST_TEST(c.find(Stepper::rkck)->max_error == 3e-9);
+  BOOST_TEST(c.find(Stepper::bsimp) == nullptr);
+}
+
+BOOST_AUTO_TEST_CASE(choose_stepper_breaks_a_tie_by_the_smaller_error) {
+  // rkf45 and rkck within 1 % of each other: the smaller largest error wins;
+  // with no tie margin the least work wins.
+  const std::vector<WorkPrecisionStudy> st{
+      study_of("a", {pt(Stepper::rkf45, 1e-8, true, 2e-10, 1000), pt(Stepper::rkck, 1e-8, true, 4e-11, 1005)})};
+  BOOST_TEST(fluid::stepper_name(choose_stepper(st, 1e-8, 1e-6).stepper) == "rkck");
+  BOOST_TEST(fluid::stepper_name(choose_stepper(st, 1e-8, 1e-6, 0.0).stepper) == "rkf45");
+  // nothing meets a target below every error: no choice
+  BOOST_TEST(!choose_stepper(st, 1e-8, 1e-12).found);
+  // a tolerance the studies do not hold is an input error, not a silent pick
+  BOOST_CHECK_THROW(choose_stepper(st, 1e-9, 1e-6), InputError);
+  BOOST_CHECK_THROW(choose_stepper({}, 1e-8, 1e-6), InputError);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

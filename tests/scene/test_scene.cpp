@@ -51,7 +51,7 @@ BOOST_AUTO_TEST_CASE(valid_scene_fills_defaults_and_records_origin) {
   BOOST_TEST(s.real("static_bed", "Re_star") == 100.0);
   BOOST_TEST(s.real("static_bed", "phi_b") == 0.6);
   BOOST_TEST(s.has("solver"));  // option section read by this kind, defaults filled
-  BOOST_TEST(s.str("solver", "stepper") == "rk8pd");
+  BOOST_TEST(s.str("solver", "stepper") == "rkck");  // the work_precision study's choice
   BOOST_TEST(contains(s.sections.at("static_bed").at("Re_star").origin, "ok.toml:2"));
   BOOST_TEST(contains(s.to_toml(), "phi_b = 0.6"));
 }

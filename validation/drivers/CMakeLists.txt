@@ -18,7 +18,7 @@ endfunction()
 
 sedrans_add_driver(figUwall sedrans_fluid)
 sedrans_add_driver(fig_z0 sedrans_fluid)
-sedrans_add_driver(work_precision sedrans_fluid)
+sedrans_add_driver(work_precision sedrans_fluid sedrans_scene)
 
 # Blessed curves of a reduced transport run (needs the scene layer).
 add_library(sedrans_validation_transport STATIC transport_reference.cpp)

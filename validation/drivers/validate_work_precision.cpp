@@ -3,22 +3,29 @@
 // static bed at the paper's scale and the stiff case (Re* = 1e4, phi_b = 0.64).
 // The cheapest setting meeting each accuracy target is reported; a stepper
 // that fails must fail with a NumericalError, never return a wrong profile.
+// The scene default of [solver] is the study's choice: at the default
+// tolerances (rel_tol, abs_tol of the scene schema) the stepper of least work
+// (right-hand-side + Jacobian evaluations over the three cases, which wall
+// time only measures with noise) that meets the accuracy target in every
+// case (fluid::choose_stepper); a claim fails when the default is another.
 #include <cmath>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "driver.hpp"
 #include "fluid/smooth_wall.hpp"
 #include "fluid/static_bed.hpp"
 #include "fluid/work_precision.hpp"
+#include "scene/schema.hpp"
 
 using namespace sedrans;
 
 int main(int argc, char** argv) {
   validation::Driver drv("work_precision", argc, argv);
   const double nan = std::nan("");
-  std::vector<double> tols = drv.full() ? fluid::default_tolerances() : std::vector<double>{1e-3, 1e-5, 1e-7, 1e-9, 1e-11};
+  std::vector<double> tols = drv.full() ? fluid::default_tolerances() : std::vector<double>{1e-3, 1e-5, 1e-7, 1e-8, 1e-9, 1e-11};
 
   struct Case {
     std::string name, label;
@@ -39,6 +46,13 @@ int main(int argc, char** argv) {
       {"static_bed_stiff", "static bed Re* = 1e4, phi_b = 0.64 (stiff)", [stiff](const fluid::SolverOptions& o) { return fluid::solve_static_bed(stiff, o).profile; }},
   };
   const double target = 1e-6;  // relative accuracy of u asked of the default setting
+  // the scene's default [solver] setting (sections.cpp)
+  const auto* solver = scene::find_section("solver");
+  auto def_of = [&](const char* key) { return solver->find(key)->default_value; };
+  std::string def_stepper = def_of("stepper");
+  def_stepper = def_stepper.substr(1, def_stepper.size() - 2);  // a TOML string literal
+  const double def_rel = std::stod(def_of("rel_tol")), def_abs = std::stod(def_of("abs_tol"));
+  std::vector<fluid::WorkPrecisionStudy> studies, at_default;
 
   for (const auto& c : cases) {
     const auto study = fluid::work_precision(c.name, c.solve, fluid::all_steppers(), tols);
@@ -75,8 +89,49 @@ int main(int argc, char** argv) {
               std::string(fluid::stepper_name(s)) + "'";
       first = false;
     }
+    studies.push_back(study);
+    at_default.push_back(fluid::work_precision(c.name, c.solve, fluid::all_steppers(), {def_rel}, 1e-13, 2'000'000, def_abs));
     drv.add_figure("wp_" + c.name, "work-precision: " + c.label + " (error of u against a tight rk8pd reference vs CPU time; "
                    "points along a line are tolerances " + core::format_double(tols.front()) + " to " + core::format_double(tols.back()) + ")", plot);
   }
+  // ---- the scene default: the stepper of least work at the default tolerances
+  const auto choice = fluid::choose_stepper(at_default, def_rel, target);
+  std::ostringstream tab;
+  for (const auto& w : choice.table)
+    tab << fluid::stepper_name(w.stepper) << " " << w.work << (w.feasible ? "" : " (misses the target or fails)") << "; ";
+  const std::string where = "rel_tol " + core::format_double(def_rel) + ", abs_tol " + core::format_double(def_abs);
+  const auto* chosen = choice.found ? choice.find(choice.stepper) : nullptr;
+  drv.add({"ODE stepper of least work meeting max rel. error of u <= 1e-6 in all three cases at the scene's default " + where,
+           "rhs + Jacobian evaluations", chosen ? static_cast<double>(chosen->work) : 0.0, 0, 0, "fluid::choose_stepper",
+           nan, nan, 0,
+           (choice.found ? std::string(fluid::stepper_name(choice.stepper)) + ", largest error " +
+                               core::format_double(chosen->max_error) : std::string("none met the target")) +
+               "; work per stepper: " + tab.str() + "within 1 % the smaller error wins"});
+  // What the tolerance costs the chosen stepper: its work over the swept
+  // tolerances (rel_tol = abs_tol = tol), summed over the cases.
+  std::string tol_note = "no stepper chosen";
+  if (chosen) {
+    std::ostringstream o;
+    long wmin = std::numeric_limits<long>::max(), wmax = 0;
+    for (double tol : tols) {
+      long w = 0;
+      bool all_ok = true;
+      for (const auto& st : studies)
+        for (const auto& p : st.points)
+          if (p.stepper == choice.stepper && p.tol == tol) { w += p.n_rhs + p.n_jac; all_ok = all_ok && p.ok; }
+      if (!all_ok) continue;
+      wmin = std::min(wmin, w);
+      wmax = std::max(wmax, w);
+      o << core::format_double(tol) << ": " << w << "; ";
+    }
+    tol_note = std::string(fluid::stepper_name(choice.stepper)) + " work over the swept tolerances (" + o.str() +
+               "max/min - 1 = " + core::format_double(100.0 * (static_cast<double>(wmax) / wmin - 1.0)) +
+               " %): the default rel_tol is kept for the a-posteriori check (SolverOptions::verify_factor)";
+  }
+  const auto* dflt = choice.find(fluid::stepper_from_name(def_stepper));
+  const double ratio = chosen && dflt && dflt->feasible ? static_cast<double>(dflt->work) / static_cast<double>(chosen->work) : 0.0;
+  drv.add({"scene default [solver] stepper = " + def_stepper + " is the study's choice (its work within 1 % of the least)",
+           "work(default) / work(choice)", ratio, 0, 1.0, "fluid::choose_stepper", nan, 0.01, 0,
+           dflt && !dflt->feasible ? "the default misses the target (value 0)" : tol_note});
   return drv.finish();
 }
