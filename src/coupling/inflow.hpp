@@ -64,8 +64,16 @@
 // 561) and L_sat no longer depends on the domain: 13.8 +- 2.0 d (L = 200 d)
 // and 16.5 +- 2.0 d (L = 600 d), against 23 and 42 d with one column. The
 // far field still lies above the periodic box at the same Theta (full: 0.688
-// +- 0.004 against 0.586 +- 0.002), as it did with one column (0.70), so that
-// excess does not come from averaging the fluid over the box. Open.
+// +- 0.004 against 0.586 +- 0.002), as it did with one column (0.70). Most
+// of it is the segments' own: in the periodic box without strip or sink
+// (probe_lsat THETA none, PROBE_SEGMENTS=M; water, Theta = 0.3, L = 200 d,
+// 3000 grains, 1000 sqrt(d/g), 38 interval means of 25 sqrt(d/g)) q = 0.581
+// +- 0.021 with one column, 0.578 +- 0.004 with 50 d segments and 0.659 +-
+// 0.007 with 10 d segments (2026-12-17): 10 d columns, each balancing the few
+// grains moving over it (about 2), raise the flux by 13 %. Against that
+// reference the full case's far field is 4 % high, the quick case's (0.65)
+// not at all. The L_sat runs keep 10 d: 50 d segments cannot resolve an
+// L_sat of 14 d. How L_sat depends on the segment length is not measured.
 // The fluid: with one horizontally averaged 1D column (column.hpp) the
 // growth region and the saturated part are averaged together, so the flow is
 // homogeneous in x while the transport is not; validate_saturation therefore

@@ -6,7 +6,8 @@
 // downstream of the strip and over the downstream half, the fluid velocity
 // 1 d above the initial bed surface and the grains caught so far.
 // usage: probe_lsat THETA none|sink|feed [T] [L] [N] [every]
-//   PROBE_DUMP=file: the grains at the end (x z vx vz mobile); PROBE_FEED_RATE: FeederSpec::max_rate.
+//   PROBE_DUMP=file: the grains at the end (x z vx vz mobile); PROBE_FEED_RATE: FeederSpec::max_rate;
+//   PROBE_SEGMENTS=M: M fluid columns (LayerSpec::segments; default 1).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -30,9 +31,10 @@ int main(int argc, char** argv) {
   const double L = argc > 4 ? std::atof(argv[4]) : 200.0;
   const int N = argc > 5 ? std::atoi(argv[5]) : 3000;
   const double every_t = argc > 6 ? std::atof(argv[6]) : 5.0;
-  const auto c = validation::load_transport(
+  auto c = validation::load_transport(
       "transport_water.toml", {"transport.s=2", "transport.theta=" + core::format_double(theta),
                                "grains.length=" + core::format_double(L), "grains.count=" + std::to_string(N)});
+  if (const char* m = std::getenv("PROBE_SEGMENTS")) c.layers.segments = std::atoi(m);  // fluid columns (LayerSpec::segments)
   auto bed = scene::prepare_transport_bed(c);
   coupling::CoupledSolver solver(bed.sys, c.flow, c.column, c.layers, c.schedule, bed.phi0.z_surface);
   solver.initialise();
