@@ -5,5 +5,10 @@ target_include_directories(sedrans_dem PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sedrans_dem PUBLIC sedrans_core Threads::Threads OpenMP::OpenMP_CXX)
 # The hot loop is plain scalar C++; -O3 lets GCC unroll and schedule it.
 # -fno-math-errno: sqrt becomes one instruction (no errno branch); the code
-# never reads errno.
-target_compile_options(sedrans_dem PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno)
+# never reads errno. -fno-trapping-math: the code never enables FP traps, and
+# without it GCC would not if-convert the Coulomb branch of the 3D pair kernel
+# (sqrt and division under `slide`) for AVX2 / SSE2, so on a CPU without
+# AVX-512 the "vectorised" kernel ran scalar (seen on the AMD EPYC Zen 3 dev
+# machine: -fopt-info-vec "control flow in loop"). IEEE results are the same.
+# Peer scene, 9 interleaved rounds: 143.5 -> 103.4 ns per particle-step (median).
+target_compile_options(sedrans_dem PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno -fno-trapping-math)
