@@ -2,9 +2,13 @@
 //
 //   sedrans_bench                      full table (quasi-2D + 3D peer scene, 1/2 threads,
 //                                      memory, scaling 1e3..1e5), exports the peer scene
-//   sedrans_bench --time FILE [--steps N] [--threads T]
+//   sedrans_bench --time FILE [--steps N] [--threads T] [--blocks B]
 //                                      time N steps of the bed in a LAMMPS data file
-//                                      (the peer scene: used by validation/perf/run_peers.sh)
+//                                      (the peer scene: used by validation/perf/run_peers.sh);
+//                                      with B > 1 the N steps are timed in B blocks and the
+//                                      median and the fastest block are printed (the fastest
+//                                      is the least disturbed by other tenants of the machine);
+//                                      --inner-skin S sets the inner list's skin (0: one-level list)
 //   sedrans_bench --write-profile PATH measure phi(z) of a prepared quasi-2D bed, write it
 //
 // Timings are medians of interleaved repeats (the machine is shared).
@@ -144,7 +148,7 @@ void accuracy_study() {
 
 fs::path exe_dir() { return fs::canonical("/proc/self/exe").parent_path(); }
 
-int run_time_mode(const std::string& file, long steps, int threads) {
+int run_time_mode(const std::string& file, long steps, int threads, int blocks, double inner_skin) {
   const auto grains = read_lammps_data(file);
   Domain dom;
   dom.layout = Layout::periodic_3d;
@@ -166,15 +170,25 @@ int run_time_mode(const std::string& file, long steps, int threads) {
     }
   }
   System sys = from_data(grains, dom, ContactModel::paper());
-  const double ns = time_steps(sys, threads, steps);
+  if (inner_skin >= 0) {
+    sys.set_inner_skin(inner_skin);
+    sys.mutable_particles();  // the list is built again, with that inner skin, before the first step
+  }
+  std::vector<double> block_ns;
+  for (int b = 0; b < blocks; ++b) block_ns.push_back(time_steps(sys, threads, std::max(1L, steps / blocks)));
+  const double ns = median(block_ns);
   std::printf("sedrans: %zu grains, %ld steps, %d thread(s), dt = %.6g, contacts/grain = %.2f, "
-              "list entries/grain = %.2f, list builds = %ld\n",
+              "list entries/grain = %.2f (inner %.2f), list builds = %ld (inner %ld)\n",
               sys.particles().size(), steps, threads, sys.dt(),
               2.0 * sys.contact_count() / sys.particles().size(),
               static_cast<double>(sys.neighbor_list().pair_count()) / sys.particles().size(),
-              sys.neighbor_list().builds);
+              static_cast<double>(sys.neighbor_list().inbr.size()) / sys.particles().size(),
+              sys.neighbor_list().builds, sys.neighbor_list().inner_builds);
   std::printf("sedrans_ns_per_particle_step %.2f\n", ns);
-  std::printf("sedrans_cpu_ns_per_particle_step %.2f  (process CPU time; all threads summed)\n", g_last_cpu_ns);
+  if (blocks > 1)
+    std::printf("sedrans_ns_per_particle_step_fastest_block %.2f  (of %d blocks of %ld steps)\n",
+                *std::min_element(block_ns.begin(), block_ns.end()), blocks, std::max(1L, steps / blocks));
+  std::printf("sedrans_cpu_ns_per_particle_step %.2f  (process CPU time of the last block; all threads summed)\n", g_last_cpu_ns);
   return 0;
 }
 
@@ -308,7 +322,8 @@ int main(int argc, char** argv) {
   try {
     std::string time_file, profile;
     long steps = 2000;
-    int threads = 1;
+    int threads = 1, blocks = 1;
+    double inner_skin = -1;  // < 0: the engine's default
     for (int a = 1; a < argc; ++a) {
       const std::string k = argv[a];
       auto val = [&]() -> std::string {
@@ -318,11 +333,13 @@ int main(int argc, char** argv) {
       if (k == "--time") time_file = val();
       else if (k == "--steps") steps = std::stol(val());
       else if (k == "--threads") threads = std::stoi(val());
+      else if (k == "--blocks") blocks = std::max(1, std::stoi(val()));
+      else if (k == "--inner-skin") inner_skin = std::stod(val());
       else if (k == "--write-profile") profile = val();
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE, --steps N, --threads T, --write-profile PATH)");
+                                     "' (allowed: --time FILE, --steps N, --threads T, --blocks B, --inner-skin S, --write-profile PATH)");
     }
-    if (!time_file.empty()) return run_time_mode(time_file, steps, threads);
+    if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin);
     if (!profile.empty()) return run_profile_mode(profile);
     return run_full();
   } catch (const std::exception& e) {

@@ -256,6 +256,48 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
     inv_s2[i] = 1.0 / (sk[i] * sk[i]);
   }
   ++builds;
+  build_inner(p, dom);
+}
+
+void NeighborList::build_inner(const Particles& p, const Domain& dom) {
+  const std::size_t n = p.size();
+  const bool is3d = dom.is_3d();
+  const double L = dom.length_x, W = dom.width_y;
+  istart.assign(n + 1, 0);
+  inbr.clear();
+  ik.clear();
+  xi0.resize(n); yi0.resize(n); zi0.resize(n); inv_q2.resize(n);
+  if (start.size() != n + 1) return;  // no outer list yet
+  inbr.reserve(nbr.size());
+  ik.reserve(nbr.size());
+  auto& q = scratch.sk;  // q_i of this inner build (the outer build's s_i are in inv_s2)
+  q.resize(n);
+  const double q_slow = 0.5 * inner_skin;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s_i = 1.0 / std::sqrt(inv_s2[i]);
+    const auto& m = p.mot[i];
+    const double v = m.inv_mass == 0.0 ? 0.0 : std::sqrt(m.vx * m.vx + m.vy * m.vy + m.vz * m.vz) * inner_time;
+    q[i] = inner_skin > 0.0 ? std::min(s_i, std::max(q_slow, v)) : s_i;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const PosRad a = p.pos[i];
+    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      const std::uint32_t j = nbr[k];
+      const bool keep = inner_skin <= 0.0 || within_skins(a, q[i], p.pos[j], q[j], is3d, L, W);
+      if (keep) {
+        inbr.push_back(j);
+        ik.push_back(k);
+      } else {
+        for (int c = 0; c < hist_dim; ++c) hist[static_cast<std::size_t>(k) * hist_dim + c] = 0.0;
+      }
+    }
+    istart[i + 1] = static_cast<std::uint32_t>(inbr.size());
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    xi0[i] = p.pos[i].x; yi0[i] = p.pos[i].y; zi0[i] = p.pos[i].z;
+    inv_q2[i] = 1.0 / (q[i] * q[i]);
+  }
+  ++inner_builds;
 }
 
 }  // namespace sedrans::dem

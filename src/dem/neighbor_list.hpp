@@ -39,6 +39,30 @@ struct NeighborList {
   std::vector<double> hist;          // hist_dim per entry
   std::vector<double> x0, y0, z0;    // positions at the last build
   long builds = 0;
+
+  // ---- inner level (a second, tighter list inside this one) ----
+  // The contact pass walks only the inner list: the listed pairs whose gap
+  // was below q_i + q_j at the inner build, with q_i = inner_skin/2 for slow
+  // grains and |v_i| inner_time for fast ones (at most s_i). It is rebuilt
+  // from the outer list (no cell search) as soon as one grain has moved by
+  // more than its q_i since the inner build, and after every outer build.
+  // Every touching pair is in it (a pair left out had a gap >= q_i + q_j and
+  // each grain moved by at most its q_i), and the walk keeps the outer order,
+  // so the touching pairs are met in the same order as in the outer list:
+  // the forces, hence the trajectories, are bit-identical with or without it
+  // (test inner_list_leaves_trajectories_bit_identical). A pair dropped at an
+  // inner build does not touch; its history is cleared then. On a settled bed
+  // (peer scene) it lists 2.9 of the 4.4 outer entries per grain.
+  double inner_skin = 0.02;          // [d] pair inner skin of two slow grains (0: the inner list is the outer list)
+  double inner_time = 0.0;           // [sqrt(d/g)] q_i = |v_i| inner_time for fast grains (System: 10 dt)
+  std::vector<std::uint32_t> istart;  // CSR row starts of the inner list, size N+1
+  std::vector<std::uint32_t> inbr;    // j of each inner entry
+  std::vector<std::uint32_t> ik;      // its index in nbr / hist (outer entry)
+  std::vector<double> xi0, yi0, zi0, inv_q2;  // positions and 1/q_i^2 at the inner build
+  long inner_builds = 0;
+  // Rebuild the inner level from the outer list at the current positions.
+  void build_inner(const Particles& p, const Domain& dom);
+
   // scratch reused by build() (no allocation or page faults per rebuild)
   struct Scratch {
     std::vector<std::uint32_t> cell_of, cstart, cell_items, fill, start, nbr, row;

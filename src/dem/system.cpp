@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <emmintrin.h>
 #include <numeric>
 #include <sstream>
 
@@ -36,6 +37,15 @@ inline double keep_or_zero(double x, bool keep) {
   b &= -static_cast<std::uint64_t>(keep);
   std::memcpy(&x, &b, sizeof b);
   return x;
+}
+
+// Minimum image along a periodic axis of length L (hL = L/2), without a
+// branch (SSE2 compare masks; the same result as if (d > hL) d -= L; else
+// if (d < -hL) d += L).
+inline double min_image(double d, double L, double hL) {
+  const __m128d v = _mm_set_sd(d), l = _mm_set_sd(L);
+  const __m128d gt = _mm_cmpgt_sd(v, _mm_set_sd(hL)), lt = _mm_cmplt_sd(v, _mm_set_sd(-hL));
+  return _mm_cvtsd_f64(_mm_add_sd(_mm_sub_sd(v, _mm_and_pd(gt, l)), _mm_and_pd(lt, l)));
 }
 
 struct Sink {
@@ -123,8 +133,9 @@ void contact_rows_batched_3d(const Particles& p, const Domain& dom, const Contac
   const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
   const PosRad* __restrict pos = p.pos.data();
   const Motion* __restrict mot = p.mot.data();
-  const std::uint32_t* __restrict st = nl.start.data();
-  const std::uint32_t* __restrict nb = nl.nbr.data();
+  const std::uint32_t* __restrict st = nl.istart.data();  // the inner list (neighbor_list.hpp)
+  const std::uint32_t* __restrict nb = nl.inbr.data();
+  const std::uint32_t* __restrict kk = nl.ik.data();
   double* __restrict hist = nl.hist.data();
   Batch3 b;
   int n = 0;
@@ -132,13 +143,11 @@ void contact_rows_batched_3d(const Particles& p, const Domain& dom, const Contac
     const std::uint32_t k0 = st[i], k1 = st[i + 1];
     if (k0 == k1) continue;
     const PosRad pi = pos[i];
-    for (std::uint32_t k = k0; k < k1; ++k) {
-      const std::uint32_t j = nb[k];
+    for (std::uint32_t e = k0; e < k1; ++e) {
+      const std::uint32_t j = nb[e], k = kk[e];
       const PosRad& pj = pos[j];
-      double dx = pi.x - pj.x;
-      if (dx > hL) dx -= L; else if (dx < -hL) dx += L;
-      double dy = pi.y - pj.y;
-      if (dy > hW) dy -= W; else if (dy < -hW) dy += W;
+      const double dx = min_image(pi.x - pj.x, L, hL);
+      const double dy = min_image(pi.y - pj.y, W, hW);
       const double dz = pi.z - pj.z;
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double rs = pi.r + pj.r;
@@ -193,8 +202,9 @@ void contact_rows_batched_2d(const Particles& p, const Domain& dom, const Contac
   const double L = dom.length_x, hL = 0.5 * L;
   const PosRad* __restrict pos = p.pos.data();
   const Motion* __restrict mot = p.mot.data();
-  const std::uint32_t* __restrict st = nl.start.data();
-  const std::uint32_t* __restrict nb = nl.nbr.data();
+  const std::uint32_t* __restrict st = nl.istart.data();  // the inner list (neighbor_list.hpp)
+  const std::uint32_t* __restrict nb = nl.inbr.data();
+  const std::uint32_t* __restrict kk = nl.ik.data();
   double* __restrict hist = nl.hist.data();
   Batch2 b;
   int n = 0;
@@ -215,11 +225,10 @@ void contact_rows_batched_2d(const Particles& p, const Domain& dom, const Contac
     if (k0 == k1) continue;
     const PosRad pi = pos[i];
     const Motion& mi = mot[i];
-    for (std::uint32_t k = k0; k < k1; ++k) {
-      const std::uint32_t j = nb[k];
+    for (std::uint32_t e = k0; e < k1; ++e) {
+      const std::uint32_t j = nb[e], k = kk[e];
       const PosRad& pj = pos[j];
-      double dx = pi.x - pj.x;
-      if (dx > hL) dx -= L; else if (dx < -hL) dx += L;
+      const double dx = min_image(pi.x - pj.x, L, hL);
       const double dz = pi.z - pj.z;
       const double r2 = dx * dx + dz * dz;
       const double rs = pi.r + pj.r;
@@ -284,13 +293,13 @@ void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighb
   }
   // contiguous row ranges holding equal numbers of pairs, and the spill
   // window of each (grains past the range end that its pairs reach)
-  const std::size_t pairs = nl.nbr.size();
+  const std::size_t pairs = nl.inbr.size();
   std::vector<std::size_t> lo(threads), hi(threads), off(threads + 1, 0);
   for (int t = 0; t < threads; ++t) {
     auto row_at = [&](int q) -> std::size_t {
       const std::uint32_t target = static_cast<std::uint32_t>(pairs * q / threads);
-      return static_cast<std::size_t>(std::lower_bound(nl.start.begin(), nl.start.end() - 1, target) -
-                                      nl.start.begin());
+      return static_cast<std::size_t>(std::lower_bound(nl.istart.begin(), nl.istart.end() - 1, target) -
+                                      nl.istart.begin());
     };
     lo[t] = t == 0 ? 0 : row_at(t);
     hi[t] = t == threads - 1 ? n : row_at(t + 1);
@@ -298,7 +307,7 @@ void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighb
   for (int t = 0; t < threads; ++t) {
     std::size_t jmax = hi[t];
     for (std::size_t i = lo[t]; i < hi[t]; ++i)
-      if (nl.start[i + 1] > nl.start[i]) jmax = std::max<std::size_t>(jmax, nl.nbr[nl.start[i + 1] - 1] + 1);
+      if (nl.istart[i + 1] > nl.istart[i]) jmax = std::max<std::size_t>(jmax, nl.inbr[nl.istart[i + 1] - 1] + 1);
     off[t + 1] = off[t] + (jmax - hi[t]);
   }
   buf.assign(off[threads], Load{0, 0, 0, 0, 0, 0, 0, 0});
@@ -343,6 +352,7 @@ System::System(Domain domain, ContactModel contact, double dt, double skin)
   nl_.skin = skin;
   if (dt_ <= 0.0) dt_ = model_.normal.contact_time(0.5) / default_steps_per_contact;
   nl_.fast_time = fast_skin_steps * dt_;
+  nl_.inner_time = inner_skin_steps * dt_;
 }
 
 void System::prepare() {
@@ -379,17 +389,23 @@ inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double 
   }
 }
 
-// First half-kick + drift of grain i; returns its squared displacement since
-// the last list build (NaN-safe), and starts the next force evaluation
+// Squared displacements since the last list builds, in units of the grain's
+// own skin: outer list (s_i) and inner list (q_i). > 1: that list is stale.
+struct Moved {
+  double outer = 0.0, inner = 0.0;
+};
+
+// First half-kick + drift of grain i; returns its displacements since the
+// last list builds (NaN-safe), and starts the next force evaluation
 // (gravity + floor) while the grain is in cache.
 // Pending: the last step's second half-kick (the same forces) comes first,
 // as kick_one() would have done it.
 template <bool Is3D, bool Pending>
-inline double kick_drift_one(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
-                             double* fh, double dt, std::size_t i) {
+inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
+                            double* fh, double dt, std::size_t i) {
   Motion& mo = p.mot[i];
   const double im = mo.inv_mass;
-  if (im == 0.0) { p.load[i] = Load{0, 0, 0, 0, 0, 0, 0, 0}; return 0.0; }
+  if (im == 0.0) { p.load[i] = Load{0, 0, 0, 0, 0, 0, 0, 0}; return {}; }
   const double hdt = 0.5 * dt, L = dom.length_x, W = dom.width_y, hL = 0.5 * L, hW = 0.5 * W;
   const double iI = mo.inv_inertia;
   // By reference: GCC spilled a local copy to the stack and read it back
@@ -403,37 +419,42 @@ inline double kick_drift_one(Particles& p, const Domain& dom, const ContactModel
   if (xn >= L) xn -= L; else if (xn < 0.0) xn += L;
   q.x = xn;
   q.z += dt * mo.vz;
-  double dx = xn - nl.x0[i];
-  if (dx > hL) dx -= L; else if (dx < -hL) dx += L;
-  const double dz = q.z - nl.z0[i];
-  double d2 = dx * dx + dz * dz;
+  const double dx = min_image(xn - nl.x0[i], L, hL), ex = min_image(xn - nl.xi0[i], L, hL);
+  const double dz = q.z - nl.z0[i], ez = q.z - nl.zi0[i];
+  double d2 = dx * dx + dz * dz, e2 = ex * ex + ez * ez;
   if constexpr (Is3D) {
     double yn = q.y + dt * mo.vy;
     if (yn >= W) yn -= W; else if (yn < 0.0) yn += W;
     q.y = yn;
-    double dy = yn - nl.y0[i];
-    if (dy > hW) dy -= W; else if (dy < -hW) dy += W;
+    const double dy = min_image(yn - nl.y0[i], W, hW), ey = min_image(yn - nl.yi0[i], W, hW);
     d2 += dy * dy;
+    e2 += ey * ey;
   }
   body_and_floor<Is3D>(p, dom, model, fh, dt, i);
-  const double r = d2 * nl.inv_s2[i];  // > 1: moved beyond its own skin
-  return std::isnan(r) ? HUGE_VAL : r;
+  const double r = d2 * nl.inv_s2[i], ri = e2 * nl.inv_q2[i];
+  return {std::isnan(r) ? HUGE_VAL : r, ri};
 }
 
 template <bool Is3D, bool Pending>
-double kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
-                      double* fh, double dt, int threads) {
+Moved kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
+                     double* fh, double dt, int threads) {
   const std::size_t n = p.size();
-  double maxd2 = 0.0;
+  double a = 0.0, b = 0.0;
   if (threads <= 1) {
-    for (std::size_t i = 0; i < n; ++i)
-      maxd2 = std::max(maxd2, kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i));
-    return maxd2;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Moved m = kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i);
+      a = std::max(a, m.outer);
+      b = std::max(b, m.inner);
+    }
+    return {a, b};
   }
-#pragma omp parallel for num_threads(threads) reduction(max : maxd2) schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    maxd2 = std::max(maxd2, kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i));
-  return maxd2;
+#pragma omp parallel for num_threads(threads) reduction(max : a, b) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Moved m = kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i);
+    a = std::max(a, m.outer);
+    b = std::max(b, m.inner);
+  }
+  return {a, b};
 }
 
 void System::kick_drift() {
@@ -445,12 +466,14 @@ void System::kick_drift() {
   const double* z0 = nl_.z0.data();
   double* fh = floor_hist_.data();
   const bool pending = kick_pending_;
-  const double maxd2 =
+  const Moved moved =
       is3d ? (pending ? kick_drift_all<true, true>(p_, dom_, model_, nl_, fh, dt_, threads_)
                       : kick_drift_all<true, false>(p_, dom_, model_, nl_, fh, dt_, threads_))
            : (pending ? kick_drift_all<false, true>(p_, dom_, model_, nl_, fh, dt_, threads_)
                       : kick_drift_all<false, false>(p_, dom_, model_, nl_, fh, dt_, threads_));
   kick_pending_ = false;
+  const double maxd2 = moved.outer;
+  if (maxd2 <= 1.0 && moved.inner > 1.0) nl_.build_inner(p_, dom_);  // (an outer build rebuilds both)
   if (maxd2 > 1.0) {  // (maxd2: the largest squared displacement in units of the grain's skin)
     const double s_big = std::max(nl_.max_skin, 0.5 * nl_.skin);
     if (!std::isfinite(maxd2) || maxd2 * s_big * s_big > 1e6) {
@@ -545,6 +568,8 @@ void System::sort_spatially() {
   fresh.skin = nl_.skin;
   fresh.fast_time = nl_.fast_time;
   fresh.max_skin = nl_.max_skin;
+  fresh.inner_skin = nl_.inner_skin;
+  fresh.inner_time = nl_.inner_time;
   fresh.builds = nl_.builds;
   nl_ = std::move(fresh);
   floor_hist_.assign(2 * n, 0.0);
@@ -598,6 +623,7 @@ void System::reorder_keep_history() {
     for (int c = 0; c < hd; ++c) nl_.hist[q * hd + c] = e[q].h[c];
   }
   for (std::size_t i = 0; i < n; ++i) nl_.start[i + 1] += nl_.start[i];
+  nl_.build_inner(p_, dom_);  // (the inner level refers to the old indices)
   ++sorts_;
 }
 

@@ -65,6 +65,9 @@ inline constexpr int default_steps_per_contact = 50;
 // hence the round-off of the force sums, follows the rebuild times, and runs
 // agree statistically, not bit for bit.
 inline constexpr int fast_skin_steps = 50;
+// Inner neighbour list (neighbor_list.hpp): a fast grain's inner skin q_i
+// covers this many steps of its motion at the inner build.
+inline constexpr int inner_skin_steps = 10;
 
 class System {
  public:
@@ -140,6 +143,10 @@ class System {
   // `time` of its motion at the build (default fast_skin_steps dt; 0 = the
   // uniform skin/2 for every grain). Takes effect at the next list build.
   void set_fast_skin_time(double time) { nl_.fast_time = time < 0 ? 0 : time; }
+  // Inner list skin of two slow grains [d] (neighbor_list.hpp; default 0.02,
+  // 0 = no inner level). Takes effect at the next list build. The
+  // trajectories do not depend on it.
+  void set_inner_skin(double skin) { nl_.inner_skin = skin < 0 ? 0 : skin; }
   long sort_interval() const { return sort_interval_; }
   long sorts() const { return sorts_; }
   // The reordering itself (also callable between steps): history, floor

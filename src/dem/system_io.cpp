@@ -118,6 +118,8 @@ void System::load(core::CheckpointReader& r) {
       r.fail("neighbour skin of grain " + std::to_string(i) + " is not positive and finite");
   nl.fast_time = nl_.fast_time;
   nl.max_skin = nl_.max_skin;
+  nl.inner_skin = nl_.inner_skin;
+  nl.inner_time = nl_.inner_time;
   nl.builds = static_cast<long>(r.get<std::int64_t>("nl_builds"));
   auto fh = r.get_vector<double>("floor_hist", 2 * n);
   const double t = r.get<double>("time");
@@ -134,6 +136,7 @@ void System::load(core::CheckpointReader& r) {
   r.end_section();
   p_ = std::move(p);
   nl_ = std::move(nl);
+  nl_.build_inner(p_, dom_);  // not saved: it does not change the forces (neighbor_list.hpp)
   floor_hist_ = std::move(fh);
   time_ = t;
   step_ = static_cast<long>(st);

@@ -275,6 +275,57 @@ BOOST_AUTO_TEST_CASE(adaptive_skins_leave_trajectories_unchanged) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
+  // The contact pass walks the inner list (neighbor_list.hpp), a subset of
+  // the outer one kept in its order, rebuilt whenever a grain has moved by
+  // its inner skin. Every touching pair must stay in it and be met in the
+  // same order: a settling cloud with fast grains shot through it must
+  // follow the same trajectories, to the last bit, with the inner level off
+  // (skin 0: the inner list is the outer list), at the default inner skin
+  // and at a wide one, while the inner list lists fewer pairs and is rebuilt
+  // more often than the outer one.
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    const bool is3d = layout == Layout::periodic_3d;
+    const Domain dom = floor_box(layout);
+    Cloud c = make_cloud(is3d ? 150 : 40, 12.0, 6.0, is3d, 37);
+    for (std::size_t k = 0; k < c.vel.size(); k += 9)
+      c.vel[k] = {(k % 2 ? 20.0 : -20.0), is3d ? 2.0 : 0.0, (k % 3 ? -4.0 : 4.0)};
+    System off = build(dom, ContactModel{}, c, identity(c.d.size()));
+    System def = build(dom, ContactModel{}, c, identity(c.d.size()));
+    System wide = build(dom, ContactModel{}, c, identity(c.d.size()));
+    off.set_inner_skin(0.0);
+    wide.set_inner_skin(0.15);
+    long contacts = 0;
+    double inner_share = 0;
+    for (int block = 0; block < 30; ++block) {
+      off.run(100);
+      def.run(100);
+      wide.run(100);
+      contacts += static_cast<long>(def.contact_count());
+      inner_share += static_cast<double>(def.neighbor_list().inbr.size()) /
+                     std::max<std::size_t>(1, def.neighbor_list().pair_count()) / 30.0;
+    }
+    double worst = 0;
+    for (const System* s : {&def, &wide})
+      for (std::size_t i = 0; i < c.d.size(); ++i)
+        worst = std::max({worst, norm(off.particles().position(i) - s->particles().position(i)),
+                          norm(off.particles().velocity(i) - s->particles().velocity(i)),
+                          norm(off.particles().omega(i) - s->particles().omega(i))});
+    BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
+      BOOST_TEST(contacts > 0);
+      BOOST_TEST(worst == 0.0);
+      BOOST_TEST(off.neighbor_list().inbr.size() == off.neighbor_list().pair_count());
+      BOOST_TEST(inner_share < 0.9);
+      BOOST_TEST(def.neighbor_list().inner_builds > def.neighbor_list().builds);
+      BOOST_TEST(def.neighbor_list().builds == off.neighbor_list().builds);
+      BOOST_TEST_MESSAGE((is3d ? "3D" : "quasi-2D") << ": inner list holds " << inner_share
+                                                    << " of the outer entries; builds outer "
+                                                    << def.neighbor_list().builds << ", inner "
+                                                    << def.neighbor_list().inner_builds);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(pending_half_kick_is_invisible) {
   // System::step leaves its second half-kick pending and does it in the
   // next step's first pass (system.hpp); any access between steps completes
