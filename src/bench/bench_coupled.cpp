@@ -1,7 +1,7 @@
 // sedrans_bench_coupled: cost of the coupled DEM-RANS run (issue 4, "Speed").
 //
 //   sedrans_bench_coupled [--length L] [--count N] [--spin T] [--time T]
-//                         [--regime water|air|both] [--threads K] [--sort STEPS]
+//                         [--regime water|air|both] [--threads K] [--sort STEPS] [--inner-skin S]
 //                         [--bed FILE]   (prepared bed cached in FILE: read if present)
 //
 // Defaults: the paper's domain (quasi-2D, L = 1000 d, 15000 grains), the
@@ -48,6 +48,7 @@ struct Options {
   double length = 1000, spin = 10, time = 5;
   long count = 15000;
   long sort = -1;  // -1: the case's default
+  double inner_skin = -1;  // -1: the engine's default (neighbor_list.hpp)
   int threads = 1;
   std::string regime = "both";
   std::string bed_file;  // cache of the prepared bed (LAMMPS data file)
@@ -89,17 +90,19 @@ void run_regime(const std::string& name, const scene::TransportCase& c, const sc
                 const Options& o) {
   dem::System sys = bed.sys;
   if (o.sort >= 0) sys.set_sort_interval(o.sort);
+  if (o.inner_skin >= 0) sys.set_inner_skin(o.inner_skin);
   coupling::CoupledSolver solver(sys, c.flow, c.column, c.layers, c.schedule, bed.phi0.z_surface);
   solver.initialise();
   if (c.kick > 0) solver.kick_surface(c.kick);
   solver.run(o.spin, 0, {});
   const auto s0 = solver.stats();
-  const long b0 = sys.neighbor_list().builds, n0 = sys.step_count();
+  const long b0 = sys.neighbor_list().builds, n0 = sys.step_count(), ib0 = sys.neighbor_list().inner_builds;
   const double t0 = now();
   solver.run(o.time, 0, {});
   const double wall = now() - t0;
   const auto s1 = solver.stats();
   const long steps = sys.step_count() - n0, builds = sys.neighbor_list().builds - b0;
+  const long inner_builds = sys.neighbor_list().inner_builds - ib0;
   const double fluid = s1.fluid_wall_s - s0.fluid_wall_s, force = s1.force_wall_s - s0.force_wall_s;
   const double grains = static_cast<double>(sys.particles().mobile_count());
   const double per_unit = wall / o.time;
@@ -112,6 +115,10 @@ void run_regime(const std::string& name, const scene::TransportCase& c, const sc
   std::printf("  share DEM + diagnostics   %.1f %%\n", 100.0 * (wall - fluid - force) / wall);
   std::printf("  spatial reorders           %ld (every %ld steps)\n", sys.sorts(), sys.sort_interval());
   std::printf("  neighbour_builds_per_1000_steps %.1f\n", 1000.0 * static_cast<double>(builds) / static_cast<double>(steps));
+  std::printf("  inner_list_builds_per_1000_steps %.1f  (inner skin %g d; %.2f inner / %.2f outer entries per grain)\n",
+              1000.0 * static_cast<double>(inner_builds) / static_cast<double>(steps), sys.neighbor_list().inner_skin,
+              static_cast<double>(sys.neighbor_list().inbr.size()) / sys.particles().size(),
+              static_cast<double>(sys.neighbor_list().pair_count()) / sys.particles().size());
   std::printf("  listed pairs per grain    %.2f  (half list, at the end)\n",
               static_cast<double>(sys.neighbor_list().nbr.size()) / grains);
   std::printf("  contacts per grain        %.2f  (grain-grain + floor, at the end)\n",
@@ -137,6 +144,7 @@ int main(int argc, char** argv) {
       else if (k == "--threads") o.threads = std::stoi(v);
       else if (k == "--regime") o.regime = v;
       else if (k == "--sort") o.sort = std::stol(v);
+      else if (k == "--inner-skin") o.inner_skin = std::stod(v);
       else if (k == "--bed") o.bed_file = v;
       else throw InputError("sedrans_bench_coupled: unknown option '" + k + "' (see the header of bench_coupled.cpp)");
     }

@@ -255,6 +255,7 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
     x0[i] = p.pos[i].x; y0[i] = p.pos[i].y; z0[i] = p.pos[i].z;
     inv_s2[i] = 1.0 / (sk[i] * sk[i]);
   }
+  s_out.assign(sk.begin(), sk.end());
   ++builds;
   build_inner(p, dom);
 }
@@ -270,20 +271,29 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
   if (start.size() != n + 1) return;  // no outer list yet
   inbr.reserve(nbr.size());
   ik.reserve(nbr.size());
-  auto& q = scratch.sk;  // q_i of this inner build (the outer build's s_i are in inv_s2)
+  if (s_out.size() != n) {  // (a list read from a checkpoint: s_i from 1/s_i^2)
+    s_out.resize(n);
+    for (std::size_t i = 0; i < n; ++i) s_out[i] = 1.0 / std::sqrt(inv_s2[i]);
+  }
+  auto& q = scratch.sk;  // q_i of this inner build (the outer build's own s_i are in s_out)
   q.resize(n);
+  const bool tight = inner_skin > 0.0 && inner_active;
   const double q_slow = 0.5 * inner_skin;
   for (std::size_t i = 0; i < n; ++i) {
-    const double s_i = 1.0 / std::sqrt(inv_s2[i]);
     const auto& m = p.mot[i];
-    const double v = m.inv_mass == 0.0 ? 0.0 : std::sqrt(m.vx * m.vx + m.vy * m.vy + m.vz * m.vz) * inner_time;
-    q[i] = inner_skin > 0.0 ? std::min(s_i, std::max(q_slow, v)) : s_i;
+    const double v2 = m.vx * m.vx + m.vy * m.vy + m.vz * m.vz;
+    double qi = s_out[i];
+    if (tight) {
+      const bool fast = m.inv_mass != 0.0 && v2 * inner_time * inner_time > q_slow * q_slow;
+      qi = std::min(qi, fast ? std::sqrt(v2) * inner_time : q_slow);
+    }
+    q[i] = qi;
   }
   for (std::size_t i = 0; i < n; ++i) {
     const PosRad a = p.pos[i];
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const std::uint32_t j = nbr[k];
-      const bool keep = inner_skin <= 0.0 || within_skins(a, q[i], p.pos[j], q[j], is3d, L, W);
+      const bool keep = !tight || within_skins(a, q[i], p.pos[j], q[j], is3d, L, W);
       if (keep) {
         inbr.push_back(j);
         ik.push_back(k);

@@ -55,6 +55,10 @@ struct NeighborList {
   // (peer scene) it lists 2.9 of the 4.4 outer entries per grain.
   double inner_skin = 0.02;          // [d] pair inner skin of two slow grains (0: the inner list is the outer list)
   double inner_time = 0.0;           // [sqrt(d/g)] q_i = |v_i| inner_time for fast grains (System: 10 dt)
+  // Whether the next inner builds make a tighter list (System switches it
+  // off while inner builds come too often to pay, see inner_min_steps).
+  bool inner_active = true;
+  std::vector<double> s_out;         // s_i of the last outer build
   std::vector<std::uint32_t> istart;  // CSR row starts of the inner list, size N+1
   std::vector<std::uint32_t> inbr;    // j of each inner entry
   std::vector<std::uint32_t> ik;      // its index in nbr / hist (outer entry)

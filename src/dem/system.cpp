@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
 #include <numeric>
 #include <sstream>
 
@@ -43,9 +45,14 @@ inline double keep_or_zero(double x, bool keep) {
 // branch (SSE2 compare masks; the same result as if (d > hL) d -= L; else
 // if (d < -hL) d += L).
 inline double min_image(double d, double L, double hL) {
+#if defined(__SSE2__)
   const __m128d v = _mm_set_sd(d), l = _mm_set_sd(L);
   const __m128d gt = _mm_cmpgt_sd(v, _mm_set_sd(hL)), lt = _mm_cmplt_sd(v, _mm_set_sd(-hL));
   return _mm_cvtsd_f64(_mm_add_sd(_mm_sub_sd(v, _mm_and_pd(gt, l)), _mm_and_pd(lt, l)));
+#else
+  if (d > hL) d -= L; else if (d < -hL) d += L;
+  return d;
+#endif
 }
 
 struct Sink {
@@ -473,7 +480,17 @@ void System::kick_drift() {
                       : kick_drift_all<false, false>(p_, dom_, model_, nl_, fh, dt_, threads_));
   kick_pending_ = false;
   const double maxd2 = moved.outer;
-  if (maxd2 <= 1.0 && moved.inner > 1.0) nl_.build_inner(p_, dom_);  // (an outer build rebuilds both)
+  if (maxd2 <= 1.0 && moved.inner > 1.0) {  // (an outer build rebuilds both)
+    // An inner build costs about one walk of the outer list; when they come
+    // more often than every inner_min_steps steps (grains in transport) the
+    // tight list does not pay: off until inner_retry_builds outer builds on.
+    if (step_ - last_inner_step_ < inner_min_steps_) {
+      nl_.inner_active = false;
+      inner_off_builds_ = inner_retry_builds;
+    }
+    nl_.build_inner(p_, dom_);
+    last_inner_step_ = step_;
+  }
   if (maxd2 > 1.0) {  // (maxd2: the largest squared displacement in units of the grain's skin)
     const double s_big = std::max(nl_.max_skin, 0.5 * nl_.skin);
     if (!std::isfinite(maxd2) || maxd2 * s_big * s_big > 1e6) {
@@ -499,7 +516,10 @@ void System::kick_drift() {
       reorder_keep_history();
       last_sort_step_ = step_;
     }
+    nl_.inner_active = inner_off_builds_ == 0;
+    if (inner_off_builds_ > 0) --inner_off_builds_;
     nl_.build(p_, dom_);
+    last_inner_step_ = step_;
   }
 }
 

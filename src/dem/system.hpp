@@ -68,6 +68,14 @@ inline constexpr int fast_skin_steps = 50;
 // Inner neighbour list (neighbor_list.hpp): a fast grain's inner skin q_i
 // covers this many steps of its motion at the inner build.
 inline constexpr int inner_skin_steps = 10;
+// The inner list is switched off when two of its builds come less than
+// inner_min_steps steps apart, and tried again inner_retry_builds outer
+// builds later. Measured (sedrans_bench_coupled, paper domain): always on,
+// the inner builds came every 8 (water) and 6 (air) steps and the runs took
+// 1.03-1.29 (water) and 1.26-1.31 (air) times as long as without it; on the
+// settled peer scene they come every ~400 steps and the pass is 11 % faster.
+inline constexpr long inner_min_steps = 20;
+inline constexpr int inner_retry_builds = 8;
 
 class System {
  public:
@@ -147,6 +155,9 @@ class System {
   // 0 = no inner level). Takes effect at the next list build. The
   // trajectories do not depend on it.
   void set_inner_skin(double skin) { nl_.inner_skin = skin < 0 ? 0 : skin; }
+  // Inner builds closer than `steps` switch the inner list off for a while
+  // (default inner_min_steps; 0 = never off).
+  void set_inner_min_steps(long steps) { inner_min_steps_ = steps < 0 ? 0 : steps; }
   long sort_interval() const { return sort_interval_; }
   long sorts() const { return sorts_; }
   // The reordering itself (also callable between steps): history, floor
@@ -196,6 +207,9 @@ class System {
   bool ready_ = false;
   mutable bool kick_pending_ = false;  // second half-kick of the last step not yet applied
   long sort_interval_ = 0, last_sort_step_ = 0, sorts_ = 0;
+  long last_inner_step_ = 0;  // step of the last inner (or outer) list build
+  long inner_min_steps_ = inner_min_steps;
+  int inner_off_builds_ = 0;  // outer builds left with the inner list switched off
 };
 
 }  // namespace sedrans::dem

@@ -282,8 +282,9 @@ BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
   // same order: a settling cloud with fast grains shot through it must
   // follow the same trajectories, to the last bit, with the inner level off
   // (skin 0: the inner list is the outer list), at the default inner skin
-  // and at a wide one, while the inner list lists fewer pairs and is rebuilt
-  // more often than the outer one.
+  // and at a wide one kept on at every rebuild rate, and with the default
+  // switching (off while inner builds come too often), while the tight
+  // lists hold fewer pairs and are rebuilt more often than the outer one.
   for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
     const bool is3d = layout == Layout::periodic_3d;
     const Domain dom = floor_box(layout);
@@ -293,20 +294,24 @@ BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
     System off = build(dom, ContactModel{}, c, identity(c.d.size()));
     System def = build(dom, ContactModel{}, c, identity(c.d.size()));
     System wide = build(dom, ContactModel{}, c, identity(c.d.size()));
+    System adaptive = build(dom, ContactModel{}, c, identity(c.d.size()));
     off.set_inner_skin(0.0);
+    def.set_inner_min_steps(0);
     wide.set_inner_skin(0.15);
+    wide.set_inner_min_steps(0);
     long contacts = 0;
     double inner_share = 0;
     for (int block = 0; block < 30; ++block) {
       off.run(100);
       def.run(100);
       wide.run(100);
+      adaptive.run(100);
       contacts += static_cast<long>(def.contact_count());
       inner_share += static_cast<double>(def.neighbor_list().inbr.size()) /
                      std::max<std::size_t>(1, def.neighbor_list().pair_count()) / 30.0;
     }
     double worst = 0;
-    for (const System* s : {&def, &wide})
+    for (const System* s : {&def, &wide, &adaptive})
       for (std::size_t i = 0; i < c.d.size(); ++i)
         worst = std::max({worst, norm(off.particles().position(i) - s->particles().position(i)),
                           norm(off.particles().velocity(i) - s->particles().velocity(i)),
