@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#if defined(__SSE2__)
-#include <emmintrin.h>
+#if defined(__x86_64__)
+#include <immintrin.h>
 #endif
 #include <numeric>
 #include <sstream>
@@ -74,6 +74,7 @@ struct Sink {
 constexpr int batch_size = 128;
 struct alignas(64) Batch3 {
   double dx[batch_size], dy[batch_size], dz[batch_size], r2[batch_size], rs[batch_size];
+  double ri[batch_size], rj[batch_size];
   double dvx[batch_size], dvy[batch_size], dvz[batch_size];
   double Wx[batch_size], Wy[batch_size], Wz[batch_size];
   double hx[batch_size], hy[batch_size], hz[batch_size];
@@ -105,6 +106,91 @@ void batch_kernel_3d(Batch3& b, int n, const NormalLinear nl, const TangentialSp
   }
 }
 
+// Scatter of pairs [q0, q1): histories back, F and the torques into the
+// loads of i and j, pair after pair (the order of the sums is the list order).
+// Written so that -r c is formed first and then added: the same roundings as
+// the vector form below, so both give bit-identical loads.
+inline void scatter_3d(const Batch3& b, int q0, int q1, double* hist, const Sink& acc) {
+  for (int q = q0; q < q1; ++q) {
+    const std::uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
+    double* hk = hist + 3 * k;
+    hk[0] = b.hx[q]; hk[1] = b.hy[q]; hk[2] = b.hz[q];
+    const double ri = b.ri[q], rj = b.rj[q];
+    Load& li = acc.main[i];
+    Load& lj = acc.at(j);
+    li.fx += b.Fx[q]; li.fy += b.Fy[q]; li.fz += b.Fz[q];
+    li.tx += -ri * b.cx[q]; li.ty += -ri * b.cy[q]; li.tz += -ri * b.cz[q];
+    lj.fx += -b.Fx[q]; lj.fy += -b.Fy[q]; lj.fz += -b.Fz[q];
+    lj.tx += -rj * b.cx[q]; lj.ty += -rj * b.cy[q]; lj.tz += -rj * b.cz[q];
+  }
+}
+
+#if defined(__x86_64__)
+// The same scatter, four pairs at a time with AVX: the per-pair values are
+// transposed into (fx, fy, fz, tx) and (ty, tz) rows and added to a grain's
+// Load as one 256-bit and one 128-bit read-modify-write (4 + 2 instead of 12
+// scalar operations per grain). Pairs are still added one after another, so
+// a grain met twice in the four is summed in order. Returns the number of
+// pairs done (a multiple of 4); the rest go through scatter_3d.
+// four columns (a, b, c, d) -> four rows (a_p, b_p, c_p, d_p)
+__attribute__((target("avx"), always_inline)) inline void rows(__m256d a, __m256d bb, __m256d c, __m256d d,
+                                                                __m256d* r) {
+  const __m256d t0 = _mm256_unpacklo_pd(a, bb), t1 = _mm256_unpackhi_pd(a, bb);
+  const __m256d t2 = _mm256_unpacklo_pd(c, d), t3 = _mm256_unpackhi_pd(c, d);
+  r[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+  r[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+  r[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+  r[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+// two columns (y, z) -> four pairs (y_p, z_p)
+__attribute__((target("avx"), always_inline)) inline void halves(__m256d y, __m256d z, __m128d* h) {
+  const __m256d u0 = _mm256_unpacklo_pd(y, z), u1 = _mm256_unpackhi_pd(y, z);
+  h[0] = _mm256_castpd256_pd128(u0);
+  h[1] = _mm256_castpd256_pd128(u1);
+  h[2] = _mm256_extractf128_pd(u0, 1);
+  h[3] = _mm256_extractf128_pd(u1, 1);
+}
+
+__attribute__((target("avx"))) int scatter_3d_avx_impl(const Batch3& b, int n, double* hist, const Sink& acc) {
+  const int n4 = n & ~3;
+  const __m256d zero = _mm256_setzero_pd();
+  for (int q = 0; q < n4; q += 4) {
+    const __m256d fx = _mm256_load_pd(b.Fx + q), fy = _mm256_load_pd(b.Fy + q), fz = _mm256_load_pd(b.Fz + q);
+    const __m256d cx = _mm256_load_pd(b.cx + q), cy = _mm256_load_pd(b.cy + q), cz = _mm256_load_pd(b.cz + q);
+    const __m256d nri = _mm256_sub_pd(zero, _mm256_load_pd(b.ri + q));
+    const __m256d nrj = _mm256_sub_pd(zero, _mm256_load_pd(b.rj + q));
+    // i side: (fx, fy, fz, -ri cx), (-ri cy, -ri cz); j side: (-fx, -fy, -fz, -rj cx), (-rj cy, -rj cz)
+    __m256d ri4[4], rj4[4];
+    __m128d ti2[4], tj2[4];
+    rows(fx, fy, fz, _mm256_mul_pd(nri, cx), ri4);
+    halves(_mm256_mul_pd(nri, cy), _mm256_mul_pd(nri, cz), ti2);
+    rows(_mm256_sub_pd(zero, fx), _mm256_sub_pd(zero, fy), _mm256_sub_pd(zero, fz), _mm256_mul_pd(nrj, cx), rj4);
+    halves(_mm256_mul_pd(nrj, cy), _mm256_mul_pd(nrj, cz), tj2);
+    for (int p = 0; p < 4; ++p) {
+      const int u = q + p;
+      double* hk = hist + 3 * b.k[u];
+      hk[0] = b.hx[u]; hk[1] = b.hy[u]; hk[2] = b.hz[u];
+      Load& li = acc.main[b.i[u]];
+      _mm256_store_pd(&li.fx, _mm256_add_pd(_mm256_load_pd(&li.fx), ri4[p]));
+      _mm_store_pd(&li.ty, _mm_add_pd(_mm_load_pd(&li.ty), ti2[p]));
+      Load& lj = acc.at(b.j[u]);
+      _mm256_store_pd(&lj.fx, _mm256_add_pd(_mm256_load_pd(&lj.fx), rj4[p]));
+      _mm_store_pd(&lj.ty, _mm_add_pd(_mm_load_pd(&lj.ty), tj2[p]));
+    }
+  }
+  return n4;
+}
+const bool cpu_has_avx = __builtin_cpu_supports("avx");
+#endif
+
+inline int scatter_3d_avx(const Batch3& b, int n, double* hist, const Sink& acc) {
+#if defined(__x86_64__)
+  if (cpu_has_avx) return scatter_3d_avx_impl(b, n, hist, acc);
+#endif
+  (void)b; (void)n; (void)hist; (void)acc;
+  return 0;
+}
+
 void flush_batch_3d(Batch3& b, int n, const ContactModel& m, double h, const PosRad* pos, const Motion* mot,
                     double* hist, const Sink& acc) {
   // velocities and histories of the touching pairs only
@@ -121,18 +207,8 @@ void flush_batch_3d(Batch3& b, int n, const ContactModel& m, double h, const Pos
     b.hx[q] = hk[0]; b.hy[q] = hk[1]; b.hz[q] = hk[2];
   }
   batch_kernel_3d(b, n, m.normal, m.tangential, h);
-  for (int q = 0; q < n; ++q) {
-    const std::uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
-    double* hk = hist + 3 * k;
-    hk[0] = b.hx[q]; hk[1] = b.hy[q]; hk[2] = b.hz[q];
-    const double ri = pos[i].r, rj = pos[j].r;
-    Load& li = acc.main[i];
-    Load& lj = acc.at(j);
-    li.fx += b.Fx[q]; li.fy += b.Fy[q]; li.fz += b.Fz[q];
-    li.tx -= ri * b.cx[q]; li.ty -= ri * b.cy[q]; li.tz -= ri * b.cz[q];
-    lj.fx -= b.Fx[q]; lj.fy -= b.Fy[q]; lj.fz -= b.Fz[q];
-    lj.tx -= rj * b.cx[q]; lj.ty -= rj * b.cy[q]; lj.tz -= rj * b.cz[q];
-  }
+  const int q0 = scatter_3d_avx(b, n, hist, acc);
+  scatter_3d(b, q0, n, hist, acc);
 }
 
 void contact_rows_batched_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
@@ -165,7 +241,7 @@ void contact_rows_batched_3d(const Particles& p, const Domain& dom, const Contac
       hk[0] = keep_or_zero(hk[0], touch);
       hk[1] = keep_or_zero(hk[1], touch);
       hk[2] = keep_or_zero(hk[2], touch);
-      b.dx[n] = dx; b.dy[n] = dy; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs;
+      b.dx[n] = dx; b.dy[n] = dy; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs; b.ri[n] = pi.r; b.rj[n] = pj.r;
       b.i[n] = static_cast<std::uint32_t>(i); b.j[n] = j; b.k[n] = k;
       n += touch ? 1 : 0;
       if (n == batch_size) { flush_batch_3d(b, n, m, h, pos, mot, hist, acc); n = 0; }
