@@ -81,6 +81,7 @@ struct alignas(64) Batch3 {
   double Fx[batch_size], Fy[batch_size], Fz[batch_size];
   double cx[batch_size], cy[batch_size], cz[batch_size];
   std::uint32_t i[batch_size], j[batch_size], k[batch_size];
+  std::uint32_t open[batch_size];
 };
 
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
@@ -103,6 +104,22 @@ void batch_kernel_3d(Batch3& b, int n, const NormalLinear nl, const TangentialSp
     b.cx[q] = ny * ftz - nz * fty;
     b.cy[q] = nz * ftx - nx * ftz;
     b.cz[q] = nx * fty - ny * ftx;
+  }
+}
+
+// Gather of pairs [q0, q1): relative velocity, r_i w_i + r_j w_j and the
+// history of each touching pair into the batch.
+inline void gather_3d(Batch3& b, int q0, int q1, const Motion* mot, const double* hist) {
+  for (int q = q0; q < q1; ++q) {
+    const Motion& mi = mot[b.i[q]];
+    const Motion& mj = mot[b.j[q]];
+    const double ri = b.ri[q], rj = b.rj[q];
+    b.dvx[q] = mi.vx - mj.vx; b.dvy[q] = mi.vy - mj.vy; b.dvz[q] = mi.vz - mj.vz;
+    b.Wx[q] = ri * mi.wx + rj * mj.wx;
+    b.Wy[q] = ri * mi.wy + rj * mj.wy;
+    b.Wz[q] = ri * mi.wz + rj * mj.wz;
+    const double* hk = hist + 3 * b.k[q];
+    b.hx[q] = hk[0]; b.hy[q] = hk[1]; b.hz[q] = hk[2];
   }
 }
 
@@ -180,8 +197,52 @@ __attribute__((target("avx"))) int scatter_3d_avx_impl(const Batch3& b, int n, d
   }
   return n4;
 }
+// The gather four pairs at a time: each grain's Motion is two 256-bit rows
+// (vx, vy, vz, wx) and (wy, wz, 1/m, 1/I), transposed into columns; the same
+// operations as gather_3d (no fused multiply-add), so the same values.
+__attribute__((target("avx"))) int gather_3d_avx_impl(Batch3& b, int n, const Motion* mot, const double* hist) {
+  const int n4 = n & ~3;
+  for (int q = 0; q < n4; q += 4) {
+    __m256d vi[4], vj[4];
+    __m128d wi[4], wj[4];
+    const Motion* a[4] = {mot + b.i[q], mot + b.i[q + 1], mot + b.i[q + 2], mot + b.i[q + 3]};
+    const Motion* c[4] = {mot + b.j[q], mot + b.j[q + 1], mot + b.j[q + 2], mot + b.j[q + 3]};
+    rows(_mm256_load_pd(&a[0]->vx), _mm256_load_pd(&a[1]->vx), _mm256_load_pd(&a[2]->vx), _mm256_load_pd(&a[3]->vx), vi);
+    rows(_mm256_load_pd(&c[0]->vx), _mm256_load_pd(&c[1]->vx), _mm256_load_pd(&c[2]->vx), _mm256_load_pd(&c[3]->vx), vj);
+    // (wy, wz) of the four grains -> columns wy, wz
+    for (int p = 0; p < 4; ++p) { wi[p] = _mm_load_pd(&a[p]->wy); wj[p] = _mm_load_pd(&c[p]->wy); }
+    // (y0, z0, y2, z2) and (y1, z1, y3, z3) -> columns wy, wz
+    const __m256d lo_i = _mm256_insertf128_pd(_mm256_castpd128_pd256(wi[0]), wi[2], 1);
+    const __m256d hi_i = _mm256_insertf128_pd(_mm256_castpd128_pd256(wi[1]), wi[3], 1);
+    const __m256d lo_j = _mm256_insertf128_pd(_mm256_castpd128_pd256(wj[0]), wj[2], 1);
+    const __m256d hi_j = _mm256_insertf128_pd(_mm256_castpd128_pd256(wj[1]), wj[3], 1);
+    const __m256d wyi = _mm256_unpacklo_pd(lo_i, hi_i), wzi = _mm256_unpackhi_pd(lo_i, hi_i);
+    const __m256d wyj = _mm256_unpacklo_pd(lo_j, hi_j), wzj = _mm256_unpackhi_pd(lo_j, hi_j);
+    const __m256d ri = _mm256_load_pd(b.ri + q), rj = _mm256_load_pd(b.rj + q);
+    _mm256_store_pd(b.dvx + q, _mm256_sub_pd(vi[0], vj[0]));
+    _mm256_store_pd(b.dvy + q, _mm256_sub_pd(vi[1], vj[1]));
+    _mm256_store_pd(b.dvz + q, _mm256_sub_pd(vi[2], vj[2]));
+    _mm256_store_pd(b.Wx + q, _mm256_add_pd(_mm256_mul_pd(ri, vi[3]), _mm256_mul_pd(rj, vj[3])));
+    _mm256_store_pd(b.Wy + q, _mm256_add_pd(_mm256_mul_pd(ri, wyi), _mm256_mul_pd(rj, wyj)));
+    _mm256_store_pd(b.Wz + q, _mm256_add_pd(_mm256_mul_pd(ri, wzi), _mm256_mul_pd(rj, wzj)));
+    for (int p = 0; p < 4; ++p) {
+      const double* hk = hist + 3 * b.k[q + p];
+      b.hx[q + p] = hk[0]; b.hy[q + p] = hk[1]; b.hz[q + p] = hk[2];
+    }
+  }
+  return n4;
+}
+
 const bool cpu_has_avx = __builtin_cpu_supports("avx");
 #endif
+
+inline int gather_3d_avx(Batch3& b, int n, const Motion* mot, const double* hist) {
+#if defined(__x86_64__)
+  if (cpu_has_avx) return gather_3d_avx_impl(b, n, mot, hist);
+#endif
+  (void)b; (void)n; (void)mot; (void)hist;
+  return 0;
+}
 
 inline int scatter_3d_avx(const Batch3& b, int n, double* hist, const Sink& acc) {
 #if defined(__x86_64__)
@@ -191,21 +252,15 @@ inline int scatter_3d_avx(const Batch3& b, int n, double* hist, const Sink& acc)
   return 0;
 }
 
-void flush_batch_3d(Batch3& b, int n, const ContactModel& m, double h, const PosRad* pos, const Motion* mot,
-                    double* hist, const Sink& acc) {
-  // velocities and histories of the touching pairs only
-  for (int q = 0; q < n; ++q) {
-    const std::uint32_t i = b.i[q], j = b.j[q];
-    const Motion& mi = mot[i];
-    const Motion& mj = mot[j];
-    const double ri = pos[i].r, rj = pos[j].r;
-    b.dvx[q] = mi.vx - mj.vx; b.dvy[q] = mi.vy - mj.vy; b.dvz[q] = mi.vz - mj.vz;
-    b.Wx[q] = ri * mi.wx + rj * mj.wx;
-    b.Wy[q] = ri * mi.wy + rj * mj.wy;
-    b.Wz[q] = ri * mi.wz + rj * mj.wz;
-    const double* hk = hist + 3 * b.k[q];
-    b.hx[q] = hk[0]; b.hy[q] = hk[1]; b.hz[q] = hk[2];
+void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, const Motion* mot, double* hist,
+                    const Sink& acc) {
+  for (int q = 0; q < no; ++q) {
+    double* hk = hist + 3 * b.open[q];
+    hk[0] = 0.0; hk[1] = 0.0; hk[2] = 0.0;
   }
+  // velocities and histories of the touching pairs only
+  const int g0 = gather_3d_avx(b, n, mot, hist);
+  gather_3d(b, g0, n, mot, hist);
   batch_kernel_3d(b, n, m.normal, m.tangential, h);
   const int q0 = scatter_3d_avx(b, n, hist, acc);
   scatter_3d(b, q0, n, hist, acc);
@@ -221,7 +276,7 @@ void contact_rows_batched_3d(const Particles& p, const Domain& dom, const Contac
   const std::uint32_t* __restrict kk = nl.ik.data();
   double* __restrict hist = nl.hist.data();
   Batch3 b;
-  int n = 0;
+  int n = 0, no = 0;
   for (std::size_t i = i0; i < i1; ++i) {
     const std::uint32_t k0 = st[i], k1 = st[i + 1];
     if (k0 == k1) continue;
@@ -237,17 +292,19 @@ void contact_rows_batched_3d(const Particles& p, const Domain& dom, const Contac
       // Branch-free: every listed pair fills slot n, which only touching pairs
       // keep (n advances by `touch`); an open pair's history is cleared.
       const bool touch = r2 < rs * rs;
-      double* hk = hist + 3 * k;
-      hk[0] = keep_or_zero(hk[0], touch);
-      hk[1] = keep_or_zero(hk[1], touch);
-      hk[2] = keep_or_zero(hk[2], touch);
       b.dx[n] = dx; b.dy[n] = dy; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs; b.ri[n] = pi.r; b.rj[n] = pj.r;
       b.i[n] = static_cast<std::uint32_t>(i); b.j[n] = j; b.k[n] = k;
+      b.open[no] = k;  // open pairs: history cleared at the flush
       n += touch ? 1 : 0;
-      if (n == batch_size) { flush_batch_3d(b, n, m, h, pos, mot, hist, acc); n = 0; }
+      no += touch ? 0 : 1;
+      if (n == batch_size || no == batch_size) {
+        flush_batch_3d(b, n, no, m, h, mot, hist, acc);
+        n = 0;
+        no = 0;
+      }
     }
   }
-  if (n) flush_batch_3d(b, n, m, h, pos, mot, hist, acc);
+  if (n || no) flush_batch_3d(b, n, no, m, h, mot, hist, acc);
 }
 
 // ---- quasi-2D contacts, batched the same way (x-z plane, rotation about y) ----
