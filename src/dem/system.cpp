@@ -419,9 +419,45 @@ inline void body_and_floor(Particles& p, const Domain& dom, const ContactModel& 
   p.load[i] = Load{fx, fy, fz, tx, ty, 0.0, 0.0, 0.0};
 }
 
+}  // namespace
+
+// Row ranges of the threads (equal numbers of walked pairs) and their spill
+// windows (grains past the range end that its pairs reach), for one list:
+// recomputed only when the list or the thread count changes (it was a serial
+// pass over every row, every step).
+void System::RowSplit::update(const NeighborList& nl, std::size_t n, int threads) {
+  if (threads == this->threads && builds == nl.builds && inner_builds == nl.inner_builds && rows == n) return;
+  this->threads = threads;
+  builds = nl.builds;
+  inner_builds = nl.inner_builds;
+  rows = n;
+  const std::size_t pairs = nl.inbr.size();
+  lo.assign(threads, 0);
+  hi.assign(threads, 0);
+  off.assign(threads + 1, 0);
+  auto row_at = [&](int q) -> std::size_t {
+    const std::uint32_t target = static_cast<std::uint32_t>(pairs * q / threads);
+    return static_cast<std::size_t>(std::lower_bound(nl.istart.begin(), nl.istart.end() - 1, target) -
+                                    nl.istart.begin());
+  };
+  for (int t = 0; t < threads; ++t) {
+    lo[t] = t == 0 ? 0 : row_at(t);
+    hi[t] = t == threads - 1 ? n : row_at(t + 1);
+  }
+  for (int t = 0; t < threads; ++t) {
+    std::size_t jmax = hi[t];
+    for (std::size_t i = lo[t]; i < hi[t]; ++i)
+      if (nl.istart[i + 1] > nl.istart[i]) jmax = std::max<std::size_t>(jmax, nl.inbr[nl.istart[i + 1] - 1] + 1);
+    off[t + 1] = off[t] + (jmax - hi[t]);
+  }
+}
+
+namespace {
+
 template <bool Is3D>
 void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
-                  std::vector<double>& fh, std::vector<Load>& buf, double h, int threads, bool body_done) {
+                  std::vector<double>& fh, std::vector<Load>& buf, double h, int threads, bool body_done,
+                  System::RowSplit& split) {
   const std::size_t n = p.size();
   if (threads <= 1) {
     if (!body_done)
@@ -433,23 +469,10 @@ void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighb
   }
   // contiguous row ranges holding equal numbers of pairs, and the spill
   // window of each (grains past the range end that its pairs reach)
-  const std::size_t pairs = nl.inbr.size();
-  std::vector<std::size_t> lo(threads), hi(threads), off(threads + 1, 0);
-  for (int t = 0; t < threads; ++t) {
-    auto row_at = [&](int q) -> std::size_t {
-      const std::uint32_t target = static_cast<std::uint32_t>(pairs * q / threads);
-      return static_cast<std::size_t>(std::lower_bound(nl.istart.begin(), nl.istart.end() - 1, target) -
-                                      nl.istart.begin());
-    };
-    lo[t] = t == 0 ? 0 : row_at(t);
-    hi[t] = t == threads - 1 ? n : row_at(t + 1);
-  }
-  for (int t = 0; t < threads; ++t) {
-    std::size_t jmax = hi[t];
-    for (std::size_t i = lo[t]; i < hi[t]; ++i)
-      if (nl.istart[i + 1] > nl.istart[i]) jmax = std::max<std::size_t>(jmax, nl.inbr[nl.istart[i + 1] - 1] + 1);
-    off[t + 1] = off[t] + (jmax - hi[t]);
-  }
+  split.update(nl, n, threads);
+  const auto& lo = split.lo;
+  const auto& hi = split.hi;
+  const auto& off = split.off;
   buf.assign(off[threads], Load{0, 0, 0, 0, 0, 0, 0, 0});
 #pragma omp parallel num_threads(threads)
   {
@@ -511,9 +534,9 @@ void System::compute_forces(bool advance) {
   const double h = advance ? dt_ : 0.0;
   // when advancing, kick_drift has already set gravity + floor forces
   if (dom_.is_3d())
-    compute_impl<true>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, advance);
+    compute_impl<true>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, advance, split_);
   else
-    compute_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, advance);
+    compute_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, advance, split_);
 }
 
 // Half-kick of one mobile grain: v += dt/2 f/m, w += dt/2 T/I.
@@ -725,6 +748,7 @@ void System::sort_spatially() {
   fresh.inner_time = nl_.inner_time;
   fresh.builds = nl_.builds;
   nl_ = std::move(fresh);
+  split_ = RowSplit{};
   floor_hist_.assign(2 * n, 0.0);
   ready_ = false;
 }

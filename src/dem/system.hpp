@@ -180,6 +180,16 @@ class System {
   void save(core::CheckpointWriter& w) const;
   void load(core::CheckpointReader& r);
 
+  // The threads' row ranges of the contact pass (system.cpp), kept until the
+  // list or the thread count changes.
+  struct RowSplit {
+    int threads = 0;
+    long builds = -1, inner_builds = -1;
+    std::size_t rows = 0;
+    std::vector<std::size_t> lo, hi, off;
+    void update(const NeighborList& nl, std::size_t n, int threads);
+  };
+
  private:
   ForceView view() {
     return {p_.load.data(), p_.size()};
@@ -201,6 +211,7 @@ class System {
   NeighborList nl_;
   std::vector<double> floor_hist_;  // 2 per grain (x, y)
   std::vector<Load> buf_;           // per-thread force buffers
+  RowSplit split_;
   double time_ = 0.0;
   long step_ = 0;
   int threads_ = 1;

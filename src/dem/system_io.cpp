@@ -137,6 +137,7 @@ void System::load(core::CheckpointReader& r) {
   p_ = std::move(p);
   nl_ = std::move(nl);
   nl_.build_inner(p_, dom_);  // not saved: it does not change the forces (neighbor_list.hpp)
+  split_ = RowSplit{};
   floor_hist_ = std::move(fh);
   time_ = t;
   step_ = static_cast<long>(st);
