@@ -65,12 +65,14 @@ struct Sink {
 // ---- 3D contacts, batched: gather -> vector kernel -> scatter ------------------
 // The pair law above, arranged so that the arithmetic runs over plain arrays
 // of touching pairs, which the compiler vectorises (AVX-512 / AVX2 / SSE2
-// clones chosen at run time). Gather and scatter stay scalar. The walk over
-// the half list (in order) fills only the geometry of each listed pair and
-// clears the history of an open one; velocities and histories are gathered
-// at the flush, for the touching pairs alone (about 45 % of the listed pairs
-// of a settled bed do not touch). Forces are summed in list order, whatever
-// the batching.
+// clones chosen at run time). Gather and scatter move four pairs at a time
+// with AVX where the CPU has it (scalar otherwise, and for the last pairs of
+// a batch; the same roundings either way). The walk over the inner list (in
+// order) fills only the geometry of each walked pair and notes the open
+// ones, whose history the flush clears; velocities and histories are
+// gathered at the flush, for the touching pairs alone (about a quarter of
+// the inner entries of a settled bed do not touch, 45 % of the outer ones).
+// Forces are summed in list order, whatever the batching.
 constexpr int batch_size = 128;
 struct alignas(64) Batch3 {
   double dx[batch_size], dy[batch_size], dz[batch_size], r2[batch_size], rs[batch_size];
