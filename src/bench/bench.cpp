@@ -8,7 +8,8 @@
 //                                      with B > 1 the N steps are timed in B blocks and the
 //                                      median and the fastest block are printed (the fastest
 //                                      is the least disturbed by other tenants of the machine);
-//                                      --inner-skin S sets the inner list's skin (0: one-level list)
+//                                      --inner-skin S sets the inner list's skin (0: one-level list);
+//                                      --print-blocks prints every block's time
 //   sedrans_bench --write-profile PATH measure phi(z) of a prepared quasi-2D bed, write it
 //
 // Timings are medians of interleaved repeats (the machine is shared).
@@ -148,7 +149,7 @@ void accuracy_study() {
 
 fs::path exe_dir() { return fs::canonical("/proc/self/exe").parent_path(); }
 
-int run_time_mode(const std::string& file, long steps, int threads, int blocks, double inner_skin) {
+int run_time_mode(const std::string& file, long steps, int threads, int blocks, double inner_skin, bool print_blocks) {
   const auto grains = read_lammps_data(file);
   Domain dom;
   dom.layout = Layout::periodic_3d;
@@ -177,6 +178,8 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
   std::vector<double> block_ns;
   for (int b = 0; b < blocks; ++b) block_ns.push_back(time_steps(sys, threads, std::max(1L, steps / blocks)));
   const double ns = median(block_ns);
+  if (print_blocks)
+    for (double b : block_ns) std::printf("sedrans_block_ns_per_particle_step %.2f\n", b);
   std::printf("sedrans: %zu grains, %ld steps, %d thread(s), dt = %.6g, contacts/grain = %.2f, "
               "list entries/grain = %.2f (inner %.2f), list builds = %ld (inner %ld)\n",
               sys.particles().size(), steps, threads, sys.dt(),
@@ -335,6 +338,7 @@ int main(int argc, char** argv) {
     long steps = 2000;
     int threads = 1, blocks = 1;
     double inner_skin = -1;  // < 0: the engine's default
+    bool print_blocks = false;
     for (int a = 1; a < argc; ++a) {
       const std::string k = argv[a];
       auto val = [&]() -> std::string {
@@ -346,11 +350,12 @@ int main(int argc, char** argv) {
       else if (k == "--threads") threads = std::stoi(val());
       else if (k == "--blocks") blocks = std::max(1, std::stoi(val()));
       else if (k == "--inner-skin") inner_skin = std::stod(val());
+      else if (k == "--print-blocks") print_blocks = true;
       else if (k == "--write-profile") profile = val();
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE, --steps N, --threads T, --blocks B, --inner-skin S, --write-profile PATH)");
+                                     "' (allowed: --time FILE, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --write-profile PATH)");
     }
-    if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin);
+    if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks);
     if (!profile.empty()) return run_profile_mode(profile);
     return run_full();
   } catch (const std::exception& e) {

@@ -2,14 +2,21 @@
 # Peer comparison of the DEM engine (issue 3, "Speed"): sedrans, LAMMPS and
 # LIGGGHTS on the same settled bed (build/peer_scene.data, exported by
 # build/sedrans_bench), single thread, same contact parameters, dt = t_c/50,
-# skin 0.2 d, the same number of steps; runs interleaved, medians reported.
-#   usage: bash validation/perf/run_peers.sh [BUILD_DIR] [ROUNDS] [STEPS]
+# skin 0.2 d, the same number of steps; runs interleaved.
+#   usage: bash validation/perf/run_peers.sh [BUILD_DIR] [ROUNDS] [STEPS] [BLOCKS]
+# Each code, in each round, runs 20 warm-up steps and then BLOCKS timed
+# blocks of STEPS steps (LAMMPS/LIGGGHTS: one `run` per block, one "Loop
+# time" line each; sedrans: --blocks). Per code we report the median over all
+# blocks of all rounds and the fastest block: on a shared machine the fastest
+# block is the one least slowed by other tenants, for every code alike.
 # A peer that is not installed is skipped (and said so). Prints
-#   speedup_vs_best_peer X   (= best peer ns/particle-step / sedrans ns/particle-step)
+#   speedup_vs_best_peer X          (medians: best peer / sedrans)
+#   speedup_vs_best_peer_fastest X  (fastest blocks)
 set -u
 BUILD=${1:-build}
 ROUNDS=${2:-3}
-STEPS=${3:-1000}
+STEPS=${3:-200}
+BLOCKS=${4:-5}
 HERE=$(cd "$(dirname "$0")" && pwd)
 BENCH="$BUILD/sedrans_bench"
 DATA="$BUILD/peer_scene.data"
@@ -27,45 +34,73 @@ LIG=$(command -v liggghts || true)
 [ -z "$LMP" ] && echo "LAMMPS not installed (apt-get install -y lammps): skipped"
 [ -z "$LIG" ] && echo "LIGGGHTS not installed (apt-get install -y liggghts): skipped"
 
-# ns per particle-step from a LAMMPS/LIGGGHTS log: the last "Loop time" line
+# ns per particle-step of each timed block of a LAMMPS/LIGGGHTS log (every
+# "Loop time" line but the first, the warm-up), one per line
 loop_ns() {
-  awk '/^Loop time of/ {t=$4; n=$9; m=$12} END {if (n > 0) printf "%.2f", t/(n*m)*1e9; else print "nan"}' "$1"
+  awk '/^Loop time of/ {c++; if (c > 1 && $9 > 0) printf "%.2f\n", $4/($9*$12)*1e9}' "$1"
+}
+# the same for sedrans: its per-block lines
+sedrans_blocks() {
+  "$BENCH" --time "$DATA" --steps $((STEPS * BLOCKS)) --blocks "$BLOCKS" "$@" --print-blocks |
+    awk '/^sedrans_block_ns_per_particle_step/ {print $2}'
 }
 
-declare -a S1 S2 LA LI
-echo "peer scene: $(grep -m1 atoms "$DATA"), dt = $DT, $STEPS steps, $ROUNDS interleaved rounds"
+median() { sort -g | awk '{a[NR]=$1} END {if (NR) print a[int((NR+1)/2)]; else print "nan"}'; }
+fastest() { sort -g | head -1; }
+short() { median < "$1"; }
+
+: > "$TMP/s1"; : > "$TMP/s0"; : > "$TMP/s2"; : > "$TMP/la"; : > "$TMP/li"
+echo "peer scene: $(grep -m1 atoms "$DATA"), dt = $DT, $ROUNDS interleaved rounds of $BLOCKS blocks x $STEPS steps per code"
 for r in $(seq 1 "$ROUNDS"); do
-  s=$("$BENCH" --time "$DATA" --steps "$STEPS" --threads 1 | awk '/^sedrans_ns_per_particle_step/ {print $2}')
-  S1+=("$s")
-  line="round $r: sedrans(1t) $s"
+  sedrans_blocks --threads 1 > "$TMP/b"; cat "$TMP/b" >> "$TMP/s1"
+  line="round $r (block medians): sedrans(1t) $(short "$TMP/b")"
+  # the same engine with a one-level neighbour list (no inner list: every
+  # pair within the 0.2 d skin walked every step, as in the peers)
+  sedrans_blocks --threads 1 --inner-skin 0 > "$TMP/b"; cat "$TMP/b" >> "$TMP/s0"
+  line="$line  sedrans(1t, one-level list) $(short "$TMP/b")"
   if [ -n "$LMP" ]; then
     (cd "$TMP" && "$LMP" -in "$HERE/peer_lammps.in" -var data "$DATA" -var dt "$DT" -var steps "$STEPS" \
-       -log none -screen "$TMP/lammps.out" >/dev/null 2>&1)
-    l=$(loop_ns "$TMP/lammps.out"); LA+=("$l"); line="$line  lammps $l"
-    [ "$l" = nan ] && { echo "LAMMPS failed:"; tail -5 "$TMP/lammps.out"; }
+       -var blocks "$BLOCKS" -log none -screen "$TMP/lammps.out" >/dev/null 2>&1)
+    loop_ns "$TMP/lammps.out" > "$TMP/b"; cat "$TMP/b" >> "$TMP/la"
+    if [ -s "$TMP/b" ]; then line="$line  lammps $(short "$TMP/b")"; else echo "LAMMPS failed:"; tail -5 "$TMP/lammps.out"; fi
   fi
   if [ -n "$LIG" ]; then
     (cd "$TMP" && "$LIG" -in "$HERE/peer_liggghts.in" -var data "$DATA" -var dt "$DT" -var steps "$STEPS" \
-       -log none -screen "$TMP/liggghts.out" >/dev/null 2>&1)
-    g=$(loop_ns "$TMP/liggghts.out"); LI+=("$g"); line="$line  liggghts $g"
-    [ "$g" = nan ] && { echo "LIGGGHTS failed:"; tail -5 "$TMP/liggghts.out"; }
+       -var blocks "$BLOCKS" -log none -screen "$TMP/liggghts.out" >/dev/null 2>&1)
+    loop_ns "$TMP/liggghts.out" > "$TMP/b"; cat "$TMP/b" >> "$TMP/li"
+    if [ -s "$TMP/b" ]; then line="$line  liggghts $(short "$TMP/b")"; else echo "LIGGGHTS failed:"; tail -5 "$TMP/liggghts.out"; fi
   fi
-  s2=$("$BENCH" --time "$DATA" --steps "$STEPS" --threads 2 | awk '/^sedrans_ns_per_particle_step/ {print $2}')
-  S2+=("$s2"); line="$line  sedrans(2t) $s2"
+  OMP_NUM_THREADS=2 sedrans_blocks --threads 2 > "$TMP/b"; cat "$TMP/b" >> "$TMP/s2"
+  line="$line  sedrans(2t) $(short "$TMP/b")"
   echo "$line"
 done
 
-median() { printf '%s\n' "$@" | grep -v nan | sort -g | awk '{a[NR]=$1} END {if (NR) print a[int((NR+1)/2)]; else print "nan"}'; }
-ms1=$(median "${S1[@]}"); ms2=$(median "${S2[@]}")
-echo "ns per particle-step (median of $ROUNDS):"
-echo "  sedrans   1 thread   $ms1"
-echo "  sedrans   2 threads  $ms2   (2-thread speed-up $(awk -v a="$ms1" -v b="$ms2" 'BEGIN{printf "%.2f", a/b}'))"
-best=""
-if [ ${#LA[@]} -gt 0 ]; then ml=$(median "${LA[@]}"); echo "  LAMMPS    1 thread   $ml   (ratio $(awk -v a="$ml" -v b="$ms1" 'BEGIN{printf "%.2f", a/b}'))"; best=$ml; fi
-if [ ${#LI[@]} -gt 0 ]; then mg=$(median "${LI[@]}"); echo "  LIGGGHTS  1 thread   $mg   (ratio $(awk -v a="$mg" -v b="$ms1" 'BEGIN{printf "%.2f", a/b}'))"
-  if [ -z "$best" ] || awk -v a="$mg" -v b="$best" 'BEGIN{exit !(a<b)}'; then best=$mg; fi; fi
-if [ -n "$best" ] && [ "$best" != nan ]; then
-  echo "speedup_vs_best_peer $(awk -v a="$best" -v b="$ms1" 'BEGIN{printf "%.2f", a/b}')"
+row() {  # label file
+  printf '  %-44s %9s %9s\n' "$1" "$(median < "$2")" "$(fastest < "$2")"
+}
+echo "ns per particle-step over all blocks:                 median   fastest"
+row "sedrans   1 thread" "$TMP/s1"
+row "sedrans   1 thread, one-level list (--inner-skin 0)" "$TMP/s0"
+row "sedrans   2 threads" "$TMP/s2"
+[ -s "$TMP/la" ] && row "LAMMPS    1 thread" "$TMP/la"
+[ -s "$TMP/li" ] && row "LIGGGHTS  1 thread" "$TMP/li"
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a/b}'; }
+m1=$(median < "$TMP/s1"); f1=$(fastest < "$TMP/s1"); m0=$(median < "$TMP/s0"); f0=$(fastest < "$TMP/s0")
+m2=$(median < "$TMP/s2"); f2=$(fastest < "$TMP/s2")
+echo "2-thread speed-up: $(ratio "$m1" "$m2") (medians), $(ratio "$f1" "$f2") (fastest blocks)"
+bm=""; bf=""
+for f in "$TMP/la" "$TMP/li"; do
+  [ -s "$f" ] || continue
+  m=$(median < "$f"); x=$(fastest < "$f")
+  if [ -z "$bm" ] || awk -v a="$m" -v b="$bm" 'BEGIN{exit !(a<b)}'; then bm=$m; fi
+  if [ -z "$bf" ] || awk -v a="$x" -v b="$bf" 'BEGIN{exit !(a<b)}'; then bf=$x; fi
+done
+if [ -n "$bm" ]; then
+  [ -s "$TMP/la" ] && echo "ratio LAMMPS/sedrans: $(ratio "$(median < "$TMP/la")" "$m1") (medians), $(ratio "$(fastest < "$TMP/la")" "$f1") (fastest)"
+  [ -s "$TMP/li" ] && echo "ratio LIGGGHTS/sedrans: $(ratio "$(median < "$TMP/li")" "$m1") (medians), $(ratio "$(fastest < "$TMP/li")" "$f1") (fastest)"
+  echo "speedup_vs_best_peer $(ratio "$bm" "$m1")"
+  echo "speedup_vs_best_peer_fastest $(ratio "$bf" "$f1")"
+  echo "speedup_vs_best_peer_one_level_list $(ratio "$bm" "$m0")"
 else
   echo "speedup_vs_best_peer n/a (no peer ran)"
 fi
