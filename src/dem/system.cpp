@@ -236,11 +236,12 @@ __attribute__((target("avx"))) int gather_3d_avx_impl(Batch3& b, int n, const Mo
 }
 
 const bool cpu_has_avx = __builtin_cpu_supports("avx");
+bool avx_paths = cpu_has_avx;  // set_vector_gather_scatter
 #endif
 
 inline int gather_3d_avx(Batch3& b, int n, const Motion* mot, const double* hist) {
 #if defined(__x86_64__)
-  if (cpu_has_avx) return gather_3d_avx_impl(b, n, mot, hist);
+  if (avx_paths) return gather_3d_avx_impl(b, n, mot, hist);
 #endif
   (void)b; (void)n; (void)mot; (void)hist;
   return 0;
@@ -248,7 +249,7 @@ inline int gather_3d_avx(Batch3& b, int n, const Motion* mot, const double* hist
 
 inline int scatter_3d_avx(const Batch3& b, int n, double* hist, const Sink& acc) {
 #if defined(__x86_64__)
-  if (cpu_has_avx) return scatter_3d_avx_impl(b, n, hist, acc);
+  if (avx_paths) return scatter_3d_avx_impl(b, n, hist, acc);
 #endif
   (void)b; (void)n; (void)hist; (void)acc;
   return 0;
@@ -504,6 +505,16 @@ inline double wrap(double v, double L) {
 }
 
 }  // namespace
+
+bool set_vector_gather_scatter(bool on) {
+#if defined(__x86_64__)
+  avx_paths = on && cpu_has_avx;
+  return avx_paths;
+#else
+  (void)on;
+  return false;
+#endif
+}
 
 System::System(Domain domain, ContactModel contact, double dt, double skin)
     : dom_(domain), model_(contact), dt_(dt) {

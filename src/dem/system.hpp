@@ -77,6 +77,14 @@ inline constexpr int inner_skin_steps = 10;
 inline constexpr long inner_min_steps = 20;
 inline constexpr int inner_retry_builds = 8;
 
+// The 3D contact pass gathers and scatters four touching pairs at a time
+// with AVX where the CPU has it, and one at a time otherwise; both give the
+// same values (test vector_and_scalar_gather_scatter_agree). on = false
+// forces the scalar form (for that test and for timing it). Process-wide;
+// call it between runs, not during one. Returns whether the AVX form is now
+// in use.
+bool set_vector_gather_scatter(bool on);
+
 class System {
  public:
   // dt <= 0 selects t_c(pair of mean grains)/default_steps_per_contact.

@@ -331,6 +331,36 @@ BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
+  // The 3D pass moves four pairs at a time with AVX (system.cpp) and the
+  // rest one at a time; forced to the scalar form for a whole run, a
+  // settling cloud with fast grains must follow the same trajectories to the
+  // last bit (on a CPU without AVX both runs are scalar and trivially agree).
+  const Domain dom = floor_box(Layout::periodic_3d);
+  Cloud c = make_cloud(150, 12.0, 6.0, true, 41);
+  for (std::size_t k = 0; k < c.vel.size(); k += 9) c.vel[k] = {(k % 2 ? 15.0 : -15.0), 2.0, -3.0};
+  System vec = build(dom, ContactModel{}, c, identity(c.d.size()));
+  System sca = build(dom, ContactModel{}, c, identity(c.d.size()));
+  long contacts = 0;
+  const bool had_avx = set_vector_gather_scatter(true);
+  for (int block = 0; block < 20; ++block) {
+    set_vector_gather_scatter(true);
+    vec.run(100);
+    set_vector_gather_scatter(false);
+    sca.run(100);
+    contacts += static_cast<long>(vec.contact_count());
+  }
+  set_vector_gather_scatter(true);
+  double worst = 0;
+  for (std::size_t i = 0; i < c.d.size(); ++i)
+    worst = std::max({worst, norm(vec.particles().position(i) - sca.particles().position(i)),
+                      norm(vec.particles().velocity(i) - sca.particles().velocity(i)),
+                      norm(vec.particles().omega(i) - sca.particles().omega(i))});
+  BOOST_TEST(contacts > 0);
+  BOOST_TEST(worst == 0.0);
+  BOOST_TEST_MESSAGE("AVX gather/scatter available: " << had_avx << "; contacts summed over blocks " << contacts);
+}
+
 BOOST_AUTO_TEST_CASE(pending_half_kick_is_invisible) {
   // System::step leaves its second half-kick pending and does it in the
   // next step's first pass (system.hpp); any access between steps completes
