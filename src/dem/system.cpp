@@ -786,7 +786,9 @@ void System::reorder_keep_history() {
   // from b to a) does not: both the displacement and t flip.
   const int hd = nl_.hist_dim;
   if (nl_.start.size() != n + 1 || nl_.x0.size() != n) return;  // no list yet: nothing to carry
-  for (auto* v : {&nl_.x0, &nl_.y0, &nl_.z0, &nl_.inv_s2}) {
+  if (nl_.s_out.size() != n) nl_.s_out.clear();  // (build_inner derives it again from inv_s2)
+  for (auto* v : {&nl_.x0, &nl_.y0, &nl_.z0, &nl_.inv_s2, &nl_.s_out}) {
+    if (v->size() != n) continue;
     const auto old = *v;
     for (std::size_t k = 0; k < n; ++k) (*v)[k] = old[perm[k]];
   }
