@@ -306,7 +306,7 @@ int run_full() {
     const double inner = static_cast<double>(nl.inbr.size()) / n;
     const double bytes = 19.0 * 8 + 1 + 4 + 16 /*floor history*/ + 4 /*row start*/ +
                          static_cast<double>(nl.pair_count()) / n * (4 + 8 * nl.hist_dim) + 12 * 8 /*x0,y0,z0*/ / 4.0 +
-                         4 /*inner row start*/ + inner * 8 /*inner j, k*/ + 5 * 8 /*inner x, y, z, 1/q^2; s_i*/;
+                         4 /*inner row start*/ + inner * 12 /*inner i, j, k*/ + 5 * 8 /*inner x, y, z, 1/q^2; s_i*/;
     std::printf("memory: peak RSS growth %.0f bytes/grain over the whole run so far (two 15000 beds alive, "
                 "tiling copies); engine data %.0f bytes/grain (%.2f list entries/grain, %.2f in the inner list)\n",
                 (hwm - kb0) * 1024.0 / 30000.0, bytes, static_cast<double>(nl.pair_count()) / n, inner);
@@ -353,9 +353,10 @@ int main(int argc, char** argv) {
       else if (k == "--blocks") blocks = std::max(1, std::stoi(val()));
       else if (k == "--inner-skin") inner_skin = std::stod(val());
       else if (k == "--print-blocks") print_blocks = true;
+      else if (k == "--batched-pairs") sedrans::dem::set_vector_gather_scatter(false);
       else if (k == "--write-profile") profile = val();
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --write-profile PATH)");
+                                     "' (allowed: --time FILE, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --write-profile PATH)");
     }
     if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks);
     if (!profile.empty()) return run_profile_mode(profile);

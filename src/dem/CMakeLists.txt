@@ -11,4 +11,4 @@ target_link_libraries(sedrans_dem PUBLIC sedrans_core Threads::Threads OpenMP::O
 # AVX-512 the "vectorised" kernel ran scalar (seen on the AMD EPYC Zen 3 dev
 # machine: -fopt-info-vec "control flow in loop"). IEEE results are the same.
 # Peer scene, 9 interleaved rounds: 143.5 -> 103.4 ns per particle-step (median).
-target_compile_options(sedrans_dem PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno -fno-trapping-math)
+target_compile_options(sedrans_dem PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno -fno-trapping-math -ffp-contract=off)

@@ -267,10 +267,12 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
   istart.assign(n + 1, 0);
   inbr.clear();
   ik.clear();
+  irow.clear();
   xi0.resize(n); yi0.resize(n); zi0.resize(n); inv_q2.resize(n);
   if (start.size() != n + 1) return;  // no outer list yet
   inbr.reserve(nbr.size());
   ik.reserve(nbr.size());
+  irow.reserve(nbr.size());
   if (s_out.size() != n) {  // (a list read from a checkpoint: s_i from 1/s_i^2)
     s_out.resize(n);
     for (std::size_t i = 0; i < n; ++i) s_out[i] = 1.0 / std::sqrt(inv_s2[i]);
@@ -297,6 +299,7 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
       if (keep) {
         inbr.push_back(j);
         ik.push_back(k);
+        irow.push_back(static_cast<std::uint32_t>(i));
       } else {
         for (int c = 0; c < hist_dim; ++c) hist[static_cast<std::size_t>(k) * hist_dim + c] = 0.0;
       }

@@ -62,6 +62,7 @@ struct NeighborList {
   std::vector<std::uint32_t> istart;  // CSR row starts of the inner list, size N+1
   std::vector<std::uint32_t> inbr;    // j of each inner entry
   std::vector<std::uint32_t> ik;      // its index in nbr / hist (outer entry)
+  std::vector<std::uint32_t> irow;    // its row i (the 3D pass walks the entries four at a time, across rows)
   std::vector<double> xi0, yi0, zi0, inv_q2;  // positions and 1/q_i^2 at the inner build
   long inner_builds = 0;
   // Rebuild the inner level from the outer list at the current positions.

@@ -235,6 +235,213 @@ __attribute__((target("avx"))) int gather_3d_avx_impl(Batch3& b, int n, const Mo
   return n4;
 }
 
+// ---- 3D contacts, fused: four inner entries at a time in AVX registers -----
+// The walk, gather, pair law and scatter of the batched pass above in one
+// loop over the inner entries (in list order, across rows: irow gives each
+// entry's i), with no round trip of the pair values through a batch in
+// memory. All four lanes run the pair law; only the touching ones are added
+// (the others go to a dummy Load), and an open pair's history is written as
+// zero. The arithmetic is the scalar pair law's, operation for operation
+// (no fused multiply-add: sedrans_dem is built with -ffp-contract=off), and
+// the touching pairs are added in list order, so the loads and histories are
+// bit-identical to the batched pass (test vector_and_scalar_gather_scatter_agree).
+struct PairLaw4 {
+  __m256d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, h;
+};
+
+__attribute__((target("avx"), always_inline)) inline __m256d min_image4(__m256d d, __m256d L, __m256d hL) {
+  const __m256d gt = _mm256_cmp_pd(d, hL, _CMP_GT_OQ);
+  const __m256d lt = _mm256_cmp_pd(d, _mm256_sub_pd(_mm256_setzero_pd(), hL), _CMP_LT_OQ);
+  return _mm256_add_pd(_mm256_sub_pd(d, _mm256_and_pd(gt, L)), _mm256_and_pd(lt, L));
+}
+
+// (wy, wz) of four grains -> columns wy, wz
+__attribute__((target("avx"), always_inline)) inline void wyz_columns(const Motion* const* g, __m256d& wy,
+                                                                       __m256d& wz) {
+  const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(&g[0]->wy)), _mm_load_pd(&g[2]->wy), 1);
+  const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(&g[1]->wy)), _mm_load_pd(&g[3]->wy), 1);
+  wy = _mm256_unpacklo_pd(lo, hi);
+  wz = _mm256_unpackhi_pd(lo, hi);
+}
+
+// The history after the step: x if sticking, -(t + gamma_t v)/k_t if sliding.
+__attribute__((target("avx"), always_inline)) inline __m256d slid_history(__m256d t, __m256d v, __m256d x,
+                                                                           __m256d slide, const PairLaw4& c) {
+  const __m256d s = _mm256_xor_pd(_mm256_set1_pd(-0.0), _mm256_add_pd(t, _mm256_mul_pd(c.gt, v)));
+  return _mm256_blendv_pd(x, _mm256_mul_pd(s, c.ik), slide);
+}
+
+// G groups of four entries (G = 1 or 2), e = 4 g + p: row ii[e], neighbour
+// jj[e], outer index kk[e]. Lanes whose bit is clear in valid[g] are padding
+// (indices of a valid entry, nothing written). With G = 2 the two groups'
+// operations alternate statement by statement, so that the long dependency
+// chain of one (sqrt, division, ...) overlaps the other's.
+#define SEDRANS_EACH for (int g = 0; g < G; ++g)
+template <int G>
+__attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad* pos, const Motion* mot,
+                                                                     double* hist, const Sink& acc,
+                                                                     const std::uint32_t* ii, const std::uint32_t* jj,
+                                                                     const std::uint32_t* kk, const int* valid,
+                                                                     const PairLaw4& c, Load* dummy, double* dummy_h) {
+  const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
+  __m256d a[G][4], b[G][4], dx[G], dy[G], dz[G], r2[G], rs[G], touch[G];
+  int tm[G], any = 0;
+  double* hk[G][4];
+  SEDRANS_EACH {
+    const std::uint32_t* I = ii + 4 * g;
+    const std::uint32_t* J = jj + 4 * g;
+    rows(_mm256_load_pd(&pos[I[0]].x), _mm256_load_pd(&pos[I[1]].x), _mm256_load_pd(&pos[I[2]].x),
+         _mm256_load_pd(&pos[I[3]].x), a[g]);
+    rows(_mm256_load_pd(&pos[J[0]].x), _mm256_load_pd(&pos[J[1]].x), _mm256_load_pd(&pos[J[2]].x),
+         _mm256_load_pd(&pos[J[3]].x), b[g]);
+  }
+  SEDRANS_EACH dx[g] = min_image4(_mm256_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
+  SEDRANS_EACH dy[g] = min_image4(_mm256_sub_pd(a[g][1], b[g][1]), c.W, c.hW);
+  SEDRANS_EACH dz[g] = _mm256_sub_pd(a[g][2], b[g][2]);
+  SEDRANS_EACH r2[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx[g], dx[g]), _mm256_mul_pd(dy[g], dy[g])),
+                                     _mm256_mul_pd(dz[g], dz[g]));
+  SEDRANS_EACH rs[g] = _mm256_add_pd(a[g][3], b[g][3]);
+  SEDRANS_EACH touch[g] = _mm256_cmp_pd(r2[g], _mm256_mul_pd(rs[g], rs[g]), _CMP_LT_OQ);
+  SEDRANS_EACH {
+    tm[g] = _mm256_movemask_pd(touch[g]) & valid[g];
+    any |= tm[g];
+    for (int p = 0; p < 4; ++p)
+      hk[g][p] = (valid[g] >> p) & 1 ? hist + 3 * static_cast<std::size_t>(kk[4 * g + p]) : dummy_h;
+  }
+  if (any == 0) {  // all open: clear their histories
+    SEDRANS_EACH for (int p = 0; p < 4; ++p) { _mm_storeu_pd(hk[g][p], _mm_setzero_pd()); hk[g][p][2] = 0.0; }
+    return;
+  }
+  // velocities: rows (vx, vy, vz, wx) and (wy, wz) of each grain -> columns
+  __m256d dvx[G], dvy[G], dvz[G], Wx[G], Wy[G], Wz[G], hc[G][4];
+  SEDRANS_EACH {
+    const std::uint32_t* I = ii + 4 * g;
+    const std::uint32_t* J = jj + 4 * g;
+    __m256d vi[4], vj[4], wyi, wzi, wyj, wzj;
+    const Motion* mi[4] = {mot + I[0], mot + I[1], mot + I[2], mot + I[3]};
+    const Motion* mj[4] = {mot + J[0], mot + J[1], mot + J[2], mot + J[3]};
+    rows(_mm256_load_pd(&mi[0]->vx), _mm256_load_pd(&mi[1]->vx), _mm256_load_pd(&mi[2]->vx),
+         _mm256_load_pd(&mi[3]->vx), vi);
+    rows(_mm256_load_pd(&mj[0]->vx), _mm256_load_pd(&mj[1]->vx), _mm256_load_pd(&mj[2]->vx),
+         _mm256_load_pd(&mj[3]->vx), vj);
+    wyz_columns(mi, wyi, wzi);
+    wyz_columns(mj, wyj, wzj);
+    const __m256d ri = a[g][3], rj = b[g][3];
+    dvx[g] = _mm256_sub_pd(vi[0], vj[0]);
+    dvy[g] = _mm256_sub_pd(vi[1], vj[1]);
+    dvz[g] = _mm256_sub_pd(vi[2], vj[2]);
+    Wx[g] = _mm256_add_pd(_mm256_mul_pd(ri, vi[3]), _mm256_mul_pd(rj, vj[3]));
+    Wy[g] = _mm256_add_pd(_mm256_mul_pd(ri, wyi), _mm256_mul_pd(rj, wyj));
+    Wz[g] = _mm256_add_pd(_mm256_mul_pd(ri, wzi), _mm256_mul_pd(rj, wzj));
+    // histories: (hx, hy, hz) of each pair -> columns
+    const __m256i m3 = _mm256_set_epi64x(0, -1, -1, -1);
+    rows(_mm256_maskload_pd(hk[g][0], m3), _mm256_maskload_pd(hk[g][1], m3), _mm256_maskload_pd(hk[g][2], m3),
+         _mm256_maskload_pd(hk[g][3], m3), hc[g]);
+  }
+  // the pair law (batch_kernel_3d, NormalLinear::force, TangentialSpring::force_3d)
+  __m256d r[G], nx[G], ny[G], nz[G], vrx[G], vry[G], vrz[G], vn[G], vtx[G], vty[G], vtz[G], fn[G];
+  __m256d xn[G], x[G], y[G], z[G], tx[G], ty[G], tz[G], f2[G], fmax[G], slide[G];
+  SEDRANS_EACH r[g] = _mm256_sqrt_pd(r2[g]);
+  SEDRANS_EACH r2[g] = _mm256_div_pd(one, r[g]);  // (now 1/r)
+  SEDRANS_EACH nx[g] = _mm256_mul_pd(dx[g], r2[g]);
+  SEDRANS_EACH ny[g] = _mm256_mul_pd(dy[g], r2[g]);
+  SEDRANS_EACH nz[g] = _mm256_mul_pd(dz[g], r2[g]);
+  SEDRANS_EACH vrx[g] = _mm256_sub_pd(dvx[g], _mm256_sub_pd(_mm256_mul_pd(Wy[g], nz[g]), _mm256_mul_pd(Wz[g], ny[g])));
+  SEDRANS_EACH vry[g] = _mm256_sub_pd(dvy[g], _mm256_sub_pd(_mm256_mul_pd(Wz[g], nx[g]), _mm256_mul_pd(Wx[g], nz[g])));
+  SEDRANS_EACH vrz[g] = _mm256_sub_pd(dvz[g], _mm256_sub_pd(_mm256_mul_pd(Wx[g], ny[g]), _mm256_mul_pd(Wy[g], nx[g])));
+  SEDRANS_EACH vn[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vrx[g], nx[g]), _mm256_mul_pd(vry[g], ny[g])),
+                                     _mm256_mul_pd(vrz[g], nz[g]));
+  SEDRANS_EACH vtx[g] = _mm256_sub_pd(vrx[g], _mm256_mul_pd(vn[g], nx[g]));
+  SEDRANS_EACH vty[g] = _mm256_sub_pd(vry[g], _mm256_mul_pd(vn[g], ny[g]));
+  SEDRANS_EACH vtz[g] = _mm256_sub_pd(vrz[g], _mm256_mul_pd(vn[g], nz[g]));
+  SEDRANS_EACH fn[g] = _mm256_sub_pd(_mm256_mul_pd(c.k, _mm256_sub_pd(rs[g], r[g])), _mm256_mul_pd(c.gamma, vn[g]));
+  SEDRANS_EACH xn[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(hc[g][0], nx[g]), _mm256_mul_pd(hc[g][1], ny[g])),
+                                     _mm256_mul_pd(hc[g][2], nz[g]));
+  SEDRANS_EACH x[g] = _mm256_add_pd(_mm256_sub_pd(hc[g][0], _mm256_mul_pd(xn[g], nx[g])), _mm256_mul_pd(vtx[g], c.h));
+  SEDRANS_EACH y[g] = _mm256_add_pd(_mm256_sub_pd(hc[g][1], _mm256_mul_pd(xn[g], ny[g])), _mm256_mul_pd(vty[g], c.h));
+  SEDRANS_EACH z[g] = _mm256_add_pd(_mm256_sub_pd(hc[g][2], _mm256_mul_pd(xn[g], nz[g])), _mm256_mul_pd(vtz[g], c.h));
+  SEDRANS_EACH tx[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, x[g]), _mm256_mul_pd(c.gt, vtx[g]));
+  SEDRANS_EACH ty[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, y[g]), _mm256_mul_pd(c.gt, vty[g]));
+  SEDRANS_EACH tz[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, z[g]), _mm256_mul_pd(c.gt, vtz[g]));
+  SEDRANS_EACH f2[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(tx[g], tx[g]), _mm256_mul_pd(ty[g], ty[g])),
+                                     _mm256_mul_pd(tz[g], tz[g]));
+  SEDRANS_EACH fmax[g] = _mm256_mul_pd(c.mu, _mm256_andnot_pd(sign, fn[g]));
+  SEDRANS_EACH slide[g] = _mm256_cmp_pd(f2[g], _mm256_mul_pd(fmax[g], fmax[g]), _CMP_GT_OQ);
+  // Most contacts stick (95 % on the peer scene): the sqrt and division only
+  // when a touching lane slides (the other lanes are discarded).
+  SEDRANS_EACH if (_mm256_movemask_pd(_mm256_and_pd(slide[g], touch[g]))) {
+    const __m256d s = _mm256_blendv_pd(one, _mm256_div_pd(fmax[g], _mm256_sqrt_pd(f2[g])), slide[g]);
+    tx[g] = _mm256_mul_pd(tx[g], s); ty[g] = _mm256_mul_pd(ty[g], s); tz[g] = _mm256_mul_pd(tz[g], s);
+  }
+  // scatter, pair after pair (scatter_3d's operations and order); open pairs
+  // (valid, not touching) get history 0
+  SEDRANS_EACH {
+    const __m256d hx = _mm256_and_pd(slid_history(tx[g], vtx[g], x[g], slide[g], c), touch[g]);
+    const __m256d hy = _mm256_and_pd(slid_history(ty[g], vty[g], y[g], slide[g], c), touch[g]);
+    const __m256d hz = _mm256_and_pd(slid_history(tz[g], vtz[g], z[g], slide[g], c), touch[g]);
+    const __m256d Fx = _mm256_add_pd(_mm256_mul_pd(fn[g], nx[g]), tx[g]);
+    const __m256d Fy = _mm256_add_pd(_mm256_mul_pd(fn[g], ny[g]), ty[g]);
+    const __m256d Fz = _mm256_add_pd(_mm256_mul_pd(fn[g], nz[g]), tz[g]);
+    const __m256d cx = _mm256_sub_pd(_mm256_mul_pd(ny[g], tz[g]), _mm256_mul_pd(nz[g], ty[g]));
+    const __m256d cy = _mm256_sub_pd(_mm256_mul_pd(nz[g], tx[g]), _mm256_mul_pd(nx[g], tz[g]));
+    const __m256d cz = _mm256_sub_pd(_mm256_mul_pd(nx[g], ty[g]), _mm256_mul_pd(ny[g], tx[g]));
+    const __m256d nri = _mm256_xor_pd(sign, a[g][3]), nrj = _mm256_xor_pd(sign, b[g][3]);
+    __m256d ri4[4], rj4[4], hr[4];
+    __m128d ti2[4], tj2[4];
+    rows(Fx, Fy, Fz, _mm256_mul_pd(nri, cx), ri4);
+    halves(_mm256_mul_pd(nri, cy), _mm256_mul_pd(nri, cz), ti2);
+    rows(_mm256_xor_pd(sign, Fx), _mm256_xor_pd(sign, Fy), _mm256_xor_pd(sign, Fz), _mm256_mul_pd(nrj, cx), rj4);
+    halves(_mm256_mul_pd(nrj, cy), _mm256_mul_pd(nrj, cz), tj2);
+    rows(hx, hy, hz, zero, hr);
+    for (int p = 0; p < 4; ++p) {
+      _mm_storeu_pd(hk[g][p], _mm256_castpd256_pd128(hr[p]));
+      _mm_store_sd(hk[g][p] + 2, _mm256_extractf128_pd(hr[p], 1));
+      const bool on = (tm[g] >> p) & 1;
+      Load& li = on ? acc.main[ii[4 * g + p]] : *dummy;
+      _mm256_store_pd(&li.fx, _mm256_add_pd(_mm256_load_pd(&li.fx), ri4[p]));
+      _mm_store_pd(&li.ty, _mm_add_pd(_mm_load_pd(&li.ty), ti2[p]));
+      Load& lj = on ? acc.at(jj[4 * g + p]) : *dummy;
+      _mm256_store_pd(&lj.fx, _mm256_add_pd(_mm256_load_pd(&lj.fx), rj4[p]));
+      _mm_store_pd(&lj.ty, _mm_add_pd(_mm_load_pd(&lj.ty), tj2[p]));
+    }
+  }
+}
+#undef SEDRANS_EACH
+
+__attribute__((target("avx"))) void contact_rows_fused_3d(const Particles& p, const Domain& dom,
+                                                         const ContactModel& m, NeighborList& nl, double h,
+                                                         std::size_t i0, std::size_t i1, const Sink& acc) {
+  const std::uint32_t e0 = nl.istart[i0], e1 = nl.istart[i1];
+  if (e0 == e1) return;
+  const PairLaw4 c{_mm256_set1_pd(dom.length_x), _mm256_set1_pd(0.5 * dom.length_x),
+                   _mm256_set1_pd(dom.width_y), _mm256_set1_pd(0.5 * dom.width_y),
+                   _mm256_set1_pd(m.normal.k), _mm256_set1_pd(m.normal.gamma),
+                   _mm256_set1_pd(-m.tangential.k_t), _mm256_set1_pd(m.tangential.gamma_t),
+                   _mm256_set1_pd(m.tangential.mu), _mm256_set1_pd(1.0 / m.tangential.k_t), _mm256_set1_pd(h)};
+  const PosRad* pos = p.pos.data();
+  const Motion* mot = p.mot.data();
+  const std::uint32_t* ir = nl.irow.data();
+  const std::uint32_t* nb = nl.inbr.data();
+  const std::uint32_t* kk = nl.ik.data();
+  double* hist = nl.hist.data();
+  alignas(64) Load dummy{};
+  alignas(32) double dummy_h[4] = {0, 0, 0, 0};
+  const int all[2] = {0xf, 0xf};
+  std::uint32_t e = e0;
+  for (; e + 8 <= e1; e += 8) pairs4_3d<2>(pos, mot, hist, acc, ir + e, nb + e, kk + e, all, c, &dummy, dummy_h);
+  if (e < e1) {  // the last 1-7 entries, padded with copies of the last one
+    std::uint32_t ti[8], tj[8], tk[8];
+    int valid[2] = {0, 0};
+    for (int q = 0; q < 8; ++q) {
+      const std::uint32_t f = std::min(e + q, e1 - 1);
+      ti[q] = ir[f]; tj[q] = nb[f]; tk[q] = kk[f];
+      if (e + q < e1) valid[q / 4] |= 1 << (q % 4);
+    }
+    if (valid[1]) pairs4_3d<2>(pos, mot, hist, acc, ti, tj, tk, valid, c, &dummy, dummy_h);
+    else pairs4_3d<1>(pos, mot, hist, acc, ti, tj, tk, valid, c, &dummy, dummy_h);
+  }
+}
+
 const bool cpu_has_avx = __builtin_cpu_supports("avx");
 bool avx_paths = cpu_has_avx;  // set_vector_gather_scatter
 #endif
@@ -271,6 +478,9 @@ void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, c
 
 void contact_rows_batched_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
                              double h, std::size_t i0, std::size_t i1, const Sink& acc) {
+#if defined(__x86_64__)
+  if (avx_paths) { contact_rows_fused_3d(p, dom, m, nl, h, i0, i1, acc); return; }
+#endif
   const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
   const PosRad* __restrict pos = p.pos.data();
   const Motion* __restrict mot = p.mot.data();
