@@ -443,7 +443,9 @@ __attribute__((target("avx"))) void contact_rows_fused_3d(const Particles& p, co
 }
 
 const bool cpu_has_avx = __builtin_cpu_supports("avx");
-bool avx_paths = cpu_has_avx;  // set_vector_gather_scatter
+const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
+bool avx_paths = cpu_has_avx;     // set_vector_gather_scatter
+bool avx2_paths = cpu_has_avx2;   // (the kick-drift pass)
 #endif
 
 inline int gather_3d_avx(Batch3& b, int n, const Motion* mot, const double* hist) {
@@ -719,6 +721,7 @@ inline double wrap(double v, double L) {
 bool set_vector_gather_scatter(bool on) {
 #if defined(__x86_64__)
   avx_paths = on && cpu_has_avx;
+  avx2_paths = on && cpu_has_avx2;
   return avx_paths;
 #else
   (void)on;
@@ -821,11 +824,132 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
   return {std::isnan(r) ? HUGE_VAL : r, ri};
 }
 
+#if defined(__x86_64__)
+// kick_drift_one for four mobile grains at a time (3D), with AVX2: each
+// grain's Motion, Load and PosRad rows are updated as rows (v += (dt/2 f)
+// (1/m, 1/m, 1/m, 1/I), ...), and only the positions are transposed for the
+// displacement checks and the floor test. The same operations as the scalar
+// form, so the same values (test vector_and_scalar_gather_scatter_agree). A
+// group with a fixed grain, and grains touching the floor or with a floor
+// history to clear, go through the scalar form (body_and_floor).
+template <bool Pending>
+__attribute__((target("avx2"))) Moved kick_drift_range_3d(Particles& p, const Domain& dom, const ContactModel& model,
+                                                          const NeighborList& nl, double* fh, double dt,
+                                                          std::size_t i0, std::size_t i1) {
+  PosRad* pos = p.pos.data();
+  Motion* mot = p.mot.data();
+  Load* load = p.load.data();
+  const double* mass = p.mass.data();
+  const double *x0 = nl.x0.data(), *y0 = nl.y0.data(), *z0 = nl.z0.data();
+  const double *xi0 = nl.xi0.data(), *yi0 = nl.yi0.data(), *zi0 = nl.zi0.data();
+  const double *is2 = nl.inv_s2.data(), *iq2 = nl.inv_q2.data();
+  const double L = dom.length_x, W = dom.width_y;
+  const bool floor = dom.floor_z.has_value();
+  const __m256d zero = _mm256_setzero_pd(), hdt = _mm256_set1_pd(0.5 * dt);
+  const __m256d dtv = _mm256_blend_pd(_mm256_set1_pd(dt), zero, 0x8);  // (dt, dt, dt, 0)
+  const __m256d Lrow = _mm256_setr_pd(L, W, 0.0, 0.0);
+  const __m256d Lcap = _mm256_setr_pd(L, W, HUGE_VAL, HUGE_VAL);  // lanes z, r never wrap
+  const __m256d Lc = _mm256_set1_pd(L), hLc = _mm256_set1_pd(0.5 * L);
+  const __m256d Wc = _mm256_set1_pd(W), hWc = _mm256_set1_pd(0.5 * W);
+  const __m256d grow = _mm256_setr_pd(dom.gravity.x, dom.gravity.y, dom.gravity.z, 0.0);
+  const __m256d fz0 = _mm256_set1_pd(floor ? *dom.floor_z : 0.0);
+  const __m256d huge = _mm256_set1_pd(HUGE_VAL);
+  __m256d amax = zero, bmax = zero;
+  Moved tail;
+  std::size_t i = i0;
+  for (; i + 4 <= i1; i += 4) {
+    if (mot[i].inv_mass == 0.0 || mot[i + 1].inv_mass == 0.0 || mot[i + 2].inv_mass == 0.0 ||
+        mot[i + 3].inv_mass == 0.0) {
+      for (std::size_t u = i; u < i + 4; ++u) {
+        const Moved m = kick_drift_one<true, Pending>(p, dom, model, nl, fh, dt, u);
+        tail.outer = std::max(tail.outer, m.outer);
+        tail.inner = std::max(tail.inner, m.inner);
+      }
+      continue;
+    }
+    __m256d P[4];
+    for (int q = 0; q < 4; ++q) {
+      Motion& mo = mot[i + q];
+      const Load& f = load[i + q];
+      __m256d m0 = _mm256_load_pd(&mo.vx), m1 = _mm256_load_pd(&mo.wy);  // (vx, vy, vz, wx), (wy, wz, 1/m, 1/I)
+      const __m256d c0 = _mm256_permute4x64_pd(m1, 0xea);                 // (1/m, 1/m, 1/m, 1/I)
+      const __m256d c1 = _mm256_blend_pd(_mm256_permute4x64_pd(m1, 0xff), zero, 0xc);  // (1/I, 1/I, 0, 0)
+      const __m256d k0 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.fx)), c0);
+      const __m256d k1 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.ty)), c1);  // (pads are 0)
+      if constexpr (Pending) { m0 = _mm256_add_pd(m0, k0); m1 = _mm256_add_pd(m1, k1); }
+      m0 = _mm256_add_pd(m0, k0);
+      m1 = _mm256_add_pd(m1, k1);
+      _mm256_store_pd(&mo.vx, m0);
+      _mm256_store_pd(&mo.wy, m1);
+      __m256d x = _mm256_add_pd(_mm256_load_pd(&pos[i + q].x), _mm256_mul_pd(dtv, m0));  // r + 0 = r
+      x = _mm256_blendv_pd(x, _mm256_sub_pd(x, Lrow), _mm256_cmp_pd(x, Lcap, _CMP_GE_OQ));
+      x = _mm256_blendv_pd(x, _mm256_add_pd(x, Lrow),
+                           _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_LT_OQ), _mm256_castsi256_pd(_mm256_setr_epi64x(-1, -1, 0, 0))));
+      _mm256_store_pd(&pos[i + q].x, x);
+      _mm256_store_pd(&load[i + q].fx, _mm256_mul_pd(_mm256_set1_pd(mass[i + q]), grow));
+      _mm256_store_pd(&load[i + q].ty, zero);
+      P[q] = x;
+    }
+    __m256d c[4];  // x, y, z, r of the four grains
+    rows(P[0], P[1], P[2], P[3], c);
+    const __m256d dx = min_image4(_mm256_sub_pd(c[0], _mm256_loadu_pd(x0 + i)), Lc, hLc);
+    const __m256d dy = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(y0 + i)), Wc, hWc);
+    const __m256d dz = _mm256_sub_pd(c[2], _mm256_loadu_pd(z0 + i));
+    const __m256d ex = min_image4(_mm256_sub_pd(c[0], _mm256_loadu_pd(xi0 + i)), Lc, hLc);
+    const __m256d ey = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(yi0 + i)), Wc, hWc);
+    const __m256d ez = _mm256_sub_pd(c[2], _mm256_loadu_pd(zi0 + i));
+    const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dz, dz)), _mm256_mul_pd(dy, dy));
+    const __m256d e2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ez, ez)), _mm256_mul_pd(ey, ey));
+    __m256d r = _mm256_mul_pd(d2, _mm256_loadu_pd(is2 + i));
+    r = _mm256_blendv_pd(r, huge, _mm256_cmp_pd(r, r, _CMP_UNORD_Q));
+    amax = _mm256_max_pd(r, amax);
+    bmax = _mm256_max_pd(_mm256_mul_pd(e2, _mm256_loadu_pd(iq2 + i)), bmax);  // (a NaN lane is dropped, as by std::max)
+    if (floor) {
+      // r - (z - floor_z) > 0: touching the floor; else a floor history to clear
+      const int touching = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(c[3], _mm256_sub_pd(c[2], fz0)), zero, _CMP_GT_OQ));
+      const __m256d h0 = _mm256_loadu_pd(fh + 2 * i), h1 = _mm256_loadu_pd(fh + 2 * i + 4);
+      const int held = _mm256_movemask_pd(_mm256_cmp_pd(h0, zero, _CMP_NEQ_UQ)) |
+                       _mm256_movemask_pd(_mm256_cmp_pd(h1, zero, _CMP_NEQ_UQ)) << 4;
+      if (touching | held)
+        for (int q = 0; q < 4; ++q)
+          if (((touching >> q) & 1) || ((held >> (2 * q)) & 3)) body_and_floor<true>(p, dom, model, fh, dt, i + q);
+    }
+  }
+  for (; i < i1; ++i) {
+    const Moved m = kick_drift_one<true, Pending>(p, dom, model, nl, fh, dt, i);
+    tail.outer = std::max(tail.outer, m.outer);
+    tail.inner = std::max(tail.inner, m.inner);
+  }
+  alignas(32) double a[4], b[4];
+  _mm256_store_pd(a, amax);
+  _mm256_store_pd(b, bmax);
+  for (int q = 0; q < 4; ++q) {
+    tail.outer = std::max(tail.outer, a[q]);
+    tail.inner = std::max(tail.inner, b[q]);
+  }
+  return tail;
+}
+#endif
+
 template <bool Is3D, bool Pending>
 Moved kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
                      double* fh, double dt, int threads) {
   const std::size_t n = p.size();
   double a = 0.0, b = 0.0;
+#if defined(__x86_64__)
+  if (Is3D && avx2_paths) {
+    if (threads <= 1) return kick_drift_range_3d<Pending>(p, dom, model, nl, fh, dt, 0, n);
+#pragma omp parallel num_threads(threads) reduction(max : a, b)
+    {
+      const std::size_t t = omp_get_thread_num(), T = omp_get_num_threads(), n4 = n / 4;
+      const std::size_t lo = n4 * t / T * 4, hi = t + 1 == T ? n : n4 * (t + 1) / T * 4;
+      const Moved m = kick_drift_range_3d<Pending>(p, dom, model, nl, fh, dt, lo, hi);
+      a = std::max(a, m.outer);
+      b = std::max(b, m.inner);
+    }
+    return {a, b};
+  }
+#endif
   if (threads <= 1) {
     for (std::size_t i = 0; i < n; ++i) {
       const Moved m = kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i);

@@ -332,15 +332,21 @@ BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
 }
 
 BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
-  // The 3D pass moves four pairs at a time with AVX (system.cpp) and the
-  // rest one at a time; forced to the scalar form for a whole run, a
-  // settling cloud with fast grains must follow the same trajectories to the
-  // last bit (on a CPU without AVX both runs are scalar and trivially agree).
+  // The 3D contact pass runs four and four inner entries in AVX registers
+  // (system.cpp, contact_rows_fused_3d) and the kick-drift pass four grains
+  // at a time (AVX2); set_vector_gather_scatter(false) forces the batched
+  // and scalar forms. A settling cloud with fast grains crossing both
+  // periodic boundaries, the floor, and a few fixed grains among the mobile
+  // ones (their groups of four go through the scalar kick-drift) must follow
+  // the same trajectories to the last bit (on a CPU without AVX both runs
+  // are scalar and trivially agree).
   const Domain dom = floor_box(Layout::periodic_3d);
   Cloud c = make_cloud(150, 12.0, 6.0, true, 41);
   for (std::size_t k = 0; k < c.vel.size(); k += 9) c.vel[k] = {(k % 2 ? 15.0 : -15.0), 2.0, -3.0};
   System vec = build(dom, ContactModel{}, c, identity(c.d.size()));
   System sca = build(dom, ContactModel{}, c, identity(c.d.size()));
+  for (System* s : {&vec, &sca})
+    for (int q = 0; q < 5; ++q) s->add({1.0 + 2.3 * q, 0.7 * q, 0.5}, 1.0, {}, {}, /*fixed=*/true);
   long contacts = 0;
   const bool had_avx = set_vector_gather_scatter(true);
   for (int block = 0; block < 20; ++block) {
