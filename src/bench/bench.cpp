@@ -9,7 +9,10 @@
 //                                      median and the fastest block are printed (the fastest
 //                                      is the least disturbed by other tenants of the machine);
 //                                      --inner-skin S sets the inner list's skin (0: one-level list);
-//                                      --print-blocks prints every block's time
+//                                      --print-blocks prints every block's time;
+//                                      --batched-pairs forces the batched (non-AVX) contact
+//                                      and kick-drift passes (same values, for timing them)
+//   sedrans_bench --time quasi2d ...   the same for the quasi-2D paper bed of the full table
 //   sedrans_bench --write-profile PATH measure phi(z) of a prepared quasi-2D bed, write it
 //
 // Timings are medians of interleaved repeats (the machine is shared).
@@ -149,7 +152,8 @@ void accuracy_study() {
 
 fs::path exe_dir() { return fs::canonical("/proc/self/exe").parent_path(); }
 
-int run_time_mode(const std::string& file, long steps, int threads, int blocks, double inner_skin, bool print_blocks) {
+// The 3D peer scene read from a LAMMPS data file (box from its header).
+System peer_system(const std::string& file) {
   const auto grains = read_lammps_data(file);
   Domain dom;
   dom.layout = Layout::periodic_3d;
@@ -170,7 +174,20 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
       if (line.rfind("Atoms", 0) == 0) break;
     }
   }
-  System sys = from_data(grains, dom, ContactModel::paper());
+  return from_data(grains, dom, ContactModel::paper());
+}
+
+// The quasi-2D paper bed of the full bench (15 copies of a settled
+// 1000-grain tile, L = 1000 d; settling the tile takes a few seconds).
+System quasi2d_paper_bed() {
+  BedReport rep;
+  const System tile = prepare_bed(quasi2d_spec(1000, 1000.0 / 15.0), &rep);
+  return tiled(tile, 15);
+}
+
+// file: a LAMMPS data file of the 3D peer scene, or "quasi2d" for the quasi-2D paper bed.
+int run_time_mode(const std::string& file, long steps, int threads, int blocks, double inner_skin, bool print_blocks) {
+  System sys = file == "quasi2d" ? quasi2d_paper_bed() : peer_system(file);
   if (inner_skin >= 0) {
     sys.set_inner_skin(inner_skin);
     sys.mutable_particles();  // the list is built again, with that inner skin, before the first step
@@ -356,7 +373,7 @@ int main(int argc, char** argv) {
       else if (k == "--batched-pairs") sedrans::dem::set_vector_gather_scatter(false);
       else if (k == "--write-profile") profile = val();
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --write-profile PATH)");
     }
     if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks);
     if (!profile.empty()) return run_profile_mode(profile);

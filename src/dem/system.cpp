@@ -246,7 +246,7 @@ __attribute__((target("avx"))) int gather_3d_avx_impl(Batch3& b, int n, const Mo
 // the touching pairs are added in list order, so the loads and histories are
 // bit-identical to the batched pass (test vector_and_scalar_gather_scatter_agree).
 struct PairLaw4 {
-  __m256d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, h;
+  __m256d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, kt, h;
 };
 
 __attribute__((target("avx"), always_inline)) inline __m256d min_image4(__m256d d, __m256d L, __m256d hL) {
@@ -282,7 +282,7 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
                                                                      double* hist, const Sink& acc,
                                                                      const std::uint32_t* ii, const std::uint32_t* jj,
                                                                      const std::uint32_t* kk, const int* valid,
-                                                                     const PairLaw4& c, Load* dummy, double* dummy_h) {
+                                                                     const PairLaw4& c, double* dummy_h) {
   const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
   __m256d a[G][4], b[G][4], dx[G], dy[G], dz[G], r2[G], rs[G], touch[G];
   int tm[G], any = 0;
@@ -397,10 +397,11 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
       _mm_storeu_pd(hk[g][p], _mm256_castpd256_pd128(hr[p]));
       _mm_store_sd(hk[g][p] + 2, _mm256_extractf128_pd(hr[p], 1));
       const bool on = (tm[g] >> p) & 1;
-      Load& li = on ? acc.main[ii[4 * g + p]] : *dummy;
+      if (!on) continue;
+      Load& li = acc.main[ii[4 * g + p]];
       _mm256_store_pd(&li.fx, _mm256_add_pd(_mm256_load_pd(&li.fx), ri4[p]));
       _mm_store_pd(&li.ty, _mm_add_pd(_mm_load_pd(&li.ty), ti2[p]));
-      Load& lj = on ? acc.at(jj[4 * g + p]) : *dummy;
+      Load& lj = acc.at(jj[4 * g + p]);
       _mm256_store_pd(&lj.fx, _mm256_add_pd(_mm256_load_pd(&lj.fx), rj4[p]));
       _mm_store_pd(&lj.ty, _mm_add_pd(_mm_load_pd(&lj.ty), tj2[p]));
     }
@@ -408,27 +409,132 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
 }
 #undef SEDRANS_EACH
 
-__attribute__((target("avx"))) void contact_rows_fused_3d(const Particles& p, const Domain& dom,
-                                                         const ContactModel& m, NeighborList& nl, double h,
-                                                         std::size_t i0, std::size_t i1, const Sink& acc) {
+// ---- quasi-2D contacts, fused the same way (x-z plane, rotation about y) ----
+// contact_rows_batched_2d's walk, pair law and flush, four and four inner
+// entries in AVX registers; the same operations, so the same values.
+#define SEDRANS_EACH for (int g = 0; g < G; ++g)
+template <int G>
+__attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad* pos, const Motion* mot,
+                                                                     double* hist, const Sink& acc,
+                                                                     const std::uint32_t* ii, const std::uint32_t* jj,
+                                                                     const std::uint32_t* kk, const int* valid,
+                                                                     const PairLaw4& c, double* dummy_h) {
+  const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
+  __m256d a[G][4], b[G][4], dx[G], dz[G], r2[G], rs[G], touch[G];
+  int tm[G], any = 0;
+  double* hk[G][4];
+  SEDRANS_EACH {
+    const std::uint32_t* I = ii + 4 * g;
+    const std::uint32_t* J = jj + 4 * g;
+    rows(_mm256_load_pd(&pos[I[0]].x), _mm256_load_pd(&pos[I[1]].x), _mm256_load_pd(&pos[I[2]].x),
+         _mm256_load_pd(&pos[I[3]].x), a[g]);
+    rows(_mm256_load_pd(&pos[J[0]].x), _mm256_load_pd(&pos[J[1]].x), _mm256_load_pd(&pos[J[2]].x),
+         _mm256_load_pd(&pos[J[3]].x), b[g]);
+  }
+  SEDRANS_EACH dx[g] = min_image4(_mm256_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
+  SEDRANS_EACH dz[g] = _mm256_sub_pd(a[g][2], b[g][2]);
+  SEDRANS_EACH r2[g] = _mm256_add_pd(_mm256_mul_pd(dx[g], dx[g]), _mm256_mul_pd(dz[g], dz[g]));
+  SEDRANS_EACH rs[g] = _mm256_add_pd(a[g][3], b[g][3]);
+  SEDRANS_EACH touch[g] = _mm256_cmp_pd(r2[g], _mm256_mul_pd(rs[g], rs[g]), _CMP_LT_OQ);
+  SEDRANS_EACH {
+    tm[g] = _mm256_movemask_pd(touch[g]) & valid[g];
+    any |= tm[g];
+    for (int p = 0; p < 4; ++p) hk[g][p] = (valid[g] >> p) & 1 ? hist + kk[4 * g + p] : dummy_h;
+  }
+  if (any == 0) {  // all open: clear their histories
+    SEDRANS_EACH for (int p = 0; p < 4; ++p) *hk[g][p] = 0.0;
+    return;
+  }
+  __m256d dvx[G], dvz[G], Wy[G], hc[G];
+  SEDRANS_EACH {
+    const std::uint32_t* I = ii + 4 * g;
+    const std::uint32_t* J = jj + 4 * g;
+    __m256d vi[4], vj[4];
+    const Motion* mi[4] = {mot + I[0], mot + I[1], mot + I[2], mot + I[3]};
+    const Motion* mj[4] = {mot + J[0], mot + J[1], mot + J[2], mot + J[3]};
+    rows(_mm256_load_pd(&mi[0]->vx), _mm256_load_pd(&mi[1]->vx), _mm256_load_pd(&mi[2]->vx),
+         _mm256_load_pd(&mi[3]->vx), vi);
+    rows(_mm256_load_pd(&mj[0]->vx), _mm256_load_pd(&mj[1]->vx), _mm256_load_pd(&mj[2]->vx),
+         _mm256_load_pd(&mj[3]->vx), vj);
+    const __m256d wyi = _mm256_setr_pd(mi[0]->wy, mi[1]->wy, mi[2]->wy, mi[3]->wy);
+    const __m256d wyj = _mm256_setr_pd(mj[0]->wy, mj[1]->wy, mj[2]->wy, mj[3]->wy);
+    dvx[g] = _mm256_sub_pd(vi[0], vj[0]);
+    dvz[g] = _mm256_sub_pd(vi[2], vj[2]);
+    Wy[g] = _mm256_add_pd(_mm256_mul_pd(a[g][3], wyi), _mm256_mul_pd(b[g][3], wyj));
+    hc[g] = _mm256_setr_pd(*hk[g][0], *hk[g][1], *hk[g][2], *hk[g][3]);
+  }
+  // the pair law (batch_kernel_2d, NormalLinear::force, TangentialSpring::force_2d)
+  __m256d r[G], nx[G], nz[G], vn[G], vt[G], fn[G], x[G], ft[G], fmax[G], slide[G];
+  SEDRANS_EACH r[g] = _mm256_sqrt_pd(r2[g]);
+  SEDRANS_EACH r2[g] = _mm256_div_pd(one, r[g]);  // (now 1/r)
+  SEDRANS_EACH nx[g] = _mm256_mul_pd(dx[g], r2[g]);
+  SEDRANS_EACH nz[g] = _mm256_mul_pd(dz[g], r2[g]);
+  SEDRANS_EACH vn[g] = _mm256_add_pd(_mm256_mul_pd(dvx[g], nx[g]), _mm256_mul_pd(dvz[g], nz[g]));
+  SEDRANS_EACH vt[g] = _mm256_sub_pd(_mm256_sub_pd(_mm256_mul_pd(dvx[g], nz[g]), _mm256_mul_pd(dvz[g], nx[g])), Wy[g]);
+  SEDRANS_EACH fn[g] = _mm256_sub_pd(_mm256_mul_pd(c.k, _mm256_sub_pd(rs[g], r[g])), _mm256_mul_pd(c.gamma, vn[g]));
+  SEDRANS_EACH x[g] = _mm256_add_pd(hc[g], _mm256_mul_pd(vt[g], c.h));
+  SEDRANS_EACH ft[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, x[g]), _mm256_mul_pd(c.gt, vt[g]));
+  SEDRANS_EACH fmax[g] = _mm256_mul_pd(c.mu, _mm256_andnot_pd(sign, fn[g]));
+  SEDRANS_EACH slide[g] = _mm256_cmp_pd(_mm256_andnot_pd(sign, ft[g]), fmax[g], _CMP_GT_OQ);
+  // sliding lanes: F_t = copysign(fmax, F_t), history -(F_t + gamma_t v_t)/k_t
+  SEDRANS_EACH if (_mm256_movemask_pd(_mm256_and_pd(slide[g], touch[g]))) {
+    const __m256d fc = _mm256_or_pd(_mm256_andnot_pd(sign, fmax[g]), _mm256_and_pd(sign, ft[g]));
+    ft[g] = _mm256_blendv_pd(ft[g], fc, slide[g]);
+    const __m256d xs = _mm256_div_pd(_mm256_xor_pd(sign, _mm256_add_pd(fc, _mm256_mul_pd(c.gt, vt[g]))), c.kt);
+    x[g] = _mm256_blendv_pd(x[g], xs, slide[g]);
+  }
+  SEDRANS_EACH {
+    const __m256d Fx = _mm256_add_pd(_mm256_mul_pd(fn[g], nx[g]), _mm256_mul_pd(ft[g], nz[g]));
+    const __m256d Fz = _mm256_sub_pd(_mm256_mul_pd(fn[g], nz[g]), _mm256_mul_pd(ft[g], nx[g]));
+    alignas(32) double h[4];
+    _mm256_store_pd(h, _mm256_and_pd(x[g], touch[g]));  // open pairs: 0
+    __m256d fi[4], fj[4];
+    __m128d ti[4], tj[4];
+    // i: (fx, fy, fz, tx) + (Fx, -0, Fz, -0), (ty, tz) - (r_i F_t, 0); j: (fx, fy, fz, tx) - (Fx, 0, Fz, 0), ...
+    rows(Fx, sign, Fz, sign, fi);
+    rows(Fx, zero, Fz, zero, fj);
+    halves(_mm256_mul_pd(a[g][3], ft[g]), zero, ti);
+    halves(_mm256_mul_pd(b[g][3], ft[g]), zero, tj);
+    for (int p = 0; p < 4; ++p) {
+      *hk[g][p] = h[p];
+      if (!((tm[g] >> p) & 1)) continue;
+      Load& li = acc.main[ii[4 * g + p]];
+      _mm256_store_pd(&li.fx, _mm256_add_pd(_mm256_load_pd(&li.fx), fi[p]));
+      _mm_store_pd(&li.ty, _mm_sub_pd(_mm_load_pd(&li.ty), ti[p]));
+      Load& lj = acc.at(jj[4 * g + p]);
+      _mm256_store_pd(&lj.fx, _mm256_sub_pd(_mm256_load_pd(&lj.fx), fj[p]));
+      _mm_store_pd(&lj.ty, _mm_sub_pd(_mm_load_pd(&lj.ty), tj[p]));
+    }
+  }
+}
+#undef SEDRANS_EACH
+
+// The entries of rows [i0, i1), eight (then four) at a time, in list order.
+template <void (*Pairs1)(const PosRad*, const Motion*, double*, const Sink&, const std::uint32_t*,
+                         const std::uint32_t*, const std::uint32_t*, const int*, const PairLaw4&, double*),
+          void (*Pairs2)(const PosRad*, const Motion*, double*, const Sink&, const std::uint32_t*,
+                         const std::uint32_t*, const std::uint32_t*, const int*, const PairLaw4&, double*)>
+__attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const Domain& dom, const ContactModel& m,
+                                                      NeighborList& nl, double h, std::size_t i0, std::size_t i1,
+                                                      const Sink& acc) {
   const std::uint32_t e0 = nl.istart[i0], e1 = nl.istart[i1];
   if (e0 == e1) return;
   const PairLaw4 c{_mm256_set1_pd(dom.length_x), _mm256_set1_pd(0.5 * dom.length_x),
                    _mm256_set1_pd(dom.width_y), _mm256_set1_pd(0.5 * dom.width_y),
                    _mm256_set1_pd(m.normal.k), _mm256_set1_pd(m.normal.gamma),
                    _mm256_set1_pd(-m.tangential.k_t), _mm256_set1_pd(m.tangential.gamma_t),
-                   _mm256_set1_pd(m.tangential.mu), _mm256_set1_pd(1.0 / m.tangential.k_t), _mm256_set1_pd(h)};
+                   _mm256_set1_pd(m.tangential.mu), _mm256_set1_pd(1.0 / m.tangential.k_t),
+                   _mm256_set1_pd(m.tangential.k_t), _mm256_set1_pd(h)};
   const PosRad* pos = p.pos.data();
   const Motion* mot = p.mot.data();
   const std::uint32_t* ir = nl.irow.data();
   const std::uint32_t* nb = nl.inbr.data();
   const std::uint32_t* kk = nl.ik.data();
   double* hist = nl.hist.data();
-  alignas(64) Load dummy{};
   alignas(32) double dummy_h[4] = {0, 0, 0, 0};
   const int all[2] = {0xf, 0xf};
   std::uint32_t e = e0;
-  for (; e + 8 <= e1; e += 8) pairs4_3d<2>(pos, mot, hist, acc, ir + e, nb + e, kk + e, all, c, &dummy, dummy_h);
+  for (; e + 8 <= e1; e += 8) Pairs2(pos, mot, hist, acc, ir + e, nb + e, kk + e, all, c, dummy_h);
   if (e < e1) {  // the last 1-7 entries, padded with copies of the last one
     std::uint32_t ti[8], tj[8], tk[8];
     int valid[2] = {0, 0};
@@ -437,8 +543,8 @@ __attribute__((target("avx"))) void contact_rows_fused_3d(const Particles& p, co
       ti[q] = ir[f]; tj[q] = nb[f]; tk[q] = kk[f];
       if (e + q < e1) valid[q / 4] |= 1 << (q % 4);
     }
-    if (valid[1]) pairs4_3d<2>(pos, mot, hist, acc, ti, tj, tk, valid, c, &dummy, dummy_h);
-    else pairs4_3d<1>(pos, mot, hist, acc, ti, tj, tk, valid, c, &dummy, dummy_h);
+    if (valid[1]) Pairs2(pos, mot, hist, acc, ti, tj, tk, valid, c, dummy_h);
+    else Pairs1(pos, mot, hist, acc, ti, tj, tk, valid, c, dummy_h);
   }
 }
 
@@ -481,7 +587,7 @@ void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, c
 void contact_rows_batched_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
                              double h, std::size_t i0, std::size_t i1, const Sink& acc) {
 #if defined(__x86_64__)
-  if (avx_paths) { contact_rows_fused_3d(p, dom, m, nl, h, i0, i1, acc); return; }
+  if (avx_paths) { contact_rows_fused<pairs4_3d<1>, pairs4_3d<2>>(p, dom, m, nl, h, i0, i1, acc); return; }
 #endif
   const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
   const PosRad* __restrict pos = p.pos.data();
@@ -554,6 +660,9 @@ void batch_kernel_2d(Batch2& b, int n, const NormalLinear nl, const TangentialSp
 
 void contact_rows_batched_2d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
                              double h, std::size_t i0, std::size_t i1, const Sink& acc) {
+#if defined(__x86_64__)
+  if (avx_paths) { contact_rows_fused<pairs4_2d<1>, pairs4_2d<2>>(p, dom, m, nl, h, i0, i1, acc); return; }
+#endif
   const double L = dom.length_x, hL = 0.5 * L;
   const PosRad* __restrict pos = p.pos.data();
   const Motion* __restrict mot = p.mot.data();
@@ -825,17 +934,18 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
 }
 
 #if defined(__x86_64__)
-// kick_drift_one for four mobile grains at a time (3D), with AVX2: each
-// grain's Motion, Load and PosRad rows are updated as rows (v += (dt/2 f)
-// (1/m, 1/m, 1/m, 1/I), ...), and only the positions are transposed for the
-// displacement checks and the floor test. The same operations as the scalar
-// form, so the same values (test vector_and_scalar_gather_scatter_agree). A
-// group with a fixed grain, and grains touching the floor or with a floor
-// history to clear, go through the scalar form (body_and_floor).
-template <bool Pending>
-__attribute__((target("avx2"))) Moved kick_drift_range_3d(Particles& p, const Domain& dom, const ContactModel& model,
-                                                          const NeighborList& nl, double* fh, double dt,
-                                                          std::size_t i0, std::size_t i1) {
+// kick_drift_one for four mobile grains at a time, with AVX2: each grain's
+// Motion, Load and PosRad rows are updated as rows (v += (dt/2 f) (1/m,
+// 1/m, 1/m, 1/I), ...; in quasi-2D only the lanes of x, z, v_x, v_z and w_y
+// change), and only the positions are transposed for the displacement
+// checks and the floor test. The same operations as the scalar form, so the
+// same values (test vector_and_scalar_gather_scatter_agree). A group with a
+// fixed grain, and grains touching the floor or with a floor history to
+// clear, go through the scalar form (body_and_floor).
+template <bool Is3D, bool Pending>
+__attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domain& dom, const ContactModel& model,
+                                                       const NeighborList& nl, double* fh, double dt,
+                                                       std::size_t i0, std::size_t i1) {
   PosRad* pos = p.pos.data();
   Motion* mot = p.mot.data();
   Load* load = p.load.data();
@@ -843,15 +953,18 @@ __attribute__((target("avx2"))) Moved kick_drift_range_3d(Particles& p, const Do
   const double *x0 = nl.x0.data(), *y0 = nl.y0.data(), *z0 = nl.z0.data();
   const double *xi0 = nl.xi0.data(), *yi0 = nl.yi0.data(), *zi0 = nl.zi0.data();
   const double *is2 = nl.inv_s2.data(), *iq2 = nl.inv_q2.data();
-  const double L = dom.length_x, W = dom.width_y;
+  const double L = dom.length_x, W = Is3D ? dom.width_y : 0.0;
   const bool floor = dom.floor_z.has_value();
+  // lanes that change: (x, y, z, r) / (vx, vy, vz, wx) and (wy, wz, 1/m, 1/I)
+  constexpr int moving0 = Is3D ? 0xf : 0x5, moving1 = Is3D ? 0xf : 0x1;
   const __m256d zero = _mm256_setzero_pd(), hdt = _mm256_set1_pd(0.5 * dt);
   const __m256d dtv = _mm256_blend_pd(_mm256_set1_pd(dt), zero, 0x8);  // (dt, dt, dt, 0)
   const __m256d Lrow = _mm256_setr_pd(L, W, 0.0, 0.0);
-  const __m256d Lcap = _mm256_setr_pd(L, W, HUGE_VAL, HUGE_VAL);  // lanes z, r never wrap
+  const __m256d Lcap = _mm256_setr_pd(L, Is3D ? W : HUGE_VAL, HUGE_VAL, HUGE_VAL);  // lanes that never wrap: +inf
+  const __m256d wrap_lanes = _mm256_castsi256_pd(_mm256_setr_epi64x(-1, Is3D ? -1 : 0, 0, 0));
   const __m256d Lc = _mm256_set1_pd(L), hLc = _mm256_set1_pd(0.5 * L);
   const __m256d Wc = _mm256_set1_pd(W), hWc = _mm256_set1_pd(0.5 * W);
-  const __m256d grow = _mm256_setr_pd(dom.gravity.x, dom.gravity.y, dom.gravity.z, 0.0);
+  const __m256d grow = _mm256_setr_pd(dom.gravity.x, Is3D ? dom.gravity.y : 0.0, dom.gravity.z, 0.0);
   const __m256d fz0 = _mm256_set1_pd(floor ? *dom.floor_z : 0.0);
   const __m256d huge = _mm256_set1_pd(HUGE_VAL);
   __m256d amax = zero, bmax = zero;
@@ -861,7 +974,7 @@ __attribute__((target("avx2"))) Moved kick_drift_range_3d(Particles& p, const Do
     if (mot[i].inv_mass == 0.0 || mot[i + 1].inv_mass == 0.0 || mot[i + 2].inv_mass == 0.0 ||
         mot[i + 3].inv_mass == 0.0) {
       for (std::size_t u = i; u < i + 4; ++u) {
-        const Moved m = kick_drift_one<true, Pending>(p, dom, model, nl, fh, dt, u);
+        const Moved m = kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, u);
         tail.outer = std::max(tail.outer, m.outer);
         tail.inner = std::max(tail.inner, m.inner);
       }
@@ -876,15 +989,18 @@ __attribute__((target("avx2"))) Moved kick_drift_range_3d(Particles& p, const Do
       const __m256d c1 = _mm256_blend_pd(_mm256_permute4x64_pd(m1, 0xff), zero, 0xc);  // (1/I, 1/I, 0, 0)
       const __m256d k0 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.fx)), c0);
       const __m256d k1 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.ty)), c1);  // (pads are 0)
-      if constexpr (Pending) { m0 = _mm256_add_pd(m0, k0); m1 = _mm256_add_pd(m1, k1); }
-      m0 = _mm256_add_pd(m0, k0);
-      m1 = _mm256_add_pd(m1, k1);
+      if constexpr (Pending) {
+        m0 = _mm256_blend_pd(m0, _mm256_add_pd(m0, k0), moving0);
+        m1 = _mm256_blend_pd(m1, _mm256_add_pd(m1, k1), moving1);
+      }
+      m0 = _mm256_blend_pd(m0, _mm256_add_pd(m0, k0), moving0);
+      m1 = _mm256_blend_pd(m1, _mm256_add_pd(m1, k1), moving1);
       _mm256_store_pd(&mo.vx, m0);
       _mm256_store_pd(&mo.wy, m1);
-      __m256d x = _mm256_add_pd(_mm256_load_pd(&pos[i + q].x), _mm256_mul_pd(dtv, m0));  // r + 0 = r
+      __m256d x = _mm256_load_pd(&pos[i + q].x);
+      x = _mm256_blend_pd(x, _mm256_add_pd(x, _mm256_mul_pd(dtv, m0)), moving0 & 0x7);  // (r + 0 = r in 3D)
       x = _mm256_blendv_pd(x, _mm256_sub_pd(x, Lrow), _mm256_cmp_pd(x, Lcap, _CMP_GE_OQ));
-      x = _mm256_blendv_pd(x, _mm256_add_pd(x, Lrow),
-                           _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_LT_OQ), _mm256_castsi256_pd(_mm256_setr_epi64x(-1, -1, 0, 0))));
+      x = _mm256_blendv_pd(x, _mm256_add_pd(x, Lrow), _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_LT_OQ), wrap_lanes));
       _mm256_store_pd(&pos[i + q].x, x);
       _mm256_store_pd(&load[i + q].fx, _mm256_mul_pd(_mm256_set1_pd(mass[i + q]), grow));
       _mm256_store_pd(&load[i + q].ty, zero);
@@ -893,13 +1009,17 @@ __attribute__((target("avx2"))) Moved kick_drift_range_3d(Particles& p, const Do
     __m256d c[4];  // x, y, z, r of the four grains
     rows(P[0], P[1], P[2], P[3], c);
     const __m256d dx = min_image4(_mm256_sub_pd(c[0], _mm256_loadu_pd(x0 + i)), Lc, hLc);
-    const __m256d dy = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(y0 + i)), Wc, hWc);
     const __m256d dz = _mm256_sub_pd(c[2], _mm256_loadu_pd(z0 + i));
     const __m256d ex = min_image4(_mm256_sub_pd(c[0], _mm256_loadu_pd(xi0 + i)), Lc, hLc);
-    const __m256d ey = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(yi0 + i)), Wc, hWc);
     const __m256d ez = _mm256_sub_pd(c[2], _mm256_loadu_pd(zi0 + i));
-    const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dz, dz)), _mm256_mul_pd(dy, dy));
-    const __m256d e2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ez, ez)), _mm256_mul_pd(ey, ey));
+    __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dz, dz));
+    __m256d e2 = _mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ez, ez));
+    if constexpr (Is3D) {
+      const __m256d dy = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(y0 + i)), Wc, hWc);
+      const __m256d ey = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(yi0 + i)), Wc, hWc);
+      d2 = _mm256_add_pd(d2, _mm256_mul_pd(dy, dy));
+      e2 = _mm256_add_pd(e2, _mm256_mul_pd(ey, ey));
+    }
     __m256d r = _mm256_mul_pd(d2, _mm256_loadu_pd(is2 + i));
     r = _mm256_blendv_pd(r, huge, _mm256_cmp_pd(r, r, _CMP_UNORD_Q));
     amax = _mm256_max_pd(r, amax);
@@ -912,11 +1032,11 @@ __attribute__((target("avx2"))) Moved kick_drift_range_3d(Particles& p, const Do
                        _mm256_movemask_pd(_mm256_cmp_pd(h1, zero, _CMP_NEQ_UQ)) << 4;
       if (touching | held)
         for (int q = 0; q < 4; ++q)
-          if (((touching >> q) & 1) || ((held >> (2 * q)) & 3)) body_and_floor<true>(p, dom, model, fh, dt, i + q);
+          if (((touching >> q) & 1) || ((held >> (2 * q)) & 3)) body_and_floor<Is3D>(p, dom, model, fh, dt, i + q);
     }
   }
   for (; i < i1; ++i) {
-    const Moved m = kick_drift_one<true, Pending>(p, dom, model, nl, fh, dt, i);
+    const Moved m = kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i);
     tail.outer = std::max(tail.outer, m.outer);
     tail.inner = std::max(tail.inner, m.inner);
   }
@@ -937,13 +1057,13 @@ Moved kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model,
   const std::size_t n = p.size();
   double a = 0.0, b = 0.0;
 #if defined(__x86_64__)
-  if (Is3D && avx2_paths) {
-    if (threads <= 1) return kick_drift_range_3d<Pending>(p, dom, model, nl, fh, dt, 0, n);
+  if (avx2_paths) {
+    if (threads <= 1) return kick_drift_range<Is3D, Pending>(p, dom, model, nl, fh, dt, 0, n);
 #pragma omp parallel num_threads(threads) reduction(max : a, b)
     {
       const std::size_t t = omp_get_thread_num(), T = omp_get_num_threads(), n4 = n / 4;
       const std::size_t lo = n4 * t / T * 4, hi = t + 1 == T ? n : n4 * (t + 1) / T * 4;
-      const Moved m = kick_drift_range_3d<Pending>(p, dom, model, nl, fh, dt, lo, hi);
+      const Moved m = kick_drift_range<Is3D, Pending>(p, dom, model, nl, fh, dt, lo, hi);
       a = std::max(a, m.outer);
       b = std::max(b, m.inner);
     }

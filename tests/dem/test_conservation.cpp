@@ -332,39 +332,45 @@ BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
 }
 
 BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
-  // The 3D contact pass runs four and four inner entries in AVX registers
-  // (system.cpp, contact_rows_fused_3d) and the kick-drift pass four grains
-  // at a time (AVX2); set_vector_gather_scatter(false) forces the batched
-  // and scalar forms. A settling cloud with fast grains crossing both
-  // periodic boundaries, the floor, and a few fixed grains among the mobile
-  // ones (their groups of four go through the scalar kick-drift) must follow
-  // the same trajectories to the last bit (on a CPU without AVX both runs
-  // are scalar and trivially agree).
-  const Domain dom = floor_box(Layout::periodic_3d);
-  Cloud c = make_cloud(150, 12.0, 6.0, true, 41);
-  for (std::size_t k = 0; k < c.vel.size(); k += 9) c.vel[k] = {(k % 2 ? 15.0 : -15.0), 2.0, -3.0};
-  System vec = build(dom, ContactModel{}, c, identity(c.d.size()));
-  System sca = build(dom, ContactModel{}, c, identity(c.d.size()));
-  for (System* s : {&vec, &sca})
-    for (int q = 0; q < 5; ++q) s->add({1.0 + 2.3 * q, 0.7 * q, 0.5}, 1.0, {}, {}, /*fixed=*/true);
-  long contacts = 0;
-  const bool had_avx = set_vector_gather_scatter(true);
-  for (int block = 0; block < 20; ++block) {
-    set_vector_gather_scatter(true);
-    vec.run(100);
-    set_vector_gather_scatter(false);
-    sca.run(100);
-    contacts += static_cast<long>(vec.contact_count());
+  // The contact passes run four and four inner entries in AVX registers
+  // (system.cpp, contact_rows_fused, both layouts) and the 3D kick-drift
+  // pass four grains at a time (AVX2); set_vector_gather_scatter(false)
+  // forces the batched and scalar forms. A settling cloud with fast grains
+  // crossing the periodic boundaries, the floor, and a few fixed grains among
+  // the mobile ones (their groups of four go through the scalar kick-drift)
+  // must follow the same trajectories to the last bit (on a CPU without AVX
+  // both runs are scalar and trivially agree).
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    const bool is3d = layout == Layout::periodic_3d;
+    BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
+      const Domain dom = floor_box(layout);
+      Cloud c = make_cloud(is3d ? 150 : 40, 12.0, 6.0, is3d, 41);
+      for (std::size_t k = 0; k < c.vel.size(); k += 9)
+        c.vel[k] = {(k % 2 ? 15.0 : -15.0), is3d ? 2.0 : 0.0, -3.0};
+      System vec = build(dom, ContactModel{}, c, identity(c.d.size()));
+      System sca = build(dom, ContactModel{}, c, identity(c.d.size()));
+      for (System* s : {&vec, &sca})
+        for (int q = 0; q < 5; ++q) s->add({1.0 + 2.3 * q, is3d ? 0.7 * q : 0.0, 0.5}, 1.0, {}, {}, /*fixed=*/true);
+      long contacts = 0;
+      const bool had_avx = set_vector_gather_scatter(true);
+      for (int block = 0; block < 20; ++block) {
+        set_vector_gather_scatter(true);
+        vec.run(100);
+        set_vector_gather_scatter(false);
+        sca.run(100);
+        contacts += static_cast<long>(vec.contact_count());
+      }
+      set_vector_gather_scatter(true);
+      double worst = 0;
+      for (std::size_t i = 0; i < vec.particles().size(); ++i)
+        worst = std::max({worst, norm(vec.particles().position(i) - sca.particles().position(i)),
+                          norm(vec.particles().velocity(i) - sca.particles().velocity(i)),
+                          norm(vec.particles().omega(i) - sca.particles().omega(i))});
+      BOOST_TEST(contacts > 0);
+      BOOST_TEST(worst == 0.0);
+      BOOST_TEST_MESSAGE("AVX paths available: " << had_avx << "; contacts summed over blocks " << contacts);
+    }
   }
-  set_vector_gather_scatter(true);
-  double worst = 0;
-  for (std::size_t i = 0; i < c.d.size(); ++i)
-    worst = std::max({worst, norm(vec.particles().position(i) - sca.particles().position(i)),
-                      norm(vec.particles().velocity(i) - sca.particles().velocity(i)),
-                      norm(vec.particles().omega(i) - sca.particles().omega(i))});
-  BOOST_TEST(contacts > 0);
-  BOOST_TEST(worst == 0.0);
-  BOOST_TEST_MESSAGE("AVX gather/scatter available: " << had_avx << "; contacts summed over blocks " << contacts);
 }
 
 BOOST_AUTO_TEST_CASE(pending_half_kick_is_invisible) {
