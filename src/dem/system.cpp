@@ -235,6 +235,15 @@ __attribute__((target("avx"))) int gather_3d_avx_impl(Batch3& b, int n, const Mo
   return n4;
 }
 
+// blend(a, b, m): b in the lanes where m is set, else a: one vblendvpd.
+// (Written with _mm256_blendv_pd, GCC 12 turned some of these selects into
+// a branch per lane, seen in the profile of the fused 3D pass.)
+__attribute__((target("avx"), always_inline)) inline __m256d blend(__m256d a, __m256d b, __m256d m) {
+  __m256d r;
+  asm("vblendvpd %3, %2, %1, %0" : "=x"(r) : "x"(a), "x"(b), "x"(m));
+  return r;
+}
+
 // ---- 3D contacts, fused: four inner entries at a time in AVX registers -----
 // The walk, gather, pair law and scatter of the batched pass above in one
 // loop over the inner entries (in list order, across rows: irow gives each
@@ -268,7 +277,7 @@ __attribute__((target("avx"), always_inline)) inline void wyz_columns(const Moti
 __attribute__((target("avx"), always_inline)) inline __m256d slid_history(__m256d t, __m256d v, __m256d x,
                                                                            __m256d slide, const PairLaw4& c) {
   const __m256d s = _mm256_xor_pd(_mm256_set1_pd(-0.0), _mm256_add_pd(t, _mm256_mul_pd(c.gt, v)));
-  return _mm256_blendv_pd(x, _mm256_mul_pd(s, c.ik), slide);
+  return blend(x, _mm256_mul_pd(s, c.ik), slide);
 }
 
 // G groups of four entries (G = 1 or 2), e = 4 g + p: row ii[e], neighbour
@@ -370,7 +379,7 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
   // Most contacts stick (95 % on the peer scene): the sqrt and division only
   // when a touching lane slides (the other lanes are discarded).
   SEDRANS_EACH if (_mm256_movemask_pd(_mm256_and_pd(slide[g], touch[g]))) {
-    const __m256d s = _mm256_blendv_pd(one, _mm256_div_pd(fmax[g], _mm256_sqrt_pd(f2[g])), slide[g]);
+    const __m256d s = blend(one, _mm256_div_pd(fmax[g], _mm256_sqrt_pd(f2[g])), slide[g]);
     tx[g] = _mm256_mul_pd(tx[g], s); ty[g] = _mm256_mul_pd(ty[g], s); tz[g] = _mm256_mul_pd(tz[g], s);
   }
   // scatter, pair after pair (scatter_3d's operations and order); open pairs
@@ -479,9 +488,9 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
   // sliding lanes: F_t = copysign(fmax, F_t), history -(F_t + gamma_t v_t)/k_t
   SEDRANS_EACH if (_mm256_movemask_pd(_mm256_and_pd(slide[g], touch[g]))) {
     const __m256d fc = _mm256_or_pd(_mm256_andnot_pd(sign, fmax[g]), _mm256_and_pd(sign, ft[g]));
-    ft[g] = _mm256_blendv_pd(ft[g], fc, slide[g]);
+    ft[g] = blend(ft[g], fc, slide[g]);
     const __m256d xs = _mm256_div_pd(_mm256_xor_pd(sign, _mm256_add_pd(fc, _mm256_mul_pd(c.gt, vt[g]))), c.kt);
-    x[g] = _mm256_blendv_pd(x[g], xs, slide[g]);
+    x[g] = blend(x[g], xs, slide[g]);
   }
   SEDRANS_EACH {
     const __m256d Fx = _mm256_add_pd(_mm256_mul_pd(fn[g], nx[g]), _mm256_mul_pd(ft[g], nz[g]));
@@ -999,8 +1008,8 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
       _mm256_store_pd(&mo.wy, m1);
       __m256d x = _mm256_load_pd(&pos[i + q].x);
       x = _mm256_blend_pd(x, _mm256_add_pd(x, _mm256_mul_pd(dtv, m0)), moving0 & 0x7);  // (r + 0 = r in 3D)
-      x = _mm256_blendv_pd(x, _mm256_sub_pd(x, Lrow), _mm256_cmp_pd(x, Lcap, _CMP_GE_OQ));
-      x = _mm256_blendv_pd(x, _mm256_add_pd(x, Lrow), _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_LT_OQ), wrap_lanes));
+      x = blend(x, _mm256_sub_pd(x, Lrow), _mm256_cmp_pd(x, Lcap, _CMP_GE_OQ));
+      x = blend(x, _mm256_add_pd(x, Lrow), _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_LT_OQ), wrap_lanes));
       _mm256_store_pd(&pos[i + q].x, x);
       _mm256_store_pd(&load[i + q].fx, _mm256_mul_pd(_mm256_set1_pd(mass[i + q]), grow));
       _mm256_store_pd(&load[i + q].ty, zero);
@@ -1021,7 +1030,7 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
       e2 = _mm256_add_pd(e2, _mm256_mul_pd(ey, ey));
     }
     __m256d r = _mm256_mul_pd(d2, _mm256_loadu_pd(is2 + i));
-    r = _mm256_blendv_pd(r, huge, _mm256_cmp_pd(r, r, _CMP_UNORD_Q));
+    r = blend(r, huge, _mm256_cmp_pd(r, r, _CMP_UNORD_Q));
     amax = _mm256_max_pd(r, amax);
     bmax = _mm256_max_pd(_mm256_mul_pd(e2, _mm256_loadu_pd(iq2 + i)), bmax);  // (a NaN lane is dropped, as by std::max)
     if (floor) {
