@@ -52,8 +52,14 @@ struct NeighborList {
   // the forces, hence the trajectories, are bit-identical with or without it
   // (test inner_list_leaves_trajectories_bit_identical). A pair dropped at an
   // inner build does not touch; its history is cleared then. On a settled bed
-  // (peer scene) it lists 2.9 of the 4.4 outer entries per grain.
-  double inner_skin = 0.02;          // [d] pair inner skin of two slow grains (0: the inner list is the outer list)
+  // (peer scene) it lists 2.7 of the 4.4 outer entries per grain.
+  // [d] pair inner skin of two slow grains (0: the inner list is the outer
+  // list). 0.01 rather than 0.02 since the contact pass is fused
+  // (system.cpp): on the peer scene 2.70 instead of 2.93 entries per grain,
+  // an inner build every ~120 steps instead of ~375, 38.9 against 41.0 ns
+  // per particle-step (fastest of 4 x 15 blocks); 0.0075 gave the same. The
+  // coupled bench is unchanged (its inner list is switched off in transport).
+  double inner_skin = 0.01;
   double inner_time = 0.0;           // [sqrt(d/g)] q_i = |v_i| inner_time for fast grains (System: 10 dt)
   // Whether the next inner builds make a tighter list (System switches it
   // off while inner builds come too often to pay, see inner_min_steps).

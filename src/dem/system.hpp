@@ -159,7 +159,7 @@ class System {
   // `time` of its motion at the build (default fast_skin_steps dt; 0 = the
   // uniform skin/2 for every grain). Takes effect at the next list build.
   void set_fast_skin_time(double time) { nl_.fast_time = time < 0 ? 0 : time; }
-  // Inner list skin of two slow grains [d] (neighbor_list.hpp; default 0.02,
+  // Inner list skin of two slow grains [d] (neighbor_list.hpp; default 0.01,
   // 0 = no inner level). Takes effect at the next list build. The
   // trajectories do not depend on it.
   void set_inner_skin(double skin) { nl_.inner_skin = skin < 0 ? 0 : skin; }
