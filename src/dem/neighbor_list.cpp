@@ -32,6 +32,7 @@ inline bool within_skins(const PosRad& a, double s_a, const PosRad& b, double s_
 }  // namespace
 
 void NeighborList::build(const Particles& p, const Domain& dom) {
+  sync_hist();  // (the passes keep the history in inner order)
   const std::size_t n = p.size();
   const bool is3d = dom.is_3d();
   hist_dim = is3d ? 3 : 1;
@@ -260,6 +261,23 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
   build_inner(p, dom);
 }
 
+void NeighborList::synced_hist(std::vector<double>& out) const {
+  out = hist;
+  const std::size_t hd = static_cast<std::size_t>(hist_dim);
+  if (ihist.size() != ik.size() * hd) return;  // (no inner level yet)
+  for (std::size_t e = 0; e < ik.size(); ++e)
+    if ((ik[e] + 1) * hd <= out.size())
+      for (std::size_t c = 0; c < hd; ++c) out[ik[e] * hd + c] = ihist[e * hd + c];
+}
+
+void NeighborList::sync_hist() {
+  const std::size_t hd = static_cast<std::size_t>(hist_dim);
+  if (ihist.size() != ik.size() * hd) return;  // (no inner level yet)
+  for (std::size_t e = 0; e < ik.size(); ++e)
+    if ((ik[e] + 1) * hd <= hist.size())
+      for (std::size_t c = 0; c < hd; ++c) hist[ik[e] * hd + c] = ihist[e * hd + c];
+}
+
 void NeighborList::build_inner(const Particles& p, const Domain& dom) {
   const std::size_t n = p.size();
   const bool is3d = dom.is_3d();
@@ -268,11 +286,13 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
   inbr.clear();
   ik.clear();
   irow.clear();
+  ihist.clear();
   xi0.resize(n); yi0.resize(n); zi0.resize(n); inv_q2.resize(n);
   if (start.size() != n + 1) return;  // no outer list yet
   inbr.reserve(nbr.size());
   ik.reserve(nbr.size());
   irow.reserve(nbr.size());
+  ihist.reserve(hist.size());
   if (s_out.size() != n) {  // (a list read from a checkpoint: s_i from 1/s_i^2)
     s_out.resize(n);
     for (std::size_t i = 0; i < n; ++i) s_out[i] = 1.0 / std::sqrt(inv_s2[i]);
@@ -300,6 +320,7 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
         inbr.push_back(j);
         ik.push_back(k);
         irow.push_back(static_cast<std::uint32_t>(i));
+        for (int c = 0; c < hist_dim; ++c) ihist.push_back(hist[static_cast<std::size_t>(k) * hist_dim + c]);
       } else {
         for (int c = 0; c < hist_dim; ++c) hist[static_cast<std::size_t>(k) * hist_dim + c] = 0.0;
       }

@@ -70,6 +70,16 @@ struct NeighborList {
   std::vector<std::uint32_t> ik;      // its index in nbr / hist (outer entry)
   std::vector<std::uint32_t> irow;    // its row i (the 3D pass walks the entries four at a time, across rows)
   std::vector<double> xi0, yi0, zi0, inv_q2;  // positions and 1/q_i^2 at the inner build
+  // The history of each inner entry (hist_dim values each) in inner order:
+  // the contact passes read and write it there (contiguous, no index into
+  // hist). build_inner() fills it from `hist`; sync_hist() writes it back
+  // (build() does that first; System before an inner build and a reorder).
+  // Outer entries that are not in the inner list have zero history (cleared
+  // at the inner build), so after sync_hist() `hist` is the whole state.
+  std::vector<double> ihist;
+  void sync_hist();
+  // `hist` as sync_hist() would leave it, into out (for const readers: checkpoint, energy).
+  void synced_hist(std::vector<double>& out) const;
   long inner_builds = 0;
   // Rebuild the inner level from the outer list at the current positions.
   void build_inner(const Particles& p, const Domain& dom);

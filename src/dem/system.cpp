@@ -273,25 +273,48 @@ __attribute__((target("avx"), always_inline)) inline void wyz_columns(const Moti
   wz = _mm256_unpackhi_pd(lo, hi);
 }
 
-// The history after the step: x if sticking, -(t + gamma_t v)/k_t if sliding.
+// The history after the step: x where sticking, -(t + gamma_t v)/k_t where sliding.
 __attribute__((target("avx"), always_inline)) inline __m256d slid_history(__m256d t, __m256d v, __m256d x,
                                                                            __m256d slide, const PairLaw4& c) {
   const __m256d s = _mm256_xor_pd(_mm256_set1_pd(-0.0), _mm256_add_pd(t, _mm256_mul_pd(c.gt, v)));
   return blend(x, _mm256_mul_pd(s, c.ik), slide);
 }
 
+// Histories of four consecutive inner entries (12 doubles at h, in inner
+// order) -> columns x, y, z, and back.
+__attribute__((target("avx"), always_inline)) inline void hist_columns(const double* h, __m256d* c) {
+  const __m256d A = _mm256_loadu_pd(h), B = _mm256_loadu_pd(h + 4), C = _mm256_loadu_pd(h + 8);
+  // A = (x0 y0 z0 x1), B = (y1 z1 x2 y2), C = (z2 x3 y3 z3)
+  const __m256d AC = _mm256_permute2f128_pd(A, C, 0x21);  // (z0 x1 z2 x3)
+  const __m256d U = _mm256_blend_pd(A, B, 0xc);           // (x0 y0 x2 y2)
+  const __m256d V = _mm256_blend_pd(B, C, 0xc);           // (y1 z1 y3 z3)
+  c[0] = _mm256_shuffle_pd(U, AC, 0xa);
+  c[1] = _mm256_shuffle_pd(U, V, 0x5);
+  c[2] = _mm256_shuffle_pd(AC, V, 0xa);
+}
+__attribute__((target("avx"), always_inline)) inline void store_hist_columns(double* h, __m256d x, __m256d y,
+                                                                              __m256d z) {
+  const __m256d U = _mm256_shuffle_pd(x, y, 0x0);   // (x0 y0 x2 y2)
+  const __m256d V = _mm256_shuffle_pd(y, z, 0xf);   // (y1 z1 y3 z3)
+  const __m256d AC = _mm256_shuffle_pd(z, x, 0xa);  // (z0 x1 z2 x3)
+  _mm256_storeu_pd(h, _mm256_permute2f128_pd(U, AC, 0x20));
+  _mm256_storeu_pd(h + 4, _mm256_blend_pd(V, U, 0xc));
+  _mm256_storeu_pd(h + 8, _mm256_permute2f128_pd(AC, V, 0x31));
+}
+
 // G groups of four entries (G = 1 or 2), e = 4 g + p: row ii[e], neighbour
-// jj[e], outer index kk[e]. Lanes whose bit is clear in valid[g] are padding
-// (indices of a valid entry, nothing written). With G = 2 the two groups'
+// jj[e], history at hist + 3 e (in inner order). Lanes whose bit is clear in valid[g] are padding
+// (indices of a valid entry, nothing written). Full: every lane valid, the
+// histories read and written as one block. With G = 2 the two groups'
 // operations alternate statement by statement, so that the long dependency
 // chain of one (sqrt, division, ...) overlaps the other's.
 #define SEDRANS_EACH for (int g = 0; g < G; ++g)
-template <int G>
+template <int G, bool Full>
 __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad* pos, const Motion* mot,
                                                                      double* hist, const Sink& acc,
                                                                      const std::uint32_t* ii, const std::uint32_t* jj,
-                                                                     const std::uint32_t* kk, const int* valid,
-                                                                     const PairLaw4& c, double* dummy_h) {
+                                                                     const int* valid, const PairLaw4& c,
+                                                                     double* dummy_h) {
   const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
   __m256d a[G][4], b[G][4], dx[G], dy[G], dz[G], r2[G], rs[G], touch[G];
   int tm[G], any = 0;
@@ -314,11 +337,15 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
   SEDRANS_EACH {
     tm[g] = _mm256_movemask_pd(touch[g]) & valid[g];
     any |= tm[g];
-    for (int p = 0; p < 4; ++p)
-      hk[g][p] = (valid[g] >> p) & 1 ? hist + 3 * static_cast<std::size_t>(kk[4 * g + p]) : dummy_h;
+    if constexpr (!Full)
+      for (int p = 0; p < 4; ++p) hk[g][p] = (valid[g] >> p) & 1 ? hist + 3 * (4 * g + p) : dummy_h;
   }
   if (any == 0) {  // all open: clear their histories
-    SEDRANS_EACH for (int p = 0; p < 4; ++p) { _mm_storeu_pd(hk[g][p], _mm_setzero_pd()); hk[g][p][2] = 0.0; }
+    if constexpr (Full) {
+      SEDRANS_EACH for (int q = 0; q < 3; ++q) _mm256_storeu_pd(hist + 12 * g + 4 * q, zero);
+    } else {
+      SEDRANS_EACH for (int p = 0; p < 4; ++p) { _mm_storeu_pd(hk[g][p], _mm_setzero_pd()); hk[g][p][2] = 0.0; }
+    }
     return;
   }
   // velocities: rows (vx, vy, vz, wx) and (wy, wz) of each grain -> columns
@@ -343,9 +370,13 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
     Wy[g] = _mm256_add_pd(_mm256_mul_pd(ri, wyi), _mm256_mul_pd(rj, wyj));
     Wz[g] = _mm256_add_pd(_mm256_mul_pd(ri, wzi), _mm256_mul_pd(rj, wzj));
     // histories: (hx, hy, hz) of each pair -> columns
-    const __m256i m3 = _mm256_set_epi64x(0, -1, -1, -1);
-    rows(_mm256_maskload_pd(hk[g][0], m3), _mm256_maskload_pd(hk[g][1], m3), _mm256_maskload_pd(hk[g][2], m3),
-         _mm256_maskload_pd(hk[g][3], m3), hc[g]);
+    if constexpr (Full) {
+      hist_columns(hist + 12 * g, hc[g]);
+    } else {
+      const __m256i m3 = _mm256_set_epi64x(0, -1, -1, -1);
+      rows(_mm256_maskload_pd(hk[g][0], m3), _mm256_maskload_pd(hk[g][1], m3), _mm256_maskload_pd(hk[g][2], m3),
+           _mm256_maskload_pd(hk[g][3], m3), hc[g]);
+    }
   }
   // the pair law (batch_kernel_3d, NormalLinear::force, TangentialSpring::force_3d)
   __m256d r[G], nx[G], ny[G], nz[G], vrx[G], vry[G], vrz[G], vn[G], vtx[G], vty[G], vtz[G], fn[G];
@@ -381,13 +412,17 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
   SEDRANS_EACH if (_mm256_movemask_pd(_mm256_and_pd(slide[g], touch[g]))) {
     const __m256d s = blend(one, _mm256_div_pd(fmax[g], _mm256_sqrt_pd(f2[g])), slide[g]);
     tx[g] = _mm256_mul_pd(tx[g], s); ty[g] = _mm256_mul_pd(ty[g], s); tz[g] = _mm256_mul_pd(tz[g], s);
+    // the history after the step: (x, y, z) if sticking, -(t + gamma_t v)/k_t if sliding
+    x[g] = slid_history(tx[g], vtx[g], x[g], slide[g], c);
+    y[g] = slid_history(ty[g], vty[g], y[g], slide[g], c);
+    z[g] = slid_history(tz[g], vtz[g], z[g], slide[g], c);
   }
   // scatter, pair after pair (scatter_3d's operations and order); open pairs
   // (valid, not touching) get history 0
   SEDRANS_EACH {
-    const __m256d hx = _mm256_and_pd(slid_history(tx[g], vtx[g], x[g], slide[g], c), touch[g]);
-    const __m256d hy = _mm256_and_pd(slid_history(ty[g], vty[g], y[g], slide[g], c), touch[g]);
-    const __m256d hz = _mm256_and_pd(slid_history(tz[g], vtz[g], z[g], slide[g], c), touch[g]);
+    const __m256d hx = _mm256_and_pd(x[g], touch[g]);
+    const __m256d hy = _mm256_and_pd(y[g], touch[g]);
+    const __m256d hz = _mm256_and_pd(z[g], touch[g]);
     const __m256d Fx = _mm256_add_pd(_mm256_mul_pd(fn[g], nx[g]), tx[g]);
     const __m256d Fy = _mm256_add_pd(_mm256_mul_pd(fn[g], ny[g]), ty[g]);
     const __m256d Fz = _mm256_add_pd(_mm256_mul_pd(fn[g], nz[g]), tz[g]);
@@ -401,10 +436,16 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
     halves(_mm256_mul_pd(nri, cy), _mm256_mul_pd(nri, cz), ti2);
     rows(_mm256_xor_pd(sign, Fx), _mm256_xor_pd(sign, Fy), _mm256_xor_pd(sign, Fz), _mm256_mul_pd(nrj, cx), rj4);
     halves(_mm256_mul_pd(nrj, cy), _mm256_mul_pd(nrj, cz), tj2);
-    rows(hx, hy, hz, zero, hr);
+    if constexpr (Full) {
+      store_hist_columns(hist + 12 * g, hx, hy, hz);
+    } else {
+      rows(hx, hy, hz, zero, hr);
+      for (int p = 0; p < 4; ++p) {
+        _mm_storeu_pd(hk[g][p], _mm256_castpd256_pd128(hr[p]));
+        _mm_store_sd(hk[g][p] + 2, _mm256_extractf128_pd(hr[p], 1));
+      }
+    }
     for (int p = 0; p < 4; ++p) {
-      _mm_storeu_pd(hk[g][p], _mm256_castpd256_pd128(hr[p]));
-      _mm_store_sd(hk[g][p] + 2, _mm256_extractf128_pd(hr[p], 1));
       const bool on = (tm[g] >> p) & 1;
       if (!on) continue;
       Load& li = acc.main[ii[4 * g + p]];
@@ -422,12 +463,12 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
 // contact_rows_batched_2d's walk, pair law and flush, four and four inner
 // entries in AVX registers; the same operations, so the same values.
 #define SEDRANS_EACH for (int g = 0; g < G; ++g)
-template <int G>
+template <int G, bool Full>
 __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad* pos, const Motion* mot,
                                                                      double* hist, const Sink& acc,
                                                                      const std::uint32_t* ii, const std::uint32_t* jj,
-                                                                     const std::uint32_t* kk, const int* valid,
-                                                                     const PairLaw4& c, double* dummy_h) {
+                                                                     const int* valid, const PairLaw4& c,
+                                                                     double* dummy_h) {
   const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
   __m256d a[G][4], b[G][4], dx[G], dz[G], r2[G], rs[G], touch[G];
   int tm[G], any = 0;
@@ -448,10 +489,15 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
   SEDRANS_EACH {
     tm[g] = _mm256_movemask_pd(touch[g]) & valid[g];
     any |= tm[g];
-    for (int p = 0; p < 4; ++p) hk[g][p] = (valid[g] >> p) & 1 ? hist + kk[4 * g + p] : dummy_h;
+    if constexpr (!Full)
+      for (int p = 0; p < 4; ++p) hk[g][p] = (valid[g] >> p) & 1 ? hist + (4 * g + p) : dummy_h;
   }
   if (any == 0) {  // all open: clear their histories
-    SEDRANS_EACH for (int p = 0; p < 4; ++p) *hk[g][p] = 0.0;
+    if constexpr (Full) {
+      SEDRANS_EACH _mm256_storeu_pd(hist + 4 * g, zero);
+    } else {
+      SEDRANS_EACH for (int p = 0; p < 4; ++p) *hk[g][p] = 0.0;
+    }
     return;
   }
   __m256d dvx[G], dvz[G], Wy[G], hc[G];
@@ -470,7 +516,8 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
     dvx[g] = _mm256_sub_pd(vi[0], vj[0]);
     dvz[g] = _mm256_sub_pd(vi[2], vj[2]);
     Wy[g] = _mm256_add_pd(_mm256_mul_pd(a[g][3], wyi), _mm256_mul_pd(b[g][3], wyj));
-    hc[g] = _mm256_setr_pd(*hk[g][0], *hk[g][1], *hk[g][2], *hk[g][3]);
+    if constexpr (Full) hc[g] = _mm256_loadu_pd(hist + 4 * g);
+    else hc[g] = _mm256_setr_pd(*hk[g][0], *hk[g][1], *hk[g][2], *hk[g][3]);
   }
   // the pair law (batch_kernel_2d, NormalLinear::force, TangentialSpring::force_2d)
   __m256d r[G], nx[G], nz[G], vn[G], vt[G], fn[G], x[G], ft[G], fmax[G], slide[G];
@@ -496,7 +543,8 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
     const __m256d Fx = _mm256_add_pd(_mm256_mul_pd(fn[g], nx[g]), _mm256_mul_pd(ft[g], nz[g]));
     const __m256d Fz = _mm256_sub_pd(_mm256_mul_pd(fn[g], nz[g]), _mm256_mul_pd(ft[g], nx[g]));
     alignas(32) double h[4];
-    _mm256_store_pd(h, _mm256_and_pd(x[g], touch[g]));  // open pairs: 0
+    if constexpr (Full) _mm256_storeu_pd(hist + 4 * g, _mm256_and_pd(x[g], touch[g]));  // open pairs: 0
+    else _mm256_store_pd(h, _mm256_and_pd(x[g], touch[g]));
     __m256d fi[4], fj[4];
     __m128d ti[4], tj[4];
     // i: (fx, fy, fz, tx) + (Fx, -0, Fz, -0), (ty, tz) - (r_i F_t, 0); j: (fx, fy, fz, tx) - (Fx, 0, Fz, 0), ...
@@ -505,7 +553,7 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
     halves(_mm256_mul_pd(a[g][3], ft[g]), zero, ti);
     halves(_mm256_mul_pd(b[g][3], ft[g]), zero, tj);
     for (int p = 0; p < 4; ++p) {
-      *hk[g][p] = h[p];
+      if constexpr (!Full) *hk[g][p] = h[p];
       if (!((tm[g] >> p) & 1)) continue;
       Load& li = acc.main[ii[4 * g + p]];
       _mm256_store_pd(&li.fx, _mm256_add_pd(_mm256_load_pd(&li.fx), fi[p]));
@@ -519,10 +567,9 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
 #undef SEDRANS_EACH
 
 // The entries of rows [i0, i1), eight (then four) at a time, in list order.
-template <void (*Pairs1)(const PosRad*, const Motion*, double*, const Sink&, const std::uint32_t*,
-                         const std::uint32_t*, const std::uint32_t*, const int*, const PairLaw4&, double*),
-          void (*Pairs2)(const PosRad*, const Motion*, double*, const Sink&, const std::uint32_t*,
-                         const std::uint32_t*, const std::uint32_t*, const int*, const PairLaw4&, double*)>
+using PairsFn = void (*)(const PosRad*, const Motion*, double*, const Sink&, const std::uint32_t*,
+                         const std::uint32_t*, const int*, const PairLaw4&, double*);
+template <PairsFn Pairs8, PairsFn Pairs2, PairsFn Pairs1>
 __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const Domain& dom, const ContactModel& m,
                                                       NeighborList& nl, double h, std::size_t i0, std::size_t i1,
                                                       const Sink& acc) {
@@ -538,22 +585,22 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
   const Motion* mot = p.mot.data();
   const std::uint32_t* ir = nl.irow.data();
   const std::uint32_t* nb = nl.inbr.data();
-  const std::uint32_t* kk = nl.ik.data();
-  double* hist = nl.hist.data();
+  double* hist = nl.ihist.data();  // (in inner order: entry e at hd e)
+  const std::size_t hd = static_cast<std::size_t>(nl.hist_dim);
   alignas(32) double dummy_h[4] = {0, 0, 0, 0};
   const int all[2] = {0xf, 0xf};
   std::uint32_t e = e0;
-  for (; e + 8 <= e1; e += 8) Pairs2(pos, mot, hist, acc, ir + e, nb + e, kk + e, all, c, dummy_h);
+  for (; e + 8 <= e1; e += 8) Pairs8(pos, mot, hist + hd * e, acc, ir + e, nb + e, all, c, dummy_h);
   if (e < e1) {  // the last 1-7 entries, padded with copies of the last one
-    std::uint32_t ti[8], tj[8], tk[8];
+    std::uint32_t ti[8], tj[8];
     int valid[2] = {0, 0};
     for (int q = 0; q < 8; ++q) {
       const std::uint32_t f = std::min(e + q, e1 - 1);
-      ti[q] = ir[f]; tj[q] = nb[f]; tk[q] = kk[f];
+      ti[q] = ir[f]; tj[q] = nb[f];
       if (e + q < e1) valid[q / 4] |= 1 << (q % 4);
     }
-    if (valid[1]) Pairs2(pos, mot, hist, acc, ti, tj, tk, valid, c, dummy_h);
-    else Pairs1(pos, mot, hist, acc, ti, tj, tk, valid, c, dummy_h);
+    if (valid[1]) Pairs2(pos, mot, hist + hd * e, acc, ti, tj, valid, c, dummy_h);
+    else Pairs1(pos, mot, hist + hd * e, acc, ti, tj, valid, c, dummy_h);
   }
 }
 
@@ -596,15 +643,14 @@ void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, c
 void contact_rows_batched_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
                              double h, std::size_t i0, std::size_t i1, const Sink& acc) {
 #if defined(__x86_64__)
-  if (avx_paths) { contact_rows_fused<pairs4_3d<1>, pairs4_3d<2>>(p, dom, m, nl, h, i0, i1, acc); return; }
+  if (avx_paths) { contact_rows_fused<pairs4_3d<2, true>, pairs4_3d<2, false>, pairs4_3d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }
 #endif
   const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
   const PosRad* __restrict pos = p.pos.data();
   const Motion* __restrict mot = p.mot.data();
   const std::uint32_t* __restrict st = nl.istart.data();  // the inner list (neighbor_list.hpp)
   const std::uint32_t* __restrict nb = nl.inbr.data();
-  const std::uint32_t* __restrict kk = nl.ik.data();
-  double* __restrict hist = nl.hist.data();
+  double* __restrict hist = nl.ihist.data();  // (in inner order, neighbor_list.hpp)
   Batch3 b;
   int n = 0, no = 0;
   for (std::size_t i = i0; i < i1; ++i) {
@@ -612,7 +658,7 @@ void contact_rows_batched_3d(const Particles& p, const Domain& dom, const Contac
     if (k0 == k1) continue;
     const PosRad pi = pos[i];
     for (std::uint32_t e = k0; e < k1; ++e) {
-      const std::uint32_t j = nb[e], k = kk[e];
+      const std::uint32_t j = nb[e], k = e;  // (k: the history slot)
       const PosRad& pj = pos[j];
       const double dx = min_image(pi.x - pj.x, L, hL);
       const double dy = min_image(pi.y - pj.y, W, hW);
@@ -670,15 +716,14 @@ void batch_kernel_2d(Batch2& b, int n, const NormalLinear nl, const TangentialSp
 void contact_rows_batched_2d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
                              double h, std::size_t i0, std::size_t i1, const Sink& acc) {
 #if defined(__x86_64__)
-  if (avx_paths) { contact_rows_fused<pairs4_2d<1>, pairs4_2d<2>>(p, dom, m, nl, h, i0, i1, acc); return; }
+  if (avx_paths) { contact_rows_fused<pairs4_2d<2, true>, pairs4_2d<2, false>, pairs4_2d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }
 #endif
   const double L = dom.length_x, hL = 0.5 * L;
   const PosRad* __restrict pos = p.pos.data();
   const Motion* __restrict mot = p.mot.data();
   const std::uint32_t* __restrict st = nl.istart.data();  // the inner list (neighbor_list.hpp)
   const std::uint32_t* __restrict nb = nl.inbr.data();
-  const std::uint32_t* __restrict kk = nl.ik.data();
-  double* __restrict hist = nl.hist.data();
+  double* __restrict hist = nl.ihist.data();  // (in inner order, neighbor_list.hpp)
   Batch2 b;
   int n = 0;
   auto flush = [&] {
@@ -699,7 +744,7 @@ void contact_rows_batched_2d(const Particles& p, const Domain& dom, const Contac
     const PosRad pi = pos[i];
     const Motion& mi = mot[i];
     for (std::uint32_t e = k0; e < k1; ++e) {
-      const std::uint32_t j = nb[e], k = kk[e];
+      const std::uint32_t j = nb[e], k = e;  // (k: the history slot)
       const PosRad& pj = pos[j];
       const double dx = min_image(pi.x - pj.x, L, hL);
       const double dz = pi.z - pj.z;
@@ -1120,6 +1165,7 @@ void System::kick_drift() {
       nl_.inner_active = false;
       inner_off_builds_ = inner_retry_builds;
     }
+    nl_.sync_hist();  // (the passes keep the history in inner order)
     nl_.build_inner(p_, dom_);
     last_inner_step_ = step_;
   }
@@ -1249,6 +1295,7 @@ void System::reorder_keep_history() {
   // from b to a) does not: both the displacement and t flip.
   const int hd = nl_.hist_dim;
   if (nl_.start.size() != n + 1 || nl_.x0.size() != n) return;  // no list yet: nothing to carry
+  nl_.sync_hist();  // (the passes keep the history in inner order)
   if (nl_.s_out.size() != n) nl_.s_out.clear();  // (build_inner derives it again from inv_s2)
   for (auto* v : {&nl_.x0, &nl_.y0, &nl_.z0, &nl_.inv_s2, &nl_.s_out}) {
     if (v->size() != n) continue;
@@ -1307,6 +1354,8 @@ double System::elastic_energy() const {
   const double k = model_.normal.k, kt = model_.tangential.k_t;
   double e = 0.0;
   const int hd = nl_.hist_dim;
+  std::vector<double> hist;
+  nl_.synced_hist(hist);
   for (std::size_t i = 0; i + 1 < nl_.start.size(); ++i) {
     for (std::uint32_t q = nl_.start[i]; q < nl_.start[i + 1]; ++q) {
       const std::uint32_t j = nl_.nbr[q];
@@ -1318,7 +1367,7 @@ double System::elastic_energy() const {
       const double delta = p_.pos[i].r + p_.pos[j].r - std::sqrt(dx * dx + dy * dy + dz * dz);
       if (delta <= 0) continue;
       double xi2 = 0;
-      for (int c = 0; c < hd; ++c) xi2 += nl_.hist[q * hd + c] * nl_.hist[q * hd + c];
+      for (int c = 0; c < hd; ++c) xi2 += hist[q * hd + c] * hist[q * hd + c];
       e += 0.5 * k * delta * delta + 0.5 * kt * xi2;
     }
   }

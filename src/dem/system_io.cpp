@@ -30,7 +30,11 @@ void System::save(core::CheckpointWriter& w) const {
   w.put("nl_hist_dim", static_cast<std::int64_t>(nl_.hist_dim));
   w.put("nl_start", nl_.start);
   w.put("nl_nbr", nl_.nbr);
-  w.put("nl_hist", nl_.hist);
+  {
+    std::vector<double> hist;  // (the passes keep the history in inner order)
+    nl_.synced_hist(hist);
+    w.put("nl_hist", hist);
+  }
   w.put("nl_x0", nl_.x0);
   w.put("nl_y0", nl_.y0);
   w.put("nl_z0", nl_.z0);
