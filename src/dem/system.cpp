@@ -311,10 +311,11 @@ __attribute__((target("avx"), always_inline)) inline void store_hist_columns(dou
 #define SEDRANS_EACH for (int g = 0; g < G; ++g)
 template <int G, bool Full>
 __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad* pos, const Motion* mot,
-                                                                     double* hist, const Sink& acc,
+                                                                     double* hist, const Sink& sink,
                                                                      const std::uint32_t* ii, const std::uint32_t* jj,
                                                                      const int* valid, const PairLaw4& c,
                                                                      double* dummy_h) {
+  const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
   const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
   __m256d a[G][4], b[G][4], dx[G], dy[G], dz[G], r2[G], rs[G], touch[G];
   int tm[G], any = 0;
@@ -465,10 +466,11 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
 #define SEDRANS_EACH for (int g = 0; g < G; ++g)
 template <int G, bool Full>
 __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad* pos, const Motion* mot,
-                                                                     double* hist, const Sink& acc,
+                                                                     double* hist, const Sink& sink,
                                                                      const std::uint32_t* ii, const std::uint32_t* jj,
                                                                      const int* valid, const PairLaw4& c,
                                                                      double* dummy_h) {
+  const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
   const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
   __m256d a[G][4], b[G][4], dx[G], dz[G], r2[G], rs[G], touch[G];
   int tm[G], any = 0;
