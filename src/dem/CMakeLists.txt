@@ -11,4 +11,10 @@ target_link_libraries(sedrans_dem PUBLIC sedrans_core Threads::Threads OpenMP::O
 # AVX-512 the "vectorised" kernel ran scalar (seen on the AMD EPYC Zen 3 dev
 # machine: -fopt-info-vec "control flow in loop"). IEEE results are the same.
 # Peer scene, 9 interleaved rounds: 143.5 -> 103.4 ns per particle-step (median).
+# -ffp-contract=off: no fused multiply-add anywhere in the engine, so the
+# hand-written AVX passes (system.cpp), the compiler-vectorised batched pass
+# (whose AVX-512 / AVX2 / SSE2 clones would otherwise contract differently)
+# and the scalar code give the same roundings on every x86-64 CPU (test
+# vector_and_scalar_gather_scatter_agree); the batched pass lost 10 % by it
+# (68.5 -> 76.5 ns), the fused pass never used FMA.
 target_compile_options(sedrans_dem PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno -fno-trapping-math -ffp-contract=off)

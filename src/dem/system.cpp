@@ -63,16 +63,17 @@ struct Sink {
 };
 
 // ---- 3D contacts, batched: gather -> vector kernel -> scatter ------------------
-// The pair law above, arranged so that the arithmetic runs over plain arrays
-// of touching pairs, which the compiler vectorises (AVX-512 / AVX2 / SSE2
-// clones chosen at run time). Gather and scatter move four pairs at a time
-// with AVX where the CPU has it (scalar otherwise, and for the last pairs of
-// a batch; the same roundings either way). The walk over the inner list (in
-// order) fills only the geometry of each walked pair and notes the open
-// ones, whose history the flush clears; velocities and histories are
-// gathered at the flush, for the touching pairs alone (about a quarter of
-// the inner entries of a settled bed do not touch, 45 % of the outer ones).
-// Forces are summed in list order, whatever the batching.
+// The form used on CPUs without AVX and when set_vector_gather_scatter(false)
+// asks for it (on x86-64 with AVX the fused pass further down runs instead,
+// with the same values). The pair law above, arranged so that the
+// arithmetic runs over plain arrays of touching pairs, which the compiler
+// vectorises (AVX-512 / AVX2 / SSE2 clones chosen at run time; no fused
+// multiply-add, sedrans_dem is built with -ffp-contract=off, so every clone
+// gives the same roundings). The walk over the inner list (in order) fills
+// only the geometry of each walked pair and notes the open ones, whose
+// history the flush clears; velocities and histories are gathered at the
+// flush, for the touching pairs alone. Forces are summed in list order,
+// whatever the batching.
 constexpr int batch_size = 128;
 struct alignas(64) Batch3 {
   double dx[batch_size], dy[batch_size], dz[batch_size], r2[batch_size], rs[batch_size];
@@ -109,10 +110,10 @@ void batch_kernel_3d(Batch3& b, int n, const NormalLinear nl, const TangentialSp
   }
 }
 
-// Gather of pairs [q0, q1): relative velocity, r_i w_i + r_j w_j and the
+// Gather of the n touching pairs: relative velocity, r_i w_i + r_j w_j and the
 // history of each touching pair into the batch.
-inline void gather_3d(Batch3& b, int q0, int q1, const Motion* mot, const double* hist) {
-  for (int q = q0; q < q1; ++q) {
+inline void gather_3d(Batch3& b, int n, const Motion* mot, const double* hist) {
+  for (int q = 0; q < n; ++q) {
     const Motion& mi = mot[b.i[q]];
     const Motion& mj = mot[b.j[q]];
     const double ri = b.ri[q], rj = b.rj[q];
@@ -125,12 +126,12 @@ inline void gather_3d(Batch3& b, int q0, int q1, const Motion* mot, const double
   }
 }
 
-// Scatter of pairs [q0, q1): histories back, F and the torques into the
+// Scatter of the n touching pairs: histories back, F and the torques into the
 // loads of i and j, pair after pair (the order of the sums is the list order).
 // Written so that -r c is formed first and then added: the same roundings as
-// the vector form below, so both give bit-identical loads.
-inline void scatter_3d(const Batch3& b, int q0, int q1, double* hist, const Sink& acc) {
-  for (int q = q0; q < q1; ++q) {
+// the fused pass (pairs4_3d), so both give bit-identical loads.
+inline void scatter_3d(const Batch3& b, int n, double* hist, const Sink& acc) {
+  for (int q = 0; q < n; ++q) {
     const std::uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
     double* hk = hist + 3 * k;
     hk[0] = b.hx[q]; hk[1] = b.hy[q]; hk[2] = b.hz[q];
@@ -145,12 +146,7 @@ inline void scatter_3d(const Batch3& b, int q0, int q1, double* hist, const Sink
 }
 
 #if defined(__x86_64__)
-// The same scatter, four pairs at a time with AVX: the per-pair values are
-// transposed into (fx, fy, fz, tx) and (ty, tz) rows and added to a grain's
-// Load as one 256-bit and one 128-bit read-modify-write (4 + 2 instead of 12
-// scalar operations per grain). Pairs are still added one after another, so
-// a grain met twice in the four is summed in order. Returns the number of
-// pairs done (a multiple of 4); the rest go through scatter_3d.
+// ---- AVX helpers of the fused passes below ----
 // four columns (a, b, c, d) -> four rows (a_p, b_p, c_p, d_p)
 __attribute__((target("avx"), always_inline)) inline void rows(__m256d a, __m256d bb, __m256d c, __m256d d,
                                                                 __m256d* r) {
@@ -170,71 +166,6 @@ __attribute__((target("avx"), always_inline)) inline void halves(__m256d y, __m2
   h[3] = _mm256_extractf128_pd(u1, 1);
 }
 
-__attribute__((target("avx"))) int scatter_3d_avx_impl(const Batch3& b, int n, double* hist, const Sink& acc) {
-  const int n4 = n & ~3;
-  const __m256d zero = _mm256_setzero_pd();
-  for (int q = 0; q < n4; q += 4) {
-    const __m256d fx = _mm256_load_pd(b.Fx + q), fy = _mm256_load_pd(b.Fy + q), fz = _mm256_load_pd(b.Fz + q);
-    const __m256d cx = _mm256_load_pd(b.cx + q), cy = _mm256_load_pd(b.cy + q), cz = _mm256_load_pd(b.cz + q);
-    const __m256d nri = _mm256_sub_pd(zero, _mm256_load_pd(b.ri + q));
-    const __m256d nrj = _mm256_sub_pd(zero, _mm256_load_pd(b.rj + q));
-    // i side: (fx, fy, fz, -ri cx), (-ri cy, -ri cz); j side: (-fx, -fy, -fz, -rj cx), (-rj cy, -rj cz)
-    __m256d ri4[4], rj4[4];
-    __m128d ti2[4], tj2[4];
-    rows(fx, fy, fz, _mm256_mul_pd(nri, cx), ri4);
-    halves(_mm256_mul_pd(nri, cy), _mm256_mul_pd(nri, cz), ti2);
-    rows(_mm256_sub_pd(zero, fx), _mm256_sub_pd(zero, fy), _mm256_sub_pd(zero, fz), _mm256_mul_pd(nrj, cx), rj4);
-    halves(_mm256_mul_pd(nrj, cy), _mm256_mul_pd(nrj, cz), tj2);
-    for (int p = 0; p < 4; ++p) {
-      const int u = q + p;
-      double* hk = hist + 3 * b.k[u];
-      hk[0] = b.hx[u]; hk[1] = b.hy[u]; hk[2] = b.hz[u];
-      Load& li = acc.main[b.i[u]];
-      _mm256_store_pd(&li.fx, _mm256_add_pd(_mm256_load_pd(&li.fx), ri4[p]));
-      _mm_store_pd(&li.ty, _mm_add_pd(_mm_load_pd(&li.ty), ti2[p]));
-      Load& lj = acc.at(b.j[u]);
-      _mm256_store_pd(&lj.fx, _mm256_add_pd(_mm256_load_pd(&lj.fx), rj4[p]));
-      _mm_store_pd(&lj.ty, _mm_add_pd(_mm_load_pd(&lj.ty), tj2[p]));
-    }
-  }
-  return n4;
-}
-// The gather four pairs at a time: each grain's Motion is two 256-bit rows
-// (vx, vy, vz, wx) and (wy, wz, 1/m, 1/I), transposed into columns; the same
-// operations as gather_3d (no fused multiply-add), so the same values.
-__attribute__((target("avx"))) int gather_3d_avx_impl(Batch3& b, int n, const Motion* mot, const double* hist) {
-  const int n4 = n & ~3;
-  for (int q = 0; q < n4; q += 4) {
-    __m256d vi[4], vj[4];
-    __m128d wi[4], wj[4];
-    const Motion* a[4] = {mot + b.i[q], mot + b.i[q + 1], mot + b.i[q + 2], mot + b.i[q + 3]};
-    const Motion* c[4] = {mot + b.j[q], mot + b.j[q + 1], mot + b.j[q + 2], mot + b.j[q + 3]};
-    rows(_mm256_load_pd(&a[0]->vx), _mm256_load_pd(&a[1]->vx), _mm256_load_pd(&a[2]->vx), _mm256_load_pd(&a[3]->vx), vi);
-    rows(_mm256_load_pd(&c[0]->vx), _mm256_load_pd(&c[1]->vx), _mm256_load_pd(&c[2]->vx), _mm256_load_pd(&c[3]->vx), vj);
-    // (wy, wz) of the four grains -> columns wy, wz
-    for (int p = 0; p < 4; ++p) { wi[p] = _mm_load_pd(&a[p]->wy); wj[p] = _mm_load_pd(&c[p]->wy); }
-    // (y0, z0, y2, z2) and (y1, z1, y3, z3) -> columns wy, wz
-    const __m256d lo_i = _mm256_insertf128_pd(_mm256_castpd128_pd256(wi[0]), wi[2], 1);
-    const __m256d hi_i = _mm256_insertf128_pd(_mm256_castpd128_pd256(wi[1]), wi[3], 1);
-    const __m256d lo_j = _mm256_insertf128_pd(_mm256_castpd128_pd256(wj[0]), wj[2], 1);
-    const __m256d hi_j = _mm256_insertf128_pd(_mm256_castpd128_pd256(wj[1]), wj[3], 1);
-    const __m256d wyi = _mm256_unpacklo_pd(lo_i, hi_i), wzi = _mm256_unpackhi_pd(lo_i, hi_i);
-    const __m256d wyj = _mm256_unpacklo_pd(lo_j, hi_j), wzj = _mm256_unpackhi_pd(lo_j, hi_j);
-    const __m256d ri = _mm256_load_pd(b.ri + q), rj = _mm256_load_pd(b.rj + q);
-    _mm256_store_pd(b.dvx + q, _mm256_sub_pd(vi[0], vj[0]));
-    _mm256_store_pd(b.dvy + q, _mm256_sub_pd(vi[1], vj[1]));
-    _mm256_store_pd(b.dvz + q, _mm256_sub_pd(vi[2], vj[2]));
-    _mm256_store_pd(b.Wx + q, _mm256_add_pd(_mm256_mul_pd(ri, vi[3]), _mm256_mul_pd(rj, vj[3])));
-    _mm256_store_pd(b.Wy + q, _mm256_add_pd(_mm256_mul_pd(ri, wyi), _mm256_mul_pd(rj, wyj)));
-    _mm256_store_pd(b.Wz + q, _mm256_add_pd(_mm256_mul_pd(ri, wzi), _mm256_mul_pd(rj, wzj)));
-    for (int p = 0; p < 4; ++p) {
-      const double* hk = hist + 3 * b.k[q + p];
-      b.hx[q + p] = hk[0]; b.hy[q + p] = hk[1]; b.hz[q + p] = hk[2];
-    }
-  }
-  return n4;
-}
-
 // blend(a, b, m): b in the lanes where m is set, else a: one vblendvpd.
 // (Written with _mm256_blendv_pd, GCC 12 turned some of these selects into
 // a branch per lane, seen in the profile of the fused 3D pass.)
@@ -244,16 +175,18 @@ __attribute__((target("avx"), always_inline)) inline __m256d blend(__m256d a, __
   return r;
 }
 
-// ---- 3D contacts, fused: four inner entries at a time in AVX registers -----
+// ---- contacts, fused: four inner entries at a time in AVX registers -------
 // The walk, gather, pair law and scatter of the batched pass above in one
 // loop over the inner entries (in list order, across rows: irow gives each
-// entry's i), with no round trip of the pair values through a batch in
-// memory. All four lanes run the pair law; only the touching ones are added
-// (the others go to a dummy Load), and an open pair's history is written as
-// zero. The arithmetic is the scalar pair law's, operation for operation
-// (no fused multiply-add: sedrans_dem is built with -ffp-contract=off), and
-// the touching pairs are added in list order, so the loads and histories are
-// bit-identical to the batched pass (test vector_and_scalar_gather_scatter_agree).
+// entry's i; the histories in inner order, NeighborList::ihist), with no
+// round trip of the pair values through a batch in memory. All four lanes
+// run the pair law; only the touching ones are added to the loads, and an
+// open pair's history is written as zero. The arithmetic is the scalar pair
+// law's, operation for operation (no fused multiply-add: sedrans_dem is
+// built with -ffp-contract=off), and the touching pairs are added in list
+// order, so the loads and histories are bit-identical to the batched pass
+// (test vector_and_scalar_gather_scatter_agree). Peer scene, fastest of 3 x
+// 15 blocks: 68.5 ns with the batched pass (FMA then allowed), 52.8 fused.
 struct PairLaw4 {
   __m256d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, kt, h;
 };
@@ -303,11 +236,13 @@ __attribute__((target("avx"), always_inline)) inline void store_hist_columns(dou
 }
 
 // G groups of four entries (G = 1 or 2), e = 4 g + p: row ii[e], neighbour
-// jj[e], history at hist + 3 e (in inner order). Lanes whose bit is clear in valid[g] are padding
-// (indices of a valid entry, nothing written). Full: every lane valid, the
-// histories read and written as one block. With G = 2 the two groups'
-// operations alternate statement by statement, so that the long dependency
-// chain of one (sqrt, division, ...) overlaps the other's.
+// jj[e], history at hist + 3 e (in inner order). Lanes whose bit is clear in
+// valid[g] are padding (indices of a valid entry, nothing written). Full:
+// every lane valid, the histories read and written as one block. With G = 2
+// the two groups' operations alternate statement by statement, so that the
+// long dependency chain of one (sqrt, division, ...) overlaps the other's
+// (60.2 -> 52.8 ns on the peer scene; G = 3 spilled registers: 53.7 against
+// 46.5).
 #define SEDRANS_EACH for (int g = 0; g < G; ++g)
 template <int G, bool Full>
 __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad* pos, const Motion* mot,
@@ -612,22 +547,6 @@ bool avx_paths = cpu_has_avx;     // set_vector_gather_scatter
 bool avx2_paths = cpu_has_avx2;   // (the kick-drift pass)
 #endif
 
-inline int gather_3d_avx(Batch3& b, int n, const Motion* mot, const double* hist) {
-#if defined(__x86_64__)
-  if (avx_paths) return gather_3d_avx_impl(b, n, mot, hist);
-#endif
-  (void)b; (void)n; (void)mot; (void)hist;
-  return 0;
-}
-
-inline int scatter_3d_avx(const Batch3& b, int n, double* hist, const Sink& acc) {
-#if defined(__x86_64__)
-  if (avx_paths) return scatter_3d_avx_impl(b, n, hist, acc);
-#endif
-  (void)b; (void)n; (void)hist; (void)acc;
-  return 0;
-}
-
 void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, const Motion* mot, double* hist,
                     const Sink& acc) {
   for (int q = 0; q < no; ++q) {
@@ -635,11 +554,9 @@ void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, c
     hk[0] = 0.0; hk[1] = 0.0; hk[2] = 0.0;
   }
   // velocities and histories of the touching pairs only
-  const int g0 = gather_3d_avx(b, n, mot, hist);
-  gather_3d(b, g0, n, mot, hist);
+  gather_3d(b, n, mot, hist);
   batch_kernel_3d(b, n, m.normal, m.tangential, h);
-  const int q0 = scatter_3d_avx(b, n, hist, acc);
-  scatter_3d(b, q0, n, hist, acc);
+  scatter_3d(b, n, hist, acc);
 }
 
 void contact_rows_batched_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,

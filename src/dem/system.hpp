@@ -77,12 +77,15 @@ inline constexpr int inner_skin_steps = 10;
 inline constexpr long inner_min_steps = 20;
 inline constexpr int inner_retry_builds = 8;
 
-// The 3D contact pass gathers and scatters four touching pairs at a time
-// with AVX where the CPU has it, and one at a time otherwise; both give the
-// same values (test vector_and_scalar_gather_scatter_agree). on = false
-// forces the scalar form (for that test and for timing it). Process-wide;
-// call it between runs, not during one. Returns whether the AVX form is now
-// in use.
+// Where the CPU has AVX (x86-64), the contact passes of both layouts run
+// four and four inner entries in AVX registers (walk, gather, pair law and
+// scatter fused), and with AVX2 the kick-drift pass updates four grains at a
+// time; elsewhere a batched pass with a compiler-vectorised kernel and a
+// scalar kick-drift run. All give the same values, to the last bit (test
+// vector_and_scalar_gather_scatter_agree). on = false forces the batched and
+// scalar forms (for that test and for timing them: sedrans_bench
+// --batched-pairs). Process-wide; call it between runs, not during one.
+// Returns whether the AVX forms are now in use.
 bool set_vector_gather_scatter(bool on);
 
 class System {
