@@ -197,6 +197,38 @@ __attribute__((target("avx"), always_inline)) inline __m256d min_image4(__m256d 
   return _mm256_add_pd(_mm256_sub_pd(d, _mm256_and_pd(gt, L)), _mm256_and_pd(lt, L));
 }
 
+// Positions and radii of the four grains I[0..3] -> columns x, y, z, r.
+__attribute__((target("avx"), always_inline)) inline void pos_columns(const PosRad* pos, const std::uint32_t* I,
+                                                                       __m256d* c) {
+  rows(_mm256_load_pd(&pos[I[0]].x), _mm256_load_pd(&pos[I[1]].x), _mm256_load_pd(&pos[I[2]].x),
+       _mm256_load_pd(&pos[I[3]].x), c);
+}
+// The four grains' Motion records (into g) and their (vx, vy, vz, wx) rows -> columns.
+__attribute__((target("avx"), always_inline)) inline void vel_columns(const Motion* mot, const std::uint32_t* I,
+                                                                       const Motion** g, __m256d* c) {
+  for (int p = 0; p < 4; ++p) g[p] = mot + I[p];
+  rows(_mm256_load_pd(&g[0]->vx), _mm256_load_pd(&g[1]->vx), _mm256_load_pd(&g[2]->vx), _mm256_load_pd(&g[3]->vx), c);
+}
+
+// The four lanes' contributions to the loads of their grains, in lane
+// order, for the lanes set in tm: (fx, fy, fz, tx) += fi[p], (ty, tz) += ti[p]
+// for grain ii[p], fj / tj for grain jj[p]; one 256-bit and one 128-bit
+// read-modify-write each.
+__attribute__((target("avx"), always_inline)) inline void add_loads(const Sink& acc, const std::uint32_t* ii,
+                                                                     const std::uint32_t* jj, int tm,
+                                                                     const __m256d* fi, const __m128d* ti,
+                                                                     const __m256d* fj, const __m128d* tj) {
+  for (int p = 0; p < 4; ++p) {
+    if (!((tm >> p) & 1)) continue;
+    Load& li = acc.main[ii[p]];
+    _mm256_store_pd(&li.fx, _mm256_add_pd(_mm256_load_pd(&li.fx), fi[p]));
+    _mm_store_pd(&li.ty, _mm_add_pd(_mm_load_pd(&li.ty), ti[p]));
+    Load& lj = acc.at(jj[p]);
+    _mm256_store_pd(&lj.fx, _mm256_add_pd(_mm256_load_pd(&lj.fx), fj[p]));
+    _mm_store_pd(&lj.ty, _mm_add_pd(_mm_load_pd(&lj.ty), tj[p]));
+  }
+}
+
 // (wy, wz) of four grains -> columns wy, wz
 __attribute__((target("avx"), always_inline)) inline void wyz_columns(const Motion* const* g, __m256d& wy,
                                                                        __m256d& wz) {
@@ -256,12 +288,8 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
   int tm[G], any = 0;
   double* hk[G][4];
   SEDRANS_EACH {
-    const std::uint32_t* I = ii + 4 * g;
-    const std::uint32_t* J = jj + 4 * g;
-    rows(_mm256_load_pd(&pos[I[0]].x), _mm256_load_pd(&pos[I[1]].x), _mm256_load_pd(&pos[I[2]].x),
-         _mm256_load_pd(&pos[I[3]].x), a[g]);
-    rows(_mm256_load_pd(&pos[J[0]].x), _mm256_load_pd(&pos[J[1]].x), _mm256_load_pd(&pos[J[2]].x),
-         _mm256_load_pd(&pos[J[3]].x), b[g]);
+    pos_columns(pos, ii + 4 * g, a[g]);
+    pos_columns(pos, jj + 4 * g, b[g]);
   }
   SEDRANS_EACH dx[g] = min_image4(_mm256_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
   SEDRANS_EACH dy[g] = min_image4(_mm256_sub_pd(a[g][1], b[g][1]), c.W, c.hW);
@@ -287,15 +315,11 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
   // velocities: rows (vx, vy, vz, wx) and (wy, wz) of each grain -> columns
   __m256d dvx[G], dvy[G], dvz[G], Wx[G], Wy[G], Wz[G], hc[G][4];
   SEDRANS_EACH {
-    const std::uint32_t* I = ii + 4 * g;
-    const std::uint32_t* J = jj + 4 * g;
     __m256d vi[4], vj[4], wyi, wzi, wyj, wzj;
-    const Motion* mi[4] = {mot + I[0], mot + I[1], mot + I[2], mot + I[3]};
-    const Motion* mj[4] = {mot + J[0], mot + J[1], mot + J[2], mot + J[3]};
-    rows(_mm256_load_pd(&mi[0]->vx), _mm256_load_pd(&mi[1]->vx), _mm256_load_pd(&mi[2]->vx),
-         _mm256_load_pd(&mi[3]->vx), vi);
-    rows(_mm256_load_pd(&mj[0]->vx), _mm256_load_pd(&mj[1]->vx), _mm256_load_pd(&mj[2]->vx),
-         _mm256_load_pd(&mj[3]->vx), vj);
+    const Motion* mi[4];
+    const Motion* mj[4];
+    vel_columns(mot, ii + 4 * g, mi, vi);
+    vel_columns(mot, jj + 4 * g, mj, vj);
     wyz_columns(mi, wyi, wzi);
     wyz_columns(mj, wyj, wzj);
     const __m256d ri = a[g][3], rj = b[g][3];
@@ -381,16 +405,7 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
         _mm_store_sd(hk[g][p] + 2, _mm256_extractf128_pd(hr[p], 1));
       }
     }
-    for (int p = 0; p < 4; ++p) {
-      const bool on = (tm[g] >> p) & 1;
-      if (!on) continue;
-      Load& li = acc.main[ii[4 * g + p]];
-      _mm256_store_pd(&li.fx, _mm256_add_pd(_mm256_load_pd(&li.fx), ri4[p]));
-      _mm_store_pd(&li.ty, _mm_add_pd(_mm_load_pd(&li.ty), ti2[p]));
-      Load& lj = acc.at(jj[4 * g + p]);
-      _mm256_store_pd(&lj.fx, _mm256_add_pd(_mm256_load_pd(&lj.fx), rj4[p]));
-      _mm_store_pd(&lj.ty, _mm_add_pd(_mm_load_pd(&lj.ty), tj2[p]));
-    }
+    add_loads(acc, ii + 4 * g, jj + 4 * g, tm[g], ri4, ti2, rj4, tj2);
   }
 }
 #undef SEDRANS_EACH
@@ -411,12 +426,8 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
   int tm[G], any = 0;
   double* hk[G][4];
   SEDRANS_EACH {
-    const std::uint32_t* I = ii + 4 * g;
-    const std::uint32_t* J = jj + 4 * g;
-    rows(_mm256_load_pd(&pos[I[0]].x), _mm256_load_pd(&pos[I[1]].x), _mm256_load_pd(&pos[I[2]].x),
-         _mm256_load_pd(&pos[I[3]].x), a[g]);
-    rows(_mm256_load_pd(&pos[J[0]].x), _mm256_load_pd(&pos[J[1]].x), _mm256_load_pd(&pos[J[2]].x),
-         _mm256_load_pd(&pos[J[3]].x), b[g]);
+    pos_columns(pos, ii + 4 * g, a[g]);
+    pos_columns(pos, jj + 4 * g, b[g]);
   }
   SEDRANS_EACH dx[g] = min_image4(_mm256_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
   SEDRANS_EACH dz[g] = _mm256_sub_pd(a[g][2], b[g][2]);
@@ -439,15 +450,11 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
   }
   __m256d dvx[G], dvz[G], Wy[G], hc[G];
   SEDRANS_EACH {
-    const std::uint32_t* I = ii + 4 * g;
-    const std::uint32_t* J = jj + 4 * g;
     __m256d vi[4], vj[4];
-    const Motion* mi[4] = {mot + I[0], mot + I[1], mot + I[2], mot + I[3]};
-    const Motion* mj[4] = {mot + J[0], mot + J[1], mot + J[2], mot + J[3]};
-    rows(_mm256_load_pd(&mi[0]->vx), _mm256_load_pd(&mi[1]->vx), _mm256_load_pd(&mi[2]->vx),
-         _mm256_load_pd(&mi[3]->vx), vi);
-    rows(_mm256_load_pd(&mj[0]->vx), _mm256_load_pd(&mj[1]->vx), _mm256_load_pd(&mj[2]->vx),
-         _mm256_load_pd(&mj[3]->vx), vj);
+    const Motion* mi[4];
+    const Motion* mj[4];
+    vel_columns(mot, ii + 4 * g, mi, vi);
+    vel_columns(mot, jj + 4 * g, mj, vj);
     const __m256d wyi = _mm256_setr_pd(mi[0]->wy, mi[1]->wy, mi[2]->wy, mi[3]->wy);
     const __m256d wyj = _mm256_setr_pd(mj[0]->wy, mj[1]->wy, mj[2]->wy, mj[3]->wy);
     dvx[g] = _mm256_sub_pd(vi[0], vj[0]);
@@ -482,23 +489,18 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
     alignas(32) double h[4];
     if constexpr (Full) _mm256_storeu_pd(hist + 4 * g, _mm256_and_pd(x[g], touch[g]));  // open pairs: 0
     else _mm256_store_pd(h, _mm256_and_pd(x[g], touch[g]));
+    if constexpr (!Full)
+      for (int p = 0; p < 4; ++p) *hk[g][p] = h[p];
+    // contact_rows_batched_2d: li.fx += Fx, li.fz += Fz, li.ty -= r_i F_t; lj.fx -= Fx, ... (a - b is
+    // a + (-b), to the last bit): i adds (Fx, -0, Fz, -0), (-r_i F_t, -0); j adds (-Fx, -0, -Fz, -0), ...
+    const __m256d nFx = _mm256_xor_pd(sign, Fx), nFz = _mm256_xor_pd(sign, Fz), nft = _mm256_xor_pd(sign, ft[g]);
     __m256d fi[4], fj[4];
     __m128d ti[4], tj[4];
-    // i: (fx, fy, fz, tx) + (Fx, -0, Fz, -0), (ty, tz) - (r_i F_t, 0); j: (fx, fy, fz, tx) - (Fx, 0, Fz, 0), ...
     rows(Fx, sign, Fz, sign, fi);
-    rows(Fx, zero, Fz, zero, fj);
-    halves(_mm256_mul_pd(a[g][3], ft[g]), zero, ti);
-    halves(_mm256_mul_pd(b[g][3], ft[g]), zero, tj);
-    for (int p = 0; p < 4; ++p) {
-      if constexpr (!Full) *hk[g][p] = h[p];
-      if (!((tm[g] >> p) & 1)) continue;
-      Load& li = acc.main[ii[4 * g + p]];
-      _mm256_store_pd(&li.fx, _mm256_add_pd(_mm256_load_pd(&li.fx), fi[p]));
-      _mm_store_pd(&li.ty, _mm_sub_pd(_mm_load_pd(&li.ty), ti[p]));
-      Load& lj = acc.at(jj[4 * g + p]);
-      _mm256_store_pd(&lj.fx, _mm256_sub_pd(_mm256_load_pd(&lj.fx), fj[p]));
-      _mm_store_pd(&lj.ty, _mm_sub_pd(_mm_load_pd(&lj.ty), tj[p]));
-    }
+    rows(nFx, sign, nFz, sign, fj);
+    halves(_mm256_mul_pd(a[g][3], nft), sign, ti);
+    halves(_mm256_mul_pd(b[g][3], nft), sign, tj);
+    add_loads(acc, ii + 4 * g, jj + 4 * g, tm[g], fi, ti, fj, tj);
   }
 }
 #undef SEDRANS_EACH
