@@ -15,6 +15,6 @@ target_link_libraries(sedrans_dem PUBLIC sedrans_core Threads::Threads OpenMP::O
 # hand-written AVX passes (system.cpp), the compiler-vectorised batched pass
 # (whose AVX-512 / AVX2 / SSE2 clones would otherwise contract differently)
 # and the scalar code give the same roundings on every x86-64 CPU (test
-# vector_and_scalar_gather_scatter_agree); the batched pass lost 10 % by it
-# (68.5 -> 76.5 ns), the fused pass never used FMA.
+# vector_and_scalar_gather_scatter_agree); the batched pass lost 6 % by it
+# (71.8 -> 76.5 ns on the peer scene), the fused passes never used FMA.
 target_compile_options(sedrans_dem PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno -fno-trapping-math -ffp-contract=off)
