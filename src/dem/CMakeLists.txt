@@ -1,6 +1,6 @@
 # sedrans_dem: particles, contact laws, neighbour grid, integrator, bed preparation.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-add_library(sedrans_dem STATIC particles.cpp neighbor_list.cpp system.cpp system_io.cpp bed.cpp)
+add_library(sedrans_dem STATIC particles.cpp neighbor_list.cpp contact_pass.cpp system.cpp system_io.cpp bed.cpp)
 target_include_directories(sedrans_dem PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sedrans_dem PUBLIC sedrans_core Threads::Threads OpenMP::OpenMP_CXX)
 # The hot loop is plain scalar C++; -O3 lets GCC unroll and schedule it.
@@ -12,7 +12,7 @@ target_link_libraries(sedrans_dem PUBLIC sedrans_core Threads::Threads OpenMP::O
 # machine: -fopt-info-vec "control flow in loop"). IEEE results are the same.
 # Peer scene, 9 interleaved rounds: 143.5 -> 103.4 ns per particle-step (median).
 # -ffp-contract=off: no fused multiply-add anywhere in the engine, so the
-# hand-written AVX passes (system.cpp), the compiler-vectorised batched pass
+# hand-written AVX passes (contact_pass.cpp, system.cpp), the compiler-vectorised batched pass
 # (whose AVX-512 / AVX2 / SSE2 clones would otherwise contract differently)
 # and the scalar code give the same roundings on every x86-64 CPU (test
 # vector_and_scalar_gather_scatter_agree); the batched pass lost 6 % by it

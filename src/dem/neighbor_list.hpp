@@ -55,7 +55,7 @@ struct NeighborList {
   // (peer scene) it lists 2.7 of the 4.4 outer entries per grain.
   // [d] pair inner skin of two slow grains (0: the inner list is the outer
   // list). 0.01 rather than 0.02 since the contact pass is fused
-  // (system.cpp): on the peer scene 2.70 instead of 2.93 entries per grain,
+  // (contact_pass.cpp): on the peer scene 2.70 instead of 2.93 entries per grain,
   // an inner build every ~120 steps instead of ~375, 38.9 against 41.0 ns
   // per particle-step (fastest of 4 x 15 blocks); 0.0075 gave the same. The
   // coupled bench is unchanged (its inner list is switched off in transport).

@@ -333,7 +333,7 @@ BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
 
 BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
   // The contact passes run four and four inner entries in AVX registers
-  // (system.cpp, contact_rows_fused, both layouts) and the 3D kick-drift
+  // (contact_pass.cpp, contact_rows_fused, both layouts) and the 3D kick-drift
   // pass four grains at a time (AVX2); set_vector_gather_scatter(false)
   // forces the batched and scalar forms. A settling cloud with fast grains
   // crossing the periodic boundaries, the floor, and a few fixed grains among

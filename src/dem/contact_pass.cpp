@@ -1,0 +1,627 @@
+#include "dem/contact_pass.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "dem/simd.hpp"
+#include "dem/system.hpp"
+
+namespace sedrans::dem::detail {
+
+#if defined(__x86_64__)
+const bool cpu_has_avx = __builtin_cpu_supports("avx");
+const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
+bool avx_paths = cpu_has_avx;     // set_vector_gather_scatter
+bool avx2_paths = cpu_has_avx2;   // (the kick-drift pass)
+#endif
+
+namespace {
+
+// ---- 3D contacts, batched: gather -> vector kernel -> scatter ------------------
+// The form used on CPUs without AVX and when set_vector_gather_scatter(false)
+// asks for it (on x86-64 with AVX the fused pass further down runs instead,
+// with the same values). The pair law above, arranged so that the
+// arithmetic runs over plain arrays of touching pairs, which the compiler
+// vectorises (AVX-512 / AVX2 / SSE2 clones chosen at run time; no fused
+// multiply-add, sedrans_dem is built with -ffp-contract=off, so every clone
+// gives the same roundings). The walk over the inner list (in order) fills
+// only the geometry of each walked pair and notes the open ones, whose
+// history the flush clears; velocities and histories are gathered at the
+// flush, for the touching pairs alone. Forces are summed in list order,
+// whatever the batching.
+constexpr int batch_size = 128;
+struct alignas(64) Batch3 {
+  double dx[batch_size], dy[batch_size], dz[batch_size], r2[batch_size], rs[batch_size];
+  double ri[batch_size], rj[batch_size];
+  double dvx[batch_size], dvy[batch_size], dvz[batch_size];
+  double Wx[batch_size], Wy[batch_size], Wz[batch_size];
+  double hx[batch_size], hy[batch_size], hz[batch_size];
+  double Fx[batch_size], Fy[batch_size], Fz[batch_size];
+  double cx[batch_size], cy[batch_size], cz[batch_size];
+  std::uint32_t i[batch_size], j[batch_size], k[batch_size];
+  std::uint32_t open[batch_size];
+};
+
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+void batch_kernel_3d(Batch3& b, int n, const NormalLinear nl, const TangentialSpring tl, double h) {
+  for (int q = 0; q < n; ++q) {
+    const double r = std::sqrt(b.r2[q]), inv = 1.0 / r;
+    const double nx = b.dx[q] * inv, ny = b.dy[q] * inv, nz = b.dz[q] * inv;
+    const double delta = b.rs[q] - r;
+    const double Wx = b.Wx[q], Wy = b.Wy[q], Wz = b.Wz[q];
+    const double vrx = b.dvx[q] - (Wy * nz - Wz * ny);
+    const double vry = b.dvy[q] - (Wz * nx - Wx * nz);
+    const double vrz = b.dvz[q] - (Wx * ny - Wy * nx);
+    const double vn = vrx * nx + vry * ny + vrz * nz;
+    const double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
+    const double fn = nl.force(delta, vn);
+    double hx = b.hx[q], hy = b.hy[q], hz = b.hz[q], ftx, fty, ftz;
+    tl.force_3d(hx, hy, hz, nx, ny, nz, vtx, vty, vtz, h, std::abs(fn), ftx, fty, ftz);
+    b.hx[q] = hx; b.hy[q] = hy; b.hz[q] = hz;
+    b.Fx[q] = fn * nx + ftx; b.Fy[q] = fn * ny + fty; b.Fz[q] = fn * nz + ftz;
+    b.cx[q] = ny * ftz - nz * fty;
+    b.cy[q] = nz * ftx - nx * ftz;
+    b.cz[q] = nx * fty - ny * ftx;
+  }
+}
+
+// Gather of the n touching pairs: relative velocity, r_i w_i + r_j w_j and the
+// history of each touching pair into the batch.
+inline void gather_3d(Batch3& b, int n, const Motion* mot, const double* hist) {
+  for (int q = 0; q < n; ++q) {
+    const Motion& mi = mot[b.i[q]];
+    const Motion& mj = mot[b.j[q]];
+    const double ri = b.ri[q], rj = b.rj[q];
+    b.dvx[q] = mi.vx - mj.vx; b.dvy[q] = mi.vy - mj.vy; b.dvz[q] = mi.vz - mj.vz;
+    b.Wx[q] = ri * mi.wx + rj * mj.wx;
+    b.Wy[q] = ri * mi.wy + rj * mj.wy;
+    b.Wz[q] = ri * mi.wz + rj * mj.wz;
+    const double* hk = hist + 3 * b.k[q];
+    b.hx[q] = hk[0]; b.hy[q] = hk[1]; b.hz[q] = hk[2];
+  }
+}
+
+// Scatter of the n touching pairs: histories back, F and the torques into the
+// loads of i and j, pair after pair (the order of the sums is the list order).
+// Written so that -r c is formed first and then added: the same roundings as
+// the fused pass (pairs4_3d), so both give bit-identical loads.
+inline void scatter_3d(const Batch3& b, int n, double* hist, const Sink& acc) {
+  for (int q = 0; q < n; ++q) {
+    const std::uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
+    double* hk = hist + 3 * k;
+    hk[0] = b.hx[q]; hk[1] = b.hy[q]; hk[2] = b.hz[q];
+    const double ri = b.ri[q], rj = b.rj[q];
+    Load& li = acc.main[i];
+    Load& lj = acc.at(j);
+    li.fx += b.Fx[q]; li.fy += b.Fy[q]; li.fz += b.Fz[q];
+    li.tx += -ri * b.cx[q]; li.ty += -ri * b.cy[q]; li.tz += -ri * b.cz[q];
+    lj.fx += -b.Fx[q]; lj.fy += -b.Fy[q]; lj.fz += -b.Fz[q];
+    lj.tx += -rj * b.cx[q]; lj.ty += -rj * b.cy[q]; lj.tz += -rj * b.cz[q];
+  }
+}
+
+#if defined(__x86_64__)
+// ---- contacts, fused: four inner entries at a time in AVX registers -------
+// The walk, gather, pair law and scatter of the batched pass above in one
+// loop over the inner entries (in list order, across rows: irow gives each
+// entry's i; the histories in inner order, NeighborList::ihist), with no
+// round trip of the pair values through a batch in memory. All four lanes
+// run the pair law; only the touching ones are added to the loads, and an
+// open pair's history is written as zero. The arithmetic is the scalar pair
+// law's, operation for operation (no fused multiply-add: sedrans_dem is
+// built with -ffp-contract=off), and the touching pairs are added in list
+// order, so the loads and histories are bit-identical to the batched pass
+// (test vector_and_scalar_gather_scatter_agree). Peer scene, fastest of 3 x
+// 15 blocks: 68.5 ns with the batched pass (FMA then allowed), 52.8 fused.
+struct PairLaw4 {
+  __m256d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, kt, h;
+};
+
+// Positions and radii of the four grains I[0..3] -> columns x, y, z, r.
+__attribute__((target("avx"), always_inline)) inline void pos_columns(const PosRad* pos, const std::uint32_t* I,
+                                                                       __m256d* c) {
+  rows(_mm256_load_pd(&pos[I[0]].x), _mm256_load_pd(&pos[I[1]].x), _mm256_load_pd(&pos[I[2]].x),
+       _mm256_load_pd(&pos[I[3]].x), c);
+}
+// The four grains' Motion records (into g) and their (vx, vy, vz, wx) rows -> columns.
+__attribute__((target("avx"), always_inline)) inline void vel_columns(const Motion* mot, const std::uint32_t* I,
+                                                                       const Motion** g, __m256d* c) {
+  for (int p = 0; p < 4; ++p) g[p] = mot + I[p];
+  rows(_mm256_load_pd(&g[0]->vx), _mm256_load_pd(&g[1]->vx), _mm256_load_pd(&g[2]->vx), _mm256_load_pd(&g[3]->vx), c);
+}
+
+// The four lanes' contributions to the loads of their grains, in lane
+// order, for the lanes set in tm: (fx, fy, fz, tx) += fi[p], (ty, tz) += ti[p]
+// for grain ii[p], fj / tj for grain jj[p]; one 256-bit and one 128-bit
+// read-modify-write each.
+__attribute__((target("avx"), always_inline)) inline void add_loads(const Sink& acc, const std::uint32_t* ii,
+                                                                     const std::uint32_t* jj, int tm,
+                                                                     const __m256d* fi, const __m128d* ti,
+                                                                     const __m256d* fj, const __m128d* tj) {
+  for (int p = 0; p < 4; ++p) {
+    if (!((tm >> p) & 1)) continue;
+    Load& li = acc.main[ii[p]];
+    _mm256_store_pd(&li.fx, _mm256_add_pd(_mm256_load_pd(&li.fx), fi[p]));
+    _mm_store_pd(&li.ty, _mm_add_pd(_mm_load_pd(&li.ty), ti[p]));
+    Load& lj = acc.at(jj[p]);
+    _mm256_store_pd(&lj.fx, _mm256_add_pd(_mm256_load_pd(&lj.fx), fj[p]));
+    _mm_store_pd(&lj.ty, _mm_add_pd(_mm_load_pd(&lj.ty), tj[p]));
+  }
+}
+
+// (wy, wz) of four grains -> columns wy, wz
+__attribute__((target("avx"), always_inline)) inline void wyz_columns(const Motion* const* g, __m256d& wy,
+                                                                       __m256d& wz) {
+  const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(&g[0]->wy)), _mm_load_pd(&g[2]->wy), 1);
+  const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(&g[1]->wy)), _mm_load_pd(&g[3]->wy), 1);
+  wy = _mm256_unpacklo_pd(lo, hi);
+  wz = _mm256_unpackhi_pd(lo, hi);
+}
+
+// The history after the step: x where sticking, -(t + gamma_t v)/k_t where sliding.
+__attribute__((target("avx"), always_inline)) inline __m256d slid_history(__m256d t, __m256d v, __m256d x,
+                                                                           __m256d slide, const PairLaw4& c) {
+  const __m256d s = _mm256_xor_pd(_mm256_set1_pd(-0.0), _mm256_add_pd(t, _mm256_mul_pd(c.gt, v)));
+  return blend(x, _mm256_mul_pd(s, c.ik), slide);
+}
+
+// Histories of four consecutive inner entries (12 doubles at h, in inner
+// order) -> columns x, y, z, and back.
+__attribute__((target("avx"), always_inline)) inline void hist_columns(const double* h, __m256d* c) {
+  const __m256d A = _mm256_loadu_pd(h), B = _mm256_loadu_pd(h + 4), C = _mm256_loadu_pd(h + 8);
+  // A = (x0 y0 z0 x1), B = (y1 z1 x2 y2), C = (z2 x3 y3 z3)
+  const __m256d AC = _mm256_permute2f128_pd(A, C, 0x21);  // (z0 x1 z2 x3)
+  const __m256d U = _mm256_blend_pd(A, B, 0xc);           // (x0 y0 x2 y2)
+  const __m256d V = _mm256_blend_pd(B, C, 0xc);           // (y1 z1 y3 z3)
+  c[0] = _mm256_shuffle_pd(U, AC, 0xa);
+  c[1] = _mm256_shuffle_pd(U, V, 0x5);
+  c[2] = _mm256_shuffle_pd(AC, V, 0xa);
+}
+__attribute__((target("avx"), always_inline)) inline void store_hist_columns(double* h, __m256d x, __m256d y,
+                                                                              __m256d z) {
+  const __m256d U = _mm256_shuffle_pd(x, y, 0x0);   // (x0 y0 x2 y2)
+  const __m256d V = _mm256_shuffle_pd(y, z, 0xf);   // (y1 z1 y3 z3)
+  const __m256d AC = _mm256_shuffle_pd(z, x, 0xa);  // (z0 x1 z2 x3)
+  _mm256_storeu_pd(h, _mm256_permute2f128_pd(U, AC, 0x20));
+  _mm256_storeu_pd(h + 4, _mm256_blend_pd(V, U, 0xc));
+  _mm256_storeu_pd(h + 8, _mm256_permute2f128_pd(AC, V, 0x31));
+}
+
+// G groups of four entries (G = 1 or 2), e = 4 g + p: row ii[e], neighbour
+// jj[e], history at hist + 3 e (in inner order). Lanes whose bit is clear in
+// valid[g] are padding (indices of a valid entry, nothing written). Full:
+// every lane valid, the histories read and written as one block. With G = 2
+// the two groups' operations alternate statement by statement, so that the
+// long dependency chain of one (sqrt, division, ...) overlaps the other's
+// (60.2 -> 52.8 ns on the peer scene; G = 3 spilled registers: 53.7 against
+// 46.5).
+#define SEDRANS_EACH for (int g = 0; g < G; ++g)
+template <int G, bool Full>
+__attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad* pos, const Motion* mot,
+                                                                     double* hist, const Sink& sink,
+                                                                     const std::uint32_t* ii, const std::uint32_t* jj,
+                                                                     const int* valid, const PairLaw4& c,
+                                                                     double* dummy_h) {
+  const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
+  const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
+  __m256d a[G][4], b[G][4], dx[G], dy[G], dz[G], r2[G], rs[G], touch[G];
+  int tm[G], any = 0;
+  double* hk[G][4];
+  SEDRANS_EACH {
+    pos_columns(pos, ii + 4 * g, a[g]);
+    pos_columns(pos, jj + 4 * g, b[g]);
+  }
+  SEDRANS_EACH dx[g] = min_image4(_mm256_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
+  SEDRANS_EACH dy[g] = min_image4(_mm256_sub_pd(a[g][1], b[g][1]), c.W, c.hW);
+  SEDRANS_EACH dz[g] = _mm256_sub_pd(a[g][2], b[g][2]);
+  SEDRANS_EACH r2[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx[g], dx[g]), _mm256_mul_pd(dy[g], dy[g])),
+                                     _mm256_mul_pd(dz[g], dz[g]));
+  SEDRANS_EACH rs[g] = _mm256_add_pd(a[g][3], b[g][3]);
+  SEDRANS_EACH touch[g] = _mm256_cmp_pd(r2[g], _mm256_mul_pd(rs[g], rs[g]), _CMP_LT_OQ);
+  SEDRANS_EACH {
+    tm[g] = _mm256_movemask_pd(touch[g]) & valid[g];
+    any |= tm[g];
+    if constexpr (!Full)
+      for (int p = 0; p < 4; ++p) hk[g][p] = (valid[g] >> p) & 1 ? hist + 3 * (4 * g + p) : dummy_h;
+  }
+  if (any == 0) {  // all open: clear their histories
+    if constexpr (Full) {
+      SEDRANS_EACH for (int q = 0; q < 3; ++q) _mm256_storeu_pd(hist + 12 * g + 4 * q, zero);
+    } else {
+      SEDRANS_EACH for (int p = 0; p < 4; ++p) { _mm_storeu_pd(hk[g][p], _mm_setzero_pd()); hk[g][p][2] = 0.0; }
+    }
+    return;
+  }
+  // velocities: rows (vx, vy, vz, wx) and (wy, wz) of each grain -> columns
+  __m256d dvx[G], dvy[G], dvz[G], Wx[G], Wy[G], Wz[G], hc[G][4];
+  SEDRANS_EACH {
+    __m256d vi[4], vj[4], wyi, wzi, wyj, wzj;
+    const Motion* mi[4];
+    const Motion* mj[4];
+    vel_columns(mot, ii + 4 * g, mi, vi);
+    vel_columns(mot, jj + 4 * g, mj, vj);
+    wyz_columns(mi, wyi, wzi);
+    wyz_columns(mj, wyj, wzj);
+    const __m256d ri = a[g][3], rj = b[g][3];
+    dvx[g] = _mm256_sub_pd(vi[0], vj[0]);
+    dvy[g] = _mm256_sub_pd(vi[1], vj[1]);
+    dvz[g] = _mm256_sub_pd(vi[2], vj[2]);
+    Wx[g] = _mm256_add_pd(_mm256_mul_pd(ri, vi[3]), _mm256_mul_pd(rj, vj[3]));
+    Wy[g] = _mm256_add_pd(_mm256_mul_pd(ri, wyi), _mm256_mul_pd(rj, wyj));
+    Wz[g] = _mm256_add_pd(_mm256_mul_pd(ri, wzi), _mm256_mul_pd(rj, wzj));
+    // histories: (hx, hy, hz) of each pair -> columns
+    if constexpr (Full) {
+      hist_columns(hist + 12 * g, hc[g]);
+    } else {
+      const __m256i m3 = _mm256_set_epi64x(0, -1, -1, -1);
+      rows(_mm256_maskload_pd(hk[g][0], m3), _mm256_maskload_pd(hk[g][1], m3), _mm256_maskload_pd(hk[g][2], m3),
+           _mm256_maskload_pd(hk[g][3], m3), hc[g]);
+    }
+  }
+  // the pair law (batch_kernel_3d, NormalLinear::force, TangentialSpring::force_3d)
+  __m256d r[G], nx[G], ny[G], nz[G], vrx[G], vry[G], vrz[G], vn[G], vtx[G], vty[G], vtz[G], fn[G];
+  __m256d xn[G], x[G], y[G], z[G], tx[G], ty[G], tz[G], f2[G], fmax[G], slide[G];
+  SEDRANS_EACH r[g] = _mm256_sqrt_pd(r2[g]);
+  SEDRANS_EACH r2[g] = _mm256_div_pd(one, r[g]);  // (now 1/r)
+  SEDRANS_EACH nx[g] = _mm256_mul_pd(dx[g], r2[g]);
+  SEDRANS_EACH ny[g] = _mm256_mul_pd(dy[g], r2[g]);
+  SEDRANS_EACH nz[g] = _mm256_mul_pd(dz[g], r2[g]);
+  SEDRANS_EACH vrx[g] = _mm256_sub_pd(dvx[g], _mm256_sub_pd(_mm256_mul_pd(Wy[g], nz[g]), _mm256_mul_pd(Wz[g], ny[g])));
+  SEDRANS_EACH vry[g] = _mm256_sub_pd(dvy[g], _mm256_sub_pd(_mm256_mul_pd(Wz[g], nx[g]), _mm256_mul_pd(Wx[g], nz[g])));
+  SEDRANS_EACH vrz[g] = _mm256_sub_pd(dvz[g], _mm256_sub_pd(_mm256_mul_pd(Wx[g], ny[g]), _mm256_mul_pd(Wy[g], nx[g])));
+  SEDRANS_EACH vn[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vrx[g], nx[g]), _mm256_mul_pd(vry[g], ny[g])),
+                                     _mm256_mul_pd(vrz[g], nz[g]));
+  SEDRANS_EACH vtx[g] = _mm256_sub_pd(vrx[g], _mm256_mul_pd(vn[g], nx[g]));
+  SEDRANS_EACH vty[g] = _mm256_sub_pd(vry[g], _mm256_mul_pd(vn[g], ny[g]));
+  SEDRANS_EACH vtz[g] = _mm256_sub_pd(vrz[g], _mm256_mul_pd(vn[g], nz[g]));
+  SEDRANS_EACH fn[g] = _mm256_sub_pd(_mm256_mul_pd(c.k, _mm256_sub_pd(rs[g], r[g])), _mm256_mul_pd(c.gamma, vn[g]));
+  SEDRANS_EACH xn[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(hc[g][0], nx[g]), _mm256_mul_pd(hc[g][1], ny[g])),
+                                     _mm256_mul_pd(hc[g][2], nz[g]));
+  SEDRANS_EACH x[g] = _mm256_add_pd(_mm256_sub_pd(hc[g][0], _mm256_mul_pd(xn[g], nx[g])), _mm256_mul_pd(vtx[g], c.h));
+  SEDRANS_EACH y[g] = _mm256_add_pd(_mm256_sub_pd(hc[g][1], _mm256_mul_pd(xn[g], ny[g])), _mm256_mul_pd(vty[g], c.h));
+  SEDRANS_EACH z[g] = _mm256_add_pd(_mm256_sub_pd(hc[g][2], _mm256_mul_pd(xn[g], nz[g])), _mm256_mul_pd(vtz[g], c.h));
+  SEDRANS_EACH tx[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, x[g]), _mm256_mul_pd(c.gt, vtx[g]));
+  SEDRANS_EACH ty[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, y[g]), _mm256_mul_pd(c.gt, vty[g]));
+  SEDRANS_EACH tz[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, z[g]), _mm256_mul_pd(c.gt, vtz[g]));
+  SEDRANS_EACH f2[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(tx[g], tx[g]), _mm256_mul_pd(ty[g], ty[g])),
+                                     _mm256_mul_pd(tz[g], tz[g]));
+  SEDRANS_EACH fmax[g] = _mm256_mul_pd(c.mu, _mm256_andnot_pd(sign, fn[g]));
+  SEDRANS_EACH slide[g] = _mm256_cmp_pd(f2[g], _mm256_mul_pd(fmax[g], fmax[g]), _CMP_GT_OQ);
+  // Most contacts stick (95 % on the peer scene): the sqrt and division only
+  // when a touching lane slides (the other lanes are discarded).
+  SEDRANS_EACH if (_mm256_movemask_pd(_mm256_and_pd(slide[g], touch[g]))) {
+    const __m256d s = blend(one, _mm256_div_pd(fmax[g], _mm256_sqrt_pd(f2[g])), slide[g]);
+    tx[g] = _mm256_mul_pd(tx[g], s); ty[g] = _mm256_mul_pd(ty[g], s); tz[g] = _mm256_mul_pd(tz[g], s);
+    // the history after the step: (x, y, z) if sticking, -(t + gamma_t v)/k_t if sliding
+    x[g] = slid_history(tx[g], vtx[g], x[g], slide[g], c);
+    y[g] = slid_history(ty[g], vty[g], y[g], slide[g], c);
+    z[g] = slid_history(tz[g], vtz[g], z[g], slide[g], c);
+  }
+  // scatter, pair after pair (scatter_3d's operations and order); open pairs
+  // (valid, not touching) get history 0
+  SEDRANS_EACH {
+    const __m256d hx = _mm256_and_pd(x[g], touch[g]);
+    const __m256d hy = _mm256_and_pd(y[g], touch[g]);
+    const __m256d hz = _mm256_and_pd(z[g], touch[g]);
+    const __m256d Fx = _mm256_add_pd(_mm256_mul_pd(fn[g], nx[g]), tx[g]);
+    const __m256d Fy = _mm256_add_pd(_mm256_mul_pd(fn[g], ny[g]), ty[g]);
+    const __m256d Fz = _mm256_add_pd(_mm256_mul_pd(fn[g], nz[g]), tz[g]);
+    const __m256d cx = _mm256_sub_pd(_mm256_mul_pd(ny[g], tz[g]), _mm256_mul_pd(nz[g], ty[g]));
+    const __m256d cy = _mm256_sub_pd(_mm256_mul_pd(nz[g], tx[g]), _mm256_mul_pd(nx[g], tz[g]));
+    const __m256d cz = _mm256_sub_pd(_mm256_mul_pd(nx[g], ty[g]), _mm256_mul_pd(ny[g], tx[g]));
+    const __m256d nri = _mm256_xor_pd(sign, a[g][3]), nrj = _mm256_xor_pd(sign, b[g][3]);
+    __m256d ri4[4], rj4[4], hr[4];
+    __m128d ti2[4], tj2[4];
+    rows(Fx, Fy, Fz, _mm256_mul_pd(nri, cx), ri4);
+    halves(_mm256_mul_pd(nri, cy), _mm256_mul_pd(nri, cz), ti2);
+    rows(_mm256_xor_pd(sign, Fx), _mm256_xor_pd(sign, Fy), _mm256_xor_pd(sign, Fz), _mm256_mul_pd(nrj, cx), rj4);
+    halves(_mm256_mul_pd(nrj, cy), _mm256_mul_pd(nrj, cz), tj2);
+    if constexpr (Full) {
+      store_hist_columns(hist + 12 * g, hx, hy, hz);
+    } else {
+      rows(hx, hy, hz, zero, hr);
+      for (int p = 0; p < 4; ++p) {
+        _mm_storeu_pd(hk[g][p], _mm256_castpd256_pd128(hr[p]));
+        _mm_store_sd(hk[g][p] + 2, _mm256_extractf128_pd(hr[p], 1));
+      }
+    }
+    add_loads(acc, ii + 4 * g, jj + 4 * g, tm[g], ri4, ti2, rj4, tj2);
+  }
+}
+#undef SEDRANS_EACH
+
+// ---- quasi-2D contacts, fused the same way (x-z plane, rotation about y) ----
+// contact_rows_batched_2d's walk, pair law and flush, four and four inner
+// entries in AVX registers; the same operations, so the same values.
+#define SEDRANS_EACH for (int g = 0; g < G; ++g)
+template <int G, bool Full>
+__attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad* pos, const Motion* mot,
+                                                                     double* hist, const Sink& sink,
+                                                                     const std::uint32_t* ii, const std::uint32_t* jj,
+                                                                     const int* valid, const PairLaw4& c,
+                                                                     double* dummy_h) {
+  const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
+  const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
+  __m256d a[G][4], b[G][4], dx[G], dz[G], r2[G], rs[G], touch[G];
+  int tm[G], any = 0;
+  double* hk[G][4];
+  SEDRANS_EACH {
+    pos_columns(pos, ii + 4 * g, a[g]);
+    pos_columns(pos, jj + 4 * g, b[g]);
+  }
+  SEDRANS_EACH dx[g] = min_image4(_mm256_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
+  SEDRANS_EACH dz[g] = _mm256_sub_pd(a[g][2], b[g][2]);
+  SEDRANS_EACH r2[g] = _mm256_add_pd(_mm256_mul_pd(dx[g], dx[g]), _mm256_mul_pd(dz[g], dz[g]));
+  SEDRANS_EACH rs[g] = _mm256_add_pd(a[g][3], b[g][3]);
+  SEDRANS_EACH touch[g] = _mm256_cmp_pd(r2[g], _mm256_mul_pd(rs[g], rs[g]), _CMP_LT_OQ);
+  SEDRANS_EACH {
+    tm[g] = _mm256_movemask_pd(touch[g]) & valid[g];
+    any |= tm[g];
+    if constexpr (!Full)
+      for (int p = 0; p < 4; ++p) hk[g][p] = (valid[g] >> p) & 1 ? hist + (4 * g + p) : dummy_h;
+  }
+  if (any == 0) {  // all open: clear their histories
+    if constexpr (Full) {
+      SEDRANS_EACH _mm256_storeu_pd(hist + 4 * g, zero);
+    } else {
+      SEDRANS_EACH for (int p = 0; p < 4; ++p) *hk[g][p] = 0.0;
+    }
+    return;
+  }
+  __m256d dvx[G], dvz[G], Wy[G], hc[G];
+  SEDRANS_EACH {
+    __m256d vi[4], vj[4];
+    const Motion* mi[4];
+    const Motion* mj[4];
+    vel_columns(mot, ii + 4 * g, mi, vi);
+    vel_columns(mot, jj + 4 * g, mj, vj);
+    const __m256d wyi = _mm256_setr_pd(mi[0]->wy, mi[1]->wy, mi[2]->wy, mi[3]->wy);
+    const __m256d wyj = _mm256_setr_pd(mj[0]->wy, mj[1]->wy, mj[2]->wy, mj[3]->wy);
+    dvx[g] = _mm256_sub_pd(vi[0], vj[0]);
+    dvz[g] = _mm256_sub_pd(vi[2], vj[2]);
+    Wy[g] = _mm256_add_pd(_mm256_mul_pd(a[g][3], wyi), _mm256_mul_pd(b[g][3], wyj));
+    if constexpr (Full) hc[g] = _mm256_loadu_pd(hist + 4 * g);
+    else hc[g] = _mm256_setr_pd(*hk[g][0], *hk[g][1], *hk[g][2], *hk[g][3]);
+  }
+  // the pair law (batch_kernel_2d, NormalLinear::force, TangentialSpring::force_2d)
+  __m256d r[G], nx[G], nz[G], vn[G], vt[G], fn[G], x[G], ft[G], fmax[G], slide[G];
+  SEDRANS_EACH r[g] = _mm256_sqrt_pd(r2[g]);
+  SEDRANS_EACH r2[g] = _mm256_div_pd(one, r[g]);  // (now 1/r)
+  SEDRANS_EACH nx[g] = _mm256_mul_pd(dx[g], r2[g]);
+  SEDRANS_EACH nz[g] = _mm256_mul_pd(dz[g], r2[g]);
+  SEDRANS_EACH vn[g] = _mm256_add_pd(_mm256_mul_pd(dvx[g], nx[g]), _mm256_mul_pd(dvz[g], nz[g]));
+  SEDRANS_EACH vt[g] = _mm256_sub_pd(_mm256_sub_pd(_mm256_mul_pd(dvx[g], nz[g]), _mm256_mul_pd(dvz[g], nx[g])), Wy[g]);
+  SEDRANS_EACH fn[g] = _mm256_sub_pd(_mm256_mul_pd(c.k, _mm256_sub_pd(rs[g], r[g])), _mm256_mul_pd(c.gamma, vn[g]));
+  SEDRANS_EACH x[g] = _mm256_add_pd(hc[g], _mm256_mul_pd(vt[g], c.h));
+  SEDRANS_EACH ft[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, x[g]), _mm256_mul_pd(c.gt, vt[g]));
+  SEDRANS_EACH fmax[g] = _mm256_mul_pd(c.mu, _mm256_andnot_pd(sign, fn[g]));
+  SEDRANS_EACH slide[g] = _mm256_cmp_pd(_mm256_andnot_pd(sign, ft[g]), fmax[g], _CMP_GT_OQ);
+  // sliding lanes: F_t = copysign(fmax, F_t), history -(F_t + gamma_t v_t)/k_t
+  SEDRANS_EACH if (_mm256_movemask_pd(_mm256_and_pd(slide[g], touch[g]))) {
+    const __m256d fc = _mm256_or_pd(_mm256_andnot_pd(sign, fmax[g]), _mm256_and_pd(sign, ft[g]));
+    ft[g] = blend(ft[g], fc, slide[g]);
+    const __m256d xs = _mm256_div_pd(_mm256_xor_pd(sign, _mm256_add_pd(fc, _mm256_mul_pd(c.gt, vt[g]))), c.kt);
+    x[g] = blend(x[g], xs, slide[g]);
+  }
+  SEDRANS_EACH {
+    const __m256d Fx = _mm256_add_pd(_mm256_mul_pd(fn[g], nx[g]), _mm256_mul_pd(ft[g], nz[g]));
+    const __m256d Fz = _mm256_sub_pd(_mm256_mul_pd(fn[g], nz[g]), _mm256_mul_pd(ft[g], nx[g]));
+    alignas(32) double h[4];
+    if constexpr (Full) _mm256_storeu_pd(hist + 4 * g, _mm256_and_pd(x[g], touch[g]));  // open pairs: 0
+    else _mm256_store_pd(h, _mm256_and_pd(x[g], touch[g]));
+    if constexpr (!Full)
+      for (int p = 0; p < 4; ++p) *hk[g][p] = h[p];
+    // contact_rows_batched_2d: li.fx += Fx, li.fz += Fz, li.ty -= r_i F_t; lj.fx -= Fx, ... (a - b is
+    // a + (-b), to the last bit): i adds (Fx, -0, Fz, -0), (-r_i F_t, -0); j adds (-Fx, -0, -Fz, -0), ...
+    const __m256d nFx = _mm256_xor_pd(sign, Fx), nFz = _mm256_xor_pd(sign, Fz), nft = _mm256_xor_pd(sign, ft[g]);
+    __m256d fi[4], fj[4];
+    __m128d ti[4], tj[4];
+    rows(Fx, sign, Fz, sign, fi);
+    rows(nFx, sign, nFz, sign, fj);
+    halves(_mm256_mul_pd(a[g][3], nft), sign, ti);
+    halves(_mm256_mul_pd(b[g][3], nft), sign, tj);
+    add_loads(acc, ii + 4 * g, jj + 4 * g, tm[g], fi, ti, fj, tj);
+  }
+}
+#undef SEDRANS_EACH
+
+// The entries of rows [i0, i1), eight (then four) at a time, in list order.
+using PairsFn = void (*)(const PosRad*, const Motion*, double*, const Sink&, const std::uint32_t*,
+                         const std::uint32_t*, const int*, const PairLaw4&, double*);
+template <PairsFn Pairs8, PairsFn Pairs2, PairsFn Pairs1>
+__attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const Domain& dom, const ContactModel& m,
+                                                      NeighborList& nl, double h, std::size_t i0, std::size_t i1,
+                                                      const Sink& acc) {
+  const std::uint32_t e0 = nl.istart[i0], e1 = nl.istart[i1];
+  if (e0 == e1) return;
+  const PairLaw4 c{_mm256_set1_pd(dom.length_x), _mm256_set1_pd(0.5 * dom.length_x),
+                   _mm256_set1_pd(dom.width_y), _mm256_set1_pd(0.5 * dom.width_y),
+                   _mm256_set1_pd(m.normal.k), _mm256_set1_pd(m.normal.gamma),
+                   _mm256_set1_pd(-m.tangential.k_t), _mm256_set1_pd(m.tangential.gamma_t),
+                   _mm256_set1_pd(m.tangential.mu), _mm256_set1_pd(1.0 / m.tangential.k_t),
+                   _mm256_set1_pd(m.tangential.k_t), _mm256_set1_pd(h)};
+  const PosRad* pos = p.pos.data();
+  const Motion* mot = p.mot.data();
+  const std::uint32_t* ir = nl.irow.data();
+  const std::uint32_t* nb = nl.inbr.data();
+  double* hist = nl.ihist.data();  // (in inner order: entry e at hd e)
+  const std::size_t hd = static_cast<std::size_t>(nl.hist_dim);
+  alignas(32) double dummy_h[4] = {0, 0, 0, 0};
+  const int all[2] = {0xf, 0xf};
+  std::uint32_t e = e0;
+  for (; e + 8 <= e1; e += 8) Pairs8(pos, mot, hist + hd * e, acc, ir + e, nb + e, all, c, dummy_h);
+  if (e < e1) {  // the last 1-7 entries, padded with copies of the last one
+    std::uint32_t ti[8], tj[8];
+    int valid[2] = {0, 0};
+    for (int q = 0; q < 8; ++q) {
+      const std::uint32_t f = std::min(e + q, e1 - 1);
+      ti[q] = ir[f]; tj[q] = nb[f];
+      if (e + q < e1) valid[q / 4] |= 1 << (q % 4);
+    }
+    if (valid[1]) Pairs2(pos, mot, hist + hd * e, acc, ti, tj, valid, c, dummy_h);
+    else Pairs1(pos, mot, hist + hd * e, acc, ti, tj, valid, c, dummy_h);
+  }
+}
+
+#endif
+
+void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, const Motion* mot, double* hist,
+                    const Sink& acc) {
+  for (int q = 0; q < no; ++q) {
+    double* hk = hist + 3 * b.open[q];
+    hk[0] = 0.0; hk[1] = 0.0; hk[2] = 0.0;
+  }
+  // velocities and histories of the touching pairs only
+  gather_3d(b, n, mot, hist);
+  batch_kernel_3d(b, n, m.normal, m.tangential, h);
+  scatter_3d(b, n, hist, acc);
+}
+
+}  // namespace
+
+void contact_rows_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
+                     std::size_t i0, std::size_t i1, const Sink& acc) {
+#if defined(__x86_64__)
+  if (avx_paths) { contact_rows_fused<pairs4_3d<2, true>, pairs4_3d<2, false>, pairs4_3d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }
+#endif
+  const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
+  const PosRad* __restrict pos = p.pos.data();
+  const Motion* __restrict mot = p.mot.data();
+  const std::uint32_t* __restrict st = nl.istart.data();  // the inner list (neighbor_list.hpp)
+  const std::uint32_t* __restrict nb = nl.inbr.data();
+  double* __restrict hist = nl.ihist.data();  // (in inner order, neighbor_list.hpp)
+  Batch3 b;
+  int n = 0, no = 0;
+  for (std::size_t i = i0; i < i1; ++i) {
+    const std::uint32_t k0 = st[i], k1 = st[i + 1];
+    if (k0 == k1) continue;
+    const PosRad pi = pos[i];
+    for (std::uint32_t e = k0; e < k1; ++e) {
+      const std::uint32_t j = nb[e], k = e;  // (k: the history slot)
+      const PosRad& pj = pos[j];
+      const double dx = min_image(pi.x - pj.x, L, hL);
+      const double dy = min_image(pi.y - pj.y, W, hW);
+      const double dz = pi.z - pj.z;
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double rs = pi.r + pj.r;
+      // Branch-free: every listed pair fills slot n, which only touching pairs
+      // keep (n advances by `touch`); an open pair's history is cleared.
+      const bool touch = r2 < rs * rs;
+      b.dx[n] = dx; b.dy[n] = dy; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs; b.ri[n] = pi.r; b.rj[n] = pj.r;
+      b.i[n] = static_cast<std::uint32_t>(i); b.j[n] = j; b.k[n] = k;
+      b.open[no] = k;  // open pairs: history cleared at the flush
+      n += touch ? 1 : 0;
+      no += touch ? 0 : 1;
+      if (n == batch_size || no == batch_size) {
+        flush_batch_3d(b, n, no, m, h, mot, hist, acc);
+        n = 0;
+        no = 0;
+      }
+    }
+  }
+  if (n || no) flush_batch_3d(b, n, no, m, h, mot, hist, acc);
+}
+
+namespace {
+
+// ---- quasi-2D contacts, batched the same way (x-z plane, rotation about y) ----
+// Here the velocities are gathered in the walk itself: moving them to the
+// flush, as in 3D, gave no gain (coupled water bench, 4 interleaved pairs:
+// 1.01, 1.21, 1.09, 0.85 x the time of this form); the 2D pair carries fewer
+// fields.
+struct alignas(64) Batch2 {
+  double dx[batch_size], dz[batch_size], r2[batch_size], rs[batch_size];
+  double dvx[batch_size], dvz[batch_size], Wy[batch_size], h[batch_size];
+  double Fx[batch_size], Fz[batch_size], ft[batch_size];
+  std::uint32_t i[batch_size], j[batch_size], k[batch_size];
+};
+
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+void batch_kernel_2d(Batch2& b, int n, const NormalLinear nl, const TangentialSpring tl, double h) {
+  for (int q = 0; q < n; ++q) {
+    const double r = std::sqrt(b.r2[q]), inv = 1.0 / r;
+    const double nx = b.dx[q] * inv, nz = b.dz[q] * inv;
+    const double delta = b.rs[q] - r;
+    const double vn = b.dvx[q] * nx + b.dvz[q] * nz;
+    const double vt = b.dvx[q] * nz - b.dvz[q] * nx - b.Wy[q];  // along t = (n_z, -n_x)
+    const double fn = nl.force(delta, vn);
+    double xi = b.h[q];
+    const double ft = tl.force_2d(xi, vt, h, std::abs(fn));
+    b.h[q] = xi;
+    b.ft[q] = ft;
+    b.Fx[q] = fn * nx + ft * nz;
+    b.Fz[q] = fn * nz - ft * nx;
+  }
+}
+
+}  // namespace
+
+void contact_rows_2d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
+                     std::size_t i0, std::size_t i1, const Sink& acc) {
+#if defined(__x86_64__)
+  if (avx_paths) { contact_rows_fused<pairs4_2d<2, true>, pairs4_2d<2, false>, pairs4_2d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }
+#endif
+  const double L = dom.length_x, hL = 0.5 * L;
+  const PosRad* __restrict pos = p.pos.data();
+  const Motion* __restrict mot = p.mot.data();
+  const std::uint32_t* __restrict st = nl.istart.data();  // the inner list (neighbor_list.hpp)
+  const std::uint32_t* __restrict nb = nl.inbr.data();
+  double* __restrict hist = nl.ihist.data();  // (in inner order, neighbor_list.hpp)
+  Batch2 b;
+  int n = 0;
+  auto flush = [&] {
+    batch_kernel_2d(b, n, m.normal, m.tangential, h);
+    for (int q = 0; q < n; ++q) {
+      const std::uint32_t i = b.i[q], j = b.j[q];
+      hist[b.k[q]] = b.h[q];
+      Load& li = acc.main[i];
+      Load& lj = acc.at(j);
+      li.fx += b.Fx[q]; li.fz += b.Fz[q]; li.ty -= pos[i].r * b.ft[q];
+      lj.fx -= b.Fx[q]; lj.fz -= b.Fz[q]; lj.ty -= pos[j].r * b.ft[q];
+    }
+    n = 0;
+  };
+  for (std::size_t i = i0; i < i1; ++i) {
+    const std::uint32_t k0 = st[i], k1 = st[i + 1];
+    if (k0 == k1) continue;
+    const PosRad pi = pos[i];
+    const Motion& mi = mot[i];
+    for (std::uint32_t e = k0; e < k1; ++e) {
+      const std::uint32_t j = nb[e], k = e;  // (k: the history slot)
+      const PosRad& pj = pos[j];
+      const double dx = min_image(pi.x - pj.x, L, hL);
+      const double dz = pi.z - pj.z;
+      const double r2 = dx * dx + dz * dz;
+      const double rs = pi.r + pj.r;
+      const bool touch = r2 < rs * rs;  // branch-free fill, as in the 3D loop
+      hist[k] = keep_or_zero(hist[k], touch);
+      const Motion& mj = mot[j];
+      b.dx[n] = dx; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs;
+      b.dvx[n] = mi.vx - mj.vx; b.dvz[n] = mi.vz - mj.vz;
+      b.Wy[n] = pi.r * mi.wy + pj.r * mj.wy;
+      b.h[n] = hist[k];
+      b.i[n] = static_cast<std::uint32_t>(i); b.j[n] = j; b.k[n] = k;
+      n += touch ? 1 : 0;
+      if (n == batch_size) flush();
+    }
+  }
+  if (n) flush();
+}
+
+}  // namespace sedrans::dem::detail
+
+namespace sedrans::dem {
+
+bool set_vector_gather_scatter(bool on) {
+#if defined(__x86_64__)
+  detail::avx_paths = on && detail::cpu_has_avx;
+  detail::avx2_paths = on && detail::cpu_has_avx2;
+  return detail::avx_paths;
+#else
+  (void)on;
+  return false;
+#endif
+}
+
+}  // namespace sedrans::dem

@@ -1,0 +1,44 @@
+#pragma once
+// The grain-grain contact passes over the inner neighbour list (internal to
+// src/dem; System::compute_forces calls them per thread row range).
+//
+// Pair law (n from j to i, v_rel of i relative to j at the contact point):
+//   v_rel = v_i - v_j - (r_i w_i + r_j w_j) x n,  v_n = v_rel.n,  v_t = v_rel - v_n n
+//   F_n = NormalLinear::force(delta, v_n), F_t = TangentialSpring (history per pair)
+//   F_i = F_n n + F_t = -F_j,   T_i = -r_i n x F_t,   T_j = -r_j n x F_t
+// Quasi-2D: x-z plane, rotation about y, tangent t = (n_z, -n_x), (n x t)_y = 1,
+// so v_t = (v_i - v_j).t - (r_i w_i + r_j w_j) and T_y = -r F_t for both grains.
+//
+// Two forms, the same values to the last bit (test
+// vector_and_scalar_gather_scatter_agree): on x86-64 with AVX a fused pass
+// (four and four inner entries in registers), elsewhere a batched pass with
+// a compiler-vectorised kernel (contact_pass.cpp).
+#include <cstddef>
+
+#include "dem/contact/contact_model.hpp"
+#include "dem/domain.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/particles.hpp"
+
+namespace sedrans::dem::detail {
+
+// Where a thread's contact forces go: grains below `hi` straight into the
+// load array (a thread owns the rows [lo, hi), and j > i, so no other thread
+// writes there), grains from `hi` on into a small private spill buffer that
+// is added after the loop (a spatially sorted list reaches only a few
+// hundred grains past hi).
+struct Sink {
+  Load* main;
+  std::size_t hi;
+  Load* spill;
+  Load& at(std::size_t k) const { return k < hi ? main[k] : spill[k - hi]; }
+};
+
+// Contact forces of the rows [i0, i1) into acc, histories advanced by h
+// (h = 0: forces only). 3D (periodic in x and y) and quasi-2D (x-z plane).
+void contact_rows_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
+                     std::size_t i0, std::size_t i1, const Sink& acc);
+void contact_rows_2d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
+                     std::size_t i0, std::size_t i1, const Sink& acc);
+
+}  // namespace sedrans::dem::detail
