@@ -21,7 +21,7 @@ namespace {
 // ---- 3D contacts, batched: gather -> vector kernel -> scatter ------------------
 // The form used on CPUs without AVX and when set_vector_gather_scatter(false)
 // asks for it (on x86-64 with AVX the fused pass further down runs instead,
-// with the same values). The pair law above, arranged so that the
+// with the same values). The pair law of contact_pass.hpp, arranged so that the
 // arithmetic runs over plain arrays of touching pairs, which the compiler
 // vectorises (AVX-512 / AVX2 / SSE2 clones chosen at run time; no fused
 // multiply-add, sedrans_dem is built with -ffp-contract=off, so every clone
