@@ -250,9 +250,22 @@ void check_encoding(const std::string& text, const std::string& path) {
       std::snprintf(hex, sizeof hex, "0x%02x", c);
       throw InputError(where() + ": control character " + hex + " is not allowed in a TOML file; remove it (is this a text file?)");
     }
-    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    // Well-formed UTF-8 (RFC 3629, Unicode Table 3-7): no overlong forms, no
+    // surrogates, nothing above U+10FFFF. The same rule as toml11's own
+    // check, whose failure path reads past its buffer (toml11 3.7.1,
+    // parse_literal_string resets a location with another buffer's
+    // iterator; the fuzzer found it with a literal string holding F6 8F 97 91).
+    std::size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xbf;  // range of the second byte
+    if (c < 0x80) len = 1;
+    else if (c >= 0xc2 && c <= 0xdf) len = 2;
+    else if (c >= 0xe0 && c <= 0xef) { len = 3; if (c == 0xe0) lo = 0xa0; if (c == 0xed) hi = 0x9f; }
+    else if (c >= 0xf0 && c <= 0xf4) { len = 4; if (c == 0xf0) lo = 0x90; if (c == 0xf4) hi = 0x8f; }
     bool ok = len > 0 && i + len <= text.size();
-    for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+    for (std::size_t k = 1; ok && k < len; ++k) {
+      const unsigned char b = static_cast<unsigned char>(text[i + k]);
+      ok = k == 1 ? (b >= lo && b <= hi) : (b >> 6) == 0x2;
+    }
     if (!ok) throw InputError(where() + ": invalid UTF-8 byte sequence; TOML files must be UTF-8 text");
     i += len;
     ++col;

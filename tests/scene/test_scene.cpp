@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "scene/schema.hpp"
@@ -194,6 +195,32 @@ BOOST_AUTO_TEST_CASE(control_characters_and_bad_utf8_are_refused_with_position) 
   }
   BOOST_TEST(contains(m, "latin1.toml:2:6"));
   BOOST_TEST(contains(m, "invalid UTF-8"));
+  // Byte sequences of the right shape that are not UTF-8 (RFC 3629): beyond
+  // U+10FFFF (the fuzzer's input, in a literal string, which took toml11
+  // 3.7.1 past its buffer), overlong, a surrogate, a lead byte above F4.
+  const std::pair<const char*, const char*> bad[] = {
+      {"'\xf6\x8f\x97\x91'", "F6 8F 97 91"}, {"'\xf4\x90\x80\x80'", "F4 90 80 80"}, {"'\xc0\x80'", "C0 80"},
+      {"'\xe0\x80\x80'", "E0 80 80"},         {"'\xed\xa0\x80'", "ED A0 80"},         {"'\xf0\x80\x80\x80'", "F0 80 80 80"}};
+  for (const auto& [bytes, name] : bad) {
+    m.clear();
+    try {
+      sedrans::scene::load_scene_text(std::string("[static_bed]\nclosure = ") + bytes + "\n", "bad.toml");
+    } catch (const InputError& e) {
+      m = e.what();
+    }
+    BOOST_TEST(contains(m, "bad.toml:2:12"), name);
+    BOOST_TEST(contains(m, "invalid UTF-8"), name);
+  }
+  // well-formed multi-byte text passes the encoding check (in a comment;
+  // the scene may still be refused for what it lacks)
+  m.clear();
+  try {
+    sedrans::scene::load_scene_text("[static_bed]\n# caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80 \xf4\x8f\xbf\xbf\n",
+                                    "utf8.toml");
+  } catch (const InputError& e) {
+    m = e.what();
+  }
+  BOOST_TEST(!contains(m, "invalid UTF-8"));
 }
 
 BOOST_AUTO_TEST_CASE(edit_distance_is_levenshtein) {
