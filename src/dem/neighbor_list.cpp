@@ -261,22 +261,21 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
   build_inner(p, dom);
 }
 
-void NeighborList::synced_hist(std::vector<double>& out) const {
-  out = hist;
+// The inner entries' histories written into h (hist or a copy of it).
+void NeighborList::write_inner_hist(std::vector<double>& h) const {
   const std::size_t hd = static_cast<std::size_t>(hist_dim);
   if (ihist.size() != ik.size() * hd) return;  // (no inner level yet)
   for (std::size_t e = 0; e < ik.size(); ++e)
-    if ((ik[e] + 1) * hd <= out.size())
-      for (std::size_t c = 0; c < hd; ++c) out[ik[e] * hd + c] = ihist[e * hd + c];
+    if ((ik[e] + 1) * hd <= h.size())
+      for (std::size_t c = 0; c < hd; ++c) h[ik[e] * hd + c] = ihist[e * hd + c];
 }
 
-void NeighborList::sync_hist() {
-  const std::size_t hd = static_cast<std::size_t>(hist_dim);
-  if (ihist.size() != ik.size() * hd) return;  // (no inner level yet)
-  for (std::size_t e = 0; e < ik.size(); ++e)
-    if ((ik[e] + 1) * hd <= hist.size())
-      for (std::size_t c = 0; c < hd; ++c) hist[ik[e] * hd + c] = ihist[e * hd + c];
+void NeighborList::synced_hist(std::vector<double>& out) const {
+  out = hist;
+  write_inner_hist(out);
 }
+
+void NeighborList::sync_hist() { write_inner_hist(hist); }
 
 void NeighborList::build_inner(const Particles& p, const Domain& dom) {
   const std::size_t n = p.size();

@@ -80,6 +80,7 @@ struct NeighborList {
   void sync_hist();
   // `hist` as sync_hist() would leave it, into out (for const readers: checkpoint, energy).
   void synced_hist(std::vector<double>& out) const;
+  void write_inner_hist(std::vector<double>& h) const;  // (the two above)
   long inner_builds = 0;
   // Rebuild the inner level from the outer list at the current positions.
   void build_inner(const Particles& p, const Domain& dom);

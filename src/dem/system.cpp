@@ -193,6 +193,10 @@ inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double 
 // own skin: outer list (s_i) and inner list (q_i). > 1: that list is stale.
 struct Moved {
   double outer = 0.0, inner = 0.0;
+  void take(const Moved& m) {  // the larger of each
+    outer = std::max(outer, m.outer);
+    inner = std::max(inner, m.inner);
+  }
 };
 
 // First half-kick + drift of grain i; returns its displacements since the
@@ -276,9 +280,7 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
     if (mot[i].inv_mass == 0.0 || mot[i + 1].inv_mass == 0.0 || mot[i + 2].inv_mass == 0.0 ||
         mot[i + 3].inv_mass == 0.0) {
       for (std::size_t u = i; u < i + 4; ++u) {
-        const Moved m = kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, u);
-        tail.outer = std::max(tail.outer, m.outer);
-        tail.inner = std::max(tail.inner, m.inner);
+        tail.take(kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, u));
       }
       continue;
     }
@@ -337,18 +339,11 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
           if (((touching >> q) & 1) || ((held >> (2 * q)) & 3)) body_and_floor<Is3D>(p, dom, model, fh, dt, i + q);
     }
   }
-  for (; i < i1; ++i) {
-    const Moved m = kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i);
-    tail.outer = std::max(tail.outer, m.outer);
-    tail.inner = std::max(tail.inner, m.inner);
-  }
+  for (; i < i1; ++i) tail.take(kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i));
   alignas(32) double a[4], b[4];
   _mm256_store_pd(a, amax);
   _mm256_store_pd(b, bmax);
-  for (int q = 0; q < 4; ++q) {
-    tail.outer = std::max(tail.outer, a[q]);
-    tail.inner = std::max(tail.inner, b[q]);
-  }
+  for (int q = 0; q < 4; ++q) tail.take({a[q], b[q]});
   return tail;
 }
 #endif
