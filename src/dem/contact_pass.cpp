@@ -60,9 +60,9 @@ void batch_kernel_3d(Batch3& b, int n, const NormalLinear nl, const TangentialSp
     tl.force_3d(hx, hy, hz, nx, ny, nz, vtx, vty, vtz, h, std::abs(fn), ftx, fty, ftz);
     b.hx[q] = hx; b.hy[q] = hy; b.hz[q] = hz;
     b.Fx[q] = fn * nx + ftx; b.Fy[q] = fn * ny + fty; b.Fz[q] = fn * nz + ftz;
-    b.cx[q] = ny * ftz - nz * fty;
-    b.cy[q] = nz * ftx - nx * ftz;
-    b.cz[q] = nx * fty - ny * ftx;
+    b.cx[q] = fty * nz - ftz * ny;  // m = F_t x n (both grains, Load)
+    b.cy[q] = ftz * nx - ftx * nz;
+    b.cz[q] = ftx * ny - fty * nx;
   }
 }
 
@@ -82,22 +82,21 @@ inline void gather_3d(Batch3& b, int n, const Motion* mot, const double* hist) {
   }
 }
 
-// Scatter of the n touching pairs: histories back, F and the torques into the
-// loads of i and j, pair after pair (the order of the sums is the list order).
-// Written so that -r c is formed first and then added: the same roundings as
-// the fused pass (pairs4_3d), so both give bit-identical loads.
+// Scatter of the n touching pairs: histories back, F and m = F_t x n into the
+// loads of i and j, pair after pair (the order of the sums is the list order;
+// the same roundings as the fused pass, pairs4_3d, so both give
+// bit-identical loads).
 inline void scatter_3d(const Batch3& b, int n, double* hist, const Sink& acc) {
   for (int q = 0; q < n; ++q) {
     const std::uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
     double* hk = hist + 3 * k;
     hk[0] = b.hx[q]; hk[1] = b.hy[q]; hk[2] = b.hz[q];
-    const double ri = b.ri[q], rj = b.rj[q];
     Load& li = acc.main[i];
     Load& lj = acc.at(j);
     li.fx += b.Fx[q]; li.fy += b.Fy[q]; li.fz += b.Fz[q];
-    li.tx += -ri * b.cx[q]; li.ty += -ri * b.cy[q]; li.tz += -ri * b.cz[q];
+    li.mx += b.cx[q]; li.my += b.cy[q]; li.mz += b.cz[q];
     lj.fx += -b.Fx[q]; lj.fy += -b.Fy[q]; lj.fz += -b.Fz[q];
-    lj.tx += -rj * b.cx[q]; lj.ty += -rj * b.cy[q]; lj.tz += -rj * b.cz[q];
+    lj.mx += b.cx[q]; lj.my += b.cy[q]; lj.mz += b.cz[q];
   }
 }
 
@@ -132,21 +131,21 @@ __attribute__((target("avx"), always_inline)) inline void vel_columns(const Moti
 }
 
 // The four lanes' contributions to the loads of their grains, in lane
-// order, for the lanes set in tm: (fx, fy, fz, tx) += fi[p], (ty, tz) += ti[p]
-// for grain ii[p], fj / tj for grain jj[p]; one 256-bit and one 128-bit
-// read-modify-write each.
+// order, for the lanes set in tm: (fx, fy, fz, mx) += fi[p], (my, mz) +=
+// m[p] for grain ii[p]; for grain jj[p] the same with F negated, (-F, mx):
+// fi[p] ^ (-0, -0, -0, +0). One 256-bit and one 128-bit read-modify-write each.
 __attribute__((target("avx"), always_inline)) inline void add_loads(const Sink& acc, const std::uint32_t* ii,
                                                                      const std::uint32_t* jj, int tm,
-                                                                     const __m256d* fi, const __m128d* ti,
-                                                                     const __m256d* fj, const __m128d* tj) {
+                                                                     const __m256d* fi, const __m128d* m) {
+  const __m256d flip = _mm256_setr_pd(-0.0, -0.0, -0.0, 0.0);
   for (int p = 0; p < 4; ++p) {
     if (!((tm >> p) & 1)) continue;
     Load& li = acc.main[ii[p]];
     _mm256_store_pd(&li.fx, _mm256_add_pd(_mm256_load_pd(&li.fx), fi[p]));
-    _mm_store_pd(&li.ty, _mm_add_pd(_mm_load_pd(&li.ty), ti[p]));
+    _mm_store_pd(&li.my, _mm_add_pd(_mm_load_pd(&li.my), m[p]));
     Load& lj = acc.at(jj[p]);
-    _mm256_store_pd(&lj.fx, _mm256_add_pd(_mm256_load_pd(&lj.fx), fj[p]));
-    _mm_store_pd(&lj.ty, _mm_add_pd(_mm_load_pd(&lj.ty), tj[p]));
+    _mm256_store_pd(&lj.fx, _mm256_add_pd(_mm256_load_pd(&lj.fx), _mm256_xor_pd(fi[p], flip)));
+    _mm_store_pd(&lj.my, _mm_add_pd(_mm_load_pd(&lj.my), m[p]));
   }
 }
 
@@ -307,16 +306,14 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
     const __m256d Fx = _mm256_add_pd(_mm256_mul_pd(fn[g], nx[g]), tx[g]);
     const __m256d Fy = _mm256_add_pd(_mm256_mul_pd(fn[g], ny[g]), ty[g]);
     const __m256d Fz = _mm256_add_pd(_mm256_mul_pd(fn[g], nz[g]), tz[g]);
-    const __m256d cx = _mm256_sub_pd(_mm256_mul_pd(ny[g], tz[g]), _mm256_mul_pd(nz[g], ty[g]));
-    const __m256d cy = _mm256_sub_pd(_mm256_mul_pd(nz[g], tx[g]), _mm256_mul_pd(nx[g], tz[g]));
-    const __m256d cz = _mm256_sub_pd(_mm256_mul_pd(nx[g], ty[g]), _mm256_mul_pd(ny[g], tx[g]));
-    const __m256d nri = _mm256_xor_pd(sign, a[g][3]), nrj = _mm256_xor_pd(sign, b[g][3]);
-    __m256d ri4[4], rj4[4], hr[4];
-    __m128d ti2[4], tj2[4];
-    rows(Fx, Fy, Fz, _mm256_mul_pd(nri, cx), ri4);
-    halves(_mm256_mul_pd(nri, cy), _mm256_mul_pd(nri, cz), ti2);
-    rows(_mm256_xor_pd(sign, Fx), _mm256_xor_pd(sign, Fy), _mm256_xor_pd(sign, Fz), _mm256_mul_pd(nrj, cx), rj4);
-    halves(_mm256_mul_pd(nrj, cy), _mm256_mul_pd(nrj, cz), tj2);
+    // m = F_t x n, the same for both grains (Load)
+    const __m256d mx = _mm256_sub_pd(_mm256_mul_pd(ty[g], nz[g]), _mm256_mul_pd(tz[g], ny[g]));
+    const __m256d my = _mm256_sub_pd(_mm256_mul_pd(tz[g], nx[g]), _mm256_mul_pd(tx[g], nz[g]));
+    const __m256d mz = _mm256_sub_pd(_mm256_mul_pd(tx[g], ny[g]), _mm256_mul_pd(ty[g], nx[g]));
+    __m256d fi[4], hr[4];
+    __m128d m2[4];
+    rows(Fx, Fy, Fz, mx, fi);
+    halves(my, mz, m2);
     if constexpr (Full) {
       store_hist_columns(hist + 12 * g, hx, hy, hz);
     } else {
@@ -326,7 +323,7 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
         _mm_store_sd(hk[g][p] + 2, _mm256_extractf128_pd(hr[p], 1));
       }
     }
-    add_loads(acc, ii + 4 * g, jj + 4 * g, tm[g], ri4, ti2, rj4, tj2);
+    add_loads(acc, ii + 4 * g, jj + 4 * g, tm[g], fi, m2);
   }
 }
 #undef SEDRANS_EACH
@@ -412,16 +409,14 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
     else _mm256_store_pd(h, _mm256_and_pd(x[g], touch[g]));
     if constexpr (!Full)
       for (int p = 0; p < 4; ++p) *hk[g][p] = h[p];
-    // contact_rows_batched_2d: li.fx += Fx, li.fz += Fz, li.ty -= r_i F_t; lj.fx -= Fx, ... (a - b is
-    // a + (-b), to the last bit): i adds (Fx, -0, Fz, -0), (-r_i F_t, -0); j adds (-Fx, -0, -Fz, -0), ...
-    const __m256d nFx = _mm256_xor_pd(sign, Fx), nFz = _mm256_xor_pd(sign, Fz), nft = _mm256_xor_pd(sign, ft[g]);
-    __m256d fi[4], fj[4];
-    __m128d ti[4], tj[4];
+    // contact_rows_2d's batched flush: li.fx += Fx, li.fz += Fz, li.my -= F_t; lj.fx -= Fx, lj.fz -= Fz,
+    // lj.my -= F_t (a - b is a + (-b), to the last bit): i adds (Fx, -0, Fz, -0), (-F_t, -0), j
+    // (-Fx, +0, -Fz, -0), (-F_t, -0); the zero lanes stay +0.
+    __m256d fi[4];
+    __m128d m2[4];
     rows(Fx, sign, Fz, sign, fi);
-    rows(nFx, sign, nFz, sign, fj);
-    halves(_mm256_mul_pd(a[g][3], nft), sign, ti);
-    halves(_mm256_mul_pd(b[g][3], nft), sign, tj);
-    add_loads(acc, ii + 4 * g, jj + 4 * g, tm[g], fi, ti, fj, tj);
+    halves(_mm256_xor_pd(sign, ft[g]), sign, m2);
+    add_loads(acc, ii + 4 * g, jj + 4 * g, tm[g], fi, m2);
   }
 }
 #undef SEDRANS_EACH
@@ -577,8 +572,8 @@ void contact_rows_2d(const Particles& p, const Domain& dom, const ContactModel& 
       hist[b.k[q]] = b.h[q];
       Load& li = acc.main[i];
       Load& lj = acc.at(j);
-      li.fx += b.Fx[q]; li.fz += b.Fz[q]; li.ty -= pos[i].r * b.ft[q];
-      lj.fx -= b.Fx[q]; lj.fz -= b.Fz[q]; lj.ty -= pos[j].r * b.ft[q];
+      li.fx += b.Fx[q]; li.fz += b.Fz[q]; li.my -= b.ft[q];  // m = F_t x n = -F_t along y
+      lj.fx -= b.Fx[q]; lj.fz -= b.Fz[q]; lj.my -= b.ft[q];
     }
     n = 0;
   };

@@ -6,8 +6,10 @@
 //   v_rel = v_i - v_j - (r_i w_i + r_j w_j) x n,  v_n = v_rel.n,  v_t = v_rel - v_n n
 //   F_n = NormalLinear::force(delta, v_n), F_t = TangentialSpring (history per pair)
 //   F_i = F_n n + F_t = -F_j,   T_i = -r_i n x F_t,   T_j = -r_j n x F_t
+// Both grains get the same m = T / r = F_t x n (Load): the passes add F and m
+// to grain i, -F and m to grain j, and the kick multiplies m by r / I.
 // Quasi-2D: x-z plane, rotation about y, tangent t = (n_z, -n_x), (n x t)_y = 1,
-// so v_t = (v_i - v_j).t - (r_i w_i + r_j w_j) and T_y = -r F_t for both grains.
+// so v_t = (v_i - v_j).t - (r_i w_i + r_j w_j) and m_y = -F_t for both grains.
 //
 // Two forms, the same values to the last bit (test
 // vector_and_scalar_gather_scatter_agree): on x86-64 with AVX a fused pass

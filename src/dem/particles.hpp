@@ -18,7 +18,7 @@ namespace sedrans::dem {
 // Per-grain records, grouped by what the contact loop reads together: one
 // 32-byte record (position + radius) and one 64-byte cache line (velocity,
 // angular velocity, inverse mass and inertia) per neighbour, and one 64-byte
-// line of accumulated force/torque. The arrays stay separate (structure of
+// line of accumulated force and torque. The arrays stay separate (structure of
 // arrays at the level of fields that are used together, as HOOMD's
 // pos/vel Scalar4 arrays): splitting them into 16 scalar arrays costs ~16
 // cache lines per pair and was measured 1.2x slower at 15000 grains.
@@ -31,9 +31,13 @@ struct alignas(64) Motion {
   double inv_mass;          // 0 for fixed grains
   double inv_inertia;       // 0 for fixed grains or frozen rotation
 };
+// Load: force F and m = T / r_i, the torque divided by the grain's radius.
+// A contact acts on both grains with the same m = F_t x n (n from j to i;
+// T_i = -r_i n x F_t, T_j = -r_j n x F_t, contact_pass.hpp), so the contact
+// passes add one vector to both and the kick multiplies by r_i / I_i.
 struct alignas(64) Load {
   double fx, fy, fz;  // [m g]
-  double tx, ty, tz;  // [m g d]
+  double mx, my, mz;  // [m g]: torque / radius
   double pad0, pad1;
 };
 

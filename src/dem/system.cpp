@@ -31,7 +31,7 @@ inline void body_and_floor(Particles& p, const Domain& dom, const ContactModel& 
   const Vec3 g = dom.gravity;
   const Motion& mo = p.mot[i];
   const double mi = mo.inv_mass > 0.0 ? p.mass[i] : 0.0;
-  double fx = mi * g.x, fy = Is3D ? mi * g.y : 0.0, fz = mi * g.z, tx = 0, ty = 0;
+  double fx = mi * g.x, fy = Is3D ? mi * g.y : 0.0, fz = mi * g.z, mx = 0, my = 0;  // (m = T / r)
   if (dom.floor_z && mi > 0.0) {
     const double r = p.pos[i].r, delta = r - (p.pos[i].z - *dom.floor_z);
     double* xi = fh + 2 * i;
@@ -42,17 +42,17 @@ inline void body_and_floor(Particles& p, const Domain& dom, const ContactModel& 
         double hz = 0.0, ftx, fty, ftz;
         m.tangential.force_3d(xi[0], xi[1], hz, 0.0, 0.0, 1.0, vtx, vty, 0.0, h, std::abs(fn), ftx, fty, ftz);
         fx += ftx; fy += fty; fz += fn;
-        tx += r * fty; ty -= r * ftx;
+        mx += fty; my -= ftx;  // F_t x n, n = +z
       } else {
         const double vtx = mo.vx - r * mo.wy;
         const double ftx = m.tangential.force_2d(xi[0], vtx, h, std::abs(fn));
-        fx += ftx; fz += fn; ty -= r * ftx;
+        fx += ftx; fz += fn; my -= ftx;
       }
     } else if (xi[0] != 0.0 || xi[1] != 0.0) {
       xi[0] = 0.0; xi[1] = 0.0;
     }
   }
-  p.load[i] = Load{fx, fy, fz, tx, ty, 0.0, 0.0, 0.0};
+  p.load[i] = Load{fx, fy, fz, mx, my, 0.0, 0.0, 0.0};
 }
 
 }  // namespace
@@ -127,7 +127,7 @@ void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighb
       Load& l = p.load[hi[t] + k];
       const Load& b = buf[off[t] + k];
       l.fx += b.fx; l.fy += b.fy; l.fz += b.fz;
-      l.tx += b.tx; l.ty += b.ty; l.tz += b.tz;
+      l.mx += b.mx; l.my += b.my; l.mz += b.mz;
     }
 }
 
@@ -176,16 +176,17 @@ void System::compute_forces(bool advance) {
     compute_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, advance, split_);
 }
 
-// Half-kick of one mobile grain: v += dt/2 f/m, w += dt/2 T/I.
+// Half-kick of one mobile grain: v += dt/2 f/m, w += dt/2 T/I with T = r m
+// (rI = r/I, as r * (1/I)).
 template <bool Is3D>
-inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double iI) {
+inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double rI) {
   mo.vx += hdt * f.fx * im;
   mo.vz += hdt * f.fz * im;
-  mo.wy += hdt * f.ty * iI;
+  mo.wy += hdt * f.my * rI;
   if constexpr (Is3D) {
     mo.vy += hdt * f.fy * im;
-    mo.wx += hdt * f.tx * iI;
-    mo.wz += hdt * f.tz * iI;
+    mo.wx += hdt * f.mx * rI;
+    mo.wz += hdt * f.mz * rI;
   }
 }
 
@@ -211,14 +212,14 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
   const double im = mo.inv_mass;
   if (im == 0.0) { p.load[i] = Load{0, 0, 0, 0, 0, 0, 0, 0}; return {}; }
   const double hdt = 0.5 * dt, L = dom.length_x, W = dom.width_y, hL = 0.5 * L, hW = 0.5 * W;
-  const double iI = mo.inv_inertia;
+  const double rI = p.pos[i].r * mo.inv_inertia;
   // By reference: GCC spilled a local copy to the stack and read it back
   // misaligned, a store-forwarding stall that held 25 % of this pass's perf
   // samples (3D bench). The share of the pass fell only from 17.5 to 16.9 %.
   const Load& f = p.load[i];
   PosRad& q = p.pos[i];
-  if constexpr (Pending) kick_grain<Is3D>(mo, f, hdt, im, iI);
-  kick_grain<Is3D>(mo, f, hdt, im, iI);
+  if constexpr (Pending) kick_grain<Is3D>(mo, f, hdt, im, rI);
+  kick_grain<Is3D>(mo, f, hdt, im, rI);
   double xn = q.x + dt * mo.vx;
   if (xn >= L) xn -= L; else if (xn < 0.0) xn += L;
   q.x = xn;
@@ -289,10 +290,12 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
       Motion& mo = mot[i + q];
       const Load& f = load[i + q];
       __m256d m0 = _mm256_load_pd(&mo.vx), m1 = _mm256_load_pd(&mo.wy);  // (vx, vy, vz, wx), (wy, wz, 1/m, 1/I)
-      const __m256d c0 = _mm256_permute4x64_pd(m1, 0xea);                 // (1/m, 1/m, 1/m, 1/I)
-      const __m256d c1 = _mm256_blend_pd(_mm256_permute4x64_pd(m1, 0xff), zero, 0xc);  // (1/I, 1/I, 0, 0)
+      const __m256d rr = _mm256_broadcast_sd(&pos[i + q].r);
+      const __m256d rI = _mm256_mul_pd(_mm256_permute4x64_pd(m1, 0xff), rr);  // r/I (as r * (1/I))
+      const __m256d c0 = _mm256_blend_pd(_mm256_permute4x64_pd(m1, 0xaa), rI, 0x8);  // (1/m, 1/m, 1/m, r/I)
+      const __m256d c1 = _mm256_blend_pd(rI, zero, 0xc);                             // (r/I, r/I, 0, 0)
       const __m256d k0 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.fx)), c0);
-      const __m256d k1 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.ty)), c1);  // (pads are 0)
+      const __m256d k1 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.my)), c1);  // (pads are 0)
       if constexpr (Pending) {
         m0 = _mm256_blend_pd(m0, _mm256_add_pd(m0, k0), moving0);
         m1 = _mm256_blend_pd(m1, _mm256_add_pd(m1, k1), moving1);
@@ -307,7 +310,7 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
       x = blend(x, _mm256_add_pd(x, Lrow), _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_LT_OQ), wrap_lanes));
       _mm256_store_pd(&pos[i + q].x, x);
       _mm256_store_pd(&load[i + q].fx, _mm256_mul_pd(_mm256_set1_pd(mass[i + q]), grow));
-      _mm256_store_pd(&load[i + q].ty, zero);
+      _mm256_store_pd(&load[i + q].my, zero);
       P[q] = x;
     }
     __m256d c[4];  // x, y, z, r of the four grains
@@ -449,7 +452,7 @@ inline void kick_one(Particles& p, double hdt, std::size_t i) {
   Motion& mo = p.mot[i];
   const double im = mo.inv_mass;
   if (im == 0.0) return;
-  kick_grain<Is3D>(mo, p.load[i], hdt, im, mo.inv_inertia);
+  kick_grain<Is3D>(mo, p.load[i], hdt, im, p.pos[i].r * mo.inv_inertia);
 }
 
 template <bool Is3D>

@@ -41,7 +41,7 @@ class CheckpointReader;
 namespace sedrans::dem {
 
 // What an external-force callable may touch: add into load[i].fx.. (force
-// [m g]) and load[i].tx.. (torque [m g d]) for i < n.
+// [m g]) and load[i].mx.. (torque / radius of grain i [m g]) for i < n.
 struct ForceView {
   Load* load;
   std::size_t n;
