@@ -205,15 +205,18 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
               static_cast<double>(sys.neighbor_list().inbr.size()) / sys.particles().size(),
               sys.neighbor_list().builds, sys.neighbor_list().inner_builds);
   std::printf("sedrans_ns_per_particle_step %.2f\n", ns);
-  {  // FNV-1a of the final positions and velocities: equal hashes = bit-identical trajectories
+  {  // FNV-1a of the final positions, velocities and angular velocities (the
+     // state, not the per-grain constants): equal hashes = bit-identical trajectories
     const Particles& p = sys.particles();
     std::uint64_t h = 1469598103934665603ULL;
     auto mix = [&](const void* data, std::size_t bytes) {
       const auto* c = static_cast<const unsigned char*>(data);
       for (std::size_t k = 0; k < bytes; ++k) { h ^= c[k]; h *= 1099511628211ULL; }
     };
-    mix(p.pos.data(), p.pos.size() * sizeof(PosRad));
-    mix(p.mot.data(), p.mot.size() * sizeof(Motion));
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      mix(&p.pos[i].x, 3 * sizeof(double));
+      mix(&p.mot[i].vx, 6 * sizeof(double));
+    }
     std::printf("sedrans_state_hash %016llx  (after %ld steps)\n", static_cast<unsigned long long>(h), sys.step_count());
   }
   if (blocks > 1)

@@ -6,7 +6,7 @@
 // A grain of diameter d_i has mass (d_i/d)^3 (same material density) and
 // moment of inertia I = m d^2/10 (paper, after eq:motion).
 // Fixed grains (rough base) keep their mass for reporting but have zero
-// inverse mass and inverse inertia: the integrator never moves them.
+// inverse mass and zero r/I: the integrator never moves them.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -17,7 +17,7 @@ namespace sedrans::dem {
 
 // Per-grain records, grouped by what the contact loop reads together: one
 // 32-byte record (position + radius) and one 64-byte cache line (velocity,
-// angular velocity, inverse mass and inertia) per neighbour, and one 64-byte
+// angular velocity, 1/m and r/I) per neighbour, and one 64-byte
 // line of accumulated force and torque. The arrays stay separate (structure of
 // arrays at the level of fields that are used together, as HOOMD's
 // pos/vel Scalar4 arrays): splitting them into 16 scalar arrays costs ~16
@@ -29,7 +29,7 @@ struct alignas(64) Motion {
   double vx, vy, vz;        // [sqrt(g d)]
   double wx, wy, wz;        // [sqrt(g/d)]
   double inv_mass;          // 0 for fixed grains
-  double inv_inertia;       // 0 for fixed grains or frozen rotation
+  double r_inv_inertia;     // r / I [1/(m d)] (the kick: w += dt/2 (r/I) Load::m); 0 for fixed grains or frozen rotation
 };
 // Load: force F and m = T / r_i, the torque divided by the grain's radius.
 // A contact acts on both grains with the same m = F_t x n (n from j to i;
@@ -56,7 +56,7 @@ struct Particles {
                   bool is_fixed = false);
   // Rotation frozen (I -> infinity): the grain slides like a block. Used by
   // the incline test, where a free sphere would roll instead of sticking.
-  void freeze_rotation(std::size_t i) { mot[i].inv_inertia = 0.0; }
+  void freeze_rotation(std::size_t i) { mot[i].r_inv_inertia = 0.0; }
 
   Vec3 position(std::size_t i) const { return {pos[i].x, pos[i].y, pos[i].z}; }
   Vec3 velocity(std::size_t i) const { return {mot[i].vx, mot[i].vy, mot[i].vz}; }

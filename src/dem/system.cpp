@@ -176,8 +176,8 @@ void System::compute_forces(bool advance) {
     compute_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, advance, split_);
 }
 
-// Half-kick of one mobile grain: v += dt/2 f/m, w += dt/2 T/I with T = r m
-// (rI = r/I, as r * (1/I)).
+// Half-kick of one mobile grain: v += dt/2 f/m, w += dt/2 T/I = dt/2 (r/I) m
+// (rI = Motion::r_inv_inertia).
 template <bool Is3D>
 inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double rI) {
   mo.vx += hdt * f.fx * im;
@@ -212,7 +212,7 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
   const double im = mo.inv_mass;
   if (im == 0.0) { p.load[i] = Load{0, 0, 0, 0, 0, 0, 0, 0}; return {}; }
   const double hdt = 0.5 * dt, L = dom.length_x, W = dom.width_y, hL = 0.5 * L, hW = 0.5 * W;
-  const double rI = p.pos[i].r * mo.inv_inertia;
+  const double rI = mo.r_inv_inertia;
   // By reference: GCC spilled a local copy to the stack and read it back
   // misaligned, a store-forwarding stall that held 25 % of this pass's perf
   // samples (3D bench). The share of the pass fell only from 17.5 to 16.9 %.
@@ -262,7 +262,7 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
   const double *is2 = nl.inv_s2.data(), *iq2 = nl.inv_q2.data();
   const double L = dom.length_x, W = Is3D ? dom.width_y : 0.0;
   const bool floor = dom.floor_z.has_value();
-  // lanes that change: (x, y, z, r) / (vx, vy, vz, wx) and (wy, wz, 1/m, 1/I)
+  // lanes that change: (x, y, z, r) / (vx, vy, vz, wx) and (wy, wz, 1/m, r/I)
   constexpr int moving0 = Is3D ? 0xf : 0x5, moving1 = Is3D ? 0xf : 0x1;
   const __m256d zero = _mm256_setzero_pd(), hdt = _mm256_set1_pd(0.5 * dt);
   const __m256d dtv = _mm256_blend_pd(_mm256_set1_pd(dt), zero, 0x8);  // (dt, dt, dt, 0)
@@ -289,11 +289,9 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
     for (int q = 0; q < 4; ++q) {
       Motion& mo = mot[i + q];
       const Load& f = load[i + q];
-      __m256d m0 = _mm256_load_pd(&mo.vx), m1 = _mm256_load_pd(&mo.wy);  // (vx, vy, vz, wx), (wy, wz, 1/m, 1/I)
-      const __m256d rr = _mm256_broadcast_sd(&pos[i + q].r);
-      const __m256d rI = _mm256_mul_pd(_mm256_permute4x64_pd(m1, 0xff), rr);  // r/I (as r * (1/I))
-      const __m256d c0 = _mm256_blend_pd(_mm256_permute4x64_pd(m1, 0xaa), rI, 0x8);  // (1/m, 1/m, 1/m, r/I)
-      const __m256d c1 = _mm256_blend_pd(rI, zero, 0xc);                             // (r/I, r/I, 0, 0)
+      __m256d m0 = _mm256_load_pd(&mo.vx), m1 = _mm256_load_pd(&mo.wy);  // (vx, vy, vz, wx), (wy, wz, 1/m, r/I)
+      const __m256d c0 = _mm256_permute4x64_pd(m1, 0xea);                 // (1/m, 1/m, 1/m, r/I)
+      const __m256d c1 = _mm256_blend_pd(_mm256_permute4x64_pd(m1, 0xff), zero, 0xc);  // (r/I, r/I, 0, 0)
       const __m256d k0 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.fx)), c0);
       const __m256d k1 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.my)), c1);  // (pads are 0)
       if constexpr (Pending) {
@@ -452,7 +450,7 @@ inline void kick_one(Particles& p, double hdt, std::size_t i) {
   Motion& mo = p.mot[i];
   const double im = mo.inv_mass;
   if (im == 0.0) return;
-  kick_grain<Is3D>(mo, p.load[i], hdt, im, p.pos[i].r * mo.inv_inertia);
+  kick_grain<Is3D>(mo, p.load[i], hdt, im, mo.r_inv_inertia);
 }
 
 template <bool Is3D>
@@ -581,8 +579,8 @@ double System::kinetic_energy() const {
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (p_.mot[i].inv_mass == 0.0) continue;
     e += 0.5 * p_.mass[i] * (p_.mot[i].vx * p_.mot[i].vx + p_.mot[i].vy * p_.mot[i].vy + p_.mot[i].vz * p_.mot[i].vz);
-    if (p_.mot[i].inv_inertia > 0.0)
-      e += 0.5 / p_.mot[i].inv_inertia * (p_.mot[i].wx * p_.mot[i].wx + p_.mot[i].wy * p_.mot[i].wy + p_.mot[i].wz * p_.mot[i].wz);
+    if (p_.mot[i].r_inv_inertia > 0.0)  // I = r / (r/I)
+      e += 0.5 * p_.pos[i].r / p_.mot[i].r_inv_inertia * (p_.mot[i].wx * p_.mot[i].wx + p_.mot[i].wy * p_.mot[i].wy + p_.mot[i].wz * p_.mot[i].wz);
   }
   return e;
 }
