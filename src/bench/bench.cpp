@@ -13,6 +13,12 @@
 //                                      --batched-pairs forces the batched (non-AVX) contact
 //                                      and kick-drift passes (same values, for timing them)
 //   sedrans_bench --time quasi2d ...   the same for the quasi-2D paper bed of the full table
+//   sedrans_bench --time FILE|quasi2d --force-pass C [--steps N] [--blocks B] [--threads T]
+//                                      N steps, then B blocks of C force evaluations at the
+//                                      state reached (histories not advanced, nothing moves):
+//                                      the contact pass + gravity and floor, without the
+//                                      kick-drift pass and the list builds, and with far less
+//                                      spread than whole steps on a shared machine
 //   sedrans_bench --write-profile PATH measure phi(z) of a prepared quasi-2D bed, write it
 //
 // Timings are medians of interleaved repeats (the machine is shared).
@@ -121,6 +127,24 @@ double time_steps(System& sys, int threads, long steps) {
   return (t1 - t0) * 1e9 / (static_cast<double>(steps) * sys.particles().mobile_count());
 }
 
+}  // namespace
+namespace sedrans::dem {
+// One force evaluation (gravity, floor and the contact pass) at a frozen
+// state, again and again: the histories are not advanced and nothing moves,
+// so every call does the same work on the same data. The step's own cost
+// less the kick-drift pass and the list builds, with far less spread than
+// whole steps on a shared machine (blocks agree within ~1 %).
+struct ForcePassProbe {
+  static double ns_per_grain(System& s, int calls) {
+    s.finish_kick();
+    const double t0 = now();
+    for (int c = 0; c < calls; ++c) s.compute_forces(false);
+    return (now() - t0) * 1e9 / (static_cast<double>(calls) * s.p_.mobile_count());
+  }
+};
+}  // namespace sedrans::dem
+namespace {
+
 // Head-on collision of two mean grains (no gravity): measured e and t_c with
 // dt = t_c/N, against the closed form. The accuracy study behind N = 50.
 void accuracy_study() {
@@ -186,11 +210,25 @@ System quasi2d_paper_bed() {
 }
 
 // file: a LAMMPS data file of the 3D peer scene, or "quasi2d" for the quasi-2D paper bed.
-int run_time_mode(const std::string& file, long steps, int threads, int blocks, double inner_skin, bool print_blocks) {
+int run_time_mode(const std::string& file, long steps, int threads, int blocks, double inner_skin, bool print_blocks,
+                  int force_pass) {
   System sys = file == "quasi2d" ? quasi2d_paper_bed() : peer_system(file);
   if (inner_skin >= 0) {
     sys.set_inner_skin(inner_skin);
     sys.mutable_particles();  // the list is built again, with that inner skin, before the first step
+  }
+  if (force_pass > 0) {  // `steps` steps, then blocks of force_pass evaluations at the state reached
+    sys.set_threads(threads);
+    sys.run(steps);
+    std::vector<double> ns;
+    for (int b = 0; b < blocks; ++b) ns.push_back(sedrans::dem::ForcePassProbe::ns_per_grain(sys, force_pass));
+    std::sort(ns.begin(), ns.end());
+    std::printf("sedrans: %zu grains after %ld steps, %d thread(s), inner list entries/grain = %.2f\n",
+                sys.particles().size(), steps, threads,
+                static_cast<double>(sys.neighbor_list().inbr.size()) / sys.particles().size());
+    std::printf("sedrans_force_pass_ns_per_grain %.2f  (median of %d blocks of %d evaluations; fastest %.2f)\n",
+                ns[ns.size() / 2], blocks, force_pass, ns.front());
+    return 0;
   }
   std::vector<double> block_ns;
   for (int b = 0; b < blocks; ++b) block_ns.push_back(time_steps(sys, threads, std::max(1L, steps / blocks)));
@@ -361,6 +399,7 @@ int main(int argc, char** argv) {
     int threads = 1, blocks = 1;
     double inner_skin = -1;  // < 0: the engine's default
     bool print_blocks = false;
+    int force_pass = 0;
     for (int a = 1; a < argc; ++a) {
       const std::string k = argv[a];
       auto val = [&]() -> std::string {
@@ -375,10 +414,11 @@ int main(int argc, char** argv) {
       else if (k == "--print-blocks") print_blocks = true;
       else if (k == "--batched-pairs") sedrans::dem::set_vector_gather_scatter(false);
       else if (k == "--write-profile") profile = val();
+      else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --force-pass CALLS, --write-profile PATH)");
     }
-    if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks);
+    if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks, force_pass);
     if (!profile.empty()) return run_profile_mode(profile);
     return run_full();
   } catch (const std::exception& e) {

@@ -88,6 +88,8 @@ inline constexpr int inner_retry_builds = 8;
 // Returns whether the AVX forms are now in use.
 bool set_vector_gather_scatter(bool on);
 
+struct ForcePassProbe;  // (sedrans_bench --force-pass: times compute_forces alone)
+
 class System {
  public:
   // dt <= 0 selects t_c(pair of mean grains)/default_steps_per_contact.
@@ -202,6 +204,7 @@ class System {
   };
 
  private:
+  friend struct ForcePassProbe;
   ForceView view() {
     return {p_.load.data(), p_.size()};
   }
