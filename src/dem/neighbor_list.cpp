@@ -277,6 +277,14 @@ void NeighborList::synced_hist(std::vector<double>& out) const {
 
 void NeighborList::sync_hist() { write_inner_hist(hist); }
 
+double NeighborList::next_inner_skin(const Motion& m, double s) const {
+  if (!(inner_skin > 0.0 && inner_active)) return s;
+  const double q_slow = 0.5 * inner_skin;
+  const double v2 = m.vx * m.vx + m.vy * m.vy + m.vz * m.vz;
+  const bool fast = m.inv_mass != 0.0 && v2 * inner_time * inner_time > q_slow * q_slow;
+  return std::min(s, fast ? std::sqrt(v2) * inner_time : q_slow);
+}
+
 void NeighborList::build_inner(const Particles& p, const Domain& dom) {
   const std::size_t n = p.size();
   const bool is3d = dom.is_3d();
@@ -299,17 +307,7 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
   auto& q = scratch.sk;  // q_i of this inner build (the outer build's own s_i are in s_out)
   q.resize(n);
   const bool tight = inner_skin > 0.0 && inner_active;
-  const double q_slow = 0.5 * inner_skin;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& m = p.mot[i];
-    const double v2 = m.vx * m.vx + m.vy * m.vy + m.vz * m.vz;
-    double qi = s_out[i];
-    if (tight) {
-      const bool fast = m.inv_mass != 0.0 && v2 * inner_time * inner_time > q_slow * q_slow;
-      qi = std::min(qi, fast ? std::sqrt(v2) * inner_time : q_slow);
-    }
-    q[i] = qi;
-  }
+  for (std::size_t i = 0; i < n; ++i) q[i] = next_inner_skin(p.mot[i], s_out[i]);
   for (std::size_t i = 0; i < n; ++i) {
     const PosRad a = p.pos[i];
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
@@ -331,6 +329,24 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
     inv_q2[i] = 1.0 / (q[i] * q[i]);
   }
   ++inner_builds;
+}
+
+bool NeighborList::inner_fits(const Particles& p, const Domain& dom) const {
+  const std::size_t n = p.size();
+  if (x0.size() != n || inv_s2.size() != n) return false;  // (no list yet)
+  const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
+  const bool is3d = dom.is_3d();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.mot[i].inv_mass == 0.0) continue;
+    const double s = s_out.size() == n ? s_out[i] : 1.0 / std::sqrt(inv_s2[i]);
+    const PosRad& a = p.pos[i];
+    double dx = a.x - x0[i], dy = is3d ? a.y - y0[i] : 0.0;
+    if (dx > hL) dx -= L; else if (dx < -hL) dx += L;
+    if (dy > hW) dy -= W; else if (dy < -hW) dy += W;
+    const double dz = a.z - z0[i], q = next_inner_skin(p.mot[i], s);
+    if (!(std::sqrt(dx * dx + dy * dy + dz * dz) + q <= s)) return false;  // (NaN: false)
+  }
+  return true;
 }
 
 }  // namespace sedrans::dem

@@ -83,7 +83,15 @@ struct NeighborList {
   void write_inner_hist(std::vector<double>& h) const;  // (the two above)
   long inner_builds = 0;
   // Rebuild the inner level from the outer list at the current positions.
+  // Valid while no grain moves q_i from here if the outer list holds every
+  // pair that comes that close meanwhile: inner_fits().
   void build_inner(const Particles& p, const Domain& dom);
+  // Whether an inner level built now stays inside the outer list until it
+  // is stale: |x_i - x0_i| + q_i <= s_i for every mobile grain, with the
+  // q_i the build would use (one pass over the grains; false on NaN).
+  bool inner_fits(const Particles& p, const Domain& dom) const;
+  // q_i of grain i at an inner build now (s: its outer skin s_i).
+  double next_inner_skin(const Motion& m, double s) const;
 
   // scratch reused by build() (no allocation or page faults per rebuild)
   struct Scratch {

@@ -192,6 +192,10 @@ inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double 
 
 // Squared displacements since the last list builds, in units of the grain's
 // own skin: outer list (s_i) and inner list (q_i). > 1: that list is stale.
+// The outer one is computed in the passes only where its rebuild time
+// matters (Outer: a run that reorders the grains at outer builds, see
+// System::kick_drift); otherwise it stays 0 and is checked when the inner
+// list is stale.
 struct Moved {
   double outer = 0.0, inner = 0.0;
   void take(const Moved& m) {  // the larger of each
@@ -200,12 +204,14 @@ struct Moved {
   }
 };
 
+inline double nan_huge(double r) { return std::isnan(r) ? HUGE_VAL : r; }
+
 // First half-kick + drift of grain i; returns its displacements since the
 // last list builds (NaN-safe), and starts the next force evaluation
 // (gravity + floor) while the grain is in cache.
 // Pending: the last step's second half-kick (the same forces) comes first,
 // as kick_one() would have done it.
-template <bool Is3D, bool Pending>
+template <bool Is3D, bool Pending, bool Outer>
 inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
                             double* fh, double dt, std::size_t i) {
   Motion& mo = p.mot[i];
@@ -224,20 +230,21 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
   if (xn >= L) xn -= L; else if (xn < 0.0) xn += L;
   q.x = xn;
   q.z += dt * mo.vz;
-  const double dx = min_image(xn - nl.x0[i], L, hL), ex = min_image(xn - nl.xi0[i], L, hL);
-  const double dz = q.z - nl.z0[i], ez = q.z - nl.zi0[i];
-  double d2 = dx * dx + dz * dz, e2 = ex * ex + ez * ez;
+  const double ex = min_image(xn - nl.xi0[i], L, hL), ez = q.z - nl.zi0[i];
+  double e2 = ex * ex + ez * ez;
   if constexpr (Is3D) {
     double yn = q.y + dt * mo.vy;
     if (yn >= W) yn -= W; else if (yn < 0.0) yn += W;
     q.y = yn;
-    const double dy = min_image(yn - nl.y0[i], W, hW), ey = min_image(yn - nl.yi0[i], W, hW);
-    d2 += dy * dy;
+    const double ey = min_image(yn - nl.yi0[i], W, hW);
     e2 += ey * ey;
   }
   body_and_floor<Is3D>(p, dom, model, fh, dt, i);
-  const double r = d2 * nl.inv_s2[i], ri = e2 * nl.inv_q2[i];
-  return {std::isnan(r) ? HUGE_VAL : r, ri};
+  const double ri = nan_huge(e2 * nl.inv_q2[i]);
+  if constexpr (!Outer) return {0.0, ri};
+  const double dx = min_image(q.x - nl.x0[i], L, hL), dz = q.z - nl.z0[i];
+  const double dy = Is3D ? min_image(q.y - nl.y0[i], W, hW) : 0.0;
+  return {nan_huge((dx * dx + dz * dz + dy * dy) * nl.inv_s2[i]), ri};
 }
 
 #if defined(__x86_64__)
@@ -249,7 +256,7 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
 // same values (test vector_and_scalar_gather_scatter_agree). A group with a
 // fixed grain, and grains touching the floor or with a floor history to
 // clear, go through the scalar form (body_and_floor).
-template <bool Is3D, bool Pending>
+template <bool Is3D, bool Pending, bool Outer>
 __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domain& dom, const ContactModel& model,
                                                        const NeighborList& nl, double* fh, double dt,
                                                        std::size_t i0, std::size_t i1) {
@@ -281,7 +288,7 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
     if (mot[i].inv_mass == 0.0 || mot[i + 1].inv_mass == 0.0 || mot[i + 2].inv_mass == 0.0 ||
         mot[i + 3].inv_mass == 0.0) {
       for (std::size_t u = i; u < i + 4; ++u) {
-        tail.take(kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, u));
+        tail.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, u));
       }
       continue;
     }
@@ -313,22 +320,26 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
     }
     __m256d c[4];  // x, y, z, r of the four grains
     rows(P[0], P[1], P[2], P[3], c);
-    const __m256d dx = min_image4(_mm256_sub_pd(c[0], _mm256_loadu_pd(x0 + i)), Lc, hLc);
-    const __m256d dz = _mm256_sub_pd(c[2], _mm256_loadu_pd(z0 + i));
     const __m256d ex = min_image4(_mm256_sub_pd(c[0], _mm256_loadu_pd(xi0 + i)), Lc, hLc);
     const __m256d ez = _mm256_sub_pd(c[2], _mm256_loadu_pd(zi0 + i));
-    __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dz, dz));
     __m256d e2 = _mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ez, ez));
     if constexpr (Is3D) {
-      const __m256d dy = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(y0 + i)), Wc, hWc);
       const __m256d ey = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(yi0 + i)), Wc, hWc);
-      d2 = _mm256_add_pd(d2, _mm256_mul_pd(dy, dy));
       e2 = _mm256_add_pd(e2, _mm256_mul_pd(ey, ey));
     }
-    __m256d r = _mm256_mul_pd(d2, _mm256_loadu_pd(is2 + i));
-    r = blend(r, huge, _mm256_cmp_pd(r, r, _CMP_UNORD_Q));
-    amax = _mm256_max_pd(r, amax);
-    bmax = _mm256_max_pd(_mm256_mul_pd(e2, _mm256_loadu_pd(iq2 + i)), bmax);  // (a NaN lane is dropped, as by std::max)
+    __m256d ri = _mm256_mul_pd(e2, _mm256_loadu_pd(iq2 + i));
+    bmax = _mm256_max_pd(blend(ri, huge, _mm256_cmp_pd(ri, ri, _CMP_UNORD_Q)), bmax);  // (nan_huge)
+    if constexpr (Outer) {
+      const __m256d dx = min_image4(_mm256_sub_pd(c[0], _mm256_loadu_pd(x0 + i)), Lc, hLc);
+      const __m256d dz = _mm256_sub_pd(c[2], _mm256_loadu_pd(z0 + i));
+      __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dz, dz));
+      if constexpr (Is3D) {
+        const __m256d dy = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(y0 + i)), Wc, hWc);
+        d2 = _mm256_add_pd(d2, _mm256_mul_pd(dy, dy));
+      }
+      __m256d r = _mm256_mul_pd(d2, _mm256_loadu_pd(is2 + i));
+      amax = _mm256_max_pd(blend(r, huge, _mm256_cmp_pd(r, r, _CMP_UNORD_Q)), amax);
+    }
     if (floor) {
       // r - (z - floor_z) > 0: touching the floor; else a floor history to clear
       const int touching = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(c[3], _mm256_sub_pd(c[2], fz0)), zero, _CMP_GT_OQ));
@@ -340,7 +351,7 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
           if (((touching >> q) & 1) || ((held >> (2 * q)) & 3)) body_and_floor<Is3D>(p, dom, model, fh, dt, i + q);
     }
   }
-  for (; i < i1; ++i) tail.take(kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i));
+  for (; i < i1; ++i) tail.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i));
   alignas(32) double a[4], b[4];
   _mm256_store_pd(a, amax);
   _mm256_store_pd(b, bmax);
@@ -349,19 +360,19 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
 }
 #endif
 
-template <bool Is3D, bool Pending>
+template <bool Is3D, bool Pending, bool Outer>
 Moved kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
                      double* fh, double dt, int threads) {
   const std::size_t n = p.size();
   double a = 0.0, b = 0.0;
 #if defined(__x86_64__)
   if (avx2_paths) {
-    if (threads <= 1) return kick_drift_range<Is3D, Pending>(p, dom, model, nl, fh, dt, 0, n);
+    if (threads <= 1) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, 0, n);
 #pragma omp parallel num_threads(threads) reduction(max : a, b)
     {
       const std::size_t t = omp_get_thread_num(), T = omp_get_num_threads(), n4 = n / 4;
       const std::size_t lo = n4 * t / T * 4, hi = t + 1 == T ? n : n4 * (t + 1) / T * 4;
-      const Moved m = kick_drift_range<Is3D, Pending>(p, dom, model, nl, fh, dt, lo, hi);
+      const Moved m = kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, lo, hi);
       a = std::max(a, m.outer);
       b = std::max(b, m.inner);
     }
@@ -370,7 +381,7 @@ Moved kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model,
 #endif
   if (threads <= 1) {
     for (std::size_t i = 0; i < n; ++i) {
-      const Moved m = kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i);
+      const Moved m = kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i);
       a = std::max(a, m.outer);
       b = std::max(b, m.inner);
     }
@@ -378,11 +389,21 @@ Moved kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model,
   }
 #pragma omp parallel for num_threads(threads) reduction(max : a, b) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const Moved m = kick_drift_one<Is3D, Pending>(p, dom, model, nl, fh, dt, i);
+    const Moved m = kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i);
     a = std::max(a, m.outer);
     b = std::max(b, m.inner);
   }
   return {a, b};
+}
+
+// kick_drift_all for the run-time flags.
+template <bool Is3D>
+Moved kick_drift_any(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
+                     double* fh, double dt, int threads, bool pending, bool outer) {
+  if (pending) return outer ? kick_drift_all<Is3D, true, true>(p, dom, model, nl, fh, dt, threads)
+                            : kick_drift_all<Is3D, true, false>(p, dom, model, nl, fh, dt, threads);
+  return outer ? kick_drift_all<Is3D, false, true>(p, dom, model, nl, fh, dt, threads)
+               : kick_drift_all<Is3D, false, false>(p, dom, model, nl, fh, dt, threads);
 }
 
 void System::kick_drift() {
@@ -394,14 +415,26 @@ void System::kick_drift() {
   const double* z0 = nl_.z0.data();
   double* fh = floor_hist_.data();
   const bool pending = kick_pending_;
-  const Moved moved =
-      is3d ? (pending ? kick_drift_all<true, true>(p_, dom_, model_, nl_, fh, dt_, threads_)
-                      : kick_drift_all<true, false>(p_, dom_, model_, nl_, fh, dt_, threads_))
-           : (pending ? kick_drift_all<false, true>(p_, dom_, model_, nl_, fh, dt_, threads_)
-                      : kick_drift_all<false, false>(p_, dom_, model_, nl_, fh, dt_, threads_));
+  // The contact passes read only the inner list, which holds every pair
+  // that can touch while no grain has moved q_i since it was built from a
+  // valid outer list. So the outer list is checked only when the inner one
+  // is stale (one pass then, about every hundred steps on a settled bed),
+  // except in a run that reorders the grains at outer builds
+  // (set_sort_interval): there the outer builds must come at the same steps
+  // whatever the inner builds did (a resumed run rebuilds the inner list),
+  // and the kick-drift pass checks both lists every step. Elsewhere the
+  // trajectories do not depend on when the lists are built (the forces are
+  // summed in the lists' canonical order: rows by i, j ascending).
+  const bool outer_each_step = this->outer_each_step();
+  const Moved moved = is3d ? kick_drift_any<true>(p_, dom_, model_, nl_, fh, dt_, threads_, pending, outer_each_step)
+                           : kick_drift_any<false>(p_, dom_, model_, nl_, fh, dt_, threads_, pending, outer_each_step);
   kick_pending_ = false;
-  const double maxd2 = moved.outer;
-  if (maxd2 <= 1.0 && moved.inner > 1.0) {  // (an outer build rebuilds both)
+  if (!outer_each_step && !(moved.inner > 1.0)) return;
+  // Checked every step, the outer list only has to hold the pairs that can
+  // touch (no grain has moved s_i); checked only now, it must hold every pair
+  // the new inner list may meet before it is stale (|x_i - x0_i| + q_i <= s_i).
+  const bool outer_valid = outer_each_step ? moved.outer <= 1.0 : nl_.inner_fits(p_, dom_);
+  if (outer_valid && moved.inner > 1.0) {  // (an outer build rebuilds both)
     // An inner build costs about one walk of the outer list; when they come
     // more often than every inner_min_steps steps (grains in transport) the
     // tight list does not pay: off until inner_retry_builds outer builds on.
@@ -413,9 +446,10 @@ void System::kick_drift() {
     nl_.build_inner(p_, dom_);
     last_inner_step_ = step_;
   }
-  if (maxd2 > 1.0) {  // (maxd2: the largest squared displacement in units of the grain's skin)
+  if (!outer_valid) {
+    const double maxd2 = moved.outer;  // (the largest squared displacement in units of the grain's skin)
     const double s_big = std::max(nl_.max_skin, 0.5 * nl_.skin);
-    if (!std::isfinite(maxd2) || maxd2 * s_big * s_big > 1e6) {
+    if (!outer_each_step || !std::isfinite(maxd2) || maxd2 * s_big * s_big > 1e6) {
       // find the culprit for the message
       for (std::size_t i = 0; i < n; ++i) {
         const PosRad& q = pos[i];
@@ -569,8 +603,17 @@ void System::reorder_keep_history() {
     for (int c = 0; c < hd; ++c) nl_.hist[q * hd + c] = e[q].h[c];
   }
   for (std::size_t i = 0; i < n; ++i) nl_.start[i + 1] += nl_.start[i];
-  nl_.build_inner(p_, dom_);  // (the inner level refers to the old indices)
+  // (the inner level refers to the old indices; it is built from the outer
+  // list if that is still valid, kick_drift)
+  rebuild_inner_level();
   ++sorts_;
+}
+
+void System::rebuild_inner_level() {
+  // Checked every step, the outer list is valid for any inner build; checked
+  // at inner builds only, it may not be (kick_drift).
+  if (outer_each_step() || nl_.inner_fits(p_, dom_)) nl_.build_inner(p_, dom_);
+  else nl_.build(p_, dom_);
 }
 
 double System::kinetic_energy() const {

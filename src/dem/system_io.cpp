@@ -140,7 +140,6 @@ void System::load(core::CheckpointReader& r) {
   r.end_section();
   p_ = std::move(p);
   nl_ = std::move(nl);
-  nl_.build_inner(p_, dom_);  // not saved: it does not change the forces (neighbor_list.hpp)
   split_ = RowSplit{};
   floor_hist_ = std::move(fh);
   time_ = t;
@@ -150,6 +149,10 @@ void System::load(core::CheckpointReader& r) {
   sort_interval_ = static_cast<long>(sort_interval);
   last_sort_step_ = static_cast<long>(last_sort);
   sorts_ = static_cast<long>(sorts);
+  // The inner level is not saved: it does not change the forces
+  // (neighbor_list.hpp); built again here (rebuild_inner_level: from the
+  // outer list where that is valid for it).
+  rebuild_inner_level();
 }
 
 }  // namespace sedrans::dem

@@ -285,6 +285,10 @@ BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
   // and at a wide one kept on at every rebuild rate, and with the default
   // switching (off while inner builds come too often), while the tight
   // lists hold fewer pairs and are rebuilt more often than the outer one.
+  // The outer list is checked only when the inner one is stale
+  // (System::kick_drift: then it must hold every pair the new inner list may
+  // meet), so its builds come at other steps than with the inner level off;
+  // the trajectories do not change. A pair missed by either level would.
   for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
     const bool is3d = layout == Layout::periodic_3d;
     const Domain dom = floor_box(layout);
@@ -322,7 +326,7 @@ BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
       BOOST_TEST(off.neighbor_list().inbr.size() == off.neighbor_list().pair_count());
       BOOST_TEST(inner_share < 0.9);
       BOOST_TEST(def.neighbor_list().inner_builds > def.neighbor_list().builds);
-      BOOST_TEST(def.neighbor_list().builds == off.neighbor_list().builds);
+      BOOST_TEST(def.neighbor_list().builds > 1);  // (the outer list is rebuilt too)
       BOOST_TEST_MESSAGE((is3d ? "3D" : "quasi-2D") << ": inner list holds " << inner_share
                                                     << " of the outer entries; builds outer "
                                                     << def.neighbor_list().builds << ", inner "
