@@ -44,7 +44,7 @@
 namespace sedrans::core {
 
 inline constexpr char checkpoint_magic[] = "SEDRANS-CKPT";  // 12 bytes, no terminator in the file
-inline constexpr std::uint32_t checkpoint_format_version = 4;  // 2: per-grain neighbour skins; 3: shooting slope of the column; 4: dem load[] holds torque / radius, mot[] r / I
+inline constexpr std::uint32_t checkpoint_format_version = 4;  // 2: per-grain neighbour skins; 3: shooting slope of the column; 4: dem load[] holds torque / radius, mot[] r w and r^2 / I
 
 // CRC-32 (reflected polynomial 0xEDB88320, as zlib/PNG) and FNV-1a 64.
 std::uint32_t crc32(const void* data, std::size_t n);

@@ -33,7 +33,7 @@ inline void set_velocity(dem::Particles& p, std::size_t i, double vx, double vz)
 inline void hold(dem::Particles& p, std::size_t i) {
   auto& m = p.mot[i];
   m.vx = m.vy = m.vz = 0.0;
-  m.wx = m.wy = m.wz = 0.0;
+  m.ux = m.uy = m.uz = 0.0;
 }
 
 // Move grain i (call through System::mutable_particles(): the neighbour list

@@ -110,7 +110,7 @@ System prepare_bed(const BedSpec& spec, BedReport* report) {
   BedReport rep = relax_to_rest(sys, spec.rest_kinetic_energy, spec.max_time);
   sys.set_contact(spec.contact);
   Particles& p = sys.mutable_particles();
-  for (auto& mo : p.mot) { mo.vx = mo.vy = mo.vz = 0.0; mo.wx = mo.wy = mo.wz = 0.0; }
+  for (auto& mo : p.mot) { mo.vx = mo.vy = mo.vz = 0.0; mo.ux = mo.uy = mo.uz = 0.0; }
   if (report) *report = rep;
   return sys;
 }

@@ -33,7 +33,6 @@ namespace {
 constexpr int batch_size = 128;
 struct alignas(64) Batch3 {
   double dx[batch_size], dy[batch_size], dz[batch_size], r2[batch_size], rs[batch_size];
-  double ri[batch_size], rj[batch_size];
   double dvx[batch_size], dvy[batch_size], dvz[batch_size];
   double Wx[batch_size], Wy[batch_size], Wz[batch_size];
   double hx[batch_size], hy[batch_size], hz[batch_size];
@@ -72,11 +71,10 @@ inline void gather_3d(Batch3& b, int n, const Motion* mot, const double* hist) {
   for (int q = 0; q < n; ++q) {
     const Motion& mi = mot[b.i[q]];
     const Motion& mj = mot[b.j[q]];
-    const double ri = b.ri[q], rj = b.rj[q];
     b.dvx[q] = mi.vx - mj.vx; b.dvy[q] = mi.vy - mj.vy; b.dvz[q] = mi.vz - mj.vz;
-    b.Wx[q] = ri * mi.wx + rj * mj.wx;
-    b.Wy[q] = ri * mi.wy + rj * mj.wy;
-    b.Wz[q] = ri * mi.wz + rj * mj.wz;
+    b.Wx[q] = mi.ux + mj.ux;  // r_i w_i + r_j w_j
+    b.Wy[q] = mi.uy + mj.uy;
+    b.Wz[q] = mi.uz + mj.uz;
     const double* hk = hist + 3 * b.k[q];
     b.hx[q] = hk[0]; b.hy[q] = hk[1]; b.hz[q] = hk[2];
   }
@@ -123,7 +121,7 @@ __attribute__((target("avx"), always_inline)) inline void pos_columns(const PosR
   rows(_mm256_load_pd(&pos[I[0]].x), _mm256_load_pd(&pos[I[1]].x), _mm256_load_pd(&pos[I[2]].x),
        _mm256_load_pd(&pos[I[3]].x), c);
 }
-// The four grains' Motion records (into g) and their (vx, vy, vz, wx) rows -> columns.
+// The four grains' Motion records (into g) and their (vx, vy, vz, ux) rows -> columns.
 __attribute__((target("avx"), always_inline)) inline void vel_columns(const Motion* mot, const std::uint32_t* I,
                                                                        const Motion** g, __m256d* c) {
   for (int p = 0; p < 4; ++p) g[p] = mot + I[p];
@@ -149,13 +147,13 @@ __attribute__((target("avx"), always_inline)) inline void add_loads(const Sink& 
   }
 }
 
-// (wy, wz) of four grains -> columns wy, wz
-__attribute__((target("avx"), always_inline)) inline void wyz_columns(const Motion* const* g, __m256d& wy,
-                                                                       __m256d& wz) {
-  const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(&g[0]->wy)), _mm_load_pd(&g[2]->wy), 1);
-  const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(&g[1]->wy)), _mm_load_pd(&g[3]->wy), 1);
-  wy = _mm256_unpacklo_pd(lo, hi);
-  wz = _mm256_unpackhi_pd(lo, hi);
+// (uy, uz) of four grains -> columns uy, uz
+__attribute__((target("avx"), always_inline)) inline void uyz_columns(const Motion* const* g, __m256d& uy,
+                                                                       __m256d& uz) {
+  const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(&g[0]->uy)), _mm_load_pd(&g[2]->uy), 1);
+  const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(&g[1]->uy)), _mm_load_pd(&g[3]->uy), 1);
+  uy = _mm256_unpacklo_pd(lo, hi);
+  uz = _mm256_unpackhi_pd(lo, hi);
 }
 
 // The history after the step: x where sticking, -(t + gamma_t v)/k_t where sliding.
@@ -232,23 +230,22 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
     }
     return;
   }
-  // velocities: rows (vx, vy, vz, wx) and (wy, wz) of each grain -> columns
+  // velocities: rows (vx, vy, vz, ux) and (uy, uz) of each grain -> columns
   __m256d dvx[G], dvy[G], dvz[G], Wx[G], Wy[G], Wz[G], hc[G][4];
   SEDRANS_EACH {
-    __m256d vi[4], vj[4], wyi, wzi, wyj, wzj;
+    __m256d vi[4], vj[4], uyi, uzi, uyj, uzj;
     const Motion* mi[4];
     const Motion* mj[4];
     vel_columns(mot, ii + 4 * g, mi, vi);
     vel_columns(mot, jj + 4 * g, mj, vj);
-    wyz_columns(mi, wyi, wzi);
-    wyz_columns(mj, wyj, wzj);
-    const __m256d ri = a[g][3], rj = b[g][3];
+    uyz_columns(mi, uyi, uzi);
+    uyz_columns(mj, uyj, uzj);
     dvx[g] = _mm256_sub_pd(vi[0], vj[0]);
     dvy[g] = _mm256_sub_pd(vi[1], vj[1]);
     dvz[g] = _mm256_sub_pd(vi[2], vj[2]);
-    Wx[g] = _mm256_add_pd(_mm256_mul_pd(ri, vi[3]), _mm256_mul_pd(rj, vj[3]));
-    Wy[g] = _mm256_add_pd(_mm256_mul_pd(ri, wyi), _mm256_mul_pd(rj, wyj));
-    Wz[g] = _mm256_add_pd(_mm256_mul_pd(ri, wzi), _mm256_mul_pd(rj, wzj));
+    Wx[g] = _mm256_add_pd(vi[3], vj[3]);  // r_i w_i + r_j w_j = u_i + u_j
+    Wy[g] = _mm256_add_pd(uyi, uyj);
+    Wz[g] = _mm256_add_pd(uzi, uzj);
     // histories: (hx, hy, hz) of each pair -> columns
     if constexpr (Full) {
       hist_columns(hist + 12 * g, hc[g]);
@@ -373,11 +370,11 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
     const Motion* mj[4];
     vel_columns(mot, ii + 4 * g, mi, vi);
     vel_columns(mot, jj + 4 * g, mj, vj);
-    const __m256d wyi = _mm256_setr_pd(mi[0]->wy, mi[1]->wy, mi[2]->wy, mi[3]->wy);
-    const __m256d wyj = _mm256_setr_pd(mj[0]->wy, mj[1]->wy, mj[2]->wy, mj[3]->wy);
+    const __m256d uyi = _mm256_setr_pd(mi[0]->uy, mi[1]->uy, mi[2]->uy, mi[3]->uy);
+    const __m256d uyj = _mm256_setr_pd(mj[0]->uy, mj[1]->uy, mj[2]->uy, mj[3]->uy);
     dvx[g] = _mm256_sub_pd(vi[0], vj[0]);
     dvz[g] = _mm256_sub_pd(vi[2], vj[2]);
-    Wy[g] = _mm256_add_pd(_mm256_mul_pd(a[g][3], wyi), _mm256_mul_pd(b[g][3], wyj));
+    Wy[g] = _mm256_add_pd(uyi, uyj);  // r_i w_i + r_j w_j
     if constexpr (Full) hc[g] = _mm256_loadu_pd(hist + 4 * g);
     else hc[g] = _mm256_setr_pd(*hk[g][0], *hk[g][1], *hk[g][2], *hk[g][3]);
   }
@@ -503,7 +500,7 @@ void contact_rows_3d(const Particles& p, const Domain& dom, const ContactModel& 
       // Branch-free: every listed pair fills slot n, which only touching pairs
       // keep (n advances by `touch`); an open pair's history is cleared.
       const bool touch = r2 < rs * rs;
-      b.dx[n] = dx; b.dy[n] = dy; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs; b.ri[n] = pi.r; b.rj[n] = pj.r;
+      b.dx[n] = dx; b.dy[n] = dy; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs;
       b.i[n] = static_cast<std::uint32_t>(i); b.j[n] = j; b.k[n] = k;
       b.open[no] = k;  // open pairs: history cleared at the flush
       n += touch ? 1 : 0;
@@ -594,7 +591,7 @@ void contact_rows_2d(const Particles& p, const Domain& dom, const ContactModel& 
       const Motion& mj = mot[j];
       b.dx[n] = dx; b.dz[n] = dz; b.r2[n] = r2; b.rs[n] = rs;
       b.dvx[n] = mi.vx - mj.vx; b.dvz[n] = mi.vz - mj.vz;
-      b.Wy[n] = pi.r * mi.wy + pj.r * mj.wy;
+      b.Wy[n] = mi.uy + mj.uy;  // r_i w_i + r_j w_j
       b.h[n] = hist[k];
       b.i[n] = static_cast<std::uint32_t>(i); b.j[n] = j; b.k[n] = k;
       n += touch ? 1 : 0;

@@ -19,7 +19,7 @@ std::size_t Particles::add(Vec3 p, double diameter, Vec3 vel, Vec3 om, bool is_f
   const double inertia = m * diameter * diameter / 10.0;  // I = m d^2/10
   pos.push_back({p.x, p.y, p.z, r});
   if (is_fixed) mot.push_back({0, 0, 0, 0, 0, 0, 0, 0});
-  else mot.push_back({vel.x, vel.y, vel.z, om.x, om.y, om.z, 1.0 / m, r * (1.0 / inertia)});
+  else mot.push_back({vel.x, vel.y, vel.z, r * om.x, r * om.y, r * om.z, 1.0 / m, r * r * (1.0 / inertia)});
   load.push_back({0, 0, 0, 0, 0, 0, 0, 0});
   mass.push_back(m);
   fixed.push_back(is_fixed ? 1 : 0);

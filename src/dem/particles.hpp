@@ -6,7 +6,7 @@
 // A grain of diameter d_i has mass (d_i/d)^3 (same material density) and
 // moment of inertia I = m d^2/10 (paper, after eq:motion).
 // Fixed grains (rough base) keep their mass for reporting but have zero
-// inverse mass and zero r/I: the integrator never moves them.
+// inverse mass and zero r^2/I: the integrator never moves them.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -17,7 +17,7 @@ namespace sedrans::dem {
 
 // Per-grain records, grouped by what the contact loop reads together: one
 // 32-byte record (position + radius) and one 64-byte cache line (velocity,
-// angular velocity, 1/m and r/I) per neighbour, and one 64-byte
+// surface speed r w, 1/m and r^2/I) per neighbour, and one 64-byte
 // line of accumulated force and torque. The arrays stay separate (structure of
 // arrays at the level of fields that are used together, as HOOMD's
 // pos/vel Scalar4 arrays): splitting them into 16 scalar arrays costs ~16
@@ -25,11 +25,14 @@ namespace sedrans::dem {
 struct alignas(32) PosRad {
   double x, y, z, r;  // [d]
 };
+// Motion keeps the rotation as the surface speed u = r w (what the contact
+// law adds: v_rel = v_i - v_j - (u_i + u_j) x n), and r^2 / I, by which the
+// kick turns the load's m = T / r into du = dt/2 (r^2/I) m; omega() gives w.
 struct alignas(64) Motion {
   double vx, vy, vz;        // [sqrt(g d)]
-  double wx, wy, wz;        // [sqrt(g/d)]
+  double ux, uy, uz;        // r w [sqrt(g d)]
   double inv_mass;          // 0 for fixed grains
-  double r_inv_inertia;     // r / I [1/(m d)] (the kick: w += dt/2 (r/I) Load::m); 0 for fixed grains or frozen rotation
+  double r2_inv_inertia;    // r^2 / I [1/m]; 0 for fixed grains or frozen rotation
 };
 // Load: force F and m = T / r_i, the torque divided by the grain's radius.
 // A contact acts on both grains with the same m = F_t x n (n from j to i;
@@ -56,11 +59,14 @@ struct Particles {
                   bool is_fixed = false);
   // Rotation frozen (I -> infinity): the grain slides like a block. Used by
   // the incline test, where a free sphere would roll instead of sticking.
-  void freeze_rotation(std::size_t i) { mot[i].r_inv_inertia = 0.0; }
+  void freeze_rotation(std::size_t i) { mot[i].r2_inv_inertia = 0.0; }
 
   Vec3 position(std::size_t i) const { return {pos[i].x, pos[i].y, pos[i].z}; }
   Vec3 velocity(std::size_t i) const { return {mot[i].vx, mot[i].vy, mot[i].vz}; }
-  Vec3 omega(std::size_t i) const { return {mot[i].wx, mot[i].wy, mot[i].wz}; }
+  Vec3 omega(std::size_t i) const {  // w = u / r
+    const double r = pos[i].r;
+    return {mot[i].ux / r, mot[i].uy / r, mot[i].uz / r};
+  }
   Vec3 force(std::size_t i) const { return {load[i].fx, load[i].fy, load[i].fz}; }
   double radius(std::size_t i) const { return pos[i].r; }
   double diameter(std::size_t i) const { return 2.0 * pos[i].r; }

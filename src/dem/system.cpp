@@ -38,13 +38,13 @@ inline void body_and_floor(Particles& p, const Domain& dom, const ContactModel& 
     if (delta > 0.0) {
       const double fn = m.normal.force(delta, mo.vz);
       if constexpr (Is3D) {
-        const double vtx = mo.vx - r * mo.wy, vty = mo.vy + r * mo.wx;
+        const double vtx = mo.vx - mo.uy, vty = mo.vy + mo.ux;
         double hz = 0.0, ftx, fty, ftz;
         m.tangential.force_3d(xi[0], xi[1], hz, 0.0, 0.0, 1.0, vtx, vty, 0.0, h, std::abs(fn), ftx, fty, ftz);
         fx += ftx; fy += fty; fz += fn;
         mx += fty; my -= ftx;  // F_t x n, n = +z
       } else {
-        const double vtx = mo.vx - r * mo.wy;
+        const double vtx = mo.vx - mo.uy;
         const double ftx = m.tangential.force_2d(xi[0], vtx, h, std::abs(fn));
         fx += ftx; fz += fn; my -= ftx;
       }
@@ -176,17 +176,17 @@ void System::compute_forces(bool advance) {
     compute_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, advance, split_);
 }
 
-// Half-kick of one mobile grain: v += dt/2 f/m, w += dt/2 T/I = dt/2 (r/I) m
-// (rI = Motion::r_inv_inertia).
+// Half-kick of one mobile grain: v += dt/2 f/m, u = r w += dt/2 r T/I =
+// dt/2 (r^2/I) m (r2I = Motion::r2_inv_inertia).
 template <bool Is3D>
-inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double rI) {
+inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double r2I) {
   mo.vx += hdt * f.fx * im;
   mo.vz += hdt * f.fz * im;
-  mo.wy += hdt * f.my * rI;
+  mo.uy += hdt * f.my * r2I;
   if constexpr (Is3D) {
     mo.vy += hdt * f.fy * im;
-    mo.wx += hdt * f.mx * rI;
-    mo.wz += hdt * f.mz * rI;
+    mo.ux += hdt * f.mx * r2I;
+    mo.uz += hdt * f.mz * r2I;
   }
 }
 
@@ -218,14 +218,14 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
   const double im = mo.inv_mass;
   if (im == 0.0) { p.load[i] = Load{0, 0, 0, 0, 0, 0, 0, 0}; return {}; }
   const double hdt = 0.5 * dt, L = dom.length_x, W = dom.width_y, hL = 0.5 * L, hW = 0.5 * W;
-  const double rI = mo.r_inv_inertia;
+  const double r2I = mo.r2_inv_inertia;
   // By reference: GCC spilled a local copy to the stack and read it back
   // misaligned, a store-forwarding stall that held 25 % of this pass's perf
   // samples (3D bench). The share of the pass fell only from 17.5 to 16.9 %.
   const Load& f = p.load[i];
   PosRad& q = p.pos[i];
-  if constexpr (Pending) kick_grain<Is3D>(mo, f, hdt, im, rI);
-  kick_grain<Is3D>(mo, f, hdt, im, rI);
+  if constexpr (Pending) kick_grain<Is3D>(mo, f, hdt, im, r2I);
+  kick_grain<Is3D>(mo, f, hdt, im, r2I);
   double xn = q.x + dt * mo.vx;
   if (xn >= L) xn -= L; else if (xn < 0.0) xn += L;
   q.x = xn;
@@ -269,7 +269,7 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
   const double *is2 = nl.inv_s2.data(), *iq2 = nl.inv_q2.data();
   const double L = dom.length_x, W = Is3D ? dom.width_y : 0.0;
   const bool floor = dom.floor_z.has_value();
-  // lanes that change: (x, y, z, r) / (vx, vy, vz, wx) and (wy, wz, 1/m, r/I)
+  // lanes that change: (x, y, z, r) / (vx, vy, vz, wx) and (uy, uz, 1/m, r^2/I)
   constexpr int moving0 = Is3D ? 0xf : 0x5, moving1 = Is3D ? 0xf : 0x1;
   const __m256d zero = _mm256_setzero_pd(), hdt = _mm256_set1_pd(0.5 * dt);
   const __m256d dtv = _mm256_blend_pd(_mm256_set1_pd(dt), zero, 0x8);  // (dt, dt, dt, 0)
@@ -296,9 +296,9 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
     for (int q = 0; q < 4; ++q) {
       Motion& mo = mot[i + q];
       const Load& f = load[i + q];
-      __m256d m0 = _mm256_load_pd(&mo.vx), m1 = _mm256_load_pd(&mo.wy);  // (vx, vy, vz, wx), (wy, wz, 1/m, r/I)
-      const __m256d c0 = _mm256_permute4x64_pd(m1, 0xea);                 // (1/m, 1/m, 1/m, r/I)
-      const __m256d c1 = _mm256_blend_pd(_mm256_permute4x64_pd(m1, 0xff), zero, 0xc);  // (r/I, r/I, 0, 0)
+      __m256d m0 = _mm256_load_pd(&mo.vx), m1 = _mm256_load_pd(&mo.uy);  // (vx, vy, vz, ux), (uy, uz, 1/m, r^2/I)
+      const __m256d c0 = _mm256_permute4x64_pd(m1, 0xea);                 // (1/m, 1/m, 1/m, r^2/I)
+      const __m256d c1 = _mm256_blend_pd(_mm256_permute4x64_pd(m1, 0xff), zero, 0xc);  // (r^2/I, r^2/I, 0, 0)
       const __m256d k0 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.fx)), c0);
       const __m256d k1 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.my)), c1);  // (pads are 0)
       if constexpr (Pending) {
@@ -308,7 +308,7 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
       m0 = _mm256_blend_pd(m0, _mm256_add_pd(m0, k0), moving0);
       m1 = _mm256_blend_pd(m1, _mm256_add_pd(m1, k1), moving1);
       _mm256_store_pd(&mo.vx, m0);
-      _mm256_store_pd(&mo.wy, m1);
+      _mm256_store_pd(&mo.uy, m1);
       __m256d x = _mm256_load_pd(&pos[i + q].x);
       x = _mm256_blend_pd(x, _mm256_add_pd(x, _mm256_mul_pd(dtv, m0)), moving0 & 0x7);  // (r + 0 = r in 3D)
       x = blend(x, _mm256_sub_pd(x, Lrow), _mm256_cmp_pd(x, Lcap, _CMP_GE_OQ));
@@ -484,7 +484,7 @@ inline void kick_one(Particles& p, double hdt, std::size_t i) {
   Motion& mo = p.mot[i];
   const double im = mo.inv_mass;
   if (im == 0.0) return;
-  kick_grain<Is3D>(mo, p.load[i], hdt, im, mo.r_inv_inertia);
+  kick_grain<Is3D>(mo, p.load[i], hdt, im, mo.r2_inv_inertia);
 }
 
 template <bool Is3D>
@@ -622,8 +622,8 @@ double System::kinetic_energy() const {
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (p_.mot[i].inv_mass == 0.0) continue;
     e += 0.5 * p_.mass[i] * (p_.mot[i].vx * p_.mot[i].vx + p_.mot[i].vy * p_.mot[i].vy + p_.mot[i].vz * p_.mot[i].vz);
-    if (p_.mot[i].r_inv_inertia > 0.0)  // I = r / (r/I)
-      e += 0.5 * p_.pos[i].r / p_.mot[i].r_inv_inertia * (p_.mot[i].wx * p_.mot[i].wx + p_.mot[i].wy * p_.mot[i].wy + p_.mot[i].wz * p_.mot[i].wz);
+    if (p_.mot[i].r2_inv_inertia > 0.0)  // I w^2 / 2 = u^2 / (2 r^2/I)
+      e += 0.5 / p_.mot[i].r2_inv_inertia * (p_.mot[i].ux * p_.mot[i].ux + p_.mot[i].uy * p_.mot[i].uy + p_.mot[i].uz * p_.mot[i].uz);
   }
   return e;
 }

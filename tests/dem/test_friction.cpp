@@ -44,7 +44,7 @@ BOOST_AUTO_TEST_CASE(sliding_sphere_reaches_rolling_at_five_sevenths_of_initial_
   const double v = mean_vx(sys, 2.0);
   BOOST_TEST(v / v0 == 5.0 / 7.0, tt::tolerance(2e-3));
   const auto& p = sys.particles();
-  BOOST_TEST(p.mot[0].wy * 0.5 / v == 1.0, tt::tolerance(2e-2));  // rolling: v = r w (instantaneous)
+  BOOST_TEST(p.omega(0).y * 0.5 / v == 1.0, tt::tolerance(2e-2));  // rolling: v = r w (instantaneous)
 }
 
 BOOST_AUTO_TEST_CASE(block_on_incline_sticks_below_and_slides_above_tan_angle_equal_mu) {
