@@ -7,7 +7,7 @@
 //   F_n = NormalLinear::force(delta, v_n), F_t = TangentialSpring (history per pair)
 //   F_i = F_n n + F_t = -F_j,   T_i = -r_i n x F_t,   T_j = -r_j n x F_t
 // Both grains get the same m = T / r = F_t x n (Load): the passes add F and m
-// to grain i, -F and m to grain j, and the kick multiplies m by r / I.
+// to grain i, -F and m to grain j, and the kick adds dt/2 (r^2/I) m to u = r w.
 // Quasi-2D: x-z plane, rotation about y, tangent t = (n_z, -n_x), (n x t)_y = 1,
 // so v_t = (v_i - v_j).t - (r_i w_i + r_j w_j) and m_y = -F_t for both grains.
 //

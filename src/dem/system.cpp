@@ -249,8 +249,8 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
 
 #if defined(__x86_64__)
 // kick_drift_one for four mobile grains at a time, with AVX2: each grain's
-// Motion, Load and PosRad rows are updated as rows (v += (dt/2 f) (1/m,
-// 1/m, 1/m, 1/I), ...; in quasi-2D only the lanes of x, z, v_x, v_z and w_y
+// Motion, Load and PosRad rows are updated as rows ((v, u_x) += (dt/2 (f,
+// m_x)) (1/m, 1/m, 1/m, r^2/I), ...; in quasi-2D only the lanes of x, z, v_x, v_z and u_y
 // change), and only the positions are transposed for the displacement
 // checks and the floor test. The same operations as the scalar form, so the
 // same values (test vector_and_scalar_gather_scatter_agree). A group with a
