@@ -256,6 +256,25 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
 // same values (test vector_and_scalar_gather_scatter_agree). A group with a
 // fixed grain, and grains touching the floor or with a floor history to
 // clear, go through the scalar form (body_and_floor).
+// Squared displacements of four grains (c: their x, y, z, r columns) from
+// the reference positions at X, Y, Z, times the inverse squared skins at
+// inv (kick_drift_one's operations; NaN: HUGE_VAL).
+template <bool Is3D>
+__attribute__((target("avx2"), always_inline)) inline __m256d moved4(const __m256d* c, const double* X,
+                                                                      const double* Y, const double* Z,
+                                                                      const double* inv, __m256d L, __m256d hL,
+                                                                      __m256d W, __m256d hW) {
+  const __m256d dx = min_image4(_mm256_sub_pd(c[0], _mm256_loadu_pd(X)), L, hL);
+  const __m256d dz = _mm256_sub_pd(c[2], _mm256_loadu_pd(Z));
+  __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dz, dz));
+  if constexpr (Is3D) {
+    const __m256d dy = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(Y)), W, hW);
+    d2 = _mm256_add_pd(d2, _mm256_mul_pd(dy, dy));
+  }
+  const __m256d r = _mm256_mul_pd(d2, _mm256_loadu_pd(inv));
+  return blend(r, _mm256_set1_pd(HUGE_VAL), _mm256_cmp_pd(r, r, _CMP_UNORD_Q));
+}
+
 template <bool Is3D, bool Pending, bool Outer>
 __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domain& dom, const ContactModel& model,
                                                        const NeighborList& nl, double* fh, double dt,
@@ -280,7 +299,6 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
   const __m256d Wc = _mm256_set1_pd(W), hWc = _mm256_set1_pd(0.5 * W);
   const __m256d grow = _mm256_setr_pd(dom.gravity.x, Is3D ? dom.gravity.y : 0.0, dom.gravity.z, 0.0);
   const __m256d fz0 = _mm256_set1_pd(floor ? *dom.floor_z : 0.0);
-  const __m256d huge = _mm256_set1_pd(HUGE_VAL);
   __m256d amax = zero, bmax = zero;
   Moved tail;
   std::size_t i = i0;
@@ -320,26 +338,8 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
     }
     __m256d c[4];  // x, y, z, r of the four grains
     rows(P[0], P[1], P[2], P[3], c);
-    const __m256d ex = min_image4(_mm256_sub_pd(c[0], _mm256_loadu_pd(xi0 + i)), Lc, hLc);
-    const __m256d ez = _mm256_sub_pd(c[2], _mm256_loadu_pd(zi0 + i));
-    __m256d e2 = _mm256_add_pd(_mm256_mul_pd(ex, ex), _mm256_mul_pd(ez, ez));
-    if constexpr (Is3D) {
-      const __m256d ey = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(yi0 + i)), Wc, hWc);
-      e2 = _mm256_add_pd(e2, _mm256_mul_pd(ey, ey));
-    }
-    __m256d ri = _mm256_mul_pd(e2, _mm256_loadu_pd(iq2 + i));
-    bmax = _mm256_max_pd(blend(ri, huge, _mm256_cmp_pd(ri, ri, _CMP_UNORD_Q)), bmax);  // (nan_huge)
-    if constexpr (Outer) {
-      const __m256d dx = min_image4(_mm256_sub_pd(c[0], _mm256_loadu_pd(x0 + i)), Lc, hLc);
-      const __m256d dz = _mm256_sub_pd(c[2], _mm256_loadu_pd(z0 + i));
-      __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dz, dz));
-      if constexpr (Is3D) {
-        const __m256d dy = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(y0 + i)), Wc, hWc);
-        d2 = _mm256_add_pd(d2, _mm256_mul_pd(dy, dy));
-      }
-      __m256d r = _mm256_mul_pd(d2, _mm256_loadu_pd(is2 + i));
-      amax = _mm256_max_pd(blend(r, huge, _mm256_cmp_pd(r, r, _CMP_UNORD_Q)), amax);
-    }
+    bmax = _mm256_max_pd(moved4<Is3D>(c, xi0 + i, yi0 + i, zi0 + i, iq2 + i, Lc, hLc, Wc, hWc), bmax);
+    if constexpr (Outer) amax = _mm256_max_pd(moved4<Is3D>(c, x0 + i, y0 + i, z0 + i, is2 + i, Lc, hLc, Wc, hWc), amax);
     if (floor) {
       // r - (z - floor_z) > 0: touching the floor; else a floor history to clear
       const int touching = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(c[3], _mm256_sub_pd(c[2], fz0)), zero, _CMP_GT_OQ));
