@@ -329,6 +329,7 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
     inv_q2[i] = 1.0 / (q[i] * q[i]);
   }
   ++inner_builds;
+  inner_stale = false;
 }
 
 bool NeighborList::inner_fits(const Particles& p, const Domain& dom) const {

@@ -92,6 +92,10 @@ struct NeighborList {
   bool inner_fits(const Particles& p, const Domain& dom) const;
   // q_i of grain i at an inner build now (s: its outer skin s_i).
   double next_inner_skin(const Motion& m, double s) const;
+  // Set where an inner level was built from an outer list that did not fit
+  // it (System::rebuild_inner_level): the next kick-drift rebuilds the lists
+  // before any force is computed from them. build_inner() clears it.
+  bool inner_stale = false;
 
   // scratch reused by build() (no allocation or page faults per rebuild)
   struct Scratch {

@@ -429,12 +429,13 @@ void System::kick_drift() {
   const Moved moved = is3d ? kick_drift_any<true>(p_, dom_, model_, nl_, fh, dt_, threads_, pending, outer_each_step)
                            : kick_drift_any<false>(p_, dom_, model_, nl_, fh, dt_, threads_, pending, outer_each_step);
   kick_pending_ = false;
-  if (!outer_each_step && !(moved.inner > 1.0)) return;
+  const bool inner_stale = moved.inner > 1.0 || nl_.inner_stale;
+  if (!outer_each_step && !inner_stale) return;
   // Checked every step, the outer list only has to hold the pairs that can
   // touch (no grain has moved s_i); checked only now, it must hold every pair
   // the new inner list may meet before it is stale (|x_i - x0_i| + q_i <= s_i).
   const bool outer_valid = outer_each_step ? moved.outer <= 1.0 : nl_.inner_fits(p_, dom_);
-  if (outer_valid && moved.inner > 1.0) {  // (an outer build rebuilds both)
+  if (outer_valid && inner_stale) {  // (an outer build rebuilds both)
     // An inner build costs about one walk of the outer list; when they come
     // more often than every inner_min_steps steps (grains in transport) the
     // tight list does not pay: off until inner_retry_builds outer builds on.
@@ -610,10 +611,12 @@ void System::reorder_keep_history() {
 }
 
 void System::rebuild_inner_level() {
+  nl_.build_inner(p_, dom_);
   // Checked every step, the outer list is valid for any inner build; checked
-  // at inner builds only, it may not be (kick_drift).
-  if (outer_each_step() || nl_.inner_fits(p_, dom_)) nl_.build_inner(p_, dom_);
-  else nl_.build(p_, dom_);
+  // at inner builds only, it may not be: then the next kick-drift, which
+  // comes before any force is computed from the lists, rebuilds them
+  // (there, after its checks of the grains' state; no cell search here).
+  if (!outer_each_step() && !nl_.inner_fits(p_, dom_)) nl_.inner_stale = true;
 }
 
 double System::kinetic_energy() const {

@@ -208,8 +208,9 @@ class System {
   // Whether the kick-drift pass checks the outer list every step (a run that
   // reorders the grains at outer builds) or only at inner builds (system.cpp).
   bool outer_each_step() const { return sort_interval_ > 0; }
-  // The inner level built again at the current positions: from the outer
-  // list where that is valid for it, else both levels (NeighborList::inner_fits).
+  // The inner level built again at the current positions (after a reorder
+  // or a checkpoint load); marked stale where the outer list does not fit it
+  // (NeighborList::inner_fits), so that the next kick-drift rebuilds both.
   void rebuild_inner_level();
   ForceView view() {
     return {p_.load.data(), p_.size()};

@@ -150,8 +150,8 @@ void System::load(core::CheckpointReader& r) {
   last_sort_step_ = static_cast<long>(last_sort);
   sorts_ = static_cast<long>(sorts);
   // The inner level is not saved: it does not change the forces
-  // (neighbor_list.hpp); built again here (rebuild_inner_level: from the
-  // outer list where that is valid for it).
+  // (neighbor_list.hpp); built again here from the outer list
+  // (rebuild_inner_level: marked stale where that does not fit it).
   rebuild_inner_level();
 }
 

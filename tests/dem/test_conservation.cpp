@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/checkpoint.hpp"
 #include "dem/bed.hpp"
 #include "helpers.hpp"
 
@@ -405,6 +406,42 @@ BOOST_AUTO_TEST_CASE(pending_half_kick_is_invisible) {
       BOOST_TEST(lazy.contact_count() > 0u);
       BOOST_TEST(worst == 0.0);
       BOOST_TEST(lazy.kinetic_energy() == eager.kinetic_energy());
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(checkpoint_where_the_outer_list_does_not_fit_resumes_bit_identical) {
+  // Without reordering, the outer list is checked only at inner builds
+  // (System::kick_drift), so a checkpoint can hold an outer list that no
+  // longer fits a new inner level. The load builds the inner level anyway
+  // and marks it stale; the next kick-drift rebuilds both before any force
+  // is computed. The resumed run must follow the uninterrupted one to the
+  // last bit.
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    const bool is3d = layout == Layout::periodic_3d;
+    const Domain dom = floor_box(layout);
+    Cloud c = make_cloud(is3d ? 150 : 40, 12.0, 6.0, is3d, 41);
+    for (std::size_t k = 0; k < c.vel.size(); k += 7) c.vel[k] = {(k % 2 ? 6.0 : -6.0), is3d ? 1.0 : 0.0, 2.0};
+    System a = build(dom, ContactModel{}, c, identity(c.d.size()));
+    a.run(50);
+    int s = 0;
+    while (a.neighbor_list().inner_fits(a.particles(), a.domain()) && s < 2000) { a.step(); ++s; }
+    BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
+      BOOST_TEST_REQUIRE(!a.neighbor_list().inner_fits(a.particles(), a.domain()));  // the case under test
+      sedrans::core::CheckpointWriter w;
+      a.save(w);
+      sedrans::core::CheckpointReader r(w.finish(0), "in memory", sedrans::core::CheckpointExpect{0, false, true, true});
+      System b(dom, ContactModel{});
+      b.load(r);
+      BOOST_TEST(b.neighbor_list().inner_stale);
+      a.run(400);
+      b.run(400);
+      double worst = 0;
+      for (std::size_t i = 0; i < c.d.size(); ++i)
+        worst = std::max({worst, norm(a.particles().position(i) - b.particles().position(i)),
+                          norm(a.particles().velocity(i) - b.particles().velocity(i))});
+      BOOST_TEST(worst == 0.0);
+      BOOST_TEST(!b.neighbor_list().inner_stale);
     }
   }
 }
