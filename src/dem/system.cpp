@@ -288,7 +288,7 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
   const double *is2 = nl.inv_s2.data(), *iq2 = nl.inv_q2.data();
   const double L = dom.length_x, W = Is3D ? dom.width_y : 0.0;
   const bool floor = dom.floor_z.has_value();
-  // lanes that change: (x, y, z, r) / (vx, vy, vz, wx) and (uy, uz, 1/m, r^2/I)
+  // lanes that change: (x, y, z, r) / (vx, vy, vz, ux) and (uy, uz, 1/m, r^2/I)
   constexpr int moving0 = Is3D ? 0xf : 0x5, moving1 = Is3D ? 0xf : 0x1;
   const __m256d zero = _mm256_setzero_pd(), hdt = _mm256_set1_pd(0.5 * dt);
   const __m256d dtv = _mm256_blend_pd(_mm256_set1_pd(dt), zero, 0x8);  // (dt, dt, dt, 0)
