@@ -16,6 +16,7 @@
 // (four and four inner entries in registers), elsewhere a batched pass with
 // a compiler-vectorised kernel (contact_pass.cpp).
 #include <cstddef>
+#include <cstdint>
 
 #include "dem/contact/contact_model.hpp"
 #include "dem/domain.hpp"
@@ -27,13 +28,16 @@ namespace sedrans::dem::detail {
 // Where a thread's contact forces go: grains below `hi` straight into the
 // load array (a thread owns the rows [lo, hi), and j > i, so no other thread
 // writes there), grains from `hi` on into a small private spill buffer that
-// is added after the loop (a spatially sorted list reaches only a few
-// hundred grains past hi).
+// is added after the loop: grain k >= hi at spill[slot[k - hi]], one slot
+// per grain that the thread's rows reach (System::RowSplit). Few rows reach
+// past hi, but they reach far: the periodic neighbours of the first rows
+// are the last grains.
 struct Sink {
   Load* main;
   std::size_t hi;
   Load* spill;
-  Load& at(std::size_t k) const { return k < hi ? main[k] : spill[k - hi]; }
+  const std::uint32_t* slot;
+  Load& at(std::size_t k) const { return k < hi ? main[k] : spill[slot[k - hi]]; }
 };
 
 // Contact forces of the rows [i0, i1) into acc, histories advanced by h

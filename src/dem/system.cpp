@@ -58,7 +58,7 @@ inline void body_and_floor(Particles& p, const Domain& dom, const ContactModel& 
 }  // namespace
 
 // Row ranges of the threads (equal numbers of walked pairs) and their spill
-// windows (grains past the range end that its pairs reach), for one list:
+// slots (the grains past the range end that its rows reach), for one list:
 // recomputed only when the list or the thread count changes (it was a serial
 // pass over every row, every step).
 void System::RowSplit::update(const NeighborList& nl, std::size_t n, int threads) {
@@ -70,7 +70,6 @@ void System::RowSplit::update(const NeighborList& nl, std::size_t n, int threads
   const std::size_t pairs = nl.inbr.size();
   lo.assign(threads, 0);
   hi.assign(threads, 0);
-  off.assign(threads + 1, 0);
   auto row_at = [&](int q) -> std::size_t {
     const std::uint32_t target = static_cast<std::uint32_t>(pairs * q / threads);
     return static_cast<std::size_t>(std::lower_bound(nl.istart.begin(), nl.istart.end() - 1, target) -
@@ -80,12 +79,35 @@ void System::RowSplit::update(const NeighborList& nl, std::size_t n, int threads
     lo[t] = t == 0 ? 0 : row_at(t);
     hi[t] = t == threads - 1 ? n : row_at(t + 1);
   }
+  // Slots only for the grains reached, numbered in grain order. (The window
+  // of every grain from hi[t] to the farthest one reached, as before, held
+  // all of the next thread's grains on a spatially sorted bed, since the
+  // first rows reach the last grains through the periodic boundary: 7500
+  // loads zeroed and added every step at 2 threads on the peer scene.)
+  off.assign(threads + 1, 0);
+  soff.assign(threads + 1, 0);
+  slot.clear();
+  std::vector<std::uint8_t> reached(n, 0);
+  std::size_t count = 0;
   for (int t = 0; t < threads; ++t) {
-    std::size_t jmax = hi[t];
-    for (std::size_t i = lo[t]; i < hi[t]; ++i)
-      if (nl.istart[i + 1] > nl.istart[i]) jmax = std::max<std::size_t>(jmax, nl.inbr[nl.istart[i + 1] - 1] + 1);
-    off[t + 1] = off[t] + (jmax - hi[t]);
+    soff[t] = slot.size();
+    slot.resize(slot.size() + (n - hi[t]), no_slot);
+    std::uint32_t* s = slot.data() + soff[t];
+    for (std::uint32_t e = nl.istart[lo[t]]; e < nl.istart[hi[t]]; ++e)
+      if (nl.inbr[e] >= hi[t]) s[nl.inbr[e] - hi[t]] = 0;
+    std::uint32_t k = 0;
+    for (std::size_t g = hi[t]; g < n; ++g)
+      if (s[g - hi[t]] != no_slot) {
+        s[g - hi[t]] = k++;
+        reached[g] = 1;
+      }
+    count += k;
+    off[t + 1] = count;
   }
+  soff[threads] = slot.size();
+  spilled.clear();
+  for (std::size_t g = 0; g < n; ++g)
+    if (reached[g]) spilled.push_back(static_cast<std::uint32_t>(g));
 }
 
 namespace {
@@ -98,7 +120,7 @@ void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighb
   if (threads <= 1) {
     if (!body_done)
       for (std::size_t i = 0; i < n; ++i) body_and_floor<Is3D>(p, dom, m, fh.data(), h, i);
-    const Sink all{p.load.data(), n, nullptr};
+    const Sink all{p.load.data(), n, nullptr, nullptr};
     if constexpr (Is3D) detail::contact_rows_3d(p, dom, m, nl, h, 0, n, all);
     else detail::contact_rows_2d(p, dom, m, nl, h, 0, n, all);
     return;
@@ -109,6 +131,9 @@ void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighb
   const auto& lo = split.lo;
   const auto& hi = split.hi;
   const auto& off = split.off;
+  const auto& soff = split.soff;
+  const std::uint32_t* slot = split.slot.data();
+  const auto& spilled = split.spilled;
   buf.assign(off[threads], Load{0, 0, 0, 0, 0, 0, 0, 0});
 #pragma omp parallel num_threads(threads)
   {
@@ -117,18 +142,25 @@ void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighb
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) body_and_floor<Is3D>(p, dom, m, fh.data(), h, i);
     }
-    const Sink sink{p.load.data(), hi[t], buf.data() + off[t]};
+    const Sink sink{p.load.data(), hi[t], buf.data() + off[t], slot + soff[t]};
     if constexpr (Is3D) detail::contact_rows_3d(p, dom, m, nl, h, lo[t], hi[t], sink);
     else detail::contact_rows_2d(p, dom, m, nl, h, lo[t], hi[t], sink);
-  }
-  // spill windows, in thread order (deterministic)
-  for (int t = 0; t < threads; ++t)
-    for (std::size_t k = 0; k < off[t + 1] - off[t]; ++k) {
-      Load& l = p.load[hi[t] + k];
-      const Load& b = buf[off[t] + k];
-      l.fx += b.fx; l.fy += b.fy; l.fz += b.fz;
-      l.mx += b.mx; l.my += b.my; l.mz += b.mz;
+#pragma omp barrier
+    // the spills: each grain reached gets them in thread order (deterministic)
+#pragma omp for schedule(static)
+    for (std::size_t d = 0; d < spilled.size(); ++d) {
+      const std::size_t g = spilled[d];
+      Load& l = p.load[g];
+      for (int u = 0; u < threads; ++u) {
+        if (g < hi[u]) continue;
+        const std::uint32_t k = slot[soff[u] + g - hi[u]];
+        if (k == System::RowSplit::no_slot) continue;
+        const Load& b = buf[off[u] + k];
+        l.fx += b.fx; l.fy += b.fy; l.fz += b.fz;
+        l.mx += b.mx; l.my += b.my; l.mz += b.mz;
+      }
     }
+  }
 }
 
 inline double wrap(double v, double L) {

@@ -26,6 +26,7 @@
 // the contact forces of every force evaluation; ext adds into the view. The
 // contact code does not know about it.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "dem/contact/contact_model.hpp"
@@ -195,11 +196,17 @@ class System {
 
   // The threads' row ranges of the contact pass (system.cpp), kept until the
   // list or the thread count changes.
+  // Thread t owns the rows [lo[t], hi[t]); its forces on grains k >= hi[t]
+  // go to the spill slot slot[soff[t] + k - hi[t]] (no_slot: none), entries
+  // off[t] .. off[t + 1] of the spill buffer. spilled: the grains that some
+  // thread spills into, in order (the merge after the pass).
   struct RowSplit {
+    static constexpr std::uint32_t no_slot = 0xffffffffu;
     int threads = 0;
     long builds = -1, inner_builds = -1;
     std::size_t rows = 0;
-    std::vector<std::size_t> lo, hi, off;
+    std::vector<std::size_t> lo, hi, off, soff;
+    std::vector<std::uint32_t> slot, spilled;
     void update(const NeighborList& nl, std::size_t n, int threads);
   };
 

@@ -188,14 +188,17 @@ BOOST_AUTO_TEST_CASE(two_threads_give_the_same_trajectories_as_one) {
   dom.floor_z = 0.0;
   const Cloud c = make_cloud(90, 8.0, 5.0, true, 17);
   System a = build(dom, ContactModel{}, c, identity(c.d.size()));
-  System b = build(dom, ContactModel{}, c, identity(c.d.size()));
-  b.set_threads(2);
   a.run(3000);
-  b.run(3000);
-  double worst = 0;
-  for (std::size_t i = 0; i < c.d.size(); ++i)
-    worst = std::max(worst, norm(a.particles().position(i) - b.particles().position(i)));
-  BOOST_TEST(worst < 1e-9);
+  // 3 threads: a grain can then get spills from two threads (System::RowSplit)
+  for (int threads : {2, 3}) {
+    System b = build(dom, ContactModel{}, c, identity(c.d.size()));
+    b.set_threads(threads);
+    b.run(3000);
+    double worst = 0;
+    for (std::size_t i = 0; i < c.d.size(); ++i)
+      worst = std::max(worst, norm(a.particles().position(i) - b.particles().position(i)));
+    BOOST_TEST_CONTEXT(threads << " threads") { BOOST_TEST(worst < 1e-9); }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(reordering_with_history_leaves_trajectories_unchanged) {
