@@ -413,6 +413,7 @@ int main(int argc, char** argv) {
       else if (k == "--inner-skin") inner_skin = std::stod(val());
       else if (k == "--print-blocks") print_blocks = true;
       else if (k == "--batched-pairs") sedrans::dem::set_vector_gather_scatter(false);
+      else if (k == "--no-avx512") sedrans::dem::set_avx512(false);
       else if (k == "--write-profile") profile = val();
       else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +

@@ -12,8 +12,11 @@ namespace sedrans::dem::detail {
 #if defined(__x86_64__)
 const bool cpu_has_avx = __builtin_cpu_supports("avx");
 const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
+const bool cpu_has_avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                           __builtin_cpu_supports("avx512vl");
 bool avx_paths = cpu_has_avx;     // set_vector_gather_scatter
 bool avx2_paths = cpu_has_avx2;   // (the kick-drift pass)
+bool avx512_paths = cpu_has_avx512;  // set_avx512
 #endif
 
 namespace {
@@ -456,6 +459,231 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
   }
 }
 
+
+// ---- 3D contacts with AVX-512: eight inner entries per register ----------
+// pairs4_3d's operations, lane for lane, on eight entries at a time (and the
+// same loads and stores of the grains' records), so the same values to the
+// last bit (test vector_and_scalar_gather_scatter_agree runs every form the
+// CPU has). The transposes take a quarter fewer shuffles per entry, and the
+// law half the instructions. Used where the CPU has AVX-512 F, DQ and VL
+// (set_avx512 switches it off).
+#define SEDRANS_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl"), always_inline)) inline
+// (GCC 12 takes the undefined pass-through operand of its AVX-512 intrinsics
+// for an uninitialised variable)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+struct PairLaw8 {
+  __m512d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, kt, h;
+};
+
+// Eight 4-double rows at p[0..7] (32-byte aligned) -> four columns of eight.
+SEDRANS_AVX512 void columns8(const double* const* p, __m512d* c) {
+  const __m512d r0 = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(p[0])), _mm256_load_pd(p[4]), 1);
+  const __m512d r1 = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(p[1])), _mm256_load_pd(p[5]), 1);
+  const __m512d r2 = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(p[2])), _mm256_load_pd(p[6]), 1);
+  const __m512d r3 = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(p[3])), _mm256_load_pd(p[7]), 1);
+  // t0 = (a0 b0 | a2 b2 | e0 f0 | e2 f2) for rows a, b, e, f = p0, p1, p4, p5; t2 the same for p2, p3, p6, p7
+  const __m512d t0 = _mm512_unpacklo_pd(r0, r1), t1 = _mm512_unpackhi_pd(r0, r1);
+  const __m512d t2 = _mm512_unpacklo_pd(r2, r3), t3 = _mm512_unpackhi_pd(r2, r3);
+  const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  c[0] = _mm512_permutex2var_pd(t0, lo, t2);
+  c[1] = _mm512_permutex2var_pd(t1, lo, t3);
+  c[2] = _mm512_permutex2var_pd(t0, hi, t2);
+  c[3] = _mm512_permutex2var_pd(t1, hi, t3);
+}
+
+// Four columns of eight -> eight 4-double rows (r[p] = lane p of each).
+SEDRANS_AVX512 void rows8(__m512d a, __m512d b, __m512d c, __m512d d, __m256d* r) {
+  const __m512d t0 = _mm512_unpacklo_pd(a, b), t1 = _mm512_unpackhi_pd(a, b);  // (a0 b0 | a2 b2 | a4 b4 | a6 b6), odd
+  const __m512d t2 = _mm512_unpacklo_pd(c, d), t3 = _mm512_unpackhi_pd(c, d);
+  const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), hi = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
+  const __m512d u02 = _mm512_permutex2var_pd(t0, lo, t2), u46 = _mm512_permutex2var_pd(t0, hi, t2);
+  const __m512d u13 = _mm512_permutex2var_pd(t1, lo, t3), u57 = _mm512_permutex2var_pd(t1, hi, t3);
+  r[0] = _mm512_castpd512_pd256(u02); r[2] = _mm512_extractf64x4_pd(u02, 1);
+  r[1] = _mm512_castpd512_pd256(u13); r[3] = _mm512_extractf64x4_pd(u13, 1);
+  r[4] = _mm512_castpd512_pd256(u46); r[6] = _mm512_extractf64x4_pd(u46, 1);
+  r[5] = _mm512_castpd512_pd256(u57); r[7] = _mm512_extractf64x4_pd(u57, 1);
+}
+
+// Two columns of eight -> eight pairs (y_p, z_p).
+SEDRANS_AVX512 void halves8(__m512d y, __m512d z, __m128d* h) {
+  const __m512d w0 = _mm512_unpacklo_pd(y, z), w1 = _mm512_unpackhi_pd(y, z);
+  h[0] = _mm512_castpd512_pd128(w0); h[1] = _mm512_castpd512_pd128(w1);
+  h[2] = _mm512_extractf64x2_pd(w0, 1); h[3] = _mm512_extractf64x2_pd(w1, 1);
+  h[4] = _mm512_extractf64x2_pd(w0, 2); h[5] = _mm512_extractf64x2_pd(w1, 2);
+  h[6] = _mm512_extractf64x2_pd(w0, 3); h[7] = _mm512_extractf64x2_pd(w1, 3);
+}
+
+// Histories of eight consecutive entries (24 doubles) -> columns x, y, z, and back.
+SEDRANS_AVX512 void hist_columns8(const double* h, __m512d* c) {
+  const __m512d A = _mm512_loadu_pd(h), B = _mm512_loadu_pd(h + 8), C = _mm512_loadu_pd(h + 16);
+  // A = (x0 y0 z0 x1 y1 z1 x2 y2), B = (z2 x3 y3 z3 x4 y4 z4 x5), C = (y5 z5 x6 y6 z6 x7 y7 z7)
+  c[0] = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(A, _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), B), 0xc0,
+                                    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 2, 5), C);
+  c[1] = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(A, _mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), B), 0xe0,
+                                    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 3, 6), C);
+  c[2] = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(A, _mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), B), 0xe0,
+                                    _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 4, 7), C);
+}
+SEDRANS_AVX512 void store_hist_columns8(double* h, __m512d x, __m512d y, __m512d z) {
+  const __m512d A = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), y),
+                                               0x24, _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 0, 0), z);
+  const __m512d B = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), y),
+                                               0x49, _mm512_setr_epi64(2, 0, 0, 3, 0, 0, 4, 0), z);
+  const __m512d C = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), y),
+                                               0x92, _mm512_setr_epi64(0, 5, 0, 0, 6, 0, 0, 7), z);
+  _mm512_storeu_pd(h, A);
+  _mm512_storeu_pd(h + 8, B);
+  _mm512_storeu_pd(h + 16, C);
+}
+
+// min_image4 on eight lanes (the same operations: d - (gt ? L : 0) + (lt ? L : 0)).
+SEDRANS_AVX512 __m512d min_image8(__m512d d, __m512d L, __m512d hL) {
+  const __mmask8 gt = _mm512_cmp_pd_mask(d, hL, _CMP_GT_OQ);
+  const __mmask8 lt = _mm512_cmp_pd_mask(d, _mm512_sub_pd(_mm512_setzero_pd(), hL), _CMP_LT_OQ);
+  return _mm512_add_pd(_mm512_sub_pd(d, _mm512_maskz_mov_pd(gt, L)), _mm512_maskz_mov_pd(lt, L));
+}
+
+// Eight entries e = 0..7: row ii[e], neighbour jj[e], history at hist + 3 e.
+// valid: the entries that are real (a prefix; the rest are padding). Full:
+// all eight.
+template <bool Full>
+SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist, const Sink& sink,
+                              const std::uint32_t* ii, const std::uint32_t* jj, int valid, const PairLaw8& c) {
+  const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
+  const __m512d zero = _mm512_setzero_pd(), sign = _mm512_set1_pd(-0.0), one = _mm512_set1_pd(1.0);
+  alignas(64) double hb[24];  // (not Full: the valid entries' histories, padded with zeros)
+  double* hs = hist;
+  if constexpr (!Full) {
+    const int nv = __builtin_popcount(static_cast<unsigned>(valid));
+    for (int q = 0; q < 24; ++q) hb[q] = q < 3 * nv ? hist[q] : 0.0;
+    hs = hb;
+  }
+  const double* pr[8];
+  __m512d a[4], b[4];
+  for (int p = 0; p < 8; ++p) pr[p] = &pos[ii[p]].x;
+  columns8(pr, a);
+  for (int p = 0; p < 8; ++p) pr[p] = &pos[jj[p]].x;
+  columns8(pr, b);
+  const __m512d dx = min_image8(_mm512_sub_pd(a[0], b[0]), c.L, c.hL);
+  const __m512d dy = min_image8(_mm512_sub_pd(a[1], b[1]), c.W, c.hW);
+  const __m512d dz = _mm512_sub_pd(a[2], b[2]);
+  const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+  const __m512d rs = _mm512_add_pd(a[3], b[3]);
+  const __mmask8 touch = _mm512_cmp_pd_mask(r2, _mm512_mul_pd(rs, rs), _CMP_LT_OQ);
+  const int tm = touch & valid;
+  if (tm == 0) {  // all open: clear their histories
+    if constexpr (Full) {
+      for (int q = 0; q < 3; ++q) _mm512_storeu_pd(hist + 8 * q, zero);
+    } else {
+      for (int q = 0; q < 3 * __builtin_popcount(static_cast<unsigned>(valid)); ++q) hist[q] = 0.0;
+    }
+    return;
+  }
+  // velocities: (vx, vy, vz, ux) and (uy, uz, -, -) rows of each grain -> columns
+  __m512d vi[4], vj[4], wi[4], wj[4], hc[3];
+  for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[p]].vx;
+  columns8(pr, vi);
+  for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[p]].uy;
+  columns8(pr, wi);
+  for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[p]].vx;
+  columns8(pr, vj);
+  for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[p]].uy;
+  columns8(pr, wj);
+  const __m512d dvx = _mm512_sub_pd(vi[0], vj[0]), dvy = _mm512_sub_pd(vi[1], vj[1]), dvz = _mm512_sub_pd(vi[2], vj[2]);
+  const __m512d Wx = _mm512_add_pd(vi[3], vj[3]), Wy = _mm512_add_pd(wi[0], wj[0]), Wz = _mm512_add_pd(wi[1], wj[1]);
+  hist_columns8(hs, hc);
+  // the pair law (pairs4_3d's operations)
+  const __m512d r = _mm512_sqrt_pd(r2);
+  const __m512d inv = _mm512_div_pd(one, r);
+  const __m512d nx = _mm512_mul_pd(dx, inv), ny = _mm512_mul_pd(dy, inv), nz = _mm512_mul_pd(dz, inv);
+  const __m512d vrx = _mm512_sub_pd(dvx, _mm512_sub_pd(_mm512_mul_pd(Wy, nz), _mm512_mul_pd(Wz, ny)));
+  const __m512d vry = _mm512_sub_pd(dvy, _mm512_sub_pd(_mm512_mul_pd(Wz, nx), _mm512_mul_pd(Wx, nz)));
+  const __m512d vrz = _mm512_sub_pd(dvz, _mm512_sub_pd(_mm512_mul_pd(Wx, ny), _mm512_mul_pd(Wy, nx)));
+  const __m512d vn = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(vrx, nx), _mm512_mul_pd(vry, ny)), _mm512_mul_pd(vrz, nz));
+  const __m512d vtx = _mm512_sub_pd(vrx, _mm512_mul_pd(vn, nx));
+  const __m512d vty = _mm512_sub_pd(vry, _mm512_mul_pd(vn, ny));
+  const __m512d vtz = _mm512_sub_pd(vrz, _mm512_mul_pd(vn, nz));
+  const __m512d fn = _mm512_sub_pd(_mm512_mul_pd(c.k, _mm512_sub_pd(rs, r)), _mm512_mul_pd(c.gamma, vn));
+  const __m512d xn = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(hc[0], nx), _mm512_mul_pd(hc[1], ny)), _mm512_mul_pd(hc[2], nz));
+  __m512d x = _mm512_add_pd(_mm512_sub_pd(hc[0], _mm512_mul_pd(xn, nx)), _mm512_mul_pd(vtx, c.h));
+  __m512d y = _mm512_add_pd(_mm512_sub_pd(hc[1], _mm512_mul_pd(xn, ny)), _mm512_mul_pd(vty, c.h));
+  __m512d z = _mm512_add_pd(_mm512_sub_pd(hc[2], _mm512_mul_pd(xn, nz)), _mm512_mul_pd(vtz, c.h));
+  __m512d tx = _mm512_sub_pd(_mm512_mul_pd(c.nkt, x), _mm512_mul_pd(c.gt, vtx));
+  __m512d ty = _mm512_sub_pd(_mm512_mul_pd(c.nkt, y), _mm512_mul_pd(c.gt, vty));
+  __m512d tz = _mm512_sub_pd(_mm512_mul_pd(c.nkt, z), _mm512_mul_pd(c.gt, vtz));
+  const __m512d f2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(tx, tx), _mm512_mul_pd(ty, ty)), _mm512_mul_pd(tz, tz));
+  const __m512d fmax = _mm512_mul_pd(c.mu, _mm512_andnot_pd(sign, fn));
+  const __mmask8 slide = _mm512_cmp_pd_mask(f2, _mm512_mul_pd(fmax, fmax), _CMP_GT_OQ);
+  if (slide & touch) {
+    const __m512d s = _mm512_mask_div_pd(one, slide, fmax, _mm512_sqrt_pd(f2));
+    tx = _mm512_mul_pd(tx, s); ty = _mm512_mul_pd(ty, s); tz = _mm512_mul_pd(tz, s);
+    // the history after the step: (x, y, z) if sticking, -(t + gamma_t v)/k_t if sliding
+    x = _mm512_mask_mul_pd(x, slide, _mm512_xor_pd(sign, _mm512_add_pd(tx, _mm512_mul_pd(c.gt, vtx))), c.ik);
+    y = _mm512_mask_mul_pd(y, slide, _mm512_xor_pd(sign, _mm512_add_pd(ty, _mm512_mul_pd(c.gt, vty))), c.ik);
+    z = _mm512_mask_mul_pd(z, slide, _mm512_xor_pd(sign, _mm512_add_pd(tz, _mm512_mul_pd(c.gt, vtz))), c.ik);
+  }
+  // scatter, pair after pair (open pairs get history 0)
+  store_hist_columns8(hs, _mm512_maskz_mov_pd(touch, x), _mm512_maskz_mov_pd(touch, y), _mm512_maskz_mov_pd(touch, z));
+  if constexpr (!Full)
+    for (int q = 0; q < 3 * __builtin_popcount(static_cast<unsigned>(valid)); ++q) hist[q] = hb[q];
+  const __m512d Fx = _mm512_add_pd(_mm512_mul_pd(fn, nx), tx);
+  const __m512d Fy = _mm512_add_pd(_mm512_mul_pd(fn, ny), ty);
+  const __m512d Fz = _mm512_add_pd(_mm512_mul_pd(fn, nz), tz);
+  const __m512d mx = _mm512_sub_pd(_mm512_mul_pd(ty, nz), _mm512_mul_pd(tz, ny));
+  const __m512d my = _mm512_sub_pd(_mm512_mul_pd(tz, nx), _mm512_mul_pd(tx, nz));
+  const __m512d mz = _mm512_sub_pd(_mm512_mul_pd(tx, ny), _mm512_mul_pd(ty, nx));
+  __m256d fi[8];
+  __m128d m2[8];
+  rows8(Fx, Fy, Fz, mx, fi);
+  halves8(my, mz, m2);
+  add_loads(acc, ii, jj, tm & 0xf, fi, m2);
+  add_loads(acc, ii + 4, jj + 4, tm >> 4, fi + 4, m2 + 4);
+}
+
+// The entries of rows [i0, i1), eight at a time, in list order (the last
+// 1-7 padded with copies of the last one).
+template <class Pairs>
+__attribute__((target("avx512f,avx512dq,avx512vl"))) void contact_rows_avx512(const Particles& p, const Domain& dom,
+                                                                              const ContactModel& m, NeighborList& nl,
+                                                                              double h, std::size_t i0, std::size_t i1,
+                                                                              const Sink& acc) {
+  const std::uint32_t e0 = nl.istart[i0], e1 = nl.istart[i1];
+  if (e0 == e1) return;
+  const PairLaw8 c{_mm512_set1_pd(dom.length_x), _mm512_set1_pd(0.5 * dom.length_x),
+                   _mm512_set1_pd(dom.width_y), _mm512_set1_pd(0.5 * dom.width_y),
+                   _mm512_set1_pd(m.normal.k), _mm512_set1_pd(m.normal.gamma),
+                   _mm512_set1_pd(-m.tangential.k_t), _mm512_set1_pd(m.tangential.gamma_t),
+                   _mm512_set1_pd(m.tangential.mu), _mm512_set1_pd(1.0 / m.tangential.k_t),
+                   _mm512_set1_pd(m.tangential.k_t), _mm512_set1_pd(h)};
+  const PosRad* pos = p.pos.data();
+  const Motion* mot = p.mot.data();
+  const std::uint32_t* ir = nl.irow.data();
+  const std::uint32_t* nb = nl.inbr.data();
+  double* hist = nl.ihist.data();  // (in inner order: entry e at hd e)
+  const std::size_t hd = static_cast<std::size_t>(nl.hist_dim);
+  std::uint32_t e = e0;
+  for (; e + 8 <= e1; e += 8) Pairs::template run<true>(pos, mot, hist + hd * e, acc, ir + e, nb + e, 0xff, c);
+  if (e < e1) {
+    std::uint32_t ti[8], tj[8];
+    int valid = 0;
+    for (int q = 0; q < 8; ++q) {
+      const std::uint32_t f = std::min(e + q, e1 - 1);
+      ti[q] = ir[f]; tj[q] = nb[f];
+      if (e + q < e1) valid |= 1 << q;
+    }
+    Pairs::template run<false>(pos, mot, hist + hd * e, acc, ti, tj, valid, c);
+  }
+}
+struct Pairs8_3d {
+  template <bool Full>
+  SEDRANS_AVX512 static void run(const PosRad* pos, const Motion* mot, double* hist, const Sink& sink,
+                                 const std::uint32_t* ii, const std::uint32_t* jj, int valid, const PairLaw8& c) {
+    pairs8_3d<Full>(pos, mot, hist, sink, ii, jj, valid, c);
+  }
+};
+#pragma GCC diagnostic pop
+
 #endif
 
 void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, const Motion* mot, double* hist,
@@ -475,6 +703,7 @@ void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, c
 void contact_rows_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
                      std::size_t i0, std::size_t i1, const Sink& acc) {
 #if defined(__x86_64__)
+  if (avx512_paths) { contact_rows_avx512<Pairs8_3d>(p, dom, m, nl, h, i0, i1, acc); return; }
   if (avx_paths) { contact_rows_fused<pairs4_3d<2, true>, pairs4_3d<2, false>, pairs4_3d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }
 #endif
   const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
@@ -605,10 +834,28 @@ void contact_rows_2d(const Particles& p, const Domain& dom, const ContactModel& 
 
 namespace sedrans::dem {
 
+#if defined(__x86_64__)
+namespace {
+bool avx512_wanted = true;  // (set_avx512; set_vector_gather_scatter(true) restores only what is wanted)
+}
+#endif
+
+bool set_avx512(bool on) {
+#if defined(__x86_64__)
+  avx512_wanted = on;
+  detail::avx512_paths = on && detail::avx_paths && detail::cpu_has_avx512;
+  return detail::avx512_paths;
+#else
+  (void)on;
+  return false;
+#endif
+}
+
 bool set_vector_gather_scatter(bool on) {
 #if defined(__x86_64__)
   detail::avx_paths = on && detail::cpu_has_avx;
   detail::avx2_paths = on && detail::cpu_has_avx2;
+  detail::avx512_paths = on && avx512_wanted && detail::cpu_has_avx512;
   return detail::avx_paths;
 #else
   (void)on;

@@ -88,6 +88,12 @@ inline constexpr int inner_retry_builds = 8;
 // --batched-pairs). Process-wide; call it between runs, not during one.
 // Returns whether the AVX forms are now in use.
 bool set_vector_gather_scatter(bool on);
+// Where the CPU has AVX-512 (F, DQ, VL), the 3D contact pass runs eight
+// entries at a time (the same values again); on = false keeps the AVX form
+// of four (for that test and for timing: sedrans_bench --no-avx512).
+// Process-wide, like set_vector_gather_scatter (which switches it off with
+// the other vector forms). Returns whether it is now in use.
+bool set_avx512(bool on);
 
 struct ForcePassProbe;  // (sedrans_bench --force-pass: times compute_forces alone)
 
