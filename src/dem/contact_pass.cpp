@@ -6,6 +6,9 @@
 
 #include "dem/simd.hpp"
 #include "dem/system.hpp"
+#ifndef SEDRANS_G512
+#define SEDRANS_G512 2
+#endif
 
 namespace sedrans::dem::detail {
 
@@ -544,110 +547,139 @@ SEDRANS_AVX512 __m512d min_image8(__m512d d, __m512d L, __m512d hL) {
   return _mm512_add_pd(_mm512_sub_pd(d, _mm512_maskz_mov_pd(gt, L)), _mm512_maskz_mov_pd(lt, L));
 }
 
-// Eight entries e = 0..7: row ii[e], neighbour jj[e], history at hist + 3 e.
-// valid: the entries that are real (a prefix; the rest are padding). Full:
-// all eight.
-template <bool Full>
+// G groups of eight entries, e = 8 g + p: row ii[e], neighbour jj[e],
+// history at hist + 3 e. valid: the entries that are real (a prefix of the
+// 8 G; the rest are padding). Full: all of them. With G = 2 the groups'
+// operations alternate, as in pairs4_3d.
+#define SEDRANS_EACH for (int g = 0; g < G; ++g)
+template <int G, bool Full>
 SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist, const Sink& sink,
                               const std::uint32_t* ii, const std::uint32_t* jj, int valid, const PairLaw8& c) {
   const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
   const __m512d zero = _mm512_setzero_pd(), sign = _mm512_set1_pd(-0.0), one = _mm512_set1_pd(1.0);
-  alignas(64) double hb[24];  // (not Full: the valid entries' histories, padded with zeros)
+  const int nv = Full ? 8 * G : __builtin_popcount(static_cast<unsigned>(valid));
+  alignas(64) double hb[24 * G];  // (not Full: the valid entries' histories, padded with zeros)
   double* hs = hist;
   if constexpr (!Full) {
-    const int nv = __builtin_popcount(static_cast<unsigned>(valid));
-    for (int q = 0; q < 24; ++q) hb[q] = q < 3 * nv ? hist[q] : 0.0;
+    for (int q = 0; q < 24 * G; ++q) hb[q] = q < 3 * nv ? hist[q] : 0.0;
     hs = hb;
   }
   const double* pr[8];
-  __m512d a[4], b[4];
-  for (int p = 0; p < 8; ++p) pr[p] = &pos[ii[p]].x;
-  columns8(pr, a);
-  for (int p = 0; p < 8; ++p) pr[p] = &pos[jj[p]].x;
-  columns8(pr, b);
-  const __m512d dx = min_image8(_mm512_sub_pd(a[0], b[0]), c.L, c.hL);
-  const __m512d dy = min_image8(_mm512_sub_pd(a[1], b[1]), c.W, c.hW);
-  const __m512d dz = _mm512_sub_pd(a[2], b[2]);
-  const __m512d r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
-  const __m512d rs = _mm512_add_pd(a[3], b[3]);
-  const __mmask8 touch = _mm512_cmp_pd_mask(r2, _mm512_mul_pd(rs, rs), _CMP_LT_OQ);
-  const int tm = touch & valid;
-  if (tm == 0) {  // all open: clear their histories
+  __m512d a[G][4], b[G][4], dx[G], dy[G], dz[G], r2[G], rs[G];
+  __mmask8 touch[G];
+  int tm[G], any = 0;
+  SEDRANS_EACH {
+    for (int p = 0; p < 8; ++p) pr[p] = &pos[ii[8 * g + p]].x;
+    columns8(pr, a[g]);
+    for (int p = 0; p < 8; ++p) pr[p] = &pos[jj[8 * g + p]].x;
+    columns8(pr, b[g]);
+  }
+  SEDRANS_EACH dx[g] = min_image8(_mm512_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
+  SEDRANS_EACH dy[g] = min_image8(_mm512_sub_pd(a[g][1], b[g][1]), c.W, c.hW);
+  SEDRANS_EACH dz[g] = _mm512_sub_pd(a[g][2], b[g][2]);
+  SEDRANS_EACH r2[g] = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx[g], dx[g]), _mm512_mul_pd(dy[g], dy[g])),
+                                     _mm512_mul_pd(dz[g], dz[g]));
+  SEDRANS_EACH rs[g] = _mm512_add_pd(a[g][3], b[g][3]);
+  SEDRANS_EACH {
+    touch[g] = _mm512_cmp_pd_mask(r2[g], _mm512_mul_pd(rs[g], rs[g]), _CMP_LT_OQ);
+    tm[g] = touch[g] & (valid >> (8 * g)) & 0xff;
+    any |= tm[g];
+  }
+  if (any == 0) {  // all open: clear their histories
     if constexpr (Full) {
-      for (int q = 0; q < 3; ++q) _mm512_storeu_pd(hist + 8 * q, zero);
+      for (int q = 0; q < 3 * G; ++q) _mm512_storeu_pd(hist + 8 * q, zero);
     } else {
-      for (int q = 0; q < 3 * __builtin_popcount(static_cast<unsigned>(valid)); ++q) hist[q] = 0.0;
+      for (int q = 0; q < 3 * nv; ++q) hist[q] = 0.0;
     }
     return;
   }
   // velocities: (vx, vy, vz, ux) and (uy, uz, -, -) rows of each grain -> columns
-  __m512d vi[4], vj[4], wi[4], wj[4], hc[3];
-  for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[p]].vx;
-  columns8(pr, vi);
-  for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[p]].uy;
-  columns8(pr, wi);
-  for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[p]].vx;
-  columns8(pr, vj);
-  for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[p]].uy;
-  columns8(pr, wj);
-  const __m512d dvx = _mm512_sub_pd(vi[0], vj[0]), dvy = _mm512_sub_pd(vi[1], vj[1]), dvz = _mm512_sub_pd(vi[2], vj[2]);
-  const __m512d Wx = _mm512_add_pd(vi[3], vj[3]), Wy = _mm512_add_pd(wi[0], wj[0]), Wz = _mm512_add_pd(wi[1], wj[1]);
-  hist_columns8(hs, hc);
+  __m512d dvx[G], dvy[G], dvz[G], Wx[G], Wy[G], Wz[G], hc[G][3];
+  SEDRANS_EACH {
+    __m512d vi[4], vj[4], wi[4], wj[4];
+    for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[8 * g + p]].vx;
+    columns8(pr, vi);
+    for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[8 * g + p]].uy;
+    columns8(pr, wi);
+    for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[8 * g + p]].vx;
+    columns8(pr, vj);
+    for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[8 * g + p]].uy;
+    columns8(pr, wj);
+    dvx[g] = _mm512_sub_pd(vi[0], vj[0]);
+    dvy[g] = _mm512_sub_pd(vi[1], vj[1]);
+    dvz[g] = _mm512_sub_pd(vi[2], vj[2]);
+    Wx[g] = _mm512_add_pd(vi[3], vj[3]);  // u_i + u_j
+    Wy[g] = _mm512_add_pd(wi[0], wj[0]);
+    Wz[g] = _mm512_add_pd(wi[1], wj[1]);
+    hist_columns8(hs + 24 * g, hc[g]);
+  }
   // the pair law (pairs4_3d's operations)
-  const __m512d r = _mm512_sqrt_pd(r2);
-  const __m512d inv = _mm512_div_pd(one, r);
-  const __m512d nx = _mm512_mul_pd(dx, inv), ny = _mm512_mul_pd(dy, inv), nz = _mm512_mul_pd(dz, inv);
-  const __m512d vrx = _mm512_sub_pd(dvx, _mm512_sub_pd(_mm512_mul_pd(Wy, nz), _mm512_mul_pd(Wz, ny)));
-  const __m512d vry = _mm512_sub_pd(dvy, _mm512_sub_pd(_mm512_mul_pd(Wz, nx), _mm512_mul_pd(Wx, nz)));
-  const __m512d vrz = _mm512_sub_pd(dvz, _mm512_sub_pd(_mm512_mul_pd(Wx, ny), _mm512_mul_pd(Wy, nx)));
-  const __m512d vn = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(vrx, nx), _mm512_mul_pd(vry, ny)), _mm512_mul_pd(vrz, nz));
-  const __m512d vtx = _mm512_sub_pd(vrx, _mm512_mul_pd(vn, nx));
-  const __m512d vty = _mm512_sub_pd(vry, _mm512_mul_pd(vn, ny));
-  const __m512d vtz = _mm512_sub_pd(vrz, _mm512_mul_pd(vn, nz));
-  const __m512d fn = _mm512_sub_pd(_mm512_mul_pd(c.k, _mm512_sub_pd(rs, r)), _mm512_mul_pd(c.gamma, vn));
-  const __m512d xn = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(hc[0], nx), _mm512_mul_pd(hc[1], ny)), _mm512_mul_pd(hc[2], nz));
-  __m512d x = _mm512_add_pd(_mm512_sub_pd(hc[0], _mm512_mul_pd(xn, nx)), _mm512_mul_pd(vtx, c.h));
-  __m512d y = _mm512_add_pd(_mm512_sub_pd(hc[1], _mm512_mul_pd(xn, ny)), _mm512_mul_pd(vty, c.h));
-  __m512d z = _mm512_add_pd(_mm512_sub_pd(hc[2], _mm512_mul_pd(xn, nz)), _mm512_mul_pd(vtz, c.h));
-  __m512d tx = _mm512_sub_pd(_mm512_mul_pd(c.nkt, x), _mm512_mul_pd(c.gt, vtx));
-  __m512d ty = _mm512_sub_pd(_mm512_mul_pd(c.nkt, y), _mm512_mul_pd(c.gt, vty));
-  __m512d tz = _mm512_sub_pd(_mm512_mul_pd(c.nkt, z), _mm512_mul_pd(c.gt, vtz));
-  const __m512d f2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(tx, tx), _mm512_mul_pd(ty, ty)), _mm512_mul_pd(tz, tz));
-  const __m512d fmax = _mm512_mul_pd(c.mu, _mm512_andnot_pd(sign, fn));
-  const __mmask8 slide = _mm512_cmp_pd_mask(f2, _mm512_mul_pd(fmax, fmax), _CMP_GT_OQ);
-  if (slide & touch) {
-    const __m512d s = _mm512_mask_div_pd(one, slide, fmax, _mm512_sqrt_pd(f2));
-    tx = _mm512_mul_pd(tx, s); ty = _mm512_mul_pd(ty, s); tz = _mm512_mul_pd(tz, s);
+  __m512d r[G], nx[G], ny[G], nz[G], vrx[G], vry[G], vrz[G], vn[G], vtx[G], vty[G], vtz[G], fn[G];
+  __m512d xn[G], x[G], y[G], z[G], tx[G], ty[G], tz[G], f2[G], fmax[G];
+  __mmask8 slide[G];
+  SEDRANS_EACH r[g] = _mm512_sqrt_pd(r2[g]);
+  SEDRANS_EACH r2[g] = _mm512_div_pd(one, r[g]);  // (now 1/r)
+  SEDRANS_EACH nx[g] = _mm512_mul_pd(dx[g], r2[g]);
+  SEDRANS_EACH ny[g] = _mm512_mul_pd(dy[g], r2[g]);
+  SEDRANS_EACH nz[g] = _mm512_mul_pd(dz[g], r2[g]);
+  SEDRANS_EACH vrx[g] = _mm512_sub_pd(dvx[g], _mm512_sub_pd(_mm512_mul_pd(Wy[g], nz[g]), _mm512_mul_pd(Wz[g], ny[g])));
+  SEDRANS_EACH vry[g] = _mm512_sub_pd(dvy[g], _mm512_sub_pd(_mm512_mul_pd(Wz[g], nx[g]), _mm512_mul_pd(Wx[g], nz[g])));
+  SEDRANS_EACH vrz[g] = _mm512_sub_pd(dvz[g], _mm512_sub_pd(_mm512_mul_pd(Wx[g], ny[g]), _mm512_mul_pd(Wy[g], nx[g])));
+  SEDRANS_EACH vn[g] = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(vrx[g], nx[g]), _mm512_mul_pd(vry[g], ny[g])),
+                                     _mm512_mul_pd(vrz[g], nz[g]));
+  SEDRANS_EACH vtx[g] = _mm512_sub_pd(vrx[g], _mm512_mul_pd(vn[g], nx[g]));
+  SEDRANS_EACH vty[g] = _mm512_sub_pd(vry[g], _mm512_mul_pd(vn[g], ny[g]));
+  SEDRANS_EACH vtz[g] = _mm512_sub_pd(vrz[g], _mm512_mul_pd(vn[g], nz[g]));
+  SEDRANS_EACH fn[g] = _mm512_sub_pd(_mm512_mul_pd(c.k, _mm512_sub_pd(rs[g], r[g])), _mm512_mul_pd(c.gamma, vn[g]));
+  SEDRANS_EACH xn[g] = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(hc[g][0], nx[g]), _mm512_mul_pd(hc[g][1], ny[g])),
+                                     _mm512_mul_pd(hc[g][2], nz[g]));
+  SEDRANS_EACH x[g] = _mm512_add_pd(_mm512_sub_pd(hc[g][0], _mm512_mul_pd(xn[g], nx[g])), _mm512_mul_pd(vtx[g], c.h));
+  SEDRANS_EACH y[g] = _mm512_add_pd(_mm512_sub_pd(hc[g][1], _mm512_mul_pd(xn[g], ny[g])), _mm512_mul_pd(vty[g], c.h));
+  SEDRANS_EACH z[g] = _mm512_add_pd(_mm512_sub_pd(hc[g][2], _mm512_mul_pd(xn[g], nz[g])), _mm512_mul_pd(vtz[g], c.h));
+  SEDRANS_EACH tx[g] = _mm512_sub_pd(_mm512_mul_pd(c.nkt, x[g]), _mm512_mul_pd(c.gt, vtx[g]));
+  SEDRANS_EACH ty[g] = _mm512_sub_pd(_mm512_mul_pd(c.nkt, y[g]), _mm512_mul_pd(c.gt, vty[g]));
+  SEDRANS_EACH tz[g] = _mm512_sub_pd(_mm512_mul_pd(c.nkt, z[g]), _mm512_mul_pd(c.gt, vtz[g]));
+  SEDRANS_EACH f2[g] = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(tx[g], tx[g]), _mm512_mul_pd(ty[g], ty[g])),
+                                     _mm512_mul_pd(tz[g], tz[g]));
+  SEDRANS_EACH fmax[g] = _mm512_mul_pd(c.mu, _mm512_andnot_pd(sign, fn[g]));
+  SEDRANS_EACH slide[g] = _mm512_cmp_pd_mask(f2[g], _mm512_mul_pd(fmax[g], fmax[g]), _CMP_GT_OQ);
+  SEDRANS_EACH if (slide[g] & touch[g]) {
+    const __m512d s = _mm512_mask_div_pd(one, slide[g], fmax[g], _mm512_sqrt_pd(f2[g]));
+    tx[g] = _mm512_mul_pd(tx[g], s); ty[g] = _mm512_mul_pd(ty[g], s); tz[g] = _mm512_mul_pd(tz[g], s);
     // the history after the step: (x, y, z) if sticking, -(t + gamma_t v)/k_t if sliding
-    x = _mm512_mask_mul_pd(x, slide, _mm512_xor_pd(sign, _mm512_add_pd(tx, _mm512_mul_pd(c.gt, vtx))), c.ik);
-    y = _mm512_mask_mul_pd(y, slide, _mm512_xor_pd(sign, _mm512_add_pd(ty, _mm512_mul_pd(c.gt, vty))), c.ik);
-    z = _mm512_mask_mul_pd(z, slide, _mm512_xor_pd(sign, _mm512_add_pd(tz, _mm512_mul_pd(c.gt, vtz))), c.ik);
+    x[g] = _mm512_mask_mul_pd(x[g], slide[g], _mm512_xor_pd(sign, _mm512_add_pd(tx[g], _mm512_mul_pd(c.gt, vtx[g]))), c.ik);
+    y[g] = _mm512_mask_mul_pd(y[g], slide[g], _mm512_xor_pd(sign, _mm512_add_pd(ty[g], _mm512_mul_pd(c.gt, vty[g]))), c.ik);
+    z[g] = _mm512_mask_mul_pd(z[g], slide[g], _mm512_xor_pd(sign, _mm512_add_pd(tz[g], _mm512_mul_pd(c.gt, vtz[g]))), c.ik);
   }
   // scatter, pair after pair (open pairs get history 0)
-  store_hist_columns8(hs, _mm512_maskz_mov_pd(touch, x), _mm512_maskz_mov_pd(touch, y), _mm512_maskz_mov_pd(touch, z));
+  SEDRANS_EACH {
+    store_hist_columns8(hs + 24 * g, _mm512_maskz_mov_pd(touch[g], x[g]), _mm512_maskz_mov_pd(touch[g], y[g]),
+                        _mm512_maskz_mov_pd(touch[g], z[g]));
+    const __m512d Fx = _mm512_add_pd(_mm512_mul_pd(fn[g], nx[g]), tx[g]);
+    const __m512d Fy = _mm512_add_pd(_mm512_mul_pd(fn[g], ny[g]), ty[g]);
+    const __m512d Fz = _mm512_add_pd(_mm512_mul_pd(fn[g], nz[g]), tz[g]);
+    const __m512d mx = _mm512_sub_pd(_mm512_mul_pd(ty[g], nz[g]), _mm512_mul_pd(tz[g], ny[g]));
+    const __m512d my = _mm512_sub_pd(_mm512_mul_pd(tz[g], nx[g]), _mm512_mul_pd(tx[g], nz[g]));
+    const __m512d mz = _mm512_sub_pd(_mm512_mul_pd(tx[g], ny[g]), _mm512_mul_pd(ty[g], nx[g]));
+    __m256d fi[8];
+    __m128d m2[8];
+    rows8(Fx, Fy, Fz, mx, fi);
+    halves8(my, mz, m2);
+    add_loads(acc, ii + 8 * g, jj + 8 * g, tm[g] & 0xf, fi, m2);
+    add_loads(acc, ii + 8 * g + 4, jj + 8 * g + 4, tm[g] >> 4, fi + 4, m2 + 4);
+  }
   if constexpr (!Full)
-    for (int q = 0; q < 3 * __builtin_popcount(static_cast<unsigned>(valid)); ++q) hist[q] = hb[q];
-  const __m512d Fx = _mm512_add_pd(_mm512_mul_pd(fn, nx), tx);
-  const __m512d Fy = _mm512_add_pd(_mm512_mul_pd(fn, ny), ty);
-  const __m512d Fz = _mm512_add_pd(_mm512_mul_pd(fn, nz), tz);
-  const __m512d mx = _mm512_sub_pd(_mm512_mul_pd(ty, nz), _mm512_mul_pd(tz, ny));
-  const __m512d my = _mm512_sub_pd(_mm512_mul_pd(tz, nx), _mm512_mul_pd(tx, nz));
-  const __m512d mz = _mm512_sub_pd(_mm512_mul_pd(tx, ny), _mm512_mul_pd(ty, nx));
-  __m256d fi[8];
-  __m128d m2[8];
-  rows8(Fx, Fy, Fz, mx, fi);
-  halves8(my, mz, m2);
-  add_loads(acc, ii, jj, tm & 0xf, fi, m2);
-  add_loads(acc, ii + 4, jj + 4, tm >> 4, fi + 4, m2 + 4);
+    for (int q = 0; q < 3 * nv; ++q) hist[q] = hb[q];
 }
+#undef SEDRANS_EACH
 
-// The entries of rows [i0, i1), eight at a time, in list order (the last
-// 1-7 padded with copies of the last one).
-template <class Pairs>
-__attribute__((target("avx512f,avx512dq,avx512vl"))) void contact_rows_avx512(const Particles& p, const Domain& dom,
-                                                                              const ContactModel& m, NeighborList& nl,
-                                                                              double h, std::size_t i0, std::size_t i1,
-                                                                              const Sink& acc) {
+// The entries of rows [i0, i1), 8 G at a time, in list order (the last
+// ones padded with copies of the last entry).
+template <int G>
+__attribute__((target("avx512f,avx512dq,avx512vl"))) void contact_rows_3d_avx512(const Particles& p, const Domain& dom,
+                                                                                 const ContactModel& m, NeighborList& nl,
+                                                                                 double h, std::size_t i0, std::size_t i1,
+                                                                                 const Sink& acc) {
   const std::uint32_t e0 = nl.istart[i0], e1 = nl.istart[i1];
   if (e0 == e1) return;
   const PairLaw8 c{_mm512_set1_pd(dom.length_x), _mm512_set1_pd(0.5 * dom.length_x),
@@ -660,28 +692,21 @@ __attribute__((target("avx512f,avx512dq,avx512vl"))) void contact_rows_avx512(co
   const Motion* mot = p.mot.data();
   const std::uint32_t* ir = nl.irow.data();
   const std::uint32_t* nb = nl.inbr.data();
-  double* hist = nl.ihist.data();  // (in inner order: entry e at hd e)
-  const std::size_t hd = static_cast<std::size_t>(nl.hist_dim);
+  double* hist = nl.ihist.data();  // (in inner order: entry e at 3 e)
+  constexpr std::uint32_t E = 8 * G;
   std::uint32_t e = e0;
-  for (; e + 8 <= e1; e += 8) Pairs::template run<true>(pos, mot, hist + hd * e, acc, ir + e, nb + e, 0xff, c);
-  if (e < e1) {
+  for (; e + E <= e1; e += E) pairs8_3d<G, true>(pos, mot, hist + 3 * e, acc, ir + e, nb + e, (1 << E) - 1, c);
+  for (; e < e1; e += 8) {  // the last ones, eight at a time
     std::uint32_t ti[8], tj[8];
     int valid = 0;
-    for (int q = 0; q < 8; ++q) {
+    for (std::uint32_t q = 0; q < 8; ++q) {
       const std::uint32_t f = std::min(e + q, e1 - 1);
       ti[q] = ir[f]; tj[q] = nb[f];
       if (e + q < e1) valid |= 1 << q;
     }
-    Pairs::template run<false>(pos, mot, hist + hd * e, acc, ti, tj, valid, c);
+    pairs8_3d<1, false>(pos, mot, hist + 3 * e, acc, ti, tj, valid, c);
   }
 }
-struct Pairs8_3d {
-  template <bool Full>
-  SEDRANS_AVX512 static void run(const PosRad* pos, const Motion* mot, double* hist, const Sink& sink,
-                                 const std::uint32_t* ii, const std::uint32_t* jj, int valid, const PairLaw8& c) {
-    pairs8_3d<Full>(pos, mot, hist, sink, ii, jj, valid, c);
-  }
-};
 #pragma GCC diagnostic pop
 
 #endif
@@ -703,7 +728,7 @@ void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, c
 void contact_rows_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
                      std::size_t i0, std::size_t i1, const Sink& acc) {
 #if defined(__x86_64__)
-  if (avx512_paths) { contact_rows_avx512<Pairs8_3d>(p, dom, m, nl, h, i0, i1, acc); return; }
+  if (avx512_paths) { contact_rows_3d_avx512<SEDRANS_G512>(p, dom, m, nl, h, i0, i1, acc); return; }
   if (avx_paths) { contact_rows_fused<pairs4_3d<2, true>, pairs4_3d<2, false>, pairs4_3d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }
 #endif
   const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
