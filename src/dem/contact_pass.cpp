@@ -473,8 +473,10 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
 #define SEDRANS_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl"), always_inline)) inline
 // (GCC 12 takes the undefined pass-through operand of its AVX-512 intrinsics
 // for an uninitialised variable)
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 struct PairLaw8 {
   __m512d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, kt, h;
 };
@@ -707,7 +709,9 @@ __attribute__((target("avx512f,avx512dq,avx512vl"))) void contact_rows_3d_avx512
     pairs8_3d<1, false>(pos, mot, hist + 3 * e, acc, ti, tj, valid, c);
   }
 }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #endif
 

@@ -341,13 +341,15 @@ BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
 
 BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
   // The contact passes run four and four inner entries in AVX registers
-  // (contact_pass.cpp, contact_rows_fused, both layouts) and the 3D kick-drift
-  // pass four grains at a time (AVX2); set_vector_gather_scatter(false)
-  // forces the batched and scalar forms. A settling cloud with fast grains
-  // crossing the periodic boundaries, the floor, and a few fixed grains among
-  // the mobile ones (their groups of four go through the scalar kick-drift)
-  // must follow the same trajectories to the last bit (on a CPU without AVX
-  // both runs are scalar and trivially agree).
+  // (contact_pass.cpp, contact_rows_fused, both layouts), the 3D one eight
+  // and eight with AVX-512 (contact_rows_3d_avx512), and the kick-drift pass
+  // four grains at a time (AVX2); set_avx512(false) keeps the AVX forms,
+  // set_vector_gather_scatter(false) forces the batched and scalar forms. A
+  // settling cloud with fast grains crossing the periodic boundaries, the
+  // floor, and a few fixed grains among the mobile ones (their groups of four
+  // go through the scalar kick-drift) must follow the same trajectories to
+  // the last bit in every form (on a CPU without AVX all runs are scalar and
+  // trivially agree; without AVX-512 the first two are the same form).
   for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
     const bool is3d = layout == Layout::periodic_3d;
     BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
@@ -355,28 +357,40 @@ BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
       Cloud c = make_cloud(is3d ? 150 : 40, 12.0, 6.0, is3d, 41);
       for (std::size_t k = 0; k < c.vel.size(); k += 9)
         c.vel[k] = {(k % 2 ? 15.0 : -15.0), is3d ? 2.0 : 0.0, -3.0};
+      System wide = build(dom, ContactModel{}, c, identity(c.d.size()));
       System vec = build(dom, ContactModel{}, c, identity(c.d.size()));
       System sca = build(dom, ContactModel{}, c, identity(c.d.size()));
-      for (System* s : {&vec, &sca})
+      for (System* s : {&wide, &vec, &sca})
         for (int q = 0; q < 5; ++q) s->add({1.0 + 2.3 * q, is3d ? 0.7 * q : 0.0, 0.5}, 1.0, {}, {}, /*fixed=*/true);
       long contacts = 0;
       const bool had_avx = set_vector_gather_scatter(true);
+      const bool had_avx512 = set_avx512(true);
       for (int block = 0; block < 20; ++block) {
         set_vector_gather_scatter(true);
+        set_avx512(true);
+        wide.run(100);
+        set_avx512(false);
         vec.run(100);
         set_vector_gather_scatter(false);
         sca.run(100);
         contacts += static_cast<long>(vec.contact_count());
       }
       set_vector_gather_scatter(true);
-      double worst = 0;
-      for (std::size_t i = 0; i < vec.particles().size(); ++i)
+      set_avx512(true);
+      double worst = 0, worst_wide = 0;
+      for (std::size_t i = 0; i < vec.particles().size(); ++i) {
         worst = std::max({worst, norm(vec.particles().position(i) - sca.particles().position(i)),
                           norm(vec.particles().velocity(i) - sca.particles().velocity(i)),
                           norm(vec.particles().omega(i) - sca.particles().omega(i))});
+        worst_wide = std::max({worst_wide, norm(wide.particles().position(i) - sca.particles().position(i)),
+                               norm(wide.particles().velocity(i) - sca.particles().velocity(i)),
+                               norm(wide.particles().omega(i) - sca.particles().omega(i))});
+      }
       BOOST_TEST(contacts > 0);
       BOOST_TEST(worst == 0.0);
-      BOOST_TEST_MESSAGE("AVX paths available: " << had_avx << "; contacts summed over blocks " << contacts);
+      BOOST_TEST(worst_wide == 0.0);
+      BOOST_TEST_MESSAGE("AVX paths available: " << had_avx << ", AVX-512: " << had_avx512
+                                                 << "; contacts summed over blocks " << contacts);
     }
   }
 }
