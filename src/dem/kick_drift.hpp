@@ -1,0 +1,252 @@
+#pragma once
+// The kick-drift of the DEM step, grain by grain and (with AVX2) four
+// grains at a time: internal to src/dem. System runs it as a pass of its own
+// (system.cpp, kick_drift_range), or the contact pass runs it on the grains
+// whose forces it has completed (System::run, contact_pass.cpp).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "dem/contact/contact_model.hpp"
+#include "dem/domain.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/simd.hpp"
+
+namespace sedrans::dem::detail {
+
+// ---- body forces (gravity) and the flat frictional floor, grain i ---------
+// Floor contact: n = +z, contact point at -r z; v_rel = v + w x (-r z).
+template <bool Is3D>
+inline void body_and_floor(Particles& p, const Domain& dom, const ContactModel& m, double* fh,
+                           double h, std::size_t i) {
+  const Vec3 g = dom.gravity;
+  const Motion& mo = p.mot[i];
+  const double mi = mo.inv_mass > 0.0 ? p.mass[i] : 0.0;
+  double fx = mi * g.x, fy = Is3D ? mi * g.y : 0.0, fz = mi * g.z, mx = 0, my = 0;  // (m = T / r)
+  if (dom.floor_z && mi > 0.0) {
+    const double r = p.pos[i].r, delta = r - (p.pos[i].z - *dom.floor_z);
+    double* xi = fh + 2 * i;
+    if (delta > 0.0) {
+      const double fn = m.normal.force(delta, mo.vz);
+      if constexpr (Is3D) {
+        const double vtx = mo.vx - mo.uy, vty = mo.vy + mo.ux;
+        double hz = 0.0, ftx, fty, ftz;
+        m.tangential.force_3d(xi[0], xi[1], hz, 0.0, 0.0, 1.0, vtx, vty, 0.0, h, std::abs(fn), ftx, fty, ftz);
+        fx += ftx; fy += fty; fz += fn;
+        mx += fty; my -= ftx;  // F_t x n, n = +z
+      } else {
+        const double vtx = mo.vx - mo.uy;
+        const double ftx = m.tangential.force_2d(xi[0], vtx, h, std::abs(fn));
+        fx += ftx; fz += fn; my -= ftx;
+      }
+    } else if (xi[0] != 0.0 || xi[1] != 0.0) {
+      xi[0] = 0.0; xi[1] = 0.0;
+    }
+  }
+  p.load[i] = Load{fx, fy, fz, mx, my, 0.0, 0.0, 0.0};
+}
+
+
+// Half-kick of one mobile grain: v += dt/2 f/m, u = r w += dt/2 r T/I =
+// dt/2 (r^2/I) m (r2I = Motion::r2_inv_inertia).
+template <bool Is3D>
+inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double r2I) {
+  mo.vx += hdt * f.fx * im;
+  mo.vz += hdt * f.fz * im;
+  mo.uy += hdt * f.my * r2I;
+  if constexpr (Is3D) {
+    mo.vy += hdt * f.fy * im;
+    mo.ux += hdt * f.mx * r2I;
+    mo.uz += hdt * f.mz * r2I;
+  }
+}
+
+// Squared displacements since the last list builds, in units of the grain's
+// own skin: outer list (s_i) and inner list (q_i). > 1: that list is stale.
+// The outer one is computed in the passes only where its rebuild time
+// matters (Outer: a run that reorders the grains at outer builds, see
+// System::kick_drift); otherwise it stays 0 and is checked when the inner
+// list is stale.
+struct Moved {
+  double outer = 0.0, inner = 0.0;
+  void take(const Moved& m) {  // the larger of each
+    outer = std::max(outer, m.outer);
+    inner = std::max(inner, m.inner);
+  }
+};
+
+inline double nan_huge(double r) { return std::isnan(r) ? HUGE_VAL : r; }
+
+// First half-kick + drift of grain i; returns its displacements since the
+// last list builds (NaN-safe), and starts the next force evaluation
+// (gravity + floor) while the grain is in cache.
+// Pending: the last step's second half-kick (the same forces) comes first,
+// as kick_one() would have done it.
+template <bool Is3D, bool Pending, bool Outer>
+inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
+                            double* fh, double dt, std::size_t i) {
+  Motion& mo = p.mot[i];
+  const double im = mo.inv_mass;
+  if (im == 0.0) { p.load[i] = Load{0, 0, 0, 0, 0, 0, 0, 0}; return {}; }
+  const double hdt = 0.5 * dt, L = dom.length_x, W = dom.width_y, hL = 0.5 * L, hW = 0.5 * W;
+  const double r2I = mo.r2_inv_inertia;
+  // By reference: GCC spilled a local copy to the stack and read it back
+  // misaligned, a store-forwarding stall that held 25 % of this pass's perf
+  // samples (3D bench). The share of the pass fell only from 17.5 to 16.9 %.
+  const Load& f = p.load[i];
+  PosRad& q = p.pos[i];
+  if constexpr (Pending) kick_grain<Is3D>(mo, f, hdt, im, r2I);
+  kick_grain<Is3D>(mo, f, hdt, im, r2I);
+  double xn = q.x + dt * mo.vx;
+  if (xn >= L) xn -= L; else if (xn < 0.0) xn += L;
+  q.x = xn;
+  q.z += dt * mo.vz;
+  const double ex = min_image(xn - nl.xi0[i], L, hL), ez = q.z - nl.zi0[i];
+  double e2 = ex * ex + ez * ez;
+  if constexpr (Is3D) {
+    double yn = q.y + dt * mo.vy;
+    if (yn >= W) yn -= W; else if (yn < 0.0) yn += W;
+    q.y = yn;
+    const double ey = min_image(yn - nl.yi0[i], W, hW);
+    e2 += ey * ey;
+  }
+  body_and_floor<Is3D>(p, dom, model, fh, dt, i);
+  const double ri = nan_huge(e2 * nl.inv_q2[i]);
+  if constexpr (!Outer) return {0.0, ri};
+  const double dx = min_image(q.x - nl.x0[i], L, hL), dz = q.z - nl.z0[i];
+  const double dy = Is3D ? min_image(q.y - nl.y0[i], W, hW) : 0.0;
+  return {nan_huge((dx * dx + dz * dz + dy * dy) * nl.inv_s2[i]), ri};
+}
+
+#if defined(__x86_64__)
+// kick_drift_one for four mobile grains at a time, with AVX2: each grain's
+// Motion, Load and PosRad rows are updated as rows ((v, u_x) += (dt/2 (f,
+// m_x)) (1/m, 1/m, 1/m, r^2/I), ...; in quasi-2D only the lanes of x, z, v_x, v_z and u_y
+// change), and only the positions are transposed for the displacement
+// checks and the floor test. The same operations as the scalar form, so the
+// same values (test vector_and_scalar_gather_scatter_agree). A group with a
+// fixed grain, and grains touching the floor or with a floor history to
+// clear, go through the scalar form (body_and_floor).
+// Squared displacements of four grains (c: their x, y, z, r columns) from
+// the reference positions at X, Y, Z, times the inverse squared skins at
+// inv (kick_drift_one's operations; NaN: HUGE_VAL).
+template <bool Is3D>
+__attribute__((target("avx2"), always_inline)) inline __m256d moved4(const __m256d* c, const double* X,
+                                                                      const double* Y, const double* Z,
+                                                                      const double* inv, __m256d L, __m256d hL,
+                                                                      __m256d W, __m256d hW) {
+  const __m256d dx = min_image4(_mm256_sub_pd(c[0], _mm256_loadu_pd(X)), L, hL);
+  const __m256d dz = _mm256_sub_pd(c[2], _mm256_loadu_pd(Z));
+  __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dz, dz));
+  if constexpr (Is3D) {
+    const __m256d dy = min_image4(_mm256_sub_pd(c[1], _mm256_loadu_pd(Y)), W, hW);
+    d2 = _mm256_add_pd(d2, _mm256_mul_pd(dy, dy));
+  }
+  const __m256d r = _mm256_mul_pd(d2, _mm256_loadu_pd(inv));
+  return blend(r, _mm256_set1_pd(HUGE_VAL), _mm256_cmp_pd(r, r, _CMP_UNORD_Q));
+}
+
+// The constants and the per-grain and per-group steps of the kick-drift of
+// four grains at a time (System's pass, kick_drift_range; and the fused
+// contact pass, contact_pass.cpp, which runs it on the grains it has
+// completed). Pending: the last step's second half-kick comes first.
+template <bool Is3D>
+struct KickDrift4 {
+  PosRad* pos;
+  Motion* mot;
+  Load* load;
+  const double* mass;
+  const double *xi0, *yi0, *zi0, *iq2, *x0, *y0, *z0, *is2;
+  bool floor;
+  // lanes that change: (x, y, z, r) / (vx, vy, vz, ux) and (uy, uz, 1/m, r^2/I)
+  static constexpr int moving0 = Is3D ? 0xf : 0x5, moving1 = Is3D ? 0xf : 0x1;
+  __m256d zero, hdt, dtv, Lrow, Lcap, wrap_lanes, Lc, hLc, Wc, hWc, grow, fz0, amax, bmax;
+
+  __attribute__((target("avx2"), always_inline)) KickDrift4(Particles& p, const Domain& dom, const NeighborList& l,
+                                                             double dt)
+      : pos(p.pos.data()), mot(p.mot.data()), load(p.load.data()), mass(p.mass.data()), xi0(l.xi0.data()),
+        yi0(l.yi0.data()), zi0(l.zi0.data()), iq2(l.inv_q2.data()), x0(l.x0.data()), y0(l.y0.data()),
+        z0(l.z0.data()), is2(l.inv_s2.data()), floor(dom.floor_z.has_value()) {
+    const double L = dom.length_x, W = Is3D ? dom.width_y : 0.0;
+    zero = _mm256_setzero_pd();
+    hdt = _mm256_set1_pd(0.5 * dt);
+    dtv = _mm256_blend_pd(_mm256_set1_pd(dt), zero, 0x8);  // (dt, dt, dt, 0)
+    Lrow = _mm256_setr_pd(L, W, 0.0, 0.0);
+    Lcap = _mm256_setr_pd(L, Is3D ? W : HUGE_VAL, HUGE_VAL, HUGE_VAL);  // lanes that never wrap: +inf
+    wrap_lanes = _mm256_castsi256_pd(_mm256_setr_epi64x(-1, Is3D ? -1 : 0, 0, 0));
+    Lc = _mm256_set1_pd(L); hLc = _mm256_set1_pd(0.5 * L);
+    Wc = _mm256_set1_pd(W); hWc = _mm256_set1_pd(0.5 * W);
+    grow = _mm256_setr_pd(dom.gravity.x, Is3D ? dom.gravity.y : 0.0, dom.gravity.z, 0.0);
+    fz0 = _mm256_set1_pd(floor ? *dom.floor_z : 0.0);
+    amax = zero;
+    bmax = zero;
+  }
+  bool has_fixed(std::size_t i) const {
+    return mot[i].inv_mass == 0.0 || mot[i + 1].inv_mass == 0.0 || mot[i + 2].inv_mass == 0.0 ||
+           mot[i + 3].inv_mass == 0.0;
+  }
+  // Grain i's Motion, Load and PosRad rows updated as rows ((v, u_x) +=
+  // dt/2 (f, m_x) (1/m, 1/m, 1/m, r^2/I), ...; in quasi-2D only the lanes of
+  // x, z, v_x, v_z and u_y change); returns its new position row.
+  template <bool Pending>
+  __attribute__((target("avx2"), always_inline)) __m256d grain(std::size_t i) const {
+    Motion& mo = mot[i];
+    const Load& f = load[i];
+    __m256d m0 = _mm256_load_pd(&mo.vx), m1 = _mm256_load_pd(&mo.uy);  // (vx, vy, vz, ux), (uy, uz, 1/m, r^2/I)
+    const __m256d c0 = _mm256_permute4x64_pd(m1, 0xea);                 // (1/m, 1/m, 1/m, r^2/I)
+    const __m256d c1 = _mm256_blend_pd(_mm256_permute4x64_pd(m1, 0xff), zero, 0xc);  // (r^2/I, r^2/I, 0, 0)
+    const __m256d k0 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.fx)), c0);
+    const __m256d k1 = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_load_pd(&f.my)), c1);  // (pads are 0)
+    if constexpr (Pending) {
+      m0 = _mm256_blend_pd(m0, _mm256_add_pd(m0, k0), moving0);
+      m1 = _mm256_blend_pd(m1, _mm256_add_pd(m1, k1), moving1);
+    }
+    m0 = _mm256_blend_pd(m0, _mm256_add_pd(m0, k0), moving0);
+    m1 = _mm256_blend_pd(m1, _mm256_add_pd(m1, k1), moving1);
+    _mm256_store_pd(&mo.vx, m0);
+    _mm256_store_pd(&mo.uy, m1);
+    __m256d x = _mm256_load_pd(&pos[i].x);
+    x = _mm256_blend_pd(x, _mm256_add_pd(x, _mm256_mul_pd(dtv, m0)), moving0 & 0x7);  // (r + 0 = r in 3D)
+    x = blend(x, _mm256_sub_pd(x, Lrow), _mm256_cmp_pd(x, Lcap, _CMP_GE_OQ));
+    x = blend(x, _mm256_add_pd(x, Lrow), _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_LT_OQ), wrap_lanes));
+    _mm256_store_pd(&pos[i].x, x);
+    _mm256_store_pd(&load[i].fx, _mm256_mul_pd(_mm256_set1_pd(mass[i]), grow));
+    _mm256_store_pd(&load[i].my, zero);
+    return x;
+  }
+  // The four mobile grains from i: kick-drift, displacement checks, floor
+  // (grains touching it, or with a floor history to clear, through the
+  // scalar body_and_floor).
+  template <bool Pending, bool Outer>
+  __attribute__((target("avx2"), always_inline)) void group(std::size_t i, Particles& p, const Domain& dom,
+                                                             const ContactModel& model, double* fh, double dt) {
+    __m256d P[4];
+    for (int q = 0; q < 4; ++q) P[q] = grain<Pending>(i + q);
+    __m256d c[4];  // x, y, z, r of the four grains
+    rows(P[0], P[1], P[2], P[3], c);
+    bmax = _mm256_max_pd(moved4<Is3D>(c, xi0 + i, yi0 + i, zi0 + i, iq2 + i, Lc, hLc, Wc, hWc), bmax);
+    if constexpr (Outer) amax = _mm256_max_pd(moved4<Is3D>(c, x0 + i, y0 + i, z0 + i, is2 + i, Lc, hLc, Wc, hWc), amax);
+    if (floor) {
+      // r - (z - floor_z) > 0: touching the floor; else a floor history to clear
+      const int touching = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(c[3], _mm256_sub_pd(c[2], fz0)), zero, _CMP_GT_OQ));
+      const __m256d h0 = _mm256_loadu_pd(fh + 2 * i), h1 = _mm256_loadu_pd(fh + 2 * i + 4);
+      const int held = _mm256_movemask_pd(_mm256_cmp_pd(h0, zero, _CMP_NEQ_UQ)) |
+                       _mm256_movemask_pd(_mm256_cmp_pd(h1, zero, _CMP_NEQ_UQ)) << 4;
+      if (touching | held)
+        for (int q = 0; q < 4; ++q)
+          if (((touching >> q) & 1) || ((held >> (2 * q)) & 3)) body_and_floor<Is3D>(p, dom, model, fh, dt, i + q);
+    }
+  }
+  // The largest displacements of the groups so far, with those of `tail`.
+  __attribute__((target("avx2"), always_inline)) Moved result(Moved tail) const {
+    alignas(32) double a[4], b[4];
+    _mm256_store_pd(a, amax);
+    _mm256_store_pd(b, bmax);
+    for (int q = 0; q < 4; ++q) tail.take({a[q], b[q]});
+    return tail;
+  }
+};
+#endif
+
+}  // namespace sedrans::dem::detail
