@@ -1,8 +1,11 @@
 #pragma once
 // The kick-drift of the DEM step, grain by grain and (with AVX2) four
-// grains at a time: internal to src/dem. System runs it as a pass of its own
-// (system.cpp, kick_drift_range), or the contact pass runs it on the grains
-// whose forces it has completed (System::run, contact_pass.cpp).
+// grains at a time: internal to src/dem (System's pass, system.cpp
+// kick_drift_range). Run by the contact pass on each grain as soon as its
+// forces were complete (the records still in cache, the instructions mixed
+// with the pair law's), the steps took as long: 8 interleaved pairs on the
+// peer scene, median ratio 1.000 (Intel Xeon, AVX-512 pass), and 1.02-1.05
+// slower with a call per 16 grains; so it stays a pass of its own.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -148,9 +151,7 @@ __attribute__((target("avx2"), always_inline)) inline __m256d moved4(const __m25
 }
 
 // The constants and the per-grain and per-group steps of the kick-drift of
-// four grains at a time (System's pass, kick_drift_range; and the fused
-// contact pass, contact_pass.cpp, which runs it on the grains it has
-// completed). Pending: the last step's second half-kick comes first.
+// four grains at a time. Pending: the last step's second half-kick comes first.
 template <bool Is3D>
 struct KickDrift4 {
   PosRad* pos;
