@@ -11,7 +11,9 @@
 //                                      --inner-skin S sets the inner list's skin (0: one-level list);
 //                                      --print-blocks prints every block's time;
 //                                      --batched-pairs forces the batched (non-AVX) contact
-//                                      and kick-drift passes (same values, for timing them)
+//                                      and kick-drift passes (same values, for timing them);
+//                                      --no-avx512 keeps the AVX form of the 3D contact pass
+//                                      on a CPU with AVX-512 (same values)
 //   sedrans_bench --time quasi2d ...   the same for the quasi-2D paper bed of the full table
 //   sedrans_bench --time FILE|quasi2d --force-pass C [--steps N] [--blocks B] [--threads T]
 //                                      N steps, then B blocks of C force evaluations at the
@@ -28,6 +30,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -207,6 +210,19 @@ System quasi2d_paper_bed() {
   BedReport rep;
   const System tile = prepare_bed(quasi2d_spec(1000, 1000.0 / 15.0), &rep);
   return tiled(tile, 15);
+}
+
+// The machine and the vector forms in use (every mode prints it first).
+void print_machine() {
+  std::ifstream cpu("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  while (std::getline(cpu, line))
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  std::printf("machine: %s, %u hardware threads; %s\n", model.c_str(), std::thread::hardware_concurrency(),
+              sedrans::dem::vector_forms().c_str());
 }
 
 // file: a LAMMPS data file of the 3D peer scene, or "quasi2d" for the quasi-2D paper bed.
@@ -417,8 +433,9 @@ int main(int argc, char** argv) {
       else if (k == "--write-profile") profile = val();
       else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --force-pass CALLS, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --force-pass CALLS, --write-profile PATH)");
     }
+    if (profile.empty()) print_machine();
     if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks, force_pass);
     if (!profile.empty()) return run_profile_mode(profile);
     return run_full();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 #include "dem/simd.hpp"
 #include "dem/system.hpp"
@@ -877,6 +878,16 @@ bool set_avx512(bool on) {
 #else
   (void)on;
   return false;
+#endif
+}
+
+std::string vector_forms() {
+#if defined(__x86_64__)
+  const std::string c3 = detail::avx512_paths ? "AVX-512" : detail::avx_paths ? "AVX" : "batched";
+  const std::string c2 = detail::avx_paths ? "AVX" : "batched";
+  return "contact pass 3D " + c3 + ", quasi-2D " + c2 + "; kick-drift " + (detail::avx2_paths ? "AVX2" : "scalar");
+#else
+  return "contact passes batched; kick-drift scalar";
 #endif
 }
 

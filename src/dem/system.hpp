@@ -27,6 +27,7 @@
 // contact code does not know about it.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "dem/contact/contact_model.hpp"
@@ -94,6 +95,9 @@ bool set_vector_gather_scatter(bool on);
 // Process-wide, like set_vector_gather_scatter (which switches it off with
 // the other vector forms). Returns whether it is now in use.
 bool set_avx512(bool on);
+// The forms now in use, in words (for the bench's header): e.g. "contact
+// pass 3D AVX-512, quasi-2D AVX; kick-drift AVX2".
+std::string vector_forms();
 
 struct ForcePassProbe;  // (sedrans_bench --force-pass: times compute_forces alone)
 

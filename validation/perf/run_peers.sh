@@ -51,6 +51,7 @@ short() { median < "$1"; }
 
 : > "$TMP/s1"; : > "$TMP/s0"; : > "$TMP/s2"; : > "$TMP/la"; : > "$TMP/li"
 echo "peer scene: $(grep -m1 atoms "$DATA"), dt = $DT, $ROUNDS interleaved rounds of $BLOCKS blocks x $STEPS steps per code"
+"$BENCH" --time "$DATA" --steps 1 --blocks 1 | grep -m1 '^machine:'
 for r in $(seq 1 "$ROUNDS"); do
   sedrans_blocks --threads 1 > "$TMP/b"; cat "$TMP/b" >> "$TMP/s1"
   line="round $r (block medians): sedrans(1t) $(short "$TMP/b")"
