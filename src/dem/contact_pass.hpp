@@ -11,10 +11,11 @@
 // Quasi-2D: x-z plane, rotation about y, tangent t = (n_z, -n_x), (n x t)_y = 1,
 // so v_t = (v_i - v_j).t - (r_i w_i + r_j w_j) and m_y = -F_t for both grains.
 //
-// Two forms, the same values to the last bit (test
+// Three forms, the same values to the last bit (test
 // vector_and_scalar_gather_scatter_agree): on x86-64 with AVX a fused pass
-// (four and four inner entries in registers), elsewhere a batched pass with
-// a compiler-vectorised kernel (contact_pass.cpp).
+// (four and four inner entries in registers; the 3D one eight and eight
+// where the CPU has AVX-512), elsewhere a batched pass with a
+// compiler-vectorised kernel (contact_pass.cpp).
 #include <cstddef>
 #include <cstdint>
 
