@@ -81,6 +81,11 @@ struct NeighborList {
   // `hist` as sync_hist() would leave it, into out (for const readers: checkpoint, energy).
   void synced_hist(std::vector<double>& out) const;
   void write_inner_hist(std::vector<double>& h) const;  // (the two above)
+  // Forget the inner level (after sync_hist(): nothing is lost) until the
+  // next build_inner() or build(); the passes must not run meanwhile.
+  void drop_inner() {
+    istart.clear(); inbr.clear(); ik.clear(); irow.clear(); ihist.clear();
+  }
   long inner_builds = 0;
   // Rebuild the inner level from the outer list at the current positions.
   // Valid while no grain moves q_i from here if the outer list holds every

@@ -310,7 +310,7 @@ void System::kick_drift() {
       if (is3d && (pos[i].y >= W || pos[i].y < 0.0)) pos[i].y = wrap(pos[i].y, W);
     }
     if (sort_interval_ > 0 && step_ - last_sort_step_ >= sort_interval_) {
-      reorder_keep_history();
+      reorder_grains();  // (no inner level: the build below makes both)
       last_sort_step_ = step_;
     }
     nl_.inner_active = inner_off_builds_ == 0;
@@ -395,6 +395,10 @@ void System::sort_spatially() {
 }
 
 void System::reorder_keep_history() {
+  if (reorder_grains()) rebuild_inner_level();
+}
+
+bool System::reorder_grains() {
   finish_kick();
   const std::size_t n = p_.size();
   const auto perm = spatial_permutation();
@@ -413,7 +417,7 @@ void System::reorder_keep_history() {
   // 3D vector changes sign, the quasi-2D scalar (along t = (n_z, -n_x), n
   // from b to a) does not: both the displacement and t flip.
   const int hd = nl_.hist_dim;
-  if (nl_.start.size() != n + 1 || nl_.x0.size() != n) return;  // no list yet: nothing to carry
+  if (nl_.start.size() != n + 1 || nl_.x0.size() != n) return false;  // no list yet: nothing to carry
   nl_.sync_hist();  // (the passes keep the history in inner order)
   if (nl_.s_out.size() != n) nl_.s_out.clear();  // (build_inner derives it again from inv_s2)
   for (auto* v : {&nl_.x0, &nl_.y0, &nl_.z0, &nl_.inv_s2, &nl_.s_out}) {
@@ -444,10 +448,11 @@ void System::reorder_keep_history() {
     for (int c = 0; c < hd; ++c) nl_.hist[q * hd + c] = e[q].h[c];
   }
   for (std::size_t i = 0; i < n; ++i) nl_.start[i + 1] += nl_.start[i];
-  // (the inner level refers to the old indices; it is built from the outer
-  // list if that is still valid, kick_drift)
-  rebuild_inner_level();
+  // The inner level refers to the old indices: dropped (its histories are
+  // in `hist` already), so that nothing writes them back to the new ones.
+  nl_.drop_inner();
   ++sorts_;
+  return true;
 }
 
 void System::rebuild_inner_level() {

@@ -229,6 +229,10 @@ class System {
   // or a checkpoint load); marked stale where the outer list does not fit it
   // (NeighborList::inner_fits), so that the next kick-drift rebuilds both.
   void rebuild_inner_level();
+  // reorder_keep_history without the inner level (dropped, for the list
+  // build that follows at kick_drift's outer builds); false where there is
+  // no list yet to carry.
+  bool reorder_grains();
   ForceView view() {
     return {p_.load.data(), p_.size()};
   }
