@@ -12,7 +12,7 @@
 //                                      --print-blocks prints every block's time;
 //                                      --batched-pairs forces the batched (non-AVX) contact
 //                                      and kick-drift passes (same values, for timing them);
-//                                      --no-avx512 keeps the AVX form of the 3D contact pass
+//                                      --no-avx512 keeps the AVX forms of the contact passes
 //                                      on a CPU with AVX-512 (same values)
 //   sedrans_bench --time quasi2d ...   the same for the quasi-2D paper bed of the full table
 //   sedrans_bench --time FILE|quasi2d --force-pass C [--steps N] [--blocks B] [--threads T]

@@ -464,13 +464,15 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
 }
 
 
-// ---- 3D contacts with AVX-512: eight inner entries per register ----------
-// pairs4_3d's operations, lane for lane, on eight entries at a time (and the
-// same loads and stores of the grains' records), so the same values to the
-// last bit (test vector_and_scalar_gather_scatter_agree runs every form the
-// CPU has). The transposes take a quarter fewer shuffles per entry, and the
-// law half the instructions. Used where the CPU has AVX-512 F, DQ and VL
-// (set_avx512 switches it off).
+// ---- contacts with AVX-512: eight inner entries per register --------------
+// pairs4_3d's and pairs4_2d's operations, lane for lane, on eight entries at
+// a time (and the same loads and stores of the grains' records), so the same
+// values to the last bit (test vector_and_scalar_gather_scatter_agree runs
+// every form the CPU has). The transposes take a quarter fewer shuffles per
+// entry, and the law half the instructions. Used where the CPU has AVX-512
+// F, DQ and VL (set_avx512 switches it off). Intel Xeon 2.6 GHz, whole
+// steps, alternating pairs: 3D peer scene 40.29 against 43.07 ns (fastest
+// of 6 x 10 blocks), quasi-2D paper bed median ratio 0.943 (6 pairs).
 #define SEDRANS_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl"), always_inline)) inline
 // (GCC 12 takes the undefined pass-through operand of its AVX-512 intrinsics
 // for an uninitialised variable)
@@ -676,13 +678,103 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
 }
 #undef SEDRANS_EACH
 
+// ---- quasi-2D contacts with AVX-512: pairs4_2d's operations on eight lanes ----
+#define SEDRANS_EACH for (int g = 0; g < G; ++g)
+template <int G, bool Full>
+SEDRANS_AVX512 void pairs8_2d(const PosRad* pos, const Motion* mot, double* hist, const Sink& sink,
+                              const std::uint32_t* ii, const std::uint32_t* jj, int valid, const PairLaw8& c) {
+  const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
+  const __m512d sign = _mm512_set1_pd(-0.0), one = _mm512_set1_pd(1.0);
+  const int nv = Full ? 8 * G : __builtin_popcount(static_cast<unsigned>(valid));
+  alignas(64) double hb[8 * G];  // (not Full: the valid entries' histories, padded with zeros)
+  double* hs = hist;
+  if constexpr (!Full) {
+    for (int q = 0; q < 8 * G; ++q) hb[q] = q < nv ? hist[q] : 0.0;
+    hs = hb;
+  }
+  const double* pr[8];
+  __m512d a[G][4], b[G][4], dx[G], dz[G], r2[G], rs[G];
+  __mmask8 touch[G];
+  int tm[G], any = 0;
+  SEDRANS_EACH {
+    for (int p = 0; p < 8; ++p) pr[p] = &pos[ii[8 * g + p]].x;
+    columns8(pr, a[g]);
+    for (int p = 0; p < 8; ++p) pr[p] = &pos[jj[8 * g + p]].x;
+    columns8(pr, b[g]);
+  }
+  SEDRANS_EACH dx[g] = min_image8(_mm512_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
+  SEDRANS_EACH dz[g] = _mm512_sub_pd(a[g][2], b[g][2]);
+  SEDRANS_EACH r2[g] = _mm512_add_pd(_mm512_mul_pd(dx[g], dx[g]), _mm512_mul_pd(dz[g], dz[g]));
+  SEDRANS_EACH rs[g] = _mm512_add_pd(a[g][3], b[g][3]);
+  SEDRANS_EACH {
+    touch[g] = _mm512_cmp_pd_mask(r2[g], _mm512_mul_pd(rs[g], rs[g]), _CMP_LT_OQ);
+    tm[g] = touch[g] & (valid >> (8 * g)) & 0xff;
+    any |= tm[g];
+  }
+  if (any == 0) {  // all open: clear their histories
+    for (int q = 0; q < nv; ++q) hist[q] = 0.0;
+    return;
+  }
+  __m512d dvx[G], dvz[G], Wy[G], hc[G];
+  SEDRANS_EACH {
+    __m512d vi[4], vj[4], wi[4], wj[4];
+    for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[8 * g + p]].vx;
+    columns8(pr, vi);
+    for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[8 * g + p]].uy;
+    columns8(pr, wi);
+    for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[8 * g + p]].vx;
+    columns8(pr, vj);
+    for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[8 * g + p]].uy;
+    columns8(pr, wj);
+    dvx[g] = _mm512_sub_pd(vi[0], vj[0]);
+    dvz[g] = _mm512_sub_pd(vi[2], vj[2]);
+    Wy[g] = _mm512_add_pd(wi[0], wj[0]);  // r_i w_i + r_j w_j
+    hc[g] = _mm512_loadu_pd(hs + 8 * g);
+  }
+  // the pair law (pairs4_2d's operations)
+  __m512d r[G], nx[G], nz[G], vn[G], vt[G], fn[G], x[G], ft[G], fmax[G];
+  __mmask8 slide[G];
+  SEDRANS_EACH r[g] = _mm512_sqrt_pd(r2[g]);
+  SEDRANS_EACH r2[g] = _mm512_div_pd(one, r[g]);  // (now 1/r)
+  SEDRANS_EACH nx[g] = _mm512_mul_pd(dx[g], r2[g]);
+  SEDRANS_EACH nz[g] = _mm512_mul_pd(dz[g], r2[g]);
+  SEDRANS_EACH vn[g] = _mm512_add_pd(_mm512_mul_pd(dvx[g], nx[g]), _mm512_mul_pd(dvz[g], nz[g]));
+  SEDRANS_EACH vt[g] = _mm512_sub_pd(_mm512_sub_pd(_mm512_mul_pd(dvx[g], nz[g]), _mm512_mul_pd(dvz[g], nx[g])), Wy[g]);
+  SEDRANS_EACH fn[g] = _mm512_sub_pd(_mm512_mul_pd(c.k, _mm512_sub_pd(rs[g], r[g])), _mm512_mul_pd(c.gamma, vn[g]));
+  SEDRANS_EACH x[g] = _mm512_add_pd(hc[g], _mm512_mul_pd(vt[g], c.h));
+  SEDRANS_EACH ft[g] = _mm512_sub_pd(_mm512_mul_pd(c.nkt, x[g]), _mm512_mul_pd(c.gt, vt[g]));
+  SEDRANS_EACH fmax[g] = _mm512_mul_pd(c.mu, _mm512_andnot_pd(sign, fn[g]));
+  SEDRANS_EACH slide[g] = _mm512_cmp_pd_mask(_mm512_andnot_pd(sign, ft[g]), fmax[g], _CMP_GT_OQ);
+  // sliding lanes: F_t = copysign(fmax, F_t), history -(F_t + gamma_t v_t)/k_t
+  SEDRANS_EACH if (slide[g] & touch[g]) {
+    const __m512d fc = _mm512_or_pd(_mm512_andnot_pd(sign, fmax[g]), _mm512_and_pd(sign, ft[g]));
+    ft[g] = _mm512_mask_mov_pd(ft[g], slide[g], fc);
+    x[g] = _mm512_mask_div_pd(x[g], slide[g], _mm512_xor_pd(sign, _mm512_add_pd(fc, _mm512_mul_pd(c.gt, vt[g]))), c.kt);
+  }
+  SEDRANS_EACH {
+    const __m512d Fx = _mm512_add_pd(_mm512_mul_pd(fn[g], nx[g]), _mm512_mul_pd(ft[g], nz[g]));
+    const __m512d Fz = _mm512_sub_pd(_mm512_mul_pd(fn[g], nz[g]), _mm512_mul_pd(ft[g], nx[g]));
+    _mm512_storeu_pd(hs + 8 * g, _mm512_maskz_mov_pd(touch[g], x[g]));  // open pairs: 0
+    // pairs4_2d's loads: i adds (Fx, -0, Fz, -0), (-F_t, -0); j (-Fx, +0, -Fz, -0), (-F_t, -0)
+    __m256d fi[8];
+    __m128d m2[8];
+    rows8(Fx, sign, Fz, sign, fi);
+    halves8(_mm512_xor_pd(sign, ft[g]), sign, m2);
+    add_loads(acc, ii + 8 * g, jj + 8 * g, tm[g] & 0xf, fi, m2);
+    add_loads(acc, ii + 8 * g + 4, jj + 8 * g + 4, tm[g] >> 4, fi + 4, m2 + 4);
+  }
+  if constexpr (!Full)
+    for (int q = 0; q < nv; ++q) hist[q] = hb[q];
+}
+#undef SEDRANS_EACH
+
 // The entries of rows [i0, i1), 8 G at a time, in list order (the last
-// ones padded with copies of the last entry).
-template <int G>
-__attribute__((target("avx512f,avx512dq,avx512vl"))) void contact_rows_3d_avx512(const Particles& p, const Domain& dom,
-                                                                                 const ContactModel& m, NeighborList& nl,
-                                                                                 double h, std::size_t i0, std::size_t i1,
-                                                                                 const Sink& acc) {
+// ones padded with copies of the last entry); 3D or quasi-2D.
+template <int G, bool Is3D>
+__attribute__((target("avx512f,avx512dq,avx512vl"))) void contact_rows_avx512(const Particles& p, const Domain& dom,
+                                                                              const ContactModel& m, NeighborList& nl,
+                                                                              double h, std::size_t i0, std::size_t i1,
+                                                                              const Sink& acc) {
   const std::uint32_t e0 = nl.istart[i0], e1 = nl.istart[i1];
   if (e0 == e1) return;
   const PairLaw8 c{_mm512_set1_pd(dom.length_x), _mm512_set1_pd(0.5 * dom.length_x),
@@ -695,10 +787,13 @@ __attribute__((target("avx512f,avx512dq,avx512vl"))) void contact_rows_3d_avx512
   const Motion* mot = p.mot.data();
   const std::uint32_t* ir = nl.irow.data();
   const std::uint32_t* nb = nl.inbr.data();
-  double* hist = nl.ihist.data();  // (in inner order: entry e at 3 e)
-  constexpr std::uint32_t E = 8 * G;
+  double* hist = nl.ihist.data();  // (in inner order: entry e at hd e)
+  constexpr std::uint32_t E = 8 * G, hd = Is3D ? 3 : 1;
   std::uint32_t e = e0;
-  for (; e + E <= e1; e += E) pairs8_3d<G, true>(pos, mot, hist + 3 * e, acc, ir + e, nb + e, (1 << E) - 1, c);
+  for (; e + E <= e1; e += E) {
+    if constexpr (Is3D) pairs8_3d<G, true>(pos, mot, hist + hd * e, acc, ir + e, nb + e, (1 << E) - 1, c);
+    else pairs8_2d<G, true>(pos, mot, hist + hd * e, acc, ir + e, nb + e, (1 << E) - 1, c);
+  }
   for (; e < e1; e += 8) {  // the last ones, eight at a time
     std::uint32_t ti[8], tj[8];
     int valid = 0;
@@ -707,7 +802,8 @@ __attribute__((target("avx512f,avx512dq,avx512vl"))) void contact_rows_3d_avx512
       ti[q] = ir[f]; tj[q] = nb[f];
       if (e + q < e1) valid |= 1 << q;
     }
-    pairs8_3d<1, false>(pos, mot, hist + 3 * e, acc, ti, tj, valid, c);
+    if constexpr (Is3D) pairs8_3d<1, false>(pos, mot, hist + hd * e, acc, ti, tj, valid, c);
+    else pairs8_2d<1, false>(pos, mot, hist + hd * e, acc, ti, tj, valid, c);
   }
 }
 #if defined(__GNUC__) && !defined(__clang__)
@@ -733,7 +829,7 @@ void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, c
 void contact_rows_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
                      std::size_t i0, std::size_t i1, const Sink& acc) {
 #if defined(__x86_64__)
-  if (avx512_paths) { contact_rows_3d_avx512<SEDRANS_G512>(p, dom, m, nl, h, i0, i1, acc); return; }
+  if (avx512_paths) { contact_rows_avx512<SEDRANS_G512, true>(p, dom, m, nl, h, i0, i1, acc); return; }
   if (avx_paths) { contact_rows_fused<pairs4_3d<2, true>, pairs4_3d<2, false>, pairs4_3d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }
 #endif
   const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
@@ -811,6 +907,7 @@ void batch_kernel_2d(Batch2& b, int n, const NormalLinear nl, const TangentialSp
 void contact_rows_2d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
                      std::size_t i0, std::size_t i1, const Sink& acc) {
 #if defined(__x86_64__)
+  if (avx512_paths) { contact_rows_avx512<SEDRANS_G512, false>(p, dom, m, nl, h, i0, i1, acc); return; }
   if (avx_paths) { contact_rows_fused<pairs4_2d<2, true>, pairs4_2d<2, false>, pairs4_2d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }
 #endif
   const double L = dom.length_x, hL = 0.5 * L;
@@ -883,9 +980,8 @@ bool set_avx512(bool on) {
 
 std::string vector_forms() {
 #if defined(__x86_64__)
-  const std::string c3 = detail::avx512_paths ? "AVX-512" : detail::avx_paths ? "AVX" : "batched";
-  const std::string c2 = detail::avx_paths ? "AVX" : "batched";
-  return "contact pass 3D " + c3 + ", quasi-2D " + c2 + "; kick-drift " + (detail::avx2_paths ? "AVX2" : "scalar");
+  const std::string c = detail::avx512_paths ? "AVX-512" : detail::avx_paths ? "AVX" : "batched";
+  return "contact passes " + c + "; kick-drift " + (detail::avx2_paths ? "AVX2" : "scalar");
 #else
   return "contact passes batched; kick-drift scalar";
 #endif

@@ -13,8 +13,8 @@
 //
 // Three forms, the same values to the last bit (test
 // vector_and_scalar_gather_scatter_agree): on x86-64 with AVX a fused pass
-// (four and four inner entries in registers; the 3D one eight and eight
-// where the CPU has AVX-512), elsewhere a batched pass with a
+// (four and four inner entries in registers; eight and eight where the
+// CPU has AVX-512), elsewhere a batched pass with a
 // compiler-vectorised kernel (contact_pass.cpp).
 #include <cstddef>
 #include <cstdint>

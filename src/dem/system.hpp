@@ -89,14 +89,14 @@ inline constexpr int inner_retry_builds = 8;
 // --batched-pairs). Process-wide; call it between runs, not during one.
 // Returns whether the AVX forms are now in use.
 bool set_vector_gather_scatter(bool on);
-// Where the CPU has AVX-512 (F, DQ, VL), the 3D contact pass runs eight
-// entries at a time (the same values again); on = false keeps the AVX form
+// Where the CPU has AVX-512 (F, DQ, VL), the contact passes run eight
+// entries at a time (the same values again); on = false keeps the AVX forms
 // of four (for that test and for timing: sedrans_bench --no-avx512).
 // Process-wide, like set_vector_gather_scatter (which switches it off with
 // the other vector forms). Returns whether it is now in use.
 bool set_avx512(bool on);
 // The forms now in use, in words (for the bench's header): e.g. "contact
-// pass 3D AVX-512, quasi-2D AVX; kick-drift AVX2".
+// passes AVX-512; kick-drift AVX2".
 std::string vector_forms();
 
 struct ForcePassProbe;  // (sedrans_bench --force-pass: times compute_forces alone)

@@ -341,8 +341,8 @@ BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
 
 BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
   // The contact passes run four and four inner entries in AVX registers
-  // (contact_pass.cpp, contact_rows_fused, both layouts), the 3D one eight
-  // and eight with AVX-512 (contact_rows_3d_avx512), and the kick-drift pass
+  // (contact_pass.cpp, contact_rows_fused, both layouts), eight and eight
+  // with AVX-512 (contact_rows_avx512), and the kick-drift pass
   // four grains at a time (AVX2); set_avx512(false) keeps the AVX forms,
   // set_vector_gather_scatter(false) forces the batched and scalar forms. A
   // settling cloud with fast grains crossing the periodic boundaries, the
