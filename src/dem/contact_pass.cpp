@@ -500,6 +500,38 @@ SEDRANS_AVX512 void columns8(const double* const* p, __m512d* c) {
   c[3] = _mm512_permutex2var_pd(t1, hi, t3);
 }
 
+// The 4-double rows at field f of the records rec[I[0..7]] -> four columns.
+template <class R>
+SEDRANS_AVX512 void columns8_of(const R* rec, const std::uint32_t* I, const double R::*f, __m512d* c) {
+  const double* p[8];
+  for (int q = 0; q < 8; ++q) p[q] = &(rec[I[q]].*f);
+  columns8(p, c);
+}
+
+// Positions and radii of the grains I and J of eight entries (columns x, y, z, r).
+SEDRANS_AVX512 void positions8(const PosRad* pos, const std::uint32_t* I, const std::uint32_t* J, __m512d* a,
+                               __m512d* b) {
+  columns8_of(pos, I, &PosRad::x, a);
+  columns8_of(pos, J, &PosRad::x, b);
+}
+
+// v_i - v_j (dv: x, y, z) and u_i + u_j (W: x, y, z) of eight entries; the
+// quasi-2D pass uses dv x, z and W y (the compiler drops the rest).
+SEDRANS_AVX512 void relative_motion8(const Motion* mot, const std::uint32_t* I, const std::uint32_t* J, __m512d* dv,
+                                     __m512d* W) {
+  __m512d vi[4], vj[4], wi[4], wj[4];  // (vx, vy, vz, ux) and (uy, uz, 1/m, r^2/I) columns
+  columns8_of(mot, I, &Motion::vx, vi);
+  columns8_of(mot, I, &Motion::uy, wi);
+  columns8_of(mot, J, &Motion::vx, vj);
+  columns8_of(mot, J, &Motion::uy, wj);
+  dv[0] = _mm512_sub_pd(vi[0], vj[0]);
+  dv[1] = _mm512_sub_pd(vi[1], vj[1]);
+  dv[2] = _mm512_sub_pd(vi[2], vj[2]);
+  W[0] = _mm512_add_pd(vi[3], vj[3]);  // r_i w_i + r_j w_j = u_i + u_j
+  W[1] = _mm512_add_pd(wi[0], wj[0]);
+  W[2] = _mm512_add_pd(wi[1], wj[1]);
+}
+
 // Four columns of eight -> eight 4-double rows (r[p] = lane p of each).
 SEDRANS_AVX512 void rows8(__m512d a, __m512d b, __m512d c, __m512d d, __m256d* r) {
   const __m512d t0 = _mm512_unpacklo_pd(a, b), t1 = _mm512_unpackhi_pd(a, b);  // (a0 b0 | a2 b2 | a4 b4 | a6 b6), odd
@@ -569,16 +601,10 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
     for (int q = 0; q < 24 * G; ++q) hb[q] = q < 3 * nv ? hist[q] : 0.0;
     hs = hb;
   }
-  const double* pr[8];
   __m512d a[G][4], b[G][4], dx[G], dy[G], dz[G], r2[G], rs[G];
   __mmask8 touch[G];
   int tm[G], any = 0;
-  SEDRANS_EACH {
-    for (int p = 0; p < 8; ++p) pr[p] = &pos[ii[8 * g + p]].x;
-    columns8(pr, a[g]);
-    for (int p = 0; p < 8; ++p) pr[p] = &pos[jj[8 * g + p]].x;
-    columns8(pr, b[g]);
-  }
+  SEDRANS_EACH positions8(pos, ii + 8 * g, jj + 8 * g, a[g], b[g]);
   SEDRANS_EACH dx[g] = min_image8(_mm512_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
   SEDRANS_EACH dy[g] = min_image8(_mm512_sub_pd(a[g][1], b[g][1]), c.W, c.hW);
   SEDRANS_EACH dz[g] = _mm512_sub_pd(a[g][2], b[g][2]);
@@ -601,21 +627,10 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
   // velocities: (vx, vy, vz, ux) and (uy, uz, -, -) rows of each grain -> columns
   __m512d dvx[G], dvy[G], dvz[G], Wx[G], Wy[G], Wz[G], hc[G][3];
   SEDRANS_EACH {
-    __m512d vi[4], vj[4], wi[4], wj[4];
-    for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[8 * g + p]].vx;
-    columns8(pr, vi);
-    for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[8 * g + p]].uy;
-    columns8(pr, wi);
-    for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[8 * g + p]].vx;
-    columns8(pr, vj);
-    for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[8 * g + p]].uy;
-    columns8(pr, wj);
-    dvx[g] = _mm512_sub_pd(vi[0], vj[0]);
-    dvy[g] = _mm512_sub_pd(vi[1], vj[1]);
-    dvz[g] = _mm512_sub_pd(vi[2], vj[2]);
-    Wx[g] = _mm512_add_pd(vi[3], vj[3]);  // u_i + u_j
-    Wy[g] = _mm512_add_pd(wi[0], wj[0]);
-    Wz[g] = _mm512_add_pd(wi[1], wj[1]);
+    __m512d dv[3], W[3];
+    relative_motion8(mot, ii + 8 * g, jj + 8 * g, dv, W);
+    dvx[g] = dv[0]; dvy[g] = dv[1]; dvz[g] = dv[2];
+    Wx[g] = W[0]; Wy[g] = W[1]; Wz[g] = W[2];
     hist_columns8(hs + 24 * g, hc[g]);
   }
   // the pair law (pairs4_3d's operations)
@@ -692,16 +707,10 @@ SEDRANS_AVX512 void pairs8_2d(const PosRad* pos, const Motion* mot, double* hist
     for (int q = 0; q < 8 * G; ++q) hb[q] = q < nv ? hist[q] : 0.0;
     hs = hb;
   }
-  const double* pr[8];
   __m512d a[G][4], b[G][4], dx[G], dz[G], r2[G], rs[G];
   __mmask8 touch[G];
   int tm[G], any = 0;
-  SEDRANS_EACH {
-    for (int p = 0; p < 8; ++p) pr[p] = &pos[ii[8 * g + p]].x;
-    columns8(pr, a[g]);
-    for (int p = 0; p < 8; ++p) pr[p] = &pos[jj[8 * g + p]].x;
-    columns8(pr, b[g]);
-  }
+  SEDRANS_EACH positions8(pos, ii + 8 * g, jj + 8 * g, a[g], b[g]);
   SEDRANS_EACH dx[g] = min_image8(_mm512_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
   SEDRANS_EACH dz[g] = _mm512_sub_pd(a[g][2], b[g][2]);
   SEDRANS_EACH r2[g] = _mm512_add_pd(_mm512_mul_pd(dx[g], dx[g]), _mm512_mul_pd(dz[g], dz[g]));
@@ -717,18 +726,10 @@ SEDRANS_AVX512 void pairs8_2d(const PosRad* pos, const Motion* mot, double* hist
   }
   __m512d dvx[G], dvz[G], Wy[G], hc[G];
   SEDRANS_EACH {
-    __m512d vi[4], vj[4], wi[4], wj[4];
-    for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[8 * g + p]].vx;
-    columns8(pr, vi);
-    for (int p = 0; p < 8; ++p) pr[p] = &mot[ii[8 * g + p]].uy;
-    columns8(pr, wi);
-    for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[8 * g + p]].vx;
-    columns8(pr, vj);
-    for (int p = 0; p < 8; ++p) pr[p] = &mot[jj[8 * g + p]].uy;
-    columns8(pr, wj);
-    dvx[g] = _mm512_sub_pd(vi[0], vj[0]);
-    dvz[g] = _mm512_sub_pd(vi[2], vj[2]);
-    Wy[g] = _mm512_add_pd(wi[0], wj[0]);  // r_i w_i + r_j w_j
+    __m512d dv[3], W[3];
+    relative_motion8(mot, ii + 8 * g, jj + 8 * g, dv, W);
+    dvx[g] = dv[0]; dvz[g] = dv[2];
+    Wy[g] = W[1];  // r_i w_i + r_j w_j
     hc[g] = _mm512_loadu_pd(hs + 8 * g);
   }
   // the pair law (pairs4_2d's operations)
