@@ -17,7 +17,7 @@ namespace sedrans::dem::detail {
 const bool cpu_has_avx = __builtin_cpu_supports("avx");
 const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
 const bool cpu_has_avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                           __builtin_cpu_supports("avx512vl");
+                           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("fma");
 bool avx_paths = cpu_has_avx;     // set_vector_gather_scatter
 bool avx2_paths = cpu_has_avx2;   // (the kick-drift pass)
 bool avx512_paths = cpu_has_avx512;  // set_avx512
@@ -122,17 +122,40 @@ struct PairLaw4 {
   __m256d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, kt, h;
 };
 
-// Positions and radii of the four grains I[0..3] -> columns x, y, z, r.
-__attribute__((target("avx"), always_inline)) inline void pos_columns(const PosRad* pos, const std::uint32_t* I,
-                                                                       __m256d* c) {
-  rows(_mm256_load_pd(&pos[I[0]].x), _mm256_load_pd(&pos[I[1]].x), _mm256_load_pd(&pos[I[2]].x),
-       _mm256_load_pd(&pos[I[3]].x), c);
+// The gathers combine the two grains' rows before one transpose: row_i +
+// (row_j with the lanes to subtract negated), since a - b is a + (-b) to the
+// last bit: the same values as transposing both and subtracting columns,
+// with half the shuffles.
+// (x_i - x_j, y_i - y_j, z_i - z_j, r_i + r_j) of four entries, as columns.
+__attribute__((target("avx"), always_inline)) inline void separations4(const PosRad* pos, const std::uint32_t* I,
+                                                                        const std::uint32_t* J, __m256d* c) {
+  const __m256d flip = _mm256_setr_pd(-0.0, -0.0, -0.0, 0.0);
+  __m256d d[4];
+  for (int q = 0; q < 4; ++q)
+    d[q] = _mm256_add_pd(_mm256_load_pd(&pos[I[q]].x), _mm256_xor_pd(_mm256_load_pd(&pos[J[q]].x), flip));
+  rows(d[0], d[1], d[2], d[3], c);
 }
-// The four grains' Motion records (into g) and their (vx, vy, vz, ux) rows -> columns.
-__attribute__((target("avx"), always_inline)) inline void vel_columns(const Motion* mot, const std::uint32_t* I,
-                                                                       const Motion** g, __m256d* c) {
-  for (int p = 0; p < 4; ++p) g[p] = mot + I[p];
-  rows(_mm256_load_pd(&g[0]->vx), _mm256_load_pd(&g[1]->vx), _mm256_load_pd(&g[2]->vx), _mm256_load_pd(&g[3]->vx), c);
+// v_i - v_j (dv: x, y, z) and u_i + u_j (W: x, y, z) of four entries; the
+// quasi-2D pass uses dv x, z and W y (the compiler drops the rest).
+__attribute__((target("avx"), always_inline)) inline void relative_motion4(const Motion* mot, const std::uint32_t* I,
+                                                                            const std::uint32_t* J, __m256d* dv,
+                                                                            __m256d* W) {
+  const __m256d flip = _mm256_setr_pd(-0.0, -0.0, -0.0, 0.0);
+  __m256d v[4], c[4];
+  __m128d u[4];
+  for (int q = 0; q < 4; ++q) {
+    const Motion& a = mot[I[q]];
+    const Motion& b = mot[J[q]];
+    v[q] = _mm256_add_pd(_mm256_load_pd(&a.vx), _mm256_xor_pd(_mm256_load_pd(&b.vx), flip));  // (v_i - v_j, u_i + u_j x)
+    u[q] = _mm_add_pd(_mm_load_pd(&a.uy), _mm_load_pd(&b.uy));                                // (u_i + u_j y, z)
+  }
+  rows(v[0], v[1], v[2], v[3], c);
+  dv[0] = c[0]; dv[1] = c[1]; dv[2] = c[2];
+  W[0] = c[3];  // r_i w_i + r_j w_j = u_i + u_j
+  const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(u[0]), u[2], 1);
+  const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(u[1]), u[3], 1);
+  W[1] = _mm256_unpacklo_pd(lo, hi);
+  W[2] = _mm256_unpackhi_pd(lo, hi);
 }
 
 // The four lanes' contributions to the loads of their grains, in lane
@@ -152,15 +175,6 @@ __attribute__((target("avx"), always_inline)) inline void add_loads(const Sink& 
     _mm256_store_pd(&lj.fx, _mm256_add_pd(_mm256_load_pd(&lj.fx), _mm256_xor_pd(fi[p], flip)));
     _mm_store_pd(&lj.my, _mm_add_pd(_mm_load_pd(&lj.my), m[p]));
   }
-}
-
-// (uy, uz) of four grains -> columns uy, uz
-__attribute__((target("avx"), always_inline)) inline void uyz_columns(const Motion* const* g, __m256d& uy,
-                                                                       __m256d& uz) {
-  const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(&g[0]->uy)), _mm_load_pd(&g[2]->uy), 1);
-  const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(&g[1]->uy)), _mm_load_pd(&g[3]->uy), 1);
-  uy = _mm256_unpacklo_pd(lo, hi);
-  uz = _mm256_unpackhi_pd(lo, hi);
 }
 
 // The history after the step: x where sticking, -(t + gamma_t v)/k_t where sliding.
@@ -209,19 +223,16 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
                                                                      double* dummy_h) {
   const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
   const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
-  __m256d a[G][4], b[G][4], dx[G], dy[G], dz[G], r2[G], rs[G], touch[G];
+  __m256d sp[G][4], dx[G], dy[G], dz[G], r2[G], rs[G], touch[G];
   int tm[G], any = 0;
   double* hk[G][4];
-  SEDRANS_EACH {
-    pos_columns(pos, ii + 4 * g, a[g]);
-    pos_columns(pos, jj + 4 * g, b[g]);
-  }
-  SEDRANS_EACH dx[g] = min_image4(_mm256_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
-  SEDRANS_EACH dy[g] = min_image4(_mm256_sub_pd(a[g][1], b[g][1]), c.W, c.hW);
-  SEDRANS_EACH dz[g] = _mm256_sub_pd(a[g][2], b[g][2]);
+  SEDRANS_EACH separations4(pos, ii + 4 * g, jj + 4 * g, sp[g]);
+  SEDRANS_EACH dx[g] = min_image4(sp[g][0], c.L, c.hL);
+  SEDRANS_EACH dy[g] = min_image4(sp[g][1], c.W, c.hW);
+  SEDRANS_EACH dz[g] = sp[g][2];
   SEDRANS_EACH r2[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx[g], dx[g]), _mm256_mul_pd(dy[g], dy[g])),
                                      _mm256_mul_pd(dz[g], dz[g]));
-  SEDRANS_EACH rs[g] = _mm256_add_pd(a[g][3], b[g][3]);
+  SEDRANS_EACH rs[g] = sp[g][3];
   SEDRANS_EACH touch[g] = _mm256_cmp_pd(r2[g], _mm256_mul_pd(rs[g], rs[g]), _CMP_LT_OQ);
   SEDRANS_EACH {
     tm[g] = _mm256_movemask_pd(touch[g]) & valid[g];
@@ -240,19 +251,10 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
   // velocities: rows (vx, vy, vz, ux) and (uy, uz) of each grain -> columns
   __m256d dvx[G], dvy[G], dvz[G], Wx[G], Wy[G], Wz[G], hc[G][4];
   SEDRANS_EACH {
-    __m256d vi[4], vj[4], uyi, uzi, uyj, uzj;
-    const Motion* mi[4];
-    const Motion* mj[4];
-    vel_columns(mot, ii + 4 * g, mi, vi);
-    vel_columns(mot, jj + 4 * g, mj, vj);
-    uyz_columns(mi, uyi, uzi);
-    uyz_columns(mj, uyj, uzj);
-    dvx[g] = _mm256_sub_pd(vi[0], vj[0]);
-    dvy[g] = _mm256_sub_pd(vi[1], vj[1]);
-    dvz[g] = _mm256_sub_pd(vi[2], vj[2]);
-    Wx[g] = _mm256_add_pd(vi[3], vj[3]);  // r_i w_i + r_j w_j = u_i + u_j
-    Wy[g] = _mm256_add_pd(uyi, uyj);
-    Wz[g] = _mm256_add_pd(uzi, uzj);
+    __m256d dv[3], W[3];
+    relative_motion4(mot, ii + 4 * g, jj + 4 * g, dv, W);
+    dvx[g] = dv[0]; dvy[g] = dv[1]; dvz[g] = dv[2];
+    Wx[g] = W[0]; Wy[g] = W[1]; Wz[g] = W[2];
     // histories: (hx, hy, hz) of each pair -> columns
     if constexpr (Full) {
       hist_columns(hist + 12 * g, hc[g]);
@@ -344,17 +346,14 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
                                                                      double* dummy_h) {
   const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
   const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
-  __m256d a[G][4], b[G][4], dx[G], dz[G], r2[G], rs[G], touch[G];
+  __m256d sp[G][4], dx[G], dz[G], r2[G], rs[G], touch[G];
   int tm[G], any = 0;
   double* hk[G][4];
-  SEDRANS_EACH {
-    pos_columns(pos, ii + 4 * g, a[g]);
-    pos_columns(pos, jj + 4 * g, b[g]);
-  }
-  SEDRANS_EACH dx[g] = min_image4(_mm256_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
-  SEDRANS_EACH dz[g] = _mm256_sub_pd(a[g][2], b[g][2]);
+  SEDRANS_EACH separations4(pos, ii + 4 * g, jj + 4 * g, sp[g]);
+  SEDRANS_EACH dx[g] = min_image4(sp[g][0], c.L, c.hL);
+  SEDRANS_EACH dz[g] = sp[g][2];
   SEDRANS_EACH r2[g] = _mm256_add_pd(_mm256_mul_pd(dx[g], dx[g]), _mm256_mul_pd(dz[g], dz[g]));
-  SEDRANS_EACH rs[g] = _mm256_add_pd(a[g][3], b[g][3]);
+  SEDRANS_EACH rs[g] = sp[g][3];
   SEDRANS_EACH touch[g] = _mm256_cmp_pd(r2[g], _mm256_mul_pd(rs[g], rs[g]), _CMP_LT_OQ);
   SEDRANS_EACH {
     tm[g] = _mm256_movemask_pd(touch[g]) & valid[g];
@@ -372,16 +371,10 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
   }
   __m256d dvx[G], dvz[G], Wy[G], hc[G];
   SEDRANS_EACH {
-    __m256d vi[4], vj[4];
-    const Motion* mi[4];
-    const Motion* mj[4];
-    vel_columns(mot, ii + 4 * g, mi, vi);
-    vel_columns(mot, jj + 4 * g, mj, vj);
-    const __m256d uyi = _mm256_setr_pd(mi[0]->uy, mi[1]->uy, mi[2]->uy, mi[3]->uy);
-    const __m256d uyj = _mm256_setr_pd(mj[0]->uy, mj[1]->uy, mj[2]->uy, mj[3]->uy);
-    dvx[g] = _mm256_sub_pd(vi[0], vj[0]);
-    dvz[g] = _mm256_sub_pd(vi[2], vj[2]);
-    Wy[g] = _mm256_add_pd(uyi, uyj);  // r_i w_i + r_j w_j
+    __m256d dv[3], W[3];
+    relative_motion4(mot, ii + 4 * g, jj + 4 * g, dv, W);
+    dvx[g] = dv[0]; dvz[g] = dv[2];
+    Wy[g] = W[1];  // r_i w_i + r_j w_j
     if constexpr (Full) hc[g] = _mm256_loadu_pd(hist + 4 * g);
     else hc[g] = _mm256_setr_pd(*hk[g][0], *hk[g][1], *hk[g][2], *hk[g][3]);
   }
@@ -468,12 +461,16 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
 // pairs4_3d's and pairs4_2d's operations, lane for lane, on eight entries at
 // a time (and the same loads and stores of the grains' records), so the same
 // values to the last bit (test vector_and_scalar_gather_scatter_agree runs
-// every form the CPU has). The transposes take a quarter fewer shuffles per
-// entry, and the law half the instructions. Used where the CPU has AVX-512
-// F, DQ and VL (set_avx512 switches it off). Intel Xeon 2.6 GHz, whole
-// steps, alternating pairs: 3D peer scene 40.29 against 43.07 ns (fastest
-// of 6 x 10 blocks), quasi-2D paper bed median ratio 0.943 (6 pairs).
-#define SEDRANS_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl"), always_inline)) inline
+// every form the CPU has). The law takes half the instructions, and the
+// records move as rows: each entry's two Motion (and PosRad) rows are
+// combined before one transpose, and each grain's Load row is one 64-byte
+// read-modify-write. Used where the CPU has AVX-512 F, DQ, VL and FMA
+// (set_avx512 switches it off). Intel Xeon 2.6 GHz, whole steps, alternating
+// pairs: 3D peer scene 40.29 against 43.07 ns for the AVX form (fastest of
+// 6 x 10 blocks), quasi-2D paper bed median ratio 0.943 (6 pairs); the row
+// form of the gathers and loads then 0.936 (6 rounds of 10 blocks of 100
+// steps, fastest blocks 37.58-39.51 against 40.19-41.84 ns).
+#define SEDRANS_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,fma"), always_inline)) inline
 // (GCC 12 takes the undefined pass-through operand of its AVX-512 intrinsics
 // for an uninitialised variable)
 #if defined(__GNUC__) && !defined(__clang__)
@@ -484,15 +481,12 @@ struct PairLaw8 {
   __m512d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, kt, h;
 };
 
-// Eight 4-double rows at p[0..7] (32-byte aligned) -> four columns of eight.
-SEDRANS_AVX512 void columns8(const double* const* p, __m512d* c) {
-  const __m512d r0 = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(p[0])), _mm256_load_pd(p[4]), 1);
-  const __m512d r1 = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(p[1])), _mm256_load_pd(p[5]), 1);
-  const __m512d r2 = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(p[2])), _mm256_load_pd(p[6]), 1);
-  const __m512d r3 = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(p[3])), _mm256_load_pd(p[7]), 1);
-  // t0 = (a0 b0 | a2 b2 | e0 f0 | e2 f2) for rows a, b, e, f = p0, p1, p4, p5; t2 the same for p2, p3, p6, p7
-  const __m512d t0 = _mm512_unpacklo_pd(r0, r1), t1 = _mm512_unpackhi_pd(r0, r1);
-  const __m512d t2 = _mm512_unpacklo_pd(r2, r3), t3 = _mm512_unpackhi_pd(r2, r3);
+// Four registers of two 4-double rows each (z[q]: rows q | q + 4) -> the
+// four columns of the eight rows.
+SEDRANS_AVX512 void columns8(const __m512d* z, __m512d* c) {
+  // t0 = (a0 b0 | a2 b2 | e0 f0 | e2 f2) for rows a, b, e, f = 0, 1, 4, 5; t2 the same for 2, 3, 6, 7
+  const __m512d t0 = _mm512_unpacklo_pd(z[0], z[1]), t1 = _mm512_unpackhi_pd(z[0], z[1]);
+  const __m512d t2 = _mm512_unpacklo_pd(z[2], z[3]), t3 = _mm512_unpackhi_pd(z[2], z[3]);
   const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
   c[0] = _mm512_permutex2var_pd(t0, lo, t2);
   c[1] = _mm512_permutex2var_pd(t1, lo, t3);
@@ -500,58 +494,85 @@ SEDRANS_AVX512 void columns8(const double* const* p, __m512d* c) {
   c[3] = _mm512_permutex2var_pd(t1, hi, t3);
 }
 
-// The 4-double rows at field f of the records rec[I[0..7]] -> four columns.
-template <class R>
-SEDRANS_AVX512 void columns8_of(const R* rec, const std::uint32_t* I, const double R::*f, __m512d* c) {
-  const double* p[8];
-  for (int q = 0; q < 8; ++q) p[q] = &(rec[I[q]].*f);
-  columns8(p, c);
+// The gathers combine the two grains' records row by row before a single
+// transpose: row_i + s row_j with s = +-1 (or 0 on lanes not used) is one
+// fused multiply-add whose product is exact, so it rounds once, as
+// x_i - x_j or u_i + u_j do: the same values as transposing both grains'
+// rows and subtracting the columns, with half the loads and shuffles of
+// the transposes (this CPU family has one port for 512-bit shuffles).
+// (x_i - x_j, y_i - y_j, z_i - z_j, r_i + r_j) of eight entries, as columns.
+SEDRANS_AVX512 void separations8(const PosRad* pos, const std::uint32_t* I, const std::uint32_t* J, __m512d* c) {
+  const __m256d s = _mm256_setr_pd(-1.0, -1.0, -1.0, 1.0);
+  __m256d d[8];
+  for (int q = 0; q < 8; ++q) d[q] = _mm256_fmadd_pd(_mm256_load_pd(&pos[J[q]].x), s, _mm256_load_pd(&pos[I[q]].x));
+  __m512d z[4];
+  for (int q = 0; q < 4; ++q) z[q] = _mm512_insertf64x4(_mm512_castpd256_pd512(d[q]), d[q + 4], 1);
+  columns8(z, c);
 }
 
-// Positions and radii of the grains I and J of eight entries (columns x, y, z, r).
-SEDRANS_AVX512 void positions8(const PosRad* pos, const std::uint32_t* I, const std::uint32_t* J, __m512d* a,
-                               __m512d* b) {
-  columns8_of(pos, I, &PosRad::x, a);
-  columns8_of(pos, J, &PosRad::x, b);
+// Eight 8-double rows (R[p]: entry p) -> their first six columns (c[k] has
+// R[p][k] in lane p).
+SEDRANS_AVX512 void columns6(const __m512d* R, __m512d* c) {
+  __m512d e[4], o[4];  // e[q] = (R_2q R_2q+1 column 0 | column 2 | 4 | 6); o: the odd columns
+  for (int q = 0; q < 4; ++q) {
+    e[q] = _mm512_unpacklo_pd(R[2 * q], R[2 * q + 1]);
+    o[q] = _mm512_unpackhi_pd(R[2 * q], R[2 * q + 1]);
+  }
+  // _mm512_shuffle_f64x2 0x88: 128-bit lanes (a0, a2, b0, b2); 0xdd: (a1, a3, b1, b3)
+  const __m512d a04 = _mm512_shuffle_f64x2(e[0], e[1], 0x88), b04 = _mm512_shuffle_f64x2(e[2], e[3], 0x88);
+  const __m512d a26 = _mm512_shuffle_f64x2(e[0], e[1], 0xdd), b26 = _mm512_shuffle_f64x2(e[2], e[3], 0xdd);
+  const __m512d a15 = _mm512_shuffle_f64x2(o[0], o[1], 0x88), b15 = _mm512_shuffle_f64x2(o[2], o[3], 0x88);
+  const __m512d a37 = _mm512_shuffle_f64x2(o[0], o[1], 0xdd), b37 = _mm512_shuffle_f64x2(o[2], o[3], 0xdd);
+  c[0] = _mm512_shuffle_f64x2(a04, b04, 0x88);
+  c[4] = _mm512_shuffle_f64x2(a04, b04, 0xdd);
+  c[2] = _mm512_shuffle_f64x2(a26, b26, 0x88);
+  c[1] = _mm512_shuffle_f64x2(a15, b15, 0x88);
+  c[5] = _mm512_shuffle_f64x2(a15, b15, 0xdd);
+  c[3] = _mm512_shuffle_f64x2(a37, b37, 0x88);
 }
 
 // v_i - v_j (dv: x, y, z) and u_i + u_j (W: x, y, z) of eight entries; the
 // quasi-2D pass uses dv x, z and W y (the compiler drops the rest).
 SEDRANS_AVX512 void relative_motion8(const Motion* mot, const std::uint32_t* I, const std::uint32_t* J, __m512d* dv,
                                      __m512d* W) {
-  __m512d vi[4], vj[4], wi[4], wj[4];  // (vx, vy, vz, ux) and (uy, uz, 1/m, r^2/I) columns
-  columns8_of(mot, I, &Motion::vx, vi);
-  columns8_of(mot, I, &Motion::uy, wi);
-  columns8_of(mot, J, &Motion::vx, vj);
-  columns8_of(mot, J, &Motion::uy, wj);
-  dv[0] = _mm512_sub_pd(vi[0], vj[0]);
-  dv[1] = _mm512_sub_pd(vi[1], vj[1]);
-  dv[2] = _mm512_sub_pd(vi[2], vj[2]);
-  W[0] = _mm512_add_pd(vi[3], vj[3]);  // r_i w_i + r_j w_j = u_i + u_j
-  W[1] = _mm512_add_pd(wi[0], wj[0]);
-  W[2] = _mm512_add_pd(wi[1], wj[1]);
+  const __m512d s = _mm512_setr_pd(-1.0, -1.0, -1.0, 1.0, 1.0, 1.0, 0.0, 0.0);  // (v, u, -, -)
+  __m512d R[8], c[6];
+  for (int q = 0; q < 8; ++q) R[q] = _mm512_fmadd_pd(_mm512_load_pd(&mot[J[q]].vx), s, _mm512_load_pd(&mot[I[q]].vx));
+  columns6(R, c);
+  dv[0] = c[0]; dv[1] = c[1]; dv[2] = c[2];
+  W[0] = c[3]; W[1] = c[4]; W[2] = c[5];  // r_i w_i + r_j w_j = u_i + u_j
 }
 
-// Four columns of eight -> eight 4-double rows (r[p] = lane p of each).
-SEDRANS_AVX512 void rows8(__m512d a, __m512d b, __m512d c, __m512d d, __m256d* r) {
-  const __m512d t0 = _mm512_unpacklo_pd(a, b), t1 = _mm512_unpackhi_pd(a, b);  // (a0 b0 | a2 b2 | a4 b4 | a6 b6), odd
-  const __m512d t2 = _mm512_unpacklo_pd(c, d), t3 = _mm512_unpackhi_pd(c, d);
-  const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), hi = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
-  const __m512d u02 = _mm512_permutex2var_pd(t0, lo, t2), u46 = _mm512_permutex2var_pd(t0, hi, t2);
-  const __m512d u13 = _mm512_permutex2var_pd(t1, lo, t3), u57 = _mm512_permutex2var_pd(t1, hi, t3);
-  r[0] = _mm512_castpd512_pd256(u02); r[2] = _mm512_extractf64x4_pd(u02, 1);
-  r[1] = _mm512_castpd512_pd256(u13); r[3] = _mm512_extractf64x4_pd(u13, 1);
-  r[4] = _mm512_castpd512_pd256(u46); r[6] = _mm512_extractf64x4_pd(u46, 1);
-  r[5] = _mm512_castpd512_pd256(u57); r[7] = _mm512_extractf64x4_pd(u57, 1);
+// Six columns of eight and a pad column -> eight 8-double rows, R[p] =
+// (c[0][p], ..., c[5][p], pad[p], pad[p]): the Load rows the entries add.
+SEDRANS_AVX512 void rows8(const __m512d* c, __m512d pad, __m512d* R) {
+  const __m512d e01 = _mm512_unpacklo_pd(c[0], c[1]), o01 = _mm512_unpackhi_pd(c[0], c[1]);
+  const __m512d e23 = _mm512_unpacklo_pd(c[2], c[3]), o23 = _mm512_unpackhi_pd(c[2], c[3]);
+  const __m512d e45 = _mm512_unpacklo_pd(c[4], c[5]), o45 = _mm512_unpackhi_pd(c[4], c[5]);
+  const __m512d ep = _mm512_unpacklo_pd(pad, pad), op = _mm512_unpackhi_pd(pad, pad);
+  // e01 = (entry 0 | 2 | 4 | 6) of columns 0, 1; 0x88 picks entries 0 and 4 of two, 0xdd entries 2 and 6
+  const __m512d s04 = _mm512_shuffle_f64x2(e01, e23, 0x88), t04 = _mm512_shuffle_f64x2(e45, ep, 0x88);
+  const __m512d s26 = _mm512_shuffle_f64x2(e01, e23, 0xdd), t26 = _mm512_shuffle_f64x2(e45, ep, 0xdd);
+  const __m512d s15 = _mm512_shuffle_f64x2(o01, o23, 0x88), t15 = _mm512_shuffle_f64x2(o45, op, 0x88);
+  const __m512d s37 = _mm512_shuffle_f64x2(o01, o23, 0xdd), t37 = _mm512_shuffle_f64x2(o45, op, 0xdd);
+  R[0] = _mm512_shuffle_f64x2(s04, t04, 0x88); R[4] = _mm512_shuffle_f64x2(s04, t04, 0xdd);
+  R[2] = _mm512_shuffle_f64x2(s26, t26, 0x88); R[6] = _mm512_shuffle_f64x2(s26, t26, 0xdd);
+  R[1] = _mm512_shuffle_f64x2(s15, t15, 0x88); R[5] = _mm512_shuffle_f64x2(s15, t15, 0xdd);
+  R[3] = _mm512_shuffle_f64x2(s37, t37, 0x88); R[7] = _mm512_shuffle_f64x2(s37, t37, 0xdd);
 }
 
-// Two columns of eight -> eight pairs (y_p, z_p).
-SEDRANS_AVX512 void halves8(__m512d y, __m512d z, __m128d* h) {
-  const __m512d w0 = _mm512_unpacklo_pd(y, z), w1 = _mm512_unpackhi_pd(y, z);
-  h[0] = _mm512_castpd512_pd128(w0); h[1] = _mm512_castpd512_pd128(w1);
-  h[2] = _mm512_extractf64x2_pd(w0, 1); h[3] = _mm512_extractf64x2_pd(w1, 1);
-  h[4] = _mm512_extractf64x2_pd(w0, 2); h[5] = _mm512_extractf64x2_pd(w1, 2);
-  h[6] = _mm512_extractf64x2_pd(w0, 3); h[7] = _mm512_extractf64x2_pd(w1, 3);
+// add_loads on eight entries, one 64-byte Load row per grain: i adds R[p],
+// j adds R[p] with the force negated (the same adds, in the same order).
+SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const std::uint32_t* jj, int tm,
+                               const __m512d* R) {
+  const __m512d flip = _mm512_setr_pd(-0.0, -0.0, -0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+  for (int p = 0; p < 8; ++p) {
+    if (!((tm >> p) & 1)) continue;
+    double* li = &acc.main[ii[p]].fx;
+    _mm512_store_pd(li, _mm512_add_pd(_mm512_load_pd(li), R[p]));
+    double* lj = &acc.at(jj[p]).fx;
+    _mm512_store_pd(lj, _mm512_add_pd(_mm512_load_pd(lj), _mm512_xor_pd(R[p], flip)));
+  }
 }
 
 // Histories of eight consecutive entries (24 doubles) -> columns x, y, z, and back.
@@ -601,16 +622,16 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
     for (int q = 0; q < 24 * G; ++q) hb[q] = q < 3 * nv ? hist[q] : 0.0;
     hs = hb;
   }
-  __m512d a[G][4], b[G][4], dx[G], dy[G], dz[G], r2[G], rs[G];
+  __m512d sp[G][4], dx[G], dy[G], dz[G], r2[G], rs[G];
   __mmask8 touch[G];
   int tm[G], any = 0;
-  SEDRANS_EACH positions8(pos, ii + 8 * g, jj + 8 * g, a[g], b[g]);
-  SEDRANS_EACH dx[g] = min_image8(_mm512_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
-  SEDRANS_EACH dy[g] = min_image8(_mm512_sub_pd(a[g][1], b[g][1]), c.W, c.hW);
-  SEDRANS_EACH dz[g] = _mm512_sub_pd(a[g][2], b[g][2]);
+  SEDRANS_EACH separations8(pos, ii + 8 * g, jj + 8 * g, sp[g]);
+  SEDRANS_EACH dx[g] = min_image8(sp[g][0], c.L, c.hL);
+  SEDRANS_EACH dy[g] = min_image8(sp[g][1], c.W, c.hW);
+  SEDRANS_EACH dz[g] = sp[g][2];
   SEDRANS_EACH r2[g] = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx[g], dx[g]), _mm512_mul_pd(dy[g], dy[g])),
                                      _mm512_mul_pd(dz[g], dz[g]));
-  SEDRANS_EACH rs[g] = _mm512_add_pd(a[g][3], b[g][3]);
+  SEDRANS_EACH rs[g] = sp[g][3];
   SEDRANS_EACH {
     touch[g] = _mm512_cmp_pd_mask(r2[g], _mm512_mul_pd(rs[g], rs[g]), _CMP_LT_OQ);
     tm[g] = touch[g] & (valid >> (8 * g)) & 0xff;
@@ -681,12 +702,10 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
     const __m512d mx = _mm512_sub_pd(_mm512_mul_pd(ty[g], nz[g]), _mm512_mul_pd(tz[g], ny[g]));
     const __m512d my = _mm512_sub_pd(_mm512_mul_pd(tz[g], nx[g]), _mm512_mul_pd(tx[g], nz[g]));
     const __m512d mz = _mm512_sub_pd(_mm512_mul_pd(tx[g], ny[g]), _mm512_mul_pd(ty[g], nx[g]));
-    __m256d fi[8];
-    __m128d m2[8];
-    rows8(Fx, Fy, Fz, mx, fi);
-    halves8(my, mz, m2);
-    add_loads(acc, ii + 8 * g, jj + 8 * g, tm[g] & 0xf, fi, m2);
-    add_loads(acc, ii + 8 * g + 4, jj + 8 * g + 4, tm[g] >> 4, fi + 4, m2 + 4);
+    const __m512d col[6] = {Fx, Fy, Fz, mx, my, mz};
+    __m512d R[8];
+    rows8(col, zero, R);  // (the pads add +0)
+    add_loads8(acc, ii + 8 * g, jj + 8 * g, tm[g], R);
   }
   if constexpr (!Full)
     for (int q = 0; q < 3 * nv; ++q) hist[q] = hb[q];
@@ -707,14 +726,14 @@ SEDRANS_AVX512 void pairs8_2d(const PosRad* pos, const Motion* mot, double* hist
     for (int q = 0; q < 8 * G; ++q) hb[q] = q < nv ? hist[q] : 0.0;
     hs = hb;
   }
-  __m512d a[G][4], b[G][4], dx[G], dz[G], r2[G], rs[G];
+  __m512d sp[G][4], dx[G], dz[G], r2[G], rs[G];
   __mmask8 touch[G];
   int tm[G], any = 0;
-  SEDRANS_EACH positions8(pos, ii + 8 * g, jj + 8 * g, a[g], b[g]);
-  SEDRANS_EACH dx[g] = min_image8(_mm512_sub_pd(a[g][0], b[g][0]), c.L, c.hL);
-  SEDRANS_EACH dz[g] = _mm512_sub_pd(a[g][2], b[g][2]);
+  SEDRANS_EACH separations8(pos, ii + 8 * g, jj + 8 * g, sp[g]);
+  SEDRANS_EACH dx[g] = min_image8(sp[g][0], c.L, c.hL);
+  SEDRANS_EACH dz[g] = sp[g][2];
   SEDRANS_EACH r2[g] = _mm512_add_pd(_mm512_mul_pd(dx[g], dx[g]), _mm512_mul_pd(dz[g], dz[g]));
-  SEDRANS_EACH rs[g] = _mm512_add_pd(a[g][3], b[g][3]);
+  SEDRANS_EACH rs[g] = sp[g][3];
   SEDRANS_EACH {
     touch[g] = _mm512_cmp_pd_mask(r2[g], _mm512_mul_pd(rs[g], rs[g]), _CMP_LT_OQ);
     tm[g] = touch[g] & (valid >> (8 * g)) & 0xff;
@@ -756,13 +775,11 @@ SEDRANS_AVX512 void pairs8_2d(const PosRad* pos, const Motion* mot, double* hist
     const __m512d Fx = _mm512_add_pd(_mm512_mul_pd(fn[g], nx[g]), _mm512_mul_pd(ft[g], nz[g]));
     const __m512d Fz = _mm512_sub_pd(_mm512_mul_pd(fn[g], nz[g]), _mm512_mul_pd(ft[g], nx[g]));
     _mm512_storeu_pd(hs + 8 * g, _mm512_maskz_mov_pd(touch[g], x[g]));  // open pairs: 0
-    // pairs4_2d's loads: i adds (Fx, -0, Fz, -0), (-F_t, -0); j (-Fx, +0, -Fz, -0), (-F_t, -0)
-    __m256d fi[8];
-    __m128d m2[8];
-    rows8(Fx, sign, Fz, sign, fi);
-    halves8(_mm512_xor_pd(sign, ft[g]), sign, m2);
-    add_loads(acc, ii + 8 * g, jj + 8 * g, tm[g] & 0xf, fi, m2);
-    add_loads(acc, ii + 8 * g + 4, jj + 8 * g + 4, tm[g] >> 4, fi + 4, m2 + 4);
+    // pairs4_2d's loads as one row: i adds (Fx, -0, Fz, -0, -F_t, -0, -0, -0); j (-Fx, +0, -Fz, -0, -F_t, -0, -0, -0)
+    const __m512d col[6] = {Fx, sign, Fz, sign, _mm512_xor_pd(sign, ft[g]), sign};
+    __m512d R[8];
+    rows8(col, sign, R);
+    add_loads8(acc, ii + 8 * g, jj + 8 * g, tm[g], R);
   }
   if constexpr (!Full)
     for (int q = 0; q < nv; ++q) hist[q] = hb[q];
@@ -772,7 +789,7 @@ SEDRANS_AVX512 void pairs8_2d(const PosRad* pos, const Motion* mot, double* hist
 // The entries of rows [i0, i1), 8 G at a time, in list order (the last
 // ones padded with copies of the last entry); 3D or quasi-2D.
 template <int G, bool Is3D>
-__attribute__((target("avx512f,avx512dq,avx512vl"))) void contact_rows_avx512(const Particles& p, const Domain& dom,
+__attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx512(const Particles& p, const Domain& dom,
                                                                               const ContactModel& m, NeighborList& nl,
                                                                               double h, std::size_t i0, std::size_t i1,
                                                                               const Sink& acc) {
