@@ -504,7 +504,10 @@ SEDRANS_AVX512 void columns8(const __m512d* z, __m512d* c) {
 SEDRANS_AVX512 void separations8(const PosRad* pos, const std::uint32_t* I, const std::uint32_t* J, __m512d* c) {
   const __m256d s = _mm256_setr_pd(-1.0, -1.0, -1.0, 1.0);
   __m256d d[8];
-  for (int q = 0; q < 8; ++q) d[q] = _mm256_fmadd_pd(_mm256_load_pd(&pos[J[q]].x), s, _mm256_load_pd(&pos[I[q]].x));
+  const char* b = reinterpret_cast<const char*>(pos);
+  for (int q = 0; q < 8; ++q)
+    d[q] = _mm256_fmadd_pd(_mm256_load_pd(reinterpret_cast<const double*>(b + 4 * std::size_t{J[q]})), s,
+                           _mm256_load_pd(reinterpret_cast<const double*>(b + 4 * std::size_t{I[q]})));
   __m512d z[4];
   for (int q = 0; q < 4; ++q) z[q] = _mm512_insertf64x4(_mm512_castpd256_pd512(d[q]), d[q + 4], 1);
   columns8(z, c);
@@ -537,7 +540,10 @@ SEDRANS_AVX512 void relative_motion8(const Motion* mot, const std::uint32_t* I, 
                                      __m512d* W) {
   const __m512d s = _mm512_setr_pd(-1.0, -1.0, -1.0, 1.0, 1.0, 1.0, 0.0, 0.0);  // (v, u, -, -)
   __m512d R[8], c[6];
-  for (int q = 0; q < 8; ++q) R[q] = _mm512_fmadd_pd(_mm512_load_pd(&mot[J[q]].vx), s, _mm512_load_pd(&mot[I[q]].vx));
+  const char* b = reinterpret_cast<const char*>(mot);
+  for (int q = 0; q < 8; ++q)
+    R[q] = _mm512_fmadd_pd(_mm512_load_pd(reinterpret_cast<const double*>(b + 8 * std::size_t{J[q]})), s,
+                           _mm512_load_pd(reinterpret_cast<const double*>(b + 8 * std::size_t{I[q]})));
   columns6(R, c);
   dv[0] = c[0]; dv[1] = c[1]; dv[2] = c[2];
   W[0] = c[3]; W[1] = c[4]; W[2] = c[5];  // r_i w_i + r_j w_j = u_i + u_j
@@ -566,11 +572,14 @@ SEDRANS_AVX512 void rows8(const __m512d* c, __m512d pad, __m512d* R) {
 SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const std::uint32_t* jj, int tm,
                                const __m512d* R) {
   const __m512d flip = _mm512_setr_pd(-0.0, -0.0, -0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+  char* b = reinterpret_cast<char*>(acc.main);
+  const std::size_t hi8 = 8 * acc.hi;
   for (int p = 0; p < 8; ++p) {
     if (!((tm >> p) & 1)) continue;
-    double* li = &acc.main[ii[p]].fx;
+    double* li = reinterpret_cast<double*>(b + 8 * std::size_t{ii[p]});
     _mm512_store_pd(li, _mm512_add_pd(_mm512_load_pd(li), R[p]));
-    double* lj = &acc.at(jj[p]).fx;
+    const std::size_t j8 = jj[p];
+    double* lj = j8 < hi8 ? reinterpret_cast<double*>(b + 8 * j8) : &acc.spill[acc.slot[j8 / 8 - acc.hi]].fx;
     _mm512_store_pd(lj, _mm512_add_pd(_mm512_load_pd(lj), _mm512_xor_pd(R[p], flip)));
   }
 }
@@ -803,8 +812,8 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx51
                    _mm512_set1_pd(m.tangential.k_t), _mm512_set1_pd(h)};
   const PosRad* pos = p.pos.data();
   const Motion* mot = p.mot.data();
-  const std::uint32_t* ir = nl.irow.data();
-  const std::uint32_t* nb = nl.inbr.data();
+  const std::uint32_t* ir = nl.irow8.data();
+  const std::uint32_t* nb = nl.inbr8.data();
   double* hist = nl.ihist.data();  // (in inner order: entry e at hd e)
   constexpr std::uint32_t E = 8 * G, hd = Is3D ? 3 : 1;
   std::uint32_t e = e0;

@@ -324,6 +324,12 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
     }
     istart[i + 1] = static_cast<std::uint32_t>(inbr.size());
   }
+  inbr8.resize(inbr.size());
+  irow8.resize(irow.size());
+  for (std::size_t e = 0; e < inbr.size(); ++e) {
+    inbr8[e] = 8 * inbr[e];
+    irow8[e] = 8 * irow[e];
+  }
   for (std::size_t i = 0; i < n; ++i) {
     xi0[i] = p.pos[i].x; yi0[i] = p.pos[i].y; zi0[i] = p.pos[i].z;
     inv_q2[i] = 1.0 / (q[i] * q[i]);

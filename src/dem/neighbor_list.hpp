@@ -69,6 +69,12 @@ struct NeighborList {
   std::vector<std::uint32_t> inbr;    // j of each inner entry
   std::vector<std::uint32_t> ik;      // its index in nbr / hist (outer entry)
   std::vector<std::uint32_t> irow;    // its row i (the 3D pass walks the entries four at a time, across rows)
+  // inbr and irow times 8, for the AVX-512 pass: a grain k's PosRad is at
+  // byte 4 (8 k) of its array, its Motion and Load at byte 8 (8 k), so the
+  // pass addresses them with scaled operands instead of a shift per index
+  // (90 of its 875 instructions per sixteen entries; force pass 0.968, 10
+  // alternating pairs). 8 bytes more per inner entry.
+  std::vector<std::uint32_t> inbr8, irow8;
   std::vector<double> xi0, yi0, zi0, inv_q2;  // positions and 1/q_i^2 at the inner build
   // The history of each inner entry (hist_dim values each) in inner order:
   // the contact passes read and write it there (contiguous, no index into
@@ -84,7 +90,7 @@ struct NeighborList {
   // Forget the inner level (after sync_hist(): nothing is lost) until the
   // next build_inner() or build(); the passes must not run meanwhile.
   void drop_inner() {
-    istart.clear(); inbr.clear(); ik.clear(); irow.clear(); ihist.clear();
+    istart.clear(); inbr.clear(); ik.clear(); irow.clear(); ihist.clear(); inbr8.clear(); irow8.clear();
   }
   long inner_builds = 0;
   // Rebuild the inner level from the outer list at the current positions.

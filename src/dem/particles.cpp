@@ -14,6 +14,12 @@ std::size_t Particles::add(Vec3 p, double diameter, Vec3 vel, Vec3 om, bool is_f
       << " is not positive (allowed: > 0, in units of the mean diameter d)";
     throw InputError(s.str());
   }
+  if (size() >= max_grains) {
+    std::ostringstream s;
+    s << "particle " << size() << ": too many grains (allowed: at most " << max_grains
+      << "; the neighbour lists hold 8 times a grain's index in 32 bits)";
+    throw InputError(s.str());
+  }
   const double r = 0.5 * diameter;
   const double m = diameter * diameter * diameter;        // (d_i/d)^3 m
   const double inertia = m * diameter * diameter / 10.0;  // I = m d^2/10

@@ -53,6 +53,8 @@ struct Particles {
   std::vector<std::uint32_t> tag;   // insertion index, survives reordering
 
   std::size_t size() const { return pos.size(); }
+  // At most 2^29 grains (NeighborList::inbr8 holds 8 k in 32 bits).
+  static constexpr std::size_t max_grains = std::size_t{1} << 29;
 
   // Append a grain; returns its index. Throws InputError on a diameter <= 0.
   std::size_t add(Vec3 position, double diameter, Vec3 vel = {}, Vec3 omega = {},

@@ -77,6 +77,8 @@ void System::load(core::CheckpointReader& r) {
   Particles p;
   p.pos = r.get_vector<PosRad>("pos");
   const std::size_t n = p.pos.size();
+  if (n > Particles::max_grains)
+    r.fail(std::to_string(n) + " grains (allowed: at most " + std::to_string(Particles::max_grains) + ")");
   p.mot = r.get_vector<Motion>("mot", n);
   p.load = r.get_vector<Load>("load", n);
   p.mass = r.get_vector<double>("mass", n);
