@@ -82,8 +82,8 @@ inline void gather_3d(Batch3& b, int n, const Motion* mot, const double* hist) {
     b.Wx[q] = mi.ux + mj.ux;  // r_i w_i + r_j w_j
     b.Wy[q] = mi.uy + mj.uy;
     b.Wz[q] = mi.uz + mj.uz;
-    const double* hk = hist + 3 * b.k[q];
-    b.hx[q] = hk[0]; b.hy[q] = hk[1]; b.hz[q] = hk[2];
+    const double* hk = hist + NeighborList::hist3_at(b.k[q]);  // (blocks of eight, neighbor_list.hpp)
+    b.hx[q] = hk[0]; b.hy[q] = hk[8]; b.hz[q] = hk[16];
   }
 }
 
@@ -94,8 +94,8 @@ inline void gather_3d(Batch3& b, int n, const Motion* mot, const double* hist) {
 inline void scatter_3d(const Batch3& b, int n, double* hist, const Sink& acc) {
   for (int q = 0; q < n; ++q) {
     const std::uint32_t i = b.i[q], j = b.j[q], k = b.k[q];
-    double* hk = hist + 3 * k;
-    hk[0] = b.hx[q]; hk[1] = b.hy[q]; hk[2] = b.hz[q];
+    double* hk = hist + NeighborList::hist3_at(k);
+    hk[0] = b.hx[q]; hk[8] = b.hy[q]; hk[16] = b.hz[q];
     Load& li = acc.main[i];
     Load& lj = acc.at(j);
     li.fx += b.Fx[q]; li.fy += b.Fy[q]; li.fz += b.Fz[q];
@@ -184,28 +184,6 @@ __attribute__((target("avx"), always_inline)) inline __m256d slid_history(__m256
   return blend(x, _mm256_mul_pd(s, c.ik), slide);
 }
 
-// Histories of four consecutive inner entries (12 doubles at h, in inner
-// order) -> columns x, y, z, and back.
-__attribute__((target("avx"), always_inline)) inline void hist_columns(const double* h, __m256d* c) {
-  const __m256d A = _mm256_loadu_pd(h), B = _mm256_loadu_pd(h + 4), C = _mm256_loadu_pd(h + 8);
-  // A = (x0 y0 z0 x1), B = (y1 z1 x2 y2), C = (z2 x3 y3 z3)
-  const __m256d AC = _mm256_permute2f128_pd(A, C, 0x21);  // (z0 x1 z2 x3)
-  const __m256d U = _mm256_blend_pd(A, B, 0xc);           // (x0 y0 x2 y2)
-  const __m256d V = _mm256_blend_pd(B, C, 0xc);           // (y1 z1 y3 z3)
-  c[0] = _mm256_shuffle_pd(U, AC, 0xa);
-  c[1] = _mm256_shuffle_pd(U, V, 0x5);
-  c[2] = _mm256_shuffle_pd(AC, V, 0xa);
-}
-__attribute__((target("avx"), always_inline)) inline void store_hist_columns(double* h, __m256d x, __m256d y,
-                                                                              __m256d z) {
-  const __m256d U = _mm256_shuffle_pd(x, y, 0x0);   // (x0 y0 x2 y2)
-  const __m256d V = _mm256_shuffle_pd(y, z, 0xf);   // (y1 z1 y3 z3)
-  const __m256d AC = _mm256_shuffle_pd(z, x, 0xa);  // (z0 x1 z2 x3)
-  _mm256_storeu_pd(h, _mm256_permute2f128_pd(U, AC, 0x20));
-  _mm256_storeu_pd(h + 4, _mm256_blend_pd(V, U, 0xc));
-  _mm256_storeu_pd(h + 8, _mm256_permute2f128_pd(AC, V, 0x31));
-}
-
 // G groups of four entries (G = 1 or 2), e = 4 g + p: row ii[e], neighbour
 // jj[e], history at hist + 3 e (in inner order). Lanes whose bit is clear in
 // valid[g] are padding (indices of a valid entry, nothing written). Full:
@@ -238,13 +216,13 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
     tm[g] = _mm256_movemask_pd(touch[g]) & valid[g];
     any |= tm[g];
     if constexpr (!Full)
-      for (int p = 0; p < 4; ++p) hk[g][p] = (valid[g] >> p) & 1 ? hist + 3 * (4 * g + p) : dummy_h;
+      for (int p = 0; p < 4; ++p) hk[g][p] = (valid[g] >> p) & 1 ? hist + (4 * g + p) : dummy_h;
   }
   if (any == 0) {  // all open: clear their histories
     if constexpr (Full) {
       SEDRANS_EACH for (int q = 0; q < 3; ++q) _mm256_storeu_pd(hist + 12 * g + 4 * q, zero);
     } else {
-      SEDRANS_EACH for (int p = 0; p < 4; ++p) { _mm_storeu_pd(hk[g][p], _mm_setzero_pd()); hk[g][p][2] = 0.0; }
+      SEDRANS_EACH for (int p = 0; p < 4; ++p) hk[g][p][0] = hk[g][p][8] = hk[g][p][16] = 0.0;
     }
     return;
   }
@@ -256,12 +234,10 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
     dvx[g] = dv[0]; dvy[g] = dv[1]; dvz[g] = dv[2];
     Wx[g] = W[0]; Wy[g] = W[1]; Wz[g] = W[2];
     // histories: (hx, hy, hz) of each pair -> columns
-    if constexpr (Full) {
-      hist_columns(hist + 12 * g, hc[g]);
-    } else {
-      const __m256i m3 = _mm256_set_epi64x(0, -1, -1, -1);
-      rows(_mm256_maskload_pd(hk[g][0], m3), _mm256_maskload_pd(hk[g][1], m3), _mm256_maskload_pd(hk[g][2], m3),
-           _mm256_maskload_pd(hk[g][3], m3), hc[g]);
+    // (blocks of eight entries, component by component: neighbor_list.hpp)
+    for (int q = 0; q < 3; ++q) {
+      if constexpr (Full) hc[g][q] = _mm256_loadu_pd(hist + 4 * g + 8 * q);
+      else hc[g][q] = _mm256_setr_pd(hk[g][0][8 * q], hk[g][1][8 * q], hk[g][2][8 * q], hk[g][3][8 * q]);
     }
   }
   // the pair law (batch_kernel_3d, NormalLinear::force, TangentialSpring::force_3d)
@@ -316,17 +292,18 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
     const __m256d mx = _mm256_sub_pd(_mm256_mul_pd(ty[g], nz[g]), _mm256_mul_pd(tz[g], ny[g]));
     const __m256d my = _mm256_sub_pd(_mm256_mul_pd(tz[g], nx[g]), _mm256_mul_pd(tx[g], nz[g]));
     const __m256d mz = _mm256_sub_pd(_mm256_mul_pd(tx[g], ny[g]), _mm256_mul_pd(ty[g], nx[g]));
-    __m256d fi[4], hr[4];
+    __m256d fi[4];
     __m128d m2[4];
     rows(Fx, Fy, Fz, mx, fi);
     halves(my, mz, m2);
-    if constexpr (Full) {
-      store_hist_columns(hist + 12 * g, hx, hy, hz);
-    } else {
-      rows(hx, hy, hz, zero, hr);
-      for (int p = 0; p < 4; ++p) {
-        _mm_storeu_pd(hk[g][p], _mm256_castpd256_pd128(hr[p]));
-        _mm_store_sd(hk[g][p] + 2, _mm256_extractf128_pd(hr[p], 1));
+    const __m256d hn[3] = {hx, hy, hz};
+    for (int q = 0; q < 3; ++q) {
+      if constexpr (Full) {
+        _mm256_storeu_pd(hist + 4 * g + 8 * q, hn[q]);
+      } else {
+        alignas(32) double t[4];
+        _mm256_store_pd(t, hn[q]);
+        for (int p = 0; p < 4; ++p) hk[g][p][8 * q] = t[p];
       }
     }
     add_loads(acc, ii + 4 * g, jj + 4 * g, tm[g], fi, m2);
@@ -437,22 +414,28 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
   const Motion* mot = p.mot.data();
   const std::uint32_t* ir = nl.irow.data();
   const std::uint32_t* nb = nl.inbr.data();
-  double* hist = nl.ihist.data();  // (in inner order: entry e at hd e)
-  const std::size_t hd = static_cast<std::size_t>(nl.hist_dim);
-  alignas(32) double dummy_h[4] = {0, 0, 0, 0};
+  double* hist = nl.ihist.data();  // (in inner order: entry e at hist_at(e), neighbor_list.hpp)
+  alignas(32) double dummy_h[24] = {};
   const int all[2] = {0xf, 0xf};
-  std::uint32_t e = e0;
-  for (; e + 8 <= e1; e += 8) Pairs8(pos, mot, hist + hd * e, acc, ir + e, nb + e, all, c, dummy_h);
-  if (e < e1) {  // the last 1-7 entries, padded with copies of the last one
+  for (std::uint32_t e = e0; e < e1;) {
+    if (e % 8 == 0 && e + 8 <= e1) {  // a whole block of eight
+      Pairs8(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, all, c, dummy_h);
+      e += 8;
+      continue;
+    }
+    // the entries up to the next block boundary (the first ones of the
+    // range) or the last 1-7, padded with copies of the last one
+    const std::uint32_t k = std::min(8 - e % 8, e1 - e);
     std::uint32_t ti[8], tj[8];
     int valid[2] = {0, 0};
-    for (int q = 0; q < 8; ++q) {
-      const std::uint32_t f = std::min(e + q, e1 - 1);
+    for (std::uint32_t q = 0; q < 8; ++q) {
+      const std::uint32_t f = std::min(e + q, e + k - 1);
       ti[q] = ir[f]; tj[q] = nb[f];
-      if (e + q < e1) valid[q / 4] |= 1 << (q % 4);
+      if (q < k) valid[q / 4] |= 1 << (q % 4);
     }
-    if (valid[1]) Pairs2(pos, mot, hist + hd * e, acc, ti, tj, valid, c, dummy_h);
-    else Pairs1(pos, mot, hist + hd * e, acc, ti, tj, valid, c, dummy_h);
+    if (valid[1]) Pairs2(pos, mot, hist + nl.hist_at(e), acc, ti, tj, valid, c, dummy_h);
+    else Pairs1(pos, mot, hist + nl.hist_at(e), acc, ti, tj, valid, c, dummy_h);
+    e += k;
   }
 }
 
@@ -584,29 +567,6 @@ SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const s
   }
 }
 
-// Histories of eight consecutive entries (24 doubles) -> columns x, y, z, and back.
-SEDRANS_AVX512 void hist_columns8(const double* h, __m512d* c) {
-  const __m512d A = _mm512_loadu_pd(h), B = _mm512_loadu_pd(h + 8), C = _mm512_loadu_pd(h + 16);
-  // A = (x0 y0 z0 x1 y1 z1 x2 y2), B = (z2 x3 y3 z3 x4 y4 z4 x5), C = (y5 z5 x6 y6 z6 x7 y7 z7)
-  c[0] = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(A, _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), B), 0xc0,
-                                    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 2, 5), C);
-  c[1] = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(A, _mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), B), 0xe0,
-                                    _mm512_setr_epi64(0, 0, 0, 0, 0, 0, 3, 6), C);
-  c[2] = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(A, _mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), B), 0xe0,
-                                    _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 4, 7), C);
-}
-SEDRANS_AVX512 void store_hist_columns8(double* h, __m512d x, __m512d y, __m512d z) {
-  const __m512d A = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), y),
-                                               0x24, _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 0, 0), z);
-  const __m512d B = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), y),
-                                               0x49, _mm512_setr_epi64(2, 0, 0, 3, 0, 0, 4, 0), z);
-  const __m512d C = _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(x, _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), y),
-                                               0x92, _mm512_setr_epi64(0, 5, 0, 0, 6, 0, 0, 7), z);
-  _mm512_storeu_pd(h, A);
-  _mm512_storeu_pd(h + 8, B);
-  _mm512_storeu_pd(h + 16, C);
-}
-
 // min_image4 on eight lanes (the same operations: d - (gt ? L : 0) + (lt ? L : 0)).
 SEDRANS_AVX512 __m512d min_image8(__m512d d, __m512d L, __m512d hL) {
   const __mmask8 gt = _mm512_cmp_pd_mask(d, hL, _CMP_GT_OQ);
@@ -625,10 +585,12 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
   const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
   const __m512d zero = _mm512_setzero_pd(), sign = _mm512_set1_pd(-0.0), one = _mm512_set1_pd(1.0);
   const int nv = Full ? 8 * G : __builtin_popcount(static_cast<unsigned>(valid));
-  alignas(64) double hb[24 * G];  // (not Full: the valid entries' histories, padded with zeros)
+  // (not Full: the valid entries' histories, padded with zeros; in blocks of
+  // eight entries, component by component: neighbor_list.hpp)
+  alignas(64) double hb[24 * G];
   double* hs = hist;
   if constexpr (!Full) {
-    for (int q = 0; q < 24 * G; ++q) hb[q] = q < 3 * nv ? hist[q] : 0.0;
+    for (int q = 0; q < 24 * G; ++q) hb[q] = q % 8 < nv ? hist[q] : 0.0;
     hs = hb;
   }
   __m512d sp[G][4], dx[G], dy[G], dz[G], r2[G], rs[G];
@@ -650,7 +612,8 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
     if constexpr (Full) {
       for (int q = 0; q < 3 * G; ++q) _mm512_storeu_pd(hist + 8 * q, zero);
     } else {
-      for (int q = 0; q < 3 * nv; ++q) hist[q] = 0.0;
+      for (int q = 0; q < 24; ++q)
+        if (q % 8 < nv) hist[q] = 0.0;
     }
     return;
   }
@@ -661,7 +624,7 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
     relative_motion8(mot, ii + 8 * g, jj + 8 * g, dv, W);
     dvx[g] = dv[0]; dvy[g] = dv[1]; dvz[g] = dv[2];
     Wx[g] = W[0]; Wy[g] = W[1]; Wz[g] = W[2];
-    hist_columns8(hs + 24 * g, hc[g]);
+    for (int q = 0; q < 3; ++q) hc[g][q] = _mm512_loadu_pd(hs + 24 * g + 8 * q);
   }
   // the pair law (pairs4_3d's operations)
   __m512d r[G], nx[G], ny[G], nz[G], vrx[G], vry[G], vrz[G], vn[G], vtx[G], vty[G], vtz[G], fn[G];
@@ -703,8 +666,9 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
   }
   // scatter, pair after pair (open pairs get history 0)
   SEDRANS_EACH {
-    store_hist_columns8(hs + 24 * g, _mm512_maskz_mov_pd(touch[g], x[g]), _mm512_maskz_mov_pd(touch[g], y[g]),
-                        _mm512_maskz_mov_pd(touch[g], z[g]));
+    _mm512_storeu_pd(hs + 24 * g, _mm512_maskz_mov_pd(touch[g], x[g]));
+    _mm512_storeu_pd(hs + 24 * g + 8, _mm512_maskz_mov_pd(touch[g], y[g]));
+    _mm512_storeu_pd(hs + 24 * g + 16, _mm512_maskz_mov_pd(touch[g], z[g]));
     const __m512d Fx = _mm512_add_pd(_mm512_mul_pd(fn[g], nx[g]), tx[g]);
     const __m512d Fy = _mm512_add_pd(_mm512_mul_pd(fn[g], ny[g]), ty[g]);
     const __m512d Fz = _mm512_add_pd(_mm512_mul_pd(fn[g], nz[g]), tz[g]);
@@ -717,7 +681,8 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
     add_loads8(acc, ii + 8 * g, jj + 8 * g, tm[g], R);
   }
   if constexpr (!Full)
-    for (int q = 0; q < 3 * nv; ++q) hist[q] = hb[q];
+    for (int q = 0; q < 24; ++q)
+      if (q % 8 < nv) hist[q] = hb[q];
 }
 #undef SEDRANS_EACH
 
@@ -814,23 +779,27 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx51
   const Motion* mot = p.mot.data();
   const std::uint32_t* ir = nl.irow8.data();
   const std::uint32_t* nb = nl.inbr8.data();
-  double* hist = nl.ihist.data();  // (in inner order: entry e at hd e)
-  constexpr std::uint32_t E = 8 * G, hd = Is3D ? 3 : 1;
-  std::uint32_t e = e0;
-  for (; e + E <= e1; e += E) {
-    if constexpr (Is3D) pairs8_3d<G, true>(pos, mot, hist + hd * e, acc, ir + e, nb + e, (1 << E) - 1, c);
-    else pairs8_2d<G, true>(pos, mot, hist + hd * e, acc, ir + e, nb + e, (1 << E) - 1, c);
-  }
-  for (; e < e1; e += 8) {  // the last ones, eight at a time
-    std::uint32_t ti[8], tj[8];
-    int valid = 0;
-    for (std::uint32_t q = 0; q < 8; ++q) {
-      const std::uint32_t f = std::min(e + q, e1 - 1);
-      ti[q] = ir[f]; tj[q] = nb[f];
-      if (e + q < e1) valid |= 1 << q;
+  double* hist = nl.ihist.data();  // (in inner order: entry e at hist_at(e), neighbor_list.hpp)
+  constexpr std::uint32_t E = 8 * G;
+  for (std::uint32_t e = e0; e < e1;) {
+    if (e % 8 == 0 && e + E <= e1) {  // whole blocks of eight
+      if constexpr (Is3D) pairs8_3d<G, true>(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, (1 << E) - 1, c);
+      else pairs8_2d<G, true>(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, (1 << E) - 1, c);
+      e += E;
+      continue;
     }
-    if constexpr (Is3D) pairs8_3d<1, false>(pos, mot, hist + hd * e, acc, ti, tj, valid, c);
-    else pairs8_2d<1, false>(pos, mot, hist + hd * e, acc, ti, tj, valid, c);
+    // the entries up to the next block boundary (the first ones of the
+    // range, or the last ones), padded with copies of the last one
+    const std::uint32_t k = std::min(8 - e % 8, e1 - e);
+    std::uint32_t ti[8], tj[8];
+    for (std::uint32_t q = 0; q < 8; ++q) {
+      const std::uint32_t f = std::min(e + q, e + k - 1);
+      ti[q] = ir[f]; tj[q] = nb[f];
+    }
+    const int valid = (1 << k) - 1;
+    if constexpr (Is3D) pairs8_3d<1, false>(pos, mot, hist + nl.hist_at(e), acc, ti, tj, valid, c);
+    else pairs8_2d<1, false>(pos, mot, hist + nl.hist_at(e), acc, ti, tj, valid, c);
+    e += k;
   }
 }
 #if defined(__GNUC__) && !defined(__clang__)
@@ -842,8 +811,8 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx51
 void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, const Motion* mot, double* hist,
                     const Sink& acc) {
   for (int q = 0; q < no; ++q) {
-    double* hk = hist + 3 * b.open[q];
-    hk[0] = 0.0; hk[1] = 0.0; hk[2] = 0.0;
+    double* hk = hist + NeighborList::hist3_at(b.open[q]);
+    hk[0] = 0.0; hk[8] = 0.0; hk[16] = 0.0;
   }
   // velocities and histories of the touching pairs only
   gather_3d(b, n, mot, hist);

@@ -264,10 +264,11 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
 // The inner entries' histories written into h (hist or a copy of it).
 void NeighborList::write_inner_hist(std::vector<double>& h) const {
   const std::size_t hd = static_cast<std::size_t>(hist_dim);
-  if (ihist.size() != ik.size() * hd) return;  // (no inner level yet)
-  for (std::size_t e = 0; e < ik.size(); ++e)
+  const std::size_t entries = ik.size();
+  if (ihist.size() != (hd == 3 ? 24 * ((entries + 7) / 8) : entries)) return;  // (no inner level yet)
+  for (std::size_t e = 0; e < entries; ++e)
     if ((ik[e] + 1) * hd <= h.size())
-      for (std::size_t c = 0; c < hd; ++c) h[ik[e] * hd + c] = ihist[e * hd + c];
+      for (std::size_t c = 0; c < hd; ++c) h[ik[e] * hd + c] = ihist[hist_at(e) + hist_lane * c];
 }
 
 void NeighborList::synced_hist(std::vector<double>& out) const {
@@ -299,7 +300,7 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
   inbr.reserve(nbr.size());
   ik.reserve(nbr.size());
   irow.reserve(nbr.size());
-  ihist.reserve(hist.size());
+  ihist.reserve(hist.size() + 24);
   if (s_out.size() != n) {  // (a list read from a checkpoint: s_i from 1/s_i^2)
     s_out.resize(n);
     for (std::size_t i = 0; i < n; ++i) s_out[i] = 1.0 / std::sqrt(inv_s2[i]);
@@ -314,10 +315,14 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
       const std::uint32_t j = nbr[k];
       const bool keep = !tight || within_skins(a, q[i], p.pos[j], q[j], is3d, L, W);
       if (keep) {
+        const std::size_t e = inbr.size();
         inbr.push_back(j);
         ik.push_back(k);
         irow.push_back(static_cast<std::uint32_t>(i));
-        for (int c = 0; c < hist_dim; ++c) ihist.push_back(hist[static_cast<std::size_t>(k) * hist_dim + c]);
+        if (hist_dim == 3 && e % 8 == 0) ihist.resize(ihist.size() + 24, 0.0);  // (3D: a new block of eight)
+        if (hist_dim != 3) ihist.push_back(0.0);
+        for (int c = 0; c < hist_dim; ++c)
+          ihist[hist_at(e) + hist_lane * c] = hist[static_cast<std::size_t>(k) * hist_dim + c];
       } else {
         for (int c = 0; c < hist_dim; ++c) hist[static_cast<std::size_t>(k) * hist_dim + c] = 0.0;
       }

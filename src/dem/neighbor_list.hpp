@@ -2,6 +2,7 @@
 // Cell grid (2D grid in the quasi-2D layout) + Verlet half list with skin,
 // carrying the per-pair contact history (tangential displacement) across
 // rebuilds. Rows are sorted by j so the history is matched by a merge walk.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -78,11 +79,19 @@ struct NeighborList {
   std::vector<double> xi0, yi0, zi0, inv_q2;  // positions and 1/q_i^2 at the inner build
   // The history of each inner entry (hist_dim values each) in inner order:
   // the contact passes read and write it there (contiguous, no index into
-  // hist). build_inner() fills it from `hist`; sync_hist() writes it back
+  // hist). In 3D the entries are stored in blocks of eight, component by
+  // component (x of entries 8b..8b+7, then y, then z: component c of entry e
+  // at ihist[hist_at(e) + 8 c]), so that the vector passes read and write
+  // each component of eight (or four) entries as one register, without the
+  // transposes of (x, y, z) triples. In quasi-2D entry e is at e.
+  // build_inner() fills it from `hist`; sync_hist() writes it back
   // (build() does that first; System before an inner build and a reorder).
   // Outer entries that are not in the inner list have zero history (cleared
   // at the inner build), so after sync_hist() `hist` is the whole state.
   std::vector<double> ihist;
+  static constexpr std::size_t hist_lane = 8;  // stride between components of one entry (3D)
+  static std::size_t hist3_at(std::size_t e) { return 24 * (e / 8) + e % 8; }
+  std::size_t hist_at(std::size_t e) const { return hist_dim == 3 ? hist3_at(e) : e; }
   void sync_hist();
   // `hist` as sync_hist() would leave it, into out (for const readers: checkpoint, energy).
   void synced_hist(std::vector<double>& out) const;
