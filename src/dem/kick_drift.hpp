@@ -160,22 +160,25 @@ struct KickDrift4 {
   const double* mass;
   const double *xi0, *yi0, *zi0, *iq2, *x0, *y0, *z0, *is2;
   bool floor;
+  const NormalLinear normal;
+  const TangentialSpring tangential;
   // lanes that change: (x, y, z, r) / (vx, vy, vz, ux) and (uy, uz, 1/m, r^2/I)
   static constexpr int moving0 = Is3D ? 0xf : 0x5, moving1 = Is3D ? 0xf : 0x1;
-  __m256d zero, hdt, dtv, Lrow, Lcap, wrap_lanes, Lc, hLc, Wc, hWc, grow, fz0, amax, bmax;
+  __m256d zero, hdt, dtv, Lrow, nLrow, Lcap, Lc, hLc, Wc, hWc, grow, fz0, amax, bmax;
 
-  __attribute__((target("avx2"), always_inline)) KickDrift4(Particles& p, const Domain& dom, const NeighborList& l,
-                                                             double dt)
+  __attribute__((target("avx2"), always_inline)) KickDrift4(Particles& p, const Domain& dom, const ContactModel& m,
+                                                             const NeighborList& l, double dt)
       : pos(p.pos.data()), mot(p.mot.data()), load(p.load.data()), mass(p.mass.data()), xi0(l.xi0.data()),
         yi0(l.yi0.data()), zi0(l.zi0.data()), iq2(l.inv_q2.data()), x0(l.x0.data()), y0(l.y0.data()),
-        z0(l.z0.data()), is2(l.inv_s2.data()), floor(dom.floor_z.has_value()) {
+        z0(l.z0.data()), is2(l.inv_s2.data()), floor(dom.floor_z.has_value()), normal(m.normal),
+        tangential(m.tangential) {
     const double L = dom.length_x, W = Is3D ? dom.width_y : 0.0;
     zero = _mm256_setzero_pd();
     hdt = _mm256_set1_pd(0.5 * dt);
     dtv = _mm256_blend_pd(_mm256_set1_pd(dt), zero, 0x8);  // (dt, dt, dt, 0)
-    Lrow = _mm256_setr_pd(L, W, 0.0, 0.0);
+    Lrow = _mm256_setr_pd(L, Is3D ? W : 0.0, 0.0, 0.0);  // (lanes that never wrap: +0)
+    nLrow = _mm256_setr_pd(-L, Is3D ? -W : 0.0, 0.0, 0.0);
     Lcap = _mm256_setr_pd(L, Is3D ? W : HUGE_VAL, HUGE_VAL, HUGE_VAL);  // lanes that never wrap: +inf
-    wrap_lanes = _mm256_castsi256_pd(_mm256_setr_epi64x(-1, Is3D ? -1 : 0, 0, 0));
     Lc = _mm256_set1_pd(L); hLc = _mm256_set1_pd(0.5 * L);
     Wc = _mm256_set1_pd(W); hWc = _mm256_set1_pd(0.5 * W);
     grow = _mm256_setr_pd(dom.gravity.x, Is3D ? dom.gravity.y : 0.0, dom.gravity.z, 0.0);
@@ -209,8 +212,10 @@ struct KickDrift4 {
     _mm256_store_pd(&mo.uy, m1);
     __m256d x = _mm256_load_pd(&pos[i].x);
     x = _mm256_blend_pd(x, _mm256_add_pd(x, _mm256_mul_pd(dtv, m0)), moving0 & 0x7);  // (r + 0 = r in 3D)
-    x = blend(x, _mm256_sub_pd(x, Lrow), _mm256_cmp_pd(x, Lcap, _CMP_GE_OQ));
-    x = blend(x, _mm256_add_pd(x, Lrow), _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_LT_OQ), wrap_lanes));
+    // the periodic wrap: x - L where x >= L, x + L (as x - (-L)) where x < 0;
+    // x - (+0) = x elsewhere, to the last bit (and for x = -0): no blends
+    x = _mm256_sub_pd(x, _mm256_and_pd(_mm256_cmp_pd(x, Lcap, _CMP_GE_OQ), Lrow));
+    x = _mm256_sub_pd(x, _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_LT_OQ), nLrow));
     _mm256_store_pd(&pos[i].x, x);
     _mm256_store_pd(&load[i].fx, _mm256_mul_pd(_mm256_set1_pd(mass[i]), grow));
     _mm256_store_pd(&load[i].my, zero);
@@ -234,9 +239,68 @@ struct KickDrift4 {
       const __m256d h0 = _mm256_loadu_pd(fh + 2 * i), h1 = _mm256_loadu_pd(fh + 2 * i + 4);
       const int held = _mm256_movemask_pd(_mm256_cmp_pd(h0, zero, _CMP_NEQ_UQ)) |
                        _mm256_movemask_pd(_mm256_cmp_pd(h1, zero, _CMP_NEQ_UQ)) << 4;
-      if (touching | held)
-        for (int q = 0; q < 4; ++q)
-          if (((touching >> q) & 1) || ((held >> (2 * q)) & 3)) body_and_floor<Is3D>(p, dom, model, fh, dt, i + q);
+      if (touching | held) {
+        if constexpr (Is3D) {
+          floor4(i, c, touching, held, h0, h1, fh, dt);
+        } else {
+          for (int q = 0; q < 4; ++q)
+            if (((touching >> q) & 1) || ((held >> (2 * q)) & 3)) body_and_floor<Is3D>(p, dom, model, fh, dt, i + q);
+        }
+      }
+    }
+  }
+  // body_and_floor<true> on the four mobile grains from i (c: their x, y, z,
+  // r columns after the drift; h0, h1: their floor histories), the same
+  // operations lane for lane (NormalLinear::force, TangentialSpring::force_3d
+  // with n = +z, h_z = 0, v_z = 0), so the same values: the grains on the
+  // floor are contiguous on a spatially sorted bed (cells by z first), and
+  // four scalar calls per group each saved and restored the pass's registers.
+  __attribute__((target("avx2"), always_inline)) void floor4(std::size_t i, const __m256d* c, int touching, int held,
+                                                             __m256d h0, __m256d h1, double* fh, double dt) const {
+    const __m256d one = _mm256_set1_pd(1.0), sign = _mm256_set1_pd(-0.0), h = _mm256_set1_pd(dt);
+    const __m256d delta = _mm256_sub_pd(c[3], _mm256_sub_pd(c[2], fz0));
+    __m256d v[4];  // vx, vy, vz, ux after the kick
+    rows(_mm256_load_pd(&mot[i].vx), _mm256_load_pd(&mot[i + 1].vx), _mm256_load_pd(&mot[i + 2].vx),
+         _mm256_load_pd(&mot[i + 3].vx), v);
+    const __m256d uy = _mm256_setr_pd(mot[i].uy, mot[i + 1].uy, mot[i + 2].uy, mot[i + 3].uy);
+    const __m256d fn = _mm256_sub_pd(_mm256_mul_pd(_mm256_set1_pd(normal.k), delta),
+                                     _mm256_mul_pd(_mm256_set1_pd(normal.gamma), v[2]));
+    const __m256d vtx = _mm256_sub_pd(v[0], uy), vty = _mm256_add_pd(v[1], v[3]);
+    // force_3d(hx, hy, hz = 0, n = (0, 0, 1), (vtx, vty, 0), dt, |fn|)
+    const __m256d hx = _mm256_permute4x64_pd(_mm256_unpacklo_pd(h0, h1), 0xd8);
+    const __m256d hy = _mm256_permute4x64_pd(_mm256_unpackhi_pd(h0, h1), 0xd8);
+    const __m256d hz = zero, nx = zero, ny = zero, nz = one, vz = zero;
+    const __m256d xn = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(hx, nx), _mm256_mul_pd(hy, ny)), _mm256_mul_pd(hz, nz));
+    const __m256d x = _mm256_add_pd(_mm256_sub_pd(hx, _mm256_mul_pd(xn, nx)), _mm256_mul_pd(vtx, h));
+    const __m256d y = _mm256_add_pd(_mm256_sub_pd(hy, _mm256_mul_pd(xn, ny)), _mm256_mul_pd(vty, h));
+    const __m256d z = _mm256_add_pd(_mm256_sub_pd(hz, _mm256_mul_pd(xn, nz)), _mm256_mul_pd(vz, h));
+    const __m256d nkt = _mm256_set1_pd(-tangential.k_t), gt = _mm256_set1_pd(tangential.gamma_t);
+    __m256d tx = _mm256_sub_pd(_mm256_mul_pd(nkt, x), _mm256_mul_pd(gt, vtx));
+    __m256d ty = _mm256_sub_pd(_mm256_mul_pd(nkt, y), _mm256_mul_pd(gt, vty));
+    const __m256d tz = _mm256_sub_pd(_mm256_mul_pd(nkt, z), _mm256_mul_pd(gt, vz));
+    const __m256d f2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(tx, tx), _mm256_mul_pd(ty, ty)), _mm256_mul_pd(tz, tz));
+    const __m256d fmax = _mm256_mul_pd(_mm256_set1_pd(tangential.mu), _mm256_andnot_pd(sign, fn));
+    const __m256d slide = _mm256_cmp_pd(f2, _mm256_mul_pd(fmax, fmax), _CMP_GT_OQ);
+    const __m256d s = blend(one, _mm256_div_pd(fmax, _mm256_sqrt_pd(f2)), slide);
+    tx = _mm256_mul_pd(tx, s);
+    ty = _mm256_mul_pd(ty, s);
+    const __m256d ik = _mm256_set1_pd(1.0 / tangential.k_t);
+    const __m256d nhx = blend(x, _mm256_mul_pd(_mm256_xor_pd(sign, _mm256_add_pd(tx, _mm256_mul_pd(gt, vtx))), ik), slide);
+    const __m256d nhy = blend(y, _mm256_mul_pd(_mm256_xor_pd(sign, _mm256_add_pd(ty, _mm256_mul_pd(gt, vty))), ik), slide);
+    // the loads (gravity, stored by grain(), plus the floor force) and the histories
+    alignas(32) double Tx[4], Ty[4], Fn[4], Hx[4], Hy[4];
+    _mm256_store_pd(Tx, tx); _mm256_store_pd(Ty, ty); _mm256_store_pd(Fn, fn);
+    _mm256_store_pd(Hx, nhx); _mm256_store_pd(Hy, nhy);
+    for (int q = 0; q < 4; ++q) {
+      double* xi = fh + 2 * (i + q);
+      if ((touching >> q) & 1) {
+        Load& l = load[i + q];
+        l.fx += Tx[q]; l.fy += Ty[q]; l.fz += Fn[q];
+        l.mx = 0.0 + Ty[q]; l.my = 0.0 - Tx[q];  // (m = F_t x n, n = +z, from 0 as body_and_floor)
+        xi[0] = Hx[q]; xi[1] = Hy[q];
+      } else if ((held >> (2 * q)) & 3) {
+        xi[0] = 0.0; xi[1] = 0.0;
+      }
     }
   }
   // The largest displacements of the groups so far, with those of `tail`.

@@ -185,7 +185,7 @@ template <bool Is3D, bool Pending, bool Outer>
 __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domain& dom, const ContactModel& model,
                                                        const NeighborList& nl, double* fh, double dt,
                                                        std::size_t i0, std::size_t i1) {
-  KickDrift4<Is3D> k(p, dom, nl, dt);
+  KickDrift4<Is3D> k(p, dom, model, nl, dt);
   Moved tail;
   std::size_t i = i0;
   for (; i + 4 <= i1; i += 4) {
