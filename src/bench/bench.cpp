@@ -378,9 +378,8 @@ int run_full() {
     const auto& nl = s3.neighbor_list();
     const std::size_t n = s3.particles().size();
     const double inner = static_cast<double>(nl.inbr.size()) / n;
-    const double bytes = 19.0 * 8 + 1 + 4 + 16 /*floor history*/ + 4 /*row start*/ +
-                         static_cast<double>(nl.pair_count()) / n * (4 + 8 * nl.hist_dim) + 12 * 8 /*x0,y0,z0*/ / 4.0 +
-                         4 /*inner row start*/ + inner * (12 + 8 * nl.hist_dim) /*inner i, j, k, history*/ + 5 * 8 /*inner x, y, z, 1/q^2; s_i*/;
+    // the sizes of the engine's arrays: grains, both list levels, floor history (2 doubles per grain)
+    const double bytes = static_cast<double>(s3.particles().bytes() + nl.state_bytes()) / n + 16;
     std::printf("memory: peak RSS growth %.0f bytes/grain over the whole run so far (two 15000 beds alive, "
                 "tiling copies); engine data %.0f bytes/grain (%.2f list entries/grain, %.2f in the inner list)\n",
                 (hwm - kb0) * 1024.0 / 30000.0, bytes, static_cast<double>(nl.pair_count()) / n, inner);

@@ -129,6 +129,14 @@ struct NeighborList {
   } scratch;
 
   std::size_t pair_count() const { return nbr.size(); }
+  // Bytes held by the list's state (both levels; not the build scratch).
+  std::size_t state_bytes() const {
+    std::size_t b = 0;
+    auto add = [&b](const auto& v) { b += v.size() * sizeof(v[0]); };
+    for (const auto* v : {&inv_s2, &hist, &x0, &y0, &z0, &s_out, &xi0, &yi0, &zi0, &inv_q2, &ihist}) add(*v);
+    for (const auto* v : {&start, &nbr, &istart, &inbr, &ik, &irow, &inbr8, &irow8}) add(*v);
+    return b;
+  }
   // Rebuild from the current positions; history of pairs still listed is kept.
   void build(const Particles& p, const Domain& dom);
 };

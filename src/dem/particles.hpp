@@ -53,6 +53,11 @@ struct Particles {
   std::vector<std::uint32_t> tag;   // insertion index, survives reordering
 
   std::size_t size() const { return pos.size(); }
+  // Bytes held by the per-grain arrays.
+  std::size_t bytes() const {
+    return pos.size() * sizeof(PosRad) + mot.size() * sizeof(Motion) + load.size() * sizeof(Load) +
+           mass.size() * sizeof(double) + fixed.size() + tag.size() * sizeof(std::uint32_t);
+  }
   // At most 2^29 grains (NeighborList::inbr8 holds 8 k in 32 bits).
   static constexpr std::size_t max_grains = std::size_t{1} << 29;
 
