@@ -89,7 +89,7 @@ inline constexpr int inner_retry_builds = 8;
 // --batched-pairs). Process-wide; call it between runs, not during one.
 // Returns whether the AVX forms are now in use.
 bool set_vector_gather_scatter(bool on);
-// Where the CPU has AVX-512 (F, DQ, VL), the contact passes run eight
+// Where the CPU has AVX-512 (F, DQ, VL) and FMA, the contact passes run eight
 // entries at a time (the same values again); on = false keeps the AVX forms
 // of four (for that test and for timing: sedrans_bench --no-avx512).
 // Process-wide, like set_vector_gather_scatter (which switches it off with
