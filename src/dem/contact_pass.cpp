@@ -185,7 +185,8 @@ __attribute__((target("avx"), always_inline)) inline __m256d slid_history(__m256
 }
 
 // G groups of four entries (G = 1 or 2), e = 4 g + p: row ii[e], neighbour
-// jj[e], history at hist + 3 e (in inner order). Lanes whose bit is clear in
+// jj[e], history component c at hist[e + 8 c] (the entries lie in one block
+// of eight, NeighborList::hist_at; hist points at the first). Lanes whose bit is clear in
 // valid[g] are padding (indices of a valid entry, nothing written). Full:
 // every lane valid, the histories read and written as one block. With G = 2
 // the two groups' operations alternate statement by statement, so that the
@@ -574,8 +575,10 @@ SEDRANS_AVX512 __m512d min_image8(__m512d d, __m512d L, __m512d hL) {
   return _mm512_add_pd(_mm512_sub_pd(d, _mm512_maskz_mov_pd(gt, L)), _mm512_maskz_mov_pd(lt, L));
 }
 
-// G groups of eight entries, e = 8 g + p: row ii[e], neighbour jj[e],
-// history at hist + 3 e. valid: the entries that are real (a prefix of the
+// G groups of eight entries, e = 8 g + p: row ii[e], neighbour jj[e] (both
+// times 8, NeighborList::irow8 / inbr8), history component c at hist[24 g +
+// 8 c + p] (blocks of eight; not Full: the entries lie in one block, hist
+// points at the first). valid: the entries that are real (a prefix of the
 // 8 G; the rest are padding). Full: all of them. With G = 2 the groups'
 // operations alternate, as in pairs4_3d.
 #define SEDRANS_EACH for (int g = 0; g < G; ++g)

@@ -61,7 +61,8 @@ struct Particles {
   // At most 2^29 grains (NeighborList::inbr8 holds 8 k in 32 bits).
   static constexpr std::size_t max_grains = std::size_t{1} << 29;
 
-  // Append a grain; returns its index. Throws InputError on a diameter <= 0.
+  // Append a grain; returns its index. Throws InputError on a diameter <= 0
+  // or past max_grains.
   std::size_t add(Vec3 position, double diameter, Vec3 vel = {}, Vec3 omega = {},
                   bool is_fixed = false);
   // Rotation frozen (I -> infinity): the grain slides like a block. Used by
