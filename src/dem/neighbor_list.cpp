@@ -265,7 +265,7 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
 void NeighborList::write_inner_hist(std::vector<double>& h) const {
   const std::size_t hd = static_cast<std::size_t>(hist_dim);
   const std::size_t entries = ik.size();
-  if (ihist.size() != (hd == 3 ? 24 * ((entries + 7) / 8) : entries)) return;  // (no inner level yet)
+  if (ihist.size() != hist_size(entries)) return;  // (no inner level yet)
   for (std::size_t e = 0; e < entries; ++e)
     if ((ik[e] + 1) * hd <= h.size())
       for (std::size_t c = 0; c < hd; ++c) h[ik[e] * hd + c] = ihist[hist_at(e) + hist_lane * c];
@@ -319,8 +319,7 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
         inbr.push_back(j);
         ik.push_back(k);
         irow.push_back(static_cast<std::uint32_t>(i));
-        if (hist_dim == 3 && e % 8 == 0) ihist.resize(ihist.size() + 24, 0.0);  // (3D: a new block of eight)
-        if (hist_dim != 3) ihist.push_back(0.0);
+        ihist.resize(hist_size(e + 1), 0.0);  // (3D: a new block of eight every eighth entry)
         for (int c = 0; c < hist_dim; ++c)
           ihist[hist_at(e) + hist_lane * c] = hist[static_cast<std::size_t>(k) * hist_dim + c];
       } else {

@@ -92,6 +92,8 @@ struct NeighborList {
   static constexpr std::size_t hist_lane = 8;  // stride between components of one entry (3D)
   static std::size_t hist3_at(std::size_t e) { return 24 * (e / 8) + e % 8; }
   std::size_t hist_at(std::size_t e) const { return hist_dim == 3 ? hist3_at(e) : e; }
+  // ihist's size for `entries` inner entries (3D: whole blocks of eight).
+  std::size_t hist_size(std::size_t entries) const { return hist_dim == 3 ? 24 * ((entries + 7) / 8) : entries; }
   void sync_hist();
   // `hist` as sync_hist() would leave it, into out (for const readers: checkpoint, energy).
   void synced_hist(std::vector<double>& out) const;
