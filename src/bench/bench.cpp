@@ -13,7 +13,11 @@
 //                                      --batched-pairs forces the batched (non-AVX) contact
 //                                      and kick-drift passes (same values, for timing them);
 //                                      --no-avx512 keeps the AVX forms of the contact passes
-//                                      on a CPU with AVX-512 (same values)
+//                                      on a CPU with AVX-512 (same values);
+//                                      --unfused runs the force pass and the next kick-drift
+//                                      one after the other instead of fused (same values);
+//                                      --alternate-fused times B pairs of blocks, unfused then
+//                                      fused, on one trajectory, and prints the median ratio
 //   sedrans_bench --time quasi2d ...   the same for the quasi-2D paper bed of the full table
 //   sedrans_bench --time FILE|quasi2d --force-pass C [--steps N] [--blocks B] [--threads T]
 //                                      N steps, then B blocks of C force evaluations at the
@@ -63,6 +67,8 @@ double cpu_now() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 double g_last_cpu_ns = 0;  // CPU-time twin of the last time_steps (robust to a shared machine)
+bool g_unfused = false;    // --unfused: System::set_fused_passes(false) in --time mode
+bool g_alternate = false;  // --alternate-fused: blocks unfused and fused in turn, in one process
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -229,6 +235,7 @@ void print_machine() {
 int run_time_mode(const std::string& file, long steps, int threads, int blocks, double inner_skin, bool print_blocks,
                   int force_pass) {
   System sys = file == "quasi2d" ? quasi2d_paper_bed() : peer_system(file);
+  if (g_unfused) sys.set_fused_passes(false);
   if (inner_skin >= 0) {
     sys.set_inner_skin(inner_skin);
     sys.mutable_particles();  // the list is built again, with that inner skin, before the first step
@@ -247,7 +254,26 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
     return 0;
   }
   std::vector<double> block_ns;
-  for (int b = 0; b < blocks; ++b) block_ns.push_back(time_steps(sys, threads, std::max(1L, steps / blocks)));
+  if (g_alternate) {  // pairs of blocks, unfused then fused, on the same trajectory (the same values)
+    std::vector<double> un, fu, ratio;
+    for (int b = 0; b < blocks; ++b) {
+      sys.set_fused_passes(false);
+      un.push_back(time_steps(sys, threads, std::max(1L, steps / blocks)));
+      sys.set_fused_passes(true);
+      fu.push_back(time_steps(sys, threads, std::max(1L, steps / blocks)));
+      ratio.push_back(fu.back() / un.back());
+    }
+    std::printf("sedrans_unfused_ns_per_particle_step %.2f  (median; fastest %.2f)\n", median(un),
+                *std::min_element(un.begin(), un.end()));
+    std::printf("sedrans_fused_ns_per_particle_step %.2f  (median; fastest %.2f)\n", median(fu),
+                *std::min_element(fu.begin(), fu.end()));
+    std::printf("sedrans_fused_over_unfused %.4f  (median of %d pairs of blocks of %ld steps; range %.4f..%.4f)\n",
+                median(ratio), blocks, std::max(1L, steps / blocks), *std::min_element(ratio.begin(), ratio.end()),
+                *std::max_element(ratio.begin(), ratio.end()));
+    block_ns = fu;
+  } else {
+    for (int b = 0; b < blocks; ++b) block_ns.push_back(time_steps(sys, threads, std::max(1L, steps / blocks)));
+  }
   const double ns = median(block_ns);
   if (print_blocks)
     for (double b : block_ns) std::printf("sedrans_block_ns_per_particle_step %.2f\n", b);
@@ -429,10 +455,12 @@ int main(int argc, char** argv) {
       else if (k == "--print-blocks") print_blocks = true;
       else if (k == "--batched-pairs") sedrans::dem::set_vector_gather_scatter(false);
       else if (k == "--no-avx512") sedrans::dem::set_avx512(false);
+      else if (k == "--unfused") g_unfused = true;
+      else if (k == "--alternate-fused") g_alternate = true;
       else if (k == "--write-profile") profile = val();
       else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --force-pass CALLS, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --unfused, --alternate-fused, --force-pass CALLS, --write-profile PATH)");
     }
     if (profile.empty()) print_machine();
     if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks, force_pass);

@@ -80,6 +80,38 @@ void System::RowSplit::update(const NeighborList& nl, std::size_t n, int threads
 
 namespace {
 
+// The spills of a threaded contact pass added to the loads of the grains
+// they reach, in thread order (deterministic); a worksharing loop of the
+// enclosing parallel region, after its barrier.
+void merge_spills(Particles& p, const System::RowSplit& split, const std::vector<Load>& buf) {
+  const auto& hi = split.hi;
+  const auto& off = split.off;
+  const auto& soff = split.soff;
+  const std::uint32_t* slot = split.slot.data();
+  const auto& spilled = split.spilled;
+  const int threads = split.threads;
+#pragma omp for schedule(static)
+  for (std::size_t d = 0; d < spilled.size(); ++d) {
+    const std::size_t g = spilled[d];
+    Load& l = p.load[g];
+    for (int u = 0; u < threads; ++u) {
+      if (g < hi[u]) continue;
+      const std::uint32_t k = slot[soff[u] + g - hi[u]];
+      if (k == System::RowSplit::no_slot) continue;
+      const Load& b = buf[off[u] + k];
+      l.fx += b.fx; l.fy += b.fy; l.fz += b.fz;
+      l.mx += b.mx; l.my += b.my; l.mz += b.mz;
+    }
+  }
+}
+
+template <bool Is3D>
+void contact_rows(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
+                  std::size_t i0, std::size_t i1, const Sink& sink) {
+  if constexpr (Is3D) detail::contact_rows_3d(p, dom, m, nl, h, i0, i1, sink);
+  else detail::contact_rows_2d(p, dom, m, nl, h, i0, i1, sink);
+}
+
 template <bool Is3D>
 void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
                   std::vector<double>& fh, std::vector<Load>& buf, double h, int threads, bool body_done,
@@ -88,9 +120,7 @@ void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighb
   if (threads <= 1) {
     if (!body_done)
       for (std::size_t i = 0; i < n; ++i) body_and_floor<Is3D>(p, dom, m, fh.data(), h, i);
-    const Sink all{p.load.data(), n, nullptr, nullptr};
-    if constexpr (Is3D) detail::contact_rows_3d(p, dom, m, nl, h, 0, n, all);
-    else detail::contact_rows_2d(p, dom, m, nl, h, 0, n, all);
+    contact_rows<Is3D>(p, dom, m, nl, h, 0, n, Sink{p.load.data(), n, nullptr, nullptr});
     return;
   }
   // contiguous row ranges holding equal numbers of pairs, and the spill
@@ -99,9 +129,7 @@ void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighb
   const auto& lo = split.lo;
   const auto& hi = split.hi;
   const auto& off = split.off;
-  const auto& soff = split.soff;
   const std::uint32_t* slot = split.slot.data();
-  const auto& spilled = split.spilled;
   buf.assign(off[threads], Load{0, 0, 0, 0, 0, 0, 0, 0});
 #pragma omp parallel num_threads(threads)
   {
@@ -110,24 +138,9 @@ void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighb
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) body_and_floor<Is3D>(p, dom, m, fh.data(), h, i);
     }
-    const Sink sink{p.load.data(), hi[t], buf.data() + off[t], slot + soff[t]};
-    if constexpr (Is3D) detail::contact_rows_3d(p, dom, m, nl, h, lo[t], hi[t], sink);
-    else detail::contact_rows_2d(p, dom, m, nl, h, lo[t], hi[t], sink);
+    contact_rows<Is3D>(p, dom, m, nl, h, lo[t], hi[t], Sink{p.load.data(), hi[t], buf.data() + off[t], slot + split.soff[t]});
 #pragma omp barrier
-    // the spills: each grain reached gets them in thread order (deterministic)
-#pragma omp for schedule(static)
-    for (std::size_t d = 0; d < spilled.size(); ++d) {
-      const std::size_t g = spilled[d];
-      Load& l = p.load[g];
-      for (int u = 0; u < threads; ++u) {
-        if (g < hi[u]) continue;
-        const std::uint32_t k = slot[soff[u] + g - hi[u]];
-        if (k == System::RowSplit::no_slot) continue;
-        const Load& b = buf[off[u] + k];
-        l.fx += b.fx; l.fy += b.fy; l.fz += b.fz;
-        l.mx += b.mx; l.my += b.my; l.mz += b.mz;
-      }
-    }
+    merge_spills(p, split, buf);
   }
 }
 
@@ -200,6 +213,18 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
 }
 #endif
 
+// kick_drift_one on the grains [i0, i1), in the widest form the CPU has.
+template <bool Is3D, bool Pending, bool Outer>
+Moved kick_drift_span(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
+                      double* fh, double dt, std::size_t i0, std::size_t i1) {
+#if defined(__x86_64__)
+  if (avx2_paths) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1);
+#endif
+  Moved m;
+  for (std::size_t i = i0; i < i1; ++i) m.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i));
+  return m;
+}
+
 template <bool Is3D, bool Pending, bool Outer>
 Moved kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
                      double* fh, double dt, int threads) {
@@ -246,13 +271,92 @@ Moved kick_drift_any(Particles& p, const Domain& dom, const ContactModel& model,
                : kick_drift_all<Is3D, false, false>(p, dom, model, nl, fh, dt, threads);
 }
 
-void System::kick_drift() {
-  const std::size_t n = p_.size();
-  const double L = dom_.length_x, W = dom_.width_y;
+// The force pass of a step fused with the next step's kick-drift
+// (System::run_fused): the rows in slabs of fused_slab; once a slab's
+// contacts are added, its grains' forces are complete and no later row
+// reads them (row k holds the pairs (k, j > k)), so they are kicked and
+// drifted at once, while their records are still in cache. Each grain gets
+// the same operations in the same order as from compute_impl and
+// kick_drift_all, so the same values. With threads, the grains that another
+// thread's rows reach (RowSplit::spilled) wait for the spill merge.
+// Peer scene, Intel Xeon, 1 thread (`sedrans_bench --time ... --steps 4000
+// --blocks 20 --alternate-fused`: 20 pairs of 200-step blocks, unfused then
+// fused, in one process): median ratio fused / unfused 0.96-0.98 with slabs
+// of 512 to 4096 grains (0.983 with 256), 2 threads 0.976, quasi-2D paper
+// bed 0.934.
+constexpr std::size_t fused_slab = 1024;
+
+template <bool Is3D>
+Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, std::vector<double>& fh,
+                 std::vector<Load>& buf, double dt, int threads, System::RowSplit& split) {
+  const std::size_t n = p.size();
+  if (threads <= 1) {
+    const Sink all{p.load.data(), n, nullptr, nullptr};
+    Moved moved;
+    for (std::size_t a = 0; a < n; a += fused_slab) {
+      const std::size_t b = std::min(n, a + fused_slab);
+      contact_rows<Is3D>(p, dom, m, nl, dt, a, b, all);
+      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, a, b));
+    }
+    return moved;
+  }
+  split.update(nl, n, threads);
+  const auto& lo = split.lo;
+  const auto& hi = split.hi;
+  const auto& spilled = split.spilled;
+  buf.assign(split.off[threads], Load{0, 0, 0, 0, 0, 0, 0, 0});
+  double inner = 0.0;
+#pragma omp parallel num_threads(threads) reduction(max : inner)
+  {
+    const int t = omp_get_thread_num();
+    const Sink sink{p.load.data(), hi[t], buf.data() + split.off[t], split.slot.data() + split.soff[t]};
+    auto s = std::lower_bound(spilled.begin(), spilled.end(), static_cast<std::uint32_t>(lo[t]));
+    Moved moved;
+    for (std::size_t a = lo[t]; a < hi[t]; a += fused_slab) {
+      const std::size_t b = std::min(hi[t], a + fused_slab);
+      contact_rows<Is3D>(p, dom, m, nl, dt, a, b, sink);
+      std::size_t g = a;  // the grains of [a, b) between the spilled ones
+      for (; s != spilled.end() && *s < b; ++s) {
+        moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, *s));
+        g = *s + 1;
+      }
+      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, b));
+    }
+#pragma omp barrier
+    merge_spills(p, split, buf);  // (ends with a barrier)
+#pragma omp for schedule(static)
+    for (std::size_t d = 0; d < spilled.size(); ++d)
+      moved.take(kick_drift_one<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, spilled[d]));
+    inner = std::max(inner, moved.inner);
+  }
+  return {0.0, inner};
+}
+
+void System::run_fused(long steps) {
+  if (steps <= 0) return;
+  if (!ready_) {
+    prepare();
+    ready_ = true;
+  }
+  Moved moved = kick_drift_pass();
+  for (long s = 0;; ++s) {
+    after_drift(moved);
+    time_ += dt_;
+    ++step_;
+    if (s + 1 == steps) break;
+    // this step's forces and the next step's kick-drift (its pending second
+    // half-kick first, Pending = true)
+    moved = dom_.is_3d() ? fused_impl<true>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_)
+                         : fused_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_);
+  }
+  compute_forces(true);
+  kick_pending_ = true;
+}
+
+void System::kick_drift() { after_drift(kick_drift_pass()); }
+
+Moved System::kick_drift_pass() {
   const bool is3d = dom_.is_3d();
-  PosRad* pos = p_.pos.data();
-  Motion* mot = p_.mot.data();
-  const double* z0 = nl_.z0.data();
   double* fh = floor_hist_.data();
   const bool pending = kick_pending_;
   // The contact passes read only the inner list, which holds every pair
@@ -269,6 +373,17 @@ void System::kick_drift() {
   const Moved moved = is3d ? kick_drift_any<true>(p_, dom_, model_, nl_, fh, dt_, threads_, pending, outer_each_step)
                            : kick_drift_any<false>(p_, dom_, model_, nl_, fh, dt_, threads_, pending, outer_each_step);
   kick_pending_ = false;
+  return moved;
+}
+
+void System::after_drift(const Moved& moved) {
+  const std::size_t n = p_.size();
+  const double L = dom_.length_x, W = dom_.width_y;
+  const bool is3d = dom_.is_3d();
+  PosRad* pos = p_.pos.data();
+  Motion* mot = p_.mot.data();
+  const double* z0 = nl_.z0.data();
+  const bool outer_each_step = this->outer_each_step();
   const bool inner_stale = moved.inner > 1.0 || nl_.inner_stale;
   if (!outer_each_step && !inner_stale) return;
   // Checked every step, the outer list only has to hold the pairs that can

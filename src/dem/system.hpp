@@ -28,6 +28,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "dem/contact/contact_model.hpp"
@@ -41,6 +42,10 @@ class CheckpointReader;
 }  // namespace sedrans::core
 
 namespace sedrans::dem {
+
+namespace detail {
+struct Moved;  // (kick_drift.hpp)
+}
 
 // What an external-force callable may touch: add into load[i].fx.. (force
 // [m g]) and load[i].mx.. (torque / radius of grain i [m g]) for i < n.
@@ -153,9 +158,25 @@ class System {
     kick_pending_ = true;
   }
   void step() { step(NoExternalForce{}); }
+  // `steps` steps. Without external forces, outside a reordering run
+  // (set_sort_interval), each step's force pass is fused with the next
+  // step's kick-drift (run_fused, system.cpp): the same operations on each
+  // grain in the same order, so the same trajectories to the last bit as
+  // step() after step() (test fused_run_matches_single_steps).
   template <class Ext>
-  void run(long steps, Ext&& ext) { for (long s = 0; s < steps; ++s) step(ext); }
+  void run(long steps, Ext&& ext) {
+    if constexpr (std::is_same_v<std::decay_t<Ext>, NoExternalForce>) {
+      if (fused_ && !outer_each_step()) {
+        run_fused(steps);
+        return;
+      }
+    }
+    for (long s = 0; s < steps; ++s) step(ext);
+  }
   void run(long steps) { run(steps, NoExternalForce{}); }
+  // Whether run() fuses the passes where it can (default on; off: step by
+  // step, for the tests and for timing: sedrans_bench --unfused).
+  void set_fused_passes(bool on) { fused_ = on; }
 
   // Wrap positions, rebuild the list (history kept), compute forces at the
   // current state without advancing the history.
@@ -237,6 +258,12 @@ class System {
     return {p_.load.data(), p_.size()};
   }
   void kick_drift();
+  // The kick-drift pass (first half-kick and drift of a step, after the last
+  // step's pending second half-kick) and what follows it: the list checks
+  // and builds.
+  detail::Moved kick_drift_pass();
+  void after_drift(const detail::Moved& moved);
+  void run_fused(long steps);
   void kick() const;  // the pending second half-kick (touches only the mutable grains)
   void finish_kick() const {
     if (kick_pending_) kick();
@@ -262,6 +289,7 @@ class System {
   long sort_interval_ = 0, last_sort_step_ = 0, sorts_ = 0;
   long last_inner_step_ = 0;  // step of the last inner (or outer) list build
   long inner_min_steps_ = inner_min_steps;
+  bool fused_ = true;  // set_fused_passes
   int inner_off_builds_ = 0;  // outer builds left with the inner list switched off
 };
 

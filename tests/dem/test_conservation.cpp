@@ -427,6 +427,54 @@ BOOST_AUTO_TEST_CASE(pending_half_kick_is_invisible) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(fused_run_matches_single_steps) {
+  // run() without external forces fuses each force pass with the next
+  // step's kick-drift, slab by slab of rows (System::run_fused); step() never
+  // does. A settling cloud of more grains than one slab (so that the slab
+  // boundaries and, at 2 threads, the grains waiting for the spill merge are
+  // met), with fast grains crossing the periodic boundaries, the floor and
+  // fixed grains among the mobile ones, must follow the same trajectories to
+  // the last bit: run in blocks of several lengths (1 step included) against
+  // step after step, at 1 and 2 threads.
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    const bool is3d = layout == Layout::periodic_3d;
+    Domain dom = test::open_box_3d(is3d ? 40.0 : 200.0, 6.0);
+    dom.layout = layout;
+    dom.floor_z = 0.0;
+    Cloud c = make_cloud(2600, dom.length_x, 6.0, is3d, 23);
+    for (std::size_t k = 0; k < c.vel.size(); k += 11)
+      c.vel[k] = {(k % 2 ? 12.0 : -12.0), is3d ? 2.0 : 0.0, -2.0};
+    for (int threads : {1, 2}) {
+      BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D") << ", " << threads << " thread(s)") {
+        System fused = build(dom, ContactModel{}, c, identity(c.d.size()));
+        System single = build(dom, ContactModel{}, c, identity(c.d.size()));
+        for (System* s : {&fused, &single}) {
+          for (int q = 0; q < 8; ++q)
+            s->add({3.0 + 4.1 * q, is3d ? 0.7 * q : 0.0, 0.5}, 1.0, {}, {}, /*fixed=*/true);
+          s->set_threads(threads);
+        }
+        long steps = 0;
+        for (long block : {1L, 2L, 37L, 150L, 1L, 210L}) {
+          fused.run(block);
+          for (long k = 0; k < block; ++k) single.step();
+          steps += block;
+        }
+        double worst = 0;
+        for (std::size_t i = 0; i < fused.particles().size(); ++i)
+          worst = std::max({worst, norm(fused.particles().position(i) - single.particles().position(i)),
+                            norm(fused.particles().velocity(i) - single.particles().velocity(i)),
+                            norm(fused.particles().omega(i) - single.particles().omega(i))});
+        BOOST_TEST(fused.particles().size() > 1024u);  // (more than one slab of rows)
+        BOOST_TEST(fused.contact_count() > 100u);
+        BOOST_TEST(fused.step_count() == steps);
+        BOOST_TEST(fused.neighbor_list().inner_builds > 1);
+        BOOST_TEST(worst == 0.0);
+        BOOST_TEST(fused.kinetic_energy() == single.kinetic_energy());
+      }
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(checkpoint_where_the_outer_list_does_not_fit_resumes_bit_identical) {
   // Without reordering, the outer list is checked only at inner builds
   // (System::kick_drift), so a checkpoint can hold an outer list that no
