@@ -454,7 +454,6 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
 // 6 x 10 blocks), quasi-2D paper bed median ratio 0.943 (6 pairs); the row
 // form of the gathers and loads then 0.936 (6 rounds of 10 blocks of 100
 // steps, fastest blocks 37.58-39.51 against 40.19-41.84 ns).
-#define SEDRANS_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,fma"), always_inline)) inline
 // (GCC 12 takes the undefined pass-through operand of its AVX-512 intrinsics
 // for an uninitialised variable)
 #if defined(__GNUC__) && !defined(__clang__)
@@ -464,19 +463,6 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
 struct PairLaw8 {
   __m512d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, kt, h;
 };
-
-// Four registers of two 4-double rows each (z[q]: rows q | q + 4) -> the
-// four columns of the eight rows.
-SEDRANS_AVX512 void columns8(const __m512d* z, __m512d* c) {
-  // t0 = (a0 b0 | a2 b2 | e0 f0 | e2 f2) for rows a, b, e, f = 0, 1, 4, 5; t2 the same for 2, 3, 6, 7
-  const __m512d t0 = _mm512_unpacklo_pd(z[0], z[1]), t1 = _mm512_unpackhi_pd(z[0], z[1]);
-  const __m512d t2 = _mm512_unpacklo_pd(z[2], z[3]), t3 = _mm512_unpackhi_pd(z[2], z[3]);
-  const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
-  c[0] = _mm512_permutex2var_pd(t0, lo, t2);
-  c[1] = _mm512_permutex2var_pd(t1, lo, t3);
-  c[2] = _mm512_permutex2var_pd(t0, hi, t2);
-  c[3] = _mm512_permutex2var_pd(t1, hi, t3);
-}
 
 // The gathers combine the two grains' records row by row before a single
 // transpose: row_i + s row_j with s = +-1 (or 0 on lanes not used) is one
@@ -566,13 +552,6 @@ SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const s
     double* lj = j8 < hi8 ? reinterpret_cast<double*>(b + 8 * j8) : &acc.spill[acc.slot[j8 / 8 - acc.hi]].fx;
     _mm512_store_pd(lj, _mm512_add_pd(_mm512_load_pd(lj), _mm512_xor_pd(R[p], flip)));
   }
-}
-
-// min_image4 on eight lanes (the same operations: d - (gt ? L : 0) + (lt ? L : 0)).
-SEDRANS_AVX512 __m512d min_image8(__m512d d, __m512d L, __m512d hL) {
-  const __mmask8 gt = _mm512_cmp_pd_mask(d, hL, _CMP_GT_OQ);
-  const __mmask8 lt = _mm512_cmp_pd_mask(d, _mm512_sub_pd(_mm512_setzero_pd(), hL), _CMP_LT_OQ);
-  return _mm512_add_pd(_mm512_sub_pd(d, _mm512_maskz_mov_pd(gt, L)), _mm512_maskz_mov_pd(lt, L));
 }
 
 // G groups of eight entries, e = 8 g + p: row ii[e], neighbour jj[e] (both
@@ -980,7 +959,8 @@ bool set_avx512(bool on) {
 std::string vector_forms() {
 #if defined(__x86_64__)
   const std::string c = detail::avx512_paths ? "AVX-512" : detail::avx_paths ? "AVX" : "batched";
-  return "contact passes " + c + "; kick-drift " + (detail::avx2_paths ? "AVX2" : "scalar");
+  const std::string k = detail::avx512_paths ? "AVX-512" : detail::avx2_paths ? "AVX2" : "scalar";
+  return "contact passes " + c + "; kick-drift " + k;
 #else
   return "contact passes batched; kick-drift scalar";
 #endif

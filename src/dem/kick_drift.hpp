@@ -1,11 +1,12 @@
 #pragma once
-// The kick-drift of the DEM step, grain by grain and (with AVX2) four
-// grains at a time: internal to src/dem (System's pass, system.cpp
-// kick_drift_range). Run by the contact pass on each grain as soon as its
-// forces were complete (the records still in cache, the instructions mixed
-// with the pair law's), the steps took as long: 8 interleaved pairs on the
-// peer scene, median ratio 1.000 (Intel Xeon, AVX-512 pass), and 1.02-1.05
-// slower with a call per 16 grains; so it stays a pass of its own.
+// The kick-drift of the DEM step, grain by grain, four grains at a time
+// (AVX2) and eight at a time (AVX-512): internal to src/dem (system.cpp
+// kick_drift_span). In a run without external forces it follows the
+// contact pass slab by slab (System::run_fused), so that a slab's records
+// are still in cache. (Called from inside the contact loop instead, on each
+// grain as soon as its forces were complete, the steps took as long as with
+// a pass of its own: median ratio 1.000, and 1.02-1.05 slower with a call per
+// 16 grains.)
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -312,6 +313,127 @@ struct KickDrift4 {
     return tail;
   }
 };
+
+// The kick-drift of eight mobile grains at a time, with AVX-512 (the same
+// CPU test as the AVX-512 contact passes, set_avx512): KickDrift4's
+// operations lane for lane, so the same values (test
+// vector_and_scalar_gather_scatter_agree). Peer scene, Intel Xeon, fused
+// passes: 3 runs of 20 pairs of 200-step blocks against KickDrift4, median
+// ratios 0.971, 0.982, 0.959 (whole steps). Each grain's Motion and Load
+// rows are one 64-byte register each (the lanes that do not change masked
+// off instead of blended), and the eight position rows are transposed once
+// for the displacement checks and the floor test. The floor contacts go
+// through KickDrift4::floor4, four grains at a time, and a group with a fixed
+// grain through KickDrift4 (and its scalar form).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+template <bool Is3D>
+struct KickDrift8 {
+  KickDrift4<Is3D> k4;
+  // Motion lanes that change ((vx, vy, vz, ux, uy, uz); quasi-2D: vx, vz,
+  // uy), position lanes that drift ((x, y, z); x, z) and that wrap ((x, y); x)
+  static constexpr __mmask8 moving = Is3D ? 0x3f : 0x15, drifting = Is3D ? 0x7 : 0x5, wrapping = Is3D ? 0x3 : 0x1;
+  __m512d hdt, grow, L, hL, W, hW, fz0, amax, bmax;
+  __m256d dt4, Lrow;
+  __m512i kick_lanes;
+
+  SEDRANS_AVX512 KickDrift8(Particles& p, const Domain& dom, const ContactModel& m, const NeighborList& l,
+                            double dt)
+      : k4(p, dom, m, l, dt) {
+    const double Lx = dom.length_x, Wy = Is3D ? dom.width_y : 0.0;
+    hdt = _mm512_set1_pd(0.5 * dt);
+    grow = _mm512_setr_pd(dom.gravity.x, Is3D ? dom.gravity.y : 0.0, dom.gravity.z, 0, 0, 0, 0, 0);
+    L = _mm512_set1_pd(Lx); hL = _mm512_set1_pd(0.5 * Lx);
+    W = _mm512_set1_pd(Wy); hW = _mm512_set1_pd(0.5 * Wy);
+    fz0 = _mm512_set1_pd(k4.floor ? *dom.floor_z : 0.0);
+    amax = _mm512_setzero_pd();
+    bmax = _mm512_setzero_pd();
+    dt4 = _mm256_set1_pd(dt);
+    Lrow = _mm256_setr_pd(Lx, Wy, 0.0, 0.0);
+    kick_lanes = _mm512_setr_epi64(6, 6, 6, 7, 7, 7, 6, 7);  // (1/m, 1/m, 1/m, r^2/I, r^2/I, r^2/I, -, -)
+  }
+  // KickDrift4::grain on one 64-byte row: v += dt/2 f (1/m), u += dt/2 m
+  // (r^2/I) (twice if Pending), x += dt v, the wrap x - L where x >= L and
+  // x - (-L) (= x + L to the last bit) where x < 0; returns the position row.
+  template <bool Pending>
+  SEDRANS_AVX512 __m256d grain(std::size_t i) const {
+    Motion& mo = k4.mot[i];
+    __m512d m = _mm512_load_pd(&mo.vx);
+    const __m512d k = _mm512_mul_pd(_mm512_mul_pd(hdt, _mm512_load_pd(&k4.load[i].fx)),
+                                    _mm512_permutexvar_pd(kick_lanes, m));
+    if constexpr (Pending) m = _mm512_mask_add_pd(m, moving, m, k);
+    m = _mm512_mask_add_pd(m, moving, m, k);
+    _mm512_store_pd(&mo.vx, m);
+    __m256d x = _mm256_load_pd(&k4.pos[i].x);
+    x = _mm256_mask_add_pd(x, drifting, x, _mm256_mul_pd(dt4, _mm512_castpd512_pd256(m)));
+    x = _mm256_mask_sub_pd(x, _mm256_mask_cmp_pd_mask(wrapping, x, Lrow, _CMP_GE_OQ), x, Lrow);
+    x = _mm256_mask_add_pd(x, _mm256_mask_cmp_pd_mask(wrapping, x, _mm256_setzero_pd(), _CMP_LT_OQ), x, Lrow);
+    _mm256_store_pd(&k4.pos[i].x, x);
+    _mm512_store_pd(&k4.load[i].fx, _mm512_mul_pd(_mm512_set1_pd(k4.mass[i]), grow));  // (torques and pads +0)
+    return x;
+  }
+  // moved4 on eight lanes.
+  SEDRANS_AVX512 __m512d moved8(const __m512d* c, const double* X, const double* Y, const double* Z,
+                                const double* inv) const {
+    const __m512d dx = min_image8(_mm512_sub_pd(c[0], _mm512_loadu_pd(X)), L, hL);
+    const __m512d dz = _mm512_sub_pd(c[2], _mm512_loadu_pd(Z));
+    __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dz, dz));
+    if constexpr (Is3D) {
+      const __m512d dy = min_image8(_mm512_sub_pd(c[1], _mm512_loadu_pd(Y)), W, hW);
+      d2 = _mm512_add_pd(d2, _mm512_mul_pd(dy, dy));
+    }
+    const __m512d r = _mm512_mul_pd(d2, _mm512_loadu_pd(inv));
+    return _mm512_mask_mov_pd(r, _mm512_cmp_pd_mask(r, r, _CMP_UNORD_Q), _mm512_set1_pd(HUGE_VAL));
+  }
+  // The eight mobile grains from i (KickDrift4::group's steps).
+  template <bool Pending, bool Outer>
+  SEDRANS_AVX512 void group(std::size_t i, Particles& p, const Domain& dom, const ContactModel& model, double* fh,
+                            double dt) {
+    __m256d P[8];
+    for (int q = 0; q < 8; ++q) P[q] = grain<Pending>(i + q);
+    __m512d z[4], c[4];  // c: x, y, z, r of the eight grains
+    for (int q = 0; q < 4; ++q) z[q] = _mm512_insertf64x4(_mm512_castpd256_pd512(P[q]), P[q + 4], 1);
+    columns8(z, c);
+    const KickDrift4<Is3D>& f = k4;
+    bmax = _mm512_max_pd(moved8(c, f.xi0 + i, f.yi0 + i, f.zi0 + i, f.iq2 + i), bmax);
+    if constexpr (Outer) amax = _mm512_max_pd(moved8(c, f.x0 + i, f.y0 + i, f.z0 + i, f.is2 + i), amax);
+    if (!f.floor) return;
+    const __m512d zero = _mm512_setzero_pd();
+    const unsigned touching =
+        _mm512_cmp_pd_mask(_mm512_sub_pd(c[3], _mm512_sub_pd(c[2], fz0)), zero, _CMP_GT_OQ);
+    const __m512d h0 = _mm512_loadu_pd(fh + 2 * i), h1 = _mm512_loadu_pd(fh + 2 * i + 8);
+    const unsigned held = _mm512_cmp_pd_mask(h0, zero, _CMP_NEQ_UQ) |
+                          unsigned{_mm512_cmp_pd_mask(h1, zero, _CMP_NEQ_UQ)} << 8;
+    if ((touching | held) == 0) return;
+    for (int half = 0; half < 2; ++half) {
+      const int t = (touching >> (4 * half)) & 0xf, hd = (held >> (8 * half)) & 0xff;
+      if ((t | hd) == 0) continue;
+      const std::size_t i4 = i + 4 * half;
+      if constexpr (Is3D) {
+        __m256d c4[4];
+        for (int k = 0; k < 4; ++k) c4[k] = half ? _mm512_extractf64x4_pd(c[k], 1) : _mm512_castpd512_pd256(c[k]);
+        const __m512d h = half ? h1 : h0;
+        f.floor4(i4, c4, t, hd, _mm512_castpd512_pd256(h), _mm512_extractf64x4_pd(h, 1), fh, dt);
+      } else {
+        for (int q = 0; q < 4; ++q)
+          if (((t >> q) & 1) || ((hd >> (2 * q)) & 3)) body_and_floor<Is3D>(p, dom, model, fh, dt, i4 + q);
+      }
+    }
+  }
+  // The largest displacements of the groups so far (both widths), with those of `tail`.
+  SEDRANS_AVX512 Moved result(Moved tail) const {
+    alignas(64) double a[8], b[8];
+    _mm512_store_pd(a, amax);
+    _mm512_store_pd(b, bmax);
+    for (int q = 0; q < 8; ++q) tail.take({a[q], b[q]});
+    return k4.result(tail);
+  }
+};
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #endif
 
 }  // namespace sedrans::dem::detail

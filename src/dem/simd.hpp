@@ -41,7 +41,7 @@ inline double min_image(double d, double L, double hL) {
 // set_vector_gather_scatter has not switched them off).
 extern bool avx_paths;   // the fused contact passes
 extern bool avx2_paths;  // the kick-drift pass, four grains at a time
-extern bool avx512_paths;  // the contact passes, eight entries at a time
+extern bool avx512_paths;  // the contact passes, eight entries at a time, and the kick-drift, eight grains
 
 // ---- AVX helpers of the fused passes below ----
 // four columns (a, b, c, d) -> four rows (a_p, b_p, c_p, d_p)
@@ -78,6 +78,36 @@ __attribute__((target("avx"), always_inline)) inline __m256d min_image4(__m256d 
   const __m256d lt = _mm256_cmp_pd(d, _mm256_sub_pd(_mm256_setzero_pd(), hL), _CMP_LT_OQ);
   return _mm256_add_pd(_mm256_sub_pd(d, _mm256_and_pd(gt, L)), _mm256_and_pd(lt, L));
 }
+
+// ---- AVX-512 helpers (the contact passes, eight entries at a time, and the
+// kick-drift, eight grains at a time) ----
+#define SEDRANS_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,fma"), always_inline)) inline
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push  // (GCC 12 takes the undefined upper half of a cast for an uninitialised variable)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+// Four registers of two 4-double rows each (z[q]: rows q | q + 4) -> the
+// four columns of the eight rows.
+SEDRANS_AVX512 void columns8(const __m512d* z, __m512d* c) {
+  // t0 = (a0 b0 | a2 b2 | e0 f0 | e2 f2) for rows a, b, e, f = 0, 1, 4, 5; t2 the same for 2, 3, 6, 7
+  const __m512d t0 = _mm512_unpacklo_pd(z[0], z[1]), t1 = _mm512_unpackhi_pd(z[0], z[1]);
+  const __m512d t2 = _mm512_unpacklo_pd(z[2], z[3]), t3 = _mm512_unpackhi_pd(z[2], z[3]);
+  const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  c[0] = _mm512_permutex2var_pd(t0, lo, t2);
+  c[1] = _mm512_permutex2var_pd(t1, lo, t3);
+  c[2] = _mm512_permutex2var_pd(t0, hi, t2);
+  c[3] = _mm512_permutex2var_pd(t1, hi, t3);
+}
+
+// min_image4 on eight lanes (the same operations: d - (gt ? L : 0) + (lt ? L : 0)).
+SEDRANS_AVX512 __m512d min_image8(__m512d d, __m512d L, __m512d hL) {
+  const __mmask8 gt = _mm512_cmp_pd_mask(d, hL, _CMP_GT_OQ);
+  const __mmask8 lt = _mm512_cmp_pd_mask(d, _mm512_sub_pd(_mm512_setzero_pd(), hL), _CMP_LT_OQ);
+  return _mm512_add_pd(_mm512_sub_pd(d, _mm512_maskz_mov_pd(gt, L)), _mm512_maskz_mov_pd(lt, L));
+}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #endif
 
 }  // namespace sedrans::dem::detail

@@ -23,6 +23,8 @@ using detail::min_image;
 #if defined(__x86_64__)
 using detail::avx2_paths;
 using detail::KickDrift4;
+using detail::KickDrift8;
+using detail::avx512_paths;
 #endif
 
 // Row ranges of the threads (equal numbers of walked pairs) and their spill
@@ -211,6 +213,27 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
   for (; i < i1; ++i) tail.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i));
   return k.result(tail);
 }
+
+// kick_drift_range eight grains at a time, with AVX-512 (KickDrift8); a
+// group of eight with a fixed grain, and the last four, go four at a time.
+template <bool Is3D, bool Pending, bool Outer>
+__attribute__((target("avx512f,avx512dq,avx512vl,fma"))) Moved kick_drift_range8(
+    Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl, double* fh, double dt,
+    std::size_t i0, std::size_t i1) {
+  KickDrift8<Is3D> k(p, dom, model, nl, dt);
+  Moved tail;
+  std::size_t i = i0;
+  for (; i + 4 <= i1;) {
+    const bool by8 = i + 8 <= i1 && !k.k4.has_fixed(i) && !k.k4.has_fixed(i + 4);
+    if (by8) { k.template group<Pending, Outer>(i, p, dom, model, fh, dt); i += 8; continue; }
+    if (!k.k4.has_fixed(i)) k.k4.template group<Pending, Outer>(i, p, dom, model, fh, dt);
+    else
+      for (std::size_t u = i; u < i + 4; ++u) tail.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, u));
+    i += 4;
+  }
+  for (; i < i1; ++i) tail.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i));
+  return k.result(tail);
+}
 #endif
 
 // kick_drift_one on the grains [i0, i1), in the widest form the CPU has.
@@ -218,6 +241,7 @@ template <bool Is3D, bool Pending, bool Outer>
 Moved kick_drift_span(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
                       double* fh, double dt, std::size_t i0, std::size_t i1) {
 #if defined(__x86_64__)
+  if (avx512_paths) return kick_drift_range8<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1);
   if (avx2_paths) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1);
 #endif
   Moved m;
@@ -229,32 +253,14 @@ template <bool Is3D, bool Pending, bool Outer>
 Moved kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
                      double* fh, double dt, int threads) {
   const std::size_t n = p.size();
+  if (threads <= 1) return kick_drift_span<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, 0, n);
   double a = 0.0, b = 0.0;
-#if defined(__x86_64__)
-  if (avx2_paths) {
-    if (threads <= 1) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, 0, n);
 #pragma omp parallel num_threads(threads) reduction(max : a, b)
-    {
-      const std::size_t t = omp_get_thread_num(), T = omp_get_num_threads(), n4 = n / 4;
-      const std::size_t lo = n4 * t / T * 4, hi = t + 1 == T ? n : n4 * (t + 1) / T * 4;
-      const Moved m = kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, lo, hi);
-      a = std::max(a, m.outer);
-      b = std::max(b, m.inner);
-    }
-    return {a, b};
-  }
-#endif
-  if (threads <= 1) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const Moved m = kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i);
-      a = std::max(a, m.outer);
-      b = std::max(b, m.inner);
-    }
-    return {a, b};
-  }
-#pragma omp parallel for num_threads(threads) reduction(max : a, b) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Moved m = kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i);
+  {
+    // ranges of whole groups of eight (the vector forms' width)
+    const std::size_t t = omp_get_thread_num(), T = omp_get_num_threads(), n8 = n / 8;
+    const std::size_t lo = n8 * t / T * 8, hi = t + 1 == T ? n : n8 * (t + 1) / T * 8;
+    const Moved m = kick_drift_span<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, lo, hi);
     a = std::max(a, m.outer);
     b = std::max(b, m.inner);
   }
