@@ -297,46 +297,62 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom) {
   ihist.clear();
   xi0.resize(n); yi0.resize(n); zi0.resize(n); inv_q2.resize(n);
   if (start.size() != n + 1) return;  // no outer list yet
-  inbr.reserve(nbr.size());
-  ik.reserve(nbr.size());
-  irow.reserve(nbr.size());
-  ihist.reserve(hist.size() + 24);
   if (s_out.size() != n) {  // (a list read from a checkpoint: s_i from 1/s_i^2)
     s_out.resize(n);
     for (std::size_t i = 0; i < n; ++i) s_out[i] = 1.0 / std::sqrt(inv_s2[i]);
   }
   auto& q = scratch.sk;  // q_i of this inner build (the outer build's own s_i are in s_out)
   q.resize(n);
+  auto& keep = scratch.keep;  // per outer entry: whether it goes to the inner list
+  keep.resize(nbr.size());
   const bool tight = inner_skin > 0.0 && inner_active;
-  for (std::size_t i = 0; i < n; ++i) q[i] = next_inner_skin(p.mot[i], s_out[i]);
-  for (std::size_t i = 0; i < n; ++i) {
-    const PosRad a = p.pos[i];
-    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-      const std::uint32_t j = nbr[k];
-      const bool keep = !tight || within_skins(a, q[i], p.pos[j], q[j], is3d, L, W);
-      if (keep) {
-        const std::size_t e = inbr.size();
-        inbr.push_back(j);
-        ik.push_back(k);
-        irow.push_back(static_cast<std::uint32_t>(i));
-        ihist.resize(hist_size(e + 1), 0.0);  // (3D: a new block of eight every eighth entry)
-        for (int c = 0; c < hist_dim; ++c)
-          ihist[hist_at(e) + hist_lane * c] = hist[static_cast<std::size_t>(k) * hist_dim + c];
-      } else {
-        for (int c = 0; c < hist_dim; ++c) hist[static_cast<std::size_t>(k) * hist_dim + c] = 0.0;
+  const int T = threads < 1 ? 1 : threads;
+  // Two passes over the rows, each split between the threads: the entries
+  // kept and their count per row, then (after the running sum of the counts)
+  // the inner list filled at those offsets: the same list whatever T.
+#pragma omp parallel num_threads(T) if (T > 1)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) q[i] = next_inner_skin(p.mot[i], s_out[i]);
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const PosRad a = p.pos[i];
+      std::uint32_t c = 0;
+      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+        const bool in = !tight || within_skins(a, q[i], p.pos[nbr[k]], q[nbr[k]], is3d, L, W);
+        keep[k] = in;
+        c += in;
+      }
+      istart[i + 1] = c;
+    }
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) istart[i + 1] += istart[i];
+      const std::size_t m = istart[n];
+      inbr.resize(m); ik.resize(m); irow.resize(m); inbr8.resize(m); irow8.resize(m);
+      ihist.assign(hist_size(m), 0.0);  // (3D: blocks of eight entries, the last one padded with zeros)
+    }
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t e = istart[i];
+      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+        double* h = &hist[static_cast<std::size_t>(k) * hist_dim];
+        if (!keep[k]) {  // (dropped: its pair is apart by more than both skins, no history)
+          for (int c = 0; c < hist_dim; ++c) h[c] = 0.0;
+          continue;
+        }
+        const std::uint32_t j = nbr[k];
+        inbr[e] = j; ik[e] = k; irow[e] = static_cast<std::uint32_t>(i);
+        inbr8[e] = 8 * j; irow8[e] = 8 * static_cast<std::uint32_t>(i);
+        for (int c = 0; c < hist_dim; ++c) ihist[hist_at(e) + hist_lane * c] = h[c];
+        ++e;
       }
     }
-    istart[i + 1] = static_cast<std::uint32_t>(inbr.size());
-  }
-  inbr8.resize(inbr.size());
-  irow8.resize(irow.size());
-  for (std::size_t e = 0; e < inbr.size(); ++e) {
-    inbr8[e] = 8 * inbr[e];
-    irow8[e] = 8 * irow[e];
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    xi0[i] = p.pos[i].x; yi0[i] = p.pos[i].y; zi0[i] = p.pos[i].z;
-    inv_q2[i] = 1.0 / (q[i] * q[i]);
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      xi0[i] = p.pos[i].x; yi0[i] = p.pos[i].y; zi0[i] = p.pos[i].z;
+      inv_q2[i] = 1.0 / (q[i] * q[i]);
+    }
   }
   ++inner_builds;
   inner_stale = false;

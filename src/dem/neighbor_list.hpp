@@ -128,7 +128,10 @@ struct NeighborList {
     std::vector<double> skc;         // s_i in cell order
     std::vector<std::uint64_t> extra;  // pairs (i << 32 | j) found by the wide stencil of fast grains
     std::vector<double> hist;
+    std::vector<std::uint8_t> keep;  // build_inner: the outer entries kept
   } scratch;
+  // Threads of build_inner (System::set_threads); the list is the same for any.
+  int threads = 1;
 
   std::size_t pair_count() const { return nbr.size(); }
   // Bytes held by the list's state (both levels; not the build scratch).

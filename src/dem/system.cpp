@@ -508,6 +508,7 @@ void System::sort_spatially() {
   fresh.max_skin = nl_.max_skin;
   fresh.inner_skin = nl_.inner_skin;
   fresh.inner_time = nl_.inner_time;
+  fresh.threads = nl_.threads;
   fresh.builds = nl_.builds;
   nl_ = std::move(fresh);
   split_ = RowSplit{};

@@ -475,6 +475,44 @@ BOOST_AUTO_TEST_CASE(fused_run_matches_single_steps) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(inner_build_is_the_same_at_any_thread_count) {
+  // NeighborList::build_inner splits its passes between the threads of the
+  // system (set_threads): the inner level (entries, rows, histories, the
+  // dropped entries' cleared histories, reference positions and skins) must
+  // be the same as built by one thread, in both layouts.
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    const bool is3d = layout == Layout::periodic_3d;
+    Domain dom = test::open_box_3d(is3d ? 40.0 : 200.0, 6.0);
+    dom.layout = layout;
+    dom.floor_z = 0.0;
+    Cloud c = make_cloud(2600, dom.length_x, 6.0, is3d, 29);
+    for (std::size_t k = 0; k < c.vel.size(); k += 11) c.vel[k] = {(k % 2 ? 9.0 : -9.0), 0.0, -1.0};
+    System s = build(dom, ContactModel{}, c, identity(c.d.size()));
+    s.set_inner_min_steps(0);  // (the inner level stays on however often it is built)
+    s.run(250);  // (contacts with history, and grains moved since the last build)
+    BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
+      NeighborList one = s.neighbor_list(), three = s.neighbor_list();
+      one.threads = 1;
+      three.threads = 3;
+      one.build_inner(s.particles(), dom);
+      three.build_inner(s.particles(), dom);
+      BOOST_TEST(one.inbr.size() > 100u);
+      BOOST_TEST(one.inbr.size() < one.nbr.size());  // (some entries dropped)
+      BOOST_TEST(one.istart == three.istart);
+      BOOST_TEST(one.inbr == three.inbr);
+      BOOST_TEST(one.ik == three.ik);
+      BOOST_TEST(one.irow == three.irow);
+      BOOST_TEST(one.inbr8 == three.inbr8);
+      BOOST_TEST(one.irow8 == three.irow8);
+      BOOST_TEST(one.ihist == three.ihist);
+      BOOST_TEST(one.hist == three.hist);
+      BOOST_TEST(one.xi0 == three.xi0);
+      BOOST_TEST(one.zi0 == three.zi0);
+      BOOST_TEST(one.inv_q2 == three.inv_q2);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(checkpoint_where_the_outer_list_does_not_fit_resumes_bit_identical) {
   // Without reordering, the outer list is checked only at inner builds
   // (System::kick_drift), so a checkpoint can hold an outer list that no
