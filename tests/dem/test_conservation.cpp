@@ -49,6 +49,26 @@ System build(const Domain& dom, const ContactModel& m, const Cloud& c, const std
   return sys;
 }
 
+// A box wider than one slab of the fused passes holds (System::run_fused):
+// 40 d x 6 d in 3D, 200 d in quasi-2D, flat floor at z = 0.
+Domain wide_floor_box(Layout layout) {
+  Domain dom = test::open_box_3d(layout == Layout::periodic_3d ? 40.0 : 200.0, 6.0);
+  dom.layout = layout;
+  dom.floor_z = 0.0;
+  return dom;
+}
+
+// The largest difference of position, velocity or angular velocity between
+// the grains of two systems (same grains, same order).
+double max_state_difference(const System& a, const System& b) {
+  double worst = 0;
+  for (std::size_t i = 0; i < a.particles().size(); ++i)
+    worst = std::max({worst, norm(a.particles().position(i) - b.particles().position(i)),
+                      norm(a.particles().velocity(i) - b.particles().velocity(i)),
+                      norm(a.particles().omega(i) - b.particles().omega(i))});
+  return worst;
+}
+
 std::vector<std::size_t> identity(std::size_t n) {
   std::vector<std::size_t> v(n);
   std::iota(v.begin(), v.end(), 0);
@@ -413,11 +433,7 @@ BOOST_AUTO_TEST_CASE(pending_half_kick_is_invisible) {
       ke += eager.kinetic_energy();  // completes the half-kick
     }
     lazy.run(2000);
-    double worst = 0;
-    for (std::size_t i = 0; i < c.d.size(); ++i)
-      worst = std::max({worst, norm(lazy.particles().position(i) - eager.particles().position(i)),
-                        norm(lazy.particles().velocity(i) - eager.particles().velocity(i)),
-                        norm(lazy.particles().omega(i) - eager.particles().omega(i))});
+    const double worst = max_state_difference(lazy, eager);
     BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
       BOOST_TEST(ke > 0.0);
       BOOST_TEST(lazy.contact_count() > 0u);
@@ -438,9 +454,7 @@ BOOST_AUTO_TEST_CASE(fused_run_matches_single_steps) {
   // step after step, at 1 and 2 threads.
   for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
     const bool is3d = layout == Layout::periodic_3d;
-    Domain dom = test::open_box_3d(is3d ? 40.0 : 200.0, 6.0);
-    dom.layout = layout;
-    dom.floor_z = 0.0;
+    const Domain dom = wide_floor_box(layout);
     Cloud c = make_cloud(2600, dom.length_x, 6.0, is3d, 23);
     for (std::size_t k = 0; k < c.vel.size(); k += 11)
       c.vel[k] = {(k % 2 ? 12.0 : -12.0), is3d ? 2.0 : 0.0, -2.0};
@@ -459,11 +473,7 @@ BOOST_AUTO_TEST_CASE(fused_run_matches_single_steps) {
           for (long k = 0; k < block; ++k) single.step();
           steps += block;
         }
-        double worst = 0;
-        for (std::size_t i = 0; i < fused.particles().size(); ++i)
-          worst = std::max({worst, norm(fused.particles().position(i) - single.particles().position(i)),
-                            norm(fused.particles().velocity(i) - single.particles().velocity(i)),
-                            norm(fused.particles().omega(i) - single.particles().omega(i))});
+        const double worst = max_state_difference(fused, single);
         BOOST_TEST(fused.particles().size() > 1024u);  // (more than one slab of rows)
         BOOST_TEST(fused.contact_count() > 100u);
         BOOST_TEST(fused.step_count() == steps);
@@ -482,9 +492,7 @@ BOOST_AUTO_TEST_CASE(inner_build_is_the_same_at_any_thread_count) {
   // be the same as built by one thread, in both layouts.
   for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
     const bool is3d = layout == Layout::periodic_3d;
-    Domain dom = test::open_box_3d(is3d ? 40.0 : 200.0, 6.0);
-    dom.layout = layout;
-    dom.floor_z = 0.0;
+    const Domain dom = wide_floor_box(layout);
     Cloud c = make_cloud(2600, dom.length_x, 6.0, is3d, 29);
     for (std::size_t k = 0; k < c.vel.size(); k += 11) c.vel[k] = {(k % 2 ? 9.0 : -9.0), 0.0, -1.0};
     System s = build(dom, ContactModel{}, c, identity(c.d.size()));
