@@ -14,6 +14,7 @@
 //                                      and kick-drift passes (same values, for timing them);
 //                                      --no-avx512 keeps the AVX forms of the contact passes
 //                                      on a CPU with AVX-512 (same values);
+//                                      --kick-drift-avx2 keeps only the kick-drift at AVX2;
 //                                      --unfused runs the force pass and the next kick-drift
 //                                      one after the other instead of fused (same values);
 //                                      --alternate-fused times B pairs of blocks, unfused then
@@ -455,12 +456,13 @@ int main(int argc, char** argv) {
       else if (k == "--print-blocks") print_blocks = true;
       else if (k == "--batched-pairs") sedrans::dem::set_vector_gather_scatter(false);
       else if (k == "--no-avx512") sedrans::dem::set_avx512(false);
+      else if (k == "--kick-drift-avx2") sedrans::dem::set_avx512_kick_drift(false);
       else if (k == "--unfused") g_unfused = true;
       else if (k == "--alternate-fused") g_alternate = true;
       else if (k == "--write-profile") profile = val();
       else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --unfused, --alternate-fused, --force-pass CALLS, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --kick-drift-avx2, --unfused, --alternate-fused, --force-pass CALLS, --write-profile PATH)");
     }
     if (profile.empty()) print_machine();
     if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks, force_pass);

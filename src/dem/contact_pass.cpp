@@ -21,6 +21,7 @@ const bool cpu_has_avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_s
 bool avx_paths = cpu_has_avx;     // set_vector_gather_scatter
 bool avx2_paths = cpu_has_avx2;   // (the kick-drift pass)
 bool avx512_paths = cpu_has_avx512;  // set_avx512
+bool avx512_kick_paths = cpu_has_avx512;  // set_avx512 and set_avx512_kick_drift
 #endif
 
 namespace {
@@ -942,6 +943,8 @@ namespace sedrans::dem {
 #if defined(__x86_64__)
 namespace {
 bool avx512_wanted = true;  // (set_avx512; set_vector_gather_scatter(true) restores only what is wanted)
+bool avx512_kick_wanted = true;  // (set_avx512_kick_drift)
+void update_kick_paths() { detail::avx512_kick_paths = detail::avx512_paths && avx512_kick_wanted; }
 }
 #endif
 
@@ -949,7 +952,19 @@ bool set_avx512(bool on) {
 #if defined(__x86_64__)
   avx512_wanted = on;
   detail::avx512_paths = on && detail::avx_paths && detail::cpu_has_avx512;
+  update_kick_paths();
   return detail::avx512_paths;
+#else
+  (void)on;
+  return false;
+#endif
+}
+
+bool set_avx512_kick_drift(bool on) {
+#if defined(__x86_64__)
+  avx512_kick_wanted = on;
+  update_kick_paths();
+  return detail::avx512_kick_paths;
 #else
   (void)on;
   return false;
@@ -959,7 +974,7 @@ bool set_avx512(bool on) {
 std::string vector_forms() {
 #if defined(__x86_64__)
   const std::string c = detail::avx512_paths ? "AVX-512" : detail::avx_paths ? "AVX" : "batched";
-  const std::string k = detail::avx512_paths ? "AVX-512" : detail::avx2_paths ? "AVX2" : "scalar";
+  const std::string k = detail::avx512_kick_paths ? "AVX-512" : detail::avx2_paths ? "AVX2" : "scalar";
   return "contact passes " + c + "; kick-drift " + k;
 #else
   return "contact passes batched; kick-drift scalar";
@@ -971,6 +986,7 @@ bool set_vector_gather_scatter(bool on) {
   detail::avx_paths = on && detail::cpu_has_avx;
   detail::avx2_paths = on && detail::cpu_has_avx2;
   detail::avx512_paths = on && avx512_wanted && detail::cpu_has_avx512;
+  update_kick_paths();
   return detail::avx_paths;
 #else
   (void)on;

@@ -41,7 +41,8 @@ inline double min_image(double d, double L, double hL) {
 // set_vector_gather_scatter has not switched them off).
 extern bool avx_paths;   // the fused contact passes
 extern bool avx2_paths;  // the kick-drift pass, four grains at a time
-extern bool avx512_paths;  // the contact passes, eight entries at a time, and the kick-drift, eight grains
+extern bool avx512_paths;  // the contact passes, eight entries at a time
+extern bool avx512_kick_paths;  // the kick-drift, eight grains at a time
 
 // ---- AVX helpers of the fused passes below ----
 // four columns (a, b, c, d) -> four rows (a_p, b_p, c_p, d_p)

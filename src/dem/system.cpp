@@ -24,7 +24,7 @@ using detail::min_image;
 using detail::avx2_paths;
 using detail::KickDrift4;
 using detail::KickDrift8;
-using detail::avx512_paths;
+using detail::avx512_kick_paths;
 #endif
 
 // Row ranges of the threads (equal numbers of walked pairs) and their spill
@@ -241,7 +241,7 @@ template <bool Is3D, bool Pending, bool Outer>
 Moved kick_drift_span(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
                       double* fh, double dt, std::size_t i0, std::size_t i1) {
 #if defined(__x86_64__)
-  if (avx512_paths) return kick_drift_range8<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1);
+  if (avx512_kick_paths) return kick_drift_range8<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1);
   if (avx2_paths) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1);
 #endif
   Moved m;

@@ -95,11 +95,16 @@ inline constexpr int inner_retry_builds = 8;
 // Returns whether the AVX forms are now in use.
 bool set_vector_gather_scatter(bool on);
 // Where the CPU has AVX-512 (F, DQ, VL) and FMA, the contact passes run eight
-// entries at a time (the same values again); on = false keeps the AVX forms
-// of four (for that test and for timing: sedrans_bench --no-avx512).
-// Process-wide, like set_vector_gather_scatter (which switches it off with
-// the other vector forms). Returns whether it is now in use.
+// entries at a time, and the kick-drift eight grains (the same values again);
+// on = false keeps the AVX forms of four (for that test and for timing:
+// sedrans_bench --no-avx512). Process-wide, like set_vector_gather_scatter
+// (which switches it off with the other vector forms). Returns whether it is
+// now in use.
 bool set_avx512(bool on);
+// The kick-drift alone kept at four grains (AVX2) where the AVX-512 forms
+// run (on = false; for timing it: sedrans_bench --kick-drift-avx2).
+// Returns whether the kick-drift now runs eight grains at a time.
+bool set_avx512_kick_drift(bool on);
 // The forms now in use, in words (for the bench's header): e.g. "contact
 // passes AVX-512; kick-drift AVX2".
 std::string vector_forms();

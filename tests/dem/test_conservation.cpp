@@ -378,9 +378,10 @@ BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
       for (std::size_t k = 0; k < c.vel.size(); k += 9)
         c.vel[k] = {(k % 2 ? 15.0 : -15.0), is3d ? 2.0 : 0.0, -3.0};
       System wide = build(dom, ContactModel{}, c, identity(c.d.size()));
+      System mixed = build(dom, ContactModel{}, c, identity(c.d.size()));  // AVX-512 contacts, AVX2 kick-drift
       System vec = build(dom, ContactModel{}, c, identity(c.d.size()));
       System sca = build(dom, ContactModel{}, c, identity(c.d.size()));
-      for (System* s : {&wide, &vec, &sca})
+      for (System* s : {&wide, &mixed, &vec, &sca})
         for (int q = 0; q < 5; ++q) s->add({1.0 + 2.3 * q, is3d ? 0.7 * q : 0.0, 0.5}, 1.0, {}, {}, /*fixed=*/true);
       long contacts = 0;
       const bool had_avx = set_vector_gather_scatter(true);
@@ -389,6 +390,9 @@ BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
         set_vector_gather_scatter(true);
         set_avx512(true);
         wide.run(100);
+        set_avx512_kick_drift(false);
+        mixed.run(100);
+        set_avx512_kick_drift(true);
         set_avx512(false);
         vec.run(100);
         set_vector_gather_scatter(false);
@@ -409,6 +413,7 @@ BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
       BOOST_TEST(contacts > 0);
       BOOST_TEST(worst == 0.0);
       BOOST_TEST(worst_wide == 0.0);
+      BOOST_TEST(max_state_difference(mixed, sca) == 0.0);
       BOOST_TEST_MESSAGE("AVX paths available: " << had_avx << ", AVX-512: " << had_avx512
                                                  << "; contacts summed over blocks " << contacts);
     }
