@@ -363,7 +363,8 @@ BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
   // The contact passes run four and four inner entries in AVX registers
   // (contact_pass.cpp, contact_rows_fused, both layouts), eight and eight
   // with AVX-512 (contact_rows_avx512), and the kick-drift pass
-  // four grains at a time (AVX2); set_avx512(false) keeps the AVX forms,
+  // four grains at a time (AVX2) or eight (AVX-512; set_avx512_kick_drift(false)
+  // keeps it at four beside the AVX-512 contacts); set_avx512(false) keeps the AVX forms,
   // set_vector_gather_scatter(false) forces the batched and scalar forms. A
   // settling cloud with fast grains crossing the periodic boundaries, the
   // floor, and a few fixed grains among the mobile ones (their groups of four
