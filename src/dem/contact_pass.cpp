@@ -540,6 +540,12 @@ SEDRANS_AVX512 void rows8(const __m512d* c, __m512d pad, __m512d* R) {
 
 // add_loads on eight entries, one 64-byte Load row per grain: i adds R[p],
 // j adds R[p] with the force negated (the same adds, in the same order).
+// Spill = false where the sink has no spill slots (acc.spill == nullptr:
+// one thread, or a thread whose rows reach no grain past its range), so that
+// every j is below acc.hi: no test per entry. Peer scene, force pass: median
+// ratios 0.975 and 0.929 (12 alternating pairs each), whole steps 0.964 (10
+// pairs), the fastest runs equal.
+template <bool Spill>
 SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const std::uint32_t* jj, int tm,
                                const __m512d* R) {
   const __m512d flip = _mm512_setr_pd(-0.0, -0.0, -0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
@@ -550,7 +556,7 @@ SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const s
     double* li = reinterpret_cast<double*>(b + 8 * std::size_t{ii[p]});
     _mm512_store_pd(li, _mm512_add_pd(_mm512_load_pd(li), R[p]));
     const std::size_t j8 = jj[p];
-    double* lj = j8 < hi8 ? reinterpret_cast<double*>(b + 8 * j8) : &acc.spill[acc.slot[j8 / 8 - acc.hi]].fx;
+    double* lj = !Spill || j8 < hi8 ? reinterpret_cast<double*>(b + 8 * j8) : &acc.spill[acc.slot[j8 / 8 - acc.hi]].fx;
     _mm512_store_pd(lj, _mm512_add_pd(_mm512_load_pd(lj), _mm512_xor_pd(R[p], flip)));
   }
 }
@@ -562,7 +568,7 @@ SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const s
 // 8 G; the rest are padding). Full: all of them. With G = 2 the groups'
 // operations alternate, as in pairs4_3d.
 #define SEDRANS_EACH for (int g = 0; g < G; ++g)
-template <int G, bool Full>
+template <int G, bool Full, bool Spill>
 SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist, const Sink& sink,
                               const std::uint32_t* ii, const std::uint32_t* jj, int valid, const PairLaw8& c) {
   const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
@@ -661,7 +667,7 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
     const __m512d col[6] = {Fx, Fy, Fz, mx, my, mz};
     __m512d R[8];
     rows8(col, zero, R);  // (the pads add +0)
-    add_loads8(acc, ii + 8 * g, jj + 8 * g, tm[g], R);
+    add_loads8<Spill>(acc, ii + 8 * g, jj + 8 * g, tm[g], R);
   }
   if constexpr (!Full)
     for (int q = 0; q < 24; ++q)
@@ -671,7 +677,7 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
 
 // ---- quasi-2D contacts with AVX-512: pairs4_2d's operations on eight lanes ----
 #define SEDRANS_EACH for (int g = 0; g < G; ++g)
-template <int G, bool Full>
+template <int G, bool Full, bool Spill>
 SEDRANS_AVX512 void pairs8_2d(const PosRad* pos, const Motion* mot, double* hist, const Sink& sink,
                               const std::uint32_t* ii, const std::uint32_t* jj, int valid, const PairLaw8& c) {
   const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
@@ -736,7 +742,7 @@ SEDRANS_AVX512 void pairs8_2d(const PosRad* pos, const Motion* mot, double* hist
     const __m512d col[6] = {Fx, sign, Fz, sign, _mm512_xor_pd(sign, ft[g]), sign};
     __m512d R[8];
     rows8(col, sign, R);
-    add_loads8(acc, ii + 8 * g, jj + 8 * g, tm[g], R);
+    add_loads8<Spill>(acc, ii + 8 * g, jj + 8 * g, tm[g], R);
   }
   if constexpr (!Full)
     for (int q = 0; q < nv; ++q) hist[q] = hb[q];
@@ -745,7 +751,7 @@ SEDRANS_AVX512 void pairs8_2d(const PosRad* pos, const Motion* mot, double* hist
 
 // The entries of rows [i0, i1), 8 G at a time, in list order (the last
 // ones padded with copies of the last entry); 3D or quasi-2D.
-template <int G, bool Is3D>
+template <int G, bool Is3D, bool Spill>
 __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx512(const Particles& p, const Domain& dom,
                                                                               const ContactModel& m, NeighborList& nl,
                                                                               double h, std::size_t i0, std::size_t i1,
@@ -766,8 +772,8 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx51
   constexpr std::uint32_t E = 8 * G;
   for (std::uint32_t e = e0; e < e1;) {
     if (e % 8 == 0 && e + E <= e1) {  // whole blocks of eight
-      if constexpr (Is3D) pairs8_3d<G, true>(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, (1 << E) - 1, c);
-      else pairs8_2d<G, true>(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, (1 << E) - 1, c);
+      if constexpr (Is3D) pairs8_3d<G, true, Spill>(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, (1 << E) - 1, c);
+      else pairs8_2d<G, true, Spill>(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, (1 << E) - 1, c);
       e += E;
       continue;
     }
@@ -780,8 +786,8 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx51
       ti[q] = ir[f]; tj[q] = nb[f];
     }
     const int valid = (1 << k) - 1;
-    if constexpr (Is3D) pairs8_3d<1, false>(pos, mot, hist + nl.hist_at(e), acc, ti, tj, valid, c);
-    else pairs8_2d<1, false>(pos, mot, hist + nl.hist_at(e), acc, ti, tj, valid, c);
+    if constexpr (Is3D) pairs8_3d<1, false, Spill>(pos, mot, hist + nl.hist_at(e), acc, ti, tj, valid, c);
+    else pairs8_2d<1, false, Spill>(pos, mot, hist + nl.hist_at(e), acc, ti, tj, valid, c);
     e += k;
   }
 }
@@ -808,7 +814,11 @@ void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, c
 void contact_rows_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
                      std::size_t i0, std::size_t i1, const Sink& acc) {
 #if defined(__x86_64__)
-  if (avx512_paths) { contact_rows_avx512<SEDRANS_G512, true>(p, dom, m, nl, h, i0, i1, acc); return; }
+  if (avx512_paths) {
+    if (acc.spill) contact_rows_avx512<SEDRANS_G512, true, true>(p, dom, m, nl, h, i0, i1, acc);
+    else contact_rows_avx512<SEDRANS_G512, true, false>(p, dom, m, nl, h, i0, i1, acc);
+    return;
+  }
   if (avx_paths) { contact_rows_fused<pairs4_3d<2, true>, pairs4_3d<2, false>, pairs4_3d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }
 #endif
   const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
@@ -886,7 +896,11 @@ void batch_kernel_2d(Batch2& b, int n, const NormalLinear nl, const TangentialSp
 void contact_rows_2d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
                      std::size_t i0, std::size_t i1, const Sink& acc) {
 #if defined(__x86_64__)
-  if (avx512_paths) { contact_rows_avx512<SEDRANS_G512, false>(p, dom, m, nl, h, i0, i1, acc); return; }
+  if (avx512_paths) {
+    if (acc.spill) contact_rows_avx512<SEDRANS_G512, false, true>(p, dom, m, nl, h, i0, i1, acc);
+    else contact_rows_avx512<SEDRANS_G512, false, false>(p, dom, m, nl, h, i0, i1, acc);
+    return;
+  }
   if (avx_paths) { contact_rows_fused<pairs4_2d<2, true>, pairs4_2d<2, false>, pairs4_2d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }
 #endif
   const double L = dom.length_x, hL = 0.5 * L;

@@ -36,7 +36,7 @@ namespace sedrans::dem::detail {
 struct Sink {
   Load* main;
   std::size_t hi;
-  Load* spill;
+  Load* spill;  // nullptr: no grain at or past hi is reached
   const std::uint32_t* slot;
   Load& at(std::size_t k) const { return k < hi ? main[k] : spill[slot[k - hi]]; }
 };
