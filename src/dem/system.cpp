@@ -170,8 +170,13 @@ System::System(Domain domain, ContactModel contact, double dt, double skin)
   nl_.inner_time = inner_skin_steps * dt_;
 }
 
+void System::count_fixed() {
+  any_fixed_ = std::any_of(p_.mot.begin(), p_.mot.end(), [](const Motion& m) { return m.inv_mass == 0.0; });
+}
+
 void System::prepare() {
   finish_kick();
+  count_fixed();
   const std::size_t n = p_.size();
   floor_hist_.resize(2 * n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -195,16 +200,17 @@ void System::compute_forces(bool advance) {
 // kick_drift_one for four mobile grains at a time, with AVX2 (KickDrift4):
 // the same operations as the scalar form, so the same values (test
 // vector_and_scalar_gather_scatter_agree). A group with a fixed grain goes
-// through the scalar form.
+// through the scalar form; fixed = false: no grain is fixed (System::any_fixed_),
+// no test per group.
 template <bool Is3D, bool Pending, bool Outer>
 __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domain& dom, const ContactModel& model,
                                                        const NeighborList& nl, double* fh, double dt,
-                                                       std::size_t i0, std::size_t i1) {
+                                                       std::size_t i0, std::size_t i1, bool fixed) {
   KickDrift4<Is3D> k(p, dom, model, nl, dt);
   Moved tail;
   std::size_t i = i0;
   for (; i + 4 <= i1; i += 4) {
-    if (k.has_fixed(i)) {
+    if (fixed && k.has_fixed(i)) {
       for (std::size_t u = i; u < i + 4; ++u) tail.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, u));
       continue;
     }
@@ -219,14 +225,14 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
 template <bool Is3D, bool Pending, bool Outer>
 __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) Moved kick_drift_range8(
     Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl, double* fh, double dt,
-    std::size_t i0, std::size_t i1) {
+    std::size_t i0, std::size_t i1, bool fixed) {
   KickDrift8<Is3D> k(p, dom, model, nl, dt);
   Moved tail;
   std::size_t i = i0;
   for (; i + 4 <= i1;) {
-    const bool by8 = i + 8 <= i1 && !k.k4.has_fixed(i) && !k.k4.has_fixed(i + 4);
+    const bool by8 = i + 8 <= i1 && (!fixed || (!k.k4.has_fixed(i) && !k.k4.has_fixed(i + 4)));
     if (by8) { k.template group<Pending, Outer>(i, p, dom, model, fh, dt); i += 8; continue; }
-    if (!k.k4.has_fixed(i)) k.k4.template group<Pending, Outer>(i, p, dom, model, fh, dt);
+    if (!fixed || !k.k4.has_fixed(i)) k.k4.template group<Pending, Outer>(i, p, dom, model, fh, dt);
     else
       for (std::size_t u = i; u < i + 4; ++u) tail.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, u));
     i += 4;
@@ -236,13 +242,16 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) Moved kick_drift_range8
 }
 #endif
 
-// kick_drift_one on the grains [i0, i1), in the widest form the CPU has.
+// kick_drift_one on the grains [i0, i1), in the widest form the CPU has
+// (fixed: whether some grain may be fixed).
 template <bool Is3D, bool Pending, bool Outer>
 Moved kick_drift_span(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
-                      double* fh, double dt, std::size_t i0, std::size_t i1) {
+                      double* fh, double dt, std::size_t i0, std::size_t i1, bool fixed) {
 #if defined(__x86_64__)
-  if (avx512_kick_paths) return kick_drift_range8<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1);
-  if (avx2_paths) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1);
+  if (avx512_kick_paths) return kick_drift_range8<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed);
+  if (avx2_paths) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed);
+#else
+  (void)fixed;
 #endif
   Moved m;
   for (std::size_t i = i0; i < i1; ++i) m.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i));
@@ -251,16 +260,16 @@ Moved kick_drift_span(Particles& p, const Domain& dom, const ContactModel& model
 
 template <bool Is3D, bool Pending, bool Outer>
 Moved kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
-                     double* fh, double dt, int threads) {
+                     double* fh, double dt, int threads, bool fixed) {
   const std::size_t n = p.size();
-  if (threads <= 1) return kick_drift_span<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, 0, n);
+  if (threads <= 1) return kick_drift_span<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, 0, n, fixed);
   double a = 0.0, b = 0.0;
 #pragma omp parallel num_threads(threads) reduction(max : a, b)
   {
     // ranges of whole groups of eight (the vector forms' width)
     const std::size_t t = omp_get_thread_num(), T = omp_get_num_threads(), n8 = n / 8;
     const std::size_t lo = n8 * t / T * 8, hi = t + 1 == T ? n : n8 * (t + 1) / T * 8;
-    const Moved m = kick_drift_span<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, lo, hi);
+    const Moved m = kick_drift_span<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, lo, hi, fixed);
     a = std::max(a, m.outer);
     b = std::max(b, m.inner);
   }
@@ -270,11 +279,11 @@ Moved kick_drift_all(Particles& p, const Domain& dom, const ContactModel& model,
 // kick_drift_all for the run-time flags.
 template <bool Is3D>
 Moved kick_drift_any(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
-                     double* fh, double dt, int threads, bool pending, bool outer) {
-  if (pending) return outer ? kick_drift_all<Is3D, true, true>(p, dom, model, nl, fh, dt, threads)
-                            : kick_drift_all<Is3D, true, false>(p, dom, model, nl, fh, dt, threads);
-  return outer ? kick_drift_all<Is3D, false, true>(p, dom, model, nl, fh, dt, threads)
-               : kick_drift_all<Is3D, false, false>(p, dom, model, nl, fh, dt, threads);
+                     double* fh, double dt, int threads, bool pending, bool outer, bool fixed) {
+  if (pending) return outer ? kick_drift_all<Is3D, true, true>(p, dom, model, nl, fh, dt, threads, fixed)
+                            : kick_drift_all<Is3D, true, false>(p, dom, model, nl, fh, dt, threads, fixed);
+  return outer ? kick_drift_all<Is3D, false, true>(p, dom, model, nl, fh, dt, threads, fixed)
+               : kick_drift_all<Is3D, false, false>(p, dom, model, nl, fh, dt, threads, fixed);
 }
 
 // The force pass of a step fused with the next step's kick-drift
@@ -294,7 +303,7 @@ constexpr std::size_t fused_slab = 1024;
 
 template <bool Is3D>
 Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, std::vector<double>& fh,
-                 std::vector<Load>& buf, double dt, int threads, System::RowSplit& split) {
+                 std::vector<Load>& buf, double dt, int threads, System::RowSplit& split, bool fixed) {
   const std::size_t n = p.size();
   if (threads <= 1) {
     const Sink all{p.load.data(), n, nullptr, nullptr};
@@ -302,7 +311,7 @@ Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighbo
     for (std::size_t a = 0; a < n; a += fused_slab) {
       const std::size_t b = std::min(n, a + fused_slab);
       contact_rows<Is3D>(p, dom, m, nl, dt, a, b, all);
-      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, a, b));
+      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, a, b, fixed));
     }
     return moved;
   }
@@ -323,10 +332,10 @@ Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighbo
       contact_rows<Is3D>(p, dom, m, nl, dt, a, b, sink);
       std::size_t g = a;  // the grains of [a, b) between the spilled ones
       for (; s != spilled.end() && *s < b; ++s) {
-        moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, *s));
+        moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, *s, fixed));
         g = *s + 1;
       }
-      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, b));
+      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, b, fixed));
     }
 #pragma omp barrier
     merge_spills(p, split, buf);  // (ends with a barrier)
@@ -352,8 +361,8 @@ void System::run_fused(long steps) {
     if (s + 1 == steps) break;
     // this step's forces and the next step's kick-drift (its pending second
     // half-kick first, Pending = true)
-    moved = dom_.is_3d() ? fused_impl<true>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_)
-                         : fused_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_);
+    moved = dom_.is_3d() ? fused_impl<true>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_, any_fixed_)
+                         : fused_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_, any_fixed_);
   }
   compute_forces(true);
   kick_pending_ = true;
@@ -376,8 +385,9 @@ Moved System::kick_drift_pass() {
   // trajectories do not depend on when the lists are built (the forces are
   // summed in the lists' canonical order: rows by i, j ascending).
   const bool outer_each_step = this->outer_each_step();
-  const Moved moved = is3d ? kick_drift_any<true>(p_, dom_, model_, nl_, fh, dt_, threads_, pending, outer_each_step)
-                           : kick_drift_any<false>(p_, dom_, model_, nl_, fh, dt_, threads_, pending, outer_each_step);
+  const bool fixed = any_fixed_;
+  const Moved moved = is3d ? kick_drift_any<true>(p_, dom_, model_, nl_, fh, dt_, threads_, pending, outer_each_step, fixed)
+                           : kick_drift_any<false>(p_, dom_, model_, nl_, fh, dt_, threads_, pending, outer_each_step, fixed);
   kick_pending_ = false;
   return moved;
 }

@@ -295,6 +295,11 @@ class System {
   long last_inner_step_ = 0;  // step of the last inner (or outer) list build
   long inner_min_steps_ = inner_min_steps;
   bool fused_ = true;  // set_fused_passes
+  // Whether some grain has 1/m = 0 (fixed): counted again wherever the
+  // grains may have changed (prepare(), load()); false lets the kick-drift
+  // skip its test for fixed grains in every group.
+  bool any_fixed_ = true;
+  void count_fixed();
   int inner_off_builds_ = 0;  // outer builds left with the inner list switched off
 };
 

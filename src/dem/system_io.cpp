@@ -142,6 +142,7 @@ void System::load(core::CheckpointReader& r) {
   if (ready && nl.start.empty() && n > 0) r.fail("forces marked current but no neighbour list");
   r.end_section();
   p_ = std::move(p);
+  count_fixed();
   nl_ = std::move(nl);
   split_ = RowSplit{};
   floor_hist_ = std::move(fh);

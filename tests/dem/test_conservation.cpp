@@ -58,14 +58,20 @@ Domain wide_floor_box(Layout layout) {
   return dom;
 }
 
-// The largest difference of position, velocity or angular velocity between
-// the grains of two systems (same grains, same order).
+// The largest difference of position, velocity, angular velocity or load
+// (force and torque / radius, fixed grains included) between the grains of
+// two systems (same grains, same order).
 double max_state_difference(const System& a, const System& b) {
   double worst = 0;
-  for (std::size_t i = 0; i < a.particles().size(); ++i)
-    worst = std::max({worst, norm(a.particles().position(i) - b.particles().position(i)),
-                      norm(a.particles().velocity(i) - b.particles().velocity(i)),
-                      norm(a.particles().omega(i) - b.particles().omega(i))});
+  const Particles& p = a.particles();
+  const Particles& q = b.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Load& l = p.load[i];
+    const Load& m = q.load[i];
+    worst = std::max({worst, norm(p.position(i) - q.position(i)), norm(p.velocity(i) - q.velocity(i)),
+                      norm(p.omega(i) - q.omega(i)), norm(p.force(i) - q.force(i)),
+                      norm(Vec3{l.mx - m.mx, l.my - m.my, l.mz - m.mz})});
+  }
   return worst;
 }
 
@@ -371,54 +377,49 @@ BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
   // go through the scalar kick-drift) must follow the same trajectories to
   // the last bit in every form (on a CPU without AVX all runs are scalar and
   // trivially agree; without AVX-512 the first two are the same form).
-  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
-    const bool is3d = layout == Layout::periodic_3d;
-    BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
-      const Domain dom = floor_box(layout);
-      Cloud c = make_cloud(is3d ? 150 : 40, 12.0, 6.0, is3d, 41);
-      for (std::size_t k = 0; k < c.vel.size(); k += 9)
-        c.vel[k] = {(k % 2 ? 15.0 : -15.0), is3d ? 2.0 : 0.0, -3.0};
-      System wide = build(dom, ContactModel{}, c, identity(c.d.size()));
-      System mixed = build(dom, ContactModel{}, c, identity(c.d.size()));  // AVX-512 contacts, AVX2 kick-drift
-      System vec = build(dom, ContactModel{}, c, identity(c.d.size()));
-      System sca = build(dom, ContactModel{}, c, identity(c.d.size()));
-      for (System* s : {&wide, &mixed, &vec, &sca})
-        for (int q = 0; q < 5; ++q) s->add({1.0 + 2.3 * q, is3d ? 0.7 * q : 0.0, 0.5}, 1.0, {}, {}, /*fixed=*/true);
-      long contacts = 0;
-      const bool had_avx = set_vector_gather_scatter(true);
-      const bool had_avx512 = set_avx512(true);
-      for (int block = 0; block < 20; ++block) {
+  // Also without fixed grains, where the kick-drift skips its test for them.
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d})
+    for (bool with_fixed : {true, false}) {
+      const bool is3d = layout == Layout::periodic_3d;
+      BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D") << (with_fixed ? ", fixed grains" : ", no fixed grain")) {
+        Domain dom = floor_box(layout);
+        dom.gravity = {0, 0, -1};  // (the fixed grains' loads then tell whether the kick-drift took them for mobile)
+        Cloud c = make_cloud(is3d ? 150 : 40, 12.0, 6.0, is3d, 41);
+        for (std::size_t k = 0; k < c.vel.size(); k += 9)
+          c.vel[k] = {(k % 2 ? 15.0 : -15.0), is3d ? 2.0 : 0.0, -3.0};
+        System wide = build(dom, ContactModel{}, c, identity(c.d.size()));
+        System mixed = build(dom, ContactModel{}, c, identity(c.d.size()));  // AVX-512 contacts, AVX2 kick-drift
+        System vec = build(dom, ContactModel{}, c, identity(c.d.size()));
+        System sca = build(dom, ContactModel{}, c, identity(c.d.size()));
+        if (with_fixed)
+          for (System* s : {&wide, &mixed, &vec, &sca})
+            for (int q = 0; q < 5; ++q) s->add({1.0 + 2.3 * q, is3d ? 0.7 * q : 0.0, 0.5}, 1.0, {}, {}, /*fixed=*/true);
+        long contacts = 0;
+        const bool had_avx = set_vector_gather_scatter(true);
+        const bool had_avx512 = set_avx512(true);
+        for (int block = 0; block < 20; ++block) {
+          set_vector_gather_scatter(true);
+          set_avx512(true);
+          wide.run(100);
+          set_avx512_kick_drift(false);
+          mixed.run(100);
+          set_avx512_kick_drift(true);
+          set_avx512(false);
+          vec.run(100);
+          set_vector_gather_scatter(false);
+          sca.run(100);
+          contacts += static_cast<long>(vec.contact_count());
+        }
         set_vector_gather_scatter(true);
         set_avx512(true);
-        wide.run(100);
-        set_avx512_kick_drift(false);
-        mixed.run(100);
-        set_avx512_kick_drift(true);
-        set_avx512(false);
-        vec.run(100);
-        set_vector_gather_scatter(false);
-        sca.run(100);
-        contacts += static_cast<long>(vec.contact_count());
+        BOOST_TEST(contacts > 0);
+        BOOST_TEST(max_state_difference(vec, sca) == 0.0);
+        BOOST_TEST(max_state_difference(wide, sca) == 0.0);
+        BOOST_TEST(max_state_difference(mixed, sca) == 0.0);
+        BOOST_TEST_MESSAGE("AVX paths available: " << had_avx << ", AVX-512: " << had_avx512
+                                                   << "; contacts summed over blocks " << contacts);
       }
-      set_vector_gather_scatter(true);
-      set_avx512(true);
-      double worst = 0, worst_wide = 0;
-      for (std::size_t i = 0; i < vec.particles().size(); ++i) {
-        worst = std::max({worst, norm(vec.particles().position(i) - sca.particles().position(i)),
-                          norm(vec.particles().velocity(i) - sca.particles().velocity(i)),
-                          norm(vec.particles().omega(i) - sca.particles().omega(i))});
-        worst_wide = std::max({worst_wide, norm(wide.particles().position(i) - sca.particles().position(i)),
-                               norm(wide.particles().velocity(i) - sca.particles().velocity(i)),
-                               norm(wide.particles().omega(i) - sca.particles().omega(i))});
-      }
-      BOOST_TEST(contacts > 0);
-      BOOST_TEST(worst == 0.0);
-      BOOST_TEST(worst_wide == 0.0);
-      BOOST_TEST(max_state_difference(mixed, sca) == 0.0);
-      BOOST_TEST_MESSAGE("AVX paths available: " << had_avx << ", AVX-512: " << had_avx512
-                                                 << "; contacts summed over blocks " << contacts);
     }
-  }
 }
 
 BOOST_AUTO_TEST_CASE(pending_half_kick_is_invisible) {
