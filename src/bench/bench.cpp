@@ -255,13 +255,14 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
     return 0;
   }
   std::vector<double> block_ns;
+  const long per_block = std::max(1L, steps / blocks);
   if (g_alternate) {  // pairs of blocks, unfused then fused, on the same trajectory (the same values)
     std::vector<double> un, fu, ratio;
     for (int b = 0; b < blocks; ++b) {
       sys.set_fused_passes(false);
-      un.push_back(time_steps(sys, threads, std::max(1L, steps / blocks)));
+      un.push_back(time_steps(sys, threads, per_block));
       sys.set_fused_passes(true);
-      fu.push_back(time_steps(sys, threads, std::max(1L, steps / blocks)));
+      fu.push_back(time_steps(sys, threads, per_block));
       ratio.push_back(fu.back() / un.back());
     }
     std::printf("sedrans_unfused_ns_per_particle_step %.2f  (median; fastest %.2f)\n", median(un),
@@ -269,11 +270,11 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
     std::printf("sedrans_fused_ns_per_particle_step %.2f  (median; fastest %.2f)\n", median(fu),
                 *std::min_element(fu.begin(), fu.end()));
     std::printf("sedrans_fused_over_unfused %.4f  (median of %d pairs of blocks of %ld steps; range %.4f..%.4f)\n",
-                median(ratio), blocks, std::max(1L, steps / blocks), *std::min_element(ratio.begin(), ratio.end()),
+                median(ratio), blocks, per_block, *std::min_element(ratio.begin(), ratio.end()),
                 *std::max_element(ratio.begin(), ratio.end()));
     block_ns = fu;
   } else {
-    for (int b = 0; b < blocks; ++b) block_ns.push_back(time_steps(sys, threads, std::max(1L, steps / blocks)));
+    for (int b = 0; b < blocks; ++b) block_ns.push_back(time_steps(sys, threads, per_block));
   }
   const double ns = median(block_ns);
   if (print_blocks)
@@ -302,7 +303,7 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
   }
   if (blocks > 1)
     std::printf("sedrans_ns_per_particle_step_fastest_block %.2f  (of %d blocks of %ld steps)\n",
-                *std::min_element(block_ns.begin(), block_ns.end()), blocks, std::max(1L, steps / blocks));
+                *std::min_element(block_ns.begin(), block_ns.end()), blocks, per_block);
   std::printf("sedrans_cpu_ns_per_particle_step %.2f  (process CPU time of the last block; all threads summed)\n", g_last_cpu_ns);
   return 0;
 }

@@ -31,7 +31,7 @@ inline bool within_skins(const PosRad& a, double s_a, const PosRad& b, double s_
 
 }  // namespace
 
-void NeighborList::build(const Particles& p, const Domain& dom) {
+void NeighborList::build(const Particles& p, const Domain& dom, int threads) {
   sync_hist();  // (the passes keep the history in inner order)
   const std::size_t n = p.size();
   const bool is3d = dom.is_3d();
@@ -258,7 +258,7 @@ void NeighborList::build(const Particles& p, const Domain& dom) {
   }
   s_out.assign(sk.begin(), sk.end());
   ++builds;
-  build_inner(p, dom);
+  build_inner(p, dom, threads);
 }
 
 // The inner entries' histories written into h (hist or a copy of it).
@@ -286,7 +286,7 @@ double NeighborList::next_inner_skin(const Motion& m, double s) const {
   return std::min(s, fast ? std::sqrt(v2) * inner_time : q_slow);
 }
 
-void NeighborList::build_inner(const Particles& p, const Domain& dom) {
+void NeighborList::build_inner(const Particles& p, const Domain& dom, int threads) {
   const std::size_t n = p.size();
   const bool is3d = dom.is_3d();
   const double L = dom.length_x, W = dom.width_y;

@@ -107,7 +107,8 @@ struct NeighborList {
   // Rebuild the inner level from the outer list at the current positions.
   // Valid while no grain moves q_i from here if the outer list holds every
   // pair that comes that close meanwhile: inner_fits().
-  void build_inner(const Particles& p, const Domain& dom);
+  // Its two passes are split between `threads` threads (the same list for any).
+  void build_inner(const Particles& p, const Domain& dom, int threads = 1);
   // Whether an inner level built now stays inside the outer list until it
   // is stale: |x_i - x0_i| + q_i <= s_i for every mobile grain, with the
   // q_i the build would use (one pass over the grains; false on NaN).
@@ -130,8 +131,6 @@ struct NeighborList {
     std::vector<double> hist;
     std::vector<std::uint8_t> keep;  // build_inner: the outer entries kept
   } scratch;
-  // Threads of build_inner (System::set_threads); the list is the same for any.
-  int threads = 1;
 
   std::size_t pair_count() const { return nbr.size(); }
   // Bytes held by the list's state (both levels; not the build scratch).
@@ -142,8 +141,9 @@ struct NeighborList {
     for (const auto* v : {&start, &nbr, &istart, &inbr, &ik, &irow, &inbr8, &irow8}) add(*v);
     return b;
   }
-  // Rebuild from the current positions; history of pairs still listed is kept.
-  void build(const Particles& p, const Domain& dom);
+  // Rebuild from the current positions; history of pairs still listed is
+  // kept (the inner level's build on `threads` threads).
+  void build(const Particles& p, const Domain& dom, int threads = 1);
 };
 
 }  // namespace sedrans::dem

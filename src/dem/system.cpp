@@ -183,7 +183,7 @@ void System::prepare() {
     p_.pos[i].x = wrap(p_.pos[i].x, dom_.length_x);
     if (dom_.is_3d()) p_.pos[i].y = wrap(p_.pos[i].y, dom_.width_y);
   }
-  nl_.build(p_, dom_);
+  nl_.build(p_, dom_, threads_);
   compute_forces(false);
 }
 
@@ -415,7 +415,7 @@ void System::after_drift(const Moved& moved) {
       inner_off_builds_ = inner_retry_builds;
     }
     nl_.sync_hist();  // (the passes keep the history in inner order)
-    nl_.build_inner(p_, dom_);
+    nl_.build_inner(p_, dom_, threads_);
     last_inner_step_ = step_;
   }
   if (!outer_valid) {
@@ -446,7 +446,7 @@ void System::after_drift(const Moved& moved) {
     }
     nl_.inner_active = inner_off_builds_ == 0;
     if (inner_off_builds_ > 0) --inner_off_builds_;
-    nl_.build(p_, dom_);
+    nl_.build(p_, dom_, threads_);
     last_inner_step_ = step_;
   }
 }
@@ -518,7 +518,6 @@ void System::sort_spatially() {
   fresh.max_skin = nl_.max_skin;
   fresh.inner_skin = nl_.inner_skin;
   fresh.inner_time = nl_.inner_time;
-  fresh.threads = nl_.threads;
   fresh.builds = nl_.builds;
   nl_ = std::move(fresh);
   split_ = RowSplit{};
@@ -588,7 +587,7 @@ bool System::reorder_grains() {
 }
 
 void System::rebuild_inner_level() {
-  nl_.build_inner(p_, dom_);
+  nl_.build_inner(p_, dom_, threads_);
   // Checked every step, the outer list is valid for any inner build; checked
   // at inner builds only, it may not be: then the next kick-drift, which
   // comes before any force is computed from the lists, rebuilds them

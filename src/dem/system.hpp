@@ -137,7 +137,7 @@ class System {
   double dt() const { return dt_; }
   double time() const { return time_; }
   long step_count() const { return step_; }
-  void set_threads(int n) { nl_.threads = threads_ = n < 1 ? 1 : n; }
+  void set_threads(int n) { threads_ = n < 1 ? 1 : n; }
   int threads() const { return threads_; }
   const NeighborList& neighbor_list() const { return nl_; }
 

@@ -126,7 +126,6 @@ void System::load(core::CheckpointReader& r) {
   nl.max_skin = nl_.max_skin;
   nl.inner_skin = nl_.inner_skin;
   nl.inner_time = nl_.inner_time;
-  nl.threads = nl_.threads;
   nl.builds = static_cast<long>(r.get<std::int64_t>("nl_builds"));
   auto fh = r.get_vector<double>("floor_hist", 2 * n);
   const double t = r.get<double>("time");

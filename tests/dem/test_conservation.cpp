@@ -493,8 +493,8 @@ BOOST_AUTO_TEST_CASE(fused_run_matches_single_steps) {
 }
 
 BOOST_AUTO_TEST_CASE(inner_build_is_the_same_at_any_thread_count) {
-  // NeighborList::build_inner splits its passes between the threads of the
-  // system (set_threads): the inner level (entries, rows, histories, the
+  // NeighborList::build_inner splits its passes between the threads it is
+  // given (the system's, set_threads): the inner level (entries, rows, histories, the
   // dropped entries' cleared histories, reference positions and skins) must
   // be the same as built by one thread, in both layouts.
   for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
@@ -507,10 +507,8 @@ BOOST_AUTO_TEST_CASE(inner_build_is_the_same_at_any_thread_count) {
     s.run(250);  // (contacts with history, and grains moved since the last build)
     BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
       NeighborList one = s.neighbor_list(), three = s.neighbor_list();
-      one.threads = 1;
-      three.threads = 3;
-      one.build_inner(s.particles(), dom);
-      three.build_inner(s.particles(), dom);
+      one.build_inner(s.particles(), dom, 1);
+      three.build_inner(s.particles(), dom, 3);
       BOOST_TEST(one.inbr.size() > 100u);
       BOOST_TEST(one.inbr.size() < one.nbr.size());  // (some entries dropped)
       BOOST_TEST(one.istart == three.istart);
