@@ -18,7 +18,11 @@
 //                                      --unfused runs the force pass and the next kick-drift
 //                                      one after the other instead of fused (same values);
 //                                      --alternate-fused times B pairs of blocks, unfused then
-//                                      fused, on one trajectory, and prints the median ratio
+//                                      fused, on one trajectory, and prints the median ratio;
+//                                      --check-inner checks every grain's inner displacement
+//                                      in every step (System::set_inner_bound(false); same
+//                                      values); --alternate-inner-bound times B pairs of
+//                                      blocks, with that check and without, as above
 //   sedrans_bench --time quasi2d ...   the same for the quasi-2D paper bed of the full table
 //   sedrans_bench --time FILE|quasi2d --force-pass C [--steps N] [--blocks B] [--threads T]
 //                                      N steps, then B blocks of C force evaluations at the
@@ -70,6 +74,8 @@ double cpu_now() {
 double g_last_cpu_ns = 0;  // CPU-time twin of the last time_steps (robust to a shared machine)
 bool g_unfused = false;    // --unfused: System::set_fused_passes(false) in --time mode
 bool g_alternate = false;  // --alternate-fused: blocks unfused and fused in turn, in one process
+bool g_check_inner = false;      // --check-inner: System::set_inner_bound(false)
+bool g_alternate_bound = false;  // --alternate-inner-bound: blocks without and with the inner bound in turn
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -237,6 +243,7 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
                   int force_pass) {
   System sys = file == "quasi2d" ? quasi2d_paper_bed() : peer_system(file);
   if (g_unfused) sys.set_fused_passes(false);
+  if (g_check_inner) sys.set_inner_bound(false);
   if (inner_skin >= 0) {
     sys.set_inner_skin(inner_skin);
     sys.mutable_particles();  // the list is built again, with that inner skin, before the first step
@@ -256,21 +263,29 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
   }
   std::vector<double> block_ns;
   const long per_block = std::max(1L, steps / blocks);
-  if (g_alternate) {  // pairs of blocks, unfused then fused, on the same trajectory (the same values)
+  if (g_alternate || g_alternate_bound) {  // pairs of blocks, A then B, on the same trajectory (the same values)
+    // --alternate-fused: A unfused, B fused; --alternate-inner-bound: A checks
+    // the inner displacements every step, B leaves the check out where it can
+    const char* a_name = g_alternate ? "unfused" : "inner_check_every_step";
+    const char* b_name = g_alternate ? "fused" : "inner_bound";
+    auto use_b = [&](bool b) {
+      if (g_alternate) sys.set_fused_passes(b);
+      else sys.set_inner_bound(b);
+    };
     std::vector<double> un, fu, ratio;
     for (int b = 0; b < blocks; ++b) {
-      sys.set_fused_passes(false);
+      use_b(false);
       un.push_back(time_steps(sys, threads, per_block));
-      sys.set_fused_passes(true);
+      use_b(true);
       fu.push_back(time_steps(sys, threads, per_block));
       ratio.push_back(fu.back() / un.back());
     }
-    std::printf("sedrans_unfused_ns_per_particle_step %.2f  (median; fastest %.2f)\n", median(un),
+    std::printf("sedrans_%s_ns_per_particle_step %.2f  (median; fastest %.2f)\n", a_name, median(un),
                 *std::min_element(un.begin(), un.end()));
-    std::printf("sedrans_fused_ns_per_particle_step %.2f  (median; fastest %.2f)\n", median(fu),
+    std::printf("sedrans_%s_ns_per_particle_step %.2f  (median; fastest %.2f)\n", b_name, median(fu),
                 *std::min_element(fu.begin(), fu.end()));
-    std::printf("sedrans_fused_over_unfused %.4f  (median of %d pairs of blocks of %ld steps; range %.4f..%.4f)\n",
-                median(ratio), blocks, per_block, *std::min_element(ratio.begin(), ratio.end()),
+    std::printf("sedrans_%s_over_%s %.4f  (median of %d pairs of blocks of %ld steps; range %.4f..%.4f)\n", b_name,
+                a_name, median(ratio), blocks, per_block, *std::min_element(ratio.begin(), ratio.end()),
                 *std::max_element(ratio.begin(), ratio.end()));
     block_ns = fu;
   } else {
@@ -286,6 +301,8 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
               static_cast<double>(sys.neighbor_list().pair_count()) / sys.particles().size(),
               static_cast<double>(sys.neighbor_list().inbr.size()) / sys.particles().size(),
               sys.neighbor_list().builds, sys.neighbor_list().inner_builds);
+  std::printf("sedrans: inner checks left out in %ld of the fused steps' kick-drifts, redone after %ld of them\n",
+              sys.inner_checks_skipped(), sys.inner_checks_redone());
   std::printf("sedrans_ns_per_particle_step %.2f\n", ns);
   {  // FNV-1a of the final positions, velocities and angular velocities (the
      // state, not the per-grain constants): equal hashes = bit-identical trajectories
@@ -460,10 +477,12 @@ int main(int argc, char** argv) {
       else if (k == "--kick-drift-avx2") sedrans::dem::set_avx512_kick_drift(false);
       else if (k == "--unfused") g_unfused = true;
       else if (k == "--alternate-fused") g_alternate = true;
+      else if (k == "--check-inner") g_check_inner = true;
+      else if (k == "--alternate-inner-bound") g_alternate_bound = true;
       else if (k == "--write-profile") profile = val();
       else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --kick-drift-avx2, --unfused, --alternate-fused, --force-pass CALLS, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --kick-drift-avx2, --unfused, --alternate-fused, --check-inner, --alternate-inner-bound, --force-pass CALLS, --write-profile PATH)");
     }
     if (profile.empty()) print_machine();
     if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks, force_pass);

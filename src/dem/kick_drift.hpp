@@ -74,9 +74,14 @@ inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double 
 // list is stale.
 struct Moved {
   double outer = 0.0, inner = 0.0;
+  // A bound on the speed of the grains whose inner displacement was not
+  // checked (KickDrift8 with Check = false; 0: all were), HUGE_VAL where a
+  // velocity or spin is not finite.
+  double speed = 0.0;
   void take(const Moved& m) {  // the larger of each
     outer = std::max(outer, m.outer);
     inner = std::max(inner, m.inner);
+    speed = std::max(speed, m.speed);
   }
 };
 
@@ -336,6 +341,10 @@ struct KickDrift8 {
   // uy), position lanes that drift ((x, y, z); x, z) and that wrap ((x, y); x)
   static constexpr __mmask8 moving = Is3D ? 0x3f : 0x15, drifting = Is3D ? 0x7 : 0x5, wrapping = Is3D ? 0x3 : 0x1;
   __m512d hdt, grow, L, hL, W, hW, fz0, amax, bmax;
+  // Groups with Check = false: the largest |v_x|, |v_y|, |v_z| (lanes 0-2)
+  // and the sum of the Motion rows (a NaN in any lane stays; vrangepd would
+  // drop it).
+  __m512d vabs, vsum;
   __m256d dt4, Lrow;
   __m512i kick_lanes;
 
@@ -350,6 +359,8 @@ struct KickDrift8 {
     fz0 = _mm512_set1_pd(k4.floor ? *dom.floor_z : 0.0);
     amax = _mm512_setzero_pd();
     bmax = _mm512_setzero_pd();
+    vabs = _mm512_setzero_pd();
+    vsum = _mm512_setzero_pd();
     dt4 = _mm256_set1_pd(dt);
     Lrow = _mm256_setr_pd(Lx, Wy, 0.0, 0.0);
     kick_lanes = _mm512_setr_epi64(6, 6, 6, 7, 7, 7, 6, 7);  // (1/m, 1/m, 1/m, r^2/I, r^2/I, r^2/I, -, -)
@@ -357,8 +368,8 @@ struct KickDrift8 {
   // KickDrift4::grain on one 64-byte row: v += dt/2 f (1/m), u += dt/2 m
   // (r^2/I) (twice if Pending), x += dt v, the wrap x - L where x >= L and
   // x - (-L) (= x + L to the last bit) where x < 0; returns the position row.
-  template <bool Pending>
-  SEDRANS_AVX512 __m256d grain(std::size_t i) const {
+  template <bool Pending, bool Check>
+  SEDRANS_AVX512 __m256d grain(std::size_t i) {
     Motion& mo = k4.mot[i];
     __m512d m = _mm512_load_pd(&mo.vx);
     const __m512d k = _mm512_mul_pd(_mm512_mul_pd(hdt, _mm512_load_pd(&k4.load[i].fx)),
@@ -366,6 +377,10 @@ struct KickDrift8 {
     if constexpr (Pending) m = _mm512_mask_add_pd(m, moving, m, k);
     m = _mm512_mask_add_pd(m, moving, m, k);
     _mm512_store_pd(&mo.vx, m);
+    if constexpr (!Check) {
+      vabs = _mm512_range_pd(vabs, m, 0x0b);  // (0x0b: the larger magnitude, sign cleared)
+      vsum = _mm512_add_pd(vsum, m);
+    }
     __m256d x = _mm256_load_pd(&k4.pos[i].x);
     x = _mm256_mask_add_pd(x, drifting, x, _mm256_mul_pd(dt4, _mm512_castpd512_pd256(m)));
     x = _mm256_mask_sub_pd(x, _mm256_mask_cmp_pd_mask(wrapping, x, Lrow, _CMP_GE_OQ), x, Lrow);
@@ -387,17 +402,19 @@ struct KickDrift8 {
     const __m512d r = _mm512_mul_pd(d2, _mm512_loadu_pd(inv));
     return _mm512_mask_mov_pd(r, _mm512_cmp_pd_mask(r, r, _CMP_UNORD_Q), _mm512_set1_pd(HUGE_VAL));
   }
-  // The eight mobile grains from i (KickDrift4::group's steps).
-  template <bool Pending, bool Outer>
+  // The eight mobile grains from i (KickDrift4::group's steps). Check =
+  // false: their displacements since the inner build are not computed, only
+  // their speeds noted (System::run_fused bounds the displacements with them).
+  template <bool Pending, bool Outer, bool Check = true>
   SEDRANS_AVX512 void group(std::size_t i, Particles& p, const Domain& dom, const ContactModel& model, double* fh,
                             double dt) {
     __m256d P[8];
-    for (int q = 0; q < 8; ++q) P[q] = grain<Pending>(i + q);
+    for (int q = 0; q < 8; ++q) P[q] = grain<Pending, Check>(i + q);
     __m512d z[4], c[4];  // c: x, y, z, r of the eight grains
     for (int q = 0; q < 4; ++q) z[q] = _mm512_insertf64x4(_mm512_castpd256_pd512(P[q]), P[q + 4], 1);
     columns8(z, c);
     const KickDrift4<Is3D>& f = k4;
-    bmax = _mm512_max_pd(moved8(c, f.xi0 + i, f.yi0 + i, f.zi0 + i, f.iq2 + i), bmax);
+    if constexpr (Check) bmax = _mm512_max_pd(moved8(c, f.xi0 + i, f.yi0 + i, f.zi0 + i, f.iq2 + i), bmax);
     if constexpr (Outer) amax = _mm512_max_pd(moved8(c, f.x0 + i, f.y0 + i, f.z0 + i, f.is2 + i), amax);
     if (!f.floor) return;
     const __m512d zero = _mm512_setzero_pd();
@@ -424,10 +441,16 @@ struct KickDrift8 {
   }
   // The largest displacements of the groups so far (both widths), with those of `tail`.
   SEDRANS_AVX512 Moved result(Moved tail) const {
-    alignas(64) double a[8], b[8];
+    alignas(64) double a[8], b[8], v[8], w[8];
     _mm512_store_pd(a, amax);
     _mm512_store_pd(b, bmax);
+    _mm512_store_pd(v, vabs);
+    _mm512_store_pd(w, vsum);
     for (int q = 0; q < 8; ++q) tail.take({a[q], b[q]});
+    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    bool finite = std::isfinite(speed);
+    for (int q = 0; q < 8; ++q) finite = finite && std::isfinite(w[q]);
+    tail.speed = std::max(tail.speed, finite ? speed : HUGE_VAL);
     return k4.result(tail);
   }
 };

@@ -222,16 +222,23 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
 
 // kick_drift_range eight grains at a time, with AVX-512 (KickDrift8); a
 // group of eight with a fixed grain, and the last four, go four at a time.
+// check = false: the groups of eight do not check their grains' inner
+// displacements but return a bound on their speeds (Moved::speed).
 template <bool Is3D, bool Pending, bool Outer>
 __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) Moved kick_drift_range8(
     Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl, double* fh, double dt,
-    std::size_t i0, std::size_t i1, bool fixed) {
+    std::size_t i0, std::size_t i1, bool fixed, bool check) {
   KickDrift8<Is3D> k(p, dom, model, nl, dt);
   Moved tail;
   std::size_t i = i0;
   for (; i + 4 <= i1;) {
     const bool by8 = i + 8 <= i1 && (!fixed || (!k.k4.has_fixed(i) && !k.k4.has_fixed(i + 4)));
-    if (by8) { k.template group<Pending, Outer>(i, p, dom, model, fh, dt); i += 8; continue; }
+    if (by8) {
+      if (check || Outer) k.template group<Pending, Outer>(i, p, dom, model, fh, dt);
+      else k.template group<Pending, Outer, false>(i, p, dom, model, fh, dt);
+      i += 8;
+      continue;
+    }
     if (!fixed || !k.k4.has_fixed(i)) k.k4.template group<Pending, Outer>(i, p, dom, model, fh, dt);
     else
       for (std::size_t u = i; u < i + 4; ++u) tail.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, u));
@@ -243,16 +250,18 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) Moved kick_drift_range8
 #endif
 
 // kick_drift_one on the grains [i0, i1), in the widest form the CPU has
-// (fixed: whether some grain may be fixed).
+// (fixed: whether some grain may be fixed; check = false: the AVX-512 form
+// may leave inner displacements unchecked, kick_drift_range8).
 template <bool Is3D, bool Pending, bool Outer>
 Moved kick_drift_span(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
-                      double* fh, double dt, std::size_t i0, std::size_t i1, bool fixed) {
+                      double* fh, double dt, std::size_t i0, std::size_t i1, bool fixed, bool check = true) {
 #if defined(__x86_64__)
-  if (avx512_kick_paths) return kick_drift_range8<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed);
+  if (avx512_kick_paths) return kick_drift_range8<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed, check);
   if (avx2_paths) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed);
 #else
   (void)fixed;
 #endif
+  (void)check;
   Moved m;
   for (std::size_t i = i0; i < i1; ++i) m.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i));
   return m;
@@ -303,7 +312,7 @@ constexpr std::size_t fused_slab = 1024;
 
 template <bool Is3D>
 Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, std::vector<double>& fh,
-                 std::vector<Load>& buf, double dt, int threads, System::RowSplit& split, bool fixed) {
+                 std::vector<Load>& buf, double dt, int threads, System::RowSplit& split, bool fixed, bool check) {
   const std::size_t n = p.size();
   if (threads <= 1) {
     const Sink all{p.load.data(), n, nullptr, nullptr};
@@ -311,7 +320,7 @@ Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighbo
     for (std::size_t a = 0; a < n; a += fused_slab) {
       const std::size_t b = std::min(n, a + fused_slab);
       contact_rows<Is3D>(p, dom, m, nl, dt, a, b, all);
-      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, a, b, fixed));
+      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, a, b, fixed, check));
     }
     return moved;
   }
@@ -320,8 +329,8 @@ Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighbo
   const auto& hi = split.hi;
   const auto& spilled = split.spilled;
   buf.assign(split.off[threads], Load{0, 0, 0, 0, 0, 0, 0, 0});
-  double inner = 0.0;
-#pragma omp parallel num_threads(threads) reduction(max : inner)
+  double inner = 0.0, speed = 0.0;
+#pragma omp parallel num_threads(threads) reduction(max : inner, speed)
   {
     const int t = omp_get_thread_num();
     const Sink sink{p.load.data(), hi[t], buf.data() + split.off[t], split.slot.data() + split.soff[t]};
@@ -332,10 +341,10 @@ Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighbo
       contact_rows<Is3D>(p, dom, m, nl, dt, a, b, sink);
       std::size_t g = a;  // the grains of [a, b) between the spilled ones
       for (; s != spilled.end() && *s < b; ++s) {
-        moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, *s, fixed));
+        moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, *s, fixed, check));
         g = *s + 1;
       }
-      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, b, fixed));
+      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, b, fixed, check));
     }
 #pragma omp barrier
     merge_spills(p, split, buf);  // (ends with a barrier)
@@ -343,26 +352,103 @@ Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighbo
     for (std::size_t d = 0; d < spilled.size(); ++d)
       moved.take(kick_drift_one<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, spilled[d]));
     inner = std::max(inner, moved.inner);
+    speed = std::max(speed, moved.speed);
   }
-  return {0.0, inner};
+  return {0.0, inner, speed};
 }
 
+namespace {
+// The largest squared displacement of a mobile grain since the inner build,
+// in units of its q_i: kick_drift_one's operations on the drifted positions,
+// so the same value as the passes' checks (NaN: HUGE_VAL).
+double inner_moved_all(const Particles& p, const Domain& dom, const NeighborList& nl) {
+  const std::size_t n = p.size();
+  if (nl.inv_q2.size() != n) return HUGE_VAL;
+  const double L = dom.length_x, W = dom.width_y, hL = 0.5 * L, hW = 0.5 * W;
+  double m = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.mot[i].inv_mass == 0.0) continue;
+    const PosRad& q = p.pos[i];
+    const double ex = detail::min_image(q.x - nl.xi0[i], L, hL), ez = q.z - nl.zi0[i];
+    double e2 = ex * ex + ez * ez;
+    if (dom.is_3d()) {
+      const double ey = detail::min_image(q.y - nl.yi0[i], W, hW);
+      e2 += ey * ey;
+    }
+    m = std::max(m, detail::nan_huge(e2 * nl.inv_q2[i]));
+  }
+  return m;
+}
+
+// 1/q of the grain with the smallest inner allowance q_i (HUGE_VAL without an inner level).
+double inner_inv_q_max(const Particles& p, const NeighborList& nl) {
+  if (nl.inv_q2.size() != p.size()) return HUGE_VAL;
+  double m = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.mot[i].inv_mass != 0.0) m = std::max(m, nl.inv_q2[i]);
+  return std::isfinite(m) ? std::sqrt(m) : HUGE_VAL;
+}
+}  // namespace
+
+// The inner list is rebuilt at the first step where some grain's
+// displacement since the inner build exceeds its q_i (after_drift: rho_i =
+// |x_i - xi0_i| / q_i > 1). Most steps cannot reach that: rho_i grows by at
+// most dt |v_i| / q_i per step, so rho = max_i rho_i is bounded by its
+// value at the last exact check plus dt v_max / q_min for every step since
+// (v_max from the velocities the drift used, a bound on |v| of each
+// axis). While that bound, with a margin for the rounding of the positions
+// and the next step's growth guessed from the last one, stays below 1, the
+// fused kick-drift leaves the inner check of its groups of eight out (the
+// stream of the four reference arrays: whole steps about 3 % faster on the
+// peer scene) and notes their speeds instead; the grains it checks anyway
+// (groups of four, fixed groups, spilled grains) bound themselves. Where
+// the bound after the drift reaches 1 every grain is checked exactly before
+// the builds are decided. So the builds come at the same steps as with the
+// check in every step, and the trajectories are the same to the last bit
+// (test fused_run_matches_single_steps, which also counts both cases). A
+// non-finite velocity or spin makes the bound infinite (Moved::speed).
 void System::run_fused(long steps) {
   if (steps <= 0) return;
   if (!ready_) {
     prepare();
     ready_ = true;
   }
-  Moved moved = kick_drift_pass();
+  constexpr double limit = 1.0 - 1e-6;  // (rebuilds come at rho > 1)
+  // per step: |x + dt v - x| <= dt |v| (1 + 2^-52) + the rounding of the sum (2^-52 |x| <= 1e-12 (L + W + 1e4) here)
+  const double slop = 1e-12 * (dom_.length_x + dom_.width_y + 1e4);
+  Moved moved = kick_drift_pass();  // (checks every grain)
+  bool checked = true;
+  double rho = 0.0, grow = 0.0, inv_q = inner_inv_q_max(p_, nl_);
+  long builds = nl_.builds, inner_builds = nl_.inner_builds;
   for (long s = 0;; ++s) {
+    if (checked) {
+      rho = std::sqrt(moved.inner);
+    } else {
+      grow = (dt_ * moved.speed * (1.0 + 1e-9) + slop) * inv_q;
+      rho = std::max(rho + grow, std::sqrt(moved.inner));
+      if (!(rho < limit)) {  // (NaN too)
+        moved.inner = std::max(moved.inner, inner_moved_all(p_, dom_, nl_));
+        rho = std::sqrt(moved.inner);
+        ++inner_redone_;
+      }
+    }
     after_drift(moved);
+    if (nl_.builds != builds || nl_.inner_builds != inner_builds) {  // new reference positions: rho = 0
+      builds = nl_.builds;
+      inner_builds = nl_.inner_builds;
+      rho = 0.0;
+      inv_q = inner_inv_q_max(p_, nl_);
+    }
     time_ += dt_;
     ++step_;
     if (s + 1 == steps) break;
+    checked = !inner_bound_ || !(rho + 2.0 * grow < limit);
+    if (!checked) ++inner_skipped_;
     // this step's forces and the next step's kick-drift (its pending second
     // half-kick first, Pending = true)
-    moved = dom_.is_3d() ? fused_impl<true>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_, any_fixed_)
-                         : fused_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_, any_fixed_);
+    moved = dom_.is_3d()
+                ? fused_impl<true>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_, any_fixed_, checked)
+                : fused_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_, any_fixed_, checked);
   }
   compute_forces(true);
   kick_pending_ = true;

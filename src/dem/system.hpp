@@ -182,6 +182,11 @@ class System {
   // Whether run() fuses the passes where it can (default on; off: step by
   // step, for the tests and for timing: sedrans_bench --unfused).
   void set_fused_passes(bool on) { fused_ = on; }
+  // Whether the fused steps leave the inner check out where a bound on the
+  // displacements shows that no grain can have reached its q_i (run_fused;
+  // default on; off: every grain checked every step, for the tests and for
+  // timing: sedrans_bench --check-inner). The same trajectories either way.
+  void set_inner_bound(bool on) { inner_bound_ = on; }
 
   // Wrap positions, rebuild the list (history kept), compute forces at the
   // current state without advancing the history.
@@ -210,6 +215,11 @@ class System {
   void set_inner_min_steps(long steps) { inner_min_steps_ = steps < 0 ? 0 : steps; }
   long sort_interval() const { return sort_interval_; }
   long sorts() const { return sorts_; }
+  // Fused steps (run()) whose kick-drift left the inner displacements of
+  // its groups of eight unchecked (run_fused), and those of them where the
+  // bound did not suffice, so that every grain was checked after the drift.
+  long inner_checks_skipped() const { return inner_skipped_; }
+  long inner_checks_redone() const { return inner_redone_; }
   // The reordering itself (also callable between steps): history, floor
   // springs and the list's reference positions follow the grains.
   void reorder_keep_history();
@@ -295,12 +305,14 @@ class System {
   long last_inner_step_ = 0;  // step of the last inner (or outer) list build
   long inner_min_steps_ = inner_min_steps;
   bool fused_ = true;  // set_fused_passes
+  bool inner_bound_ = true;  // set_inner_bound
   // Whether some grain has 1/m = 0 (fixed): counted again wherever the
   // grains may have changed (prepare(), load()); false lets the kick-drift
   // skip its test for fixed grains in every group.
   bool any_fixed_ = true;
   void count_fixed();
   int inner_off_builds_ = 0;  // outer builds left with the inner list switched off
+  long inner_skipped_ = 0, inner_redone_ = 0;  // (inner_checks_skipped, inner_checks_redone)
 };
 
 }  // namespace sedrans::dem

@@ -6,6 +6,7 @@
 
 #include "core/checkpoint.hpp"
 #include "dem/bed.hpp"
+#include "dem/kick_drift.hpp"
 #include "helpers.hpp"
 
 namespace tt = boost::test_tools;
@@ -48,6 +49,18 @@ System build(const Domain& dom, const ContactModel& m, const Cloud& c, const std
     sys.add({c.pos[k].x + shift_x, c.pos[k].y, c.pos[k].z}, c.d[k], c.vel[k], c.om[k]);
   return sys;
 }
+
+#if defined(__x86_64__)
+// One AVX-512 kick-drift group of the first eight grains without the inner
+// check (KickDrift8, Check = false): the speed bound it reports.
+__attribute__((target("avx512f,avx512dq,avx512vl,fma"))) double unchecked_group_speed(Particles& p, const Domain& dom) {
+  const ContactModel m;
+  const NeighborList nl;
+  detail::KickDrift8<true> k(p, dom, m, nl, 1e-3);
+  k.group<false, false, false>(0, p, dom, m, nullptr, 1e-3);
+  return k.result({}).speed;
+}
+#endif
 
 // A box wider than one slab of the fused passes holds (System::run_fused):
 // 40 d x 6 d in 3D, 200 d in quasi-2D, flat floor at z = 0.
@@ -490,6 +503,88 @@ BOOST_AUTO_TEST_CASE(fused_run_matches_single_steps) {
       }
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(inner_bound_keeps_the_builds_and_trajectories) {
+  // The fused steps leave the inner displacement check out while a bound
+  // on the displacements (speeds since the last exact check) stays below
+  // q_i, and check every grain where it does not (System::run_fused). The
+  // builds must come at the same steps as with the check in every step, so
+  // the trajectories must be bit-identical, at 1 and 2 threads: a slow cloud
+  // without gravity, grains on the floor and fixed ones, and one fast grain
+  // last, checked every step (a tail of the groups of eight), that crosses
+  // the periodic box and sets grains in motion at once, so that both cases
+  // are met (left out, and redone after the drift).
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    const bool is3d = layout == Layout::periodic_3d;
+    Domain dom = wide_floor_box(layout);
+    dom.gravity = {0.0, 0.0, 0.0};
+    Cloud c = make_cloud(2600, dom.length_x, 6.0, is3d, 31);
+    for (Vec3& v : c.vel) v = {0.1 * v.x, 0.1 * v.y, 0.1 * v.z};
+    double top = 0.0;  // (the highest grain's centre)
+    for (const Vec3& x : c.pos) top = std::max(top, x.z);
+    for (int threads : {1, 2}) {
+      BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D") << ", " << threads << " thread(s)") {
+        System bound = build(dom, ContactModel{}, c, identity(c.d.size()));
+        System every = build(dom, ContactModel{}, c, identity(c.d.size()));
+        every.set_inner_bound(false);
+        for (System* s : {&bound, &every}) {
+          for (int q = 0; q < 8; ++q)
+            s->add({3.0 + 4.1 * q, is3d ? 0.7 * q : 0.0, top + 4.0}, 1.0, {}, {}, /*fixed=*/true);
+          s->add({0.3, is3d ? 3.1 : 0.0, top + 1.3}, 1.0, {-3.0, is3d ? 0.4 : 0.0, -1.5});
+          s->set_threads(threads);
+          s->set_inner_min_steps(0);  // (the inner level stays on)
+        }
+        bool same_builds = true;
+        for (long block : {1L, 40L, 300L, 7L, 600L}) {
+          bound.run(block);
+          every.run(block);
+          same_builds = same_builds && bound.neighbor_list().builds == every.neighbor_list().builds &&
+                        bound.neighbor_list().inner_builds == every.neighbor_list().inner_builds;
+        }
+        BOOST_TEST(same_builds);
+        BOOST_TEST(max_state_difference(bound, every) == 0.0);
+        BOOST_TEST(bound.neighbor_list().inner_builds > 2);
+        BOOST_TEST(bound.inner_checks_skipped() > 100);
+        BOOST_TEST(bound.inner_checks_redone() > 0);
+        BOOST_TEST(every.inner_checks_skipped() == 0);
+        BOOST_TEST_MESSAGE("left out " << bound.inner_checks_skipped() << ", redone " << bound.inner_checks_redone()
+                                       << ", inner builds " << bound.neighbor_list().inner_builds);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(unchecked_kick_drift_groups_bound_speeds_and_report_non_finite_ones) {
+  // Where the fused steps leave the inner check out, the AVX-512 groups
+  // return a bound on their grains' speeds (Moved::speed), from which
+  // run_fused bounds the displacements; a NaN or infinite velocity or spin
+  // must make it HUGE_VAL, or a broken state would go on unnoticed.
+#if defined(__x86_64__)
+  if (!detail::avx512_kick_paths) {
+    BOOST_TEST_MESSAGE("no AVX-512 kick-drift on this CPU: nothing to test");
+    return;
+  }
+  Domain dom = test::open_box_3d(40.0, 6.0);
+  dom.gravity = {0.0, 0.0, 0.0};
+  Particles p;
+  for (int q = 0; q < 8; ++q)
+    p.add({2.0 + 3.0 * q, 3.0, 5.0}, 1.0, {0.1 * q - 0.3, q == 5 ? -0.9 : 0.05 * q, q == 2 ? 0.7 : -0.2});
+  for (Load& l : p.load) l = Load{0, 0, 0, 0, 0, 0, 0, 0};  // (no force: the velocities stay)
+  Particles a = p;
+  BOOST_TEST(unchecked_group_speed(a, dom) == std::sqrt(0.4 * 0.4 + 0.9 * 0.9 + 0.7 * 0.7));
+  a = p;
+  a.mot[6].vy = std::nan("");
+  BOOST_TEST(unchecked_group_speed(a, dom) == HUGE_VAL);
+  a = p;
+  a.mot[3].uz = HUGE_VAL;  // (a spin)
+  BOOST_TEST(unchecked_group_speed(a, dom) == HUGE_VAL);
+  a = p;
+  a.mot[0].vx = -HUGE_VAL;
+  BOOST_TEST(unchecked_group_speed(a, dom) == HUGE_VAL);
+#else
+  BOOST_TEST_MESSAGE("not x86-64: nothing to test");
+#endif
 }
 
 BOOST_AUTO_TEST_CASE(inner_build_is_the_same_at_any_thread_count) {
