@@ -56,8 +56,9 @@ System build(const Domain& dom, const ContactModel& m, const Cloud& c, const std
 __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) double unchecked_group_speed(Particles& p, const Domain& dom) {
   const ContactModel m;
   const NeighborList nl;
+  std::vector<double> fh(2 * p.size(), 0.0);  // (floor histories; this box has no floor)
   detail::KickDrift8<true> k(p, dom, m, nl, 1e-3);
-  k.group<false, false, false>(0, p, dom, m, nullptr, 1e-3);
+  k.group<false, false, false>(0, p, dom, m, fh.data(), 1e-3);
   return k.result({}).speed;
 }
 #endif
