@@ -87,6 +87,15 @@ struct Moved {
 
 inline double nan_huge(double r) { return std::isnan(r) ? HUGE_VAL : r; }
 
+// Moved::speed from the largest |v_x|, |v_y|, |v_z| (v[0..2]) and the
+// sums of the Motion rows (w[0..n)): HUGE_VAL where one is not finite.
+inline double speed_bound(const double* v, const double* w, int n) {
+  const double s = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  bool finite = std::isfinite(s);
+  for (int q = 0; q < n; ++q) finite = finite && std::isfinite(w[q]);
+  return finite ? s : HUGE_VAL;
+}
+
 // First half-kick + drift of grain i; returns its displacements since the
 // last list builds (NaN-safe), and starts the next force evaluation
 // (gravity + floor) while the grain is in cache.
@@ -171,6 +180,9 @@ struct KickDrift4 {
   // lanes that change: (x, y, z, r) / (vx, vy, vz, ux) and (uy, uz, 1/m, r^2/I)
   static constexpr int moving0 = Is3D ? 0xf : 0x5, moving1 = Is3D ? 0xf : 0x1;
   __m256d zero, hdt, dtv, Lrow, nLrow, Lcap, Lc, hLc, Wc, hWc, grow, fz0, amax, bmax;
+  // Groups with Check = false: the largest |v_x|, |v_y|, |v_z| (lanes 0-2)
+  // and the sum of the Motion rows (a NaN stays there; vmaxpd drops it).
+  __m256d vabs, vsum;
 
   __attribute__((target("avx2"), always_inline)) KickDrift4(Particles& p, const Domain& dom, const ContactModel& m,
                                                              const NeighborList& l, double dt)
@@ -191,6 +203,8 @@ struct KickDrift4 {
     fz0 = _mm256_set1_pd(floor ? *dom.floor_z : 0.0);
     amax = zero;
     bmax = zero;
+    vabs = zero;
+    vsum = zero;
   }
   bool has_fixed(std::size_t i) const {
     return mot[i].inv_mass == 0.0 || mot[i + 1].inv_mass == 0.0 || mot[i + 2].inv_mass == 0.0 ||
@@ -199,8 +213,8 @@ struct KickDrift4 {
   // Grain i's Motion, Load and PosRad rows updated as rows ((v, u_x) +=
   // dt/2 (f, m_x) (1/m, 1/m, 1/m, r^2/I), ...; in quasi-2D only the lanes of
   // x, z, v_x, v_z and u_y change); returns its new position row.
-  template <bool Pending>
-  __attribute__((target("avx2"), always_inline)) __m256d grain(std::size_t i) const {
+  template <bool Pending, bool Check = true>
+  __attribute__((target("avx2"), always_inline)) __m256d grain(std::size_t i) {
     Motion& mo = mot[i];
     const Load& f = load[i];
     __m256d m0 = _mm256_load_pd(&mo.vx), m1 = _mm256_load_pd(&mo.uy);  // (vx, vy, vz, ux), (uy, uz, 1/m, r^2/I)
@@ -216,6 +230,10 @@ struct KickDrift4 {
     m1 = _mm256_blend_pd(m1, _mm256_add_pd(m1, k1), moving1);
     _mm256_store_pd(&mo.vx, m0);
     _mm256_store_pd(&mo.uy, m1);
+    if constexpr (!Check) {
+      vabs = _mm256_max_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), m0), vabs);
+      vsum = _mm256_add_pd(vsum, _mm256_add_pd(m0, m1));
+    }
     __m256d x = _mm256_load_pd(&pos[i].x);
     x = _mm256_blend_pd(x, _mm256_add_pd(x, _mm256_mul_pd(dtv, m0)), moving0 & 0x7);  // (r + 0 = r in 3D)
     // the periodic wrap: x - L where x >= L, x + L (as x - (-L)) where x < 0;
@@ -230,14 +248,16 @@ struct KickDrift4 {
   // The four mobile grains from i: kick-drift, displacement checks, floor
   // (grains touching it, or with a floor history to clear, through the
   // scalar body_and_floor).
-  template <bool Pending, bool Outer>
+  // Check = false: KickDrift8::group's (their inner displacements not
+  // computed, their speeds noted).
+  template <bool Pending, bool Outer, bool Check = true>
   __attribute__((target("avx2"), always_inline)) void group(std::size_t i, Particles& p, const Domain& dom,
                                                              const ContactModel& model, double* fh, double dt) {
     __m256d P[4];
-    for (int q = 0; q < 4; ++q) P[q] = grain<Pending>(i + q);
+    for (int q = 0; q < 4; ++q) P[q] = grain<Pending, Check>(i + q);
     __m256d c[4];  // x, y, z, r of the four grains
     rows(P[0], P[1], P[2], P[3], c);
-    bmax = _mm256_max_pd(moved4<Is3D>(c, xi0 + i, yi0 + i, zi0 + i, iq2 + i, Lc, hLc, Wc, hWc), bmax);
+    if constexpr (Check) bmax = _mm256_max_pd(moved4<Is3D>(c, xi0 + i, yi0 + i, zi0 + i, iq2 + i, Lc, hLc, Wc, hWc), bmax);
     if constexpr (Outer) amax = _mm256_max_pd(moved4<Is3D>(c, x0 + i, y0 + i, z0 + i, is2 + i, Lc, hLc, Wc, hWc), amax);
     if (floor) {
       // r - (z - floor_z) > 0: touching the floor; else a floor history to clear
@@ -311,10 +331,13 @@ struct KickDrift4 {
   }
   // The largest displacements of the groups so far, with those of `tail`.
   __attribute__((target("avx2"), always_inline)) Moved result(Moved tail) const {
-    alignas(32) double a[4], b[4];
+    alignas(32) double a[4], b[4], v[4], w[4];
     _mm256_store_pd(a, amax);
     _mm256_store_pd(b, bmax);
+    _mm256_store_pd(v, vabs);
+    _mm256_store_pd(w, vsum);
     for (int q = 0; q < 4; ++q) tail.take({a[q], b[q]});
+    tail.speed = std::max(tail.speed, speed_bound(v, w, 4));
     return tail;
   }
 };
@@ -447,10 +470,7 @@ struct KickDrift8 {
     _mm512_store_pd(v, vabs);
     _mm512_store_pd(w, vsum);
     for (int q = 0; q < 8; ++q) tail.take({a[q], b[q]});
-    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    bool finite = std::isfinite(speed);
-    for (int q = 0; q < 8; ++q) finite = finite && std::isfinite(w[q]);
-    tail.speed = std::max(tail.speed, finite ? speed : HUGE_VAL);
+    tail.speed = std::max(tail.speed, speed_bound(v, w, 8));
     return k4.result(tail);
   }
 };

@@ -202,10 +202,11 @@ void System::compute_forces(bool advance) {
 // vector_and_scalar_gather_scatter_agree). A group with a fixed grain goes
 // through the scalar form; fixed = false: no grain is fixed (System::any_fixed_),
 // no test per group.
+// check = false: as in kick_drift_range8.
 template <bool Is3D, bool Pending, bool Outer>
 __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domain& dom, const ContactModel& model,
                                                        const NeighborList& nl, double* fh, double dt,
-                                                       std::size_t i0, std::size_t i1, bool fixed) {
+                                                       std::size_t i0, std::size_t i1, bool fixed, bool check) {
   KickDrift4<Is3D> k(p, dom, model, nl, dt);
   Moved tail;
   std::size_t i = i0;
@@ -214,7 +215,8 @@ __attribute__((target("avx2"))) Moved kick_drift_range(Particles& p, const Domai
       for (std::size_t u = i; u < i + 4; ++u) tail.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, u));
       continue;
     }
-    k.template group<Pending, Outer>(i, p, dom, model, fh, dt);
+    if (check || Outer) k.template group<Pending, Outer>(i, p, dom, model, fh, dt);
+    else k.template group<Pending, Outer, false>(i, p, dom, model, fh, dt);
   }
   for (; i < i1; ++i) tail.take(kick_drift_one<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i));
   return k.result(tail);
@@ -250,14 +252,14 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) Moved kick_drift_range8
 #endif
 
 // kick_drift_one on the grains [i0, i1), in the widest form the CPU has
-// (fixed: whether some grain may be fixed; check = false: the AVX-512 form
+// (fixed: whether some grain may be fixed; check = false: the vector forms
 // may leave inner displacements unchecked, kick_drift_range8).
 template <bool Is3D, bool Pending, bool Outer>
 Moved kick_drift_span(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
                       double* fh, double dt, std::size_t i0, std::size_t i1, bool fixed, bool check = true) {
 #if defined(__x86_64__)
   if (avx512_kick_paths) return kick_drift_range8<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed, check);
-  if (avx2_paths) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed);
+  if (avx2_paths) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed, check);
 #else
   (void)fixed;
 #endif
@@ -398,15 +400,17 @@ double inner_inv_q_max(const Particles& p, const NeighborList& nl) {
 // (v_max from the velocities the drift used, a bound on |v| of each
 // axis). While that bound, with a margin for the rounding of the positions
 // and the next step's growth guessed from the last one, stays below 1, the
-// fused kick-drift leaves the inner check of its groups of eight out (the
-// stream of the four reference arrays: whole steps about 3 % faster on the
-// peer scene) and notes their speeds instead; the grains it checks anyway
-// (groups of four, fixed groups, spilled grains) bound themselves. Where
-// the bound after the drift reaches 1 every grain is checked exactly before
-// the builds are decided. So the builds come at the same steps as with the
-// check in every step, and the trajectories are the same to the last bit
-// (test fused_run_matches_single_steps, which also counts both cases). A
-// non-finite velocity or spin makes the bound infinite (Moved::speed).
+// fused kick-drift leaves the inner check of its vector groups out (eight
+// grains with AVX-512, four with AVX2; the scalar form checks every step):
+// whole steps 3-6 % faster on the peer scene, without the stream of the
+// four reference arrays. It notes their speeds instead; the grains it
+// checks anyway (the last ones of a range, fixed groups, spilled grains)
+// bound themselves. Where the bound after the drift reaches 1 every grain
+// is checked exactly before the builds are decided. So the builds come at
+// the same steps as with the check in every step, and the trajectories are
+// the same to the last bit (test inner_bound_keeps_the_builds_and_trajectories,
+// which also counts both cases). A non-finite velocity or spin makes the
+// bound infinite (Moved::speed).
 void System::run_fused(long steps) {
   if (steps <= 0) return;
   if (!ready_) {
@@ -416,6 +420,11 @@ void System::run_fused(long steps) {
   constexpr double limit = 1.0 - 1e-6;  // (rebuilds come at rho > 1)
   // per step: |x + dt v - x| <= dt |v| (1 + 2^-52) + the rounding of the sum (2^-52 |x| <= 1e-12 (L + W + 1e4) here)
   const double slop = 1e-12 * (dom_.length_x + dom_.width_y + 1e4);
+#if defined(__x86_64__)
+  const bool vector_kick = avx512_kick_paths || avx2_paths;  // (the scalar kick-drift checks every step)
+#else
+  const bool vector_kick = false;
+#endif
   Moved moved = kick_drift_pass();  // (checks every grain)
   bool checked = true;
   double rho = 0.0, grow = 0.0, inv_q = inner_inv_q_max(p_, nl_);
@@ -442,7 +451,7 @@ void System::run_fused(long steps) {
     time_ += dt_;
     ++step_;
     if (s + 1 == steps) break;
-    checked = !inner_bound_ || !(rho + 2.0 * grow < limit);
+    checked = !inner_bound_ || !vector_kick || !(rho + 2.0 * grow < limit);
     if (!checked) ++inner_skipped_;
     // this step's forces and the next step's kick-drift (its pending second
     // half-kick first, Pending = true)

@@ -216,7 +216,7 @@ class System {
   long sort_interval() const { return sort_interval_; }
   long sorts() const { return sorts_; }
   // Fused steps (run()) whose kick-drift left the inner displacements of
-  // its groups of eight unchecked (run_fused), and those of them where the
+  // its vector groups unchecked (run_fused), and those of them where the
   // bound did not suffice, so that every grain was checked after the drift.
   long inner_checks_skipped() const { return inner_skipped_; }
   long inner_checks_redone() const { return inner_redone_; }

@@ -51,6 +51,16 @@ System build(const Domain& dom, const ContactModel& m, const Cloud& c, const std
 }
 
 #if defined(__x86_64__)
+// One AVX2 kick-drift group of the first four grains without the inner
+// check (KickDrift4, Check = false): the speed bound it reports.
+__attribute__((target("avx2"))) double unchecked_group4_speed(Particles& p, const Domain& dom) {
+  const ContactModel m;
+  const NeighborList nl;
+  std::vector<double> fh(2 * p.size(), 0.0);  // (floor histories; this box has no floor)
+  detail::KickDrift4<true> k(p, dom, m, nl, 1e-3);
+  k.group<false, false, false>(0, p, dom, m, fh.data(), 1e-3);
+  return k.result({}).speed;
+}
 // One AVX-512 kick-drift group of the first eight grains without the inner
 // check (KickDrift8, Check = false): the speed bound it reports.
 __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) double unchecked_group_speed(Particles& p, const Domain& dom) {
@@ -515,7 +525,12 @@ BOOST_AUTO_TEST_CASE(inner_bound_keeps_the_builds_and_trajectories) {
   // without gravity, grains on the floor and fixed ones, and one fast grain
   // last, checked every step (a tail of the groups of eight), that crosses
   // the periodic box and sets grains in motion at once, so that both cases
-  // are met (left out, and redone after the drift).
+  // are met (left out, and redone after the drift). Each kick-drift form
+  // the CPU has: AVX-512 (eight grains), AVX2 (four), scalar (which checks
+  // every step anyway).
+  const bool had_avx = set_vector_gather_scatter(true);
+  const bool had_avx512 = set_avx512(true);
+  for (int form : {0, 1, 2})
   for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
     const bool is3d = layout == Layout::periodic_3d;
     Domain dom = wide_floor_box(layout);
@@ -525,7 +540,10 @@ BOOST_AUTO_TEST_CASE(inner_bound_keeps_the_builds_and_trajectories) {
     double top = 0.0;  // (the highest grain's centre)
     for (const Vec3& x : c.pos) top = std::max(top, x.z);
     for (int threads : {1, 2}) {
-      BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D") << ", " << threads << " thread(s)") {
+      set_vector_gather_scatter(form < 2);
+      set_avx512(true);
+      set_avx512_kick_drift(form == 0);
+      BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D") << ", " << threads << " thread(s), kick-drift " << vector_forms()) {
         System bound = build(dom, ContactModel{}, c, identity(c.d.size()));
         System every = build(dom, ContactModel{}, c, identity(c.d.size()));
         every.set_inner_bound(false);
@@ -546,24 +564,51 @@ BOOST_AUTO_TEST_CASE(inner_bound_keeps_the_builds_and_trajectories) {
         BOOST_TEST(same_builds);
         BOOST_TEST(max_state_difference(bound, every) == 0.0);
         BOOST_TEST(bound.neighbor_list().inner_builds > 2);
-        BOOST_TEST(bound.inner_checks_skipped() > 100);
-        BOOST_TEST(bound.inner_checks_redone() > 0);
+        if (form < 2) {
+          BOOST_TEST(bound.inner_checks_skipped() > 100);
+          BOOST_TEST(bound.inner_checks_redone() > 0);
+        } else {
+          BOOST_TEST(bound.inner_checks_skipped() == 0);  // (the scalar form checks every step)
+        }
         BOOST_TEST(every.inner_checks_skipped() == 0);
         BOOST_TEST_MESSAGE("left out " << bound.inner_checks_skipped() << ", redone " << bound.inner_checks_redone()
                                        << ", inner builds " << bound.neighbor_list().inner_builds);
       }
     }
   }
+  set_vector_gather_scatter(had_avx);
+  set_avx512(had_avx512);
+  set_avx512_kick_drift(true);
 }
 
 BOOST_AUTO_TEST_CASE(unchecked_kick_drift_groups_bound_speeds_and_report_non_finite_ones) {
-  // Where the fused steps leave the inner check out, the AVX-512 groups
+  // Where the fused steps leave the inner check out, the vector groups
   // return a bound on their grains' speeds (Moved::speed), from which
   // run_fused bounds the displacements; a NaN or infinite velocity or spin
-  // must make it HUGE_VAL, or a broken state would go on unnoticed.
+  // must make it HUGE_VAL, or a broken state would go on unnoticed. AVX2
+  // groups of four, then AVX-512 groups of eight, where the CPU has them.
 #if defined(__x86_64__)
+  if (!__builtin_cpu_supports("avx2")) {
+    BOOST_TEST_MESSAGE("no AVX2 on this CPU: nothing to test");
+    return;
+  }
+  {
+    Domain dom = test::open_box_3d(40.0, 6.0);
+    dom.gravity = {0.0, 0.0, 0.0};
+    Particles p;
+    for (int q = 0; q < 4; ++q) p.add({2.0 + 3.0 * q, 3.0, 5.0}, 1.0, {0.2 * q - 0.5, q == 1 ? 0.8 : -0.1, 0.3});
+    for (Load& l : p.load) l = Load{0, 0, 0, 0, 0, 0, 0, 0};
+    Particles a = p;
+    BOOST_TEST(unchecked_group4_speed(a, dom) == std::sqrt(0.5 * 0.5 + 0.8 * 0.8 + 0.3 * 0.3));
+    a = p;
+    a.mot[2].vz = std::nan("");
+    BOOST_TEST(unchecked_group4_speed(a, dom) == HUGE_VAL);
+    a = p;
+    a.mot[3].uy = -HUGE_VAL;  // (a spin)
+    BOOST_TEST(unchecked_group4_speed(a, dom) == HUGE_VAL);
+  }
   if (!detail::avx512_kick_paths) {
-    BOOST_TEST_MESSAGE("no AVX-512 kick-drift on this CPU: nothing to test");
+    BOOST_TEST_MESSAGE("no AVX-512 kick-drift on this CPU: the eight-grain form not tested");
     return;
   }
   Domain dom = test::open_box_3d(40.0, 6.0);
