@@ -75,8 +75,8 @@ inline void kick_grain(Motion& mo, const Load& f, double hdt, double im, double 
 struct Moved {
   double outer = 0.0, inner = 0.0;
   // A bound on the speed of the grains whose inner displacement was not
-  // checked (KickDrift8 with Check = false; 0: all were), HUGE_VAL where a
-  // velocity or spin is not finite.
+  // checked (KickDrift4 / KickDrift8 groups with Check = false; 0: all
+  // were), HUGE_VAL where a velocity or spin is not finite.
   double speed = 0.0;
   void take(const Moved& m) {  // the larger of each
     outer = std::max(outer, m.outer);
