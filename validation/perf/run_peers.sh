@@ -12,6 +12,10 @@
 # A peer that is not installed is skipped (and said so). Prints
 #   speedup_vs_best_peer X          (medians: best peer / sedrans)
 #   speedup_vs_best_peer_fastest X  (fastest blocks)
+#   speedup_vs_best_peer_paired X   (the median over the rounds of each
+#                                    round's own ratio of block medians: the
+#                                    host drifts between rounds more than
+#                                    within one; also for the 2-thread speed-up)
 set -u
 BUILD=${1:-build}
 ROUNDS=${2:-3}
@@ -49,12 +53,13 @@ median() { sort -g | awk '{a[NR]=$1} END {if (NR) print a[int((NR+1)/2)]; else p
 fastest() { sort -g | head -1; }
 short() { median < "$1"; }
 
-: > "$TMP/s1"; : > "$TMP/s0"; : > "$TMP/s2"; : > "$TMP/la"; : > "$TMP/li"
+: > "$TMP/s1"; : > "$TMP/s0"; : > "$TMP/s2"; : > "$TMP/la"; : > "$TMP/li"; : > "$TMP/pp"; : > "$TMP/p2"
 echo "peer scene: $(grep -m1 atoms "$DATA"), dt = $DT, $ROUNDS interleaved rounds of $BLOCKS blocks x $STEPS steps per code"
 "$BENCH" --time "$DATA" --steps 1 --blocks 1 | grep -m1 '^machine:'
 for r in $(seq 1 "$ROUNDS"); do
   sedrans_blocks --threads 1 > "$TMP/b"; cat "$TMP/b" >> "$TMP/s1"
-  line="round $r (block medians): sedrans(1t) $(short "$TMP/b")"
+  r1=$(short "$TMP/b"); rp=""
+  line="round $r (block medians): sedrans(1t) $r1"
   # the same engine with a one-level neighbour list (no inner list: every
   # pair within the 0.2 d skin walked every step, as in the peers)
   sedrans_blocks --threads 1 --inner-skin 0 > "$TMP/b"; cat "$TMP/b" >> "$TMP/s0"
@@ -63,17 +68,23 @@ for r in $(seq 1 "$ROUNDS"); do
     (cd "$TMP" && "$LMP" -in "$HERE/peer_lammps.in" -var data "$DATA" -var dt "$DT" -var steps "$STEPS" \
        -var blocks "$BLOCKS" -log none -screen "$TMP/lammps.out" >/dev/null 2>&1)
     loop_ns "$TMP/lammps.out" > "$TMP/b"; cat "$TMP/b" >> "$TMP/la"
-    if [ -s "$TMP/b" ]; then line="$line  lammps $(short "$TMP/b")"; else echo "LAMMPS failed:"; tail -5 "$TMP/lammps.out"; fi
+    if [ -s "$TMP/b" ]; then line="$line  lammps $(short "$TMP/b")"; rp=$(short "$TMP/b"); else echo "LAMMPS failed:"; tail -5 "$TMP/lammps.out"; fi
   fi
   if [ -n "$LIG" ]; then
     (cd "$TMP" && "$LIG" -in "$HERE/peer_liggghts.in" -var data "$DATA" -var dt "$DT" -var steps "$STEPS" \
        -var blocks "$BLOCKS" -log none -screen "$TMP/liggghts.out" >/dev/null 2>&1)
     loop_ns "$TMP/liggghts.out" > "$TMP/b"; cat "$TMP/b" >> "$TMP/li"
-    if [ -s "$TMP/b" ]; then line="$line  liggghts $(short "$TMP/b")"; else echo "LIGGGHTS failed:"; tail -5 "$TMP/liggghts.out"; fi
+    if [ -s "$TMP/b" ]; then
+      line="$line  liggghts $(short "$TMP/b")"
+      if [ -z "$rp" ] || awk -v a="$(short "$TMP/b")" -v b="$rp" 'BEGIN{exit !(a<b)}'; then rp=$(short "$TMP/b"); fi
+    else echo "LIGGGHTS failed:"; tail -5 "$TMP/liggghts.out"; fi
   fi
   OMP_NUM_THREADS=2 sedrans_blocks --threads 2 > "$TMP/b"; cat "$TMP/b" >> "$TMP/s2"
   line="$line  sedrans(2t) $(short "$TMP/b")"
   echo "$line"
+  # the round's own ratios (paired: the host drifts between rounds more than within one)
+  awk -v a="$r1" -v b="$(short "$TMP/b")" 'BEGIN{printf "%.6f\n", a/b}' >> "$TMP/p2"
+  [ -n "$rp" ] && awk -v a="$rp" -v b="$r1" 'BEGIN{printf "%.6f\n", a/b}' >> "$TMP/pp"
 done
 
 row() {  # label file
@@ -88,7 +99,7 @@ row "sedrans   2 threads" "$TMP/s2"
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a/b}'; }
 m1=$(median < "$TMP/s1"); f1=$(fastest < "$TMP/s1"); m0=$(median < "$TMP/s0"); f0=$(fastest < "$TMP/s0")
 m2=$(median < "$TMP/s2"); f2=$(fastest < "$TMP/s2")
-echo "2-thread speed-up: $(ratio "$m1" "$m2") (medians), $(ratio "$f1" "$f2") (fastest blocks)"
+echo "2-thread speed-up: $(ratio "$m1" "$m2") (medians), $(ratio "$f1" "$f2") (fastest blocks), $(ratio "$(median < "$TMP/p2")" 1) (median of the rounds' own ratios)"
 bm=""; bf=""
 for f in "$TMP/la" "$TMP/li"; do
   [ -s "$f" ] || continue
@@ -102,6 +113,7 @@ if [ -n "$bm" ]; then
   echo "speedup_vs_best_peer $(ratio "$bm" "$m1")"
   echo "speedup_vs_best_peer_fastest $(ratio "$bf" "$f1")"
   echo "speedup_vs_best_peer_one_level_list $(ratio "$bm" "$m0")"
+  echo "speedup_vs_best_peer_paired $(ratio "$(median < "$TMP/pp")" 1)  (median over the rounds of each round's best peer / sedrans block medians)"
 else
   echo "speedup_vs_best_peer n/a (no peer ran)"
 fi
