@@ -96,6 +96,21 @@ inline double speed_bound(const double* v, const double* w, int n) {
   return finite ? s : HUGE_VAL;
 }
 
+// Grain i's squared displacement since the inner build in units of its q_i
+// (x, y, z: its position; NaN: HUGE_VAL): the check of kick_drift_one and
+// of System::run_fused's exact pass, so the two give the same value.
+template <bool Is3D>
+inline double inner_moved(const NeighborList& nl, std::size_t i, double x, double y, double z, double L, double hL,
+                          double W, double hW) {
+  const double ex = min_image(x - nl.xi0[i], L, hL), ez = z - nl.zi0[i];
+  double e2 = ex * ex + ez * ez;
+  if constexpr (Is3D) {
+    const double ey = min_image(y - nl.yi0[i], W, hW);
+    e2 += ey * ey;
+  }
+  return nan_huge(e2 * nl.inv_q2[i]);
+}
+
 // First half-kick + drift of grain i; returns its displacements since the
 // last list builds (NaN-safe), and starts the next force evaluation
 // (gravity + floor) while the grain is in cache.
@@ -120,17 +135,13 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
   if (xn >= L) xn -= L; else if (xn < 0.0) xn += L;
   q.x = xn;
   q.z += dt * mo.vz;
-  const double ex = min_image(xn - nl.xi0[i], L, hL), ez = q.z - nl.zi0[i];
-  double e2 = ex * ex + ez * ez;
   if constexpr (Is3D) {
     double yn = q.y + dt * mo.vy;
     if (yn >= W) yn -= W; else if (yn < 0.0) yn += W;
     q.y = yn;
-    const double ey = min_image(yn - nl.yi0[i], W, hW);
-    e2 += ey * ey;
   }
   body_and_floor<Is3D>(p, dom, model, fh, dt, i);
-  const double ri = nan_huge(e2 * nl.inv_q2[i]);
+  const double ri = inner_moved<Is3D>(nl, i, q.x, q.y, q.z, L, hL, W, hW);
   if constexpr (!Outer) return {0.0, ri};
   const double dx = min_image(q.x - nl.x0[i], L, hL), dz = q.z - nl.z0[i];
   const double dy = Is3D ? min_image(q.y - nl.y0[i], W, hW) : 0.0;

@@ -361,8 +361,8 @@ Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighbo
 
 namespace {
 // The largest squared displacement of a mobile grain since the inner build,
-// in units of its q_i: kick_drift_one's operations on the drifted positions,
-// so the same value as the passes' checks (NaN: HUGE_VAL).
+// in units of its q_i (detail::inner_moved, the passes' check: the same values).
+template <bool Is3D>
 double inner_moved_all(const Particles& p, const Domain& dom, const NeighborList& nl) {
   const std::size_t n = p.size();
   if (nl.inv_q2.size() != n) return HUGE_VAL;
@@ -371,13 +371,7 @@ double inner_moved_all(const Particles& p, const Domain& dom, const NeighborList
   for (std::size_t i = 0; i < n; ++i) {
     if (p.mot[i].inv_mass == 0.0) continue;
     const PosRad& q = p.pos[i];
-    const double ex = detail::min_image(q.x - nl.xi0[i], L, hL), ez = q.z - nl.zi0[i];
-    double e2 = ex * ex + ez * ez;
-    if (dom.is_3d()) {
-      const double ey = detail::min_image(q.y - nl.yi0[i], W, hW);
-      e2 += ey * ey;
-    }
-    m = std::max(m, detail::nan_huge(e2 * nl.inv_q2[i]));
+    m = std::max(m, detail::inner_moved<Is3D>(nl, i, q.x, q.y, q.z, L, hL, W, hW));
   }
   return m;
 }
@@ -436,7 +430,8 @@ void System::run_fused(long steps) {
       grow = (dt_ * moved.speed * (1.0 + 1e-9) + slop) * inv_q;
       rho = std::max(rho + grow, std::sqrt(moved.inner));
       if (!(rho < limit)) {  // (NaN too)
-        moved.inner = std::max(moved.inner, inner_moved_all(p_, dom_, nl_));
+        moved.inner = std::max(moved.inner, dom_.is_3d() ? inner_moved_all<true>(p_, dom_, nl_)
+                                                         : inner_moved_all<false>(p_, dom_, nl_));
         rho = std::sqrt(moved.inner);
         ++inner_redone_;
       }
