@@ -272,22 +272,22 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
       if (g_alternate) sys.set_fused_passes(b);
       else sys.set_inner_bound(b);
     };
-    std::vector<double> un, fu, ratio;
+    std::vector<double> a_ns, b_ns, ratio;
     for (int b = 0; b < blocks; ++b) {
       use_b(false);
-      un.push_back(time_steps(sys, threads, per_block));
+      a_ns.push_back(time_steps(sys, threads, per_block));
       use_b(true);
-      fu.push_back(time_steps(sys, threads, per_block));
-      ratio.push_back(fu.back() / un.back());
+      b_ns.push_back(time_steps(sys, threads, per_block));
+      ratio.push_back(b_ns.back() / a_ns.back());
     }
-    std::printf("sedrans_%s_ns_per_particle_step %.2f  (median; fastest %.2f)\n", a_name, median(un),
-                *std::min_element(un.begin(), un.end()));
-    std::printf("sedrans_%s_ns_per_particle_step %.2f  (median; fastest %.2f)\n", b_name, median(fu),
-                *std::min_element(fu.begin(), fu.end()));
+    std::printf("sedrans_%s_ns_per_particle_step %.2f  (median; fastest %.2f)\n", a_name, median(a_ns),
+                *std::min_element(a_ns.begin(), a_ns.end()));
+    std::printf("sedrans_%s_ns_per_particle_step %.2f  (median; fastest %.2f)\n", b_name, median(b_ns),
+                *std::min_element(b_ns.begin(), b_ns.end()));
     std::printf("sedrans_%s_over_%s %.4f  (median of %d pairs of blocks of %ld steps; range %.4f..%.4f)\n", b_name,
                 a_name, median(ratio), blocks, per_block, *std::min_element(ratio.begin(), ratio.end()),
                 *std::max_element(ratio.begin(), ratio.end()));
-    block_ns = fu;
+    block_ns = b_ns;
   } else {
     for (int b = 0; b < blocks; ++b) block_ns.push_back(time_steps(sys, threads, per_block));
   }
