@@ -22,7 +22,11 @@
 //                                      --check-inner checks every grain's inner displacement
 //                                      in every step (System::set_inner_bound(false); same
 //                                      values); --alternate-inner-bound times B pairs of
-//                                      blocks, with that check and without, as above
+//                                      blocks, with that check and without, as above;
+//                                      --units S cuts a threaded step into S work units
+//                                      (System::set_work_units; the default follows the
+//                                      grain count); --alternate-units A times B pairs of
+//                                      blocks with A units and with S (or the default)
 //   sedrans_bench --time quasi2d ...   the same for the quasi-2D paper bed of the full table
 //   sedrans_bench --time FILE|quasi2d --force-pass C [--steps N] [--blocks B] [--threads T]
 //                                      N steps, then B blocks of C force evaluations at the
@@ -76,6 +80,8 @@ bool g_unfused = false;    // --unfused: System::set_fused_passes(false) in --ti
 bool g_alternate = false;  // --alternate-fused: blocks unfused and fused in turn, in one process
 bool g_check_inner = false;      // --check-inner: System::set_inner_bound(false)
 bool g_alternate_bound = false;  // --alternate-inner-bound: blocks without and with the inner bound in turn
+int g_units = 0;                 // --units: System::set_work_units (0: the default for the grain count)
+int g_alternate_units = -1;      // --alternate-units A: blocks with A work units and with g_units in turn
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -244,6 +250,7 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
   System sys = file == "quasi2d" ? quasi2d_paper_bed() : peer_system(file);
   if (g_unfused) sys.set_fused_passes(false);
   if (g_check_inner) sys.set_inner_bound(false);
+  sys.set_work_units(g_units);
   if (inner_skin >= 0) {
     sys.set_inner_skin(inner_skin);
     sys.mutable_particles();  // the list is built again, with that inner skin, before the first step
@@ -263,14 +270,20 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
   }
   std::vector<double> block_ns;
   const long per_block = std::max(1L, steps / blocks);
-  if (g_alternate || g_alternate_bound) {  // pairs of blocks, A then B, on the same trajectory (the same values)
+  if (g_alternate || g_alternate_bound || g_alternate_units >= 0) {  // pairs of blocks, A then B, on one trajectory
     // --alternate-fused: A unfused, B fused; --alternate-inner-bound: A checks
     // the inner displacements every step, B leaves the check out where it can
-    const char* a_name = g_alternate ? "unfused" : "inner_check_every_step";
-    const char* b_name = g_alternate ? "fused" : "inner_bound";
+    // (both: the same values); --alternate-units A: A with A work units, B
+    // with --units (or the default); threads > 1: other roundings, so the
+    // trajectory is the one of the mixed run
+    const std::string a_units = "units_" + std::to_string(g_alternate_units);
+    const std::string b_units = "units_" + std::to_string(g_units > 0 || threads == 1 ? g_units : sys.work_units());
+    const char* a_name = g_alternate ? "unfused" : g_alternate_bound ? "inner_check_every_step" : a_units.c_str();
+    const char* b_name = g_alternate ? "fused" : g_alternate_bound ? "inner_bound" : b_units.c_str();
     auto use_b = [&](bool b) {
       if (g_alternate) sys.set_fused_passes(b);
-      else sys.set_inner_bound(b);
+      else if (g_alternate_bound) sys.set_inner_bound(b);
+      else sys.set_work_units(b ? g_units : g_alternate_units);
     };
     std::vector<double> a_ns, b_ns, ratio;
     for (int b = 0; b < blocks; ++b) {
@@ -479,10 +492,12 @@ int main(int argc, char** argv) {
       else if (k == "--alternate-fused") g_alternate = true;
       else if (k == "--check-inner") g_check_inner = true;
       else if (k == "--alternate-inner-bound") g_alternate_bound = true;
+      else if (k == "--units") g_units = std::max(0, std::stoi(val()));
+      else if (k == "--alternate-units") g_alternate_units = std::max(0, std::stoi(val()));
       else if (k == "--write-profile") profile = val();
       else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --kick-drift-avx2, --unfused, --alternate-fused, --check-inner, --alternate-inner-bound, --force-pass CALLS, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --kick-drift-avx2, --unfused, --alternate-fused, --check-inner, --alternate-inner-bound, --units S, --alternate-units A, --force-pass CALLS, --write-profile PATH)");
     }
     if (profile.empty()) print_machine();
     if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks, force_pass);

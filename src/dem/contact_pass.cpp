@@ -556,7 +556,7 @@ SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const s
     double* li = reinterpret_cast<double*>(b + 8 * std::size_t{ii[p]});
     _mm512_store_pd(li, _mm512_add_pd(_mm512_load_pd(li), R[p]));
     const std::size_t j8 = jj[p];
-    double* lj = !Spill || j8 < hi8 ? reinterpret_cast<double*>(b + 8 * j8) : &acc.spill[acc.slot[j8 / 8 - acc.hi]].fx;
+    double* lj = !Spill || j8 < hi8 ? reinterpret_cast<double*>(b + 8 * j8) : &acc.spilled(j8 / 8).fx;
     _mm512_store_pd(lj, _mm512_add_pd(_mm512_load_pd(lj), _mm512_xor_pd(R[p], flip)));
   }
 }

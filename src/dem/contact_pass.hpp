@@ -26,19 +26,34 @@
 
 namespace sedrans::dem::detail {
 
-// Where a thread's contact forces go: grains below `hi` straight into the
-// load array (a thread owns the rows [lo, hi), and j > i, so no other thread
-// writes there), grains from `hi` on into a small private spill buffer that
-// is added after the loop: grain k >= hi at spill[slot[k - hi]], one slot
-// per grain that the thread's rows reach (System::RowSplit). Few rows reach
-// past hi, but they reach far: the periodic neighbours of the first rows
-// are the last grains.
+// Where the contact forces of a work unit go: grains below `hi` straight
+// into the load array (the unit owns the rows [lo, hi), and j > i, so no
+// other unit writes there), grains from `hi` on into the unit's spill
+// entries, added after the pass (System::RowSplit): grain k >= hi at
+// spill[slot[k - hi]] where k - hi < win, else at spill[far_r[q]] with
+// far_k[q] = k. Few rows reach past hi, most of them to the grains just
+// past it; the periodic neighbours of the first rows are the last grains
+// (the far list). One thread: no spill (spill == nullptr, every j < hi).
 struct Sink {
   Load* main;
   std::size_t hi;
-  Load* spill;  // nullptr: no grain at or past hi is reached
-  const std::uint32_t* slot;
-  Load& at(std::size_t k) const { return k < hi ? main[k] : spill[slot[k - hi]]; }
+  Load* spill = nullptr;
+  const std::uint32_t* slot = nullptr;
+  std::size_t win = 0;
+  const std::uint32_t* far_k = nullptr;  // ascending
+  const std::uint32_t* far_r = nullptr;
+  std::size_t nfar = 0;
+  Load& at(std::size_t k) const { return k < hi ? main[k] : spilled(k); }
+  Load& spilled(std::size_t k) const {
+    const std::size_t d = k - hi;
+    if (d < win) return spill[slot[d]];
+    std::size_t a = 0, b = nfar;  // (k is in the far list: the unit's rows reach it)
+    while (b - a > 1) {
+      const std::size_t c = (a + b) / 2;
+      if (far_k[c] <= k) a = c; else b = c;
+    }
+    return spill[far_r[a]];
+  }
 };
 
 // Contact forces of the rows [i0, i1) into acc, histories advanced by h

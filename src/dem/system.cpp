@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -27,84 +28,203 @@ using detail::KickDrift8;
 using detail::avx512_kick_paths;
 #endif
 
-// Row ranges of the threads (equal numbers of walked pairs) and their spill
-// slots (the grains past the range end that its rows reach), for one list:
-// recomputed only when the list or the thread count changes (it was a serial
-// pass over every row, every step).
-void System::RowSplit::update(const NeighborList& nl, std::size_t n, int threads) {
-  if (threads == this->threads && builds == nl.builds && inner_builds == nl.inner_builds && rows == n) return;
-  this->threads = threads;
+// The work units of a threaded contact pass (System::RowSplit): rows cut at
+// equal numbers of listed pairs; per unit, the grains past its range that
+// its rows reach, numbered in grain order. Recomputed only when the list or
+// the unit count changes (after list builds: one walk of the inner list).
+void System::RowSplit::update(const NeighborList& nl, std::size_t n, int units) {
+  if (units == this->units && builds == nl.builds && inner_builds == nl.inner_builds && rows == n) return;
+  this->units = units;
   builds = nl.builds;
   inner_builds = nl.inner_builds;
   rows = n;
   const std::size_t pairs = nl.inbr.size();
-  lo.assign(threads, 0);
-  hi.assign(threads, 0);
-  auto row_at = [&](int q) -> std::size_t {
-    const std::uint32_t target = static_cast<std::uint32_t>(pairs * q / threads);
-    return static_cast<std::size_t>(std::lower_bound(nl.istart.begin(), nl.istart.end() - 1, target) -
+  const std::size_t S = static_cast<std::size_t>(units);
+  lo.assign(S, 0);
+  hi.assign(S, 0);
+  auto row_at = [&](std::size_t q) -> std::size_t {
+    const std::uint32_t target = static_cast<std::uint32_t>(pairs * q / S);
+    return static_cast<std::size_t>(std::lower_bound(nl.istart.begin(), nl.istart.begin() + n, target) -
                                     nl.istart.begin());
   };
-  for (int t = 0; t < threads; ++t) {
-    lo[t] = t == 0 ? 0 : row_at(t);
-    hi[t] = t == threads - 1 ? n : row_at(t + 1);
+  for (std::size_t u = 0; u < S; ++u) {
+    lo[u] = u == 0 ? 0 : hi[u - 1];
+    hi[u] = u + 1 == S ? n : std::max(lo[u], row_at(u + 1));
   }
-  // Slots only for the grains reached, numbered in grain order. (The window
-  // of every grain from hi[t] to the farthest one reached, as before, held
-  // all of the next thread's grains on a spatially sorted bed, since the
-  // first rows reach the last grains through the periodic boundary: 7500
-  // loads zeroed and added every step at 2 threads on the peer scene.)
-  off.assign(threads + 1, 0);
-  soff.assign(threads + 1, 0);
+  off.assign(S + 1, 0);
+  soff.assign(S + 1, 0);
+  win.assign(S, 0);
+  foff.assign(S + 1, 0);
   slot.clear();
-  std::vector<std::uint8_t> reached(n, 0);
-  std::size_t count = 0;
-  for (int t = 0; t < threads; ++t) {
-    soff[t] = slot.size();
-    slot.resize(slot.size() + (n - hi[t]), no_slot);
-    std::uint32_t* s = slot.data() + soff[t];
-    for (std::uint32_t e = nl.istart[lo[t]]; e < nl.istart[hi[t]]; ++e)
-      if (nl.inbr[e] >= hi[t]) s[nl.inbr[e] - hi[t]] = 0;
-    std::uint32_t k = 0;
-    for (std::size_t g = hi[t]; g < n; ++g)
-      if (s[g - hi[t]] != no_slot) {
-        s[g - hi[t]] = k++;
-        reached[g] = 1;
+  far_k.clear();
+  far_r.clear();
+  std::vector<std::uint32_t> mark(n, 0), count(n, 0), reach;  // mark: 1 + the last unit that reached the grain
+  std::vector<std::vector<std::uint32_t>> reached(S);
+  // the rows that reach past the range, in runs (rows less than row_gap
+  // apart joined): only they take the spill test per entry
+  constexpr std::uint32_t row_gap = 32;
+  spill_rows.clear();
+  srow_start.assign(S + 1, 0);
+  for (std::size_t u = 0; u < S; ++u) {
+    reach.clear();
+    srow_start[u] = spill_rows.size();
+    for (std::size_t i = lo[u]; i < hi[u]; ++i) {
+      bool spills = false;
+      for (std::uint32_t e = nl.istart[i]; e < nl.istart[i + 1]; ++e) {
+        const std::uint32_t j = nl.inbr[e];
+        if (j < hi[u]) continue;
+        spills = true;
+        if (mark[j] != u + 1) {
+          mark[j] = static_cast<std::uint32_t>(u + 1);
+          reach.push_back(j);
+          ++count[j];
+        }
       }
-    count += k;
-    off[t + 1] = count;
+      if (!spills) continue;
+      const auto row = static_cast<std::uint32_t>(i);
+      if (spill_rows.size() > srow_start[u] && row - spill_rows.back()[1] < row_gap) spill_rows.back()[1] = row + 1;
+      else spill_rows.push_back({row, row + 1});
+    }
+    std::sort(reach.begin(), reach.end());
+    // the window: the grains up to two unit lengths past the range (the
+    // next units' first grains); beyond it the far list
+    const std::size_t cap = 2 * (hi[u] - lo[u]) + 64;
+    std::size_t w = 0;
+    for (std::uint32_t k : reach)
+      if (k - hi[u] < cap) w = k - hi[u] + 1;
+    win[u] = w;
+    soff[u] = slot.size();
+    slot.resize(slot.size() + w, 0);
+    for (std::size_t r = 0; r < reach.size(); ++r) {
+      const std::size_t d = reach[r] - hi[u];
+      if (d < w) {
+        slot[soff[u] + d] = static_cast<std::uint32_t>(r);
+      } else {
+        far_k.push_back(reach[r]);
+        far_r.push_back(static_cast<std::uint32_t>(r));
+      }
+    }
+    foff[u + 1] = far_k.size();
+    off[u + 1] = off[u] + reach.size();
+    reached[u] = reach;
   }
-  soff[threads] = slot.size();
+  soff[S] = slot.size();
+  srow_start[S] = spill_rows.size();
+  // the merge: per spilled grain, its spill entries in unit order
   spilled.clear();
-  for (std::size_t g = 0; g < n; ++g)
-    if (reached[g]) spilled.push_back(static_cast<std::uint32_t>(g));
+  sstart.assign(1, 0);
+  std::vector<std::uint32_t> at(n, 0);  // spilled[at[k]] = k
+  for (std::size_t k = 0; k < n; ++k)
+    if (count[k]) {
+      at[k] = static_cast<std::uint32_t>(spilled.size());
+      spilled.push_back(static_cast<std::uint32_t>(k));
+      sstart.push_back(sstart.back() + count[k]);
+    }
+  src.assign(sstart.back(), 0);
+  std::vector<std::uint32_t> fill(sstart.begin(), sstart.end() - 1);
+  for (std::size_t u = 0; u < S; ++u)
+    for (std::size_t r = 0; r < reached[u].size(); ++r)
+      src[fill[at[reached[u][r]]]++] = static_cast<std::uint32_t>(off[u] + r);
+  // the deferred ranges: spilled grains of one unit less than gap apart
+  // joined (their kick-drift in vector groups); range r waits for the units
+  // that reach its grains (unit u's ranges to count down at its end:
+  // deps[dep_start[u] .. dep_start[u + 1])) and for its own unit's rows up
+  // to its end: need[r] count-downs
+  constexpr std::uint32_t gap = 8;
+  deferred.clear();
+  dspill.clear();
+  std::vector<std::uint32_t> unit_of;
+  std::size_t v = 0;
+  for (std::size_t d = 0; d < spilled.size(); ++d) {
+    const std::uint32_t k = spilled[d];
+    while (k >= hi[v]) ++v;
+    if (!deferred.empty() && unit_of.back() == v && k - deferred.back()[1] < gap) {
+      deferred.back()[1] = k + 1;
+      dspill.back()[1] = static_cast<std::uint32_t>(d + 1);
+    } else {
+      deferred.push_back({k, k + 1});
+      dspill.push_back({static_cast<std::uint32_t>(d), static_cast<std::uint32_t>(d + 1)});
+      unit_of.push_back(static_cast<std::uint32_t>(v));
+    }
+  }
+  const std::size_t R = deferred.size();
+  dstart.assign(S + 1, 0);
+  for (std::size_t r = 0; r < R; ++r) ++dstart[unit_of[r] + 1];
+  std::partial_sum(dstart.begin(), dstart.end(), dstart.begin());
+  std::vector<std::uint32_t> range_of(n, 0);
+  for (std::size_t r = 0; r < R; ++r)
+    for (std::uint32_t k = deferred[r][0]; k < deferred[r][1]; ++k) range_of[k] = static_cast<std::uint32_t>(r);
+  std::vector<std::vector<std::uint32_t>> waits(S);  // unit u: the ranges that wait for it
+  std::vector<std::uint32_t> last(R, 0);  // 1 + the last unit noted for the range
+  need.assign(R, 0);
+  for (std::size_t u = 0; u < S; ++u)
+    for (std::uint32_t k : reached[u]) {
+      const std::uint32_t r = range_of[k];
+      if (last[r] == u + 1) continue;
+      last[r] = static_cast<std::uint32_t>(u + 1);
+      waits[u].push_back(r);
+      ++need[r];
+    }
+  for (std::size_t r = 0; r < R; ++r) ++need[r];  // and its own unit (counted down after the slab with its end)
+  deps.clear();
+  dep_start.assign(1, 0);
+  for (std::size_t u = 0; u < S; ++u) {
+    deps.insert(deps.end(), waits[u].begin(), waits[u].end());
+    dep_start.push_back(deps.size());
+  }
+  countdown.assign(R, 0);
+}
+
+Sink System::RowSplit::sink(Load* main, Load* spill, int u) const {
+  Sink s{main, hi[u]};
+  if (off[u + 1] == off[u]) return s;  // (reaches no grain past its range)
+  s.spill = spill + off[u];
+  s.slot = slot.data() + soff[u];
+  s.win = win[u];
+  s.far_k = far_k.data() + foff[u];
+  s.far_r = far_r.data() + foff[u];
+  s.nfar = foff[u + 1] - foff[u];
+  return s;
+}
+
+void System::set_work_units(int units) {
+  if (units < 0 || units > max_work_units) {
+    std::ostringstream s;
+    s << "DEM work units = " << units << " (allowed 0 to " << max_work_units << "; 0: the default for the grain count)";
+    throw InputError(s.str());
+  }
+  work_units_ = units;
+}
+
+int System::work_units_for(std::size_t n) {
+  // about 1000 rows per unit, 4 to 64 units (sedrans_bench --units)
+  return static_cast<int>(std::clamp<std::size_t>(n / 1000, 4, 64));
 }
 
 namespace {
 
-// The spills of a threaded contact pass added to the loads of the grains
-// they reach, in thread order (deterministic); a worksharing loop of the
-// enclosing parallel region, after its barrier.
-void merge_spills(Particles& p, const System::RowSplit& split, const std::vector<Load>& buf) {
-  const auto& hi = split.hi;
-  const auto& off = split.off;
-  const auto& soff = split.soff;
-  const std::uint32_t* slot = split.slot.data();
-  const auto& spilled = split.spilled;
-  const int threads = split.threads;
-#pragma omp for schedule(static)
-  for (std::size_t d = 0; d < spilled.size(); ++d) {
-    const std::size_t g = spilled[d];
-    Load& l = p.load[g];
-    for (int u = 0; u < threads; ++u) {
-      if (g < hi[u]) continue;
-      const std::uint32_t k = slot[soff[u] + g - hi[u]];
-      if (k == System::RowSplit::no_slot) continue;
-      const Load& b = buf[off[u] + k];
+// The spill entries of spilled grains [d0, d1) added to their loads, in
+// unit order (the same order for any thread count).
+void merge_spills(Particles& p, const System::RowSplit& split, const std::vector<Load>& buf, std::size_t d0,
+                  std::size_t d1) {
+  const std::uint32_t* sstart = split.sstart.data();
+  const std::uint32_t* src = split.src.data();
+  for (std::size_t d = d0; d < d1; ++d) {
+    Load& l = p.load[split.spilled[d]];
+    for (std::uint32_t e = sstart[d]; e < sstart[d + 1]; ++e) {
+      const Load& b = buf[src[e]];
       l.fx += b.fx; l.fy += b.fy; l.fz += b.fz;
       l.mx += b.mx; l.my += b.my; l.mz += b.mz;
     }
   }
+}
+
+// All spills of a threaded contact pass; a worksharing loop of the
+// enclosing parallel region, after its barrier.
+void merge_spills(Particles& p, const System::RowSplit& split, const std::vector<Load>& buf) {
+  const std::size_t n = split.spilled.size(), T = omp_get_num_threads(), t = omp_get_thread_num();
+  merge_spills(p, split, buf, n * t / T, n * (t + 1) / T);
+#pragma omp barrier
 }
 
 template <bool Is3D>
@@ -114,34 +234,54 @@ void contact_rows(const Particles& p, const Domain& dom, const ContactModel& m, 
   else detail::contact_rows_2d(p, dom, m, nl, h, i0, i1, sink);
 }
 
+// contact_rows on the rows [a, b) of work unit u: the rows that reach past
+// the unit's range into its spill entries (sink), the others without the
+// spill test (q: the unit's first spill run that may still lie at or past a).
+template <bool Is3D>
+void unit_rows(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
+               std::size_t a, std::size_t b, const Sink& sink, const System::RowSplit& split, int u,
+               std::size_t& q) {
+  const Sink clean{sink.main, sink.hi};
+  const auto& runs = split.spill_rows;
+  const std::size_t qe = split.srow_start[u + 1];
+  for (std::size_t i = a; i < b;) {
+    while (q < qe && runs[q][1] <= i) ++q;
+    if (q == qe || runs[q][0] >= b) {
+      contact_rows<Is3D>(p, dom, m, nl, h, i, b, clean);
+      return;
+    }
+    const std::size_t s0 = std::max<std::size_t>(i, runs[q][0]), s1 = std::min<std::size_t>(b, runs[q][1]);
+    if (i < s0) contact_rows<Is3D>(p, dom, m, nl, h, i, s0, clean);
+    contact_rows<Is3D>(p, dom, m, nl, h, s0, s1, sink);
+    i = s1;
+  }
+}
+
 template <bool Is3D>
 void compute_impl(Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl,
-                  std::vector<double>& fh, std::vector<Load>& buf, double h, int threads, bool body_done,
-                  System::RowSplit& split) {
+                  std::vector<double>& fh, std::vector<Load>& buf, double h, int threads, int units,
+                  bool body_done, System::RowSplit& split) {
   const std::size_t n = p.size();
-  if (threads <= 1) {
+  if (units == 0) {  // (one thread: no units, no spills)
     if (!body_done)
       for (std::size_t i = 0; i < n; ++i) body_and_floor<Is3D>(p, dom, m, fh.data(), h, i);
-    contact_rows<Is3D>(p, dom, m, nl, h, 0, n, Sink{p.load.data(), n, nullptr, nullptr});
+    contact_rows<Is3D>(p, dom, m, nl, h, 0, n, Sink{p.load.data(), n});
     return;
   }
-  // contiguous row ranges holding equal numbers of pairs, and the spill
-  // window of each (grains past the range end that its pairs reach)
-  split.update(nl, n, threads);
-  const auto& lo = split.lo;
-  const auto& hi = split.hi;
-  const auto& off = split.off;
-  const std::uint32_t* slot = split.slot.data();
-  buf.assign(off[threads], Load{0, 0, 0, 0, 0, 0, 0, 0});
+  split.update(nl, n, units);
+  buf.assign(split.off[units], Load{0, 0, 0, 0, 0, 0, 0, 0});
 #pragma omp parallel num_threads(threads)
   {
-    const int t = omp_get_thread_num();
     if (!body_done) {
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) body_and_floor<Is3D>(p, dom, m, fh.data(), h, i);
     }
-    contact_rows<Is3D>(p, dom, m, nl, h, lo[t], hi[t], Sink{p.load.data(), hi[t], buf.data() + off[t], slot + split.soff[t]});
-#pragma omp barrier
+#pragma omp for schedule(dynamic, 1)
+    for (int u = 0; u < units; ++u) {
+      std::size_t q = split.srow_start[u];
+      unit_rows<Is3D>(p, dom, m, nl, h, split.lo[u], split.hi[u], split.sink(p.load.data(), buf.data(), u), split,
+                      u, q);
+    }
     merge_spills(p, split, buf);
   }
 }
@@ -191,9 +331,9 @@ void System::compute_forces(bool advance) {
   const double h = advance ? dt_ : 0.0;
   // when advancing, kick_drift has already set gravity + floor forces
   if (dom_.is_3d())
-    compute_impl<true>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, advance, split_);
+    compute_impl<true>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, pass_units(), advance, split_);
   else
-    compute_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, advance, split_);
+    compute_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, h, threads_, pass_units(), advance, split_);
 }
 
 #if defined(__x86_64__)
@@ -312,12 +452,53 @@ Moved kick_drift_any(Particles& p, const Domain& dom, const ContactModel& model,
 // bed 0.934.
 constexpr std::size_t fused_slab = 1024;
 
+// The work units of a step handed to the threads: thread t owns a
+// contiguous block of them (the t-th of `threads`) and takes its own from
+// the front; once they are gone it takes the other blocks' from the back.
+// So each thread walks neighbouring units (their shared grains stay in its
+// cache) and a thread slowed by the machine gives its last units away. Any
+// order of the units gives the same values (RowSplit).
+class UnitQueue {
+ public:
+  UnitQueue(int units, int threads) : blocks_(static_cast<std::size_t>(threads)) {
+    for (int t = 0; t < threads; ++t) {
+      const std::uint64_t f = static_cast<std::uint64_t>(units) * t / threads;
+      const std::uint64_t b = static_cast<std::uint64_t>(units) * (t + 1) / threads;
+      blocks_[t].fb.store(f | b << 32, std::memory_order_relaxed);
+    }
+  }
+  // The next unit for thread t; -1: none left.
+  int take(int t) {
+    const int T = static_cast<int>(blocks_.size());
+    if (t < T) {
+      std::uint64_t x = blocks_[t].fb.load(std::memory_order_relaxed);
+      while ((x & 0xffffffffu) < (x >> 32))
+        if (blocks_[t].fb.compare_exchange_weak(x, x + 1, std::memory_order_relaxed)) return static_cast<int>(x & 0xffffffffu);
+    }
+    for (int k = 1; k <= T; ++k) {  // the other blocks, from the back
+      auto& fb = blocks_[(t + k) % T].fb;
+      std::uint64_t x = fb.load(std::memory_order_relaxed);
+      while ((x & 0xffffffffu) < (x >> 32))
+        if (fb.compare_exchange_weak(x, x - (std::uint64_t{1} << 32), std::memory_order_relaxed))
+          return static_cast<int>((x >> 32) - 1);
+    }
+    return -1;
+  }
+
+ private:
+  struct alignas(64) Block {
+    std::atomic<std::uint64_t> fb{0};  // front | back << 32: the units [front, back) not yet taken
+  };
+  std::vector<Block> blocks_;
+};
+
 template <bool Is3D>
 Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, std::vector<double>& fh,
-                 std::vector<Load>& buf, double dt, int threads, System::RowSplit& split, bool fixed, bool check) {
+                 std::vector<Load>& buf, double dt, int threads, int units, System::RowSplit& split, bool fixed,
+                 bool check) {
   const std::size_t n = p.size();
-  if (threads <= 1) {
-    const Sink all{p.load.data(), n, nullptr, nullptr};
+  if (units == 0) {  // (one thread: no units, no spills)
+    const Sink all{p.load.data(), n};
     Moved moved;
     for (std::size_t a = 0; a < n; a += fused_slab) {
       const std::size_t b = std::min(n, a + fused_slab);
@@ -326,33 +507,48 @@ Moved fused_impl(Particles& p, const Domain& dom, const ContactModel& m, Neighbo
     }
     return moved;
   }
-  split.update(nl, n, threads);
-  const auto& lo = split.lo;
-  const auto& hi = split.hi;
-  const auto& spilled = split.spilled;
-  buf.assign(split.off[threads], Load{0, 0, 0, 0, 0, 0, 0, 0});
+  split.update(nl, n, units);
+  buf.assign(split.off[units], Load{0, 0, 0, 0, 0, 0, 0, 0});
+  const auto& deferred = split.deferred;
+  std::copy(split.need.begin(), split.need.end(), split.countdown.begin());
+  UnitQueue queue(units, threads);
   double inner = 0.0, speed = 0.0;
 #pragma omp parallel num_threads(threads) reduction(max : inner, speed)
   {
-    const int t = omp_get_thread_num();
-    const Sink sink{p.load.data(), hi[t], buf.data() + split.off[t], split.slot.data() + split.soff[t]};
-    auto s = std::lower_bound(spilled.begin(), spilled.end(), static_cast<std::uint32_t>(lo[t]));
     Moved moved;
-    for (std::size_t a = lo[t]; a < hi[t]; a += fused_slab) {
-      const std::size_t b = std::min(hi[t], a + fused_slab);
-      contact_rows<Is3D>(p, dom, m, nl, dt, a, b, sink);
-      std::size_t g = a;  // the grains of [a, b) between the spilled ones
-      for (; s != spilled.end() && *s < b; ++s) {
-        moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, *s, fixed, check));
-        g = *s + 1;
+    // a deferred range counted down; the last count-down merges its spills
+    // and kick-drifts it
+    auto count_down = [&](std::size_t d) {
+      if (std::atomic_ref<int>(split.countdown[d]).fetch_sub(1, std::memory_order_acq_rel) != 1) return;
+      merge_spills(p, split, buf, split.dspill[d][0], split.dspill[d][1]);
+      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, deferred[d][0], deferred[d][1], fixed, check));
+    };
+    const int t = omp_get_thread_num();
+    for (int u; (u = queue.take(t)) >= 0;) {
+      const Sink sink = split.sink(p.load.data(), buf.data(), u);
+      const std::size_t hi = split.hi[u], r1 = split.dstart[u + 1];
+      std::size_t g = split.lo[u], r = split.dstart[u], own = r;  // g: the first grain not yet kick-drifted
+      std::size_t q = split.srow_start[u];
+      for (std::size_t a = split.lo[u]; a < hi; a += fused_slab) {
+        const std::size_t b = std::min(hi, a + fused_slab);
+        unit_rows<Is3D>(p, dom, m, nl, dt, a, b, sink, split, u, q);
+        while (g < b) {  // the grains of [a, b) outside the deferred ranges
+          if (r < r1 && deferred[r][0] < b) {
+            if (g < deferred[r][0])
+              moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, deferred[r][0], fixed, check));
+            g = std::max<std::size_t>(g, deferred[r][1]);
+            ++r;
+          } else {
+            moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, b, fixed, check));
+            g = b;
+          }
+        }
+        // the unit's rows up to b are done: its deferred ranges that end there
+        for (; own < r1 && deferred[own][1] <= b; ++own) count_down(own);
       }
-      moved.take(kick_drift_span<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, g, b, fixed, check));
+      // the unit's rows are done: the deferred ranges it reaches
+      for (std::size_t e = split.dep_start[u]; e < split.dep_start[u + 1]; ++e) count_down(split.deps[e]);
     }
-#pragma omp barrier
-    merge_spills(p, split, buf);  // (ends with a barrier)
-#pragma omp for schedule(static)
-    for (std::size_t d = 0; d < spilled.size(); ++d)
-      moved.take(kick_drift_one<Is3D, true, false>(p, dom, m, nl, fh.data(), dt, spilled[d]));
     inner = std::max(inner, moved.inner);
     speed = std::max(speed, moved.speed);
   }
@@ -451,8 +647,8 @@ void System::run_fused(long steps) {
     // this step's forces and the next step's kick-drift (its pending second
     // half-kick first, Pending = true)
     moved = dom_.is_3d()
-                ? fused_impl<true>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_, any_fixed_, checked)
-                : fused_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, split_, any_fixed_, checked);
+                ? fused_impl<true>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, pass_units(), split_, any_fixed_, checked)
+                : fused_impl<false>(p_, dom_, model_, nl_, floor_hist_, buf_, dt_, threads_, pass_units(), split_, any_fixed_, checked);
   }
   compute_forces(true);
   kick_pending_ = true;

@@ -25,6 +25,7 @@
 // interface: step(ext) calls ext(const Particles&, double t, ForceView) after
 // the contact forces of every force evaluation; ext adds into the view. The
 // contact code does not know about it.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -32,6 +33,7 @@
 #include <vector>
 
 #include "dem/contact/contact_model.hpp"
+#include "dem/contact_pass.hpp"
 #include "dem/domain.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
@@ -240,27 +242,52 @@ class System {
   void save(core::CheckpointWriter& w) const;
   void load(core::CheckpointReader& r);
 
-  // The threads' row ranges of the contact pass (system.cpp), kept until the
-  // list or the thread count changes.
-  // Thread t owns the rows [lo[t], hi[t]); its forces on grains k >= hi[t]
-  // go to the spill slot slot[soff[t] + k - hi[t]] (no_slot: none), entries
-  // off[t] .. off[t + 1] of the spill buffer. spilled: the grains that some
-  // thread spills into, in order (the merge after the pass).
+  // The work units of a threaded contact pass (system.cpp): the rows cut
+  // into `units` contiguous ranges of equal numbers of listed pairs, which
+  // the threads take in turn (first come, first served), kept until the list
+  // or the unit count changes. The count depends on the grains only, not on
+  // the threads, and each grain's forces are added in an order fixed by the
+  // units, so 2, 3 or more threads give the same values to the last bit.
+  // Unit u owns the rows [lo[u], hi[u]); its forces on a grain k >= hi[u]
+  // (a grain it reaches) go to its spill entry: spill buffer entry off[u] +
+  // r, r = slot[soff[u] + k - hi[u]] where k - hi[u] < win[u] (the grains
+  // just past the range), else the r of k in the unit's far list (the
+  // periodic neighbours of the first rows: far_k / far_r, entries foff[u]
+  // .. foff[u + 1]). spilled: the grains some unit reaches, in order; the
+  // spill entries added to spilled[d] are src[sstart[d] .. sstart[d + 1]),
+  // in unit order. deferred: ranges [first, last) holding every spilled
+  // grain, within one unit each, in order (unit u's: dstart[u] ..
+  // dstart[u + 1]); their kick-drift waits for the merge.
   struct RowSplit {
-    static constexpr std::uint32_t no_slot = 0xffffffffu;
-    int threads = 0;
+    int units = 0;
     long builds = -1, inner_builds = -1;
     std::size_t rows = 0;
-    std::vector<std::size_t> lo, hi, off, soff;
-    std::vector<std::uint32_t> slot, spilled;
-    void update(const NeighborList& nl, std::size_t n, int threads);
+    std::vector<std::size_t> lo, hi, off, soff, win, foff, dstart, dep_start, srow_start;
+    std::vector<std::uint32_t> slot, far_k, far_r, spilled, sstart, src, deps;
+    std::vector<std::array<std::uint32_t, 2>> deferred, dspill, spill_rows;
+    std::vector<int> need, countdown;
+    void update(const NeighborList& nl, std::size_t n, int units);
+    // Where unit u's forces go: main[k] below hi[u], past it spill[...] of
+    // its spill entries (spill: the buffer of off[units] entries)
+    detail::Sink sink(Load* main, Load* spill, int u) const;
   };
+  // The unit count for n grains (set_work_units; 0: work_units_for(n)).
+  // More units balance the threads better on a shared machine and cost
+  // more spills (about 60 grains per cut on the peer scene).
+  static int work_units_for(std::size_t n);
+  static constexpr int max_work_units = 1 << 16;
+  void set_work_units(int units);  // 0 (the default) to max_work_units; InputError otherwise
+  int work_units() const { return work_units_ > 0 ? work_units_ : work_units_for(p_.size()); }
 
  private:
   friend struct ForcePassProbe;
   // Whether the kick-drift pass checks the outer list every step (a run that
   // reorders the grains at outer builds) or only at inner builds (system.cpp).
   bool outer_each_step() const { return sort_interval_ > 0; }
+  // The work units of the passes: work_units() with threads; with one
+  // thread none (0: no spills) unless set_work_units asked for some (then
+  // the values of a threaded run).
+  int pass_units() const { return threads_ > 1 ? work_units() : work_units_; }
   // The inner level built again at the current positions (after a reorder
   // or a checkpoint load); marked stale where the outer list does not fit it
   // (NeighborList::inner_fits), so that the next kick-drift rebuilds both.
@@ -299,6 +326,7 @@ class System {
   double time_ = 0.0;
   long step_ = 0;
   int threads_ = 1;
+  int work_units_ = 0;  // set_work_units
   bool ready_ = false;
   mutable bool kick_pending_ = false;  // second half-kick of the last step not yet applied
   long sort_interval_ = 0, last_sort_step_ = 0, sorts_ = 0;

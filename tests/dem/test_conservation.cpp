@@ -251,6 +251,176 @@ BOOST_AUTO_TEST_CASE(two_threads_give_the_same_trajectories_as_one) {
   }
 }
 
+// The state of every grain, exactly (for bit-for-bit comparisons).
+std::vector<double> exact_state(const System& s) {
+  std::vector<double> v;
+  const Particles& p = s.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 x = p.position(i), u = p.velocity(i), w = p.omega(i);
+    v.insert(v.end(), {x.x, x.y, x.z, u.x, u.y, u.z, w.x, w.y, w.z});
+  }
+  return v;
+}
+
+BOOST_AUTO_TEST_CASE(threaded_runs_give_the_same_values_for_any_thread_count) {
+  // The threads take the work units of a step in any order (System::RowSplit,
+  // UnitQueue), and every grain's forces are added in an order fixed by the
+  // units: 2, 3 or 4 threads, and one thread given the same units, fused or
+  // not, give the same state to the last bit; other unit counts round
+  // differently (after 8000 steps of a settling bed the round-off has grown
+  // to 1e-2 d: two_threads_give_the_same_trajectories_as_one compares with
+  // the run without units over a shorter time).
+  for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
+    const bool is3d = layout == Layout::periodic_3d;
+    Domain dom = test::open_box_3d(16.0, 4.0);
+    dom.layout = layout;
+    dom.gravity = {0.2, 0, -1};
+    dom.floor_z = 0.0;
+    const Cloud c = make_cloud(is3d ? 400 : 120, 16.0, 4.0, is3d, 29);
+    auto run = [&](int threads, int units, bool fused = true) {
+      System s = build(dom, ContactModel{}, c, identity(c.d.size()));
+      s.set_threads(threads);
+      s.set_work_units(units);
+      s.set_fused_passes(fused);
+      for (int block = 0; block < 4; ++block) s.run(2000);  // (run ends with an unfused force pass)
+      return s;
+    };
+    const System one = run(1, 0);
+    BOOST_TEST(one.contact_count() > c.d.size() / 2);
+    BOOST_TEST(System::work_units_for(c.d.size()) == 4);
+    const auto ref = exact_state(run(2, 0));
+    BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
+      BOOST_TEST((exact_state(one) != ref));  // (the units round otherwise than one thread without them)
+      BOOST_TEST((exact_state(run(3, 0)) == ref));
+      BOOST_TEST((exact_state(run(4, 0)) == ref));
+      BOOST_TEST((exact_state(run(1, 4)) == ref));
+      BOOST_TEST((exact_state(run(2, 0, false)) == ref));
+      for (int units : {3, 9, 64}) {  // 64: empty units (few rows); 9 with 2 and 4 threads: uneven blocks
+        const auto a = exact_state(run(1, units)), b = exact_state(run(2, units)), d = exact_state(run(4, units));
+        BOOST_TEST_CONTEXT(units << " units") {
+          BOOST_TEST((a == b));
+          BOOST_TEST((a == d));
+          BOOST_TEST((a != ref));  // (other roundings: the comparisons see the spills)
+        }
+      }
+    }
+  }
+  System s(test::open_box_3d(8.0, 4.0), ContactModel{});
+  BOOST_CHECK_THROW(s.set_work_units(-1), sedrans::InputError);
+  BOOST_CHECK_THROW(s.set_work_units(System::max_work_units + 1), sedrans::InputError);
+}
+
+BOOST_AUTO_TEST_CASE(work_units_route_every_force_and_defer_every_shared_grain) {
+  // RowSplit on the list of a settled periodic bed, for several unit counts:
+  // each unit's rows write below its hi straight to the loads and past it to
+  // one spill entry per grain reached (also through the far list: the first
+  // rows' periodic neighbours); the merge takes exactly those entries in unit
+  // order; every reached grain lies in a deferred range of its own unit,
+  // which waits for its unit and for every unit that reaches it; only the
+  // spill runs' rows reach past hi.
+  Domain dom = test::open_box_3d(16.0, 4.0);
+  dom.gravity = {0, 0, -1};
+  dom.floor_z = 0.0;
+  const Cloud c = make_cloud(400, 16.0, 4.0, true, 31);
+  System sys = build(dom, ContactModel{}, c, identity(c.d.size()));
+  sys.run(8000);
+  sys.sort_spatially();
+  sys.run(10);
+  const NeighborList& nl = sys.neighbor_list();
+  const std::size_t n = c.d.size();
+  std::size_t far_total = 0;
+  for (int units : {1, 2, 3, 7, 16, 500}) {
+    BOOST_TEST_CONTEXT(units << " units") {
+      System::RowSplit split;
+      split.update(nl, n, units);
+      const std::size_t S = units;
+      std::vector<Load> main(n), buf(split.off[S]);
+      std::vector<std::vector<std::uint32_t>> reached_by(n);  // units, ascending
+      std::vector<int> entry_used(buf.size(), 0);
+      std::size_t bad = 0;
+      for (std::size_t u = 0; u < S; ++u) {
+        BOOST_TEST(split.lo[u] == (u == 0 ? 0 : split.hi[u - 1]));
+        const detail::Sink sink = split.sink(main.data(), buf.data(), static_cast<int>(u));
+        far_total += split.foff[u + 1] - split.foff[u];
+        std::vector<Load*> seen(n, nullptr);
+        for (std::size_t i = split.lo[u]; i < split.hi[u]; ++i) {
+          bool past = false;
+          for (std::uint32_t e = nl.istart[i]; e < nl.istart[i + 1]; ++e) {
+            const std::uint32_t j = nl.inbr[e];
+            Load* at = &sink.at(j);
+            if (j < split.hi[u]) {
+              bad += at != &main[j];
+              continue;
+            }
+            past = true;
+            const std::ptrdiff_t k = at - buf.data();
+            bad += !(k >= static_cast<std::ptrdiff_t>(split.off[u]) && k < static_cast<std::ptrdiff_t>(split.off[u + 1]));
+            if (seen[j] == nullptr) {
+              seen[j] = at;
+              reached_by[j].push_back(static_cast<std::uint32_t>(u));
+              bad += entry_used[k]++ != 0;  // one entry per grain
+            }
+            bad += seen[j] != at;
+          }
+          if (past) {  // the row lies in one of the unit's spill runs
+            bool in_run = false;
+            for (std::size_t q = split.srow_start[u]; q < split.srow_start[u + 1]; ++q)
+              in_run |= split.spill_rows[q][0] <= i && i < split.spill_rows[q][1];
+            bad += !in_run;
+          }
+        }
+      }
+      BOOST_TEST(bad == 0u);
+      BOOST_TEST(split.hi[S - 1] == n);
+      BOOST_TEST((std::count(entry_used.begin(), entry_used.end(), 1) == static_cast<long>(buf.size())));
+      // the merge: per spilled grain, the entries of the units reaching it, in unit order
+      std::vector<std::uint32_t> spilled;
+      for (std::size_t k = 0; k < n; ++k)
+        if (!reached_by[k].empty()) spilled.push_back(static_cast<std::uint32_t>(k));
+      BOOST_TEST((split.spilled == spilled));
+      for (std::size_t d = 0; d < spilled.size(); ++d) {
+        const std::uint32_t k = spilled[d];
+        std::vector<std::uint32_t> want;
+        for (std::uint32_t u : reached_by[k])
+          want.push_back(static_cast<std::uint32_t>(&split.sink(main.data(), buf.data(), u).at(k) - buf.data()));
+        const std::vector<std::uint32_t> got(split.src.begin() + split.sstart[d], split.src.begin() + split.sstart[d + 1]);
+        bad += got != want;
+      }
+      // the deferred ranges: ascending, disjoint, one unit each, covering the spilled grains
+      std::vector<int> range_of(n, -1);
+      for (std::size_t u = 0; u < S; ++u)
+        for (std::size_t r = split.dstart[u]; r < split.dstart[u + 1]; ++r) {
+          const auto [a, b] = split.deferred[r];
+          bad += !(a < b && a >= split.lo[u] && b <= split.hi[u]);
+          bad += r > 0 && split.deferred[r - 1][1] > a;
+          for (std::uint32_t k = a; k < b; ++k) range_of[k] = static_cast<int>(r);
+          const auto [d0, d1] = split.dspill[r];
+          for (std::uint32_t d = d0; d < d1; ++d) bad += !(spilled[d] >= a && spilled[d] < b);
+        }
+      BOOST_TEST(split.dstart[S] == split.deferred.size());
+      std::vector<std::vector<std::uint32_t>> waits_for(split.deferred.size());
+      for (std::uint32_t k : spilled) {
+        bad += range_of[k] < 0;
+        if (range_of[k] < 0) continue;
+        auto& w = waits_for[range_of[k]];
+        for (std::uint32_t u : reached_by[k])
+          if (std::find(w.begin(), w.end(), u) == w.end()) w.push_back(u);
+      }
+      for (std::size_t r = 0; r < split.deferred.size(); ++r) {
+        bad += split.need[r] != static_cast<int>(waits_for[r].size()) + 1;
+        for (std::uint32_t u : waits_for[r]) {
+          const auto first = split.deps.begin() + split.dep_start[u], last = split.deps.begin() + split.dep_start[u + 1];
+          bad += std::find(first, last, static_cast<std::uint32_t>(r)) == last;
+        }
+      }
+      BOOST_TEST(bad == 0u);
+      if (units == 1) BOOST_TEST(split.spilled.empty());
+      if (units == 16) BOOST_TEST(split.spilled.size() > 15u);
+    }
+  }
+  BOOST_TEST(far_total > 0u);  // (the far lists were used)
+}
+
 BOOST_AUTO_TEST_CASE(reordering_with_history_leaves_trajectories_unchanged) {
   // System::reorder_keep_history (used by long coupled runs to keep memory
   // order spatial) must carry every pair and floor spring to the new indices:
