@@ -1,6 +1,6 @@
 #pragma once
 // The grain-grain contact passes over the inner neighbour list (internal to
-// src/dem; System::compute_forces calls them per thread row range).
+// src/dem; System::compute_forces calls them per work unit, System::RowSplit).
 //
 // Pair law (n from j to i, v_rel of i relative to j at the contact point):
 //   v_rel = v_i - v_j - (r_i w_i + r_j w_j) x n,  v_n = v_rel.n,  v_t = v_rel - v_n n

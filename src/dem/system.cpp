@@ -68,22 +68,21 @@ void System::RowSplit::update(const NeighborList& nl, std::size_t n, int units) 
   for (std::size_t u = 0; u < S; ++u) {
     reach.clear();
     srow_start[u] = spill_rows.size();
-    for (std::size_t i = lo[u]; i < hi[u]; ++i) {
-      bool spills = false;
-      for (std::uint32_t e = nl.istart[i]; e < nl.istart[i + 1]; ++e) {
-        const std::uint32_t j = nl.inbr[e];
-        if (j < hi[u]) continue;
-        spills = true;
-        if (mark[j] != u + 1) {
-          mark[j] = static_cast<std::uint32_t>(u + 1);
-          reach.push_back(j);
-          ++count[j];
-        }
+    const std::uint32_t h = static_cast<std::uint32_t>(hi[u]);
+    const std::uint32_t* nb = nl.inbr.data();
+    const std::uint32_t* row = nl.irow.data();  // (the row of each entry)
+    for (std::uint32_t e = nl.istart[lo[u]], e1 = nl.istart[hi[u]]; e < e1; ++e) {
+      const std::uint32_t j = nb[e];
+      if (j < h) continue;  // (most entries)
+      if (mark[j] != u + 1) {
+        mark[j] = static_cast<std::uint32_t>(u + 1);
+        reach.push_back(j);
+        ++count[j];
       }
-      if (!spills) continue;
-      const auto row = static_cast<std::uint32_t>(i);
-      if (spill_rows.size() > srow_start[u] && row - spill_rows.back()[1] < row_gap) spill_rows.back()[1] = row + 1;
-      else spill_rows.push_back({row, row + 1});
+      const std::uint32_t i = row[e];
+      if (spill_rows.size() > srow_start[u] && i < spill_rows.back()[1]) continue;  // (the row is in the last run)
+      if (spill_rows.size() > srow_start[u] && i - spill_rows.back()[1] < row_gap) spill_rows.back()[1] = i + 1;
+      else spill_rows.push_back({i, i + 1});
     }
     std::sort(reach.begin(), reach.end());
     // the window: the grains up to two unit lengths past the range (the
@@ -197,8 +196,13 @@ void System::set_work_units(int units) {
 }
 
 int System::work_units_for(std::size_t n) {
-  // about 1000 rows per unit, 4 to 64 units (sedrans_bench --units)
-  return static_cast<int>(std::clamp<std::size_t>(n / 1000, 4, 64));
+  // Units of 1250 to 2500 rows: 12 per 15000 grains, a multiple of 12 from
+  // there (whole units for 2, 3, 4 or 6 threads; at most 60), an even count
+  // (at least 2) below. Peer scene, 2 threads, in one process against 2
+  // units (sedrans_bench --alternate-units 2 --units S): 4, 8 and 16 units
+  // 1.01, 1.01 and 1.03 on a quiet host (the spills' cost).
+  if (n < 15000) return static_cast<int>(std::max<std::size_t>(2, 2 * (n / 2500)));
+  return static_cast<int>(std::min<std::size_t>(60, 12 * (n / 15000)));
 }
 
 namespace {

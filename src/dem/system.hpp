@@ -244,20 +244,28 @@ class System {
 
   // The work units of a threaded contact pass (system.cpp): the rows cut
   // into `units` contiguous ranges of equal numbers of listed pairs, which
-  // the threads take in turn (first come, first served), kept until the list
-  // or the unit count changes. The count depends on the grains only, not on
+  // the threads take first come, first served (each its own block of
+  // neighbouring units first), kept until the list or the unit count
+  // changes. The count depends on the grains only (work_units_for), not on
   // the threads, and each grain's forces are added in an order fixed by the
-  // units, so 2, 3 or more threads give the same values to the last bit.
+  // units, so 2, 3 or more threads, and one thread given the same units,
+  // give the same values to the last bit (one thread without units: other
+  // roundings).
   // Unit u owns the rows [lo[u], hi[u]); its forces on a grain k >= hi[u]
   // (a grain it reaches) go to its spill entry: spill buffer entry off[u] +
   // r, r = slot[soff[u] + k - hi[u]] where k - hi[u] < win[u] (the grains
   // just past the range), else the r of k in the unit's far list (the
   // periodic neighbours of the first rows: far_k / far_r, entries foff[u]
-  // .. foff[u + 1]). spilled: the grains some unit reaches, in order; the
-  // spill entries added to spilled[d] are src[sstart[d] .. sstart[d + 1]),
-  // in unit order. deferred: ranges [first, last) holding every spilled
-  // grain, within one unit each, in order (unit u's: dstart[u] ..
-  // dstart[u + 1]); their kick-drift waits for the merge.
+  // .. foff[u + 1]). Only the rows of the runs spill_rows[srow_start[u] ..
+  // srow_start[u + 1]) reach past hi[u]. spilled: the grains some unit
+  // reaches, in order; the spill entries added to spilled[d] are
+  // src[sstart[d] .. sstart[d + 1]), in unit order. deferred: ranges
+  // [first, last) holding every spilled grain, within one unit each, in
+  // order (unit u's: dstart[u] .. dstart[u + 1]; their spilled grains:
+  // dspill); the fused step merges and kick-drifts range r once need[r]
+  // count-downs have come (countdown: this step's): its own unit's rows up
+  // to its end, and each unit that reaches it (deps[dep_start[u] ..
+  // dep_start[u + 1]): the ranges unit u reaches).
   struct RowSplit {
     int units = 0;
     long builds = -1, inner_builds = -1;

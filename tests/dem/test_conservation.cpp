@@ -287,15 +287,16 @@ BOOST_AUTO_TEST_CASE(threaded_runs_give_the_same_values_for_any_thread_count) {
     };
     const System one = run(1, 0);
     BOOST_TEST(one.contact_count() > c.d.size() / 2);
-    BOOST_TEST(System::work_units_for(c.d.size()) == 4);
+    const int units0 = System::work_units_for(c.d.size());  // (2: fewer units than 3 or 4 threads)
+    BOOST_TEST(units0 == 2);
     const auto ref = exact_state(run(2, 0));
     BOOST_TEST_CONTEXT((is3d ? "3D" : "quasi-2D")) {
       BOOST_TEST((exact_state(one) != ref));  // (the units round otherwise than one thread without them)
       BOOST_TEST((exact_state(run(3, 0)) == ref));
       BOOST_TEST((exact_state(run(4, 0)) == ref));
-      BOOST_TEST((exact_state(run(1, 4)) == ref));
+      BOOST_TEST((exact_state(run(1, units0)) == ref));
       BOOST_TEST((exact_state(run(2, 0, false)) == ref));
-      for (int units : {3, 9, 64}) {  // 64: empty units (few rows); 9 with 2 and 4 threads: uneven blocks
+      for (int units : {3, 9, 64}) {  // 64: empty units (few rows); 3 and 9 with 2 and 4 threads: uneven blocks
         const auto a = exact_state(run(1, units)), b = exact_state(run(2, units)), d = exact_state(run(4, units));
         BOOST_TEST_CONTEXT(units << " units") {
           BOOST_TEST((a == b));
@@ -305,6 +306,10 @@ BOOST_AUTO_TEST_CASE(threaded_runs_give_the_same_values_for_any_thread_count) {
       }
     }
   }
+  // the default count: whole units for 2, 3, 4 and 6 threads from 15000 grains on
+  BOOST_TEST(System::work_units_for(15000) == 12);
+  BOOST_TEST(System::work_units_for(100000) == 60);
+  BOOST_TEST(System::work_units_for(5000) == 4);
   System s(test::open_box_3d(8.0, 4.0), ContactModel{});
   BOOST_CHECK_THROW(s.set_work_units(-1), sedrans::InputError);
   BOOST_CHECK_THROW(s.set_work_units(System::max_work_units + 1), sedrans::InputError);
