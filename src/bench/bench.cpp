@@ -408,11 +408,13 @@ int run_full() {
               15 * rep2.fixed_grains, rep2.settle_time, now() - t0, prof2.phi_b,
               2.0 * bed2.contact_count() / bed2.particles().size());
 
-  // ---- timing, interleaved repeats
+  // ---- timing, interleaved repeats (7: the 2-thread runs move most with
+  // the host, since a step waits for both vCPUs)
   const long steps = 1000;
+  constexpr int repeats = 7;
   std::vector<double> t3[3], t2[3];
   Domain dom3 = bed3.domain();
-  for (int rep_i = 0; rep_i < 3; ++rep_i) {
+  for (int rep_i = 0; rep_i < repeats; ++rep_i) {
     for (int th : {1, 2}) {
       System s3 = from_data(grains, dom3, m);
       t3[th].push_back(time_steps(s3, th, steps));
@@ -421,11 +423,15 @@ int run_full() {
     }
   }
   const long hwm = status_kb("VmHWM:");
-  std::printf("\n%-34s %12s %12s %10s\n", "ns per particle-step (median of 3)", "1 thread", "2 threads", "speed-up");
-  std::printf("%-34s %12.2f %12.2f %10.2f\n", "3D W=5d peer scene (15000)", median(t3[1]), median(t3[2]),
-              median(t3[1]) / median(t3[2]));
-  std::printf("%-34s %12.2f %12.2f %10.2f\n", "quasi-2D paper bed (15000)", median(t2[1]), median(t2[2]),
-              median(t2[1]) / median(t2[2]));
+  auto fastest = [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); };
+  std::printf("\n%-34s %12s %12s %10s   %s\n", "ns per particle-step (median of 7)", "1 thread", "2 threads",
+              "speed-up", "fastest runs: 1 / 2 threads, speed-up");
+  std::printf("%-34s %12.2f %12.2f %10.2f   %.2f / %.2f, %.2f\n", "3D W=5d peer scene (15000)", median(t3[1]),
+              median(t3[2]), median(t3[1]) / median(t3[2]), fastest(t3[1]), fastest(t3[2]),
+              fastest(t3[1]) / fastest(t3[2]));
+  std::printf("%-34s %12.2f %12.2f %10.2f   %.2f / %.2f, %.2f\n", "quasi-2D paper bed (15000)", median(t2[1]),
+              median(t2[2]), median(t2[1]) / median(t2[2]), fastest(t2[1]), fastest(t2[2]),
+              fastest(t2[1]) / fastest(t2[2]));
   std::printf("sedrans_ns_per_particle_step_3d_1t %.2f\n", median(t3[1]));
   std::printf("sedrans_ns_per_particle_step_3d_2t %.2f\n", median(t3[2]));
   std::printf("sedrans_ns_per_particle_step_q2d_1t %.2f\n", median(t2[1]));
