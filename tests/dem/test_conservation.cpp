@@ -310,6 +310,16 @@ BOOST_AUTO_TEST_CASE(threaded_runs_give_the_same_values_for_any_thread_count) {
   BOOST_TEST(System::work_units_for(15000) == 12);
   BOOST_TEST(System::work_units_for(100000) == 60);
   BOOST_TEST(System::work_units_for(5000) == 4);
+  for (int threads : {1, 2}) {  // no grain, one grain: nothing to split
+    for (std::size_t grains : {0, 1}) {
+      System e(test::open_box_3d(8.0, 4.0), ContactModel{});
+      e.set_threads(threads);
+      e.set_work_units(threads == 1 ? 3 : 0);
+      if (grains) e.add({1, 1, 1}, 1.0, {0.1, 0, 0});
+      e.run(50);
+      BOOST_TEST(e.step_count() == 50);
+    }
+  }
   System s(test::open_box_3d(8.0, 4.0), ContactModel{});
   BOOST_CHECK_THROW(s.set_work_units(-1), sedrans::InputError);
   BOOST_CHECK_THROW(s.set_work_units(System::max_work_units + 1), sedrans::InputError);
