@@ -10,7 +10,9 @@
 #          bash validation/perf/ab_pairs.sh build 8 "--threads 2 --unfused" "--threads 2"
 # Environment: SCENE (a LAMMPS data file, default BUILD_DIR/peer_scene.data,
 # or quasi2d), STEPS (default 500), BLOCKS (default 5), BIN_A / BIN_B (two
-# builds of sedrans_bench to compare instead of two argument sets).
+# builds of sedrans_bench to compare instead of two argument sets), MEASURE
+# (fastest, the default, or median: each run's median block, which keeps
+# what a slowed host does to each variant, e.g. to 2 threads).
 set -u
 if [ $# -lt 4 ]; then
   echo "usage: bash validation/perf/ab_pairs.sh BUILD_DIR PAIRS \"ARGS_A\" \"ARGS_B\""
@@ -33,14 +35,20 @@ if [ "$SCENE" != quasi2d ] && [ ! -f "$SCENE" ]; then
   exit 1
 fi
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
-fastest() {  # BIN ARGS...: the fastest block's ns per particle-step
+MEASURE=${MEASURE:-fastest}
+case "$MEASURE" in
+  fastest) PATTERN='^sedrans_ns_per_particle_step_fastest_block ' ;;
+  median) PATTERN='^sedrans_ns_per_particle_step ' ;;
+  *) echo "ab_pairs: MEASURE=$MEASURE (allowed: fastest, median)"; exit 2 ;;
+esac
+fastest() {  # BIN ARGS...: the fastest (or the median) block's ns per particle-step
   local bin=$1
   shift
-  "$bin" --time "$SCENE" --steps "$STEPS" --blocks "$BLOCKS" "$@" | awk '/_fastest_block/ {print $2}'
+  "$bin" --time "$SCENE" --steps "$STEPS" --blocks "$BLOCKS" "$@" | awk -v pat="$PATTERN" '$0 ~ pat {print $2}'
 }
 TMP=$(mktemp)
 trap 'rm -f "$TMP"' EXIT
-echo "pair  A [ns]  B [ns]  B/A   (A: $BIN_A $ARGS_A; B: $BIN_B $ARGS_B; $SCENE, fastest of $BLOCKS blocks of $((STEPS / BLOCKS)) steps)"
+echo "pair  A [ns]  B [ns]  B/A   (A: $BIN_A $ARGS_A; B: $BIN_B $ARGS_B; $SCENE, $MEASURE of $BLOCKS blocks of $((STEPS / BLOCKS)) steps)"
 for p in $(seq "$PAIRS"); do
   # shellcheck disable=SC2086  # (the argument sets are split on purpose)
   a=$(fastest "$BIN_A" $ARGS_A)
@@ -52,6 +60,9 @@ for p in $(seq "$PAIRS"); do
 done
 awk '{if (NR == 1 || $1 < ma) ma = $1; if (NR == 1 || $2 < mb) mb = $2}
      END {printf "fastest A %.2f  fastest B %.2f\n", ma, mb}' "$TMP"
+awk '{print $1}' "$TMP" | sort -g | awk '{r[NR] = $1} END {m = NR % 2 ? r[(NR + 1) / 2] : 0.5 * (r[NR / 2] + r[NR / 2 + 1]); printf "median A %.2f  ", m}'
+awk '{print $2}' "$TMP" | sort -g | awk '{r[NR] = $1} END {m = NR % 2 ? r[(NR + 1) / 2] : 0.5 * (r[NR / 2] + r[NR / 2 + 1]); printf "median B %.2f\n", m}'
+
 awk '{printf "%.6f\n", $2 / $1}' "$TMP" | sort -g |
   awk '{r[NR] = $1} END {m = NR % 2 ? r[(NR + 1) / 2] : 0.5 * (r[NR / 2] + r[NR / 2 + 1]);
        printf "ab_median_ratio %.4f  (B/A over %d pairs, range %.4f..%.4f)\n", m, NR, r[1], r[NR]}'
