@@ -17,17 +17,29 @@ std::vector<double> default_tolerances() {
 WorkPrecisionStudy work_precision(const std::string& case_name, const ColumnSolve& solve,
                                   const std::vector<Stepper>& steppers,
                                   const std::vector<double>& tolerances, double reference_tol,
-                                  std::size_t max_steps, double abs_tol) {
+                                  std::size_t max_steps, double abs_tol, const WorkPrecisionStudy* reference) {
   WorkPrecisionStudy s;
   s.case_name = case_name;
   s.reference_tol = reference_tol;
-  SolverOptions ro;
-  ro.stepper = Stepper::rk8pd;
-  ro.rel_tol = ro.abs_tol = reference_tol;
-  ro.verify_factor = 0.0;
-  ro.max_steps = std::max<std::size_t>(max_steps, 20'000'000);
-  const ColumnProfile ref = solve(ro);  // a failing reference is an error of the study
-  s.reference_wall_s = ref.stats.wall_s;
+  if (reference) {
+    if (reference->reference_tol != reference_tol || reference->reference.size() == 0) {
+      std::ostringstream e;
+      e << "work_precision('" << case_name << "'): the given reference was solved at tol " << reference->reference_tol
+        << " with " << reference->reference.size() << " nodes; this study asks for tol " << reference_tol;
+      throw InputError(e.str());
+    }
+    s.reference = reference->reference;
+    s.reference_wall_s = reference->reference_wall_s;
+  } else {
+    SolverOptions ro;
+    ro.stepper = Stepper::rk8pd;
+    ro.rel_tol = ro.abs_tol = reference_tol;
+    ro.verify_factor = 0.0;
+    ro.max_steps = std::max<std::size_t>(max_steps, 20'000'000);
+    s.reference = solve(ro);  // a failing reference is an error of the study
+    s.reference_wall_s = s.reference.stats.wall_s;
+  }
+  const ColumnProfile& ref = s.reference;
   for (Stepper st : steppers)
     for (double tol : tolerances) {
       WorkPrecisionPoint p;

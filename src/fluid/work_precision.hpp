@@ -31,18 +31,21 @@ struct WorkPrecisionStudy {
   std::string case_name;
   double reference_tol = 0.0;
   double reference_wall_s = 0.0;
+  ColumnProfile reference;  // the rk8pd reference profile (for a further study of the same case)
   std::vector<WorkPrecisionPoint> points;
 };
 
 std::vector<double> default_tolerances();  // 1e-3, 1e-4, ..., 1e-12
 
 // abs_tol > 0: every point uses that absolute tolerance (a scene's own
-// pair rel_tol, abs_tol); 0: abs_tol = tol.
+// pair rel_tol, abs_tol); 0: abs_tol = tol. reference: the reference of an
+// earlier study of the same case (its reference_tol must equal
+// reference_tol; InputError otherwise), instead of solving it again.
 WorkPrecisionStudy work_precision(const std::string& case_name, const ColumnSolve& solve,
                                   const std::vector<Stepper>& steppers = all_steppers(),
                                   const std::vector<double>& tolerances = default_tolerances(),
                                   double reference_tol = 1e-13, std::size_t max_steps = 2'000'000,
-                                  double abs_tol = 0.0);
+                                  double abs_tol = 0.0, const WorkPrecisionStudy* reference = nullptr);
 
 // The default a work-precision study picks among steppers at one tolerance:
 // of the steppers whose every case solved (ok) within `target` (max relative

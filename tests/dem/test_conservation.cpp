@@ -239,7 +239,7 @@ BOOST_AUTO_TEST_CASE(two_threads_give_the_same_trajectories_as_one) {
   const Cloud c = make_cloud(90, 8.0, 5.0, true, 17);
   System a = build(dom, ContactModel{}, c, identity(c.d.size()));
   a.run(3000);
-  // 3 threads: a grain can then get spills from two threads (System::RowSplit)
+  // 3 threads: more threads than the 2 work units of 90 grains (System::RowSplit)
   for (int threads : {2, 3}) {
     System b = build(dom, ContactModel{}, c, identity(c.d.size()));
     b.set_threads(threads);

@@ -105,6 +105,19 @@ BOOST_AUTO_TEST_CASE(work_precision_reports_every_stepper_and_tolerance) {
   }
   BOOST_TEST(study.points[2].n_jac == 0);  // rk8pd is explicit
   BOOST_TEST(study.points[4].n_jac > 0);   // msbdf uses the Jacobian
+  // a second study of the case on the first one's reference: not solved
+  // again, the same errors (the solves are deterministic); a reference of
+  // another tolerance is refused
+  int solves = 0;
+  auto counted = [&](const SolverOptions& o) { ++solves; return solve_smooth_wall(c, o).profile; };
+  const auto again = work_precision("smooth wall", counted, {Stepper::rkf45}, {1e-4}, study.reference_tol, 2'000'000,
+                                    0.0, &study);
+  BOOST_TEST(solves == 1);
+  BOOST_TEST(again.points.size() == 1u);
+  BOOST_TEST(again.points[0].error == study.points[0].error);
+  BOOST_TEST(again.reference_wall_s == study.reference_wall_s);
+  BOOST_CHECK_THROW(work_precision("smooth wall", counted, {Stepper::rkf45}, {1e-4}, 1e-12, 2'000'000, 0.0, &study),
+                    InputError);
 }
 
 BOOST_AUTO_TEST_CASE(verification_flags_a_stepper_far_above_its_tolerance) {

@@ -89,8 +89,9 @@ int main(int argc, char** argv) {
               std::string(fluid::stepper_name(s)) + "'";
       first = false;
     }
+    at_default.push_back(fluid::work_precision(c.name, c.solve, fluid::all_steppers(), {def_rel}, study.reference_tol,
+                                               2'000'000, def_abs, &study));  // (the same reference, not solved again)
     studies.push_back(study);
-    at_default.push_back(fluid::work_precision(c.name, c.solve, fluid::all_steppers(), {def_rel}, 1e-13, 2'000'000, def_abs));
     drv.add_figure("wp_" + c.name, "work-precision: " + c.label + " (error of u against a tight rk8pd reference vs CPU time; "
                    "points along a line are tolerances " + core::format_double(tols.front()) + " to " + core::format_double(tols.back()) + ")", plot);
   }
