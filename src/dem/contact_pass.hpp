@@ -16,6 +16,7 @@
 // (four and four inner entries in registers; eight and eight where the
 // CPU has AVX-512), elsewhere a batched pass with a
 // compiler-vectorised kernel (contact_pass.cpp).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -47,12 +48,8 @@ struct Sink {
   Load& spilled(std::size_t k) const {
     const std::size_t d = k - hi;
     if (d < win) return spill[slot[d]];
-    std::size_t a = 0, b = nfar;  // (k is in the far list: the unit's rows reach it)
-    while (b - a > 1) {
-      const std::size_t c = (a + b) / 2;
-      if (far_k[c] <= k) a = c; else b = c;
-    }
-    return spill[far_r[a]];
+    const std::uint32_t* q = std::lower_bound(far_k, far_k + nfar, k);  // (k is there: the unit's rows reach it)
+    return spill[far_r[q - far_k]];
   }
 };
 

@@ -58,15 +58,15 @@ void System::RowSplit::update(const NeighborList& nl, std::size_t n, int units) 
   slot.clear();
   far_k.clear();
   far_r.clear();
-  std::vector<std::uint32_t> mark(n, 0), count(n, 0), reach;  // mark: 1 + the last unit that reached the grain
-  std::vector<std::vector<std::uint32_t>> reached(S);
+  std::vector<std::uint32_t> mark(n, 0), count(n, 0);  // mark: 1 + the last unit that reached the grain
+  std::vector<std::vector<std::uint32_t>> reached(S);  // per unit, in grain order
   // the rows that reach past the range, in runs (rows less than row_gap
   // apart joined): only they take the spill test per entry
   constexpr std::uint32_t row_gap = 32;
   spill_rows.clear();
   srow_start.assign(S + 1, 0);
   for (std::size_t u = 0; u < S; ++u) {
-    reach.clear();
+    auto& reach = reached[u];
     srow_start[u] = spill_rows.size();
     const std::uint32_t h = static_cast<std::uint32_t>(hi[u]);
     const std::uint32_t* nb = nl.inbr.data();
@@ -105,7 +105,6 @@ void System::RowSplit::update(const NeighborList& nl, std::size_t n, int units) 
     }
     foff[u + 1] = far_k.size();
     off[u + 1] = off[u] + reach.size();
-    reached[u] = reach;
   }
   soff[S] = slot.size();
   srow_start[S] = spill_rows.size();
@@ -153,22 +152,18 @@ void System::RowSplit::update(const NeighborList& nl, std::size_t n, int units) 
   std::vector<std::uint32_t> range_of(n, 0);
   for (std::size_t r = 0; r < R; ++r)
     for (std::uint32_t k = deferred[r][0]; k < deferred[r][1]; ++k) range_of[k] = static_cast<std::uint32_t>(r);
-  std::vector<std::vector<std::uint32_t>> waits(S);  // unit u: the ranges that wait for it
   std::vector<std::uint32_t> last(R, 0);  // 1 + the last unit noted for the range
-  need.assign(R, 0);
-  for (std::size_t u = 0; u < S; ++u)
-    for (std::uint32_t k : reached[u]) {
-      const std::uint32_t r = range_of[k];
-      if (last[r] == u + 1) continue;
-      last[r] = static_cast<std::uint32_t>(u + 1);
-      waits[u].push_back(r);
-      ++need[r];
-    }
-  for (std::size_t r = 0; r < R; ++r) ++need[r];  // and its own unit (counted down after the slab with its end)
+  need.assign(R, 1);  // (its own unit, counted down after the slab with its end)
   deps.clear();
   dep_start.assign(1, 0);
   for (std::size_t u = 0; u < S; ++u) {
-    deps.insert(deps.end(), waits[u].begin(), waits[u].end());
+    for (std::uint32_t k : reached[u]) {  // the ranges that wait for unit u
+      const std::uint32_t r = range_of[k];
+      if (last[r] == u + 1) continue;
+      last[r] = static_cast<std::uint32_t>(u + 1);
+      deps.push_back(r);
+      ++need[r];
+    }
     dep_start.push_back(deps.size());
   }
   countdown.assign(R, 0);
