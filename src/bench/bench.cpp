@@ -498,8 +498,11 @@ int main(int argc, char** argv) {
       else if (k == "--alternate-fused") g_alternate = true;
       else if (k == "--check-inner") g_check_inner = true;
       else if (k == "--alternate-inner-bound") g_alternate_bound = true;
-      else if (k == "--units") g_units = std::max(0, std::stoi(val()));
-      else if (k == "--alternate-units") g_alternate_units = std::max(0, std::stoi(val()));
+      else if (k == "--units") g_units = std::stoi(val());  // (System::set_work_units refuses what it cannot use)
+      else if (k == "--alternate-units") {
+        g_alternate_units = std::stoi(val());
+        if (g_alternate_units < 0) throw sedrans::InputError("--alternate-units " + std::to_string(g_alternate_units) + " (allowed: 0 or more)");
+      }
       else if (k == "--write-profile") profile = val();
       else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
