@@ -41,28 +41,30 @@ case "$MEASURE" in
   median) PATTERN='^sedrans_ns_per_particle_step ' ;;
   *) echo "ab_pairs: MEASURE=$MEASURE (allowed: fastest, median)"; exit 2 ;;
 esac
-fastest() {  # BIN ARGS...: the fastest (or the median) block's ns per particle-step
+measure() {  # BIN ARGS...: the fastest (or the median) block's ns per particle-step
   local bin=$1
   shift
   "$bin" --time "$SCENE" --steps "$STEPS" --blocks "$BLOCKS" "$@" | awk -v pat="$PATTERN" '$0 ~ pat {print $2}'
+}
+# median, lowest, highest and count of the numbers on stdin, one per line
+stats() {
+  sort -g | awk '{r[NR] = $1} END {printf "%.6f %.6f %.6f %d\n", NR % 2 ? r[(NR + 1) / 2] : 0.5 * (r[NR / 2] + r[NR / 2 + 1]), r[1], r[NR], NR}'
 }
 TMP=$(mktemp)
 trap 'rm -f "$TMP"' EXIT
 echo "pair  A [ns]  B [ns]  B/A   (A: $BIN_A $ARGS_A; B: $BIN_B $ARGS_B; $SCENE, $MEASURE of $BLOCKS blocks of $((STEPS / BLOCKS)) steps)"
 for p in $(seq "$PAIRS"); do
   # shellcheck disable=SC2086  # (the argument sets are split on purpose)
-  a=$(fastest "$BIN_A" $ARGS_A)
+  a=$(measure "$BIN_A" $ARGS_A)
   # shellcheck disable=SC2086
-  b=$(fastest "$BIN_B" $ARGS_B)
+  b=$(measure "$BIN_B" $ARGS_B)
   if [ -z "$a" ] || [ -z "$b" ]; then echo "ab_pairs: a run printed no timing"; exit 1; fi
   echo "$a $b" >>"$TMP"
   awk -v p="$p" '{printf "%4d  %6.2f  %6.2f  %.4f\n", p, $1, $2, $2 / $1}' <<<"$a $b"
 done
-awk '{if (NR == 1 || $1 < ma) ma = $1; if (NR == 1 || $2 < mb) mb = $2}
-     END {printf "fastest A %.2f  fastest B %.2f\n", ma, mb}' "$TMP"
-awk '{print $1}' "$TMP" | sort -g | awk '{r[NR] = $1} END {m = NR % 2 ? r[(NR + 1) / 2] : 0.5 * (r[NR / 2] + r[NR / 2 + 1]); printf "median A %.2f  ", m}'
-awk '{print $2}' "$TMP" | sort -g | awk '{r[NR] = $1} END {m = NR % 2 ? r[(NR + 1) / 2] : 0.5 * (r[NR / 2] + r[NR / 2 + 1]); printf "median B %.2f\n", m}'
-
-awk '{printf "%.6f\n", $2 / $1}' "$TMP" | sort -g |
-  awk '{r[NR] = $1} END {m = NR % 2 ? r[(NR + 1) / 2] : 0.5 * (r[NR / 2] + r[NR / 2 + 1]);
-       printf "ab_median_ratio %.4f  (B/A over %d pairs, range %.4f..%.4f)\n", m, NR, r[1], r[NR]}'
+read -r ma la _ _ <<<"$(awk '{print $1}' "$TMP" | stats)"
+read -r mb lb _ _ <<<"$(awk '{print $2}' "$TMP" | stats)"
+read -r mr lr hr nr <<<"$(awk '{printf "%.6f\n", $2 / $1}' "$TMP" | stats)"
+awk -v a="$la" -v b="$lb" 'BEGIN {printf "fastest A %.2f  fastest B %.2f\n", a, b}'
+awk -v a="$ma" -v b="$mb" 'BEGIN {printf "median A %.2f  median B %.2f\n", a, b}'
+awk -v m="$mr" -v n="$nr" -v l="$lr" -v h="$hr" 'BEGIN {printf "ab_median_ratio %.4f  (B/A over %d pairs, range %.4f..%.4f)\n", m, n, l, h}'
