@@ -26,7 +26,13 @@
 //                                      --units S cuts a threaded step into S work units
 //                                      (System::set_work_units; the default follows the
 //                                      grain count); --alternate-units A times B pairs of
-//                                      blocks with A units and with S (or the default)
+//                                      blocks with A units and with S (or the default);
+//                                      --row-prefetch / --no-row-prefetch: the contact
+//                                      passes' row prefetch always / never (set_row_prefetch;
+//                                      by default only on beds larger than the caches; same
+//                                      values); --alternate-prefetch times B pairs of blocks,
+//                                      without and with it; --copies K times K copies of the bed
+//                                      side by side along x (K = 7: 105000 grains)
 //   sedrans_bench --time quasi2d ...   the same for the quasi-2D paper bed of the full table
 //   sedrans_bench --time FILE|quasi2d --force-pass C [--steps N] [--blocks B] [--threads T]
 //                                      N steps, then B blocks of C force evaluations at the
@@ -79,8 +85,10 @@ double g_last_cpu_ns = 0;  // CPU-time twin of the last time_steps (robust to a 
 bool g_unfused = false;    // --unfused: System::set_fused_passes(false) in --time mode
 bool g_alternate = false;  // --alternate-fused: blocks unfused and fused in turn, in one process
 bool g_check_inner = false;      // --check-inner: System::set_inner_bound(false)
+bool g_alternate_prefetch = false;  // --alternate-prefetch: blocks without and with the row prefetch in turn
 bool g_alternate_bound = false;  // --alternate-inner-bound: blocks without and with the inner bound in turn
 int g_units = 0;                 // --units: System::set_work_units (0: the default for the grain count)
+int g_copies = 1;                // --copies K: the bed copied K times along x
 int g_alternate_units = -1;      // --alternate-units A: blocks with A work units and with g_units in turn
 
 double median(std::vector<double> v) {
@@ -248,6 +256,7 @@ void print_machine() {
 int run_time_mode(const std::string& file, long steps, int threads, int blocks, double inner_skin, bool print_blocks,
                   int force_pass) {
   System sys = file == "quasi2d" ? quasi2d_paper_bed() : peer_system(file);
+  if (g_copies > 1) sys = tiled(sys, g_copies);
   if (g_unfused) sys.set_fused_passes(false);
   if (g_check_inner) sys.set_inner_bound(false);
   sys.set_work_units(g_units);
@@ -270,7 +279,7 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
   }
   std::vector<double> block_ns;
   const long per_block = std::max(1L, steps / blocks);
-  if (g_alternate || g_alternate_bound || g_alternate_units >= 0) {  // pairs of blocks, A then B, on one trajectory
+  if (g_alternate || g_alternate_bound || g_alternate_prefetch || g_alternate_units >= 0) {  // pairs of blocks, A then B, on one trajectory
     // --alternate-fused: A unfused, B fused; --alternate-inner-bound: A checks
     // the inner displacements every step, B leaves the check out where it can
     // (both: the same values); --alternate-units A: A with A work units, B
@@ -278,11 +287,18 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
     // trajectory is the one of the mixed run
     const std::string a_units = "units_" + std::to_string(g_alternate_units);
     const std::string b_units = "units_" + std::to_string(g_units > 0 || threads == 1 ? g_units : sys.work_units());
-    const char* a_name = g_alternate ? "unfused" : g_alternate_bound ? "inner_check_every_step" : a_units.c_str();
-    const char* b_name = g_alternate ? "fused" : g_alternate_bound ? "inner_bound" : b_units.c_str();
+    const char* a_name = g_alternate         ? "unfused"
+                         : g_alternate_bound  ? "inner_check_every_step"
+                         : g_alternate_prefetch ? "no_row_prefetch"
+                                               : a_units.c_str();
+    const char* b_name = g_alternate         ? "fused"
+                         : g_alternate_bound  ? "inner_bound"
+                         : g_alternate_prefetch ? "row_prefetch"
+                                               : b_units.c_str();
     auto use_b = [&](bool b) {
       if (g_alternate) sys.set_fused_passes(b);
       else if (g_alternate_bound) sys.set_inner_bound(b);
+      else if (g_alternate_prefetch) sedrans::dem::set_row_prefetch(b ? sedrans::dem::RowPrefetch::on : sedrans::dem::RowPrefetch::off);
       else sys.set_work_units(b ? g_units : g_alternate_units);
     };
     std::vector<double> a_ns, b_ns, ratio;
@@ -498,6 +514,13 @@ int main(int argc, char** argv) {
       else if (k == "--alternate-fused") g_alternate = true;
       else if (k == "--check-inner") g_check_inner = true;
       else if (k == "--alternate-inner-bound") g_alternate_bound = true;
+      else if (k == "--no-row-prefetch") sedrans::dem::set_row_prefetch(sedrans::dem::RowPrefetch::off);
+      else if (k == "--row-prefetch") sedrans::dem::set_row_prefetch(sedrans::dem::RowPrefetch::on);
+      else if (k == "--alternate-prefetch") g_alternate_prefetch = true;
+      else if (k == "--copies") {
+        g_copies = std::stoi(val());
+        if (g_copies < 1 || g_copies > 1000) throw sedrans::InputError("--copies " + std::to_string(g_copies) + " (allowed: 1 to 1000)");
+      }
       else if (k == "--units") g_units = std::stoi(val());  // (System::set_work_units refuses what it cannot use)
       else if (k == "--alternate-units") {
         g_alternate_units = std::stoi(val());
@@ -506,7 +529,7 @@ int main(int argc, char** argv) {
       else if (k == "--write-profile") profile = val();
       else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --kick-drift-avx2, --unfused, --alternate-fused, --check-inner, --alternate-inner-bound, --units S, --alternate-units A, --force-pass CALLS, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --kick-drift-avx2, --unfused, --alternate-fused, --check-inner, --alternate-inner-bound, --row-prefetch, --no-row-prefetch, --alternate-prefetch, --copies K, --units S, --alternate-units A, --force-pass CALLS, --write-profile PATH)");
     }
     if (profile.empty()) print_machine();
     if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks, force_pass);

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include <unistd.h>
+
 #include "dem/simd.hpp"
 #include "dem/system.hpp"
 #ifndef SEDRANS_G512
@@ -22,6 +24,26 @@ bool avx_paths = cpu_has_avx;     // set_vector_gather_scatter
 bool avx2_paths = cpu_has_avx2;   // (the kick-drift pass)
 bool avx512_paths = cpu_has_avx512;  // set_avx512
 bool avx512_kick_paths = cpu_has_avx512;  // set_avx512 and set_avx512_kick_drift
+RowPrefetch row_prefetch = RowPrefetch::automatic;  // set_row_prefetch
+
+namespace {
+// The size above which RowPrefetch::automatic prefetches: a quarter of the L3 cache.
+std::size_t row_prefetch_bytes() {
+  static const std::size_t bytes = [] {
+    const long l3 = sysconf(_SC_LEVEL3_CACHE_SIZE);  // (glibc; 0 or -1 where unknown)
+    return l3 > 0 ? static_cast<std::size_t>(l3) / 4 : std::size_t{8} << 20;
+  }();
+  return bytes;
+}
+
+// What a step reads and writes (grains: position, motion, load, mass, floor
+// history; inner entries: indices and history).
+std::size_t step_bytes(const Particles& p, const NeighborList& nl) {
+  const std::size_t per_grain = sizeof(PosRad) + sizeof(Motion) + sizeof(Load) + sizeof(double) + 2 * sizeof(double);
+  const std::size_t per_entry = 2 * sizeof(std::uint32_t) + sizeof(double) * static_cast<std::size_t>(nl.hist_dim);
+  return p.size() * per_grain + nl.inbr.size() * per_entry;
+}
+}  // namespace
 #endif
 
 namespace {
@@ -770,8 +792,37 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx51
   const std::uint32_t* nb = nl.inbr8.data();
   double* hist = nl.ihist.data();  // (in inner order: entry e at hist_at(e), neighbor_list.hpp)
   constexpr std::uint32_t E = 8 * G;
+  // Where a step's arrays exceed the caches (set_row_prefetch): before each
+  // block, a prefetch of the Motion, Load and PosRad rows of the pf_rows
+  // grains pf_ahead rows past the block's first row (about the rows the
+  // next blocks walk: 2.75 inner entries per row in the 3D peer scene, 1.7
+  // in the quasi-2D paper bed), so that they are in cache when those rows
+  // and their neighbours j > i are gathered. Prefetching the list's own
+  // streams (entries, histories) as well gave nothing more. Measured here
+  // (in-process pairs of blocks, `sedrans_bench --time ... --copies K
+  // --alternate-prefetch`, with / without): 105000 grains 0.82 in both
+  // layouts; 45000 grains 0.92 (3D, just below the automatic threshold
+  // here) and 1.02 (quasi-2D); 30000 grains 1.00 (3D) and 1.07 (quasi-2D);
+  // 15000 grains 1.02 (3D) and 1.08 (quasi-2D), where everything stays in
+  // cache: so automatic prefetches only above row_prefetch_bytes. 100 or
+  // 250 rows ahead instead of 160: the same at 105000 grains in 3D within
+  // the noise, 250 slower in quasi-2D.
+  constexpr int pf_rows = Is3D ? 6 : 10;
+  constexpr std::size_t pf_ahead = 160;
+  const bool pf = acc.hi >= static_cast<std::size_t>(pf_rows) &&
+                  (row_prefetch == RowPrefetch::on ||
+                   (row_prefetch == RowPrefetch::automatic && step_bytes(p, nl) > row_prefetch_bytes()));
+  const std::size_t pf_last = acc.hi - pf_rows;
   for (std::uint32_t e = e0; e < e1;) {
     if (e % 8 == 0 && e + E <= e1) {  // whole blocks of eight
+      if (pf) {
+        const std::size_t r = std::min<std::size_t>(ir[e] / 8 + pf_ahead, pf_last);
+        for (int q = 0; q < pf_rows; ++q) {
+          _mm_prefetch(reinterpret_cast<const char*>(mot + r + q), _MM_HINT_T0);
+          _mm_prefetch(reinterpret_cast<const char*>(acc.main + r + q), _MM_HINT_T0);
+        }
+        for (int q = 0; q < pf_rows; q += 2) _mm_prefetch(reinterpret_cast<const char*>(pos + r + q), _MM_HINT_T0);
+      }
       if constexpr (Is3D) pairs8_3d<G, true, Spill>(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, (1 << E) - 1, c);
       else pairs8_2d<G, true, Spill>(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, (1 << E) - 1, c);
       e += E;
@@ -985,11 +1036,23 @@ bool set_avx512_kick_drift(bool on) {
 #endif
 }
 
+void set_row_prefetch(RowPrefetch mode) {
+#if defined(__x86_64__)
+  detail::row_prefetch = mode;
+#else
+  (void)mode;
+#endif
+}
+
 std::string vector_forms() {
 #if defined(__x86_64__)
   const std::string c = detail::avx512_paths ? "AVX-512" : detail::avx_paths ? "AVX" : "batched";
   const std::string k = detail::avx512_kick_paths ? "AVX-512" : detail::avx2_paths ? "AVX2" : "scalar";
-  return "contact passes " + c + "; kick-drift " + k;
+  std::string pf;
+  if (detail::avx512_paths && detail::row_prefetch == RowPrefetch::on) pf = " (rows prefetched)";
+  if (detail::avx512_paths && detail::row_prefetch == RowPrefetch::automatic)
+    pf = " (rows prefetched above " + std::to_string(detail::row_prefetch_bytes() >> 20) + " MB a step)";
+  return "contact passes " + c + pf + "; kick-drift " + k;
 #else
   return "contact passes batched; kick-drift scalar";
 #endif

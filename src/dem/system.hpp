@@ -107,6 +107,16 @@ bool set_avx512(bool on);
 // run (on = false; for timing it: sedrans_bench --kick-drift-avx2).
 // Returns whether the kick-drift now runs eight grains at a time.
 bool set_avx512_kick_drift(bool on);
+// The AVX-512 contact passes can ask the CPU, block by block, for the
+// Motion, Load and PosRad rows of the grains 160 rows ahead of the entries
+// they work on, so that a bed whose arrays exceed the caches has them
+// streamed in before the gathers need them. automatic (the default): where
+// a step's arrays (grains and inner list) exceed a quarter of the L3 cache
+// (detail::row_prefetch_bytes; 8 MB where the size is unknown); on, off:
+// always, never (for timing it: sedrans_bench --alternate-prefetch). A hint
+// only: the same values in every mode. Process-wide, like set_avx512.
+enum class RowPrefetch : int { automatic, on, off };
+void set_row_prefetch(RowPrefetch mode);
 // The forms now in use, in words (for the bench's header): e.g. "contact
 // passes AVX-512; kick-drift AVX2".
 std::string vector_forms();
