@@ -43,6 +43,25 @@ std::size_t step_bytes(const Particles& p, const NeighborList& nl) {
   const std::size_t per_entry = 2 * sizeof(std::uint32_t) + sizeof(double) * static_cast<std::size_t>(nl.hist_dim);
   return p.size() * per_grain + nl.inbr.size() * per_entry;
 }
+
+// Whether a contact pass over the grains below acc.hi prefetches `rows`
+// rows at a time (set_row_prefetch).
+bool prefetching(const Particles& p, const NeighborList& nl, const Sink& acc, std::size_t rows) {
+  if (acc.hi < rows || row_prefetch == RowPrefetch::off) return false;
+  return row_prefetch == RowPrefetch::on || step_bytes(p, nl) > row_prefetch_bytes();
+}
+
+// The prefetch of the Motion, Load and PosRad rows of the grains
+// [r, r + rows) (r + rows <= acc.hi).
+__attribute__((always_inline)) inline void prefetch_rows(const Motion* mot, const PosRad* pos, const Sink& acc,
+                                                         std::size_t r, std::size_t rows) {
+  for (std::size_t q = 0; q < rows; ++q) {
+    _mm_prefetch(reinterpret_cast<const char*>(mot + r + q), _MM_HINT_T0);
+    _mm_prefetch(reinterpret_cast<const char*>(acc.main + r + q), _MM_HINT_T0);
+  }
+  for (std::size_t q = 0; q < rows; q += 2) _mm_prefetch(reinterpret_cast<const char*>(pos + r + q), _MM_HINT_T0);
+}
+constexpr std::size_t prefetch_ahead = 160;  // rows
 }  // namespace
 #endif
 
@@ -441,8 +460,13 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
   double* hist = nl.ihist.data();  // (in inner order: entry e at hist_at(e), neighbor_list.hpp)
   alignas(32) double dummy_h[24] = {};
   const int all[2] = {0xf, 0xf};
+  // (row_prefetch: as in contact_rows_avx512, half the rows per block of eight)
+  const std::size_t pf_rows = nl.hist_dim == 3 ? 3 : 5;
+  const bool pf = prefetching(p, nl, acc, pf_rows);
+  const std::size_t pf_last = pf ? acc.hi - pf_rows : 0;
   for (std::uint32_t e = e0; e < e1;) {
     if (e % 8 == 0 && e + 8 <= e1) {  // a whole block of eight
+      if (pf) prefetch_rows(mot, pos, acc, std::min<std::size_t>(ir[e] + prefetch_ahead, pf_last), pf_rows);
       Pairs8(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, all, c, dummy_h);
       e += 8;
       continue;
@@ -794,7 +818,7 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx51
   constexpr std::uint32_t E = 8 * G;
   // Where a step's arrays exceed the caches (set_row_prefetch): before each
   // block, a prefetch of the Motion, Load and PosRad rows of the pf_rows
-  // grains pf_ahead rows past the block's first row (about the rows the
+  // grains prefetch_ahead rows past the block's first row (about the rows the
   // next blocks walk: 2.75 inner entries per row in the 3D peer scene, 1.7
   // in the quasi-2D paper bed), so that they are in cache when those rows
   // and their neighbours j > i are gathered. Prefetching the list's own
@@ -807,22 +831,12 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx51
   // cache: so automatic prefetches only above row_prefetch_bytes. 100 or
   // 250 rows ahead instead of 160: the same at 105000 grains in 3D within
   // the noise, 250 slower in quasi-2D.
-  constexpr int pf_rows = Is3D ? 6 : 10;
-  constexpr std::size_t pf_ahead = 160;
-  const bool pf = acc.hi >= static_cast<std::size_t>(pf_rows) &&
-                  (row_prefetch == RowPrefetch::on ||
-                   (row_prefetch == RowPrefetch::automatic && step_bytes(p, nl) > row_prefetch_bytes()));
-  const std::size_t pf_last = acc.hi - pf_rows;
+  constexpr std::size_t pf_rows = Is3D ? 6 : 10;
+  const bool pf = prefetching(p, nl, acc, pf_rows);
+  const std::size_t pf_last = pf ? acc.hi - pf_rows : 0;
   for (std::uint32_t e = e0; e < e1;) {
     if (e % 8 == 0 && e + E <= e1) {  // whole blocks of eight
-      if (pf) {
-        const std::size_t r = std::min<std::size_t>(ir[e] / 8 + pf_ahead, pf_last);
-        for (int q = 0; q < pf_rows; ++q) {
-          _mm_prefetch(reinterpret_cast<const char*>(mot + r + q), _MM_HINT_T0);
-          _mm_prefetch(reinterpret_cast<const char*>(acc.main + r + q), _MM_HINT_T0);
-        }
-        for (int q = 0; q < pf_rows; q += 2) _mm_prefetch(reinterpret_cast<const char*>(pos + r + q), _MM_HINT_T0);
-      }
+      if (pf) prefetch_rows(mot, pos, acc, std::min<std::size_t>(ir[e] / 8 + prefetch_ahead, pf_last), pf_rows);
       if constexpr (Is3D) pairs8_3d<G, true, Spill>(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, (1 << E) - 1, c);
       else pairs8_2d<G, true, Spill>(pos, mot, hist + nl.hist_at(e), acc, ir + e, nb + e, (1 << E) - 1, c);
       e += E;
@@ -1049,8 +1063,8 @@ std::string vector_forms() {
   const std::string c = detail::avx512_paths ? "AVX-512" : detail::avx_paths ? "AVX" : "batched";
   const std::string k = detail::avx512_kick_paths ? "AVX-512" : detail::avx2_paths ? "AVX2" : "scalar";
   std::string pf;
-  if (detail::avx512_paths && detail::row_prefetch == RowPrefetch::on) pf = " (rows prefetched)";
-  if (detail::avx512_paths && detail::row_prefetch == RowPrefetch::automatic)
+  if (detail::avx_paths && detail::row_prefetch == RowPrefetch::on) pf = " (rows prefetched)";
+  if (detail::avx_paths && detail::row_prefetch == RowPrefetch::automatic)
     pf = " (rows prefetched above " + std::to_string(detail::row_prefetch_bytes() >> 20) + " MB a step)";
   return "contact passes " + c + pf + "; kick-drift " + k;
 #else

@@ -47,7 +47,7 @@ extern bool avx_paths;   // the fused contact passes
 extern bool avx2_paths;  // the kick-drift pass, four grains at a time
 extern bool avx512_paths;  // the contact passes, eight entries at a time
 extern bool avx512_kick_paths;  // the kick-drift, eight grains at a time
-extern RowPrefetch row_prefetch;  // whether the AVX-512 contact passes prefetch rows ahead (set_row_prefetch)
+extern RowPrefetch row_prefetch;  // whether the vector contact passes prefetch rows ahead (set_row_prefetch)
 
 // ---- AVX helpers of the fused passes below ----
 // four columns (a, b, c, d) -> four rows (a_p, b_p, c_p, d_p)

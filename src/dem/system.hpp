@@ -107,7 +107,7 @@ bool set_avx512(bool on);
 // run (on = false; for timing it: sedrans_bench --kick-drift-avx2).
 // Returns whether the kick-drift now runs eight grains at a time.
 bool set_avx512_kick_drift(bool on);
-// The AVX-512 contact passes can ask the CPU, block by block, for the
+// The AVX and AVX-512 contact passes can ask the CPU, block by block, for the
 // Motion, Load and PosRad rows of the grains 160 rows ahead of the entries
 // they work on, so that a bed whose arrays exceed the caches has them
 // streamed in before the gathers need them. automatic (the default): where

@@ -580,7 +580,7 @@ BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
   // with AVX-512 (contact_rows_avx512), and the kick-drift pass
   // four grains at a time (AVX2) or eight (AVX-512; set_avx512_kick_drift(false)
   // keeps it at four beside the AVX-512 contacts; set_row_prefetch(on) has the
-  // AVX-512 contacts prefetch rows ahead); set_avx512(false) keeps the AVX forms,
+  // vector contacts prefetch rows ahead); set_avx512(false) keeps the AVX forms,
   // set_vector_gather_scatter(false) forces the batched and scalar forms. A
   // settling cloud with fast grains crossing the periodic boundaries, the
   // floor, and a few fixed grains among the mobile ones (their groups of four
@@ -601,9 +601,10 @@ BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
         System fetch = build(dom, ContactModel{}, c, identity(c.d.size()));  // AVX-512, rows prefetched
         System mixed = build(dom, ContactModel{}, c, identity(c.d.size()));  // AVX-512 contacts, AVX2 kick-drift
         System vec = build(dom, ContactModel{}, c, identity(c.d.size()));
+        System vec_fetch = build(dom, ContactModel{}, c, identity(c.d.size()));  // AVX, rows prefetched
         System sca = build(dom, ContactModel{}, c, identity(c.d.size()));
         if (with_fixed)
-          for (System* s : {&wide, &fetch, &mixed, &vec, &sca})
+          for (System* s : {&wide, &fetch, &mixed, &vec, &vec_fetch, &sca})
             for (int q = 0; q < 5; ++q) s->add({1.0 + 2.3 * q, is3d ? 0.7 * q : 0.0, 0.5}, 1.0, {}, {}, /*fixed=*/true);
         long contacts = 0;
         const bool had_avx = set_vector_gather_scatter(true);
@@ -620,6 +621,9 @@ BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
           set_avx512_kick_drift(true);
           set_avx512(false);
           vec.run(100);
+          set_row_prefetch(RowPrefetch::on);
+          vec_fetch.run(100);
+          set_row_prefetch(RowPrefetch::automatic);
           set_vector_gather_scatter(false);
           sca.run(100);
           contacts += static_cast<long>(vec.contact_count());
@@ -630,6 +634,7 @@ BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
         BOOST_TEST(max_state_difference(vec, sca) == 0.0);
         BOOST_TEST(max_state_difference(wide, sca) == 0.0);
         BOOST_TEST(max_state_difference(fetch, sca) == 0.0);
+        BOOST_TEST(max_state_difference(vec_fetch, sca) == 0.0);
         BOOST_TEST(max_state_difference(mixed, sca) == 0.0);
         BOOST_TEST_MESSAGE("AVX paths available: " << had_avx << ", AVX-512: " << had_avx512
                                                    << "; contacts summed over blocks " << contacts);
