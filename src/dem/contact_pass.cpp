@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 #include <unistd.h>
@@ -27,11 +28,15 @@ bool avx512_kick_paths = cpu_has_avx512;  // set_avx512 and set_avx512_kick_drif
 RowPrefetch row_prefetch = RowPrefetch::automatic;  // set_row_prefetch
 
 namespace {
-// The size above which RowPrefetch::automatic prefetches: a quarter of the L3 cache.
+// The size above which RowPrefetch::automatic prefetches: a fifth of the
+// L3 cache (9.6 MiB here). Measured on this machine (contact_rows_avx512,
+// step_bytes in MiB): 3D 3.9 (15000 grains) 1.02, 7.8 (30000) 1.00, 11.7
+// (45000) 0.92, 27.2 (105000) 0.82; quasi-2D 3.3 (15000) 1.08, 6.5 (30000)
+// 1.07, 9.8 (45000) 1.02, 22.8 (105000) 0.82.
 std::size_t row_prefetch_bytes() {
   static const std::size_t bytes = [] {
     const long l3 = sysconf(_SC_LEVEL3_CACHE_SIZE);  // (glibc; 0 or -1 where unknown)
-    return l3 > 0 ? static_cast<std::size_t>(l3) / 4 : std::size_t{8} << 20;
+    return l3 > 0 ? static_cast<std::size_t>(l3) / 5 : std::size_t{8} << 20;
   }();
   return bytes;
 }
@@ -825,10 +830,10 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx51
   // streams (entries, histories) as well gave nothing more. Measured here
   // (in-process pairs of blocks, `sedrans_bench --time ... --copies K
   // --alternate-prefetch`, with / without): 105000 grains 0.82 in both
-  // layouts; 45000 grains 0.92 (3D, just below the automatic threshold
-  // here) and 1.02 (quasi-2D); 30000 grains 1.00 (3D) and 1.07 (quasi-2D);
-  // 15000 grains 1.02 (3D) and 1.08 (quasi-2D), where everything stays in
-  // cache: so automatic prefetches only above row_prefetch_bytes. 100 or
+  // layouts; 45000 grains 0.92 (3D) and 1.02 (quasi-2D); 30000 grains 1.00
+  // (3D) and 1.07 (quasi-2D); 15000 grains 1.02 (3D) and 1.08 (quasi-2D),
+  // where everything stays in cache: so automatic prefetches only above
+  // row_prefetch_bytes (on from 45000 grains here). 100 or
   // 250 rows ahead instead of 160: the same at 105000 grains in 3D within
   // the noise, 250 slower in quasi-2D.
   constexpr std::size_t pf_rows = Is3D ? 6 : 10;
@@ -1064,8 +1069,11 @@ std::string vector_forms() {
   const std::string k = detail::avx512_kick_paths ? "AVX-512" : detail::avx2_paths ? "AVX2" : "scalar";
   std::string pf;
   if (detail::avx_paths && detail::row_prefetch == RowPrefetch::on) pf = " (rows prefetched)";
-  if (detail::avx_paths && detail::row_prefetch == RowPrefetch::automatic)
-    pf = " (rows prefetched above " + std::to_string(detail::row_prefetch_bytes() >> 20) + " MB a step)";
+  if (detail::avx_paths && detail::row_prefetch == RowPrefetch::automatic) {
+    char mib[32];
+    std::snprintf(mib, sizeof mib, "%.1f", static_cast<double>(detail::row_prefetch_bytes()) / (1 << 20));
+    pf = std::string(" (rows prefetched above ") + mib + " MiB a step)";
+  }
   return "contact passes " + c + pf + "; kick-drift " + k;
 #else
   return "contact passes batched; kick-drift scalar";

@@ -111,8 +111,8 @@ bool set_avx512_kick_drift(bool on);
 // Motion, Load and PosRad rows of the grains 160 rows ahead of the entries
 // they work on, so that a bed whose arrays exceed the caches has them
 // streamed in before the gathers need them. automatic (the default): where
-// a step's arrays (grains and inner list) exceed a quarter of the L3 cache
-// (detail::row_prefetch_bytes; 8 MB where the size is unknown); on, off:
+// a step's arrays (grains and inner list) exceed a fifth of the L3 cache
+// (row_prefetch_bytes in contact_pass.cpp; 8 MB where the size is unknown); on, off:
 // always, never (for timing it: sedrans_bench --alternate-prefetch). A hint
 // only: the same values in every mode. Process-wide, like set_avx512.
 enum class RowPrefetch : int { automatic, on, off };
