@@ -590,7 +590,11 @@ SEDRANS_AVX512 void rows8(const __m512d* c, __m512d pad, __m512d* R) {
 }
 
 // add_loads on eight entries, one 64-byte Load row per grain: i adds R[p],
-// j adds R[p] with the force negated (the same adds, in the same order).
+// j adds R[p] with the force negated (the same adds, in the same order),
+// as one fused multiply-add by (-1, -1, -1, 1, ...): the product is exact,
+// so it rounds once, as the add of the negated row does (an xor less per
+// entry: `BIN_A=<xor build> STEPS=1000 bash validation/perf/ab_pairs.sh
+// build 10 "" ""` 0.975, quasi-2D 0.992 of 8 pairs).
 // Spill = false where the sink has no spill slots (acc.spill == nullptr:
 // one thread, or a thread whose rows reach no grain past its range), so that
 // every j is below acc.hi: no test per entry. Peer scene, force pass: median
@@ -599,7 +603,7 @@ SEDRANS_AVX512 void rows8(const __m512d* c, __m512d pad, __m512d* R) {
 template <bool Spill>
 SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const std::uint32_t* jj, int tm,
                                const __m512d* R) {
-  const __m512d flip = _mm512_setr_pd(-0.0, -0.0, -0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+  const __m512d flip = _mm512_setr_pd(-1.0, -1.0, -1.0, 1.0, 1.0, 1.0, 1.0, 1.0);
   char* b = reinterpret_cast<char*>(acc.main);
   const std::size_t hi8 = 8 * acc.hi;
   for (int p = 0; p < 8; ++p) {
@@ -608,7 +612,7 @@ SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const s
     _mm512_store_pd(li, _mm512_add_pd(_mm512_load_pd(li), R[p]));
     const std::size_t j8 = jj[p];
     double* lj = !Spill || j8 < hi8 ? reinterpret_cast<double*>(b + 8 * j8) : &acc.spilled(j8 / 8).fx;
-    _mm512_store_pd(lj, _mm512_add_pd(_mm512_load_pd(lj), _mm512_xor_pd(R[p], flip)));
+    _mm512_store_pd(lj, _mm512_fmadd_pd(R[p], flip, _mm512_load_pd(lj)));
   }
 }
 
