@@ -5,7 +5,13 @@ BUILD  ?= build
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 TIER   ?= quick
 RESUME ?=
-DEB_PACKAGES := cmake g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplot-nox libtoml11-dev
+DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplot-nox libtoml11-dev
+# The compiler of $(BUILD) (make validate, test, bench). Clang by default: its
+# AVX-512 contact pass is 6-8 % faster than GCC 12's on the 3D peer scene, with
+# the same values (README, "Performance"); make SEDRANS_CXX=g++ for GCC (use a
+# fresh BUILD: CMake keeps the compiler of an existing build folder). The
+# sanitizer build (make sanitize) uses GCC, so CI runs the tests under both.
+SEDRANS_CXX ?= clang++
 BENCH_PACKAGES := lammps liggghts
 REPORT_PACKAGES := chromium
 
@@ -19,11 +25,12 @@ help:
 	@echo "make validate-status             where a long tier stands: drivers finished, runs to resume, not started"
 	@echo "make validate-save               keep the full tier's finished drivers and complete runs in data/full_tier/ (commit it)"
 	@echo "make test                        build and run the tests (ctest, label 'slow' excluded)"
+	@echo "make ... SEDRANS_CXX=g++ BUILD=build-gcc   the same with GCC instead of Clang"
 	@echo "make test-all                    all tests, the slow ones too"
 	@echo "make bench                       performance figures (installs LAMMPS/LIGGGHTS peers when root)"
 	@echo "make bless                       regenerate the stored reference curves in data/ on purpose"
 	@echo "make report-check                open the report in headless Chromium, check images and links"
-	@echo "make sanitize                    ASan+UBSan build of the unit tests, run"
+	@echo "make sanitize                    ASan+UBSan build of the unit tests (GCC), run"
 	@echo "make fuzz [FUZZ_SECONDS=60]      libFuzzer (clang) on the scene parser and the checkpoint reader, bounded"
 
 # Install what is missing: directly as root, otherwise print the exact line and stop.
@@ -43,7 +50,7 @@ deps:
 	$(call install_missing,$(DEB_PACKAGES))
 
 $(BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	CXX=$(SEDRANS_CXX) cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
@@ -92,7 +99,7 @@ report-check: validate
 	bash report/report_check.sh $(BUILD)/report
 
 sanitize: deps
-	cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEDRANS_SANITIZE=ON
+	CXX=g++ cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEDRANS_SANITIZE=ON
 	cmake --build $(BUILD)-asan -j $(JOBS)
 	cd $(BUILD)-asan && ctest -LE slow --output-on-failure -j $(JOBS)
 

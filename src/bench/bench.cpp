@@ -239,7 +239,20 @@ System quasi2d_paper_bed() {
   return tiled(tile, 15);
 }
 
-// The machine and the vector forms in use (every mode prints it first).
+// The compiler of this build (the engine's is the same: one CMake project).
+std::string compiler() {
+#if defined(__clang__)
+  std::string v = "Clang " __clang_version__;
+#elif defined(__GNUC__)
+  std::string v = "GCC " __VERSION__;
+#else
+  std::string v = "an unknown compiler";
+#endif
+  while (!v.empty() && v.back() == ' ') v.pop_back();
+  return v;
+}
+
+// The machine, the vector forms in use and the compiler (every mode prints it first).
 void print_machine() {
   std::ifstream cpu("/proc/cpuinfo");
   std::string line, model = "unknown CPU";
@@ -248,8 +261,8 @@ void print_machine() {
       model = line.substr(line.find(':') + 2);
       break;
     }
-  std::printf("machine: %s, %u hardware threads; %s\n", model.c_str(), std::thread::hardware_concurrency(),
-              sedrans::dem::vector_forms().c_str());
+  std::printf("machine: %s, %u hardware threads; %s; built with %s\n", model.c_str(),
+              std::thread::hardware_concurrency(), sedrans::dem::vector_forms().c_str(), compiler().c_str());
 }
 
 // file: a LAMMPS data file of the 3D peer scene, or "quasi2d" for the quasi-2D paper bed.

@@ -3,7 +3,12 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(sedrans_dem STATIC particles.cpp neighbor_list.cpp contact_pass.cpp system.cpp system_io.cpp bed.cpp)
 target_include_directories(sedrans_dem PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sedrans_dem PUBLIC sedrans_core Threads::Threads OpenMP::OpenMP_CXX)
-# The hot loop is plain scalar C++; -O3 lets GCC unroll and schedule it.
+# -O3 lets the compiler unroll and schedule the passes. `make` builds with
+# Clang (Makefile: SEDRANS_CXX): on the Intel Xeon dev machine its AVX-512
+# contact pass is 6-8 % faster than GCC 12's (3D peer scene, whole steps,
+# ab_pairs.sh median ratio 0.92-0.94; quasi-2D the same time), with the same
+# state hashes; the scalar and batched forms (CPUs without AVX) are faster
+# with GCC (--batched-pairs: 90 against 133 ns per particle-step).
 # -fno-math-errno: sqrt becomes one instruction (no errno branch); the code
 # never reads errno. -fno-trapping-math: the code never enables FP traps, and
 # without it GCC would not if-convert the Coulomb branch of the 3D pair kernel
