@@ -8,7 +8,7 @@ RESUME ?=
 DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplot-nox libtoml11-dev
 # The compiler of $(BUILD) (make validate, test, bench). Clang by default: its
 # AVX-512 contact pass is 6-8 % faster than GCC 12's on the 3D peer scene, with
-# the same values (README, "Performance"); make SEDRANS_CXX=g++ for GCC (use a
+# the same values (README, "DEM engine and `make bench`"); SEDRANS_CXX=g++ for GCC (a
 # fresh BUILD: CMake keeps the compiler of an existing build folder). The
 # sanitizer build (make sanitize) uses GCC, so CI runs the tests under both.
 SEDRANS_CXX ?= clang++
