@@ -22,6 +22,12 @@ if(SEDRANS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra)
+# No contraction of a * b + c into fused multiply-adds anywhere: GCC's default
+# in ISO C++ mode, not Clang's (-ffp-contract=on), which would otherwise fuse
+# in the FMA-capable clones of the coupling kernels (target_clones) and so
+# give other roundings per compiler and per CPU. With it a Clang and a GCC
+# build give the same runs (README, "DEM engine and `make bench`").
+add_compile_options(-ffp-contract=off)
 
 # ---- dependencies: a missing one stops here with the Debian package to install
 macro(sedrans_require found what debpkg)
