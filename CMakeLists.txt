@@ -24,9 +24,11 @@ endif()
 add_compile_options(-Wall -Wextra)
 # No contraction of a * b + c into fused multiply-adds anywhere: GCC's default
 # in ISO C++ mode, not Clang's (-ffp-contract=on), which would otherwise fuse
-# in the FMA-capable clones of the coupling kernels (target_clones) and so
-# give other roundings per compiler and per CPU. With it a Clang and a GCC
-# build give the same runs (README, "DEM engine and `make bench`").
+# in the FMA-capable clones of the coupling kernels (target_clones), so that
+# a Clang build's coupled runs would round differently on CPUs with and
+# without FMA. (The DEM engine gives the same values with either compiler;
+# the coupled runs of a GCC and a Clang build still differ in the last
+# digits from the first fluid step: README, "DEM engine and `make bench`".)
 add_compile_options(-ffp-contract=off)
 
 # ---- dependencies: a missing one stops here with the Debian package to install
