@@ -20,7 +20,7 @@ REPORT_PACKAGES := chromium
 all: build
 
 help:
-	@echo "make validate [TIER=quick|medium|full]  build and write the report to $(BUILD)/report/index.html"
+	@echo "make validate [TIER=quick|full]     build and write the report to $(BUILD)/report/index.html"
 	@echo "make validate TIER=full RESUME=1 keep finished runs, resume interrupted ones (a tier over several sittings)"
 	@echo "make validate-status             where a long tier stands: drivers finished, runs to resume, not started"
 	@echo "make validate-save               keep the full tier's finished drivers and complete runs in data/full_tier/ (commit it)"

@@ -17,21 +17,16 @@
 //                                      --kick-drift-avx2 keeps only the kick-drift at AVX2;
 //                                      --unfused runs the force pass and the next kick-drift
 //                                      one after the other instead of fused (same values);
-//                                      --alternate-fused times B pairs of blocks, unfused then
-//                                      fused, on one trajectory, and prints the median ratio;
 //                                      --check-inner checks every grain's inner displacement
 //                                      in every step (System::set_inner_bound(false); same
-//                                      values); --alternate-inner-bound times B pairs of
-//                                      blocks, with that check and without, as above;
+//                                      values);
 //                                      --units S cuts a threaded step into S work units
 //                                      (System::set_work_units; the default follows the
-//                                      grain count); --alternate-units A times B pairs of
-//                                      blocks with A units and with S (or the default);
+//                                      grain count);
 //                                      --row-prefetch / --no-row-prefetch: the contact
 //                                      passes' row prefetch always / never (set_row_prefetch;
 //                                      by default only on beds larger than the caches; same
-//                                      values); --alternate-prefetch times B pairs of blocks,
-//                                      without and with it; --copies K times K copies of the bed
+//                                      values); --copies K times K copies of the bed
 //                                      side by side along x (K = 7: 105000 grains)
 //   sedrans_bench --time quasi2d ...   the same for the quasi-2D paper bed of the full table
 //   sedrans_bench --time FILE|quasi2d --force-pass C [--steps N] [--blocks B] [--threads T]
@@ -83,13 +78,9 @@ double cpu_now() {
 }
 double g_last_cpu_ns = 0;  // CPU-time twin of the last time_steps (robust to a shared machine)
 bool g_unfused = false;    // --unfused: System::set_fused_passes(false) in --time mode
-bool g_alternate = false;  // --alternate-fused: blocks unfused and fused in turn, in one process
 bool g_check_inner = false;      // --check-inner: System::set_inner_bound(false)
-bool g_alternate_prefetch = false;  // --alternate-prefetch: blocks without and with the row prefetch in turn
-bool g_alternate_bound = false;  // --alternate-inner-bound: blocks without and with the inner bound in turn
 int g_units = 0;                 // --units: System::set_work_units (0: the default for the grain count)
 int g_copies = 1;                // --copies K: the bed copied K times along x
-int g_alternate_units = -1;      // --alternate-units A: blocks with A work units and with g_units in turn
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -292,47 +283,7 @@ int run_time_mode(const std::string& file, long steps, int threads, int blocks, 
   }
   std::vector<double> block_ns;
   const long per_block = std::max(1L, steps / blocks);
-  if (g_alternate || g_alternate_bound || g_alternate_prefetch || g_alternate_units >= 0) {  // pairs of blocks, A then B, on one trajectory
-    // --alternate-fused: A unfused, B fused; --alternate-inner-bound: A checks
-    // the inner displacements every step, B leaves the check out where it can
-    // (both: the same values); --alternate-units A: A with A work units, B
-    // with --units (or the default); threads > 1: other roundings, so the
-    // trajectory is the one of the mixed run
-    const std::string a_units = "units_" + std::to_string(g_alternate_units);
-    const std::string b_units = "units_" + std::to_string(g_units > 0 || threads == 1 ? g_units : sys.work_units());
-    const char* a_name = g_alternate         ? "unfused"
-                         : g_alternate_bound  ? "inner_check_every_step"
-                         : g_alternate_prefetch ? "no_row_prefetch"
-                                               : a_units.c_str();
-    const char* b_name = g_alternate         ? "fused"
-                         : g_alternate_bound  ? "inner_bound"
-                         : g_alternate_prefetch ? "row_prefetch"
-                                               : b_units.c_str();
-    auto use_b = [&](bool b) {
-      if (g_alternate) sys.set_fused_passes(b);
-      else if (g_alternate_bound) sys.set_inner_bound(b);
-      else if (g_alternate_prefetch) sedrans::dem::set_row_prefetch(b ? sedrans::dem::RowPrefetch::on : sedrans::dem::RowPrefetch::off);
-      else sys.set_work_units(b ? g_units : g_alternate_units);
-    };
-    std::vector<double> a_ns, b_ns, ratio;
-    for (int b = 0; b < blocks; ++b) {
-      use_b(false);
-      a_ns.push_back(time_steps(sys, threads, per_block));
-      use_b(true);
-      b_ns.push_back(time_steps(sys, threads, per_block));
-      ratio.push_back(b_ns.back() / a_ns.back());
-    }
-    std::printf("sedrans_%s_ns_per_particle_step %.2f  (median; fastest %.2f)\n", a_name, median(a_ns),
-                *std::min_element(a_ns.begin(), a_ns.end()));
-    std::printf("sedrans_%s_ns_per_particle_step %.2f  (median; fastest %.2f)\n", b_name, median(b_ns),
-                *std::min_element(b_ns.begin(), b_ns.end()));
-    std::printf("sedrans_%s_over_%s %.4f  (median of %d pairs of blocks of %ld steps; range %.4f..%.4f)\n", b_name,
-                a_name, median(ratio), blocks, per_block, *std::min_element(ratio.begin(), ratio.end()),
-                *std::max_element(ratio.begin(), ratio.end()));
-    block_ns = b_ns;
-  } else {
-    for (int b = 0; b < blocks; ++b) block_ns.push_back(time_steps(sys, threads, per_block));
-  }
+  for (int b = 0; b < blocks; ++b) block_ns.push_back(time_steps(sys, threads, per_block));
   const double ns = median(block_ns);
   if (print_blocks)
     for (double b : block_ns) std::printf("sedrans_block_ns_per_particle_step %.2f\n", b);
@@ -524,25 +475,18 @@ int main(int argc, char** argv) {
       else if (k == "--no-avx512") sedrans::dem::set_avx512(false);
       else if (k == "--kick-drift-avx2") sedrans::dem::set_avx512_kick_drift(false);
       else if (k == "--unfused") g_unfused = true;
-      else if (k == "--alternate-fused") g_alternate = true;
       else if (k == "--check-inner") g_check_inner = true;
-      else if (k == "--alternate-inner-bound") g_alternate_bound = true;
       else if (k == "--no-row-prefetch") sedrans::dem::set_row_prefetch(sedrans::dem::RowPrefetch::off);
       else if (k == "--row-prefetch") sedrans::dem::set_row_prefetch(sedrans::dem::RowPrefetch::on);
-      else if (k == "--alternate-prefetch") g_alternate_prefetch = true;
       else if (k == "--copies") {
         g_copies = std::stoi(val());
         if (g_copies < 1 || g_copies > 1000) throw sedrans::InputError("--copies " + std::to_string(g_copies) + " (allowed: 1 to 1000)");
       }
       else if (k == "--units") g_units = std::stoi(val());  // (System::set_work_units refuses what it cannot use)
-      else if (k == "--alternate-units") {
-        g_alternate_units = std::stoi(val());
-        if (g_alternate_units < 0) throw sedrans::InputError("--alternate-units " + std::to_string(g_alternate_units) + " (allowed: 0 or more)");
-      }
       else if (k == "--write-profile") profile = val();
       else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --kick-drift-avx2, --unfused, --alternate-fused, --check-inner, --alternate-inner-bound, --row-prefetch, --no-row-prefetch, --alternate-prefetch, --copies K, --units S, --alternate-units A, --force-pass CALLS, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --kick-drift-avx2, --unfused, --check-inner, --row-prefetch, --no-row-prefetch, --copies K, --units S, --force-pass CALLS, --write-profile PATH)");
     }
     if (profile.empty()) print_machine();
     if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks, force_pass);

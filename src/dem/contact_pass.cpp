@@ -10,9 +10,6 @@
 
 #include "dem/simd.hpp"
 #include "dem/system.hpp"
-#ifndef SEDRANS_G512
-#define SEDRANS_G512 2
-#endif
 
 namespace sedrans::dem::detail {
 
@@ -28,6 +25,10 @@ bool avx512_kick_paths = cpu_has_avx512;  // set_avx512 and set_avx512_kick_drif
 RowPrefetch row_prefetch = RowPrefetch::automatic;  // set_row_prefetch
 
 namespace {
+
+// Groups of eight entries the AVX-512 contact passes interleave, so that one
+// group's square root and division overlap the other's arithmetic.
+constexpr int kGroups512 = 2;
 // The size above which RowPrefetch::automatic prefetches: a fifth of the
 // L3 cache (9.6 MiB here). Measured on this machine (contact_rows_avx512,
 // step_bytes in MiB): 3D 3.9 (15000 grains) 1.02, 7.8 (30000) 1.00, 11.7
@@ -889,8 +890,8 @@ void contact_rows_3d(const Particles& p, const Domain& dom, const ContactModel& 
                      std::size_t i0, std::size_t i1, const Sink& acc) {
 #if defined(__x86_64__)
   if (avx512_paths) {
-    if (acc.spill) contact_rows_avx512<SEDRANS_G512, true, true>(p, dom, m, nl, h, i0, i1, acc);
-    else contact_rows_avx512<SEDRANS_G512, true, false>(p, dom, m, nl, h, i0, i1, acc);
+    if (acc.spill) contact_rows_avx512<kGroups512, true, true>(p, dom, m, nl, h, i0, i1, acc);
+    else contact_rows_avx512<kGroups512, true, false>(p, dom, m, nl, h, i0, i1, acc);
     return;
   }
   if (avx_paths) { contact_rows_fused<pairs4_3d<2, true>, pairs4_3d<2, false>, pairs4_3d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }
@@ -971,8 +972,8 @@ void contact_rows_2d(const Particles& p, const Domain& dom, const ContactModel& 
                      std::size_t i0, std::size_t i1, const Sink& acc) {
 #if defined(__x86_64__)
   if (avx512_paths) {
-    if (acc.spill) contact_rows_avx512<SEDRANS_G512, false, true>(p, dom, m, nl, h, i0, i1, acc);
-    else contact_rows_avx512<SEDRANS_G512, false, false>(p, dom, m, nl, h, i0, i1, acc);
+    if (acc.spill) contact_rows_avx512<kGroups512, false, true>(p, dom, m, nl, h, i0, i1, acc);
+    else contact_rows_avx512<kGroups512, false, false>(p, dom, m, nl, h, i0, i1, acc);
     return;
   }
   if (avx_paths) { contact_rows_fused<pairs4_2d<2, true>, pairs4_2d<2, false>, pairs4_2d<1, false>>(p, dom, m, nl, h, i0, i1, acc); return; }

@@ -5,7 +5,7 @@ target_include_directories(sedrans_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(sedrans_validation PUBLIC sedrans_core sedrans_fluid)
 
 # `make validate` builds this target only (the drivers and the `sedrans`
-# executable two of them run), not the tests, benches and probes.
+# executable two of them run), not the tests and benches.
 add_custom_target(validation_drivers)
 
 function(sedrans_add_driver name)

@@ -27,15 +27,13 @@ Driver::Driver(std::string name, int argc, char** argv) : name_(std::move(name))
       jobs_ = static_cast<int>(n);
     }
     else if (a == "--help") {
-      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|medium|full] [--reuse-runs] [--jobs N]\n"
-                << "  --jobs N: independent runs at a time in the sweep drivers that can (density_sweep)\n"
-                << "  medium: the same as quick (kept as a name: transport_air, once the only difference,\n"
-                << "          runs on the paper's domain in every tier)\n";
+      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|full] [--reuse-runs] [--jobs N]\n"
+                << "  --jobs N: independent runs at a time in the sweep drivers that can (density_sweep)\n";
       std::exit(0);
     }
   }
-  if (tier_ != "quick" && tier_ != "medium" && tier_ != "full") {
-    std::cerr << name_ << ": --tier " << tier_ << ": unknown tier (allowed quick, medium, full)\n";
+  if (tier_ != "quick" && tier_ != "full") {
+    std::cerr << name_ << ": --tier " << tier_ << ": unknown tier (allowed quick, full)\n";
     std::exit(1);
   }
   core::ensure_writable_dir(dir_);

@@ -220,7 +220,7 @@ struct TierSetup {
   std::string description;
 };
 // paper_domain: the paper's L = 1000 d, 15000 grains also outside the full
-// tier (transport_air's medium tier).
+// tier (transport_air's quick tier).
 inline TierSetup tier_setup(const Driver& drv, double duration, const std::vector<std::string>& extra = {},
                             const std::string& note = "", bool paper_domain = false) {
   TierSetup t;

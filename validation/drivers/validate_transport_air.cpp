@@ -15,12 +15,9 @@
 // reference / paper_value of a row.
 //
 // Tiers: quick (default) 4 Theta values on the paper's domain (L = 1000 d,
-// 15000 grains), 250 sqrt(d/g) each (about 2 min per run on one core; the
-// scene's own 100 d box holds only 3-8 saltating grains, too few for a
-// steady state or a fit: in the quick tiers that used it, it let
-// transport die out at Theta = 0.01 and failed the flux-law rows by
-// chance); medium: the same as quick (kept as a name); full: 8 values,
-// 1000 sqrt(d/g) each.
+// 15000 grains), 250 sqrt(d/g) each (the scene's own 100 d box holds only
+// 3-8 saltating grains, too few for a steady state or a fit: transport can
+// die out at Theta = 0.01 there); full: 8 values, 1000 sqrt(d/g) each.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>

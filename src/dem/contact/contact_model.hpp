@@ -1,10 +1,8 @@
 #pragma once
 // The contact model = one law per slot (contact.normal, contact.tangential).
-// Laws are chosen by name from a small static table (contact_law_names); the
-// hot loop is instantiated for the concrete types, no virtual call per contact.
-#include <array>
+// The hot loop is instantiated for the concrete types, no virtual call per
+// contact.
 #include <sstream>
-#include <string_view>
 
 #include "core/errors.hpp"
 #include "dem/contact/normal_linear.hpp"
@@ -37,9 +35,5 @@ struct ContactModel {
     if (!s.str().empty()) throw InputError("invalid contact model: " + s.str());
   }
 };
-
-// Names accepted in the scene for each slot (one row per law).
-inline constexpr std::array<std::string_view, 1> normal_law_names{"linear_spring_dashpot"};
-inline constexpr std::array<std::string_view, 1> tangential_law_names{"coulomb_spring"};
 
 }  // namespace sedrans::dem
