@@ -7,6 +7,8 @@
 #include <gsl/gsl_multifit_nlinear.h>
 #include <gsl/gsl_vector.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -217,10 +219,20 @@ ExpoDecayFit fit_expo_decay_nt(std::span<const double> t, std::span<const double
   const gsl_vector* x = gsl_multifit_nlinear_position(ws.get());
   const gsl_vector* r = gsl_multifit_nlinear_residual(ws.get());
   const gsl_matrix* jac = gsl_multifit_nlinear_jac(ws.get());
-  std::unique_ptr<gsl_matrix, decltype(&gsl_matrix_free)> cov(gsl_matrix_alloc(np, np),
-                                                              &gsl_matrix_free);
-  if (gsl_multifit_nlinear_covar(jac, 0.0, cov.get()) != GSL_SUCCESS)
-    throw std::runtime_error("fit_expo_decay_nt: covariance (J^T J)^-1 failed");
+  // (J^T J)^-1 from a column-pivoted QR of J (J P = Q R, so J^T J = P R^T R
+  // P^T): no normal equations formed, whose condition number would be that
+  // of J squared.
+  using RowMajorX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Map<const RowMajorX, 0, Eigen::OuterStride<>> J(jac->data, static_cast<Eigen::Index>(jac->size1),
+                                                               static_cast<Eigen::Index>(jac->size2),
+                                                               Eigen::OuterStride<>(static_cast<Eigen::Index>(jac->tda)));
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
+  if (qr.rank() < static_cast<Eigen::Index>(np))
+    throw std::runtime_error("fit_expo_decay_nt: covariance (J^T J)^-1 failed: the Jacobian has rank " +
+                             std::to_string(qr.rank()) + " < 3");
+  const Eigen::Matrix3d r_qr = qr.matrixR().topLeftCorner<3, 3>().triangularView<Eigen::Upper>();
+  const Eigen::Matrix3d r_inv = r_qr.triangularView<Eigen::Upper>().solve(Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3d cov = qr.colsPermutation() * (r_inv * r_inv.transpose()) * qr.colsPermutation().transpose();
   double chi2 = 0.0;
   gsl_blas_ddot(r, r, &chi2);
 
@@ -234,12 +246,10 @@ ExpoDecayFit fit_expo_decay_nt(std::span<const double> t, std::span<const double
   f.chi2 = chi2;
   f.dof = static_cast<int>(n) - 3;
   f.chi2_dof = chi2 / f.dof;
-  for (std::size_t i = 0; i < np; ++i)
-    for (std::size_t k = 0; k < np; ++k)
-      f.covariance[i * np + k] = gsl_matrix_get(cov.get(), i, k) * f.chi2_dof;
-  f.n0_err = std::sqrt(f.covariance[0]);
-  f.n_inf_err = std::sqrt(f.covariance[4]);
-  f.t_ex_err = std::sqrt(f.covariance[8]);
+  f.covariance = cov * f.chi2_dof;
+  f.n0_err = std::sqrt(f.covariance(0, 0));
+  f.n_inf_err = std::sqrt(f.covariance(1, 1));
+  f.t_ex_err = std::sqrt(f.covariance(2, 2));
   f.iterations = gsl_multifit_nlinear_niter(ws.get());
   return f;
 }

@@ -20,7 +20,7 @@
 // d sqrt(g d), n in 1/d^2).
 // Errors: std::invalid_argument for bad input (names the argument),
 // std::runtime_error when a fit fails (singular or not converged).
-#include <array>
+#include <Eigen/Core>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -62,7 +62,7 @@ struct ExpoDecayFit {
   double n0, n0_err;
   double n_inf, n_inf_err;
   double t_ex, t_ex_err;
-  std::array<double, 9> covariance;  // row-major, order (n0, n_inf, t_ex), scaled
+  Eigen::Matrix3d covariance;  // order (n0, n_inf, t_ex), scaled
   double chi2;       // sum of squared residuals
   int dof;           // points - 3
   double chi2_dof;   // residual variance
