@@ -49,8 +49,12 @@ find_package(Boost 1.70 QUIET COMPONENTS unit_test_framework)
 sedrans_require(Boost_FOUND "Boost.Test (unit_test_framework)" libboost-test-dev)
 find_package(toml11 3 QUIET)
 sedrans_require(toml11_FOUND "toml11 (TOML scene parser)" libtoml11-dev)
+# gnuplot renders the report's figures (make validate installs it); the
+# build and make test do not need it.
 find_program(GNUPLOT_EXECUTABLE gnuplot)
-sedrans_require(GNUPLOT_EXECUTABLE "gnuplot" gnuplot-nox)
+if(NOT GNUPLOT_EXECUTABLE)
+  message(STATUS "gnuplot not found: the build and the tests do not need it, make validate does (gnuplot-nox)")
+endif()
 find_package(Threads REQUIRED)
 
 set(SEDRANS_DATA_DIR "${CMAKE_SOURCE_DIR}/data")

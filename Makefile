@@ -5,7 +5,9 @@ BUILD  ?= build
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 TIER   ?= quick
 RESUME ?=
-DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplot-nox libtoml11-dev
+DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboost-test-dev libtoml11-dev
+# make validate renders the figures too; the build and make test do not need it
+VALIDATE_PACKAGES := gnuplot-nox
 # The compiler of $(BUILD) (make validate, test, bench). Clang by default: its
 # AVX-512 contact pass is 6-8 % faster than GCC 12's on the 3D peer scene, with
 # the same values (README, "DEM engine and `make bench`"); SEDRANS_CXX=g++ for GCC (a
@@ -66,6 +68,7 @@ build-drivers: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS) --target validation_drivers
 
 validate: build-drivers
+	$(call install_missing,$(VALIDATE_PACKAGES))
 	@if [ "$(TIER)" = full ] && [ -n "$(RESUME)" ]; then bash report/tier_restore.sh $(FULL_STORE) $(BUILD)/report; fi
 	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) RESUME=$(RESUME) DRIVER_JOBS=$(JOBS) -j $(JOBS) report
 

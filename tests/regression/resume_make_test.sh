@@ -102,5 +102,9 @@ check '[ "$(cat "$R/sweep/runs/a/fluid_profile.dat")" = newer ]' "restore: a fil
 check 'bash "$src/report/tier_status.sh" "$R" "$tmp/validation" | grep -Eq "^sweep +- +restored, not run here yet +1 complete, 0 to resume"' \
   "status: an unfinished driver restored with its complete runs is named, with its runs"
 step full 5 "restored finished driver: kept, not run again"
-check 'grep -q "+---" "$R/fake/fig.png" 2>/dev/null' "restored finished driver: its figure rendered again"
+if command -v gnuplot > /dev/null; then
+  check 'grep -q "+---" "$R/fake/fig.png" 2>/dev/null' "restored finished driver: its figure rendered again"
+else
+  echo "skipped: restored finished driver's figure rendered again (gnuplot is not installed; make validate installs it)"
+fi
 [ "$fails" -eq 0 ] || exit 1
