@@ -34,14 +34,18 @@ report: $(addprefix run-,$(ORDERED))
 # some failed) is kept as it is, with the commit it ran at (commit file); one
 # that did not finish, crashed or was killed (exit >= 2) runs again, its
 # sweep runs reused or resumed (--reuse-runs). A kept driver restored from
-# data/full_tier/ (images are not stored) has its figures rendered again.
+# data/full_tier/ (images are not stored) has its figures rendered again,
+# except those whose run tables are not stored (figExt's exchange tables).
 COMMIT := $(shell git rev-parse --short HEAD 2>/dev/null || echo unknown)
 $(addprefix run-,$(DRIVERS)): run-%:
 	@$(if $(REUSE_FLAG),,rm -rf $(R)/$* && )mkdir -p $(R)/$*
 	@if [ -n "$(REUSE_FLAG)" ] && [ -f $(R)/$*/exit_code ] && [ "$$(cat $(R)/$*/exit_code)" -le 1 ] 2>/dev/null && \
 	    [ "$$(cat $(R)/$*/tier 2>/dev/null)" = "$(TIER)" ]; then \
 	   echo "validate: $* kept: finished earlier in the $(TIER) tier (exit $$(cat $(R)/$*/exit_code), commit $$(cat $(R)/$*/commit 2>/dev/null), $$(cat $(R)/$*/wall_s) s)"; \
-	   cd $(R)/$* && for g in *.gp; do [ -f "$$g" ] && [ ! -f "$${g%.gp}.png" ] || continue; gnuplot "$$g" >> gnuplot.log 2>&1 || echo "  gnuplot failed on $*/$$g"; done; \
+	   cd $(R)/$* && for g in *.gp; do [ -f "$$g" ] && [ ! -f "$${g%.gp}.png" ] || continue; \
+	     miss=$$(grep -o "'runs[^']*'" "$$g" | tr -d "'" | sort -u | while read -r f; do [ -f "$$f" ] || echo "$$f"; done | head -2 | tr '\n' ' '); \
+	     if [ -n "$$miss" ]; then echo "  $*/$$g not drawn: $$miss... not stored (data/full_tier keeps no time series or exchange tables; rerun the driver to draw it)" | tee -a gnuplot.log; continue; fi; \
+	     gnuplot "$$g" >> gnuplot.log 2>&1 || echo "  gnuplot failed on $*/$$g"; done; \
 	 else \
 	   rm -f $(R)/$*/exit_code $(R)/$*/tier; \
 	   echo "validate: $* ($(TIER) tier)"; \

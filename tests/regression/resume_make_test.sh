@@ -64,40 +64,54 @@ check() {  # check CONDITION WHAT
 R="$tmp/report"
 printf "set terminal dumb\nset output 'fig.png'\nplot x\n" > "$R/fake/fig.gp"
 echo image > "$R/fake/fig.png"; echo log > "$R/fake/gnuplot.log"; echo 1 2 > "$R/fake/fig.dat"
-mkdir -p "$R/fake/runs/r1"; echo "plot 'runs/r1/used.dat'" >> "$R/fake/fig.gp"
-for f in used.dat unused.dat summary.json; do echo x > "$R/fake/runs/r1/$f"; done
-mkdir -p "$R/fake/runs/p1"; echo k > "$R/fake/runs/p1/key"; echo raw > "$R/fake/runs/p1/steps.dat"
+mkdir -p "$R/fake/runs/r1" "$R/fake/runs/r2"; echo "plot 'runs/r1/used.dat'" >> "$R/fake/fig.gp"
+for f in used.dat other_profile.dat summary.json exchange.dat; do echo x > "$R/fake/runs/r1/$f"; done
+for f in unused.dat summary.json; do echo x > "$R/fake/runs/r2/$f"; done
+mkdir -p "$R/fake/runs/p1"; echo k > "$R/fake/runs/p1/key"; echo raw > "$R/fake/runs/p1/steps.dat"; echo q > "$R/fake/runs/p1/profile.dat"
 mkdir -p "$R/sweep/runs/a" "$R/sweep/runs/b" "$R/sweep/runs/part"
 echo started > "$R/sweep/log.txt"
 printf '{\n  "complete": true,\n  "q_sat": 0.5\n}\n' > "$R/sweep/runs/a/summary.json"
 echo scene > "$R/sweep/runs/a/scene.resolved.toml"; echo ts > "$R/sweep/runs/a/timeseries.dat"
 echo bin > "$R/sweep/runs/a/checkpoint.bin"; echo prof > "$R/sweep/runs/a/fluid_profile.dat"
 printf '{\n  "complete": false\n}\n' > "$R/sweep/runs/b/summary.json"; echo bin > "$R/sweep/runs/b/checkpoint.bin"
-echo k > "$R/sweep/runs/part/key"; echo raw > "$R/sweep/runs/part/steps.dat"
+echo k > "$R/sweep/runs/part/key"; echo raw > "$R/sweep/runs/part/steps.dat"; echo q > "$R/sweep/runs/part/profile.dat"
+echo ex > "$R/sweep/runs/a/exchange.dat"
 S="$tmp/store/report"
 # stored by an earlier save, while the driver was unfinished: a complete run its figure does not read
-mkdir -p "$S/fake/runs/r0" "$S/fake/runs/r1"
-echo old > "$S/fake/runs/r0/fluid_profile.dat"; echo old > "$S/fake/runs/r1/unused.dat"
+mkdir -p "$S/fake/runs/r0" "$S/fake/runs/r2"
+echo old > "$S/fake/runs/r0/fluid_profile.dat"; echo old > "$S/fake/runs/r2/unused.dat"
 (cd "$src" && bash report/tier_save.sh "$R" "$S" full) > "$tmp/save.log" 2>&1 || { echo "FAIL: tier_save.sh"; cat "$tmp/save.log"; fails=$((fails + 1)); }
 check '[ -f "$S/fake/fig.gp" ] && [ -f "$S/fake/fig.dat" ] && [ -f "$S/fake/exit_code" ]' "save: a finished driver is kept whole"
 check '[ ! -e "$S/fake/fig.png" ] && [ ! -e "$S/fake/gnuplot.log" ]' "save: without its images and gnuplot log"
-check '[ -f "$S/fake/runs/r1/used.dat" ] && [ -f "$S/fake/runs/r1/summary.json" ] && [ ! -e "$S/fake/runs/r1/unused.dat" ]' \
-  "save: of a finished driver's runs, the files its figures read and the summaries only"
-check '[ ! -e "$S/fake/runs/r0" ] && [ ! -e "$S/fake/runs/r1/unused.dat" ] && [ -f "$S/fake/runs/r1/used.dat" ]' \
+check '[ -f "$S/fake/runs/r1/used.dat" ] && [ -f "$S/fake/runs/r1/other_profile.dat" ] && [ -f "$S/fake/runs/r1/summary.json" ]' \
+  "save: of a finished driver's runs that its figures read, the tables and the summary"
+check '[ ! -e "$S/fake/runs/r1/exchange.dat" ]' "save: without the exchange table"
+check '[ -f "$S/fake/runs/r2/summary.json" ] && [ ! -e "$S/fake/runs/r2/unused.dat" ]' \
+  "save: of a finished driver's other runs, the summary only"
+check '[ ! -e "$S/fake/runs/r0" ] && [ ! -e "$S/fake/runs/r2/unused.dat" ]' \
   "save: a finished driver's stored files it no longer needs are pruned (and empty folders with them)"
 check 'grep -q "2 stale files" "$tmp/save.log"' "save: it says how many it pruned"
-check '[ -f "$S/fake/runs/p1/steps.dat" ] && [ -f "$S/fake/runs/p1/key" ]' "save: a finished driver's kept part is kept whole"
+check '[ -f "$S/fake/runs/p1/profile.dat" ] && [ -f "$S/fake/runs/p1/key" ] && [ ! -e "$S/fake/runs/p1/steps.dat" ]' \
+  "save: a finished driver's kept part is kept, without its time series"
 check '[ -f "$S/sweep/runs/a/summary.json" ] && [ -f "$S/sweep/runs/a/fluid_profile.dat" ]' "save: a complete run of an unfinished driver is kept"
-check '[ ! -e "$S/sweep/runs/a/checkpoint.bin" ] && [ ! -e "$S/sweep/runs/a/timeseries.dat" ]' "save: without checkpoint and time series"
+check '[ ! -e "$S/sweep/runs/a/checkpoint.bin" ] && [ ! -e "$S/sweep/runs/a/timeseries.dat" ] && [ ! -e "$S/sweep/runs/a/exchange.dat" ]' \
+  "save: without checkpoint, time series and exchange table"
 check '[ ! -e "$S/sweep/runs/b" ] && [ ! -e "$S/sweep/log.txt" ]' "save: a run that is not complete, and the unfinished driver's own files, are not"
-check '[ -f "$S/sweep/runs/part/steps.dat" ]' "save: a kept part (key file) is kept"
-check 'grep -q "	full	1	1	1	" "$tmp/store/SITTINGS.tsv"' "save: the sitting is recorded (1 driver, 1 run, 1 part)"
+check '[ -f "$S/sweep/runs/part/profile.dat" ] && [ ! -e "$S/sweep/runs/part/steps.dat" ]' "save: a kept part (key file) is kept, without its time series"
+head=$(git -C "$src" rev-parse --short HEAD 2>/dev/null || echo unknown)
+check '[ "$(tail -n +2 "$tmp/store/RUNS.tsv" | cut -f1 | tr "\n" " ")" = "fake/runs/p1 fake/runs/r1 fake/runs/r2 sweep/runs/a sweep/runs/part " ]' \
+  "save: RUNS.tsv lists every stored run and part"
+check '[ "$(awk -F"\t" "NR > 1 { print \$5 }" "$tmp/store/RUNS.tsv" | sort -u)" = "$head" ]' "save: RUNS.tsv names the commit that saved them"
+# a second save: an unchanged run keeps the commit of its line
+sed -i 's|^\(sweep/runs/a\t.*\t\)[^\t]*$|\1abc1234|' "$tmp/store/RUNS.tsv"
+(cd "$src" && bash report/tier_save.sh "$R" "$S" full) > "$tmp/save.log" 2>&1
+check 'grep -q "^sweep/runs/a	run	true		abc1234$" "$tmp/store/RUNS.tsv"' "save again: an unchanged run keeps its commit"
 # a fresh machine: the report folder is gone; restore, then make keeps the
 # driver and renders its figure again; a file already there is not overwritten
 rm -rf "$R"
 mkdir -p "$R/sweep/runs/a"; echo newer > "$R/sweep/runs/a/fluid_profile.dat"
 bash "$src/report/tier_restore.sh" "$S" "$R" > /dev/null
-check '[ -f "$R/fake/exit_code" ] && [ -f "$R/sweep/runs/part/steps.dat" ]' "restore: the stored state is back"
+check '[ -f "$R/fake/exit_code" ] && [ -f "$R/sweep/runs/part/profile.dat" ]' "restore: the stored state is back"
 check '[ "$(cat "$R/sweep/runs/a/fluid_profile.dat")" = newer ]' "restore: a file already in the report folder is not overwritten"
 check 'bash "$src/report/tier_status.sh" "$R" "$tmp/validation" | grep -Eq "^sweep +- +restored, not run here yet +1 complete, 0 to resume"' \
   "status: an unfinished driver restored with its complete runs is named, with its runs"

@@ -185,10 +185,11 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
       std::cout << p.dir.string() << " holds a run of another scene: run again" << std::endl;
       st = Stored::none;
     }
-    // a complete run kept without the profiles the drivers read (a finished
-    // driver's run in data/full_tier/, report/tier_save.sh) is run again
+    // a complete run kept without the profiles the drivers read is run
+    // again; its exchange table is optional (data/full_tier/ does not keep
+    // it: the fit's values are in summary.json)
     if (st == Stored::complete)
-      for (const char* f : {"transport_profile.dat", "fluid_profile.dat", "exchange.dat"})
+      for (const char* f : {"transport_profile.dat", "fluid_profile.dat"})
         if (!std::filesystem::exists(p.dir / f)) {
           std::cout << p.dir.string() << " lacks " << f << ": run again" << std::endl;
           st = Stored::none;
@@ -196,11 +197,12 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
         }
     if (st == Stored::checkpoint) std::cout << "resuming " << p.dir.string() << " from its checkpoint" << std::endl;
     p.summary = st == Stored::complete ? std::move(stored) : scene::run_scene(sc, {p.dir, true, st == Stored::checkpoint});
-    // a run kept in data/full_tier/ has no timeseries.dat (report/tier_save.sh)
+    // a run kept in data/full_tier/ has no timeseries.dat and no exchange.dat
+    // (report/tier_save.sh)
     if (std::filesystem::exists(p.dir / "timeseries.dat")) p.timeseries = core::read_table((p.dir / "timeseries.dat").string());
     p.transport_profile = core::read_table((p.dir / "transport_profile.dat").string());
     p.fluid_profile = core::read_table((p.dir / "fluid_profile.dat").string());
-    p.exchange = core::read_table((p.dir / "exchange.dat").string());
+    if (std::filesystem::exists(p.dir / "exchange.dat")) p.exchange = core::read_table((p.dir / "exchange.dat").string());
     p.ok = true;
   } catch (const std::exception& e) {
     p.error = e.what();

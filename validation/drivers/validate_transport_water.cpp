@@ -440,13 +440,16 @@ int main(int argc, char** argv) {
                  "  '' u 2:1 w l lw 2 dt 2 lc rgb 'blue' t '{/Symbol f}(z)'");
   // figExt: n_t decay with the ExpoDecaynt fit per run; T_ex and n_inf/n_0 against sqrt(Theta).
   {
+    // (a run reused from data/full_tier/ has no exchange table: not drawn)
     std::string pl;
     for (std::size_t i = 0; i < ok.size(); ++i) {
+      if (ok[i].exchange.empty()) continue;
       const std::string f = "'" + ok[i].name + "/exchange.dat'";
-      pl += (i ? ", \\\n  " : "plot ") + f + " u 1:2 w l lw 1 lc rgb '" + colors[i % 8] + "' t '" + label(ok[i]) +
+      pl += (pl.empty() ? "plot " : ", \\\n  ") + f + " u 1:2 w l lw 1 lc rgb '" + colors[i % 8] + "' t '" + label(ok[i]) +
             "', " + f + " u 1:($3 > 0 ? $3 : 1/0) w l lw 2 dt 2 lc rgb '" + colors[i % 8] + "' notitle";
     }
-    drv.add_figure("figExt_water",
+    if (!pl.empty())
+      drv.add_figure("figExt_water",
                    "figExt(a): n_t of the grains faster than sqrt(g d)/2 at t_E = " + core::format_double(t_exchange) +
                        " sqrt(d/g), against t - t_E, water; dashed: ExpoDecaynt fits (models::fit_expo_decay_nt)",
                    "set xlabel '(t - t_E)/(d/g)^{1/2}'\nset ylabel 'n_t d^2'\nset key top right\n" + pl);
