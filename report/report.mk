@@ -17,7 +17,7 @@ R     := $(BUILD)/report
 BIN   := $(BUILD)/validation
 DRIVERS := $(patsubst $(BIN)/validate_%,%,$(wildcard $(BIN)/validate_*))
 # make -j starts prerequisites in the order listed: the longest drivers of
-# the quick tier first (their last measured wall times, longest first), so
+# the quick tier first (by their wall times, longest first), so
 # that the short ones fill the other core at the end instead of the longest
 # starting last.
 LONGEST_FIRST := transport_air work_precision_transport saturation density_sweep transport_water extremes work_precision

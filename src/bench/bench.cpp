@@ -1,4 +1,4 @@
-// sedrans_bench: cost of the DEM engine on settled beds (issue 3, "Speed").
+// sedrans_bench: cost of the DEM engine on settled beds.
 //
 //   sedrans_bench                      full table (quasi-2D + 3D peer scene, 1/2 threads,
 //                                      memory, scaling 1e3..1e5), exports the peer scene
@@ -87,7 +87,7 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// The peer scene (issue 3): 15000 monodisperse spheres, 200 x 5, flat floor.
+// The peer scene: 15000 monodisperse spheres, 200 x 5, flat floor.
 BedSpec peer_spec() {
   BedSpec s;
   s.layout = Layout::periodic_3d;
@@ -355,7 +355,7 @@ int run_full() {
 
   // ---- 3D peer scene: a settled 1000-grain periodic tile (200/15 x 5 d)
   // copied 15 times along x. The copies of a bed at rest, periodic in x, are
-  // a bed at rest (and settling 15000 grains directly takes minutes here).
+  // a bed at rest (and settling 15000 grains directly takes far longer).
   const fs::path data = exe_dir() / "peer_scene.data";
   double t0 = now();
   BedReport rep;

@@ -1,4 +1,4 @@
-// sedrans_bench_coupled: cost of the coupled DEM-RANS run (issue 4, "Speed").
+// sedrans_bench_coupled: cost of the coupled DEM-RANS run.
 //
 //   sedrans_bench_coupled [--length L] [--count N] [--spin T] [--time T]
 //                         [--regime water|air|both] [--threads K] [--sort STEPS] [--inner-skin S]
@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -123,7 +124,8 @@ void run_regime(const std::string& name, const scene::TransportCase& c, const sc
               static_cast<double>(sys.neighbor_list().nbr.size()) / grains);
   std::printf("  contacts per grain        %.2f  (grain-grain + floor, at the end)\n",
               static_cast<double>(sys.contact_count()) / grains);
-  std::printf("  load average (1/5/15 min) at the end: %s (this machine has 2 cores)\n", loadavg().c_str());
+  std::printf("  load average (1/5/15 min) at the end: %s (this machine has %u hardware threads)\n", loadavg().c_str(),
+              std::thread::hardware_concurrency());
   std::printf("  paper_run_minutes         %.1f  (1000 sqrt(d/g) at %0.f grains; target 10)\n", per_unit * 1000.0 / 60.0,
               grains);
 }

@@ -231,14 +231,12 @@ ColumnSolution CoupledColumn::solve_implicit(const ColumnFeedback& cf, const Col
   double a = prev.ok ? std::asinh(prev.u_s / eps) : std::asinh(0.01 / eps);
   double fa = r(a);
   // First step of the bracket search: 1.3 x the Newton step from the slope
-  // d tau_top/dx at the previous root (in the measured solves the Newton
-  // step fell ~20 % short of the root), so that the bracket closes past the
-  // root and Illinois starts on a short interval. Between two solves of a
-  // coupled run the root moves by a few 1e-2 in x. Air, developed saltation
-  // (paper domain, 114 solves from t = 250): 7.96 trials per solve with a
-  // fixed first step of 0.05, 7.18 with this one (factors 1.1 / 1.2 / 1.5:
-  // 7.70 / 7.60 / 7.37). Without a slope (first solve, or none measured)
-  // the fixed step.
+  // d tau_top/dx at the previous root (the Newton step tends to fall short
+  // of the root by about a fifth), so that the bracket closes past the root
+  // and Illinois starts on a short interval: fewer shooting trials per solve
+  // than a fixed first step. Between two solves of a coupled run the root
+  // moves by a few 1e-2 in x. Without a slope (first solve, or none
+  // measured) the fixed step.
   double step = prev.ok ? 0.05 : 1.0;
   if (prev.ok && prev.shoot_slope > 0.0 && std::isfinite(prev.shoot_slope))
     step = std::clamp(1.3 * std::fabs(fa) / prev.shoot_slope, 1e-5, 1.0);

@@ -46,8 +46,8 @@ struct ColumnSpec {
                                // solved as a linear viscous BVP (l^2 |u'| << nu there)
   // |tau_top - 1| accepted [rho_f u*^2]: 5e5 times under the momentum-balance
   // tolerance (0.05) and under the ~1e-6 roughness of tau_top(u_m) on the
-  // fixed-step mesh (solve_implicit); 1e-9 before: air, developed saltation,
-  // 7.18 -> 6.67 trials per solve (1e-6: 6.39).
+  // fixed-step mesh (solve_implicit); a tighter tolerance only costs shooting
+  // trials.
   double shoot_tol = 1e-7;
   int max_shoot = 80;
 };

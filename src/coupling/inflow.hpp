@@ -23,57 +23,18 @@
 // - Downstream of the strip the flux grows from zero (the growth region).
 // What the sink costs: the grains it catches leave the box, at the rate of the
 // saturated flux, so the growth region loses bed at q_sat, by mass balance
-// mostly where the flux grows (the scour). With the horizontally averaged
-// fluid a scour hole is fatal to the measurement: its grains sit below the
-// mean bed surface, in flow that is nearly still, and are not entrained, so
-// the growth moves downstream as the hole widens. Seen (quick water case,
-// Theta = 0.3, 240 sqrt(d/g)): scour 2.7 d, and q(x) grew linearly over the
-// whole 175 d, to 1.1, above the periodic box's 0.4-0.8. Hence BedFeeder
-// below: the bed is fed from below, as by a piston, at the rate it loses
-// grains, so its level stays where it was.
-// Why a sink. Two earlier forms failed (2026-12-16/17, quick water case,
-// s = 2, L = 200 d, 3000 grains, strip 20 d; validation/probes/probe_lsat):
-//  1. every mobile grain of the strip held at rest (a frozen deposit): the
-//     flux died out in the whole box within 30-50 sqrt(d/g), at Theta = 0.3,
-//     0.5, 0.8 and 1.5 alike. The arriving grains stop against the strip's
-//     upstream face and pile up outside it, in the flow (at Theta = 1.5 a
-//     ramp 7 d high within 40 sqrt(d/g)); the horizontally averaged column
-//     feels that static pile over the whole box, the fluid 1 d above the bed
-//     falls from 5 to 0.8 sqrt(g d), and transport stops everywhere;
-//  2. held only above the bed surface, the strip in still fluid: the same
-//     pile forms, the same death (u 4.6 -> 0.8 at Theta = 1.5; 3.3 -> 1.5 at
-//     0.5, moving grains 80 -> 10);
-//  3. (refill) the grains of the strip put back on top of the most eroded
-//     place downstream: a grain at rest on top of the bed is entrained at
-//     once, so the refill acted as a source of flux.
-// With the sink the transport lives: at Theta = 0.3 the far-field flux holds
-// at 0.7-0.95 d sqrt(g d) for 270 sqrt(d/g) (periodic box: 0.4-0.8), at 0.5
-// at 2.0-2.5; the flux 0-10 d downstream of the strip is 0.001-0.25. With
-// the bed feeder too (quick tier, validate_saturation): the bed level stays
-// within 0.12 d of where it started downstream of the strip (the base rose by
-// up to 11.6 d where the flux grows, 1.3 d on average), and L_sat = 23 +- 9 d.
-// Open: past its maximum the time-averaged flux falls again downstream, by
-// 15-30 % over the last 50-70 d before the catch zone (quick and full water
-// cases), and the bed there rises (up to 2.9 d over the full run): grains
-// deposit upstream of the sink. Catching on the strip only by speed (not in
-// the 5 d before it, whose bed grains slump towards the sink) does not change
-// it (quick case: q 0.84 -> 0.64 of q_sat from x = 100 to 173 d, L_sat 22.3
-// +- 6.3 d). Not explained; it lowers the far-field mean used by the verdicts.
-// With the segmented fluid (validate_saturation since 2026-12-17, 10 d
-// segments) the fall is smaller (full water case: 0.73 at x = 521 d, 0.63 at
-// 561) and L_sat no longer depends on the domain: 13.8 +- 2.0 d (L = 200 d)
-// and 16.5 +- 2.0 d (L = 600 d), against 23 and 42 d with one column. The
-// far field still lies above the periodic box at the same Theta (full: 0.688
-// +- 0.004 against 0.586 +- 0.002), as it did with one column (0.70). Most
-// of it is the segments' own: in the periodic box without strip or sink
-// (probe_lsat THETA none, PROBE_SEGMENTS=M; water, Theta = 0.3, L = 200 d,
-// 3000 grains, 1000 sqrt(d/g), 38 interval means of 25 sqrt(d/g)) q = 0.581
-// +- 0.021 with one column, 0.578 +- 0.004 with 50 d segments and 0.659 +-
-// 0.007 with 10 d segments (2026-12-17): 10 d columns, each balancing the few
-// grains moving over it (about 2), raise the flux by 13 %. Against that
-// reference the full case's far field is 4 % high, the quick case's (0.65)
-// not at all. The L_sat runs keep 10 d: 50 d segments cannot resolve an
-// L_sat of 14 d. How L_sat depends on the segment length is not measured.
+// mostly where the flux grows (the scour). A scour hole spoils the
+// measurement: its grains sit below the mean bed surface, in flow that is
+// nearly still, and are not entrained, so the growth moves downstream as the
+// hole widens. Hence BedFeeder below: the bed is fed from below, as by a
+// piston, at the rate it loses grains, so its level stays where it was.
+// Why a sink and not a strip of held grains: the arriving grains stop against
+// a held strip's upstream face and pile up in the flow; the averaged fluid
+// column feels that pile over the whole box and transport dies out
+// everywhere (also with the strip held only above the bed surface). Putting
+// the strip's grains back downstream does not work either: a grain at rest on
+// top of the bed is entrained at once, a source of flux. The measurements
+// behind these choices are in validation/README.md ("Measuring L_sat").
 // The fluid: with one horizontally averaged 1D column (column.hpp) the
 // growth region and the saturated part are averaged together, so the flow is
 // homogeneous in x while the transport is not; validate_saturation therefore

@@ -30,10 +30,8 @@ namespace {
 // group's square root and division overlap the other's arithmetic.
 constexpr int kGroups512 = 2;
 // The size above which RowPrefetch::automatic prefetches: a fifth of the
-// L3 cache (9.6 MiB here). Measured on this machine (contact_rows_avx512,
-// step_bytes in MiB): 3D 3.9 (15000 grains) 1.02, 7.8 (30000) 1.00, 11.7
-// (45000) 0.92, 27.2 (105000) 0.82; quasi-2D 3.3 (15000) 1.08, 6.5 (30000)
-// 1.07, 9.8 (45000) 1.02, 22.8 (105000) 0.82.
+// L3 cache. Below it a step's arrays stay in cache and the prefetches only
+// cost instructions; well above it they save the L3 misses of the gathers.
 std::size_t row_prefetch_bytes() {
   static const std::size_t bytes = [] {
     const long l3 = sysconf(_SC_LEVEL3_CACHE_SIZE);  // (glibc; 0 or -1 where unknown)
@@ -164,8 +162,7 @@ inline void scatter_3d(const Batch3& b, int n, double* hist, const Sink& acc) {
 // law's, operation for operation (no fused multiply-add: sedrans_dem is
 // built with -ffp-contract=off), and the touching pairs are added in list
 // order, so the loads and histories are bit-identical to the batched pass
-// (test vector_and_scalar_gather_scatter_agree). Peer scene, fastest of 3 x
-// 15 blocks: 68.5 ns with the batched pass (FMA then allowed), 52.8 fused.
+// (test vector_and_scalar_gather_scatter_agree).
 struct PairLaw4 {
   __m256d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, kt, h;
 };
@@ -239,8 +236,7 @@ __attribute__((target("avx"), always_inline)) inline __m256d slid_history(__m256
 // every lane valid, the histories read and written as one block. With G = 2
 // the two groups' operations alternate statement by statement, so that the
 // long dependency chain of one (sqrt, division, ...) overlaps the other's
-// (60.2 -> 52.8 ns on the peer scene; G = 3 spilled registers: 53.7 against
-// 46.5).
+// (G = 3 runs out of registers).
 #define SEDRANS_EACH for (int g = 0; g < G; ++g)
 template <int G, bool Full>
 __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad* pos, const Motion* mot,
@@ -502,11 +498,7 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
 // records move as rows: each entry's two Motion (and PosRad) rows are
 // combined before one transpose, and each grain's Load row is one 64-byte
 // read-modify-write. Used where the CPU has AVX-512 F, DQ, VL and FMA
-// (set_avx512 switches it off). Intel Xeon 2.6 GHz, whole steps, alternating
-// pairs: 3D peer scene 40.29 against 43.07 ns for the AVX form (fastest of
-// 6 x 10 blocks), quasi-2D paper bed median ratio 0.943 (6 pairs); the row
-// form of the gathers and loads then 0.936 (6 rounds of 10 blocks of 100
-// steps, fastest blocks 37.58-39.51 against 40.19-41.84 ns).
+// (set_avx512 switches it off).
 // (GCC 12 takes the undefined pass-through operand of its AVX-512 intrinsics
 // for an uninitialised variable)
 #if defined(__GNUC__) && !defined(__clang__)
@@ -522,7 +514,7 @@ struct PairLaw8 {
 // fused multiply-add whose product is exact, so it rounds once, as
 // x_i - x_j or u_i + u_j do: the same values as transposing both grains'
 // rows and subtracting the columns, with half the loads and shuffles of
-// the transposes (this CPU family has one port for 512-bit shuffles).
+// the transposes (512-bit shuffles are the scarce port on AVX-512 CPUs).
 // (x_i - x_j, y_i - y_j, z_i - z_j, r_i + r_j) of eight entries, as columns.
 SEDRANS_AVX512 void separations8(const PosRad* pos, const std::uint32_t* I, const std::uint32_t* J, __m512d* c) {
   const __m256d s = _mm256_setr_pd(-1.0, -1.0, -1.0, 1.0);
@@ -594,13 +586,10 @@ SEDRANS_AVX512 void rows8(const __m512d* c, __m512d pad, __m512d* R) {
 // j adds R[p] with the force negated (the same adds, in the same order),
 // as one fused multiply-add by (-1, -1, -1, 1, ...): the product is exact,
 // so it rounds once, as the add of the negated row does (an xor less per
-// entry: `BIN_A=<xor build> STEPS=1000 bash validation/perf/ab_pairs.sh
-// build 10 "" ""` 0.975, quasi-2D 0.992 of 8 pairs).
+// entry).
 // Spill = false where the sink has no spill slots (acc.spill == nullptr:
 // one thread, or a thread whose rows reach no grain past its range), so that
-// every j is below acc.hi: no test per entry. Peer scene, force pass: median
-// ratios 0.975 and 0.929 (12 alternating pairs each), whole steps 0.964 (10
-// pairs), the fastest runs equal.
+// every j is below acc.hi: no test per entry.
 template <bool Spill>
 SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const std::uint32_t* jj, int tm,
                                const __m512d* R) {
@@ -831,16 +820,11 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx51
   // grains prefetch_ahead rows past the block's first row (about the rows the
   // next blocks walk: 2.75 inner entries per row in the 3D peer scene, 1.7
   // in the quasi-2D paper bed), so that they are in cache when those rows
-  // and their neighbours j > i are gathered. Prefetching the list's own
-  // streams (entries, histories) as well gave nothing more. Measured here
-  // (in-process pairs of blocks, `sedrans_bench --time ... --copies K
-  // --alternate-prefetch`, with / without): 105000 grains 0.82 in both
-  // layouts; 45000 grains 0.92 (3D) and 1.02 (quasi-2D); 30000 grains 1.00
-  // (3D) and 1.07 (quasi-2D); 15000 grains 1.02 (3D) and 1.08 (quasi-2D),
-  // where everything stays in cache: so automatic prefetches only above
-  // row_prefetch_bytes (on from 45000 grains here). 100 or
-  // 250 rows ahead instead of 160: the same at 105000 grains in 3D within
-  // the noise, 250 slower in quasi-2D.
+  // and their neighbours j > i are gathered. The list's own streams
+  // (entries, histories) are read in order and need no prefetch. Where
+  // everything stays in cache the prefetches only cost instructions, so
+  // RowPrefetch::automatic prefetches only above row_prefetch_bytes
+  // (`sedrans_bench --copies K --row-prefetch / --no-row-prefetch` times both).
   constexpr std::size_t pf_rows = Is3D ? 6 : 10;
   const bool pf = prefetching(p, nl, acc, pf_rows);
   const std::size_t pf_last = pf ? acc.hi - pf_rows : 0;
@@ -938,9 +922,7 @@ namespace {
 
 // ---- quasi-2D contacts, batched the same way (x-z plane, rotation about y) ----
 // Here the velocities are gathered in the walk itself: moving them to the
-// flush, as in 3D, gave no gain (coupled water bench, 4 interleaved pairs:
-// 1.01, 1.21, 1.09, 0.85 x the time of this form); the 2D pair carries fewer
-// fields.
+// flush, as in 3D, gains nothing, as the 2D pair carries fewer fields.
 struct alignas(64) Batch2 {
   double dx[batch_size], dz[batch_size], r2[batch_size], rs[batch_size];
   double dvx[batch_size], dvz[batch_size], Wy[batch_size], h[batch_size];

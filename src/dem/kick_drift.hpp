@@ -4,9 +4,8 @@
 // kick_drift_span). In a run without external forces it follows the
 // contact pass slab by slab (System::run_fused), so that a slab's records
 // are still in cache. (Called from inside the contact loop instead, on each
-// grain as soon as its forces were complete, the steps took as long as with
-// a pass of its own: median ratio 1.000, and 1.02-1.05 slower with a call per
-// 16 grains.)
+// grain as soon as its forces are complete, it gains nothing over a pass of
+// its own.)
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -356,9 +355,9 @@ struct KickDrift4 {
 // The kick-drift of eight mobile grains at a time, with AVX-512 (the same
 // CPU test as the AVX-512 contact passes, set_avx512): KickDrift4's
 // operations lane for lane, so the same values (test
-// vector_and_scalar_gather_scatter_agree). Peer scene, Intel Xeon, fused
-// passes: 3 runs of 20 pairs of 200-step blocks against KickDrift4, median
-// ratios 0.971, 0.982, 0.959 (whole steps). Each grain's Motion and Load
+// vector_and_scalar_gather_scatter_agree). Faster than KickDrift4 where it
+// follows the fused contact pass (no faster as a pass of its own, whose
+// records stream from L3). Each grain's Motion and Load
 // rows are one 64-byte register each (the lanes that do not change masked
 // off instead of blended), and the eight position rows are transposed once
 // for the displacement checks and the floor test. The floor contacts go

@@ -55,11 +55,9 @@ struct NeighborList {
   // inner build does not touch; its history is cleared then. On a settled bed
   // (peer scene) it lists 2.7 of the 4.4 outer entries per grain.
   // [d] pair inner skin of two slow grains (0: the inner list is the outer
-  // list). 0.01 rather than 0.02 since the contact pass is fused
-  // (contact_pass.cpp): on the peer scene 2.70 instead of 2.93 entries per grain,
-  // an inner build every ~120 steps instead of ~375, 38.9 against 41.0 ns
-  // per particle-step (fastest of 4 x 15 blocks); 0.0075 gave the same. The
-  // coupled bench is unchanged (its inner list is switched off in transport).
+  // list). 0.01 rather than 0.02: on the settled peer scene fewer entries
+  // per grain (2.7 against 2.9) outweigh the more frequent inner builds; a
+  // smaller skin gains nothing more. Transport runs switch the inner list off.
   double inner_skin = 0.01;
   double inner_time = 0.0;           // [sqrt(d/g)] q_i = |v_i| inner_time for fast grains (System: 10 dt)
   // Whether the next inner builds make a tighter list (System switches it
@@ -73,8 +71,7 @@ struct NeighborList {
   // inbr and irow times 8, for the AVX-512 pass: a grain k's PosRad is at
   // byte 4 (8 k) of its array, its Motion and Load at byte 8 (8 k), so the
   // pass addresses them with scaled operands instead of a shift per index
-  // (90 of its 875 instructions per sixteen entries; force pass 0.968, 10
-  // alternating pairs). 8 bytes more per inner entry.
+  // (about a tenth of its instructions). 8 bytes more per inner entry.
   std::vector<std::uint32_t> inbr8, irow8;
   std::vector<double> xi0, yi0, zi0, inv_q2;  // positions and 1/q_i^2 at the inner build
   // The history of each inner entry (hist_dim values each) in inner order:

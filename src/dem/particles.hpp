@@ -20,8 +20,8 @@ namespace sedrans::dem {
 // surface speed r w, 1/m and r^2/I) per neighbour, and one 64-byte
 // line of accumulated force and torque. The arrays stay separate (structure of
 // arrays at the level of fields that are used together, as HOOMD's
-// pos/vel Scalar4 arrays): splitting them into 16 scalar arrays costs ~16
-// cache lines per pair and was measured 1.2x slower at 15000 grains.
+// pos/vel Scalar4 arrays): splitting them into 16 scalar arrays would cost
+// ~16 cache lines per pair instead of a few.
 struct alignas(32) PosRad {
   double x, y, z, r;  // [d]
 };

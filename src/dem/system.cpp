@@ -444,11 +444,8 @@ Moved kick_drift_any(Particles& p, const Domain& dom, const ContactModel& model,
 // the same operations in the same order as from compute_impl and
 // kick_drift_all, so the same values. With threads, the grains that another
 // thread's rows reach (RowSplit::spilled) wait for the spill merge.
-// Peer scene, Intel Xeon, 1 thread (`sedrans_bench --time ... --steps 4000
-// --blocks 20 --alternate-fused`: 20 pairs of 200-step blocks, unfused then
-// fused, in one process): median ratio fused / unfused 0.96-0.98 with slabs
-// of 512 to 4096 grains (0.983 with 256), 2 threads 0.976, quasi-2D paper
-// bed 0.934.
+// Slabs of 512 to 4096 grains do equally well (`sedrans_bench --unfused`
+// times the passes one after the other); smaller slabs lose the gain.
 constexpr std::size_t fused_slab = 1024;
 
 // The work units of a step handed to the threads: thread t owns a
@@ -590,9 +587,9 @@ double inner_inv_q_max(const Particles& p, const NeighborList& nl) {
 // axis). While that bound, with a margin for the rounding of the positions
 // and the next step's growth guessed from the last one, stays below 1, the
 // fused kick-drift leaves the inner check of its vector groups out (eight
-// grains with AVX-512, four with AVX2; the scalar form checks every step):
-// whole steps 3-6 % faster on the peer scene, without the stream of the
-// four reference arrays. It notes their speeds instead; the grains it
+// grains with AVX-512, four with AVX2; the scalar form checks every step),
+// which saves the stream of the four reference arrays. It notes their
+// speeds instead; the grains it
 // checks anyway (the last ones of a range, fixed groups, spilled grains)
 // bound themselves. Where the bound after the drift reaches 1 every grain
 // is checked exactly before the builds are decided. So the builds come at

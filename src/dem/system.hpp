@@ -65,9 +65,8 @@ inline constexpr int default_steps_per_contact = 50;
 // Adaptive neighbour skins (neighbor_list.hpp): a fast grain's skin covers
 // this many steps of its motion at the list build (rebuilds caused by
 // saltating grains every tens of steps instead of every few). 50 rather than
-// 25: list builds per 1000 steps 40 -> 23 (water) and 80 -> 65 (air, start
-// of saltation), wall time of the paper-domain coupled bench 4 % lower in
-// both regimes (5 interleaved rounds, 9 of 10 pairs). Without spatial
+// 25: about half the list builds in the coupled water runs, fewer in air,
+// and a cheaper coupled run in both regimes. Without spatial
 // sorting trajectories do not depend on it (only touching pairs act; test
 // adaptive_skins_leave_trajectories_unchanged); with sorting
 // (set_sort_interval) the reorder waits for a rebuild, so the grain order,
@@ -79,10 +78,9 @@ inline constexpr int fast_skin_steps = 50;
 inline constexpr int inner_skin_steps = 10;
 // The inner list is switched off when two of its builds come less than
 // inner_min_steps steps apart, and tried again inner_retry_builds outer
-// builds later. Measured (sedrans_bench_coupled, paper domain): always on,
-// the inner builds came every 8 (water) and 6 (air) steps and the runs took
-// 1.03-1.29 (water) and 1.26-1.31 (air) times as long as without it; on the
-// settled peer scene they come every ~400 steps and the pass is 11 % faster.
+// builds later. In developed transport the inner builds would come every
+// few steps and cost more than the shorter walk saves; on a settled bed they
+// come every few hundred steps and the contact pass is faster with it.
 inline constexpr long inner_min_steps = 20;
 inline constexpr int inner_retry_builds = 8;
 

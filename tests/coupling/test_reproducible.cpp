@@ -1,4 +1,4 @@
-// Same seed, same thread count: a transport run is bit-identical (issue 6).
+// Same seed, same thread count: a transport run is bit-identical.
 // Two short runs of a small water scene through the scene runner must write
 // byte-identical profile and time-series files.
 #include <boost/test/unit_test.hpp>

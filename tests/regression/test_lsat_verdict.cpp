@@ -1,7 +1,7 @@
 // When a direct L_sat measurement is a result (validation/drivers/
 // lsat_verdict.hpp): only a fit inside the measured range with an error bar
-// below its value; the runaway fits of the 5a104cf full tier are undetermined,
-// each with the reason the profile gives.
+// below its value; runaway fits are undetermined, each with the reason the
+// profile gives.
 #define BOOST_TEST_MODULE lsat_verdict
 #include <boost/test/unit_test.hpp>
 
@@ -72,7 +72,7 @@ BOOST_AUTO_TEST_CASE(negative_lengths_failed_fits_and_dead_flux_are_undetermined
 }
 
 BOOST_AUTO_TEST_CASE(a_flux_that_dies_out_or_is_not_resolved_gives_no_l_sat_whatever_the_fit) {
-  auto f = fit(15.7, 0.9, 1.0);  // the quick tier of 5a104cf: a good-looking fit of a dead flux
+  auto f = fit(15.7, 0.9, 1.0);  // a good-looking fit of a dead flux
   f.far_first = 0.004; f.far_last = 0.0001; f.q_far_err = 0.0005;
   BOOST_TEST(has(v::lsat_undetermined(f), "died out"));
   f.far_last = 0.003;                 // steady enough

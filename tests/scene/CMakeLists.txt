@@ -6,7 +6,7 @@ set_tests_properties(cli.end_to_end PROPERTIES LABELS "unit;cli")
 add_test(NAME cli.keys_reference_is_current
          COMMAND sh -c "$<TARGET_FILE:sedrans> keys | diff -u ${CMAKE_SOURCE_DIR}/validation/scenes/REFERENCE.md - >&2")
 set_tests_properties(cli.keys_reference_is_current PROPERTIES LABELS "unit;cli")
-# Checkpoint container and resume (issue 6): format checks and a few-second
+# Checkpoint container and resume: format checks and a few-second
 # stop/resume/blow-up round trip of a 200-grain water run.
 sedrans_add_boost_test(test_checkpoint SOURCES test_checkpoint.cpp LIBS sedrans_scene
   SUITES checkpoint_format checkpoint_resume LABELS unit)

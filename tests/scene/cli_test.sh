@@ -46,7 +46,7 @@ check "check prints the resolved scene" "grep -q 'phi_b = 0.6' $tmp/resolved.tom
 check "check runs the cross-key checks: a bed thinner than start_depth exits 2" "[ $rc = 2 ]"
 check "the thin-bed message names grains.count and the fix" "grep -q 'grains.count >= 1223' $tmp/thin.txt"
 
-# ---- checkpoints and --resume (issue 6) ----------------------------------
+# ---- checkpoints and --resume ----------------------------------
 # A 200-grain water run (a few seconds): uninterrupted, then stopped by a real
 # SIGINT once it has written its first checkpoint and resumed; the tables and
 # summary.json (without wall-clock keys) must be byte-identical.

@@ -1,4 +1,4 @@
-// Checkpoints (issue 6 "Robust runs"): the container refuses every damaged
+// Checkpoints: the container refuses every damaged
 // or foreign file with a message naming the file, what is wrong and the
 // byte; a transport run stopped at a checkpoint and resumed writes exactly
 // the files of an uninterrupted run; a blow-up keeps the last good

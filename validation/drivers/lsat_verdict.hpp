@@ -7,9 +7,9 @@
 // (0, x_max) and its error bar is below the value. Otherwise L_sat is
 // undetermined, and the reason says what the profile shows instead: a flux
 // saturated within the first bin (an upper bound from the bin width), a flux
-// that has not saturated in the domain, or only the entry length x_10. The
-// full tier of 5a104cf printed runaway fits as values (9.6e9 d, 2.3e10 d,
-// 70.8 +- 117 d) and the eq:lsatsal prefactor from them.
+// that has not saturated in the domain, or only the entry length x_10. (A
+// fit of an unsaturated profile can run away to lengths of 1e10 d, or to an
+// error bar larger than the value; neither is a measurement of L_sat.)
 #include <cmath>
 #include <string>
 
@@ -46,9 +46,9 @@ inline double first_bin_ten_percent_u() {
 // in the words: they go to results.tsv).
 inline std::string lsat_undetermined(const LsatFit& f) {
   // A profile of a flux that died out during the measurement, or that is not
-  // resolved, is no saturation profile whatever the fit gives (quick tier of
-  // 5a104cf: 15.7 +- 0.9 d fitted to a far-field flux of 0.0006, a thousandth
-  // of the periodic box's flux at the same Theta: transport had stopped).
+  // resolved, is no saturation profile whatever the fit gives (a fit can
+  // return a tidy length with a small error bar for a far-field flux of a
+  // thousandth of the periodic box's at the same Theta: transport had stopped).
   if (std::isfinite(f.far_first) && std::isfinite(f.far_last) && f.far_first > 0.0 && f.far_last < 0.5 * f.far_first)
     return "the flux died out during the measurement (far-field flux " + num3(f.far_first) + " in the first quarter, " +
            num3(f.far_last) + " in the last)";

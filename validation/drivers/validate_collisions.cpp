@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   validation::Driver drv("collisions", argc, argv);
   const double nan = std::nan("");
   const auto paper = dem::ContactModel::paper();
-  const double tol = 0.005;  // 0.5 %: the accuracy asked of the contact law (issue 3)
+  const double tol = 0.005;  // 0.5 %: the accuracy asked of the contact law
 
   // e and t_c of the paper's parameters (closed form), for the record.
   drv.add({"paper's k = 5000, gamma = 4.7: restitution of a pair of mean grains (closed form)", "e", paper.normal.restitution(0.5), 0,

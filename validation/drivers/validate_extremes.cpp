@@ -1,4 +1,4 @@
-// Stiff and extreme cases (issue 5): each case is run through the `sedrans`
+// Stiff and extreme cases: each case is run through the `sedrans`
 // executable of this build and its outcome recorded as the program gave it:
 // the converged value, or the exit status and the exact message (2: refused
 // input, nothing run; 3: numerical failure, e.g. the health guard of

@@ -26,7 +26,7 @@
 // equilibrium, no streamwise momentum transport), so that the fluid over the
 // entry is that of a bed without transport and the far field that of the
 // periodic box at the same Theta. One horizontally averaged column (the
-// paper's, and this driver's until the tenth session) sees the strip, the
+// paper's) sees the strip, the
 // growth region and the saturated part averaged together: the flow is
 // homogeneous while the transport is not. Still a limitation: the paper
 // notes that inhomogeneous situations need a finer fluid (2D RANS).
@@ -323,8 +323,8 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
   // over ~45 d, then overshoots by ~10 %); x_10 and x_50 are reported beside
   // it. Saltation (tail): from a zero flux the flux first grows by the splash
   // avalanche, each grain ejecting more (a sigmoid, not a relaxation: the
-  // full-tier s = 20 and 50 profiles of the ninth session, fitted whole, gave
-  // lengths of 1e3 and 5e10 d); the linear relaxation eq:lsatsal describes
+  // full-tier s = 20 and 50 profiles fitted whole give runaway lengths of
+  // 1e3 d and more); the linear relaxation eq:lsatsal describes
   // is its approach to saturation, fitted from x_50 on with x measured from x_50.
   std::size_t k0 = 0;
   if (tail && std::isfinite(r.x50)) {
@@ -387,7 +387,7 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
 // a file `key` naming all that defines it: the hash of the resolved scene
 // and the driver's settings for the part. With --reuse-runs a part whose key
 // matches is read back instead of run again, so an interrupted full tier
-// (about 0.7 CPU-hours here) loses at most the part it was in.
+// loses at most the part it was in.
 std::string part_key(const std::string& scene_name, const std::vector<std::string>& ov, const std::string& settings) {
   const auto sc = scene::load_scene(std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + scene_name, ov);
   char h[32];
@@ -752,10 +752,9 @@ int main(int argc, char** argv) {
   // flux near threshold: 0.3 and 240)
   const double thw = 0.3;
   // The fluid: one column per 10 d segment (LayerSpec::segments, local
-  // equilibrium), short against L_sat. One horizontally averaged column (the
-  // ninth session) averaged the unsaturated entry with the far field: the
-  // whole box ran under a faster fluid, and the full-tier far field (L = 600 d)
-  // sat at q = 0.70 against the periodic box's 0.586 at the same Theta.
+  // equilibrium), short against L_sat. One horizontally averaged column
+  // averages the unsaturated entry with the far field: the whole box runs
+  // under a faster fluid, and L_sat then depends on the domain length.
   lcases.push_back({"water", "transport_water.toml", 2.0, thw, full ? 600.0 : 200.0, 30, 240.0, 2.0,
                     full ? 9000 : 3000, true, 10.0});
   if (full) {
@@ -764,10 +763,9 @@ int main(int argc, char** argv) {
     // log-log) undershoots our thresholds at intermediate s by 2-2.5x (quick density sweep:
     // Theta_d(10) = 0.099 against 0.054, Theta_d(100) = 0.041 against 0.017; full sweep: the flux
     // died out at s = 20, Theta = 0.077 = 2 x the guess), so 5 x the guess, not 2 x.
-    // Domains: 20 s d (the ninth session) left both fluxes still growing at the
-    // end (x_50 = 128 d of 375 at s = 20, 621 of 975 at s = 50): 50 s d at
-    // s = 20, 30 s d at s = 50 (cost: ~40 CPU-minutes on this machine, 60
-    // fluid segments). Fluid segments of s/2 d, 15 grains per d.
+    // Domains: 20 s d leaves both fluxes still growing at the end (x_50 at a
+    // third and at two thirds of the domain): 50 s d at s = 20, 30 s d at
+    // s = 50. Fluid segments of s/2 d, 15 grains per d.
     for (double s : {20.0, 50.0}) {
       const double len = (s < 30.0 ? 50.0 : 30.0) * s;
       lcases.push_back({"s = " + core::format_double(s), "transport_air.toml", s, 5.0 * validation::theta_d_guess(s), len,

@@ -1,6 +1,5 @@
-// Work-precision of the transport statistics (issue 5, "Error against run
-// time"): the statistical error of q_sat and lambda against CPU time, for the
-// water scene (s = 2, Theta = 0.3, Re = 10), sweeping the two knobs that set
+// Work-precision of the transport statistics: the statistical error of
+// q_sat and lambda against CPU time, for the water scene (s = 2, Theta = 0.3, Re = 10), sweeping the two knobs that set
 // it: the domain length L (grains in proportion, 15 per d, as the scene) and
 // the averaging time T. Each setting is one `sedrans run` of duration
 // t_transient + T (the steady-state test of the diagnostics then picks the
@@ -18,11 +17,10 @@
 // Also the time step for a steady flux: q_sat at dt = t_c/N, N = 5 ... 50
 // (quick) or 100 (full).
 //
-// Tiers: quick: L = 25, 50, 100, 200 d x T = 50, 100, 200 sqrt(d/g) (12 runs,
-// ~4 min CPU) + 8 dt runs on L = 200 d, T = 200 (N = 5, 10, 20, 50 x 2 seeds,
-// ~4 min CPU on the 2-core machine of 2026-12-17; N = 100 took 513 s of the
-// 1237 s of the whole driver there, and put the quick tier at 34.5 min);
-// full: L = 50 ... 800 d x T = 100 ... 800, N = 5 ... 100 and 4 seeds per N.
+// Tiers: quick: L = 25, 50, 100, 200 d x T = 50, 100, 200 sqrt(d/g) (12 runs)
+// + 8 dt runs on L = 200 d, T = 200 (N = 5, 10, 20, 50 x 2 seeds; N = 100,
+// the costliest, only in the full tier); full: L = 50 ... 800 d x T = 100 ...
+// 800, N = 5 ... 100 and 4 seeds per N.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -196,9 +194,9 @@ int main(int argc, char** argv) {
   //
   // Why replicas: one run's batch-means error underestimates its true error.
   // The bed relaxes on T_ex ~ 70-90 sqrt(d/g) (figExt), comparable to T, so
-  // the batches are correlated: at commit c9a04bf the five single runs at
-  // N = 10, 20, 25, 50 all lay 6-9 % above the N = 100 run, 3-4 times their
-  // combined batch-means errors, with no trend in N among themselves.
+  // the batches are correlated: single runs at different N can all lie 3-4
+  // times their combined batch-means errors away from a run at N = 100,
+  // with no trend in N among themselves.
   //
   // Model: the dt error of the contact law is first order in dt (t_c and e
   // of one collision converge as 1/N, wp_grain-grain.dat of

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Cost of the paper's coupled run in developed transport (issue 4, "Speed"):
+# Cost of the paper's coupled run in developed transport:
 # the bench window of sedrans_bench_coupled is the start of transport (10
 # sqrt(d/g) after the bed), where saltation is not yet developed. Here each
 # regime runs once to t = SPIN on the paper's domain (`sedrans run` of

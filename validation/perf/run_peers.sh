@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Peer comparison of the DEM engine (issue 3, "Speed"): sedrans, LAMMPS and
+# Peer comparison of the DEM engine: sedrans, LAMMPS and
 # LIGGGHTS on the same settled bed (build/peer_scene.data, exported by
 # build/sedrans_bench), single thread, same contact parameters, dt = t_c/50,
 # skin 0.2 d, the same number of steps; runs interleaved.
