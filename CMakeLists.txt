@@ -28,7 +28,7 @@ add_compile_options(-Wall -Wextra)
 # a Clang build's coupled runs would round differently on CPUs with and
 # without FMA. (The DEM engine gives the same values with either compiler;
 # the coupled runs of a GCC and a Clang build still differ in the last
-# digits from the first fluid step: README, "DEM engine and `make bench`".)
+# digits from the first fluid step: docs/engine.md, "Determinism".)
 add_compile_options(-ffp-contract=off)
 
 # ---- dependencies: a missing one stops here with the Debian package to install

@@ -9,8 +9,8 @@ DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboos
 # make validate renders the figures too; the build and make test do not need it
 VALIDATE_PACKAGES := gnuplot-nox
 # The compiler of $(BUILD) (make validate, test, bench). Clang by default: its
-# AVX-512 contact pass is 6-8 % faster than GCC 12's on the 3D peer scene, with
-# the same values (README, "DEM engine and `make bench`"); SEDRANS_CXX=g++ for GCC (a
+# vector contact passes are the faster ones, with the same values
+# (docs/engine.md, "Compiler"); SEDRANS_CXX=g++ for GCC (a
 # fresh BUILD: CMake keeps the compiler of an existing build folder). The
 # sanitizer build (make sanitize) uses GCC, so CI runs the tests under both.
 SEDRANS_CXX ?= clang++
