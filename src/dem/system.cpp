@@ -193,9 +193,8 @@ void System::set_work_units(int units) {
 int System::work_units_for(std::size_t n) {
   // Units of 1250 to 2500 rows: 12 per 15000 grains, a multiple of 12 from
   // there (whole units for 2, 3, 4 or 6 threads; at most 60), an even count
-  // (at least 2) below. Peer scene, 2 threads, in one process against 2
-  // units (sedrans_bench --alternate-units 2 --units S): 4, 8 and 16 units
-  // 1.01, 1.01 and 1.03 on a quiet host (the spills' cost).
+  // (at least 2) below. More units balance the threads better but cost more
+  // spills (sedrans_bench --threads 2 --units S times a count).
   if (n < 15000) return static_cast<int>(std::max<std::size_t>(2, 2 * (n / 2500)));
   return static_cast<int>(std::min<std::size_t>(60, 12 * (n / 15000)));
 }

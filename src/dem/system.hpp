@@ -111,7 +111,7 @@ bool set_avx512_kick_drift(bool on);
 // streamed in before the gathers need them. automatic (the default): where
 // a step's arrays (grains and inner list) exceed a fifth of the L3 cache
 // (row_prefetch_bytes in contact_pass.cpp; 8 MB where the size is unknown); on, off:
-// always, never (for timing it: sedrans_bench --alternate-prefetch). A hint
+// always, never (for timing it: sedrans_bench --row-prefetch, --no-row-prefetch). A hint
 // only: the same values in every mode. Process-wide, like set_avx512.
 enum class RowPrefetch : int { automatic, on, off };
 void set_row_prefetch(RowPrefetch mode);
