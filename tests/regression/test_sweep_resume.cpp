@@ -65,16 +65,20 @@ BOOST_AUTO_TEST_CASE(interrupted_run_resumes_bit_identical_and_complete_runs_are
   BOOST_TEST(again.get("q_sat") == whole.get("q_sat"));
   BOOST_TEST(again.wall_s == again.get("run_time_s"));
 
-  // as kept in data/full_tier/ (report/tier_save.sh): no checkpoint and no
-  // time series: still reused; without its profiles: run again
+  // as kept in data/full_tier/ (report/tier_save.sh): no checkpoint, no
+  // time series and no exchange table: still reused, its exchange ensemble
+  // empty; without its profiles: run again
   std::filesystem::copy(out / "split", out / "kept", std::filesystem::copy_options::recursive);
   std::filesystem::remove(out / "kept" / "checkpoint.bin");
   std::filesystem::remove(out / "kept" / "timeseries.dat");
+  std::filesystem::remove(out / "kept" / "exchange.dat");
   const auto t_kept = std::filesystem::last_write_time(out / "kept" / "summary.json");
   const auto kept = tr::run_point(drv, scene, theta, {}, true, "kept");
   BOOST_TEST_REQUIRE(kept.ok, kept.error);
   BOOST_TEST((std::filesystem::last_write_time(out / "kept" / "summary.json") == t_kept));
   BOOST_TEST(kept.get("q_sat") == whole.get("q_sat"));
+  BOOST_TEST(kept.exchange.empty());
+  BOOST_TEST(!std::filesystem::exists(out / "kept" / "exchange.dat"));
   std::filesystem::remove(out / "kept" / "fluid_profile.dat");
   const auto rerun = tr::run_point(drv, scene, theta, {}, true, "kept");
   BOOST_TEST_REQUIRE(rerun.ok, rerun.error);
