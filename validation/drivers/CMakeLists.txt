@@ -52,3 +52,5 @@ add_dependencies(validate_extremes sedrans)
 sedrans_add_driver(work_precision_transport sedrans_scene sedrans_models)
 target_compile_definitions(validate_work_precision_transport PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SEDRANS_BINARY="$<TARGET_FILE:sedrans>")
 add_dependencies(validate_work_precision_transport sedrans)
+# What the paper's own equations give for its own numbers (no simulation).
+sedrans_add_driver(paper_open sedrans_models)
