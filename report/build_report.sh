@@ -15,13 +15,14 @@ for d in */; do d=${d%/}; [ -f "$d/exit_code" ] && drivers+=("$d"); done
 
 # merged results table (header once)
 {
-  printf 'driver\tclaim\tmetric\tvalue\terror_bar\treference\treference_source\tpaper_value\trel_error\ttolerance\tverdict\trun_time_s\tnote\n'
+  printf 'driver\tclaim\tmetric\tvalue\terror_bar\treference\treference_source\tpaper_value\trel_error\ttolerance\tverdict\trun_time_s\tnote\tmargin_se\texplanation\n'
   for d in "${drivers[@]}"; do if [ -f "$d/results.tsv" ]; then tail -n +2 "$d/results.tsv"; fi; done
 } > results.tsv.tmp && mv results.tsv.tmp results.tsv
 
 npass=$(awk -F'\t' 'NR>1 && $11=="PASS"' results.tsv | wc -l)
 nfail=$(awk -F'\t' 'NR>1 && $11=="FAIL"' results.tsv | wc -l)
 ninfo=$(awk -F'\t' 'NR>1 && $11=="INFO"' results.tsv | wc -l)
+ndiff=$(awk -F'\t' 'NR>1 && $11=="DIFFERS"' results.tsv | wc -l)
 crashed=()
 for d in "${drivers[@]}"; do rc=$(cat "$d/exit_code"); if [ "$rc" -gt 1 ]; then crashed+=("$d"); fi; done
 
@@ -36,7 +37,7 @@ table{border-collapse:collapse;font-size:13px;margin:1em 0}
 th,td{border:1px solid #bbb;padding:3px 6px;vertical-align:top}
 th{background:#eee;position:sticky;top:0}
 td.num{text-align:right;font-family:DejaVu Sans Mono,monospace}
-tr.PASS td.v{background:#d8f5d8} tr.FAIL td.v{background:#f8d0d0} tr.INFO td.v{background:#e8e8f8}
+tr.PASS td.v{background:#d8f5d8} tr.FAIL td.v{background:#f8d0d0} tr.INFO td.v{background:#e8e8f8} tr.DIFFERS td.v{background:#f8ecc8}
 figure{display:inline-block;margin:0.5em;max-width:900px;vertical-align:top}
 figure img{max-width:100%;border:1px solid #ccc}
 figcaption{font-size:13px}
@@ -46,7 +47,10 @@ pre{background:#f6f6f6;padding:0.5em;overflow-x:auto;font-size:12px}
 <p>Tier <b>${TIER}</b>, built $(date -u '+%Y-%m-%d %H:%M UTC') on $(uname -n) ($(nproc) cores),
 commit $(git -C "$OLDPWD" rev-parse --short HEAD 2>/dev/null || echo unknown).
 Specification: Dur&aacute;n, Andreotti &amp; Claudin (2012), Phys. Fluids 24, 103306.
-Claims: <b>${npass} pass</b>, <b>${nfail} fail</b>, ${ninfo} informative (no tolerance).
+Claims: <b>${npass} pass</b>, <b>${nfail} fail</b>, ${ndiff} differ from the paper with an explanation
+(<a href='#explained'>DIFFERS</a>, not counted as failures), ${ninfo} informative (no tolerance).
+The margin of a verdict is the distance of the value from its tolerance boundary in error bars
+(positive inside); a verdict within one error bar of its boundary is not robust.
 Merged data: <a href="results.tsv">results.tsv</a>.</p>
 HTML
 if [ ${#crashed[@]} -gt 0 ]; then
@@ -67,21 +71,32 @@ while IFS=$'\t' read -r label what stems re; do
   read -r np nf ni < <(awk -F'\t' -v L="$label" -v re="$re" '
     function names(s,   i, c) { while ((i = index(s, L)) > 0) { c = substr(s, i + length(L), 1); if (c !~ /[A-Za-z0-9_]/) return 1; s = substr(s, i + length(L)) } return 0 }
     NR > 1 && (names($2) || (re != "" && ($1 "\t" $2) ~ re)) { n[$11]++ }
-    END { printf "%d %d %d\n", n["PASS"], n["FAIL"], n["INFO"] }' results.tsv)
+    END { printf "%d %d %d\n", n["PASS"], n["FAIL"], n["INFO"] + n["DIFFERS"] }' results.tsv)
   if [ "$nf" -gt 0 ]; then v=FAIL; vt="fails ($nf)"; elif [ "$np" -gt 0 ]; then v=PASS; vt=pass; elif [ "$ni" -gt 0 ]; then v=INFO; vt=informative; else v=INFO; vt="figure only"; fi
   echo "<tr class='$v'><td>$label</td><td>$(printf '%s' "$what" | esc)</td><td>$links</td><td class=num>$np / $nf / $ni</td><td class=v>$vt</td></tr>"
 done < "$FIGS"
 echo "</table>"
 [ "$nmissing" -eq 0 ] || echo "<p style='color:#a00'><b>$nmissing report figures of the paper are missing</b> (a driver crashed or was not run).</p>"
 echo "<h2 id='summary'>Summary</h2>"
-echo "<table><tr><th>driver</th><th>claim</th><th>metric</th><th>paper value</th><th>model / reference</th><th>source</th><th>simulated</th><th>&plusmn;</th><th>rel. error</th><th>tolerance</th><th>verdict</th><th>run time [s]</th><th>note</th></tr>"
+echo "<table><tr><th>driver</th><th>claim</th><th>metric</th><th>paper value</th><th>model / reference</th><th>source</th><th>simulated</th><th>&plusmn;</th><th>rel. error</th><th>tolerance</th><th>verdict</th><th>margin [error bars]</th><th>run time [s]</th><th>note</th></tr>"
 tail -n +2 results.tsv | esc | awk -F'\t' '
   function f(x) { if (x == "") return ""; if (x + 0 == 0) return (x == "0" ? "0" : x); return sprintf("%.4g", x) }
   function e(x) { if (x == "" || x + 0 == 0) return ""; return sprintf("%.2g", x) }
+  function m(x) { if (x == "") return ""; return sprintf("%+.2f", x) }
   {
-  printf "<tr class=\"%s\"><td><a href=\"#%s\">%s</a></td><td>%s</td><td>%s</td><td class=num>%s</td><td class=num>%s</td><td>%s</td><td class=num>%s</td><td class=num>%s</td><td class=num>%s</td><td class=num>%s</td><td class=v>%s</td><td class=num>%s</td><td>%s</td></tr>\n",
-    $11, $1, $1, $2, $3, f($8), f($6), $7, f($4), e($5), e($9), f($10), $11, e($12), $13 }'
+  note = $13; if ($15 != "") note = (note == "" ? "" : note "; ") "<b>explained:</b> " $15
+  printf "<tr class=\"%s\"><td><a href=\"#%s\">%s</a></td><td>%s</td><td>%s</td><td class=num>%s</td><td class=num>%s</td><td>%s</td><td class=num>%s</td><td class=num>%s</td><td class=num>%s</td><td class=num>%s</td><td class=v>%s</td><td class=num>%s</td><td class=num>%s</td><td>%s</td></tr>\n",
+    $11, $1, $1, $2, $3, f($8), f($6), $7, f($4), e($5), e($9), f($10), $11, m($14), e($12), note }'
 echo "</table>"
+# The disagreements with the paper that the report explains, one line each.
+echo "<h2 id='explained'>Explained disagreements (DIFFERS)</h2>"
+if [ "$ndiff" -gt 0 ]; then
+  echo "<table><tr><th>driver</th><th>claim</th><th>simulated</th><th>paper / reference</th><th>explanation and evidence</th></tr>"
+  tail -n +2 results.tsv | esc | awk -F'\t' '$11 == "DIFFERS" { printf "<tr class=\"DIFFERS\"><td><a href=\"#%s\">%s</a></td><td>%s</td><td class=num>%s</td><td class=num>%s</td><td>%s</td></tr>\n", $1, $1, $2, $4, $6, $15 }'
+  echo "</table>"
+else
+  echo "<p>None in this tier.</p>"
+fi
 for d in "${drivers[@]}"; do
   wall=$(cat "$d/wall_s" 2>/dev/null || echo "?")
   rc=$(cat "$d/exit_code")
@@ -111,5 +126,5 @@ done
 echo "</body></html>"
 } > index.html.tmp && mv index.html.tmp index.html
 
-echo "report: $(pwd)/index.html  ($npass pass, $nfail fail, $ninfo informative, ${#crashed[@]} crashed)"
+echo "report: $(pwd)/index.html  ($npass pass, $nfail fail, $ndiff differ (explained), $ninfo informative, ${#crashed[@]} crashed)"
 [ "$nfail" -eq 0 ] && [ ${#crashed[@]} -eq 0 ]

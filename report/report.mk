@@ -49,7 +49,7 @@ $(addprefix run-,$(DRIVERS)): run-%:
 	   $(BIN)/validate_$* --out $(R)/$* --tier $(TIER) $(REUSE_FLAG) --jobs $(DRIVER_JOBS) > $(R)/$*/log.txt 2>&1; rc=$$?; \
 	   echo "$$start $$(date +%s.%N)" | awk '{printf "%.2f\n", $$2-$$1}' > $(R)/$*/wall_s; \
 	   echo $(COMMIT) > $(R)/$*/commit; echo $(TIER) > $(R)/$*/tier; echo $$rc > $(R)/$*/exit_code; \
-	   grep -E '^(PASS|FAIL) ' $(R)/$*/log.txt | sed 's/^/  /' || true; \
+	   grep -E '^(PASS|FAIL|DIFFERS) ' $(R)/$*/log.txt | sed 's/^/  /' || true; \
 	   [ $$rc -le 1 ] || { echo "  $* crashed (exit $$rc), see $(R)/$*/log.txt"; tail -5 $(R)/$*/log.txt; }; \
 	   cd $(R)/$* && for g in *.gp; do [ -f "$$g" ] || continue; gnuplot "$$g" >> gnuplot.log 2>&1 || echo "  gnuplot failed on $*/$$g"; done; \
 	 fi

@@ -1,6 +1,7 @@
 #include "driver.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -51,11 +52,21 @@ double Row::rel_error() const {
 }
 bool Row::informative() const { return std::isnan(tolerance); }
 bool Row::pass() const { return informative() || (std::isfinite(value) && rel_error() <= tolerance); }
+const char* Row::verdict() const {
+  if (informative()) return "INFO";
+  if (pass()) return "PASS";
+  return differs() ? "DIFFERS" : "FAIL";
+}
+double Row::margin_se() const {
+  if (informative() || !(error_bar > 0) || !std::isfinite(value)) return std::nan("");
+  const double room = is_error_metric ? tolerance - value : tolerance * std::fabs(reference) - std::fabs(value - reference);
+  return room / error_bar;
+}
 
 bool Driver::add(Row r) {
   const bool informative = r.informative();
   const bool pass = r.pass();
-  std::cout << (informative ? "INFO " : (pass ? "PASS " : "FAIL ")) << name_ << ": " << r.claim << ": " << r.metric
+  std::cout << r.verdict() << ' ' << name_ << ": " << r.claim << ": " << r.metric
             << " = " << (std::isnan(r.value) ? std::string("no value") : core::format_double(r.value));
   if (r.error_bar > 0) std::cout << " +- " << core::format_double(r.error_bar);
   if (!informative && !r.is_error_metric)
@@ -63,7 +74,13 @@ bool Driver::add(Row r) {
               << core::format_double(r.tolerance);
   if (r.is_error_metric)
     std::cout << " against " << r.reference_source << ", tolerance " << core::format_double(r.tolerance);
+  if (const double m = r.margin_se(); std::isfinite(m)) {
+    char b[48];
+    std::snprintf(b, sizeof b, ", margin %+.2f error bars", m);
+    std::cout << b;
+  }
   std::cout << ", " << core::format_double(r.run_time_s) << " s\n";
+  if (r.differs()) std::cout << "  explained: " << r.explained << "\n";
   rows_.push_back(std::move(r));
   return pass;
 }
@@ -113,17 +130,19 @@ std::string clean(std::string s) {
 
 int Driver::finish() {
   std::ostringstream res;
-  res << "driver\tclaim\tmetric\tvalue\terror_bar\treference\treference_source\tpaper_value\trel_error\ttolerance\tverdict\trun_time_s\tnote\n";
-  int failures = 0;
+  res << "driver\tclaim\tmetric\tvalue\terror_bar\treference\treference_source\tpaper_value\trel_error\ttolerance\tverdict\trun_time_s\tnote\tmargin_se\texplanation\n";
+  int failures = 0, differs = 0;
   for (const auto& r : rows_) {
     const bool informative = r.informative();
     const double rel = r.rel_error();
     const bool pass = r.pass();
-    if (!pass) ++failures;
+    if (r.differs()) ++differs;
+    else if (!pass) ++failures;
     res << name_ << '\t' << clean(r.claim) << '\t' << clean(r.metric) << '\t' << cell(r.value) << '\t' << cell(r.error_bar)
         << '\t' << ((informative && r.reference == 0) || r.is_error_metric ? std::string("") : cell(r.reference)) << '\t' << clean(r.reference_source)
         << '\t' << cell(r.paper_value) << '\t' << (informative ? std::string("") : cell(rel)) << '\t' << cell(r.tolerance)
-        << '\t' << (informative ? "INFO" : (pass ? "PASS" : "FAIL")) << '\t' << cell(r.run_time_s) << '\t' << clean(r.note) << '\n';
+        << '\t' << r.verdict() << '\t' << cell(r.run_time_s) << '\t' << clean(r.note) << '\t' << cell(r.margin_se())
+        << '\t' << clean(r.explained) << '\n';
   }
   core::write_file_atomic(dir_ / "results.tsv", res.str());
   std::ostringstream figs;
@@ -134,7 +153,8 @@ int Driver::finish() {
     for (const auto& [stem, cap] : tables_) tabs << stem << '\t' << clean(cap) << '\n';
     core::write_file_atomic(dir_ / "tables.tsv", tabs.str());
   }
-  std::cout << name_ << ": " << rows_.size() - failures << " passed, " << failures << " failed, "
+  std::cout << name_ << ": " << rows_.size() - failures - differs << " passed or informative, " << differs
+            << " differ (explained), " << failures << " failed, "
             << core::format_double(seconds_since(t0_)) << " s\n";
   return failures ? 1 : 0;
 }

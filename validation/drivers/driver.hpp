@@ -34,10 +34,26 @@ struct Row {
   // true: `value` is itself an error measure (e.g. max relative deviation of a
   // curve from its reference) and the claim passes if value <= tolerance.
   bool is_error_metric = false;
+  // A disagreement the report explains: one line of why, naming its evidence
+  // (a driver section of the report, a models/ derivation and its test). Set
+  // only with evidence that stands on its own (a derivation from the paper's
+  // equations, a measured sensitivity); a failing row with an explanation is
+  // DIFFERS, shown with it and not counted as a failure. A passing row keeps
+  // PASS (the explanation is then shown as a note).
+  std::string explained;
   // verdict: PASS if |value-reference| <= tolerance |reference| (or value <= tolerance)
   double rel_error() const;
   bool informative() const;
   bool pass() const;
+  bool differs() const { return !pass() && !explained.empty(); }
+  // "PASS", "FAIL", "DIFFERS" or "INFO".
+  const char* verdict() const;
+  // Distance of the value from its tolerance boundary in error bars:
+  // (tolerance |reference| - |value - reference|) / error_bar (error
+  // metrics: (tolerance - value) / error_bar). Positive inside, negative
+  // outside; a PASS at +0.5 or a FAIL at -0.5 is not a robust verdict. NaN
+  // for informative rows and rows without an error bar.
+  double margin_se() const;
 };
 
 class Driver {

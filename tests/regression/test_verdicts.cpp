@@ -1,0 +1,113 @@
+// The verdict of a claim (validation/drivers/driver.hpp, Row): PASS / FAIL /
+// DIFFERS / INFO, its margin in error bars, and the driver's results.tsv and
+// exit code. Each verdict flips when its quantity is moved across the
+// tolerance: a claim that cannot fail is caught here.
+#define BOOST_TEST_MODULE verdicts
+#include <boost/test/unit_test.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "driver.hpp"
+
+namespace fs = std::filesystem;
+namespace tt = boost::test_tools;
+using sedrans::validation::Driver;
+using sedrans::validation::Row;
+
+namespace {
+Row claim(double value, double error_bar, double reference, double tolerance) {
+  Row r;
+  r.claim = "c";
+  r.metric = "m";
+  r.value = value;
+  r.error_bar = error_bar;
+  r.reference = reference;
+  r.paper_value = std::nan("");
+  r.tolerance = tolerance;
+  return r;
+}
+std::vector<std::vector<std::string>> read_tsv(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream ls(line);
+    while (std::getline(ls, cell, '\t')) cells.push_back(cell);
+    if (!line.empty() && line.back() == '\t') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(verdicts)
+
+BOOST_AUTO_TEST_CASE(a_tolerance_row_flips_when_moved_across_its_boundary) {
+  // reference 2, tolerance 10 %: boundary at 1.8 and 2.2.
+  for (double v : {2.0, 2.19, 1.81}) BOOST_TEST(std::string(claim(v, 0.01, 2.0, 0.1).verdict()) == "PASS");
+  for (double v : {2.21, 1.79, 0.0, 4.0}) BOOST_TEST(std::string(claim(v, 0.01, 2.0, 0.1).verdict()) == "FAIL");
+  BOOST_TEST(std::string(claim(std::nan(""), 0.01, 2.0, 0.1).verdict()) == "FAIL");
+  BOOST_TEST(std::string(claim(2.0, 0.01, 2.0, std::nan("")).verdict()) == "INFO");
+}
+
+BOOST_AUTO_TEST_CASE(margin_counts_error_bars_to_the_boundary) {
+  // |2.1 - 2| = 0.1, room 0.2: 0.1 / 0.05 = +2 error bars; 2.3: -2.
+  BOOST_TEST(claim(2.1, 0.05, 2.0, 0.1).margin_se() == 2.0, tt::tolerance(1e-12));
+  BOOST_TEST(claim(2.3, 0.05, 2.0, 0.1).margin_se() == -2.0, tt::tolerance(1e-12));
+  BOOST_TEST(std::isnan(claim(2.1, 0.0, 2.0, 0.1).margin_se()));
+  BOOST_TEST(std::isnan(claim(2.1, 0.05, 2.0, std::nan("")).margin_se()));
+  Row e = claim(0.03, 0.01, 0.0, 0.05);  // error metric: room = tol - value
+  e.is_error_metric = true;
+  BOOST_TEST(e.margin_se() == 2.0, tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(an_explanation_turns_only_a_failure_into_differs) {
+  Row r = claim(3.0, 0.1, 2.0, 0.1);
+  r.explained = "why; evidence: paper_open";
+  BOOST_TEST(std::string(r.verdict()) == "DIFFERS");
+  r.value = 2.05;  // the same row inside its tolerance stays a PASS
+  BOOST_TEST(std::string(r.verdict()) == "PASS");
+  r.value = 3.0;
+  r.explained.clear();
+  BOOST_TEST(std::string(r.verdict()) == "FAIL");
+}
+
+BOOST_AUTO_TEST_CASE(driver_writes_margin_and_explanation_and_counts_differs_apart) {
+  const fs::path dir = fs::temp_directory_path() / ("sedrans_verdicts_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string out = dir.string();
+  std::vector<std::string> args = {"test", "--out", out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  {
+    Driver drv("verdicts", static_cast<int>(argv.size()), argv.data());
+    drv.add(claim(2.1, 0.05, 2.0, 0.1));
+    Row d = claim(3.0, 0.1, 2.0, 0.1);
+    d.explained = "the paper's number is inconsistent; evidence: paper_open";
+    drv.add(d);
+    BOOST_TEST(drv.finish() == 0);  // a DIFFERS row is not a failure
+    drv.add(claim(3.0, 0.1, 2.0, 0.1));
+    BOOST_TEST(drv.finish() == 1);  // a FAIL row is
+  }
+  const auto rows = read_tsv(dir / "results.tsv");
+  BOOST_TEST_REQUIRE(rows.size() == 4u);
+  BOOST_TEST(rows[0].size() == 15u);
+  BOOST_TEST(rows[0][13] == "margin_se");
+  BOOST_TEST(rows[0][14] == "explanation");
+  BOOST_TEST(rows[1][10] == "PASS");
+  BOOST_TEST(std::stod(rows[1][13]) == 2.0, tt::tolerance(1e-12));
+  BOOST_TEST(rows[2][10] == "DIFFERS");
+  BOOST_TEST(rows[2][14] == "the paper's number is inconsistent; evidence: paper_open");
+  BOOST_TEST(rows[3][10] == "FAIL");
+  fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
