@@ -18,7 +18,7 @@ set_tests_properties(resume.make_keeps_finished_drivers PROPERTIES LABELS regres
 add_test(NAME report.paper_figures_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_figures_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(report.paper_figures_table PROPERTIES LABELS regression)
 # A claim's verdict, margin in error bars and DIFFERS (validation/drivers/driver.hpp).
-sedrans_add_boost_test(test_verdicts SOURCES test_verdicts.cpp LIBS sedrans_validation
+sedrans_add_boost_test(test_verdicts SOURCES test_verdicts.cpp LIBS sedrans_validation_transport
                        SUITES verdicts LABELS unit)
 add_test(NAME report.verdicts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_verdicts_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(report.verdicts PROPERTIES LABELS regression)

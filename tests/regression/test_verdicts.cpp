@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "driver.hpp"
+#include "transport_sweep.hpp"
 
 namespace fs = std::filesystem;
 namespace tt = boost::test_tools;
@@ -108,6 +109,31 @@ BOOST_AUTO_TEST_CASE(driver_writes_margin_and_explanation_and_counts_differs_apa
   BOOST_TEST(rows[2][14] == "the paper's number is inconsistent; evidence: paper_open");
   BOOST_TEST(rows[3][10] == "FAIL");
   fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(a_tolerance_that_cannot_fail_gives_no_verdict) {
+  namespace tr = sedrans::validation::transport;
+  // 30 % physics tolerance and a 5 % error bar: 2 sigma in quadrature.
+  BOOST_TEST(tr::combined_tolerance(0.3, 0.05, 1.0) == std::hypot(0.3, 0.1), tt::tolerance(1e-12));
+  // An error bar of 60 % of the reference: 2 sigma = 120 %, a tolerance
+  // that any value from 0 to 2.2 times the reference would pass. No verdict.
+  const double tol = tr::combined_tolerance(0.3, 0.6, 1.0);
+  BOOST_TEST(std::isnan(tol));
+  Row r = claim(0.2, 0.6, 1.0, tol);
+  BOOST_TEST(std::string(r.verdict()) == "INFO");
+  // Driver::add names it undetermined.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("sedrans_undet_" + std::to_string(::getpid()));
+  std::string out = dir.string();
+  std::vector<std::string> args = {"test", "--out", out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  Driver drv("undetermined", static_cast<int>(argv.size()), argv.data());
+  drv.add(r);
+  drv.finish();
+  const auto rows = read_tsv(dir / "results.tsv");
+  BOOST_TEST_REQUIRE(rows.size() == 2u);
+  BOOST_TEST(rows[1][12].find("undetermined") != std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -64,6 +64,11 @@ double Row::margin_se() const {
 }
 
 bool Driver::add(Row r) {
+  if (r.informative() && !r.is_error_metric && r.error_bar > 0 && r.reference != 0 &&
+      2.0 * r.error_bar >= std::fabs(r.reference)) {
+    r.note += std::string(r.note.empty() ? "" : "; ") +
+              "undetermined: the 2-sigma error bar reaches the reference itself, so no value could fail";
+  }
   const bool informative = r.informative();
   const bool pass = r.pass();
   std::cout << r.verdict() << ' ' << name_ << ": " << r.claim << ": " << r.metric

@@ -40,7 +40,7 @@ struct Row {
   // equations, a measured sensitivity); a failing row with an explanation is
   // DIFFERS, shown with it and not counted as a failure. A passing row keeps
   // PASS (the explanation is then shown as a note).
-  std::string explained;
+  std::string explained = "";
   // verdict: PASS if |value-reference| <= tolerance |reference| (or value <= tolerance)
   double rel_error() const;
   bool informative() const;

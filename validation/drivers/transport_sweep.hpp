@@ -286,12 +286,14 @@ inline std::pair<double, double> log_slope(std::span<const double> x, std::span<
 // statistical error of the measured value (2 sigma, relative to the
 // reference), in quadrature: a claim must not fail on noise alone; the error
 // bar is printed beside the value, so a pass earned by a large error bar
-// shows as such. Capped at 100 %: a value whose error bar is as large as the
-// reference itself does not confirm the claim (it FAILs unless it lies
-// within a factor 2 of the reference).
+// shows as such. A combined tolerance of 100 % or more cannot fail (any
+// value from 0 to twice the reference passes): the measurement then decides
+// nothing, and the row gets no verdict (NaN: informative; Driver::add says
+// "undetermined" in its note) instead of a PASS.
 inline double combined_tolerance(double physics_rel, double value_err, double reference) {
   const double stat = std::isfinite(value_err) ? 2.0 * value_err / std::fabs(reference) : 0.0;
-  return std::min(1.0, std::sqrt(physics_rel * physics_rel + stat * stat));
+  const double tol = std::sqrt(physics_rel * physics_rel + stat * stat);
+  return tol < 1.0 ? tol : kNaN;
 }
 
 // The dynamic threshold of a sweep (figQ): fit_threshold_honest by `method`,

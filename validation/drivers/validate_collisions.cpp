@@ -45,7 +45,9 @@ int main(int argc, char** argv) {
            0.9, "paper (e = 0.9)", 0.9, nan, 0, "grain against a fixed grain or the floor: e = " +
            core::format_double(paper.normal.restitution(1.0)) + "; the paper's 0.9 matches the wall value"});
   drv.add({"paper's k = 5000, gamma = 4.7: contact time of a pair", "t_c [sqrt(d/g)]", paper.normal.contact_time(0.5), 0,
-           M_PI / std::sqrt(2 * 5000.0 - 4.7 * 4.7), "paper's t_c = pi/sqrt(2k/m - (gamma/m)^2)", nan, 1e-12, 0, ""});
+           M_PI / std::sqrt(2 * 5000.0 - 4.7 * 4.7), "paper's t_c = pi/sqrt(2k/m - (gamma/m)^2)", nan, nan, 0,
+           "informative: the closed form restated (the law's contact_time is this formula); the simulated "
+           "collisions below test the law against it"});
 
   const std::vector<int> ns = drv.full() ? std::vector<int>{5, 7, 10, 14, 20, 30, 50, 70, 100, 200, 500, 1000}
                                          : std::vector<int>{5, 10, 20, 50, 100, 200, 500};

@@ -245,10 +245,26 @@ int main(int argc, char** argv) {
   const double total = validation::Driver::seconds_since(tb);
   if (std::isfinite(lo.theta_d) && std::isfinite(hi.theta_d) && lo.theta_d > 0) {
     const double ratio = hi.theta_d / lo.theta_d;
-    drv.add({"Theta_d decreases with s (figUthS: 'decreases rapidly with the density ratio')",
-             "Theta_d(s = " + core::format_double(hi.s) + ") / Theta_d(s = 2)", ratio, 0, 1.0,
-             "paper: 0.004/0.12 = 0.033 from s = 2 to 2000", 0.004 / 0.12, 1.0, total,
-             "passes if the ratio is below 1; the paper's own ratio over s = 2-2000 is 0.033", true});
+    const double ratio_err = ratio * std::hypot(fin(lo.theta_d_err) / lo.theta_d, fin(hi.theta_d_err) / hi.theta_d);
+    const double paper_ratio = 0.004 / 0.12;
+    if (lo.s == 2.0 && hi.s == 2000.0) {
+      // The paper gives Theta_d at s = 2 and 2000 only, each "consistent
+      // with experimental ones within a factor of 2" (section "Saturated
+      // flux"): their ratio is known to a factor 4. The metric is
+      // |ln(ratio / 0.033)| / ln 4; a ratio of 1 (no decrease) gives 2.46.
+      drv.add({"Theta_d(2000) / Theta_d(2) against the paper's 0.004 / 0.12 (figUthS: 'decreases rapidly')",
+               "|ln(ratio / 0.033)| / ln 4", std::fabs(std::log(ratio / paper_ratio)) / std::log(4.0),
+               ratio_err / ratio / std::log(4.0), 0, "paper: 0.004/0.12 = 0.033 from s = 2 to 2000", paper_ratio, 1.0,
+               total, "ratio = " + core::format_double(ratio) + " +- " + core::format_double(ratio_err) +
+               "; tolerance: the paper's factor 2 on each Theta_d", true});
+    } else {
+      // The paper gives no Theta_d between its two density ratios: the
+      // ratio over a shorter sweep has no reference to fail against.
+      drv.add({"Theta_d decreases with s (figUthS: 'decreases rapidly with the density ratio')",
+               "Theta_d(s = " + core::format_double(hi.s) + ") / Theta_d(s = 2)", ratio, ratio_err, paper_ratio,
+               "paper: 0.004/0.12 = 0.033 from s = 2 to 2000", paper_ratio, kNaN, total,
+               "informative: the paper gives Theta_d at s = 2 and 2000 only; the full tier compares its ratio", false});
+    }
   }
   drv.add({"bed load: lambda ~ d at s = 2 (figLS dashed line; figQZ: d/2 to d)", "|ln(lambda / d)| / ln 2",
            validation::factor2_metric(lo.lambda2, 1.0), 0, 1.0, "paper: lambda ~ d", kNaN, 1.0, lo.wall_s,

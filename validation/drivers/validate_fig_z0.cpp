@@ -120,7 +120,9 @@ int main(int argc, char** argv) {
     const double lambda_measured = (zb - za) / std::log(ub / ua);
     drv.add({"static bed Re*=10: penetration length of u inside the bed", "lambda/d", lambda_measured, 0, r.lambda_b,
              "lambda_b = sqrt((1-phi_b)/(18 phi_b))", nan, 0.02, dt, "fit of ln u on [z_s+0.5, z_s+2] d"});
-    drv.add({"static bed Re*=10: fluid stress far above the bed", "tau_f(top)", r.tau_top, 0, 1.0, "rho_f u*^2", nan, 1e-6, dt, ""});
+    drv.add({"static bed Re*=10: fluid stress far above the bed", "tau_f(top)", r.tau_top, 0, 1.0, "rho_f u*^2", nan, nan, dt,
+             "informative: the shooting enforces this value as its boundary condition, so it is a convergence "
+             "record of the solver, not a result"});
     drv.add_figure("fig_static_bed_profiles",
                    "static bed at Re* = 10: phi/phi_b, u/u*, l/d, total, viscous and turbulent fluid stress (z = 0 where phi = phi_b/2)",
                    "set xlabel 'profile'\nset ylabel 'z/d'\nset yrange [-3:5]\nset xrange [0:3]\nset key bottom right\n"

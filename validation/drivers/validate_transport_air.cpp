@@ -181,12 +181,15 @@ int main(int argc, char** argv) {
       const double r = m > 0 ? (q[i] - m) / m : 1.0;
       ss += r * r;
     }
-    // Tolerance 30 %: the saltation model's proportionality factors are
-    // free (here c_f from n and a_u u_d from u-bar of the same runs); it
-    // ignores the u* dependence of u-bar left in the runs.
+    // Informative: with c_f fitted to n and a_u u_d the mean u-bar of the
+    // same runs, qsatsaltation is (qsatnup) of the fitted n line and a
+    // constant u-bar, and q = (pi/6) n u-bar / phi_b holds by definition
+    // (defnumn, defnumup): the deviation measures the fits (n linear, u-bar
+    // constant: those claims have rows of their own), not the flux model.
     drv.add({"q_sat against qsatsaltation with Theta_d, c_f (from n) and a_u u_d (mean u-bar) fitted (figQ b)",
              "rms relative deviation", std::sqrt(ss / th.size()), 0, 0, "models::qsatsaltation (fitted parameters)", nan,
-             0.3, wall_mean, "c_f = " + fmt(c_f) + ", a_u u_d = " + fmt(ub_mean) + " sqrt(g d), phi_b = " + fmt(phi_b), true});
+             nan, wall_mean, "informative: q = (pi/6) n u-bar / phi_b by definition, so this measures the fitted n line "
+             "and the constant u-bar; c_f = " + fmt(c_f) + ", a_u u_d = " + fmt(ub_mean) + " sqrt(g d), phi_b = " + fmt(phi_b), true});
   }
 
   // ---- transport layer lambda ~ 50 d (figQZ b inset) -----------------------

@@ -189,12 +189,16 @@ int main(int argc, char** argv) {
       ss += r * r;
     }
     const double rms = std::sqrt(ss / th.size());
-    // Tolerance 25 %: the model is a one-layer simplification (grains in a
-    // layer ~ d thick, undisturbed flow), fitted here through three
-    // parameters on the same runs; the paper draws it through its data.
+    // Informative: with Theta_d, mu_d, mu_s fitted to n and u-bar of these
+    // runs, qsatbedload is (qsatnup) of the fitted n and u-bar lines, and
+    // q = (pi/6) n u-bar / phi_b holds by definition (defnumn, defnumup), so
+    // the deviation measures how straight the n and u-bar lines are, not the
+    // model. The model is tested with the paper's parameters below.
     drv.add({"q_sat against qsatbedload with the fitted Theta_d, mu_d, mu_s and measured phi_b (figQ a)",
-             "rms relative deviation", rms, 0, 0, "models::qsatbedload (fitted parameters)", nan, 0.25, wall_mean,
-             "phi_b = " + fmt(phi_b) + " (mean of the runs)", true});
+             "rms relative deviation", rms, 0, 0, "models::qsatbedload (fitted parameters)", nan, nan, wall_mean,
+             "informative: the fitted model is the product of the fitted n and u-bar lines (q = (pi/6) n u-bar / "
+             "phi_b by definition), so this measures the fits' linearity; phi_b = " + fmt(phi_b) + " (mean of the runs)",
+             true});
   }
   // q_sat ~ Theta^b over the upper half of the sweep; the model's own local
   // exponent over the same Theta (paper parameters) is the reference: it
