@@ -26,6 +26,7 @@
 #include "driver.hpp"
 #include "models/bedload.hpp"
 #include "models/fits.hpp"
+#include "models/paper_consistency.hpp"
 #include "scene/schema.hpp"
 #include "transport_sweep.hpp"
 
@@ -150,9 +151,24 @@ int main(int argc, char** argv) {
     const double ratio_err = ratio * std::sqrt(std::pow(mu_s_err / mu_s, 2) + std::pow(mu_d_err / mu_d, 2));
     // Tolerance 50 % + 2 sigma: the paper says "~ 6 times"; mu_s enters as
     // the square of a fitted velocity scale, so its reading is loose.
-    drv.add({"mu_s / mu_d from the fits of n (figNU) and u-bar (figUU)", "mu_s/mu_d", ratio, ratio_err, 6.0,
-             "paper, section Number of transported grains", 6.0, tr::combined_tolerance(0.5, ratio_err, 6.0), wall_mean,
-             "Theta_d of this sweep used in sqrt(Theta/Theta_d)"});
+    // This form imposes (ud) with C_d^inf, so mu_s is set by the grain
+    // velocity at threshold: u_th = A (sqrt(mu_s) - sqrt(mu_d)). The paper's
+    // own mu_d = 1, mu_s = 6 and C_d^inf = 0.5 give u_th = 2.37 sqrt((s-1)gd)
+    // in that form, against its text's "slightly smaller than unity"
+    // (models/paper_consistency.hpp, driver paper_open): mu_s = 6 mu_d can
+    // not have come from this form, so a disagreement here is explained; the
+    // free line below is the reading to compare.
+    validation::Row forced{"mu_s / mu_d from the fits of n (figNU) and u-bar (figUU), forced form (ud with C_d^inf)",
+                           "mu_s/mu_d", ratio, ratio_err, 6.0, "paper, section Number of transported grains", 6.0,
+                           tr::combined_tolerance(0.5, ratio_err, 6.0), wall_mean,
+                           "Theta_d of this sweep used in sqrt(Theta/Theta_d); with the paper's stated threshold "
+                           "velocity (prefactor 1) this form gives mu_s/mu_d = " +
+                               fmt(models::mu_s_for_threshold_prefactor(1.0, 1.0, cd_inf)) + " at mu_d = 1"};
+    forced.explained =
+        "this form ties mu_s to the grain velocity at threshold through (ud) with C_d^inf = 0.5, where the paper's own "
+        "mu_d = 1, mu_s = 6 mu_d give 2.37 sqrt((s-1)gd) against its text's 'slightly smaller than unity': the paper's "
+        "6 cannot come from this form (evidence: paper_open, models/paper_consistency.hpp); compare the free line";
+    drv.add(forced);
   }
   try {
     // The two readings of a free straight line u-bar = b x + a (informative):
@@ -164,9 +180,50 @@ int main(int argc, char** argv) {
              ms / mu_d, 0, 0, "", 6.0, nan, wall_mean,
              "informative; slope u_d = " + fmt(f.slope) + " +- " + fmt(f.slope_err) + " sqrt(g d) (paper parameters: " +
                  fmt(models::ud(6.0, cd_inf, s)) + ")"});
-    drv.add({"mu_s / mu_d from slope and intercept of a free line u-bar(sqrt(Theta/Theta_d)) alone", "(b/a)^2",
-             f.intercept < 0 ? std::pow(f.slope / f.intercept, 2) : nan, 0, 0, "", 6.0, nan, wall_mean,
-             "informative; intercept a = " + fmt(f.intercept) + " +- " + fmt(f.intercept_err) + " sqrt(g d) (must be < 0)"});
+    // (b/a)^2 = 1/c^2 with c = -a/b = sqrt(mu_d/mu_s), the line's own
+    // parameter (its ratio is well conditioned where (b/a)^2 is not, as a
+    // -> 0). Statistical error of c from a, b and their covariance; as a
+    // systematic error, the spread of c over the sub-ranges of the sweep
+    // (contiguous windows of at least half the points, at least 4): the
+    // line is straight only in the model. Both propagated to (b/a)^2.
+    const double ratio_free = f.intercept < 0 ? std::pow(f.slope / f.intercept, 2) : nan;
+    const double c_full = -f.intercept / f.slope;
+    const double c_rel_var = std::pow(f.slope_err / f.slope, 2) + std::pow(f.intercept_err / f.intercept, 2) -
+                             2.0 * f.cov_intercept_slope / (f.slope * f.intercept);
+    const double c_stat = std::fabs(c_full) * std::sqrt(std::max(0.0, c_rel_var));
+    std::vector<double> windows;
+    const std::size_t npts = x_ratio.size(), wmin = std::max<std::size_t>(4, (npts + 1) / 2);
+    for (std::size_t len = wmin; len < npts; ++len)
+      for (std::size_t i0 = 0; i0 + len <= npts; ++i0) {
+        try {
+          const std::vector<double> xs(x_ratio.begin() + i0, x_ratio.begin() + i0 + len),
+              ys(ub.begin() + i0, ub.begin() + i0 + len), es(ube.begin() + i0, ube.begin() + i0 + len);
+          const auto g = tr::fit_linear_honest(xs, ys, es);
+          windows.push_back(-g.intercept / g.slope);
+        } catch (const std::exception&) {
+        }
+      }
+    double c_sys = 0, wlo = nan, whi = nan;
+    if (windows.size() >= 2) {
+      double m = 0;
+      for (double v : windows) m += v;
+      m /= static_cast<double>(windows.size());
+      for (double v : windows) c_sys += (v - m) * (v - m);
+      c_sys = std::sqrt(c_sys / static_cast<double>(windows.size() - 1));
+      const auto [mn, mx] = std::minmax_element(windows.begin(), windows.end());
+      wlo = *mx > 0 ? 1.0 / (*mx * *mx) : nan;  // largest c: smallest ratio
+      whi = *mn > 0 ? 1.0 / (*mn * *mn) : nan;
+    }
+    const double stat_err = 2.0 * ratio_free * c_stat / c_full, sys_err = 2.0 * ratio_free * c_sys / c_full;
+    const double free_err = std::hypot(stat_err, sys_err);
+    // Tolerance 50 % + 2 sigma, as the forced form: the paper's "~ 6 times".
+    drv.add({"mu_s / mu_d from slope and intercept of a free line u-bar(sqrt(Theta/Theta_d)) alone (figUU)", "(b/a)^2",
+             ratio_free, free_err, 6.0, "paper, section Number of transported grains", 6.0,
+             std::isfinite(free_err) ? tr::combined_tolerance(0.5, free_err, 6.0) : nan, wall_mean,
+             "intercept a = " + fmt(f.intercept) + " +- " + fmt(f.intercept_err) + " sqrt(g d) (must be < 0); error bar: "
+             "statistical " + fmt(stat_err, 2) + " (from the line's a, b and their covariance) and systematic " + fmt(sys_err, 2) +
+             " (spread of sqrt(mu_d/mu_s) = -a/b over " + std::to_string(windows.size()) + " sub-ranges of at least " +
+             std::to_string(wmin) + " points: (b/a)^2 from " + fmt(wlo) + " to " + fmt(whi) + ") in quadrature"});
   } catch (const std::exception& e) {
     drv.add({"free line u-bar(sqrt(Theta/Theta_d))", "slope", nan, 0, 0, "", nan, nan, wall_mean, e.what()});
   }
