@@ -16,7 +16,7 @@ mkdir -p "$R/transport_water" "$R/figUwall"
 { echo "$hdr"
   row transport_water "flux against the model (figQ a)" PASS
   row transport_water "transport-layer thickness at the lowest Theta (figQZ a inset)" FAIL
-  row transport_water "momentum balance tau_f + tau_p in the transport layer" PASS
+  row transport_water "coupling consistency: tau_f + tau_p with tau_p from the column's own feedback" PASS
 } > "$R/transport_water/results.tsv"
 { echo "$hdr"
   row figUwall "roughness of eq:l" PASS

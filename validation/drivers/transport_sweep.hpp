@@ -394,9 +394,15 @@ inline void add_momentum_balance(validation::Driver& drv, const std::vector<Poin
     }
     rms = std::max(rms, p.get("momentum_residual_rms"));
   }
-  drv.add({"momentum balance tau_f + tau_p = rho_f u*^2 in the transport layer (all runs, worst)",
+  // tau_p here is the integral of the same binned drag that the column
+  // solves with (eq:taup), so the residual measures the coupling's
+  // discretisation and time averaging (block means of a nonlinear column),
+  // not the grains' own momentum balance: a check of the solver.
+  drv.add({"coupling consistency: tau_f + tau_p = rho_f u*^2 with tau_p from the column's own feedback (all runs, worst)",
            "max |tau_f + tau_p - 1| [rho_f u*^2]", worst, 0, 0, "exact balance (eq:taup)", kNaN, 0.05, run_time_s,
-           "worst at Theta = " + core::format_double(worst_th) + "; largest rms " + core::format_double(rms), true});
+           "a check of the solver's averaging, not an independent momentum balance (tau_p is the integral of the drag "
+           "the column itself solves with); worst at Theta = " + core::format_double(worst_th) + "; largest rms " +
+           core::format_double(rms), true});
 }
 
 }  // namespace sedrans::validation::transport
