@@ -21,6 +21,10 @@ namespace sedrans::models {
 struct DifferentialMixingLength {
   double kappa = 0.4;  // von Karman constant
   double r_c = 7.0;    // critical mixing-length Reynolds number (paper: 7)
+  // Not the paper's closure (off by default): the growth rate of eq:l damped
+  // by the local volume fraction, see differential_length_rate_damped. Only
+  // a column that knows phi(z) (the static bed) applies it.
+  bool damp_by_volume_fraction = false;
 };
 
 // eq:l2 parameters.
@@ -59,6 +63,22 @@ inline double differential_length_rate(const DifferentialMixingLength& p, double
   const double x = u * l / (nu * p.r_c);
   if (!(x > 0.0)) return 0.0;
   return -p.kappa * std::expm1(-std::sqrt(x));
+}
+
+// Optional closure (not the paper's): eq:l's growth rate times the free
+// fraction of the pore space left by the bed,
+//     dl/dz = kappa (1 - phi/phi_b) [1 - exp(-sqrt(u l / (nu R_c)))],
+// clamped to 0 where phi >= phi_b. eq:l has no dependence on phi, so at large
+// Re_* the mixing length grows inside the bed and z0 keeps growing past
+// ~d/10-d/30 (the rough-wall plateau of experiments); the damping stops that
+// growth where the grains are packed and leaves eq:l unchanged above them.
+inline double volume_fraction_damping(double phi, double phi_b) {
+  const double f = 1.0 - phi / phi_b;
+  return f > 0.0 ? f : 0.0;
+}
+inline double differential_length_rate_damped(const DifferentialMixingLength& p, double u, double l, double nu,
+                                              double phi, double phi_b) {
+  return volume_fraction_damping(phi, phi_b) * differential_length_rate(p, u, l, nu);
 }
 
 // Near-wall asymptote of eq:l over a smooth wall: with the viscous profile

@@ -85,8 +85,13 @@ void rhs_impl(const ColumnProblem& p, const Layout& L, double z, const double* y
   const double l = mixing_length(p, L, z, y);
   const double tau = stress(p, L, z, y);
   f[0] = models::shear_rate_from_stress(tau, l, p.nu);
-  if (L.differential)
+  if (L.differential) {
     f[L.i_l] = models::differential_length_rate(p.closure.differential, u, std::max(l, 0.0), p.nu);
+    if (L.bed && p.closure.differential.damp_by_volume_fraction) {
+      const auto& b = std::get<BedDrag>(p.stress);
+      f[L.i_l] *= models::volume_fraction_damping(volume_fraction(b.phi, z), bed_volume_fraction(b.phi));
+    }
+  }
   if (L.bed) {
     const auto& b = std::get<BedDrag>(p.stress);
     const double phi = volume_fraction(b.phi, z);
@@ -114,8 +119,13 @@ void jac_impl(const ColumnProblem& p, const Layout& L, double z, const double* y
     if (x2 > 0.0) {
       const double x = std::sqrt(x2);
       const double e = std::exp(-x);
-      J[L.i_l * n + 0] = d.kappa * e * x / (2.0 * u);
-      J[L.i_l * n + L.i_l] = d.kappa * e * x / (2.0 * l);
+      double damp = 1.0;
+      if (L.bed && d.damp_by_volume_fraction) {
+        const auto& b = std::get<BedDrag>(p.stress);
+        damp = models::volume_fraction_damping(volume_fraction(b.phi, z), bed_volume_fraction(b.phi));
+      }
+      J[L.i_l * n + 0] = damp * d.kappa * e * x / (2.0 * u);
+      J[L.i_l * n + L.i_l] = damp * d.kappa * e * x / (2.0 * l);
     }
   }
   if (L.bed) {

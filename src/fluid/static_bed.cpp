@@ -51,10 +51,19 @@ struct Shoot {
 double shoot_residual(double ln_us, void* params) {
   auto* s = static_cast<Shoot*>(params);
   const auto start = bed_start(s->problem.closure.differential, s->phi_b, s->nu, s->z_s, std::exp(ln_us));
-  const auto prof = integrate_column(s->problem, start, s->grid, *s->o);
-  s->stats += prof.stats;
   ++s->evaluations;
-  return std::log(prof.tau.back());
+  try {
+    const auto prof = integrate_column(s->problem, start, s->grid, *s->o);
+    s->stats += prof.stats;
+    return std::log(prof.tau.back());
+  } catch (const NumericalError&) {
+    // A start velocity far too large makes the drag (~ u^2) and so u itself
+    // overflow before the top of the grains, where no turbulence inside the
+    // bed limits the shear (the phi-damped closure at large Re_*): that
+    // trial overshoots, and the bracketing steps back from it. tau_top grows
+    // monotonically with u_s, so an overflow is an overshoot.
+    return 700.0;
+  }
 }
 
 struct RootDeleter {

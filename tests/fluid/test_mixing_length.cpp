@@ -66,4 +66,15 @@ BOOST_AUTO_TEST_CASE(differential_rate_saturates_at_kappa) {
   BOOST_TEST(differential_length_rate(p, 1.0, -1e-20, 1.0) == 0.0);
 }
 
+BOOST_AUTO_TEST_CASE(volume_fraction_damping_of_eq_l) {
+  const sedrans::models::DifferentialMixingLength p;
+  const double free = sedrans::models::differential_length_rate(p, 2.0, 0.3, 0.01);
+  // Above the grains eq:l unchanged; in the packed bed no growth; linear in between.
+  BOOST_TEST(sedrans::models::differential_length_rate_damped(p, 2.0, 0.3, 0.01, 0.0, 0.6) == free);
+  BOOST_TEST(sedrans::models::differential_length_rate_damped(p, 2.0, 0.3, 0.01, 0.6, 0.6) == 0.0);
+  BOOST_TEST(sedrans::models::differential_length_rate_damped(p, 2.0, 0.3, 0.01, 0.7, 0.6) == 0.0);
+  BOOST_TEST(sedrans::models::differential_length_rate_damped(p, 2.0, 0.3, 0.01, 0.3, 0.6) == 0.5 * free,
+             boost::test_tools::tolerance(1e-15));
+}
+
 BOOST_AUTO_TEST_SUITE_END()

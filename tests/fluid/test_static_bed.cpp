@@ -207,4 +207,27 @@ BOOST_AUTO_TEST_CASE(tanh_profile_gives_the_same_bed_asymptote) {
   BOOST_TEST(r.z0_converged);
 }
 
+// The optional phi-damped closure (models::differential_length_rate_damped,
+// not the paper's): eq:l lets turbulence grow inside the bed, so z0 keeps
+// growing with Re_* (0.6 d at 1e3, 2.5 d at 1e4); with the growth damped by
+// (1 - phi/phi_b) z0 settles on a rough-wall plateau within the
+// experimental d/30-d/10 (data/external/rough_wall_z0.tsv).
+BOOST_AUTO_TEST_CASE(volume_fraction_damped_closure_gives_a_rough_wall_plateau) {
+  auto z0_at = [](double re, bool damped) {
+    StaticBedCase c = bed(re);
+    c.closure.damp_by_volume_fraction = damped;
+    return solve_static_bed(c).z0;
+  };
+  const double paper_1e3 = z0_at(1e3, false), paper_1e4 = z0_at(1e4, false);
+  const double damped_1e3 = z0_at(1e3, true), damped_1e4 = z0_at(1e4, true);
+  BOOST_TEST_MESSAGE("z0/d paper closure " << paper_1e3 << " / " << paper_1e4 << ", damped " << damped_1e3 << " / "
+                                            << damped_1e4 << " at Re* = 1e3 / 1e4");
+  BOOST_TEST(paper_1e4 / paper_1e3 > 2.0);        // no plateau with eq:l
+  BOOST_TEST(damped_1e4 / damped_1e3 < 1.3);      // a plateau with the damping
+  BOOST_TEST(damped_1e4 > 1.0 / 30.0 * 0.8);
+  BOOST_TEST(damped_1e4 < 0.1);
+  // The damping leaves the smooth limit alone (no turbulence in the bed there).
+  BOOST_TEST(z0_at(0.1, true) == z0_at(0.1, false), tt::tolerance(1e-3));
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -2,8 +2,16 @@
 // "Static bed", figure fig_z0). For d u*/nu small the bed is hydrodynamically
 // smooth, z0 ~ 0.1 nu/u*; for d >> nu/u* it is rough and z0/d "seems to
 // converge to around d/5". Also the static-bed profiles (u, l, tau split).
+// eq:l has no dependence on phi, so at large Re* the mixing length grows
+// inside the bed and z0 does not settle; the optional closure with its growth
+// damped by the local volume fraction (models::differential_length_rate_damped,
+// not the paper's) is shown beside it, with the experimental rough-wall
+// values of data/external/rough_wall_z0.tsv.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "driver.hpp"
@@ -26,8 +34,11 @@ int main(int argc, char** argv) {
   struct Profile {
     std::string name, label;
     fluid::VolumeFraction phi;
+    bool damped = false;  // the phi-damped closure instead of eq:l
   };
-  std::vector<Profile> profiles{{"erfc", "analytic phi = (phi_b/2) erfc(z/0.5d), phi_b = 0.6", fluid::AnalyticVolumeFraction{}}};
+  std::vector<Profile> profiles{{"erfc", "analytic phi = (phi_b/2) erfc(z/0.5d), phi_b = 0.6", fluid::AnalyticVolumeFraction{}},
+                                {"erfc_damped", "analytic phi, mixing-length growth damped by (1 - phi/phi_b) (not the paper's closure)",
+                                 fluid::AnalyticVolumeFraction{}, true}};
   const std::string dem_file = std::string(SEDRANS_DATA_DIR) + "/bed_profile_quasi2d.dat";
   if (std::filesystem::exists(dem_file)) {
     // The DEM table reaches down to the rough base and is noisy (layering) in
@@ -62,10 +73,11 @@ int main(int argc, char** argv) {
   std::string plot = "set logscale xy\nset format y '10^{%L}'\nset xlabel 'Re_* = d u_*/{/Symbol n}'\nset ylabel 'z_0/d'\nset key bottom left\n"
                      "set xrange [0.05:2e4]\nplot 0.1/x w l lw 2 lc rgb 'black' t 'smooth wall z_0 = 0.1 {/Symbol n}/u_*'";
   int color = 0;
-  const char* colors[] = {"red", "blue"};
+  const char* colors[] = {"red", "dark-orange", "blue"};
   for (const auto& prof : profiles) {
     fluid::StaticBedCase base;
     base.phi = prof.phi;
+    base.closure.damp_by_volume_fraction = prof.damped;
     const auto t0 = std::chrono::steady_clock::now();
     const auto pts = fluid::sweep_z0(base, re_star, opt);
     const double t_sweep = validation::Driver::seconds_since(t0);
@@ -94,10 +106,40 @@ int main(int argc, char** argv) {
     drv.add({prof.name + " bed: change of z0/d over the last decade of Re* (plateau test)", "|dz0/z0| per decade",
              std::fabs(hi.z0_over_d / z0_dec - 1.0), 0, 0, "", nan, nan, t_sweep,
              "small = plateau; " + std::to_string(n_conv) + "/" + std::to_string(pts.size()) + " points converged in z"});
-    plot += ", \\\n  'z0_" + prof.name + ".dat' u 1:2 w lp pt 7 lc rgb '" + colors[color++ % 2] + "' t '" + prof.name + " bed'";
+    plot += ", \\\n  'z0_" + prof.name + ".dat' u 1:2 w lp pt 7 lc rgb '" + colors[color++ % 3] + "' t '" +
+            (prof.damped ? std::string("erfc bed, {/Symbol f}-damped closure'") : prof.name + " bed'");
   }
   plot += ", \\\n  0.2 w l dt 2 lc rgb 'gray' t 'd/5 (paper)'";
-  drv.add_figure("fig_z0", "hydrodynamic roughness z0/d of a static bed against Re* = d u*/nu; smooth-wall line 0.1 nu/u*", plot);
+  // Experimental rough-wall values (data/external/rough_wall_z0.tsv).
+  {
+    std::ifstream in(std::string(SEDRANS_DATA_DIR) + "/external/rough_wall_z0.tsv");
+    std::vector<std::pair<std::string, double>> exp_z0;
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream ls(line);
+      std::string src, val;
+      std::getline(ls, src, '\t');
+      std::getline(ls, val, '\t');
+      exp_z0.emplace_back(src, std::stod(val));
+    }
+    int k = 0;
+    for (const auto& [src, v] : exp_z0) {
+      if (src.rfind("paper B41", 0) == 0) continue;  // the same d/30 as Nikuradse's
+      plot += ", \\\n  " + core::format_double(v) + " w l dt " + std::to_string(3 + k++) + " lc rgb 'dark-green' t '" + src + ": z_0 = d/" +
+              [](double inv) { char b[16]; std::snprintf(b, sizeof b, "%.3g", inv); return std::string(b); }(1.0 / v) + "'";
+    }
+    drv.add_text_table("rough_wall_z0", "experimental z0/d of fully rough grain beds (data/external/rough_wall_z0.tsv)",
+                       {"source", "z0/d"}, [&] {
+                         std::vector<std::vector<std::string>> rows;
+                         for (const auto& [src, v] : exp_z0) rows.push_back({src, core::format_double(v)});
+                         return rows;
+                       }());
+  }
+  drv.add_figure("fig_z0",
+                 "hydrodynamic roughness z0/d of a static bed against Re* = d u*/nu with the paper's closure eq:l and, as "
+                 "an option that is not the paper's, eq:l with its growth damped by (1 - phi/phi_b); smooth-wall line "
+                 "0.1 nu/u*; green: experimental rough-wall values (Nikuradse k_s/30, the paper's d/24 and d/10)",
+                 plot);
 
   // Profiles at the paper's Re* scale (Re = 10, Theta ~ 0.1 gives Re* ~ 3; show 10).
   {
