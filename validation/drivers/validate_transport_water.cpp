@@ -296,6 +296,35 @@ int main(int argc, char** argv) {
   // ---- momentum balance tau_f + tau_p = rho_f u*^2 ------------------------
   tr::add_momentum_balance(drv, ok, wall_mean);
 
+  // ---- figTauZ(a): tau_f reaches tau_d at the bed surface -----------------
+  // The bed-load model saturates when tau^p = rho_f u*^2 - tau_d at the
+  // surface of the static bed, i.e. tau_f(z = 0) = tau_d (paper, "Grain
+  // feedback on the flow": the profiles "converge to the threshold value
+  // very close to the surface"). Per run tau_f(0)/tau_d = tau_f(0)[rho_f u*^2]
+  // Theta/Theta_d (z = 0 where phi = phi_b/2); the claim is on the mean
+  // over the sweep, its error bar the standard error of the runs' values
+  // (their spread includes what the surface's definition leaves open).
+  // Tolerance 25 % + 2 sigma: the paper reads it off a figure, and the
+  // surface z = 0 is one convention among several for a rough bed.
+  if (have_theta_d) {
+    std::vector<double> ratio_0;
+    std::string per;
+    for (const auto& p : ok) {
+      if (p.fluid_profile.empty()) continue;
+      const double r = tr::at(p.fluid_profile, 0, 4, 0.0) * p.theta / theta_d;
+      if (!std::isfinite(r)) continue;
+      ratio_0.push_back(r);
+      per += (per.empty() ? "" : ", ") + fmt(std::sqrt(p.theta / theta_d)) + ": " + fmt(r);
+    }
+    const auto me = validation::mean_err(ratio_0);
+    if (ratio_0.size() >= 2)
+      drv.add({"fluid stress at the bed surface equals the threshold, tau_f(z = 0) = tau_d (figTauZ a)",
+               "tau_f(0)/tau_d, mean over the sweep", me.mean, me.err, 1.0,
+               "bed-load saturation (tau^p = rho_f u*^2 - tau_d at the surface)", 1.0,
+               tr::combined_tolerance(0.25, me.err, 1.0), wall_mean,
+               "per run, sqrt(Theta/Theta_d): tau_f(0)/tau_d = " + per + "; z = 0 where phi = phi_b/2"});
+  }
+
   // ---- exchange time (figExt) ----------------------------------------------
   std::vector<double> ratio_inf;
   {
