@@ -18,6 +18,18 @@ double tsat_bedload(const BedloadParams& p) {
   return std::sqrt(p.mu_s / p.mu_d) * 2.0 * p.s / (3.0 * p.cd_inf * ud(p));
 }
 
+double tsat_bedload_at_re(const BedloadParams& p, double re, const DragLaw& law) {
+  detail::check("tsat_bedload_at_re", p);
+  detail::require_positive("tsat_bedload_at_re", "re", re);
+  detail::require_positive("tsat_bedload_at_re", "cd_inf", law.cd_inf);
+  detail::require_non_negative("tsat_bedload_at_re", "r_c", law.r_c);
+  const double a = std::sqrt(law.cd_inf), b = std::sqrt(law.r_c * std::sqrt(p.s - 1.0) / re);
+  const double S = std::sqrt(4.0 * p.mu_d * (p.s - 1.0) / 3.0);
+  // a x^2 + b x - S = 0 for x = sqrt(w*), the positive root without cancellation.
+  const double x = 2.0 * S / (b + std::sqrt(b * b + 4.0 * a * S));
+  return 2.0 * p.s / (3.0 * S * (a + b / (2.0 * x)));
+}
+
 double up_steady_bedload(const BedloadParams& p, double u) {
   detail::check("up_steady_bedload", p);
   detail::require_non_negative("up_steady_bedload", "u", u);

@@ -26,11 +26,26 @@
 #include <vector>
 
 #include "models/bedload.hpp"
+#include "models/drag.hpp"
 
 namespace sedrans::models {
 
 // T_sat for bed load, in sqrt(d/g). Uses u_d from eq. ud.
 double tsat_bedload(const BedloadParams& p);
+
+// The same linearisation of (accgrainbedload) without neglecting the
+// Reynolds-number dependence of the drag: with C_d(R_u) of CdofR at the
+// grain's slip w = u - u^p, R_u = w Re / sqrt(s-1) (Re the paper's R_e),
+//     du^p/dt = (3 / (4 s)) [ C_d(R_u) w^2 - (4/3) mu_d (s-1) ],
+// and C_d w^2 = (a w + b sqrt(w))^2 with a = sqrt(C_d^inf),
+// b = sqrt(R_u^c sqrt(s-1) / Re). The steady slip w* solves
+// a w* + b sqrt(w*) = S = sqrt(4 mu_d (s-1) / 3), and
+//     T_sat(Re) = 2 s / ( 3 S (a + b / (2 sqrt(w*))) ),
+// which is tsat_bedload (independent of mu_s) as Re -> infinity. Not the
+// paper's formula (it neglects the Reynolds dependence "for the sake of the
+// argument"): the model evaluated inside the drag regime of the runs.
+// Uses p.mu_d, p.s and law (its cd_inf, r_c); throws for re <= 0.
+double tsat_bedload_at_re(const BedloadParams& p, double re, const DragLaw& law);
 
 // Steady grain velocity u^p* = u - sqrt(mu_d/mu_s) u_d for a flow velocity u
 // (sqrt(g d)) around the grains. Throws for u < 0.

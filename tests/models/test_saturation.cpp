@@ -107,4 +107,32 @@ BOOST_AUTO_TEST_CASE(rejects_out_of_domain_inputs_naming_them) {
   BOOST_CHECK_EXCEPTION(up_steady_bedload(p, -1.0), std::invalid_argument, names("u ="));
 }
 
+BOOST_AUTO_TEST_CASE(tsat_with_reynolds_dependent_drag) {
+  using namespace sedrans::models;
+  const BedloadParams p = paper_water_bedload();
+  const DragLaw law;  // C_d^inf = 0.5, R_u^c = 24
+  // Turbulent limit: the paper's formula.
+  BOOST_TEST(tsat_bedload_at_re(p, 1e12, law) == tsat_bedload(p), boost::test_tools::tolerance(1e-5));
+  // Against a direct linearisation of du/dt = (3/(4s)) [C_d(R_u) w^2 - (4/3) mu_d (s-1)]:
+  // the steady slip by bisection, the rate's slope by a central difference.
+  for (double re : {1.0, 10.0, 100.0}) {
+    const double nu_scale = std::sqrt(p.s - 1.0) / re;  // R_u = w / nu_scale
+    auto rate = [&](double w) {
+      return 3.0 / (4.0 * p.s) * (drag_coefficient(law, w / nu_scale) * w * w - 4.0 / 3.0 * p.mu_d * (p.s - 1.0));
+    };
+    double lo = 1e-9, hi = 100.0;
+    for (int i = 0; i < 200; ++i) {
+      const double m = 0.5 * (lo + hi);
+      (rate(m) < 0 ? lo : hi) = m;
+    }
+    const double w = 0.5 * (lo + hi), h = 1e-6 * w;
+    const double t_direct = 1.0 / ((rate(w + h) - rate(w - h)) / (2.0 * h));
+    BOOST_TEST(tsat_bedload_at_re(p, re, law) == t_direct, boost::test_tools::tolerance(1e-6));
+  }
+  // Hand value at the paper's R_e = 10 (s = 2, mu_d = 1): sqrt(w*) = 0.58774,
+  // a + b/(2 sqrt w*) = 2.0249, T = 4 / (3 sqrt(4/3) 2.0249) = 0.5703.
+  BOOST_TEST(tsat_bedload_at_re(p, 10.0, law) == 0.5703, boost::test_tools::tolerance(1e-3));
+  BOOST_CHECK_THROW(tsat_bedload_at_re(p, 0.0, law), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -617,6 +617,21 @@ int main(int argc, char** argv) {
     t_comb = (wu * fu.t + wd * fd.t) / (wu + wd);
     t_comb_err = 1 / std::sqrt(wu + wd);
   }
+  // The model's T_sat with the drag coefficient at the grains' slip (CdofR
+  // at R_u), the run's own drag law and Re: the model inside the drag regime
+  // of the runs, beside the paper's turbulent-limit form.
+  const double tsat_slip = models::tsat_bedload_at_re(paper, ca.flow.re, ca.flow.drag);
+  // T_n and T_u, the relaxation times of n and u_bar (up and down averaged):
+  // the model assumes n adapts at once (T_n << T_u), so where the runs show
+  // T_n > 2 T_u the flux relaxes on the time of n and a flux T_sat compared
+  // with the model's grain-velocity time lies outside the model's assumption.
+  const double tn_mean = 0.5 * (fun.t + fdn.t), tu_mean = 0.5 * (fuu.t + fdu.t);
+  const bool n_slower = std::isfinite(tn_mean) && std::isfinite(tu_mean) && tn_mean > 2.0 * tu_mean;
+  const std::string n_slower_why =
+      "the model's T_sat is the grain-velocity time with n adapting at once, but here n relaxes on T_n = " +
+      validation::num3(tn_mean) + " > 2 T_u = " + validation::num3(2.0 * tu_mean) +
+      " sqrt(d/g) (rows 'relaxation time of n' and 'T_n / T_u' of this driver): the flux follows n, outside the "
+      "model's assumption; the model is compared inside it on T_u";
   drv.add({"T_sat, flux relaxation after a step up of Theta (bed load, s = 2)", "T_sat [sqrt(d/g)]", fu.t, fu.t_err, kNaN, "",
            kNaN, kNaN, run_a, setup_a + (fu.ok ? "" : "; fit failed: " + fu.note)});
   drv.add({"T_sat, flux relaxation after a step down of Theta (bed load, s = 2)", "T_sat [sqrt(d/g)]", fd.t, fd.t_err, kNaN, "",
@@ -630,15 +645,28 @@ int main(int argc, char** argv) {
                  (f->ok ? "" : "; fit failed: " + f->note)});
   }
   {
-    double tu = kNaN;
+    double tu = kNaN, tu_err = kNaN;
     if (fuu.ok && fdu.ok && fuu.t_err > 0 && fdu.t_err > 0) {
       const double wu = 1 / (fuu.t_err * fuu.t_err), wd = 1 / (fdu.t_err * fdu.t_err);
       tu = (wu * fuu.t + wd * fdu.t) / (wu + wd);
+      tu_err = 1 / std::sqrt(wu + wd);
     }
+    // The metric's error bar: d|ln(T_u/T)|/ln 2 = (sigma_Tu / T_u) / ln 2.
+    const double metric_err = std::isfinite(tu_err) ? tu_err / tu / std::log(2.0) : 0.0;
     drv.add({"grain-velocity relaxation time (u_bar, up and down combined) within a factor 2 of tsat_bedload, paper parameters",
-             "|ln(T_u / T_sat,model)| / ln 2", validation::factor2_metric(tu, tsat_paper), 0, tsat_paper,
+             "|ln(T_u / T_sat,model)| / ln 2", validation::factor2_metric(tu, tsat_paper), metric_err, tsat_paper,
              "models::tsat_bedload(paper_water_bedload)", kNaN, 1.0, run_a,
-             "T_u = " + validation::num3(tu) + " sqrt(d/g); the model's T_sat is derived for the grain velocity (accgrainbedload)", true});
+             "T_u = " + validation::num3(tu) + " +- " + validation::num3(tu_err) +
+                 " sqrt(d/g); the model's T_sat is derived for the grain velocity (accgrainbedload) with C_d^inf, the "
+                 "paper's form",
+             true});
+    drv.add({"the same with the drag coefficient at the grains' slip (CdofR at R_u, tsat_bedload_at_re), paper mu_d",
+             "|ln(T_u / T_sat,model)| / ln 2", validation::factor2_metric(tu, tsat_slip), metric_err, tsat_slip,
+             "models::tsat_bedload_at_re(paper mu_d, Re of the run)", kNaN, 1.0, run_a,
+             "model T_sat = " + validation::num3(tsat_slip) + " sqrt(d/g) against " + validation::num3(tsat_paper) +
+                 " with C_d^inf: the Reynolds-dependent drag makes the model's relaxation faster, so it is not what "
+                 "separates T_u from the model",
+             true});
   }
   {
     const double tn = 0.5 * (fun.t + fdn.t), tu = 0.5 * (fuu.t + fdu.t);
@@ -666,14 +694,19 @@ int main(int argc, char** argv) {
                    "'' u 1:6 w l dt 2 lc rgb 'red' t 'n down', '' u 1:7 w l dt 2 lc rgb 'blue' t 'mean u_p down', "
                    "exp(-x/" + validation::num3(tsat_paper) + ") w l lc rgb 'gray50' t 'exp(-t/T_{sat,model})'");
   }
-  drv.add({"measured T_sat (up and down steps combined) within a factor 2 of tsat_bedload, paper water parameters",
-           "|ln(T_sat / T_sat,model)| / ln 2", validation::factor2_metric(t_comb, tsat_paper), 0, tsat_paper,
-           "models::tsat_bedload(paper_water_bedload): mu_s = 6, mu_d = 1, C_d = 0.5, s = 2", kNaN, 1.0, run_a,
-           "T_sat = " + core::format_double(t_comb) + " +- " + core::format_double(t_comb_err) + " vs model " +
-               core::format_double(tsat_paper) +
-               " sqrt(d/g). Tolerance: factor 2, the model is a linearised one-grain equation (constant C_d, no "
-               "Archimedes, n adapting at once), the paper claims only 'on the order of few sqrt(d/g)'",
-           true});
+  {
+    validation::Row r{"measured T_sat (up and down steps combined) within a factor 2 of tsat_bedload, paper water parameters",
+                      "|ln(T_sat / T_sat,model)| / ln 2", validation::factor2_metric(t_comb, tsat_paper),
+                      std::isfinite(t_comb_err) ? t_comb_err / t_comb / std::log(2.0) : 0.0, tsat_paper,
+                      "models::tsat_bedload(paper_water_bedload): mu_s = 6, mu_d = 1, C_d = 0.5, s = 2", kNaN, 1.0, run_a,
+                      "T_sat = " + core::format_double(t_comb) + " +- " + core::format_double(t_comb_err) + " vs model " +
+                          core::format_double(tsat_paper) +
+                          " sqrt(d/g). Tolerance: factor 2, the model is a linearised one-grain equation (constant C_d, no "
+                          "Archimedes, n adapting at once), the paper claims only 'on the order of few sqrt(d/g)'",
+                      true};
+    if (n_slower) r.explained = n_slower_why;
+    drv.add(r);
+  }
   if (meas.ok) {
     drv.add({"bed-load mu_d measured from n at Theta_1, Theta_2 (nbedload)", "mu_d", meas.p.mu_d, meas.mu_d_err, 1.0,
              "paper (figNU)", 1.0, kNaN, run_a, "n = " + core::format_double(n1.mean) + ", " + core::format_double(n2.mean) + " 1/d^2"});
@@ -682,10 +715,15 @@ int main(int argc, char** argv) {
     drv.add({"bed-load mu_s measured from u_bar at Theta_1, Theta_2 (upbedload, ud)", "mu_s", meas.p.mu_s, meas.mu_s_err, 6.0,
              "paper", 6.0, kNaN, run_a,
              "u_bar = " + core::format_double(u1.mean) + ", " + core::format_double(u2.mean) + " sqrt(g d)"});
-    drv.add({"measured T_sat within a factor 2 of tsat_bedload with the bed-load parameters measured here",
-             "|ln(T_sat / T_sat,model)| / ln 2", validation::factor2_metric(t_comb, meas.tsat), 0, meas.tsat,
-             "models::tsat_bedload(mu_s, mu_d, Theta_d measured in this run)", kNaN, 1.0, run_a,
-             "model T_sat = " + core::format_double(meas.tsat) + " +- " + core::format_double(meas.tsat_err) + " sqrt(d/g)", true});
+    validation::Row r{"measured T_sat within a factor 2 of tsat_bedload with the bed-load parameters measured here",
+                      "|ln(T_sat / T_sat,model)| / ln 2", validation::factor2_metric(t_comb, meas.tsat),
+                      std::isfinite(t_comb_err) ? t_comb_err / t_comb / std::log(2.0) : 0.0, meas.tsat,
+                      "models::tsat_bedload(mu_s, mu_d, Theta_d measured in this run)", kNaN, 1.0, run_a,
+                      "model T_sat = " + core::format_double(meas.tsat) + " +- " + core::format_double(meas.tsat_err) +
+                          " sqrt(d/g)",
+                      true};
+    if (n_slower) r.explained = n_slower_why;
+    drv.add(r);
   } else {
     drv.add({"bed-load parameters from the plateaus", "ok", 0, 0, 0, "", kNaN, kNaN, run_a,
              "n or u_bar did not give mu_d, Theta_d, mu_s > 0 (n1 = " + core::format_double(n1.mean) +
@@ -854,20 +892,28 @@ int main(int argc, char** argv) {
                  "(sheltered): a scour of order d biases L_sat upward"});
     if (lc.bedload) {
       const double lp = models::lsat_bedload(paper, lc.theta);
-      drv.add({"measured L_sat within a factor 2 of lsat_bedload, paper water parameters (Theta = " +
+      validation::Row paper_row{"measured L_sat within a factor 2 of lsat_bedload, paper water parameters (Theta = " +
                    core::format_double(lc.theta) + ")",
-               "|ln(L_sat / L_sat,model)| / ln 2", determined ? validation::factor2_metric(r.l_sat, lp) : kNaN, 0, lp,
+               "|ln(L_sat / L_sat,model)| / ln 2", determined ? validation::factor2_metric(r.l_sat, lp) : kNaN,
+               determined && r.l_err > 0 ? r.l_err / r.l_sat / std::log(2.0) : 0.0, lp,
                "models::lsat_bedload(paper_water_bedload, Theta)", kNaN, 1.0, r.run_s,
                (determined ? "L_sat = " + core::format_double(r.l_sat) + " +- " + core::format_double(r.l_err) + " d"
                            : std::string("L_sat undetermined (see the L_sat row)")) + " vs model " +
                    core::format_double(lp) + " d; tolerance: factor 2 (same linearised model as T_sat; undisturbed u = u_d (Theta/Theta_d)^{1/2})",
-               true});
+               true};
+      if (n_slower) paper_row.explained = "lsat_bedload is T_sat u^p of the same model; " + n_slower_why;
+      drv.add(paper_row);
       if (meas.ok && lc.theta > meas.p.theta_d) {
         const double lm = models::lsat_bedload(meas.p, lc.theta);
-        drv.add({"measured L_sat within a factor 2 of lsat_bedload with the parameters measured in (a)",
-                 "|ln(L_sat / L_sat,model)| / ln 2", determined ? validation::factor2_metric(r.l_sat, lm) : kNaN, 0, lm,
-                 "models::lsat_bedload(mu_s, mu_d, Theta_d measured in (a))", kNaN, 1.0, r.run_s,
-                 "model L_sat = " + core::format_double(lm) + " d", true});
+        validation::Row row{"measured L_sat within a factor 2 of lsat_bedload with the parameters measured in (a)",
+                            "|ln(L_sat / L_sat,model)| / ln 2", determined ? validation::factor2_metric(r.l_sat, lm) : kNaN,
+                            determined && r.l_err > 0 ? r.l_err / r.l_sat / std::log(2.0) : 0.0, lm,
+                            "models::lsat_bedload(mu_s, mu_d, Theta_d measured in (a))", kNaN, 1.0, r.run_s,
+                            "model L_sat = " + core::format_double(lm) + " d", true};
+        // lsat_bedload = T_sat u^p*, the same linearised model with n
+        // adapting at once: outside its assumption where (a) shows T_n > 2 T_u.
+        if (n_slower) row.explained = "lsat_bedload is T_sat u^p of the same model; " + n_slower_why;
+        drv.add(row);
       }
       // Kinematic cross-check of the two direct measurements: a flux that
       // relaxes in time on T_sat, carried by grains at u_bar, relaxes in space
