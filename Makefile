@@ -15,13 +15,14 @@ SEDRANS_CXX ?= clang++
 BENCH_PACKAGES := lammps liggghts
 REPORT_PACKAGES := chromium
 
-.PHONY: all deps build build-drivers test test-all validate validate-status validate-save bench bench-deps bless report-check sanitize fuzz clean help
+.PHONY: all deps build build-drivers test test-all validate validate-stability validate-status validate-save bench bench-deps bless report-check sanitize fuzz clean help
 
 all: build
 
 help:
 	@echo "make validate [TIER=quick|medium|full]  build and write the report to $(BUILD)/report/index.html"
 	@echo "make validate TIER=full RESUME=1 keep finished runs, resume interrupted ones (a tier over several sittings)"
+	@echo "make validate-stability          the tier with Clang, GCC and another bed seed; names claims whose verdict differs"
 	@echo "make validate-status             where a long tier stands: drivers finished, runs to resume, not started"
 	@echo "make validate-save               keep the full tier's finished drivers and complete runs in data/full_tier/ (commit it)"
 	@echo "make test                        build and run the tests (ctest, label 'slow' excluded)"
@@ -67,7 +68,25 @@ build-drivers: deps $(BUILD)/CMakeCache.txt
 
 validate: build-drivers
 	@if [ "$(TIER)" = full ] && [ -n "$(RESUME)" ]; then bash report/tier_restore.sh $(FULL_STORE) $(BUILD)/report; fi
-	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) RESUME=$(RESUME) DRIVER_JOBS=$(JOBS) -j $(JOBS) report
+	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) RESUME=$(RESUME) DRIVER_JOBS=$(JOBS) $(if $(REPORT),R=$(REPORT)) \
+	  $(if $(BED_SEED),DRIVER_ARGS="--bed-seed $(BED_SEED)") -j $(JOBS) report
+
+# Do the verdicts depend on the compiler or the bed? The tier (TIER, quick by
+# default) three times: the Clang build, a GCC build (build-gcc), and the
+# Clang build with another bed seed (BED_SEED=2, report in
+# $(BUILD)/report-seed2); report/compare_verdicts.sh names every claim whose
+# verdict differs from the first run. Exits non-zero if any does. About three
+# times the tier's wall time.
+STABILITY_SEED ?= 2
+validate-stability:
+	-$(MAKE) validate BUILD=$(BUILD) TIER=$(TIER)
+	-$(MAKE) validate BUILD=build-gcc SEDRANS_CXX=g++ TIER=$(TIER)
+	-$(MAKE) validate BUILD=$(BUILD) TIER=$(TIER) BED_SEED=$(STABILITY_SEED) REPORT=$(BUILD)/report-seed$(STABILITY_SEED)
+	@rc=0; \
+	bash report/compare_verdicts.sh $(BUILD)/report/results.tsv build-gcc/report/results.tsv clang gcc || rc=1; \
+	bash report/compare_verdicts.sh $(BUILD)/report/results.tsv $(BUILD)/report-seed$(STABILITY_SEED)/results.tsv \
+	  seed-default seed-$(STABILITY_SEED) || rc=1; \
+	exit $$rc
 
 # The full tier is longer than a sitting (and than a machine's life here):
 # validate-save keeps its finished drivers and complete runs in the

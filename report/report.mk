@@ -13,7 +13,9 @@ REUSE_FLAG := $(if $(filter 1 yes true,$(RESUME)),--reuse-runs,)
 # its density ratios in threads). Oversubscribing the cores while other
 # drivers run costs little; it keeps them busy when the sweep runs alone.
 DRIVER_JOBS ?= 1
-R     := $(BUILD)/report
+R     ?= $(BUILD)/report
+# Extra arguments for every driver (make validate BED_SEED=N: --bed-seed N).
+DRIVER_ARGS ?=
 BIN   := $(BUILD)/validation
 DRIVERS := $(patsubst $(BIN)/validate_%,%,$(wildcard $(BIN)/validate_*))
 # make -j starts prerequisites in the order listed: the longest drivers of
@@ -46,7 +48,7 @@ $(addprefix run-,$(DRIVERS)): run-%:
 	   rm -f $(R)/$*/exit_code $(R)/$*/tier; \
 	   echo "validate: $* ($(TIER) tier)"; \
 	   start=$$(date +%s.%N); \
-	   $(BIN)/validate_$* --out $(R)/$* --tier $(TIER) $(REUSE_FLAG) --jobs $(DRIVER_JOBS) > $(R)/$*/log.txt 2>&1; rc=$$?; \
+	   $(BIN)/validate_$* --out $(R)/$* --tier $(TIER) $(REUSE_FLAG) --jobs $(DRIVER_JOBS) $(DRIVER_ARGS) > $(R)/$*/log.txt 2>&1; rc=$$?; \
 	   echo "$$start $$(date +%s.%N)" | awk '{printf "%.2f\n", $$2-$$1}' > $(R)/$*/wall_s; \
 	   echo $(COMMIT) > $(R)/$*/commit; echo $(TIER) > $(R)/$*/tier; echo $$rc > $(R)/$*/exit_code; \
 	   grep -E '^(PASS|FAIL|DIFFERS) ' $(R)/$*/log.txt | sed 's/^/  /' || true; \

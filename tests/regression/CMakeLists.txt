@@ -22,3 +22,5 @@ sedrans_add_boost_test(test_verdicts SOURCES test_verdicts.cpp LIBS sedrans_vali
                        SUITES verdicts LABELS unit)
 add_test(NAME report.verdicts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_verdicts_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(report.verdicts PROPERTIES LABELS regression)
+add_test(NAME report.compare_verdicts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_verdicts_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(report.compare_verdicts PROPERTIES LABELS regression)

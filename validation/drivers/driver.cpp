@@ -27,9 +27,20 @@ Driver::Driver(std::string name, int argc, char** argv) : name_(std::move(name))
       }
       jobs_ = static_cast<int>(n);
     }
+    else if (a == "--bed-seed" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 0 || n > 2147483647L) {
+        std::cerr << name_ << ": --bed-seed " << v << ": not a whole number in [0, 2^31)\n";
+        std::exit(2);
+      }
+      scene_overrides_.push_back("grains.seed=" + v);
+    }
     else if (a == "--help") {
-      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|medium|full] [--reuse-runs] [--jobs N]\n"
+      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|medium|full] [--reuse-runs] [--jobs N] [--bed-seed N]\n"
                 << "  --jobs N: independent runs at a time in the sweep drivers that can (density_sweep)\n"
+                << "  --bed-seed N: grains.seed = N in every transport run (another bed realisation)\n"
                 << "  medium: the same as quick (kept as a name: transport_air, once the only difference,\n"
                 << "          runs on the paper's domain in every tier)\n";
       std::exit(0);

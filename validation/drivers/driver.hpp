@@ -64,6 +64,10 @@ class Driver {
   bool full() const { return tier_ == "full"; }
   // --jobs N: how many independent runs a sweep driver may run at a time (default 1)
   int jobs() const { return jobs_; }
+  // --bed-seed N: the scene overrides every transport run of the driver adds
+  // ("grains.seed=N"; empty without the option): another bed realisation of
+  // the same claims, for make validate-stability.
+  std::vector<std::string> scene_overrides() const { return scene_overrides_; }
 
   // Record one claim; returns its verdict (true = pass or informative).
   bool add(Row row);
@@ -84,6 +88,7 @@ class Driver {
  private:
   std::string name_, tier_ = "quick";
   int jobs_ = 1;
+  std::vector<std::string> scene_overrides_;
   std::filesystem::path dir_;
   std::vector<Row> rows_;
   std::vector<std::pair<std::string, std::string>> figures_, tables_;

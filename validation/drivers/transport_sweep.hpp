@@ -172,6 +172,7 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
   p.name = name.empty() ? "runs/theta_" + core::format_double(theta) : name;
   p.dir = drv.dir() / p.name;
   std::vector<std::string> ov = overrides;
+  for (const auto& o : drv.scene_overrides()) ov.push_back(o);
   ov.push_back("transport.theta=" + core::format_double(theta));
   const auto t0 = std::chrono::steady_clock::now();
   try {

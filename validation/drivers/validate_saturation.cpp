@@ -537,7 +537,8 @@ int main(int argc, char** argv) {
   const double spin = 30.0;
   const std::string len = full ? "1000" : "100", cnt = full ? "15000" : "1500";
   const bool reuse = validation::transport::reuse_runs(argc, argv);
-  const std::vector<std::string> ova = {"transport.theta=" + std::to_string(th1), "grains.length=" + len, "grains.count=" + cnt};
+  std::vector<std::string> ova = {"transport.theta=" + std::to_string(th1), "grains.length=" + len, "grains.count=" + cnt};
+  for (const auto& o : drv.scene_overrides()) ova.push_back(o);
   auto ca = validation::load_transport("transport_water.toml", ova);
   const double dt_sample = 0.05;
   StepRun sa;
@@ -836,6 +837,7 @@ int main(int argc, char** argv) {
                                    "grains.length=" + core::format_double(lc.length), "grains.count=" + std::to_string(lc.grains)};
     if (!lc.bedload)
       ov.push_back("coupling.layer_height=" + core::format_double(std::max(30.0, 0.3 * lc.s)));
+    for (const auto& o : drv.scene_overrides()) ov.push_back(o);
     const auto c = validation::load_transport(lc.scene, ov);
     coupling::InflowSpec in;
     in.width = 20.0;  // still fluid; its upstream half and 5 d before it catch the arriving flux
