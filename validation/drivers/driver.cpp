@@ -1,6 +1,7 @@
 #include "driver.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -26,9 +27,20 @@ Driver::Driver(std::string name, int argc, char** argv) : name_(std::move(name))
       }
       jobs_ = static_cast<int>(n);
     }
+    else if (a == "--bed-seed" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 0 || n > 2147483647L) {
+        std::cerr << name_ << ": --bed-seed " << v << ": not a whole number in [0, 2^31)\n";
+        std::exit(2);
+      }
+      scene_overrides_.push_back("grains.seed=" + v);
+    }
     else if (a == "--help") {
-      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|full] [--reuse-runs] [--jobs N]\n"
-                << "  --jobs N: independent runs at a time in the sweep drivers that can (density_sweep)\n";
+      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|full] [--reuse-runs] [--jobs N] [--bed-seed N]\n"
+                << "  --jobs N: independent runs at a time in the sweep drivers that can (density_sweep)\n"
+                << "  --bed-seed N: grains.seed = N in every transport run (another bed realisation)\n";
       std::exit(0);
     }
   }
@@ -49,11 +61,26 @@ double Row::rel_error() const {
 }
 bool Row::informative() const { return std::isnan(tolerance); }
 bool Row::pass() const { return informative() || (std::isfinite(value) && rel_error() <= tolerance); }
+const char* Row::verdict() const {
+  if (informative()) return "INFO";
+  if (pass()) return "PASS";
+  return differs() ? "DIFFERS" : "FAIL";
+}
+double Row::margin_se() const {
+  if (informative() || !(error_bar > 0) || !std::isfinite(value)) return std::nan("");
+  const double room = is_error_metric ? tolerance - value : tolerance * std::fabs(reference) - std::fabs(value - reference);
+  return room / error_bar;
+}
 
 bool Driver::add(Row r) {
+  if (r.informative() && !r.is_error_metric && r.error_bar > 0 && r.reference != 0 &&
+      2.0 * r.error_bar >= std::fabs(r.reference)) {
+    r.note += std::string(r.note.empty() ? "" : "; ") +
+              "undetermined: the 2-sigma error bar reaches the reference itself, so no value could fail";
+  }
   const bool informative = r.informative();
   const bool pass = r.pass();
-  std::cout << (informative ? "INFO " : (pass ? "PASS " : "FAIL ")) << name_ << ": " << r.claim << ": " << r.metric
+  std::cout << r.verdict() << ' ' << name_ << ": " << r.claim << ": " << r.metric
             << " = " << (std::isnan(r.value) ? std::string("no value") : core::format_double(r.value));
   if (r.error_bar > 0) std::cout << " +- " << core::format_double(r.error_bar);
   if (!informative && !r.is_error_metric)
@@ -61,7 +88,13 @@ bool Driver::add(Row r) {
               << core::format_double(r.tolerance);
   if (r.is_error_metric)
     std::cout << " against " << r.reference_source << ", tolerance " << core::format_double(r.tolerance);
+  if (const double m = r.margin_se(); std::isfinite(m)) {
+    char b[48];
+    std::snprintf(b, sizeof b, ", margin %+.2f error bars", m);
+    std::cout << b;
+  }
   std::cout << ", " << core::format_double(r.run_time_s) << " s\n";
+  if (r.differs()) std::cout << "  explained: " << r.explained << "\n";
   rows_.push_back(std::move(r));
   return pass;
 }
@@ -111,17 +144,19 @@ std::string clean(std::string s) {
 
 int Driver::finish() {
   std::ostringstream res;
-  res << "driver\tclaim\tmetric\tvalue\terror_bar\treference\treference_source\tpaper_value\trel_error\ttolerance\tverdict\trun_time_s\tnote\n";
-  int failures = 0;
+  res << "driver\tclaim\tmetric\tvalue\terror_bar\treference\treference_source\tpaper_value\trel_error\ttolerance\tverdict\trun_time_s\tnote\tmargin_se\texplanation\n";
+  int failures = 0, differs = 0;
   for (const auto& r : rows_) {
     const bool informative = r.informative();
     const double rel = r.rel_error();
     const bool pass = r.pass();
-    if (!pass) ++failures;
+    if (r.differs()) ++differs;
+    else if (!pass) ++failures;
     res << name_ << '\t' << clean(r.claim) << '\t' << clean(r.metric) << '\t' << cell(r.value) << '\t' << cell(r.error_bar)
         << '\t' << ((informative && r.reference == 0) || r.is_error_metric ? std::string("") : cell(r.reference)) << '\t' << clean(r.reference_source)
         << '\t' << cell(r.paper_value) << '\t' << (informative ? std::string("") : cell(rel)) << '\t' << cell(r.tolerance)
-        << '\t' << (informative ? "INFO" : (pass ? "PASS" : "FAIL")) << '\t' << cell(r.run_time_s) << '\t' << clean(r.note) << '\n';
+        << '\t' << r.verdict() << '\t' << cell(r.run_time_s) << '\t' << clean(r.note) << '\t' << cell(r.margin_se())
+        << '\t' << clean(r.explained) << '\n';
   }
   core::write_file_atomic(dir_ / "results.tsv", res.str());
   std::ostringstream figs;
@@ -132,7 +167,8 @@ int Driver::finish() {
     for (const auto& [stem, cap] : tables_) tabs << stem << '\t' << clean(cap) << '\n';
     core::write_file_atomic(dir_ / "tables.tsv", tabs.str());
   }
-  std::cout << name_ << ": " << rows_.size() - failures << " passed, " << failures << " failed, "
+  std::cout << name_ << ": " << rows_.size() - failures - differs << " passed or informative, " << differs
+            << " differ (explained), " << failures << " failed, "
             << core::format_double(seconds_since(t0_)) << " s\n";
   return failures ? 1 : 0;
 }

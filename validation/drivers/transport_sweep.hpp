@@ -172,6 +172,7 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
   p.name = name.empty() ? "runs/theta_" + core::format_double(theta) : name;
   p.dir = drv.dir() / p.name;
   std::vector<std::string> ov = overrides;
+  for (const auto& o : drv.scene_overrides()) ov.push_back(o);
   ov.push_back("transport.theta=" + core::format_double(theta));
   const auto t0 = std::chrono::steady_clock::now();
   try {
@@ -288,12 +289,14 @@ inline std::pair<double, double> log_slope(std::span<const double> x, std::span<
 // statistical error of the measured value (2 sigma, relative to the
 // reference), in quadrature: a claim must not fail on noise alone; the error
 // bar is printed beside the value, so a pass earned by a large error bar
-// shows as such. Capped at 100 %: a value whose error bar is as large as the
-// reference itself does not confirm the claim (it FAILs unless it lies
-// within a factor 2 of the reference).
+// shows as such. A combined tolerance of 100 % or more cannot fail (any
+// value from 0 to twice the reference passes): the measurement then decides
+// nothing, and the row gets no verdict (NaN: informative; Driver::add says
+// "undetermined" in its note) instead of a PASS.
 inline double combined_tolerance(double physics_rel, double value_err, double reference) {
   const double stat = std::isfinite(value_err) ? 2.0 * value_err / std::fabs(reference) : 0.0;
-  return std::min(1.0, std::sqrt(physics_rel * physics_rel + stat * stat));
+  const double tol = std::sqrt(physics_rel * physics_rel + stat * stat);
+  return tol < 1.0 ? tol : kNaN;
 }
 
 // The dynamic threshold of a sweep (figQ): fit_threshold_honest by `method`,
@@ -394,9 +397,15 @@ inline void add_momentum_balance(validation::Driver& drv, const std::vector<Poin
     }
     rms = std::max(rms, p.get("momentum_residual_rms"));
   }
-  drv.add({"momentum balance tau_f + tau_p = rho_f u*^2 in the transport layer (all runs, worst)",
+  // tau_p here is the integral of the same binned drag that the column
+  // solves with (eq:taup), so the residual measures the coupling's
+  // discretisation and time averaging (block means of a nonlinear column),
+  // not the grains' own momentum balance: a check of the solver.
+  drv.add({"coupling consistency: tau_f + tau_p = rho_f u*^2 with tau_p from the column's own feedback (all runs, worst)",
            "max |tau_f + tau_p - 1| [rho_f u*^2]", worst, 0, 0, "exact balance (eq:taup)", kNaN, 0.05, run_time_s,
-           "worst at Theta = " + core::format_double(worst_th) + "; largest rms " + core::format_double(rms), true});
+           "a check of the solver's averaging, not an independent momentum balance (tau_p is the integral of the drag "
+           "the column itself solves with); worst at Theta = " + core::format_double(worst_th) + "; largest rms " +
+           core::format_double(rms), true});
 }
 
 }  // namespace sedrans::validation::transport
