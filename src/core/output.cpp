@@ -8,6 +8,7 @@
 #include <system_error>
 #include <unistd.h>
 #include <fcntl.h>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 
@@ -69,15 +70,44 @@ std::string format_double(double v) {
   return std::string(buf, res.ptr);
 }
 
+bool parse_column_token(const std::string& token, std::string* name, std::string* unit) {
+  const auto open = token.find('[');
+  if (open == std::string::npos || open == 0 || token.size() < open + 3 || token.back() != ']') return false;
+  const std::string n = token.substr(0, open), u = token.substr(open + 1, token.size() - open - 2);
+  auto ident_char = [](char c, bool first) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || (!first && c >= '0' && c <= '9');
+  };
+  for (std::size_t i = 0; i < n.size(); ++i)
+    if (!ident_char(n[i], i == 0)) return false;
+  for (char c : u)
+    if (c == '[' || c == ']' || c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '#') return false;
+  if (name) *name = n;
+  if (unit) *unit = u;
+  return true;
+}
+
 std::string Table::to_string() const {
   std::ostringstream os;
   os << "# " << title << "\n";
   for (const auto& c : comments) os << "# " << c << "\n";
-  os << "#";
-  for (std::size_t i = 0; i < columns.size(); ++i) os << " [" << i + 1 << "]" << columns[i];
+  os << "# columns:";
+  std::vector<std::string> names;
+  for (const auto& c : columns) {
+    std::string n;
+    if (!parse_column_token(c, &n))
+      throw std::invalid_argument("table '" + title + "': column '" + c +
+                                  "' is not of the form name[unit] (identifier name, unit without blanks)");
+    for (const auto& m : names)
+      if (m == n) throw std::invalid_argument("table '" + title + "': two columns named '" + n + "'");
+    names.push_back(n);
+    os << ' ' << c;
+  }
   os << "\n";
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const auto& row = rows[r];
+    if (row.size() != columns.size())
+      throw std::invalid_argument("table '" + title + "': row " + std::to_string(r) + " has " + std::to_string(row.size()) +
+                                  " values for " + std::to_string(columns.size()) + " columns");
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (!std::isfinite(row[i]))
         throw NumericalError("table '" + title + "': non-finite value in row " + std::to_string(r) +
@@ -101,6 +131,19 @@ const Summary::Value* Summary::find(const std::string& key) const {
   for (const auto& kv : items_)
     if (kv.first == key) return &kv.second;
   return nullptr;
+}
+
+std::vector<std::string> Summary::keys() const {
+  std::vector<std::string> k;
+  for (const auto& kv : items_) k.push_back(kv.first);
+  return k;
+}
+
+void Summary::set_unit(const std::string& key, std::string unit) { units_[key] = std::move(unit); }
+
+const std::string* Summary::unit(const std::string& key) const {
+  const auto it = units_.find(key);
+  return it == units_.end() ? nullptr : &it->second;
 }
 
 std::string json_escape(const std::string& s) {
@@ -149,10 +192,20 @@ std::string Summary::to_json() const {
     } else {
       os << '"' << json_escape(std::get<std::string>(v)) << '"';
     }
-    os << (i + 1 < items_.size() || !undetermined.empty() ? ",\n" : "\n");
+    os << (i + 1 < items_.size() ? ",\n" : "");
   }
-  if (!undetermined.empty()) os << "  \"undetermined\": \"" << json_escape(undetermined) << "\"\n";
-  os << "}\n";
+  // The units on one line: a line-oriented reader of the flat summary
+  // (validation/drivers/transport_sweep.hpp, developed_window.sh) sees one
+  // entry "units" that is not a number and skips it.
+  std::string units;
+  for (const auto& [k, v] : items_) {
+    const auto u = units_.find(k);
+    if (u == units_.end()) continue;
+    units += (units.empty() ? "" : ", ") + ("\"" + json_escape(k) + "\": \"" + json_escape(u->second) + "\"");
+  }
+  if (!undetermined.empty()) os << (items_.empty() ? "" : ",\n") << "  \"undetermined\": \"" << json_escape(undetermined) << "\"";
+  if (!units.empty()) os << (items_.empty() && undetermined.empty() ? "" : ",\n") << "  \"units\": {" << units << "}";
+  os << (items_.empty() ? "" : "\n") << "}\n";
   return os.str();
 }
 

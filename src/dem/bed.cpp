@@ -173,7 +173,7 @@ void write_phi_profile(const PhiProfile& prof, const std::filesystem::path& path
   for (const auto& c : comments) o << "# " << c << "\n";
   o << "# phi_b = " << std::setprecision(6) << prof.phi_b << ", bin dz = " << prof.dz
     << " d; z = 0 where phi = phi_b/2 (paper convention)\n";
-  o << "# columns: z [d]  phi [-]\n";
+  o << "# columns: z[d] phi[-]\n";  // header convention of core::Table
   o << std::setprecision(8);
   for (std::size_t b = 0; b < prof.z.size(); ++b) o << prof.z[b] << " " << prof.phi[b] << "\n";
   core::write_file_atomic(path, o.str());

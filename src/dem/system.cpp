@@ -963,4 +963,25 @@ std::size_t System::contact_count() const {
   return c;
 }
 
+std::vector<std::uint32_t> System::contacts_per_grain() const {
+  // The same pair test as contact_count(), counted for both grains.
+  const double L = dom_.length_x, W = dom_.width_y;
+  std::vector<std::uint32_t> c(p_.size(), 0);
+  for (std::size_t i = 0; i + 1 < nl_.start.size(); ++i) {
+    for (std::uint32_t q = nl_.start[i]; q < nl_.start[i + 1]; ++q) {
+      const std::uint32_t j = nl_.nbr[q];
+      double dx = p_.pos[i].x - p_.pos[j].x;
+      dx -= L * std::round(dx / L);
+      double dy = 0;
+      if (dom_.is_3d()) { dy = p_.pos[i].y - p_.pos[j].y; dy -= W * std::round(dy / W); }
+      const double dz = p_.pos[i].z - p_.pos[j].z, rs = p_.pos[i].r + p_.pos[j].r;
+      if (dx * dx + dy * dy + dz * dz < rs * rs) { ++c[i]; ++c[j]; }
+    }
+  }
+  if (dom_.floor_z)
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_.mot[i].inv_mass > 0 && p_.pos[i].z - *dom_.floor_z < p_.pos[i].r) ++c[i];
+  return c;
+}
+
 }  // namespace sedrans::dem

@@ -242,6 +242,10 @@ class System {
   double elastic_energy() const;        // normal + tangential springs
   Vec3 momentum() const;
   std::size_t contact_count() const;    // grain-grain + grain-floor contacts
+  // Contacts of each grain (index order of particles()): the overlapping
+  // pairs it is in, plus 1 when it touches the floor; sums to
+  // 2 x grain-grain + grain-floor of contact_count(). For snapshots.
+  std::vector<std::uint32_t> contacts_per_grain() const;
 
   // Checkpoint (system_io.cpp): the whole dynamic state (grains, neighbour
   // list with contact history, floor history, time, step, whether the forces

@@ -353,12 +353,17 @@ void TransportDiagnostics::write(const std::filesystem::path& dir, const Transpo
                                  const coupling::CoupledSolver& s, core::Summary& sum) {
   const auto& fl = s.flow();
   const std::string par = "s = " + core::format_double(fl.s) + ", Theta = " + core::format_double(fl.theta) +
-                          ", Re = " + core::format_double(fl.re) + ", L = " + core::format_double(s.area()) + " d^2 area";
+                          ", Re = " + core::format_double(fl.re) + "; box length L = " +
+                          core::format_double(s.system().domain().length_x) + " d, width W = " +
+                          core::format_double(s.system().domain().width_y) + " d, area L W = " +
+                          core::format_double(s.area()) + " d^2";
   {
     core::Table t;
     t.title = "time series of the transport (defqsatnum, defnumn, defnumup)";
     t.comments = {par, "steady from t = " + core::format_double(r.t_steady) + (r.steady ? "" : " (NOT detected: last half used)")};
-    t.columns = {"t [sqrt(d/g)]", "q [d sqrt(g d)]", "n [1/d^2]", "u_bar [sqrt(g d)]", "w2 [g d]", "u(z_s0 + 1 d) [u*]"};
+    t.comments.push_back("t: time since the flow started (bed preparation not counted), the clock of the VTK series");
+    t.comments.push_back("u_1d: fluid velocity 1 d above the initial bed surface z_s0");
+    t.columns = {"t[sqrt(d/g)]", "q[d*sqrt(g*d)]", "n[1/d^2]", "u_bar[sqrt(g*d)]", "w2[g*d]", "u_1d[u_*]"};
     for (std::size_t i = 0; i < r.t.size(); ++i) t.rows.push_back({r.t[i], r.q[i], r.nn[i], r.ub[i], r.ww[i], r.u1[i]});
     core::write_file_atomic(dir / "timeseries.dat", t.to_string());
   }
@@ -366,7 +371,8 @@ void TransportDiagnostics::write(const std::filesystem::path& dir, const Transpo
     core::Table t;
     t.title = "transport profiles (fig1, figQZ), steady-state average";
     t.comments = {par, "z = 0 where phi = phi_b/2; phi_b = " + core::format_double(r.phi_b)};
-    t.columns = {"z [d]", "phi [-]", "phi/phi_b [-]", "theta [sqrt(g d)]", "u_p [sqrt(g d)]", "w2 [g d]"};
+    t.comments.push_back("vartheta: flux density (flux per unit height, paper's vartheta(z); q_sat = integral dz)");
+    t.columns = {"z[d]", "phi[-]", "phi_over_phi_b[-]", "vartheta[sqrt(g*d)]", "u_p[sqrt(g*d)]", "w2[g*d]"};
     for (std::size_t k = 0; k < r.pz.size(); ++k)
       t.rows.push_back({r.pz[k], r.phi[k], r.phi[k] / r.phi_b, r.theta[k], r.u_p[k], r.w2_z[k]});
     core::write_file_atomic(dir / "transport_profile.dat", t.to_string());
@@ -375,8 +381,10 @@ void TransportDiagnostics::write(const std::filesystem::path& dir, const Transpo
     core::Table t;
     t.title = "fluid profiles (fig_hydro, figTauZ, figUZ), steady-state average";
     t.comments = {par, "z = 0 where phi = phi_b/2; momentum check: tau_f + tau_p = 1 above the bed"};
-    t.columns = {"z [d]", "u [u*]", "u [sqrt(g d)]", "l [d]", "tau_f [rho_f u*^2]", "tau_visc [rho_f u*^2]",
-                 "tau_turb [rho_f u*^2]", "tau_p [rho_f u*^2]", "tau_f+tau_p [rho_f u*^2]"};
+    t.comments.push_back("u: fluid velocity in u_*; u_dem: the same in sqrt(g d); tau_f = tau_visc + tau_turb; "
+                         "tau_total = tau_f + tau_p");
+    t.columns = {"z[d]",          "u[u_*]",          "u_dem[sqrt(g*d)]", "l[d]",           "tau_f[rho_f*u_*^2]",
+                 "tau_visc[rho_f*u_*^2]", "tau_turb[rho_f*u_*^2]", "tau_p[rho_f*u_*^2]", "tau_total[rho_f*u_*^2]"};
     for (std::size_t j = 0; j < r.fz.size(); ++j)
       t.rows.push_back({r.fz[j], r.fu[j], r.fu[j] * fl.u_star(), r.fl[j], r.ftau[j], r.fvisc[j], r.fturb[j], r.ftaup[j],
                         r.ftau[j] + r.ftaup[j]});
@@ -388,7 +396,8 @@ void TransportDiagnostics::write(const std::filesystem::path& dir, const Transpo
     t.comments = {par, r.exchange_fitted ? "ExpoDecaynt fit: T_ex = " + core::format_double(r.t_ex) + " +- " +
                                                core::format_double(r.t_ex_err)
                                          : "no fit: " + r.exchange_note};
-    t.columns = {"t - t_E [sqrt(d/g)]", "n_t [1/d^2]", "fit [1/d^2]"};
+    t.comments.push_back("t_since_t_E: time since t_E; n_t_fit: the ExpoDecaynt fit (0 without a fit)");
+    t.columns = {"t_since_t_E[sqrt(d/g)]", "n_t[1/d^2]", "n_t_fit[1/d^2]"};
     for (std::size_t i = 0; i < r.et.size(); ++i)
       t.rows.push_back({r.et[i], r.ent[i], r.exchange_fitted ? models::expo_decay_nt(r.et[i], r.n0, r.n_inf, r.t_ex) : 0.0});
     core::write_file_atomic(dir / "exchange.dat", t.to_string());

@@ -516,8 +516,8 @@ void write_profile(const std::string& path, const ColumnProfile& p, const std::s
   core::Table t;
   t.title = title;
   t.comments = comments;
-  t.columns = {"z [" + length_unit + "]", "u [u_*]", "l [" + length_unit + "]", "tau [rho_f u_*^2]",
-               "tau_visc [rho_f u_*^2]", "tau_turb [rho_f u_*^2]", "phi [-]"};
+  t.columns = {"z[" + length_unit + "]",  "u[u_*]",  "l[" + length_unit + "]", "tau[rho_f*u_*^2]",
+               "tau_visc[rho_f*u_*^2]", "tau_turb[rho_f*u_*^2]", "phi[-]"};
   for (std::size_t i = 0; i < p.size(); ++i)
     t.rows.push_back({p.z[i], p.u[i], p.l[i], p.tau[i], p.tau_visc[i], p.tau_turb[i], p.phi[i]});
   core::write_file_atomic(path, t.to_string());

@@ -1,6 +1,7 @@
 #include "scene/runner.hpp"
 
 #include "scene/transport_case.hpp"
+#include "scene/summary_units.hpp"
 #include "scene/transport_checkpoint.hpp"
 
 #include <chrono>
@@ -9,6 +10,8 @@
 #include <iostream>
 #include <limits>
 
+#include "core/build_info.hpp"
+#include "core/checkpoint.hpp"
 #include "core/errors.hpp"
 #include "core/progress.hpp"
 #include "coupling/dem_access.hpp"
@@ -54,8 +57,8 @@ core::Table profile_table(const fluid::ColumnProfile& p, std::size_t n, const st
                           const std::string& zunit, const std::string& uunit) {
   core::Table t;
   t.title = title;
-  t.columns = {"z [" + zunit + "]", "u [" + uunit + "]", "l [" + zunit + "]", "tau_f [rho_f u*^2]",
-               "tau_visc [rho_f u*^2]", "tau_turb [rho_f u*^2]", "phi [-]"};
+  t.columns = {"z[" + zunit + "]",        "u[" + uunit + "]",       "l[" + zunit + "]", "tau_f[rho_f*u_*^2]",
+               "tau_visc[rho_f*u_*^2]", "tau_turb[rho_f*u_*^2]", "phi[-]"};
   for (std::size_t i : pick_rows(p, n))
     t.rows.push_back({p.z[i], p.u[i], p.l[i], p.tau[i], p.tau_visc[i], p.tau_turb[i], p.phi.empty() ? 0.0 : p.phi[i]});
   return t;
@@ -76,6 +79,17 @@ std::string short_time(double t) {
 }
 
 
+// The number NNNNN of a snapshot file vtk/grains_NNNNN.vtu (-1: none).
+long long snapshot_number(const std::string& file) {
+  const auto dot = file.rfind(".vtu"), us = file.rfind('_');
+  if (dot == std::string::npos || us == std::string::npos || us + 1 >= dot) return -1;
+  try {
+    return std::stoll(file.substr(us + 1, dot - us - 1));
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
 // Each prepare_* converts the scene into the solver's case (any InputError is
 // raised here, before the output folder is touched) and returns the job.
 Job prepare_smooth_wall(const Scene& s) {
@@ -90,12 +104,12 @@ Job prepare_smooth_wall(const Scene& s) {
   return [c, opt, closure, &s](const fs::path& out, core::Summary& sum) {
   const auto r = fluid::solve_smooth_wall(c, opt);
   auto t = profile_table(r.profile, static_cast<std::size_t>(s.real("output", "profile_points")),
-                         "smooth wall, closure " + closure + ", wall units", "nu/u*", "u*");
+                         "smooth wall, closure " + closure + ", wall units", "nu/u_*", "u_*");
   t.comments.push_back("log-law intercept B = " + core::format_double(r.b) + ", z0+ = " + core::format_double(r.z0_plus));
   core::write_file_atomic(out / "profile.dat", t.to_string());
   core::Table b;
   b.title = "log-law intercept B(z+) = u+ - ln(z+)/kappa, by decade";
-  b.columns = {"z_plus [-]", "B [-]"};
+  b.columns = {"z_plus[-]", "B[-]"};
   for (const auto& pt : r.b_by_decade) b.rows.push_back({pt.z, pt.b});
   core::write_file_atomic(out / "log_intercept.dat", b.to_string());
   sum.set("closure", closure);
@@ -130,7 +144,7 @@ Job prepare_static_bed(const Scene& s) {
   return [c, opt, &s](const fs::path& out, core::Summary& sum) {
   const auto r = fluid::solve_static_bed(c, opt);
   auto t = profile_table(r.profile, static_cast<std::size_t>(s.real("output", "profile_points")),
-                         "static bed, Re* = " + core::format_double(c.re_star) + ", grain units", "d", "u*");
+                         "static bed, Re* = " + core::format_double(c.re_star) + ", grain units", "d", "u_*");
   t.comments.push_back("z = 0 where phi = phi_b/2; z0/d = " + core::format_double(r.z0) +
                        (r.z0_converged ? " (converged)" : " (NOT converged)"));
   core::write_file_atomic(out / "profile.dat", t.to_string());
@@ -211,7 +225,16 @@ Job prepare_transport(const Scene& s) {
     lim.z_min = st.z_min;
     core::Progress progress("transport s=" + core::format_double(c.flow.s) + " Theta=" + core::format_double(c.flow.theta),
                             c.duration, quiet_run());
-    if (vtk_interval > 0) core::ensure_writable_dir(out / "vtk");
+    // ParaView series DIR/snapshots.pvd (diagnostics/vtk.hpp): a resumed run
+    // keeps the entries of the snapshots before its checkpoint and writes
+    // the later ones again, under the same numbers.
+    std::vector<diagnostics::PvdEntry> pvd;
+    if (vtk_interval > 0) {
+      core::ensure_writable_dir(out / "vtk");
+      if (opt.resume)
+        for (auto& e : diagnostics::read_pvd(out / "snapshots.pvd"))
+          if (snapshot_number(e.file) < st.vtk_index) pvd.push_back(std::move(e));
+    }
     const long ckpt_every = ckpt_interval > 0 ? std::max(1L, std::lround(ckpt_interval / sys.dt())) : 0;
     double ckpt_wall = 0, last_ckpt_t = -1;
     bool stopped = false, injected = false;
@@ -234,9 +257,18 @@ Job prepare_transport(const Scene& s) {
       diagnostics::check_health(cs.system(), lim);
       progress.update(cs.system().time() - st.t_start);
       if (vtk_interval > 0 && cs.system().time() >= st.next_vtk - 1e-12) {
-        char name[32];
-        std::snprintf(name, sizeof name, "grains_%05d.vtk", static_cast<int>(st.vtk_index++));
-        diagnostics::write_vtk_snapshot(out / "vtk" / name, cs.system());
+        // the clock of timeseries.dat: time since the flow started
+        const double tv = cs.system().time() - st.t_start;
+        char grains[32], fluid[32];
+        std::snprintf(grains, sizeof grains, "grains_%05d.vtu", static_cast<int>(st.vtk_index));
+        std::snprintf(fluid, sizeof fluid, "fluid_%05d.vtu", static_cast<int>(st.vtk_index));
+        ++st.vtk_index;
+        diagnostics::write_grains_vtu(out / "vtk" / grains, cs.system(), tv,
+                                      [&cs](double x, double z) { return cs.fluid_u_at(x, z); });
+        diagnostics::write_fluid_vtu(out / "vtk" / fluid, cs, tv);
+        pvd.push_back({tv, 0, "grains", std::string("vtk/") + grains});
+        pvd.push_back({tv, 1, "fluid", std::string("vtk/") + fluid});
+        core::write_file_atomic(out / "snapshots.pvd", diagnostics::pvd_text(pvd));
         st.next_vtk += vtk_interval;
       }
     };
@@ -315,7 +347,7 @@ Job prepare_settling(const Scene& s) {
     t.comments = {"s = " + core::format_double(c.flow.s) + ", Re = " + core::format_double(c.flow.re) +
                       ", d = " + core::format_double(c.diameter),
                   "models::settling_velocity: w = " + core::format_double(r.w_model) + " sqrt(g d)"};
-    t.columns = {"t [sqrt(d/g)]", "w [sqrt(g d)]", "w/w_model [-]"};
+    t.columns = {"t[sqrt(d/g)]", "w[sqrt(g*d)]", "w_over_w_model[-]"};
     for (std::size_t i = 0; i < r.t.size(); ++i) t.rows.push_back({r.t[i], r.w[i], r.w[i] / r.w_model});
     core::write_file_atomic(out / "settling.dat", t.to_string());
     sum.set("w_terminal", r.w_terminal);
@@ -356,12 +388,23 @@ core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
   core::Summary sum;
   sum.set("scene", scene.source);
   sum.set("kind", scene.kind());
+  // Provenance: which program, built from which tree, ran which resolved
+  // scene (the checkpoint's hash, hex), when and on which CPU.
+  char hash[24];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(scene_hash(scene)));
+  sum.set("sedrans_version", std::string(core::program_version()));
+  sum.set("git_commit", core::git_commit());
+  sum.set("compiler", core::compiler());
+  sum.set("scene_hash", std::string(hash));
+  sum.set("start_time_utc", core::utc_now_iso8601());
+  sum.set("cpu_model", core::cpu_model());
   g_options = &opt;
   struct Reset {
     ~Reset() { g_options = nullptr; }
   } reset;
   job(opt.out_dir, sum);
   sum.set("run_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  attach_summary_units(sum);
   core::write_file_atomic(opt.out_dir / "summary.json", sum.to_json());
   return sum;
 }

@@ -115,7 +115,8 @@ const std::vector<SectionSpec>& section_specs() {
         real("initial_kick", "sqrt(g d)", "0.0", 0.0, 1e3,
              "launch the surface grains at t = 0 with velocity (kick, kick/2): starts saltation below the static threshold (air)"),
         real("vtk_interval", "sqrt(d/g)", "0.0", 0.0, 1e6,
-             "time between particle snapshots vtk/grains_NNNNN.vtk (legacy VTK for ParaView); 0: none"),
+             "time between snapshots for ParaView: DIR/snapshots.pvd lists vtk/grains_NNNNN.vtu and vtk/fluid_NNNNN.vtu "
+             "against the clock of timeseries.dat (docs/output.md); 0: none"),
         real("checkpoint_interval", "sqrt(d/g)", "50.0", 0.0, 1e6,
              "time between checkpoints DIR/checkpoint.bin (continue with sedrans run --resume DIR; also written on "
              "SIGINT/SIGTERM); 0: none"),

@@ -15,7 +15,7 @@ for f in scene.resolved.toml profile.dat summary.json; do check "smooth wall wri
 check "summary has log_intercept_B" "grep -q '\"log_intercept_B\"' $tmp/vd/summary.json"
 check "summary has z0_plus" "grep -q '\"z0_plus\"' $tmp/vd/summary.json"
 check "summary has run_time_s" "grep -q '\"run_time_s\"' $tmp/vd/summary.json"
-check "profile header names columns" "grep -q 'u \[u\*\]' $tmp/vd/profile.dat"
+check "profile header names columns with units" "grep -q '^# columns: z\[nu/u_\*\] u\[u_\*\] ' $tmp/vd/profile.dat"
 
 "$exe" run "$src/validation/scenes/static_bed.toml" --out "$tmp/bed" --quiet; rc=$?
 check "static bed run exits 0" "[ $rc = 0 ]"
@@ -55,8 +55,8 @@ small="--set grains.length=20 --set grains.count=200 --set coupling.layer_height
 same_results() {  # dir_a dir_b
   local f ok=0
   for f in "$1"/*.dat; do cmp -s "$f" "$2/$(basename "$f")" || { echo "  differs: $(basename "$f")"; ok=1; }; done
-  diff <(grep -v -e wall_s -e run_time_s -e fluid_share "$1/summary.json") \
-       <(grep -v -e wall_s -e run_time_s -e fluid_share "$2/summary.json") > /dev/null || { echo "  differs: summary.json"; ok=1; }
+  diff <(grep -v -e wall_s -e run_time_s -e fluid_share -e start_time_utc "$1/summary.json") \
+       <(grep -v -e wall_s -e run_time_s -e fluid_share -e start_time_utc "$2/summary.json") > /dev/null || { echo "  differs: summary.json"; ok=1; }
   return $ok
 }
 "$exe" run "$water" $small --out "$tmp/ck_a" --quiet; rc=$?

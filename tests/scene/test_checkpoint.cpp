@@ -79,7 +79,7 @@ std::string summary_without_timing(const fs::path& p) {
   std::istringstream in(slurp(p));
   std::string line, out;
   while (std::getline(in, line))
-    if (!has(line, "wall_s") && !has(line, "run_time_s") && !has(line, "fluid_share") && !has(line, "wall_s_per"))
+    if (!has(line, "wall_s") && !has(line, "run_time_s") && !has(line, "fluid_share") && !has(line, "start_time_utc") && !has(line, "wall_s_per"))
       out += line + "\n";
   return out;
 }

@@ -25,8 +25,8 @@ std::vector<ReferenceCurve> compute_reference_curves(bool fast) {
     ReferenceCurve rc;
     rc.name = kind == fluid::ClosureKind::van_driest ? "smooth_wall_van_driest" : "smooth_wall_differential";
     rc.title = "smooth wall u+(z+), closure " + std::string(fluid::closure_name(kind)) + " (kappa 0.4, R_vD 26, R_c 7)";
-    rc.x_label = "z_plus";
-    rc.y_label = "u_plus";
+    rc.x_label = "z_plus[-]";
+    rc.y_label = "u_plus[-]";
     rc.rtol = rtol;
     rc.atol = atol;
     rc.tolerance_reason = why;
@@ -40,8 +40,8 @@ std::vector<ReferenceCurve> compute_reference_curves(bool fast) {
   ReferenceCurve z0;
   z0.name = "z0_vs_re_star";
   z0.title = "static bed z0/d against Re* (erfc phi, phi_b 0.6, w 0.5 d, z_s -5 d)";
-  z0.x_label = "Re_star";
-  z0.y_label = "z0_over_d";
+  z0.x_label = "Re_star[-]";
+  z0.y_label = "z0_over_d[-]";
   z0.rtol = 1e-6;  // shooting tolerance 1e-10 on ln tau; z0 is read from a log fit
   z0.atol = 1e-12;
   z0.tolerance_reason = "shooting to 1e-10 on ln tau_top; 1e-6 absorbs libm differences";

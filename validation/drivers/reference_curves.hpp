@@ -10,7 +10,7 @@ namespace sedrans::validation {
 struct ReferenceCurve {
   std::string name;      // file stem in data/blessed/
   std::string title;     // header line
-  std::string x_label, y_label;
+  std::string x_label, y_label;  // column headers name[unit] (core::Table)
   std::vector<double> x, y;
   double rtol = 0, atol = 0;  // regression tolerance: |a-b| <= rtol |b| + atol
   std::string tolerance_reason;

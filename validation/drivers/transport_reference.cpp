@@ -36,7 +36,7 @@ std::vector<double> grid(double a, double b, double step) {
 
 StatCurve sampled(std::string name, std::string title, std::string y_label, const std::vector<double>& xs,
                   const std::vector<double>& ys, const std::vector<double>& at) {
-  StatCurve c{std::move(name), std::move(title), "z_over_d", std::move(y_label), at, {}, {}};
+  StatCurve c{std::move(name), std::move(title), "z[d]", std::move(y_label), at, {}, {}};
   for (double z : at) c.y.push_back(core::interp_linear(xs, ys, z));
   return c;
 }
@@ -62,13 +62,13 @@ std::vector<StatCurve> run_transport_reference(unsigned seed, const std::filesys
   std::vector<double> th = column(tp, 3), ph = column(tp, 1);
   for (double& v : th) v /= q;
   for (double& v : ph) v /= phi_b;
-  out.push_back(sampled("transport_water_theta_z", "flux density shape theta(z)/q_sat [1/d] (z = 0 where phi = phi_b/2), " + what,
-                        "theta_over_q_sat", column(tp, 0), th, zt));
-  out.push_back(sampled("transport_water_phi_z", "volume fraction phi(z)/phi_b, " + what, "phi_over_phi_b", column(tp, 0), ph, zt));
-  out.push_back(sampled("transport_water_u_z", "fluid velocity u(z) [sqrt(g d)], " + what, "u", column(fp, 0), column(fp, 2),
+  out.push_back(sampled("transport_water_theta_z", "flux density shape vartheta(z)/q_sat [1/d] (z = 0 where phi = phi_b/2), " + what,
+                        "vartheta_over_q_sat[1/d]", column(tp, 0), th, zt));
+  out.push_back(sampled("transport_water_phi_z", "volume fraction phi(z)/phi_b, " + what, "phi_over_phi_b[-]", column(tp, 0), ph, zt));
+  out.push_back(sampled("transport_water_u_z", "fluid velocity u(z) [sqrt(g d)], " + what, "u[sqrt(g*d)]", column(fp, 0), column(fp, 2),
                         grid(-2.0, 10.0, 0.5)));
   StatCurve s{"transport_water_scalars", "scalars 1: q_sat [d sqrt(g d)], 2: lambda [d], 3: n [1/d^2], 4: u_bar [sqrt(g d)], 5: phi_b; " + what,
-              "index", "value", {1, 2, 3, 4, 5}, {}, {}};
+              "index[-]", "value[mixed]", {1, 2, 3, 4, 5}, {}, {}};
   for (const char* k : {"q_sat", "lambda", "n", "u_bar", "phi_b"}) s.y.push_back(summary_real(sum, k));
   out.push_back(std::move(s));
   return out;
@@ -113,7 +113,9 @@ std::string stat_curve_file(const StatCurve& c, const std::string& provenance) {
                 "regression tolerance per point: |a - b| <= tol = " + core::format_double(kTransportSigma) +
                     " sqrt(2) s + 1e-3 max|b|, s = standard deviation over " + std::to_string(kTransportSeeds) +
                     " bed seeds (largest over +-1 neighbour); statistical, see data/blessed/README.md"};
-  t.columns = {c.x_label, c.y_label, "tol"};
+  std::string y_name, y_unit;
+  core::parse_column_token(c.y_label, &y_name, &y_unit);
+  t.columns = {c.x_label, c.y_label, "tol[" + (y_unit.empty() ? std::string("-") : y_unit) + "]"};
   for (std::size_t i = 0; i < c.x.size(); ++i) t.rows.push_back({c.x[i], c.y[i], c.tol.at(i)});
   return t.to_string();
 }

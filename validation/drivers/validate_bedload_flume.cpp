@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   }
   core::Table data;
   data.title = "Meyer-Peter & Mueller (1948) flume runs (data/external/, see data/README.md)";
-  data.columns = {"Shields [-]", "q_star [-]", "s [-]"};
+  data.columns = {"Shields[-]", "q_star[-]", "s[-]"};
   for (std::size_t i = 0; i < theta.size(); ++i) data.rows.push_back({theta[i], qstar[i], s_ratio[i]});
   drv.write_table("mpm_data.dat", data);
   drv.add({"Meyer-Peter & Mueller runs read (Shields > 0, q* > 0)", "runs", static_cast<double>(theta.size()), 0, 0, "", nan, nan,
@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
   std::vector<double> log_ratio;
   core::Table model;
   model.title = "qsatbedload (paper parameters mu_s = 6, mu_d = 1, Theta_d = 0.12, phi_b = 0.6), s = 2.68, as q*";
-  model.columns = {"Shields [-]", "q_star_model [-]", "q_star_MPM_formula 8(Theta-0.047)^1.5 [-]"};
+  model.comments = {"q_star_MPM: the Meyer-Peter & Mueller formula 8 (Theta - 0.047)^1.5"};
+  model.columns = {"Shields[-]", "q_star_model[-]", "q_star_MPM[-]"};
   p.s = 2.68;
   for (double th = 0.02; th <= 0.5; th *= 1.05) {
     const double qm = th > p.theta_d ? models::qsatbedload(p, th) / std::sqrt(p.s - 1.0) : 0.0;

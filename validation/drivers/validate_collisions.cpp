@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     const std::string who = wall ? "grain-floor" : "grain-grain";
     core::Table t;
     t.title = "head-on " + who + " collision, paper contact law, work-precision in dt = t_c/N";
-    t.columns = {"N [-]", "rel_err_e [-]", "rel_err_tc [-]", "cpu_s_per_collision [s]", "e [-]", "t_c [sqrt(d/g)]"};
+    t.columns = {"N[-]", "rel_err_e[-]", "rel_err_tc[-]", "cpu_s_per_collision[s]", "e[-]", "t_c[sqrt(d/g)]"};
     int cheapest = -1;
     Measured at50{};
     measure(paper, wall, 50, 200);  // warm-up: the first timings would include cold caches
@@ -103,8 +103,8 @@ int main(int argc, char** argv) {
     const double tc_mean = paper.normal.contact_time(0.5);
     core::Table t;
     t.title = "polydisperse pairs (d = 0.8 .. 1.2, fixed base grain, floor) at dt = t_c(mean pair)/N, 16 onset phases each";
-    t.columns = {"N [-]", "mean_rel_err_e [-]", "max_rel_err_e [-]", "mean_rel_err_tc [-]", "max_rel_err_tc [-]",
-                 "cpu_s_per_collision [s]"};
+    t.columns = {"N[-]", "mean_rel_err_e[-]", "max_rel_err_e[-]", "mean_rel_err_tc[-]", "max_rel_err_tc[-]",
+                 "cpu_s_per_collision[s]"};
     int cheapest = -1;
     const auto t0 = std::chrono::steady_clock::now();
     for (int n : {10, 15, 20, 25, 30, 40, 50, 100}) {

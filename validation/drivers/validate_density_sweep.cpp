@@ -294,14 +294,14 @@ int main(int argc, char** argv) {
   t.title = "density sweep: Theta_d and, at Theta = 2 Theta_d, lambda and <w^2>/g against s (figUthS, figLS)";
   t.comments = {"L = " + len + " d, " + cnt + " grains, quasi-2D, Re = 10; bed preparation " + core::format_double(bed_s) + " s in all (each run prepares the same seeded bed)",
                 "error bars: threshold-fit standard error (scaled by sqrt(chi2/dof) when > 1); lambda, <w^2>: propagated run errors"};
-  t.columns = {"s [-]", "Theta_d [-]", "Theta_d_err [-]", "lambda [d]", "lambda_err [d]", "w2_over_g [d]", "w2_err [d]"};
+  t.columns = {"s[-]", "Theta_d[-]", "Theta_d_err[-]", "lambda[d]", "lambda_err[d]", "w2_over_g[d]", "w2_err[d]"};
   for (const auto& p : pts)
     t.rows.push_back({p.s, fin(p.theta_d), fin(p.theta_d_err), fin(p.lambda2), fin(p.lambda2_err), fin(p.w2_2), fin(p.w2_2_err)});
   drv.write_table("density_sweep.dat", t);
   core::Table r;
   r.title = "all runs of the density sweep";
-  r.columns = {"s [-]", "Theta [-]", "q_sat [d sqrt(g d)]", "q_err", "lambda [d]", "lambda_err", "w2 [g d]", "n [1/d^2]",
-               "u_bar [sqrt(g d)]", "steady [-]", "wall [s]"};
+  r.columns = {"s[-]",      "Theta[-]",         "q_sat[d*sqrt(g*d)]", "q_err[d*sqrt(g*d)]", "lambda[d]", "lambda_err[d]",
+               "w2[g*d]",   "n[1/d^2]",         "u_bar[sqrt(g*d)]",   "steady[0/1]",        "wall[s]"};
   for (const auto& p : pts)
     for (const auto* v : {&p.runs, &p.dead})
       for (const auto& x : *v)
@@ -309,7 +309,7 @@ int main(int argc, char** argv) {
   drv.write_table("density_runs.dat", r);
   core::Table pp;
   pp.title = "the paper's thresholds (section 'Saturated flux')";
-  pp.columns = {"s [-]", "Theta_d [-]"};
+  pp.columns = {"s[-]", "Theta_d[-]"};
   pp.rows = {{2, 0.12}, {2000, 0.004}};
   drv.write_table("paper_threshold.dat", pp);
 

@@ -33,7 +33,7 @@ Dns read_dns(const std::string& file, double re_tau) {
 core::Table curve_table(const fluid::ColumnProfile& p, const std::string& title) {
   core::Table t;
   t.title = title;
-  t.columns = {"z_plus [-]", "u_plus [-]", "l_plus [-]", "tau_visc [-]", "tau_turb [-]"};
+  t.columns = {"z_plus[-]", "u_plus[-]", "l_plus[-]", "tau_visc[rho_f*u_*^2]", "tau_turb[rho_f*u_*^2]"};
   // log-spaced subsample for plotting
   double next = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
     }
     core::Table t;
     t.title = "Lee & Moser (2015) DNS, Re_tau = " + core::format_double(re_tau) + " (data/external/" + file + ")";
-    t.columns = {"y_plus [-]", "U_plus [-]"};
+    t.columns = {"y_plus[-]", "U_plus[-]"};
     for (std::size_t i = 0; i < dns.y_plus.size(); ++i) t.rows.push_back({dns.y_plus[i], dns.u_plus[i]});
     drv.write_table("dns_" + std::to_string(static_cast<int>(std::round(re_tau))) + ".dat", t);
   }

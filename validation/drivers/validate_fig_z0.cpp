@@ -71,8 +71,9 @@ int main(int argc, char** argv) {
     const double t_sweep = validation::Driver::seconds_since(t0);
     core::Table t;
     t.title = "z0/d against Re* for a static bed, " + prof.label;
-    t.columns = {"Re_star [-]", "z0_over_d [-]", "z0_plus [-]", "z0_over_d_at_top/10 [-]", "converged [0/1]", "smooth_line 0.1/Re* [-]",
-                 "wall_s [s]", "z_start [d]"};
+    t.columns = {"Re_star[-]",   "z0_over_d[-]",          "z0_plus[-]", "z0_over_d_at_top_over_10[-]", "converged[0/1]",
+                 "smooth_line_z0_over_d[-]", "wall_s[s]", "z_start[d]"};
+    t.comments = {"smooth_line_z0_over_d: the smooth-wall z0 = 0.1 nu/u_* in d, 0.1/Re*"};
     int n_conv = 0;
     for (const auto& p : pts) {
       t.rows.push_back({p.re_star, p.z0_over_d, p.z0_plus, p.z0_low_over_d, p.converged ? 1.0 : 0.0, p.smooth_line_over_d, p.wall_s, p.z_s});
@@ -108,7 +109,7 @@ int main(int argc, char** argv) {
     const double dt = validation::Driver::seconds_since(t0);
     core::Table t;
     t.title = "static bed profiles at Re* = 10 (erfc phi, phi_b = 0.6), grain units";
-    t.columns = {"z [d]", "u [u*]", "l [d]", "tau_f [rho u*^2]", "tau_visc [rho u*^2]", "tau_turb [rho u*^2]", "phi/phi_b [-]"};
+    t.columns = {"z[d]", "u[u_*]", "l[d]", "tau_f[rho_f*u_*^2]", "tau_visc[rho_f*u_*^2]", "tau_turb[rho_f*u_*^2]", "phi_over_phi_b[-]"};
     for (std::size_t i = 0; i < r.profile.size(); ++i)
       if (r.profile.z[i] <= 10.0)
         t.rows.push_back({r.profile.z[i], r.profile.u[i], r.profile.l[i], r.profile.tau[i], r.profile.tau_visc[i], r.profile.tau_turb[i],

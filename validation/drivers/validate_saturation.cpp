@@ -271,7 +271,7 @@ LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& 
   if (const char* dump = std::getenv("SEDRANS_SATURATION_DUMP")) {  // debugging aid: final grains (x z vx mobile)
     core::Table g;
     g.title = "grains at the end of the L_sat run";
-    g.columns = {"x [d]", "z [d]", "vx [sqrt(g d)]", "mobile [-]"};
+    g.columns = {"x[d]", "z[d]", "vx[sqrt(g*d)]", "mobile[0/1]"};
     const auto& p = solver.system().particles();
     for (std::size_t i = 0; i < p.size(); ++i) {
       const auto q = coupling::dem_access::grain(p, i);
@@ -426,7 +426,8 @@ struct StepRun {
 void keep_steps(const fs::path& dir, const std::string& key, const StepRun& r) {
   core::Table t;
   t.title = "raw samples of the T_sat step run, part (a) of validate_saturation (kept for --reuse-runs)";
-  t.columns = {"leg [0 up, 1 down]", "cycle [-]", "q [d sqrt(g d)]", "n [1/d^2]", "u_bar [sqrt(g d)]"};
+  t.comments = {"leg: 0 the step up, 1 the step down"};
+  t.columns = {"leg[0/1]", "cycle[-]", "q[d*sqrt(g*d)]", "n[1/d^2]", "u_bar[sqrt(g*d)]"};
   for (int leg = 0; leg < 2; ++leg) {
     const StepSeries& s = leg == 0 ? r.up : r.down;
     for (std::size_t c = 0; c < s.q.size(); ++c)
@@ -435,7 +436,7 @@ void keep_steps(const fs::path& dir, const std::string& key, const StepRun& r) {
   }
   core::Table ts;
   ts.title = "flux time series of the step run";
-  ts.columns = {"t [sqrt(d/g)]", "q [d sqrt(g d)]", "Theta [-]"};
+  ts.columns = {"t[sqrt(d/g)]", "q[d*sqrt(g*d)]", "Theta[-]"};
   for (std::size_t i = 0; i < r.tq.size(); ++i) ts.rows.push_back({r.tq[i], r.qq[i], r.thq[i]});
   core::Summary m;
   m.set("phi_b", r.phi_b);
@@ -484,11 +485,11 @@ constexpr std::pair<const char*, double LsatRun::*> kLsatScalars[] = {
 void keep_lsat(const fs::path& dir, const std::string& key, const LsatRun& r) {
   core::Table pr;
   pr.title = "q(x) of an L_sat case, part (b) of validate_saturation (kept for --reuse-runs)";
-  pr.columns = {"x [d]", "q [d sqrt(g d)]", "q_err [d sqrt(g d)]"};
+  pr.columns = {"x[d]", "q[d*sqrt(g*d)]", "q_err[d*sqrt(g*d)]"};
   for (std::size_t k = 0; k < r.x.size(); ++k) pr.rows.push_back({r.x[k], r.q[k], r.q_err[k]});
   core::Table lv;
   lv.title = "bed level per segment: t = 0, start and end of the measurement";
-  lv.columns = {"x [d]", "level_0 [d]", "level_m [d]", "level_e [d]"};
+  lv.columns = {"x[d]", "level_0[d]", "level_m[d]", "level_e[d]"};
   for (std::size_t k = 0; k < r.seg_x.size(); ++k) lv.rows.push_back({r.seg_x[k], r.level0[k], r.level_m[k], r.level_e[k]});
   core::Summary m;
   for (const auto& [name, field] : kLsatScalars) m.set(name, r.*field);
@@ -647,7 +648,7 @@ int main(int argc, char** argv) {
              "mean of the up and down steps; > 1 means n (erosion/deposition) is the slower process and sets the flux relaxation"});
     core::Table t;
     t.title = "normalised relaxation (x - x_inf)/(x_0 - x_inf) of q, n and u_bar after the steps (fitted x_0, x_inf)";
-    t.columns = {"t - t_step [sqrt(d/g)]", "q up", "n up", "u_bar up", "q down", "n down", "u_bar down"};
+    t.columns = {"t_since_step[sqrt(d/g)]", "q_up[-]", "n_up[-]", "u_bar_up[-]", "q_down[-]", "n_down[-]", "u_bar_down[-]"};
     auto nz = [](const RelaxFit& f, std::size_t i) {
       return f.ok && f.q0 != f.q_inf ? (f.q_mean[i] - f.q_inf) / (f.q0 - f.q_inf) : 0.0;
     };
@@ -701,7 +702,7 @@ int main(int argc, char** argv) {
                                core::format_double(fu.t) + " +- " + core::format_double(fu.t_err),
                   "down: Theta " + core::format_double(th2) + " -> " + core::format_double(th1) + ", T_sat = " +
                       core::format_double(fd.t) + " +- " + core::format_double(fd.t_err)};
-    t.columns = {"t - t_step [sqrt(d/g)]", "q_up [d sqrt(g d)]", "fit_up", "q_down [d sqrt(g d)]", "fit_down"};
+    t.columns = {"t_since_step[sqrt(d/g)]", "q_up[d*sqrt(g*d)]", "q_up_fit[d*sqrt(g*d)]", "q_down[d*sqrt(g*d)]", "q_down_fit[d*sqrt(g*d)]"};
     for (std::size_t i = 0; i < npts; ++i) {
       const double x = up.tau[i];
       t.rows.push_back({x, fu.q_mean[i], fu.ok ? models::expo_decay_nt(x, fu.q0, fu.q_inf, fu.t) : 0.0, fd.q_mean[i],
@@ -711,7 +712,7 @@ int main(int argc, char** argv) {
     core::Table s;
     s.title = "flux time series of the step run";
     s.comments = {setup_a};
-    s.columns = {"t [sqrt(d/g)]", "q [d sqrt(g d)]", "Theta [-]"};
+    s.columns = {"t[sqrt(d/g)]", "q[d*sqrt(g*d)]", "Theta[-]"};
     for (std::size_t i = 0; i < tq.size(); i += 4) s.rows.push_back({tq[i], qq[i], thq[i]});
     drv.write_table("tsat_timeseries.dat", s);
   }
@@ -735,7 +736,7 @@ int main(int argc, char** argv) {
   // ---------------- (b) L_sat: inflow of zero flux ----------------
   core::Table lt;
   lt.title = "time-averaged flux q(x) downstream of an inflow strip of zero flux";
-  lt.columns = {"x [d]", "q [d sqrt(g d)]", "q_err [d sqrt(g d)]", "fit [d sqrt(g d)]", "case [-]"};
+  lt.columns = {"x[d]", "q_over_q_sat[-]", "q_err_over_q_sat[-]", "q_fit_over_q_sat[-]", "case[-]"};
   std::string plot = "set xlabel 'x downstream of the inflow [d]'\nset ylabel 'q(x) / q_{sat} (fitted, or far-field mean)'\nset key bottom right\nplot ";
   struct LCase {
     std::string name, scene;
@@ -894,7 +895,7 @@ int main(int argc, char** argv) {
       core::Table bl;
       bl.title = "bed level downstream of the inflow strip (" + lc.name +
                  "): grain volume per 5 d segment / (phi_b 5 d W) + lift of the base by the bed feeder";
-      bl.columns = {"x [d]", "level t=0 [d]", "level end of spin-up [d]", "level end [d]"};
+      bl.columns = {"x[d]", "level_t0[d]", "level_spin_up_end[d]", "level_end[d]"};
       for (std::size_t k = 0; k < r.seg_x.size(); ++k) bl.rows.push_back({r.seg_x[k], r.level0[k], r.level_m[k], r.level_e[k]});
       drv.write_table("lsat_bed_level_" + std::to_string(ci) + ".dat", bl);
     }

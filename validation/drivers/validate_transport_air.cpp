@@ -288,12 +288,14 @@ int main(int argc, char** argv) {
   sw.comments = {setup, "Theta_d (this sweep) = " + core::format_double(theta_d) + " +- " + core::format_double(theta_d_err),
                  "mu_d = " + core::format_double(mu_d) + " +- " + core::format_double(mu_d_err) +
                      ", H_f = " + core::format_double(h_f) + ", U_f = " + core::format_double(u_f)};
-  sw.columns = {"Theta [-]",        "sqrt(Theta) [-]",     "sqrt(Theta/Theta_d) [-]", "q_sat [d sqrt(g d)]",
-                "q_sat_err",        "q/(Theta sqrt(s-1))", "q/(Theta sqrt(s-1)) err", "n [1/d^2]",
-                "n_err",            "u_bar [sqrt(g d)]",   "u_bar_err",               "u_bar/sqrt((s-1)gd)",
-                "lambda [d]",       "lambda_err",          "u(1 d) [sqrt(g d)]",      "u* [sqrt(g d)]",
-                "z0 [d]",           "z0_err",              "Theta-Theta_d [-]",       "u_bar_err/sqrt(s-1)",
-                "z(tau_f = tau_d) [d]", "wall [s]"};
+  sw.columns = {"Theta[-]",          "sqrt_Theta[-]",   "sqrt_Theta_over_Theta_d[-]", "q_sat[d*sqrt(g*d)]",
+                "q_sat_err[d*sqrt(g*d)]", "q_scaled[-]",  "q_scaled_err[-]",            "n[1/d^2]",
+                "n_err[1/d^2]",      "u_bar[sqrt(g*d)]", "u_bar_err[sqrt(g*d)]",       "u_bar_scaled[-]",
+                "lambda[d]",         "lambda_err[d]",   "u_1d[sqrt(g*d)]",            "u_star[sqrt(g*d)]",
+                "z0[d]",             "z0_err[d]",       "Theta_minus_Theta_d[-]",     "u_bar_scaled_err[-]",
+                "z_tau_f_eq_tau_d[d]", "wall[s]"};
+  sw.comments.push_back("q_scaled = q_sat/(Theta sqrt(s-1)), u_bar_scaled = u_bar/sqrt(s-1), u_1d = u(1 d), "
+                        "z_tau_f_eq_tau_d: height where tau_f = tau_d");
   auto fin = [](double v) { return std::isfinite(v) ? v : 0.0; };
   for (std::size_t i = 0; i < ok.size(); ++i) {
     const double sc = th[i] * std::sqrt(s - 1.0);
@@ -307,9 +309,16 @@ int main(int argc, char** argv) {
   core::Table md;
   md.title = "saltation model curves (models/saltation.hpp, models/roughness.hpp)";
   md.comments = {"fitted: Theta_d, c_f (from n), a_u u_d = mean u-bar, phi_b measured; H_f, U_f from the z0(u*) fit"};
-  md.columns = {"Theta [-]", "sqrt(Theta) [-]", "qsatsaltation fitted / (Theta sqrt(s-1))", "Theta - Theta_d",
-                "nsaltation fitted [1/d^2]", "sqrt(Theta/Theta_d)", "upsaltation fitted / sqrt(s-1)", "u* [sqrt(g d)]",
-                "z0focalpoint [d]"};
+  md.columns = {"Theta[-]",
+                "sqrt_Theta[-]",
+                "qsatsaltation_fitted_scaled[-]",
+                "Theta_minus_Theta_d[-]",
+                "nsaltation_fitted[1/d^2]",
+                "sqrt_Theta_over_Theta_d[-]",
+                "upsaltation_fitted_scaled[-]",
+                "u_star[sqrt(g*d)]",
+                "z0focalpoint[d]"};
+  md.comments.push_back("*_scaled: q / (Theta sqrt(s-1)) and u / sqrt(s-1)");
   for (double t = 0.003; t <= 0.06; t += 0.0005) {
     const double sc = t * std::sqrt(s - 1.0);
     const double qf = model_ok && t > theta_d ? models::qsatsaltation(fitted, t) / sc : 0.0;

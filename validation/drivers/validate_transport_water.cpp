@@ -321,12 +321,13 @@ int main(int argc, char** argv) {
   sw.comments = {setup, "Theta_d (this sweep) = " + core::format_double(theta_d) + " +- " + core::format_double(theta_d_err),
                  "mu_d = " + core::format_double(mu_d) + " +- " + core::format_double(mu_d_err) + ", mu_s = " +
                      core::format_double(mu_s) + " +- " + core::format_double(mu_s_err) + ", phi_b = " + core::format_double(phi_b)};
-  sw.columns = {"Theta [-]",       "sqrt(Theta) [-]",   "sqrt(Theta/Theta_d) [-]", "q_sat [d sqrt(g d)]",
-                "q_sat_err",       "q/(Theta sqrt(s-1))", "q/(Theta sqrt(s-1)) err", "n [1/d^2]",
-                "n_err",           "u_bar [sqrt(g d)]",  "u_bar_err",               "u_bar/sqrt((s-1)gd)",
-                "lambda [d]",      "lambda_err",         "u(1 d) [sqrt(g d)]",      "u* [sqrt(g d)]",
-                "T_ex [sqrt(d/g)]", "T_ex_err",          "n_inf/n_0 [-]",           "z0 [d]",
-                "z0_err",          "Theta-Theta_d [-]",  "wall [s]",                "T_ex averaged [1/0]"};
+  sw.columns = {"Theta[-]",          "sqrt_Theta[-]",   "sqrt_Theta_over_Theta_d[-]", "q_sat[d*sqrt(g*d)]",
+                "q_sat_err[d*sqrt(g*d)]", "q_scaled[-]",  "q_scaled_err[-]",            "n[1/d^2]",
+                "n_err[1/d^2]",      "u_bar[sqrt(g*d)]", "u_bar_err[sqrt(g*d)]",       "u_bar_scaled[-]",
+                "lambda[d]",         "lambda_err[d]",   "u_1d[sqrt(g*d)]",            "u_star[sqrt(g*d)]",
+                "T_ex[sqrt(d/g)]",   "T_ex_err[sqrt(d/g)]", "n_inf_over_n_0[-]",      "z0[d]",
+                "z0_err[d]",         "Theta_minus_Theta_d[-]", "wall[s]",             "T_ex_averaged[0/1]"};
+  sw.comments.push_back("q_scaled = q_sat/(Theta sqrt(s-1)), u_bar_scaled = u_bar/sqrt(s-1), u_1d = u(1 d), all in the units above");
   auto fin = [](double v) { return std::isfinite(v) ? v : 0.0; };
   for (std::size_t i = 0; i < ok.size(); ++i) {
     const double sc = th[i] * std::sqrt(s - 1.0);
@@ -340,9 +341,20 @@ int main(int argc, char** argv) {
   core::Table md;
   md.title = "bed-load model curves (models/bedload.hpp) against Theta";
   md.comments = {"fitted: Theta_d, mu_d, mu_s of this sweep, phi_b measured; paper: mu_s = 6, mu_d = 1, Theta_d = 0.12, phi_b = 0.6"};
-  md.columns = {"Theta [-]", "sqrt(Theta) [-]", "qsatbedload fitted / (Theta sqrt(s-1))", "qsatbedload paper / (Theta sqrt(s-1))",
-                "sqrt(Theta/Theta_d) fitted", "upbedload fitted / sqrt(s-1)", "sqrt(Theta/0.12)", "upbedload paper / sqrt(s-1)",
-                "Theta - Theta_d fitted", "nbedload fitted [1/d^2]", "nbedload paper [1/d^2]", "Theta - 0.12", "c u* fit u(1d)"};
+  md.columns = {"Theta[-]",
+                "sqrt_Theta[-]",
+                "qsatbedload_fitted_scaled[-]",
+                "qsatbedload_paper_scaled[-]",
+                "sqrt_Theta_over_Theta_d_fitted[-]",
+                "upbedload_fitted_scaled[-]",
+                "sqrt_Theta_over_0_12[-]",
+                "upbedload_paper_scaled[-]",
+                "Theta_minus_Theta_d_fitted[-]",
+                "nbedload_fitted[1/d^2]",
+                "nbedload_paper[1/d^2]",
+                "Theta_minus_0_12[-]",
+                "u_1d_fit[sqrt(g*d)]"};
+  md.comments.push_back("*_scaled: q / (Theta sqrt(s-1)) and u / sqrt(s-1); u_1d_fit: c u_* fitted to u(1 d)");
   double cfit = 0;
   {
     double sxy = 0, sxx = 0;

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     const auto study = fluid::work_precision(c.name, c.solve, fluid::all_steppers(), tols);
     core::Table t;
     t.title = "work-precision, " + c.label + "; reference rk8pd tol " + core::format_double(study.reference_tol);
-    t.columns = {"stepper_index [-]", "tol [-]", "ok [0/1]", "max_rel_error_u [-]", "wall_s [s]", "n_rhs [-]", "n_jac [-]", "n_steps [-]"};
+    t.columns = {"stepper_index[-]", "tol[-]", "ok[0/1]", "max_rel_error_u[-]", "wall_s[s]", "n_rhs[-]", "n_jac[-]", "n_steps[-]"};
     std::map<fluid::Stepper, int> index;
     int k = 0;
     for (auto s : fluid::all_steppers()) index[s] = k++;

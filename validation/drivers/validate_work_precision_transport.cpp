@@ -126,9 +126,11 @@ int main(int argc, char** argv) {
                     " sqrt(d/g): q_sat = " + core::format_double(ref->q) + " +- " + core::format_double(ref->qe) +
                     ", lambda = " + core::format_double(ref->lam) + " +- " + core::format_double(ref->lame),
                 "each run: duration = " + core::format_double(t_transient) + " + T; averaging from the detected t_ss"};
-  t.columns = {"L [d]", "T nominal [sqrt(d/g)]", "T averaged [sqrt(d/g)]", "CPU [s]", "q_sat [d sqrt(gd)]", "q_sat_err",
-               "q rel. err [-]", "|q - q_ref|/q_ref [-]", "lambda [d]", "lambda_err", "lambda rel. err [-]",
-               "|lambda - lambda_ref|/lambda_ref [-]", "steady [0/1]", "L T_avg [d sqrt(d/g)]"};
+  t.columns = {"L[d]",          "T_nominal[sqrt(d/g)]",  "T_averaged[sqrt(d/g)]", "CPU[s]",
+               "q_sat[d*sqrt(g*d)]", "q_sat_err[d*sqrt(g*d)]", "q_rel_err[-]",      "q_dev_from_ref[-]",
+               "lambda[d]",     "lambda_err[d]",         "lambda_rel_err[-]",     "lambda_dev_from_ref[-]",
+               "steady[0/1]",   "L_T_avg[d*sqrt(d/g)]"};
+  t.comments.push_back("*_rel_err: error bar / value; *_dev_from_ref: |x - x_ref| / x_ref");
   const Setting* cheapest_q = nullptr;
   const Setting* cheapest_lam = nullptr;
   std::vector<double> lx, lq, ll;
@@ -295,9 +297,10 @@ int main(int argc, char** argv) {
                  " replicas (seeds) per N";
       td.comments = {"fit q = q_inf + a/N over all runs: q_inf = " + num(q_inf) + " +- " + num(q_inf_err, 2) + ", a = " + num(a) +
                          " +- " + num(a_err, 2) + " (errors from the run-to-run scatter " + num(s_run, 2) + ")",
-                     "columns 6-7: the fit's dt bias a/N relative to q_inf and its 2-sigma bound (|a| + 2 sigma_a)/N/q_inf"};
-      td.columns = {"N [-]", "seed [-]", "CPU [s]", "q_sat [d sqrt(gd)]", "q_sat batch-means err", "bias a/N/q_inf [-]",
-                    "2-sigma bias bound [-]", "|q - q_inf|/q_inf [-]"};
+                     "q_sat_err: batch means; bias_over_q_inf: the fit's dt bias a/N / q_inf; bias_bound_2sigma: (|a| + 2 sigma_a)/N/q_inf; "
+                     "q_dev_from_q_inf: |q - q_inf| / q_inf"};
+      td.columns = {"N[-]",           "seed[-]",          "CPU[s]",           "q_sat[d*sqrt(g*d)]",
+                    "q_sat_err[d*sqrt(g*d)]", "bias_over_q_inf[-]", "bias_bound_2sigma[-]", "q_dev_from_q_inf[-]"};
       for (const auto& x : dr)
         if (x.ok)
           td.rows.push_back({static_cast<double>(x.N), static_cast<double>(x.rep + 1), x.r.cpu_s, x.q, x.qe, a / x.N / q_inf,

@@ -1,0 +1,105 @@
+#include "scene/summary_units.hpp"
+
+#include <map>
+
+namespace sedrans::scene {
+
+namespace {
+
+// Key -> unit of the value. Units of the paper's Table I: length d, time
+// sqrt(d/g), velocity sqrt(g*d), fluid stress rho_f*u_*^2; wall-clock
+// seconds are "s".
+const std::map<std::string, std::string>& table() {
+  static const std::map<std::string, std::string> t = {
+      // every run
+      {"run_time_s", "s"},
+      // smooth_wall (wall units nu/u_*, u_*)
+      {"log_intercept_B", "-"},
+      {"z0_plus", "-"},
+      {"B_change_last_decade", "-"},
+      {"n_rhs", "-"},
+      {"solve_wall_s", "s"},
+      // static_bed
+      {"Re_star", "-"},
+      {"phi_b", "-"},
+      {"lambda_b_over_d", "-"},
+      {"z0_over_d", "-"},
+      {"z0_over_d_at_top_over_10", "-"},
+      {"tau_top", "rho_f*u_*^2"},
+      {"u_start", "u_*"},
+      {"z_start_used", "d"},
+      {"shoot_iterations", "-"},
+      // transport: control parameters and run set-up
+      {"s", "-"},
+      {"theta", "-"},
+      {"Re", "-"},
+      {"u_star", "sqrt(g*d)"},
+      {"nu", "d*sqrt(g*d)"},
+      {"grains", "-"},
+      {"grains_kicked", "-"},
+      {"length", "d"},
+      {"duration", "sqrt(d/g)"},
+      {"dt", "sqrt(d/g)"},
+      {"bed_relax_time", "sqrt(d/g)"},
+      {"bed_wall_s", "s"},
+      {"phi_b_initial", "-"},
+      {"z_surface_initial", "d"},
+      {"checkpoint_wall_s", "s"},
+      {"stopped_at_t", "sqrt(d/g)"},
+      {"vtk_snapshots", "-"},
+      // transport: results (diagnostics/transport.cpp)
+      {"t_steady", "sqrt(d/g)"},
+      {"q_sat", "d*sqrt(g*d)"},
+      {"q_sat_over_theta_buoyant", "-"},
+      {"q_sat_profile", "d*sqrt(g*d)"},
+      {"n", "1/d^2"},
+      {"u_bar", "sqrt(g*d)"},
+      {"w2", "g*d"},
+      {"u_1d", "u_*"},
+      {"u_1d_sd", "u_*"},
+      {"lambda", "d"},
+      {"z_bar", "d"},
+      {"z0", "d"},
+      {"z_surface", "d"},
+      {"z0_fit_z_min", "d"},
+      {"z0_fit_z_max", "d"},
+      {"momentum_residual_max", "rho_f*u_*^2"},
+      {"momentum_residual_rms", "rho_f*u_*^2"},
+      {"momentum_check_z_max", "d"},
+      {"exchange_ensemble", "-"},
+      {"T_ex", "sqrt(d/g)"},
+      {"n_t0", "1/d^2"},
+      {"n_t_inf", "1/d^2"},
+      {"fluid_solves", "-"},
+      {"shoot_solves", "-"},
+      {"fluid_wall_s", "s"},
+      {"dem_wall_s", "s"},
+      {"fluid_share", "-"},
+      {"wall_s_per_time_unit", "s/sqrt(d/g)"},
+      {"grain_samples_above_layers", "-"},
+      // settling
+      {"w_terminal", "sqrt(g*d)"},
+      {"w_model", "sqrt(g*d)"},
+      {"rel_error", "-"},
+      {"tolerance", "-"},
+      {"relaxation_time", "sqrt(d/g)"},
+      {"steps", "-"},
+  };
+  return t;
+}
+
+}  // namespace
+
+const char* summary_unit(const std::string& key) {
+  const auto& t = table();
+  auto it = t.find(key);
+  if (it == t.end() && key.size() > 4 && key.compare(key.size() - 4, 4, "_err") == 0) it = t.find(key.substr(0, key.size() - 4));
+  return it == t.end() ? nullptr : it->second.c_str();
+}
+
+void attach_summary_units(core::Summary& sum) {
+  for (const auto& k : sum.keys())
+    if (const char* u = summary_unit(k)) sum.set_unit(k, u);
+}
+
+}  // namespace sedrans::scene
