@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "app/plot.hpp"
 #include "core/errors.hpp"
 #include "scene/runner.hpp"
 #include "scene/schema.hpp"
@@ -94,6 +95,7 @@ int main(int argc, char** argv) {
     std::cout << "sedrans " SEDRANS_VERSION "\n";
     return 0;
   }
+  if (cmd == "plot") return sedrans::app::plot_command(args);  // app/plot.cpp
   if (cmd == "keys") {
     std::cout << sedrans::scene::reference_markdown();
     return 0;

@@ -10,3 +10,6 @@ set_tests_properties(cli.keys_reference_is_current PROPERTIES LABELS "unit;cli")
 # stop/resume/blow-up round trip of a 200-grain water run.
 sedrans_add_boost_test(test_checkpoint SOURCES test_checkpoint.cpp LIBS sedrans_scene
   SUITES checkpoint_format checkpoint_resume LABELS unit)
+# sedrans plot DIR (app/plot.cpp): gnuplot figures of a run; skipped without gnuplot
+add_test(NAME cli.plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:sedrans> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.plot PROPERTIES LABELS "unit;cli" SKIP_RETURN_CODE 77)
