@@ -5,7 +5,11 @@ BUILD  ?= build
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 TIER   ?= quick
 RESUME ?=
-DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplot-nox libtoml11-dev
+# python3-*: the Python package python/ and its tests (python.pytest). VTK's
+# Python module (python3-vtk9, large) is optional: the test that reads the
+# ParaView files with VTK itself skips without it; CI (.ci/run) installs it.
+DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplot-nox libtoml11-dev \
+  python3 python3-numpy python3-pandas python3-matplotlib python3-pytest
 # The compiler of $(BUILD) (make validate, test, bench). Clang by default: its
 # AVX-512 contact pass is 6-8 % faster than GCC 12's on the 3D peer scene, with
 # the same values (README, "DEM engine and `make bench`"); SEDRANS_CXX=g++ for GCC (a
