@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# ctest cli.plot: `sedrans plot DIR` on a small transport run and a smooth
-# wall run writes a script, a PNG and an SVG per figure into DIR/plots/;
+# ctest cli.plot: `sedrans plot DIR` on a run of each scene kind writes a
+# script, a PNG and an SVG per figure into DIR/plots/;
 # without gnuplot it says what to install and still leaves the scripts; a
 # folder that is not a run is refused by name. Skipped (77) without gnuplot.
 # usage: plot_test.sh SEDRANS_EXE SOURCE_DIR
@@ -31,6 +31,12 @@ check "plot a smooth-wall run" "'$exe' plot '$tmp/sw' --quiet"
 for f in velocity_profile stress_profile mixing_length_profile; do
   check "smooth wall $f.png" "[ -s '$tmp/sw/plots/$f.png' ] && [ -s '$tmp/sw/plots/$f.svg' ]"
 done
+
+for k in static_bed settling_water; do
+  "$exe" run "$src/validation/scenes/$k.toml" --quiet --out "$tmp/$k" || { echo "FAIL: $k run"; exit 1; }
+done
+check "plot a static-bed run" "'$exe' plot '$tmp/static_bed' --quiet && [ -s '$tmp/static_bed/plots/velocity_profile.png' ]"
+check "plot a settling run" "'$exe' plot '$tmp/settling_water' --quiet && [ -s '$tmp/settling_water/plots/settling.svg' ]"
 
 mkdir -p "$tmp/empty"
 out=$("$exe" plot "$tmp/empty" 2>&1); rc=$?
