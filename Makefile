@@ -5,7 +5,11 @@ BUILD  ?= build
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 TIER   ?= quick
 RESUME ?=
-DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboost-test-dev libtoml11-dev
+# python3-*: the Python package python/ and its tests (python.pytest). VTK's
+# Python module (python3-vtk9, large) is optional: the test that reads the
+# ParaView files with VTK itself skips without it; CI (.ci/run) installs it.
+DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboost-test-dev libtoml11-dev \
+  python3 python3-numpy python3-pandas python3-matplotlib python3-pytest
 # make validate renders the figures too; the build and make test do not need it
 VALIDATE_PACKAGES := gnuplot-nox
 # The compiler of $(BUILD) (make validate, test, bench). Clang by default: its
