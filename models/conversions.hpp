@@ -18,6 +18,8 @@
 // "_si" functions take and return SI values (m, s, kg/m^3, m/s^2), or any
 // consistent dimensional set.
 // Validity: s = rho_p/rho_f > 1; d, g, nu, Re > 0; Theta >= 0.
+// The last section converts a scene written in SI ([physical]) into s,
+// Theta, Re and gives the units that carry its results back to SI.
 #include <cmath>
 
 #include "models/domain.hpp"
@@ -193,6 +195,72 @@ inline double stress_unit_si(double rho_p, double rho_f, double g, double d) {
   detail::require_positive(w, "g", g);
   detail::require_positive(w, "d", d);
   return (rho_p - rho_f) * g * d;
+}
+
+
+// ---- a scene written in SI (the [physical] scene section) --------------------
+// The dimensional inputs a researcher has (grain diameter and density, fluid
+// density and kinematic viscosity, gravity, and the flow as a shear velocity
+// or a bed shear stress tau = rho_f u_*^2) converted once into the paper's
+// control parameters, and the units of tab:units that carry the results back
+// to SI. Any consistent dimensional set works; the scene keys are SI.
+
+struct PhysicalInputs {
+  double d = 0;      // grain diameter [m]
+  double rho_p = 0;  // grain density [kg/m^3]
+  double rho_f = 0;  // fluid density [kg/m^3]
+  double nu = 0;     // fluid kinematic viscosity [m^2/s]
+  double g = 9.81;   // gravity [m/s^2]
+};
+
+// The paper's control parameters of a flow: s, Theta, Re.
+struct ControlParameters {
+  double s = 0, theta = 0, re = 0;
+};
+
+// Shear velocity [m/s] from the bed shear stress tau [Pa]: tau = rho_f u_*^2.
+inline double u_star_si_from_shear_stress(double tau, double rho_f) {
+  detail::require_non_negative("u_star_si_from_shear_stress", "tau", tau);
+  detail::require_positive("u_star_si_from_shear_stress", "rho_f", rho_f);
+  return std::sqrt(tau / rho_f);
+}
+
+// s = rho_p/rho_f.
+inline double density_ratio_si(const PhysicalInputs& p) {
+  detail::require_positive("density_ratio_si", "rho_p", p.rho_p);
+  detail::require_positive("density_ratio_si", "rho_f", p.rho_f);
+  return p.rho_p / p.rho_f;
+}
+
+// s and Re of a grain in a fluid (settling: no flow, Theta = 0).
+inline ControlParameters control_parameters_si(const PhysicalInputs& p) {
+  ControlParameters c;
+  c.s = density_ratio_si(p);
+  c.re = reynolds_from_nu_si(p.nu, c.s, p.g, p.d);
+  return c;
+}
+
+// s, Theta, Re of a flow of shear velocity u_star [m/s] over the grains.
+inline ControlParameters control_parameters_si(const PhysicalInputs& p, double u_star) {
+  ControlParameters c = control_parameters_si(p);
+  c.theta = theta_from_u_star_si(u_star, p.rho_p, p.rho_f, p.g, p.d);
+  return c;
+}
+
+// Results back to SI, from the paper's units (tab:units) of a run with inputs p.
+// Volume flux per unit width: q [d sqrt(g d)] -> [m^2/s] (q_sat is the paper's
+// volume at the bed density, defqsatnum).
+inline double flux_unit_si(const PhysicalInputs& p) {
+  return length_unit_si(p.d) * velocity_unit_si(p.g, p.d);
+}
+// Mass flux per unit width [kg/(m s)] of a volume flux q_si [m^2/s] counted
+// at the bed volume fraction phi_b: rho_p phi_b q (defqsatnum counts grain
+// volume divided by phi_b).
+inline double mass_flux_si(double q_si, double rho_p, double phi_b) {
+  detail::require_finite("mass_flux_si", "q_si", q_si);
+  detail::require_positive("mass_flux_si", "rho_p", rho_p);
+  detail::require_open_interval("mass_flux_si", "phi_b", phi_b, 0.0, 1.0, "(0, 1)");
+  return rho_p * phi_b * q_si;
 }
 
 }  // namespace sedrans::models

@@ -1,5 +1,6 @@
 #include "scene/runner.hpp"
 
+#include "scene/physical.hpp"
 #include "scene/transport_case.hpp"
 #include "scene/transport_checkpoint.hpp"
 
@@ -361,6 +362,7 @@ core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
     ~Reset() { g_options = nullptr; }
   } reset;
   job(opt.out_dir, sum);
+  add_si_results(scene, sum);  // no-op without [physical]
   sum.set("run_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   core::write_file_atomic(opt.out_dir / "summary.json", sum.to_json());
   return sum;

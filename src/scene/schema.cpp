@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
+#include "scene/physical.hpp"
 
 namespace sedrans::scene {
 
@@ -211,8 +212,11 @@ std::string Scene::to_toml() const {
     for (const auto& k : spec.keys) {
       auto jt = it->second.find(k.name);
       if (jt == it->second.end()) continue;
-      os << k.name << " = " << jt->second.literal() << "  # [" << k.unit << "] from " << jt->second.origin << "\n";
+      os << (jt->second.derived ? "# " : "") << k.name << " = " << jt->second.literal() << "  # [" << k.unit << "] "
+         << (jt->second.derived ? "" : "from ") << jt->second.origin << "\n";
     }
+    if (auto nt = notes.find(spec.name); nt != notes.end())
+      for (const auto& line : nt->second) os << "# " << line << "\n";
   }
   return os.str();
 }
@@ -393,11 +397,14 @@ Scene load_scene_text(const std::string& text, const std::string& path, const st
     for (const auto& s : section_specs()) {
       if (s.is_scene_kind) continue;
       const bool used = std::find(kind->uses.begin(), kind->uses.end(), s.name) != kind->uses.end();
+      const bool optional =
+          std::find(kind->optional_uses.begin(), kind->optional_uses.end(), s.name) != kind->optional_uses.end();
       if (used && !scene.has(s.name)) visit_section(s.name, nullptr, nullptr);
-      if (!used && scene.has(s.name))
+      if (!used && !optional && scene.has(s.name))
         problems.push_back({path, "[" + s.name + "]", "", "section not used by a [" + kind->name + "] scene; remove it"});
     }
   }
+  if (problems.empty()) problems = apply_physical(scene);
   if (problems.empty()) {
     auto more = cross_checks(scene);
     problems.insert(problems.end(), more.begin(), more.end());

@@ -32,6 +32,7 @@ struct SectionSpec {
   bool is_scene_kind = false;  // one of these must be present: it decides what runs
   std::vector<KeySpec> keys;
   std::vector<std::string> uses;  // for a scene kind: the option sections it reads (filled with defaults when absent)
+  std::vector<std::string> optional_uses;  // for a scene kind: option sections it accepts, built only when present
   const KeySpec* find(const std::string& key) const;
 };
 
@@ -46,6 +47,10 @@ struct Value {
   bool boolean = false;
   std::string str;
   std::string origin;  // "file.toml:12", "default", "--set"
+  // Derived from other keys (the dimensionless values of a [physical]
+  // section): shown in the resolved scene as a comment, so that reading the
+  // resolved scene back derives it again instead of clashing with its source.
+  bool derived = false;
   std::string literal() const;  // TOML literal, for the resolved scene
 };
 
@@ -62,6 +67,7 @@ class Scene {
  public:
   std::string source;                                      // the file path
   std::map<std::string, std::map<std::string, Value>> sections;  // resolved, defaults filled
+  std::map<std::string, std::vector<std::string>> notes;          // comment lines after a section in to_toml
 
   bool has(const std::string& section) const { return sections.count(section) != 0; }
   double real(const std::string& section, const std::string& key) const;

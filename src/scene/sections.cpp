@@ -121,6 +121,7 @@ const std::vector<SectionSpec>& section_specs() {
              "SIGINT/SIGTERM); 0: none"),
     };
     tr.uses = {"grains", "contact", "coupling"};
+    tr.optional_uses = {"physical"};
     v.push_back(tr);
 
     SectionSpec st{"settling",
@@ -136,7 +137,28 @@ const std::vector<SectionSpec>& section_specs() {
         real("R_u_c", "-", "24.0", 0.0, kInf, "transitional particle Reynolds number of CdofR"),
         real("tolerance", "-", "0.01", 0.0, 1.0, "accepted relative error of the terminal velocity", true),
     };
+    st.optional_uses = {"physical"};
     v.push_back(st);
+
+    // ---- SI inputs (converted once, models/conversions.hpp) ----------------
+    SectionSpec ph{"physical",
+                   "The grain, the fluid and the flow in SI units, instead of the dimensionless keys they replace "
+                   "([transport] s, theta, Re; [settling] s, Re; giving both is an error). Converted once into s = "
+                   "rho_p/rho_f, Theta = rho_f u*^2/((rho_p - rho_f) g d), Re = (d/nu) sqrt((s-1) g d) "
+                   "(models/conversions.hpp); scene.resolved.toml shows the derived values and summary.json adds the "
+                   "results in SI. A transport scene gives u_star or shear_stress; a settling scene neither.",
+                   false, {}, {}};
+    ph.keys = {
+        real("d", "m", "", 0.0, 1.0, "grain diameter (quartz sand 6.25e-5 to 2e-3 m)", true),
+        real("rho_p", "kg/m^3", "", 0.0, 1e5, "grain density (quartz 2650)", true),
+        real("rho_f", "kg/m^3", "", 0.0, 1e5, "fluid density (air at 20 C 1.204; water at 10 C 999.7, at 20 C 998.2)", true),
+        real("nu", "m^2/s", "", 0.0, 1.0,
+             "fluid kinematic viscosity (air at 20 C 1.516e-5; water at 10 C 1.306e-6, at 20 C 1.004e-6)", true),
+        real("g", "m/s^2", "9.81", 0.0, 1e3, "gravitational acceleration", true),
+        real("u_star", "m/s", "-1.0", -1.0, 1e3, "shear velocity of the flow; -1: not given (give shear_stress instead)"),
+        real("shear_stress", "Pa", "-1.0", -1.0, 1e6, "bed shear stress rho_f u*^2; -1: not given (give u_star instead)"),
+    };
+    v.push_back(ph);
 
     SectionSpec gr{"grains", "The granular bed (src/dem/bed.hpp): periodic in x, quasi-2D (L x 1 d) or 3D.", false, {}, {}};
     gr.keys = {

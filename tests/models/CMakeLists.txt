@@ -11,6 +11,7 @@ sedrans_add_boost_test(test_models
     test_saturation.cpp
     test_fits.cpp
     test_conversions.cpp
+    test_conversions_si.cpp
   LIBS sedrans_models
-  SUITES drag settling bed bedload saltation roughness saturation fits conversions
+  SUITES drag settling bed bedload saltation roughness saturation fits conversions conversions_si
   LABELS unit)
