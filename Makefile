@@ -5,7 +5,7 @@ BUILD  ?= build
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 TIER   ?= quick
 RESUME ?=
-DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplot-nox libtoml11-dev
+DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboost-test-dev gnuplot-nox libtoml11-dev parallel
 # The compiler of $(BUILD) (make validate, test, bench). Clang by default: its
 # AVX-512 contact pass is 6-8 % faster than GCC 12's on the 3D peer scene, with
 # the same values (README, "DEM engine and `make bench`"); SEDRANS_CXX=g++ for GCC (a
@@ -15,13 +15,14 @@ SEDRANS_CXX ?= clang++
 BENCH_PACKAGES := lammps liggghts
 REPORT_PACKAGES := chromium
 
-.PHONY: all deps build build-drivers test test-all validate validate-status validate-save bench bench-deps bless report-check sanitize fuzz clean help
+.PHONY: all deps build build-drivers test test-all validate validate-jobs validate-status validate-save bench bench-deps bless report-check sanitize fuzz clean help
 
 all: build
 
 help:
 	@echo "make validate [TIER=quick|medium|full]  build and write the report to $(BUILD)/report/index.html"
 	@echo "make validate TIER=full RESUME=1 keep finished runs, resume interrupted ones (a tier over several sittings)"
+	@echo "make validate-jobs TIER=full     write the tier's runs as GNU parallel / Slurm job files ($(BUILD)/report/jobs), run nothing"
 	@echo "make validate-status             where a long tier stands: drivers finished, runs to resume, not started"
 	@echo "make validate-save               keep the full tier's finished drivers and complete runs in data/full_tier/ (commit it)"
 	@echo "make test                        build and run the tests (ctest, label 'slow' excluded)"
@@ -68,6 +69,15 @@ build-drivers: deps $(BUILD)/CMakeCache.txt
 validate: build-drivers
 	@if [ "$(TIER)" = full ] && [ -n "$(RESUME)" ]; then bash report/tier_restore.sh $(FULL_STORE) $(BUILD)/report; fi
 	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) RESUME=$(RESUME) DRIVER_JOBS=$(JOBS) -j $(JOBS) report
+
+# The runs of a tier handed to a scheduler (docs/sweeps.md): every run the
+# drivers would make, not complete yet, as one command line in
+# $(BUILD)/report/jobs/commands.txt, with run_parallel.sh (GNU parallel) and
+# slurm.sbatch (a Slurm array) beside it; each run writes into the folder its
+# driver reads. Then make validate TIER=... RESUME=1 takes them as they are.
+validate-jobs: build-drivers
+	@if [ "$(TIER)" = full ]; then bash report/tier_restore.sh $(FULL_STORE) $(BUILD)/report; fi
+	@$(MAKE) -s -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) jobs
 
 # The full tier is longer than a sitting (and than a machine's life here):
 # validate-save keeps its finished drivers and complete runs in the

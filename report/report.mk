@@ -23,7 +23,7 @@ DRIVERS := $(patsubst $(BIN)/validate_%,%,$(wildcard $(BIN)/validate_*))
 LONGEST_FIRST := transport_air work_precision_transport saturation density_sweep transport_water extremes work_precision
 ORDERED := $(filter $(DRIVERS),$(LONGEST_FIRST)) $(filter-out $(LONGEST_FIRST),$(DRIVERS))
 
-.PHONY: report bless $(addprefix run-,$(DRIVERS))
+.PHONY: report bless jobs $(addprefix run-,$(DRIVERS))
 
 report: $(addprefix run-,$(ORDERED))
 	@bash report/build_report.sh $(R) $(TIER)
@@ -56,3 +56,47 @@ $(addprefix run-,$(DRIVERS)): run-%:
 
 bless:
 	@$(BIN)/bless_reference_curves $(CURDIR)/data/blessed
+
+# make validate-jobs: every run of the tier as job files in $(R)/jobs
+# (commands.txt, run_parallel.sh, slurm.sbatch; scene/job_files.hpp) instead
+# of running it here. Each driver is asked with --list-runs: one whose runs
+# are separate `sedrans run`s (transport_water, transport_air, density_sweep,
+# work_precision_transport) lists one command line per run not complete yet,
+# writing into the run folder it reads; any other (exit 3) becomes one job
+# that runs the whole driver through run-<driver> above (RESUME=1), unless it
+# finished in this tier already. After the jobs, make validate RESUME=1 takes
+# the complete runs and kept drivers as they are (--reuse-runs) and renders
+# the report. Runs a driver adds after seeing results (density_sweep's extra
+# Shields numbers) are not known before: make validate-jobs again lists them.
+JOBS_DIR := $(R)/jobs
+jobs:
+	@mkdir -p $(JOBS_DIR) && rm -f $(JOBS_DIR)/*.runs $(JOBS_DIR)/*.log && : > $(JOBS_DIR)/drivers.txt
+	@for d in $(ORDERED); do \
+	   mkdir -p $(R)/$$d; \
+	   $(BIN)/validate_$$d --out $(R)/$$d --tier $(TIER) --list-runs $(JOBS_DIR)/$$d.runs > $(JOBS_DIR)/$$d.log 2>&1; rc=$$?; \
+	   if [ $$rc = 0 ]; then \
+	     echo "validate-jobs: $$d: $$(wc -l < $(JOBS_DIR)/$$d.runs) runs to make"; \
+	   elif [ $$rc = 3 ]; then \
+	     rm -f $(JOBS_DIR)/$$d.runs; \
+	     if [ -f $(R)/$$d/exit_code ] && [ "$$(cat $(R)/$$d/exit_code)" -le 1 ] 2>/dev/null && \
+	        [ "$$(cat $(R)/$$d/tier 2>/dev/null)" = "$(TIER)" ]; then \
+	       echo "validate-jobs: $$d: finished in the $(TIER) tier, kept"; \
+	     else \
+	       echo "validate-jobs: $$d: one job (the whole driver)"; \
+	       echo "make -s -C $(CURDIR) -f report/report.mk BUILD=$(abspath $(BUILD)) TIER=$(TIER) RESUME=1 run-$$d" >> $(JOBS_DIR)/drivers.txt; \
+	     fi; \
+	   else \
+	     echo "validate-jobs: $$d could not list its runs (exit $$rc):"; tail -5 $(JOBS_DIR)/$$d.log; exit 1; \
+	   fi; \
+	 done
+	@{ cat $(JOBS_DIR)/drivers.txt; for d in $(ORDERED); do [ ! -f $(JOBS_DIR)/$$d.runs ] || cat $(JOBS_DIR)/$$d.runs; done; } > $(JOBS_DIR)/all.txt
+	@$(BIN)/job_files $(JOBS_DIR)/all.txt $(JOBS_DIR) "validation runs of the $(TIER) tier (make validate-jobs TIER=$(TIER))" sedrans-validate-$(TIER)
+	@n=$$(wc -l < $(JOBS_DIR)/commands.txt); \
+	 if [ $$n = 0 ]; then \
+	   echo "validate-jobs: every run of the $(TIER) tier is complete: make validate TIER=$(TIER) RESUME=1 renders the report"; \
+	 else \
+	   echo "validate-jobs: $$n jobs in $(JOBS_DIR)/commands.txt; run them with"; \
+	   echo "  $(JOBS_DIR)/run_parallel.sh          (GNU parallel, here: a job per core; -j N)"; \
+	   echo "  sbatch $(abspath $(JOBS_DIR))/slurm.sbatch   (Slurm array, a task per line)"; \
+	   echo "then: make validate TIER=$(TIER) RESUME=1"; \
+	 fi

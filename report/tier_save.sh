@@ -38,7 +38,9 @@ finished=0 runs=0 parts=0 pruned=0
 for d in "$R"/*/; do
   d=${d%/}
   name=$(basename "$d")
-  [ -f "$d/log.txt" ] || continue
+  # a driver that has not run here yet may hold runs made by the job files
+  # of make validate-jobs (GNU parallel, Slurm): its complete runs are kept
+  [ -f "$d/log.txt" ] || [ -n "$(find "$d" -name summary.json -print -quit)" ] || continue
   if [ "$(cat "$d/tier" 2>/dev/null)" = "$TIER" ] && [ "$(cat "$d/exit_code" 2>/dev/null)" -le 1 ] 2>/dev/null; then
     # its runs/ only as far as the report needs them: the files its gnuplot
     # scripts read, and each run's summary and resolved scene (provenance)

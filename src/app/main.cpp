@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "app/sweep.hpp"
 #include "core/errors.hpp"
 #include "scene/runner.hpp"
 #include "scene/schema.hpp"
@@ -46,6 +47,10 @@ const char* kUsage =
     "      (testing: --stop-after T stops at T sqrt(d/g) as a signal would)\n"
     "  sedrans check SCENE.toml [--set section.key=value ...]\n"
     "      validate a scene and print the resolved values; runs and writes nothing\n"
+    "  sedrans sweep SCENE.toml --vary section.key=v1,v2,... [--vary ...] --out DIR\n"
+    "      write the runs of a parameter sweep as job files for GNU parallel and Slurm (sedrans sweep --help)\n"
+    "  sedrans collect DIR\n"
+    "      merge the summaries of a sweep's runs into DIR/results.tsv\n"
     "  sedrans keys\n"
     "      print the reference of every scene section and key (markdown)\n"
     "  sedrans --help | --version\n"
@@ -98,6 +103,8 @@ int main(int argc, char** argv) {
     std::cout << sedrans::scene::reference_markdown();
     return 0;
   }
+  if (cmd == "sweep") return sedrans::app::sweep_command({args.begin() + 1, args.end()}, argv[0]);
+  if (cmd == "collect") return sedrans::app::collect_command({args.begin() + 1, args.end()});
   if (cmd != "run" && cmd != "check") return usage_error("unknown command '" + cmd + "'");
 
   std::string scene_path, out_dir, resume_dir;

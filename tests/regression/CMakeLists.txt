@@ -17,3 +17,8 @@ set_tests_properties(resume.make_keeps_finished_drivers PROPERTIES LABELS regres
 # The report's table of the paper's figures (report/build_report.sh).
 add_test(NAME report.paper_figures_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_figures_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(report.paper_figures_table PROPERTIES LABELS regression)
+# make validate-jobs -> GNU parallel / stand-in sbatch -> make validate RESUME=1
+# (report/report.mk jobs): stand-in drivers around a real 150-grain run, and
+# the real drivers listing the full tier (nothing runs; ~10 s in all).
+add_test(NAME validate.jobs_parallel_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_jobs_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(validate.jobs_parallel_slurm PROPERTIES LABELS regression)

@@ -8,7 +8,9 @@
 #define BOOST_TEST_MODULE sweep_resume
 #include <boost/test/unit_test.hpp>
 
+#include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -87,6 +89,97 @@ BOOST_AUTO_TEST_CASE(interrupted_run_resumes_bit_identical_and_complete_runs_are
   BOOST_TEST(other.get("theta") == 0.35);
   BOOST_TEST((std::filesystem::last_write_time(out / "split" / "summary.json") != t_before));
   std::filesystem::remove_all(out);
+}
+
+// make validate-jobs (Driver --list-runs): a run the driver would make is
+// written as one `sedrans run` command line into the folder the driver
+// reads, instead of run; once that command has run (here with the shell, as
+// GNU parallel or a Slurm task would), the driver with --reuse-runs takes
+// the run as it is, with the same numbers as a run made by the driver
+// itself; listing again leaves the complete run out, and a run stopped at
+// a checkpoint is listed as a resume.
+BOOST_AUTO_TEST_CASE(listed_run_is_a_command_line_whose_run_the_driver_reuses) {
+  namespace fs = std::filesystem;
+  const auto out = fs::temp_directory_path() / ("sedrans_list_runs_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string scene = std::string(SEDRANS_SOURCE_DIR) + "/tests/fuzz/checkpoint_scene.toml";
+  const double theta = 0.3;
+  auto driver = [&](const std::string& list) {
+    std::vector<std::string> a = {"test", "--out", out.string()};
+    if (!list.empty()) a.insert(a.end(), {"--list-runs", list});
+    std::vector<char*> argv;
+    for (auto& x : a) argv.push_back(x.data());
+    return sedrans::validation::Driver("list_runs", static_cast<int>(argv.size()), argv.data(), true);
+  };
+  auto lines = [](const fs::path& f) {
+    std::vector<std::string> v;
+    std::istringstream in(slurp(f));
+    for (std::string l; std::getline(in, l);)
+      if (!l.empty()) v.push_back(l);
+    return v;
+  };
+  fs::create_directories(out);
+  const auto list1 = (out / "list1.txt").string();
+  {
+    auto lister = driver(list1);
+    BOOST_TEST(lister.listing());
+    const auto p = tr::run_point(lister, scene, theta, {"grains.seed=3"}, false, "runs/a");
+    BOOST_TEST(!p.ok);  // listed, not run
+    BOOST_TEST(!fs::exists(out / "runs" / "a"));
+    BOOST_TEST(lister.finish() == 0);
+  }
+  const auto cmd = lines(list1);
+  BOOST_TEST_REQUIRE(cmd.size() == 1u);
+  BOOST_TEST(cmd[0].find(" run ") != std::string::npos);
+  BOOST_TEST(cmd[0].find("--out '" + (out / "runs" / "a").string() + "'") != std::string::npos);
+  BOOST_TEST(cmd[0].find("--set 'transport.theta=0.3'") != std::string::npos);
+  BOOST_TEST(!fs::exists(out / "results.tsv"));  // a listing driver writes no results
+  BOOST_TEST_REQUIRE(std::system(cmd[0].c_str()) == 0);
+
+  // the job's run, reused as it is (files untouched), equals the driver's own run
+  auto drv = driver("");
+  const auto t_job = fs::last_write_time(out / "runs" / "a" / "summary.json");
+  const auto reused = tr::run_point(drv, scene, theta, {"grains.seed=3"}, true, "runs/a");
+  BOOST_TEST_REQUIRE(reused.ok, reused.error);
+  BOOST_TEST((fs::last_write_time(out / "runs" / "a" / "summary.json") == t_job));
+  const auto own = tr::run_point(drv, scene, theta, {"grains.seed=3"}, false, "runs/own");
+  BOOST_TEST_REQUIRE(own.ok, own.error);
+  BOOST_TEST(reused.get("q_sat") == own.get("q_sat"));  // to the last bit
+  BOOST_TEST(slurp(out / "runs" / "a" / "timeseries.dat") == slurp(out / "runs" / "own" / "timeseries.dat"));
+
+  // listing again: the complete run is left out (and read, as --reuse-runs does)
+  const auto list2 = (out / "list2.txt").string();
+  {
+    auto lister = driver(list2);
+    const auto p = tr::run_point(lister, scene, theta, {"grains.seed=3"}, false, "runs/a");
+    BOOST_TEST(p.ok);
+    BOOST_TEST(p.get("q_sat") == own.get("q_sat"));
+  }
+  BOOST_TEST(lines(list2).empty());
+
+  // a run stopped at a checkpoint is listed as a resume of its folder
+  {
+    auto sc = sedrans::scene::load_scene(scene, {"grains.seed=3", "transport.theta=0.3"});
+    sedrans::scene::RunOptions o;
+    o.out_dir = out / "runs" / "b";
+    o.quiet = true;
+    o.stop_after = 1.2;
+    sedrans::scene::run_scene(sc, o);
+  }
+  const auto list3 = (out / "list3.txt").string();
+  {
+    auto lister = driver(list3);
+    tr::run_point(lister, scene, theta, {"grains.seed=3"}, false, "runs/b");
+  }
+  const auto resume = lines(list3);
+  BOOST_TEST_REQUIRE(resume.size() == 1u);
+  BOOST_TEST(resume[0].find("--resume '" + (out / "runs" / "b").string() + "'") != std::string::npos);
+  BOOST_TEST_REQUIRE(std::system(resume[0].c_str()) == 0);
+  auto drv2 = driver("");
+  const auto b = tr::run_point(drv2, scene, theta, {"grains.seed=3"}, true, "runs/b");
+  BOOST_TEST_REQUIRE(b.ok, b.error);
+  BOOST_TEST(b.get("q_sat") == own.get("q_sat"));
+  fs::remove_all(out);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

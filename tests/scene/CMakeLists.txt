@@ -1,4 +1,5 @@
-sedrans_add_boost_test(test_scene SOURCES test_scene.cpp test_output.cpp LIBS sedrans_scene SUITES scene_validation core_output LABELS unit)
+sedrans_add_boost_test(test_scene SOURCES test_scene.cpp test_output.cpp test_physical.cpp LIBS sedrans_scene
+  SUITES scene_validation core_output physical_units LABELS unit)
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:sedrans> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES LABELS "unit;cli")
 # The scene-file reference in validation/scenes/REFERENCE.md is `sedrans keys`
@@ -10,3 +11,11 @@ set_tests_properties(cli.keys_reference_is_current PROPERTIES LABELS "unit;cli")
 # stop/resume/blow-up round trip of a 200-grain water run.
 sedrans_add_boost_test(test_checkpoint SOURCES test_checkpoint.cpp LIBS sedrans_scene
   SUITES checkpoint_format checkpoint_resume LABELS unit)
+# Scenes in SI ([physical], docs/units.md): `check` and a short `run` (stopped
+# and resumed) echo the conversion; summary.json gives the results in SI.
+add_test(NAME cli.physical_units COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/units_cli_test.sh $<TARGET_FILE:sedrans> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.physical_units PROPERTIES LABELS "unit;cli")
+# sedrans sweep + collect (docs/sweeps.md): job files run with GNU parallel and
+# under a stand-in sbatch (tests/slurm_standin), tiny scenes (~5 s in all).
+add_test(NAME cli.sweep_parallel_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:sedrans> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.sweep_parallel_slurm PROPERTIES LABELS "unit;cli")

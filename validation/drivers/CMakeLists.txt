@@ -3,10 +3,14 @@
 add_library(sedrans_validation STATIC driver.cpp reference_curves.cpp)
 target_include_directories(sedrans_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sedrans_validation PUBLIC sedrans_core sedrans_fluid)
+# --list-runs (make validate-jobs) writes command lines that call this build's `sedrans`.
+target_compile_definitions(sedrans_validation PRIVATE SEDRANS_BINARY="$<TARGET_FILE:sedrans>")
+add_dependencies(sedrans_validation sedrans)
 
 # `make validate` builds this target only (the drivers and the `sedrans`
 # executable two of them run), not the tests, benches and probes.
 add_custom_target(validation_drivers)
+add_dependencies(validation_drivers sedrans)
 
 function(sedrans_add_driver name)
   add_executable(validate_${name} validate_${name}.cpp)
@@ -52,3 +56,9 @@ add_dependencies(validate_extremes sedrans)
 sedrans_add_driver(work_precision_transport sedrans_scene sedrans_models)
 target_compile_definitions(validate_work_precision_transport PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SEDRANS_BINARY="$<TARGET_FILE:sedrans>")
 add_dependencies(validate_work_precision_transport sedrans)
+
+# make validate-jobs: the drivers' listed runs as GNU parallel and Slurm job files.
+add_executable(job_files job_files.cpp)
+target_link_libraries(job_files PRIVATE sedrans_scene)
+set_target_properties(job_files PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/validation)
+add_dependencies(validation_drivers job_files)

@@ -92,10 +92,20 @@ inline bool stored(const std::string& scene, const std::filesystem::path& dir, c
 
 // `sedrans run SCENE --out DIR --quiet --set ...`; DIR is emptied first.
 // reuse: take a complete run of the same scene in DIR instead (stored()).
+// drv listing (make validate-jobs): a complete run is taken as with reuse;
+// any other is appended to the driver's run list instead of run (exit
+// status -1, output "listed").
 inline Result run(const std::string& scene, const std::filesystem::path& dir, const std::vector<std::string>& sets,
-                  bool reuse = false) {
+                  bool reuse = false, const Driver* drv = nullptr) {
   Result r;
-  if (reuse && stored(scene, dir, sets, r)) return r;
+  const bool listing = drv && drv->listing();
+  if ((reuse || listing) && stored(scene, dir, sets, r)) return r;
+  if (listing) {
+    drv->list_run(transport::job_command(scene, dir, sets, scene::load_scene(scene, sets)));
+    r.dir = dir;
+    r.output = "listed for a job file, not run";
+    return r;
+  }
   r.dir = dir;
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);

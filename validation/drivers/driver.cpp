@@ -4,18 +4,28 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <fstream>
+#include <mutex>
 #include <sstream>
+
+#include "core/errors.hpp"
 
 namespace sedrans::validation {
 
 namespace fs = std::filesystem;
 
-Driver::Driver(std::string name, int argc, char** argv) : name_(std::move(name)), t0_(std::chrono::steady_clock::now()) {
+namespace {
+std::mutex g_list_mutex;  // list_run: the threads of density_sweep list runs at once
+}
+
+Driver::Driver(std::string name, int argc, char** argv, bool lists_runs)
+    : name_(std::move(name)), t0_(std::chrono::steady_clock::now()) {
   dir_ = fs::path("build/report") / name_;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) dir_ = argv[++i];
     else if (a == "--tier" && i + 1 < argc) tier_ = argv[++i];
+    else if (a == "--list-runs" && i + 1 < argc) list_file_ = argv[++i];
     else if (a == "--jobs" && i + 1 < argc) {
       const std::string v = argv[++i];
       char* end = nullptr;
@@ -27,8 +37,12 @@ Driver::Driver(std::string name, int argc, char** argv) : name_(std::move(name))
       jobs_ = static_cast<int>(n);
     }
     else if (a == "--help") {
-      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|medium|full] [--reuse-runs] [--jobs N]\n"
+      std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|medium|full] [--reuse-runs] [--jobs N] [--list-runs FILE]\n"
                 << "  --jobs N: independent runs at a time in the sweep drivers that can (density_sweep)\n"
+                << "  --list-runs FILE: run nothing; write each `sedrans run` the driver would make (and has not\n"
+                << "          made yet) to FILE, one command line each (make validate-jobs); exit "
+                << kNotListable << " from a\n"
+                << "          driver whose runs are not separate `sedrans run`s\n"
                 << "  medium: the same as quick (kept as a name: transport_air, once the only difference,\n"
                 << "          runs on the paper's domain in every tier)\n";
       std::exit(0);
@@ -39,6 +53,30 @@ Driver::Driver(std::string name, int argc, char** argv) : name_(std::move(name))
     std::exit(1);
   }
   core::ensure_writable_dir(dir_);
+  if (listing()) {
+    if (!lists_runs) {
+      std::cout << name_ << ": its runs are not separate `sedrans run`s: it runs as one job\n";
+      std::exit(kNotListable);
+    }
+    core::write_file_atomic(list_file_, "");
+  }
+}
+
+std::string Driver::sedrans_binary() {
+#ifdef SEDRANS_BINARY
+  return SEDRANS_BINARY;
+#else
+  return "sedrans";
+#endif
+}
+
+void Driver::list_run(const std::string& command) const {
+  std::lock_guard<std::mutex> lock(g_list_mutex);
+  std::ofstream out(list_file_, std::ios::app);
+  out << command << '\n';
+  out.flush();
+  if (!out) throw IoError("cannot append to the run list " + list_file_.string());
+  ++listed_;
 }
 
 double Driver::seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -53,6 +91,7 @@ bool Row::informative() const { return std::isnan(tolerance); }
 bool Row::pass() const { return informative() || (std::isfinite(value) && rel_error() <= tolerance); }
 
 bool Driver::add(Row r) {
+  if (listing()) return true;  // no verdicts from a driver that ran nothing
   const bool informative = r.informative();
   const bool pass = r.pass();
   std::cout << (informative ? "INFO " : (pass ? "PASS " : "FAIL ")) << name_ << ": " << r.claim << ": " << r.metric
@@ -69,10 +108,12 @@ bool Driver::add(Row r) {
 }
 
 void Driver::write_table(const std::string& file, const core::Table& t) const {
+  if (listing()) return;
   core::write_file_atomic(dir_ / file, t.to_string());
 }
 
 void Driver::add_figure(const std::string& stem, const std::string& caption, const std::string& body) {
+  if (listing()) return;
   std::ostringstream gp;
   gp << "# " << caption << "\n# run in this folder: gnuplot " << stem << ".gp\n"
      << "set terminal pngcairo size 900,620 enhanced font 'DejaVu Sans,11'\n"
@@ -91,6 +132,7 @@ std::string clean(std::string s);
 
 void Driver::add_text_table(const std::string& stem, const std::string& caption, const std::vector<std::string>& header,
                             const std::vector<std::vector<std::string>>& rows) {
+  if (listing()) return;
   std::ostringstream t;
   for (std::size_t i = 0; i < header.size(); ++i) t << (i ? "\t" : "") << clean(header[i]);
   t << '\n';
@@ -112,6 +154,10 @@ std::string clean(std::string s) {
 }  // namespace
 
 int Driver::finish() {
+  if (listing()) {
+    std::cout << name_ << ": " << listed_ << " runs listed into " << list_file_.string() << " (tier " << tier_ << ")\n";
+    return 0;
+  }
   std::ostringstream res;
   res << "driver\tclaim\tmetric\tvalue\terror_bar\treference\treference_source\tpaper_value\trel_error\ttolerance\tverdict\trun_time_s\tnote\n";
   int failures = 0;

@@ -42,12 +42,28 @@ struct Row {
 
 class Driver {
  public:
-  Driver(std::string name, int argc, char** argv);
+  // lists_runs: the driver's runs are each one `sedrans run` (run_point,
+  // cli::run), so that --list-runs FILE (make validate-jobs) can write them
+  // as command lines instead of running them. A driver without it exits
+  // with kNotListable under --list-runs: it runs as one job.
+  Driver(std::string name, int argc, char** argv, bool lists_runs = false);
+  static constexpr int kNotListable = 3;
   const std::filesystem::path& dir() const { return dir_; }
   const std::string& tier() const { return tier_; }
   bool full() const { return tier_ == "full"; }
   // --jobs N: how many independent runs a sweep driver may run at a time (default 1)
   int jobs() const { return jobs_; }
+
+  // --list-runs FILE (make validate-jobs): the driver runs nothing; each run
+  // it would make is appended to FILE as one shell command line (list_run)
+  // writing into the folder the driver reads, a run already complete in its
+  // folder is left out, and the driver writes no results, tables or figures.
+  // After the runs are done (GNU parallel, Slurm), the driver with
+  // --reuse-runs (make validate RESUME=1) takes them as they are.
+  bool listing() const { return !list_file_.empty(); }
+  void list_run(const std::string& command) const;  // thread-safe
+  // The `sedrans` executable of this build (absolute), for the listed command lines.
+  static std::string sedrans_binary();
 
   // Record one claim; returns its verdict (true = pass or informative).
   bool add(Row row);
@@ -68,7 +84,8 @@ class Driver {
  private:
   std::string name_, tier_ = "quick";
   int jobs_ = 1;
-  std::filesystem::path dir_;
+  std::filesystem::path dir_, list_file_;
+  mutable long listed_ = 0;
   std::vector<Row> rows_;
   std::vector<std::pair<std::string, std::string>> figures_, tables_;
   std::chrono::steady_clock::time_point t0_;

@@ -31,6 +31,7 @@
 #include "coupling/solver.hpp"
 #include "driver.hpp"
 #include "models/fits.hpp"
+#include "scene/job_files.hpp"
 #include "scene/runner.hpp"
 #include "scene/schema.hpp"
 #include "scene/transport_case.hpp"
@@ -162,6 +163,22 @@ inline Stored stored_run(const std::filesystem::path& dir, core::Summary* comple
              : Stored::none;
 }
 
+// The command line of a run for a job list (Driver::listing, make
+// validate-jobs): `sedrans run SCENE --out DIR --set ...`, or a resume where
+// DIR holds a checkpoint of this very scene (a run stopped mid-way, a Slurm
+// task past its time limit), so that listing again continues it.
+inline std::string job_command(const std::string& scene_file, const std::filesystem::path& dir,
+                               const std::vector<std::string>& sets, const scene::Scene& sc) {
+  bool resume = false;
+  if (stored_run(dir) == Stored::checkpoint) {
+    try {
+      resume = scene::scene_hash(scene::load_scene((dir / "scene.resolved.toml").string())) == scene::scene_hash(sc);
+    } catch (const std::exception&) {
+    }
+  }
+  return scene::run_command(Driver::sedrans_binary(), scene_file, std::filesystem::absolute(dir), sets, resume);
+}
+
 // Run `scene_file` at Shields number `theta` with the overrides; output in
 // drv.dir()/<name> (default runs/theta_<theta>). A run that throws is recorded (ok = false,
 // error = message) so that the driver can report it as a FAIL row and go on.
@@ -177,7 +194,8 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
   try {
     const auto sc = scene::load_scene(scene_file, ov);
     core::Summary stored;
-    Stored st = reuse ? stored_run(p.dir, &stored) : Stored::none;
+    // listing (make validate-jobs) leaves out, and reads, the complete runs as --reuse-runs does
+    Stored st = reuse || drv.listing() ? stored_run(p.dir, &stored) : Stored::none;
     // only a run of this very scene (same resolved scene hash: another tier's
     // or an older scene's run is run again)
     if (st != Stored::none &&
@@ -194,6 +212,12 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
           st = Stored::none;
           break;
         }
+    if (drv.listing() && st != Stored::complete) {
+      drv.list_run(job_command(scene_file, p.dir, ov, sc));
+      p.error = "listed for a job file, not run";
+      p.wall_s = 0;
+      return p;
+    }
     if (st == Stored::checkpoint) std::cout << "resuming " << p.dir.string() << " from its checkpoint" << std::endl;
     p.summary = st == Stored::complete ? std::move(stored) : scene::run_scene(sc, {p.dir, true, st == Stored::checkpoint});
     // a run kept in data/full_tier/ has no timeseries.dat (report/tier_save.sh)

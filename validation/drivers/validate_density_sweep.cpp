@@ -75,7 +75,7 @@ double fin(double x) { return std::isfinite(x) ? x : 0.0; }
 }  // namespace
 
 int main(int argc, char** argv) {
-  validation::Driver drv("density_sweep", argc, argv);
+  validation::Driver drv("density_sweep", argc, argv, true);
   const bool full = drv.full();
   const std::vector<double> s_list = full ? std::vector<double>{2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000}
                                           : std::vector<double>{2, 10, 100};

@@ -62,7 +62,7 @@ double sem_of(const std::vector<double>& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  validation::Driver drv("transport_air", argc, argv);
+  validation::Driver drv("transport_air", argc, argv, true);
   const double nan = tr::kNaN;
   const double s = 2000.0;
   const double kappa = models::kVonKarman;

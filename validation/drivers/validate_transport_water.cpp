@@ -35,7 +35,7 @@ using tr::fmt;
 
 
 int main(int argc, char** argv) {
-  validation::Driver drv("transport_water", argc, argv);
+  validation::Driver drv("transport_water", argc, argv, true);
   const double nan = tr::kNaN;
   const double s = 2.0;
   const std::string scene_file = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_water.toml";

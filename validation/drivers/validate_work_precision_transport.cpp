@@ -56,7 +56,7 @@ struct Setting {
 }  // namespace
 
 int main(int argc, char** argv) {
-  validation::Driver drv("work_precision_transport", argc, argv);
+  validation::Driver drv("work_precision_transport", argc, argv, true);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const bool full = drv.full();
   const std::string scene = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_water.toml";
@@ -81,12 +81,22 @@ int main(int argc, char** argv) {
   };
   auto run_box = [&](const std::filesystem::path& out, double L, double T, const std::vector<std::string>& extra,
                      cli::Result& r) {
-    r = cli::run(scene, out, box_sets(L, T, extra), reuse);
+    r = cli::run(scene, out, box_sets(L, T, extra), reuse, &drv);
     return r.exit_status == 0 && r.has_summary;
   };
   auto hash_of = [&](double L, double T, const std::vector<std::string>& extra) {
     return scene::scene_hash(scene::load_scene(scene, box_sets(L, T, extra)));
   };
+
+  // The time-step study below: q_sat at N = t_c/dt steps per contact, reps
+  // seeds each, on L = Ldt, T = Tdt.
+  const std::vector<int> Ns = full ? std::vector<int>{5, 10, 20, 50, 100} : std::vector<int>{5, 10, 20, 50};
+  const int reps = full ? 4 : 2;
+  const double Ldt = 200, Tdt = 200;
+  auto dt_extra = [](int N, int k) {
+    return std::vector<std::string>{"contact.steps_per_contact=" + std::to_string(N), "grains.seed=" + std::to_string(k + 1)};
+  };
+  auto dt_dir = [&](int N, int k) { return drv.dir() / "runs_dt" / ("N" + std::to_string(N) + "_seed" + std::to_string(k + 1)); };
 
   std::vector<Setting> runs;
   double cpu_total = 0;
@@ -110,6 +120,20 @@ int main(int argc, char** argv) {
       }
       runs.push_back(std::move(s));
     }
+
+  // make validate-jobs (--list-runs): the runs of the time-step study too,
+  // but for the one the grid holds (taken from the grid below), then stop.
+  if (drv.listing()) {
+    const bool grid_has = std::find(Ls.begin(), Ls.end(), Ldt) != Ls.end() && std::find(Ts.begin(), Ts.end(), Tdt) != Ts.end();
+    const auto grid_hash = hash_of(Ldt, Tdt, {});
+    for (int N : Ns)
+      for (int k = 0; k < reps; ++k) {
+        if (grid_has && hash_of(Ldt, Tdt, dt_extra(N, k)) == grid_hash) continue;
+        cli::Result r;
+        run_box(dt_dir(N, k), Ldt, Tdt, dt_extra(N, k), r);
+      }
+    return drv.finish();
+  }
 
   // Reference: the largest and longest run.
   const Setting* ref = nullptr;
@@ -209,10 +233,8 @@ int main(int argc, char** argv) {
   // of fit. The dt bias at N is a/N; it is below the tolerance at 2 sigma
   // when (|a| + 2 sigma_a)/N <= tol_q q_inf, which gives the cheapest N.
   {
-    const std::vector<int> Ns = full ? std::vector<int>{5, 10, 20, 50, 100} : std::vector<int>{5, 10, 20, 50};
     std::string ns_list;
     for (int N : Ns) ns_list += (ns_list.empty() ? "" : ", ") + std::to_string(N);
-    const int reps = full ? 4 : 2;
     const int scene_default = std::stoi(scene::find_section("contact")->find("steps_per_contact")->default_value);
     struct DtRun {
       int N = 0, rep = 0;
@@ -222,7 +244,6 @@ int main(int argc, char** argv) {
     };
     std::vector<DtRun> dr;
     double cpu_dt = 0;
-    const double Ldt = 200, Tdt = 200;
     // The (L, T) grid holds L = Ldt, T = Tdt at the scene's defaults, i.e.
     // N = scene default, seed 1: that run is taken from the grid, not repeated.
     const Setting* same = nullptr;
@@ -234,12 +255,12 @@ int main(int argc, char** argv) {
         DtRun x;
         x.N = N;
         x.rep = k;
-        const std::vector<std::string> extra{"contact.steps_per_contact=" + std::to_string(N), "grains.seed=" + std::to_string(k + 1)};
+        const std::vector<std::string> extra = dt_extra(N, k);
         if (same && hash_of(Ldt, Tdt, extra) == same_hash) {
           x.r = same->r;
           x.ok = true;
         } else {
-          x.ok = run_box(drv.dir() / "runs_dt" / ("N" + std::to_string(N) + "_seed" + std::to_string(k + 1)), Ldt, Tdt, extra, x.r);
+          x.ok = run_box(dt_dir(N, k), Ldt, Tdt, extra, x.r);
           cpu_total += x.r.cpu_s;  // (a run taken from the grid is counted there)
         }
         cpu_dt += x.r.cpu_s;
