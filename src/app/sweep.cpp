@@ -35,11 +35,12 @@ const char* kSweepUsage =
     "by its absolute path)\n";
 
 const char* kCollectUsage =
-    "usage: sedrans collect DIR [--out FILE]\n"
+    "usage: sedrans collect DIR [--out FILE] [--columns key,key,...]\n"
     "  merges the summary.json of every run of the sweep in DIR (DIR/runs.tsv, written by\n"
     "  sedrans sweep) into one tab-separated table, default DIR/results.tsv: a row per run with\n"
     "  its varied values, its status (complete, incomplete, missing, unreadable) and every\n"
-    "  scalar of its summary (empty where a run has none)\n";
+    "  scalar of its summary (empty where a run has none)\n"
+    "  --columns q_sat,q_sat_err,...  only these summary keys, in this order\n";
 
 int usage_error(const std::string& cmd, const std::string& msg, const char* usage) {
   std::cerr << "sedrans " << cmd << ": " << msg << "\n" << usage;
@@ -373,19 +374,28 @@ class FlatJson {
 
 int collect_command(const std::vector<std::string>& args) {
   const std::string cmd = "collect";
-  std::string dir_arg, out_arg;
+  std::string dir_arg, out_arg, columns_arg;
+  bool select = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
       std::cout << kCollectUsage;
       return 0;
     }
-    if (a == "--out" || a.rfind("--out=", 0) == 0) {
-      if (a == "--out") {
-        if (i + 1 >= args.size()) return usage_error(cmd, "--out needs a value", kCollectUsage);
-        out_arg = args[++i];
+    const auto eq = a.find('=');
+    const std::string opt = a.rfind("--", 0) == 0 && eq != std::string::npos ? a.substr(0, eq) : a;
+    if (opt == "--out" || opt == "--columns") {
+      std::string v;
+      if (opt == a) {
+        if (i + 1 >= args.size()) return usage_error(cmd, opt + " needs a value", kCollectUsage);
+        v = args[++i];
       } else {
-        out_arg = a.substr(6);
+        v = a.substr(eq + 1);
+      }
+      if (opt == "--out") out_arg = v;
+      else {
+        columns_arg = v;
+        select = true;
       }
     } else if (!a.empty() && a[0] == '-') {
       return usage_error(cmd, "unknown option '" + a + "'", kCollectUsage);
@@ -445,6 +455,16 @@ int collect_command(const std::vector<std::string>& args) {
       }
       ++count[r.status];
       rows.push_back(std::move(r));
+    }
+    if (select) {  // only the named summary keys, in the order named
+      std::vector<std::string> chosen;
+      std::istringstream names(columns_arg);
+      for (std::string k; std::getline(names, k, ',');) {
+        if (k.empty()) continue;
+        if (!seen.count(k)) std::cerr << "sedrans collect: no run's summary has the key '" << k << "' (an empty column)\n";
+        chosen.push_back(k);
+      }
+      columns = chosen;
     }
     std::string table = "run\tdir";
     for (const auto& k : keys) table += "\t" + k;

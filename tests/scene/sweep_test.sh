@@ -55,6 +55,11 @@ b26=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "smooth_wall.R
 check "each run used its own values (B at R_vD = 26 above B at 22: $b26 > $b22)" "awk -v x='$b26' -v y='$b22' 'BEGIN { exit !(x + 0 > y + 0 && y != \"\") }'"
 check "the resolved scene of a run holds its varied value" "grep -q '^R_vD = 26.0' $tmp/sw/runs/004_R_vD_26_kappa_0.41/scene.resolved.toml"
 
+"$exe" collect "$tmp/sw" --columns log_intercept_B,no_such_key --out "$tmp/sel.tsv" 2> "$tmp/sel.err"
+check "collect --columns keeps only the named keys, in order" \
+  "[ \"\$(head -1 $tmp/sel.tsv)\" = \"\$(printf 'run\tdir\tsmooth_wall.R_vD\tsmooth_wall.kappa\tstatus\tlog_intercept_B\tno_such_key')\" ]"
+check "collect --columns warns of a key no run has" "grep -q \"no run's summary has the key 'no_such_key'\" $tmp/sel.err"
+
 # ---- 2. GNU parallel on the job file itself: a tiny transport sweep ----------
 water="$src/validation/scenes/transport_water.toml"
 "$exe" sweep "$water" --set grains.count=150 --set grains.length=20 --set grains.relax_time=100 \
