@@ -25,7 +25,8 @@ const char* kSweepUsage =
     "                     --out DIR [--sedrans PATH]\n"
     "  every combination of the --vary lists (their cartesian product) is one run; sweep checks\n"
     "  them all, runs nothing and writes into DIR:\n"
-    "    commands.txt     one `sedrans run` per line, each into its own folder DIR/runs/NNN_key_value...\n"
+    "    commands.txt     one `sedrans run` per line (run from this folder), each into its own folder\n"
+    "                     DIR/runs/NNN_key_value...\n"
     "                     (the GNU parallel job file: parallel < DIR/commands.txt)\n"
     "    run_parallel.sh  GNU parallel, a run per core (./run_parallel.sh -j N); rerun it to continue\n"
     "    slurm.sbatch     a Slurm array job, a task per line: sbatch DIR/slurm.sbatch\n"
@@ -169,6 +170,7 @@ int sweep_command(const std::vector<std::string>& args, const char* argv0) {
     const std::string scene_abs = fs::absolute(scene_path, ec).lexically_normal().string();
     const std::string exe = binary.empty() ? scene::self_executable(argv0) : fs::absolute(binary, ec).string();
     const std::size_t width = std::max<std::size_t>(3, std::to_string(n).size());
+    const std::string cwd = fs::current_path().string();
 
     // Every run checked before anything is written; the same problem in many
     // runs is reported once with the runs it concerns.
@@ -198,7 +200,9 @@ int sweep_command(const std::vector<std::string>& args, const char* argv0) {
         if (!refused.count(m)) message_order.push_back(m);
         refused[m].push_back(r);
       }
-      commands.push_back(scene::run_command(exe, scene_abs, dir / run_dir, run_sets));
+      // from the folder sweep ran in: a path inside the scene or a --set value
+      // (static_bed.profile_file) means there what it meant when checked here
+      commands.push_back("cd " + scene::shell_quote(cwd) + " && " + scene::run_command(exe, scene_abs, dir / run_dir, run_sets));
       manifest += std::to_string(r) + "\t" + run_dir.string() + row + "\n";
       for (std::size_t k = vary.size(); k-- > 0;) {
         if (++digit[k] < vary[k].values.size()) break;

@@ -7,8 +7,8 @@
 //                 [--set section.key=value ...] --out DIR [--sedrans PATH]
 //     checks every run of the cartesian product of the --vary lists (as
 //     `sedrans check` would: nothing is written when one is refused) and
-//     writes DIR/commands.txt (one `sedrans run` per line, each into its own
-//     folder DIR/runs/NNN_key_value...), DIR/run_parallel.sh, DIR/slurm.sbatch
+//     writes DIR/commands.txt (one `sedrans run` per line, run from the folder
+//     sweep ran in, each into its own folder DIR/runs/NNN_key_value...), DIR/run_parallel.sh, DIR/slurm.sbatch
 //     (scene/job_files.hpp) and DIR/runs.tsv (run, folder, the varied values).
 //   sedrans collect DIR [--out FILE]
 //     one tab-separated table (default DIR/results.tsv): a row per run of

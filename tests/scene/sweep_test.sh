@@ -10,6 +10,7 @@
 # usage: sweep_test.sh SEDRANS_EXE SOURCE_DIR
 set -u
 exe=${1:?sedrans executable}; src=${2:?source dir}
+exe="$(cd "$(dirname "$exe")" && pwd)/$(basename "$exe")"; src="$(cd "$src" && pwd)"
 command -v parallel > /dev/null || { echo "GNU parallel is not installed (Debian package parallel; make deps)"; exit 1; }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail=0; pass=0
@@ -90,6 +91,15 @@ check "the SI inputs are columns too" "col $tmp/sl_results.tsv physical_d_m | aw
 check "a task index past the list fails and says so" "[ $rc != 0 ] && grep -q 'no line 9' $tmp/task9.out"
 (bash "$tmp/sl/slurm.sbatch") > "$tmp/nosl.out" 2>&1; rc=$?
 check "run outside Slurm, the script says to submit it with sbatch" "[ $rc != 0 ] && grep -q sbatch $tmp/nosl.out"
+
+# ---- 3b. a path inside the scene means what it meant where sweep ran ---------
+mkdir -p "$tmp/work"
+cp "$src/data/bed_profile_quasi2d.dat" "$tmp/work/phi.dat"
+printf '[static_bed]\nprofile = "file"\nprofile_file = "phi.dat"\nz_start = -20.0\n' > "$tmp/work/bed.toml"
+(cd "$tmp/work" && "$exe" sweep bed.toml --vary static_bed.Re_star=10,100 --out ../rel > /dev/null && ../rel/run_parallel.sh > /dev/null 2>&1); rc=$?
+"$exe" collect "$tmp/rel" 2> /dev/null
+check "a scene with a relative profile_file runs under run_parallel.sh (which works in DIR)" \
+  "[ $rc = 0 ] && [ \"\$(col $tmp/rel/results.tsv status | sort -u)\" = complete ]"
 
 # ---- 4. collect with a run missing --------------------------------------------
 rm "$tmp/sw/runs/002_R_vD_22_kappa_0.41/summary.json"
