@@ -63,8 +63,8 @@ bless:
 # are separate `sedrans run`s (transport_water, transport_air, density_sweep,
 # work_precision_transport) lists one command line per run not complete yet,
 # writing into the run folder it reads; any other (exit 3) becomes one job
-# that runs the whole driver through run-<driver> above (RESUME=1), unless it
-# finished in this tier already. After the jobs, make validate RESUME=1 takes
+# that runs the whole driver through run-<driver> above (RESUME=1). A driver
+# that finished in this tier already is kept, as run-<driver> keeps it. After the jobs, make validate RESUME=1 takes
 # the complete runs and kept drivers as they are (--reuse-runs) and renders
 # the report. Runs a driver adds after seeing results (density_sweep's extra
 # Shields numbers) are not known before: make validate-jobs again lists them.
@@ -72,19 +72,18 @@ JOBS_DIR := $(R)/jobs
 jobs:
 	@mkdir -p $(JOBS_DIR) && rm -f $(JOBS_DIR)/*.runs $(JOBS_DIR)/*.log && : > $(JOBS_DIR)/drivers.txt
 	@for d in $(ORDERED); do \
+	   if [ -f $(R)/$$d/exit_code ] && [ "$$(cat $(R)/$$d/exit_code)" -le 1 ] 2>/dev/null && \
+	      [ "$$(cat $(R)/$$d/tier 2>/dev/null)" = "$(TIER)" ]; then \
+	     echo "validate-jobs: $$d: finished in the $(TIER) tier, kept"; continue; \
+	   fi; \
 	   mkdir -p $(R)/$$d; \
 	   $(BIN)/validate_$$d --out $(R)/$$d --tier $(TIER) --list-runs $(JOBS_DIR)/$$d.runs > $(JOBS_DIR)/$$d.log 2>&1; rc=$$?; \
 	   if [ $$rc = 0 ]; then \
 	     echo "validate-jobs: $$d: $$(wc -l < $(JOBS_DIR)/$$d.runs) runs to make"; \
 	   elif [ $$rc = 3 ]; then \
 	     rm -f $(JOBS_DIR)/$$d.runs; \
-	     if [ -f $(R)/$$d/exit_code ] && [ "$$(cat $(R)/$$d/exit_code)" -le 1 ] 2>/dev/null && \
-	        [ "$$(cat $(R)/$$d/tier 2>/dev/null)" = "$(TIER)" ]; then \
-	       echo "validate-jobs: $$d: finished in the $(TIER) tier, kept"; \
-	     else \
-	       echo "validate-jobs: $$d: one job (the whole driver)"; \
-	       echo "make -s -C $(CURDIR) -f report/report.mk BUILD=$(abspath $(BUILD)) TIER=$(TIER) RESUME=1 run-$$d" >> $(JOBS_DIR)/drivers.txt; \
-	     fi; \
+	     echo "validate-jobs: $$d: one job (the whole driver)"; \
+	     echo "make -s -C $(CURDIR) -f report/report.mk BUILD=$(abspath $(BUILD)) TIER=$(TIER) RESUME=1 run-$$d" >> $(JOBS_DIR)/drivers.txt; \
 	   else \
 	     echo "validate-jobs: $$d could not list its runs (exit $$rc):"; tail -5 $(JOBS_DIR)/$$d.log; exit 1; \
 	   fi; \
