@@ -9,7 +9,7 @@ RESUME ?=
 # Python module (python3-vtk9, large) is optional: the test that reads the
 # ParaView files with VTK itself skips without it; CI (.ci/run) installs it.
 DEB_PACKAGES := cmake clang libomp-dev g++ make libeigen3-dev libgsl-dev libboost-test-dev libtoml11-dev \
-  python3 python3-numpy python3-pandas python3-matplotlib python3-pytest
+  python3 python3-numpy python3-pandas python3-matplotlib python3-pytest parallel
 # make validate renders the figures too; the build and make test do not need it
 VALIDATE_PACKAGES := gnuplot-nox
 # The compiler of $(BUILD) (make validate, test, bench). Clang by default: its
@@ -21,7 +21,7 @@ SEDRANS_CXX ?= clang++
 BENCH_PACKAGES := lammps liggghts
 REPORT_PACKAGES := chromium
 
-.PHONY: all deps build build-drivers test test-all validate validate-stability validate-status validate-save bench bench-deps bless report-check sanitize fuzz clean help
+.PHONY: all deps build build-drivers test test-all validate validate-stability validate-jobs validate-status validate-save bench bench-deps bless report-check sanitize fuzz clean help
 
 all: build
 
@@ -29,6 +29,7 @@ help:
 	@echo "make validate [TIER=quick|full]     build and write the report to $(BUILD)/report/index.html"
 	@echo "make validate TIER=full RESUME=1 keep finished runs, resume interrupted ones (a tier over several sittings)"
 	@echo "make validate-stability          the tier with Clang, GCC and another bed seed; names claims whose verdict differs"
+	@echo "make validate-jobs TIER=full     write the tier's runs as GNU parallel / Slurm job files ($(BUILD)/report/jobs), run nothing"
 	@echo "make validate-status             where a long tier stands: drivers finished, runs to resume, not started"
 	@echo "make validate-save               keep the full tier's finished drivers and complete runs in data/full_tier/ (commit it)"
 	@echo "make test                        build and run the tests (ctest, label 'slow' excluded)"
@@ -94,6 +95,15 @@ validate-stability:
 	bash report/compare_verdicts.sh $(BUILD)/report/results.tsv $(BUILD)/report-seed$(STABILITY_SEED)/results.tsv \
 	  seed-default seed-$(STABILITY_SEED) || rc=1; \
 	exit $$rc
+
+# The runs of a tier handed to a scheduler (docs/sweeps.md): every run the
+# drivers would make, not complete yet, as one command line in
+# $(BUILD)/report/jobs/commands.txt, with run_parallel.sh (GNU parallel) and
+# slurm.sbatch (a Slurm array) beside it; each run writes into the folder its
+# driver reads. Then make validate TIER=... RESUME=1 takes them as they are.
+validate-jobs: build-drivers
+	@if [ "$(TIER)" = full ]; then bash report/tier_restore.sh $(FULL_STORE) $(BUILD)/report; fi
+	@$(MAKE) -s -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) jobs
 
 # The full tier is longer than a sitting (and than a machine's life here):
 # validate-save keeps its finished drivers and complete runs in the

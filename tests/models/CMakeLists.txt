@@ -12,6 +12,7 @@ sedrans_add_boost_test(test_models
     test_fits.cpp
     test_conversions.cpp
     test_paper_consistency.cpp
+    test_conversions_si.cpp
   LIBS sedrans_models
-  SUITES drag settling bed bedload saltation roughness saturation fits conversions paper_consistency
+  SUITES drag settling bed bedload saltation roughness saturation fits conversions paper_consistency conversions_si
   LABELS unit)

@@ -24,3 +24,8 @@ add_test(NAME report.verdicts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_ve
 set_tests_properties(report.verdicts PROPERTIES LABELS regression)
 add_test(NAME report.compare_verdicts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_verdicts_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(report.compare_verdicts PROPERTIES LABELS regression)
+# make validate-jobs -> GNU parallel / stand-in sbatch -> make validate RESUME=1
+# (report/report.mk jobs): stand-in drivers around a real 150-grain run, and
+# the real drivers listing the full tier (nothing runs; ~10 s in all).
+add_test(NAME validate.jobs_parallel_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_jobs_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(validate.jobs_parallel_slurm PROPERTIES LABELS regression)
