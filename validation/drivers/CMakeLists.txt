@@ -54,3 +54,6 @@ target_compile_definitions(validate_work_precision_transport PRIVATE SEDRANS_SOU
 add_dependencies(validate_work_precision_transport sedrans)
 # What the paper's own equations give for its own numbers (no simulation).
 sedrans_add_driver(paper_open sedrans_models)
+# What the paper leaves unsaid, and how much it matters (ensembles of small runs).
+sedrans_add_driver(sensitivity sedrans_scene)
+target_compile_definitions(validate_sensitivity PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

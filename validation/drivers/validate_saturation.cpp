@@ -664,10 +664,12 @@ int main(int argc, char** argv) {
              true});
     drv.add({"the same with the drag coefficient at the grains' slip (CdofR at R_u, tsat_bedload_at_re), paper mu_d",
              "|ln(T_u / T_sat,model)| / ln 2", validation::factor2_metric(tu, tsat_slip), metric_err, tsat_slip,
-             "models::tsat_bedload_at_re(paper mu_d, Re of the run)", kNaN, 1.0, run_a,
-             "model T_sat = " + validation::num3(tsat_slip) + " sqrt(d/g) against " + validation::num3(tsat_paper) +
-                 " with C_d^inf: the Reynolds-dependent drag makes the model's relaxation faster, so it is not what "
-                 "separates T_u from the model",
+             "models::tsat_bedload_at_re(paper mu_d, Re of the run)", kNaN, kNaN, run_a,
+             "informative (the paper's formula is the C_d^inf form above; this is the model inside the runs' drag "
+             "regime): model T_sat = " + validation::num3(tsat_slip) + " sqrt(d/g) against " + validation::num3(tsat_paper) +
+                 " with C_d^inf, T_u / model = " + validation::num3(tu / tsat_slip) +
+                 ": the Reynolds-dependent drag makes the model's relaxation faster, so it is not what separates T_u "
+                 "from the model",
              true});
   }
   {
