@@ -64,3 +64,6 @@ add_executable(job_files job_files.cpp)
 target_link_libraries(job_files PRIVATE sedrans_scene)
 set_target_properties(job_files PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/validation)
 add_dependencies(validation_drivers job_files)
+# What the paper leaves unsaid, and how much it matters (ensembles of small runs).
+sedrans_add_driver(sensitivity sedrans_scene)
+target_compile_definitions(validate_sensitivity PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
