@@ -44,7 +44,7 @@
 namespace sedrans::core {
 
 inline constexpr char checkpoint_magic[] = "SEDRANS-CKPT";  // 12 bytes, no terminator in the file
-inline constexpr std::uint32_t checkpoint_format_version = 4;  // 2: per-grain neighbour skins; 3: shooting slope of the column; 4: dem load[] holds torque / radius, mot[] r w and r^2 / I
+inline constexpr std::uint32_t checkpoint_format_version = 5;  // 2: per-grain neighbour skins; 3: shooting slope of the column; 4: dem load[] holds torque / radius, mot[] r w and r^2 / I; 5: the inner neighbour level and its schedule
 
 // CRC-32 (reflected polynomial 0xEDB88320, as zlib/PNG) and FNV-1a 64.
 std::uint32_t crc32(const void* data, std::size_t n);
@@ -98,6 +98,10 @@ struct CheckpointExpect {
   bool check_scene = true;
   bool check_version = true;
   bool verify_checksum = true;  // false only for the fuzz target (reaches the decoders)
+  // from_file reads at most this many bytes and refuses a longer file (a
+  // file larger than the scene's state can be, or a link to /dev/zero, is
+  // refused without reading it whole); 0: no limit.
+  std::uint64_t max_bytes = 0;
 };
 
 class CheckpointReader {

@@ -358,6 +358,35 @@ void NeighborList::build_inner(const Particles& p, const Domain& dom, int thread
   inner_stale = false;
 }
 
+bool NeighborList::restore_inner(const std::vector<std::uint32_t>& kept, std::vector<double> xi, std::vector<double> yi,
+                                 std::vector<double> zi, std::vector<double> iq2, std::vector<double> s) {
+  const std::size_t n = start.empty() ? 0 : start.size() - 1;
+  if (start.empty() || xi.size() != n || yi.size() != n || zi.size() != n || iq2.size() != n || s.size() != n)
+    return false;
+  for (std::size_t e = 0; e < kept.size(); ++e)
+    if (kept[e] >= nbr.size() || (e > 0 && kept[e] <= kept[e - 1])) return false;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(iq2[i] > 0.0) || !(s[i] > 0.0) || !std::isfinite(s[i])) return false;
+  const std::size_t m = kept.size();
+  istart.assign(n + 1, 0);
+  inbr.resize(m); ik.resize(m); irow.resize(m); inbr8.resize(m); irow8.resize(m);
+  ihist.assign(hist_size(m), 0.0);
+  std::size_t e = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = start[i]; k < start[i + 1] && e < m; ++k) {
+      if (kept[e] != k) continue;
+      const std::uint32_t j = nbr[k];
+      inbr[e] = j; ik[e] = k; irow[e] = static_cast<std::uint32_t>(i);
+      inbr8[e] = 8 * j; irow8[e] = 8 * static_cast<std::uint32_t>(i);
+      for (int c = 0; c < hist_dim; ++c) ihist[hist_at(e) + hist_lane * c] = hist[static_cast<std::size_t>(k) * hist_dim + c];
+      ++e;
+    }
+    istart[i + 1] = static_cast<std::uint32_t>(e);
+  }
+  xi0 = std::move(xi); yi0 = std::move(yi); zi0 = std::move(zi); inv_q2 = std::move(iq2); s_out = std::move(s);
+  return true;
+}
+
 bool NeighborList::inner_fits(const Particles& p, const Domain& dom) const {
   const std::size_t n = p.size();
   if (x0.size() != n || inv_s2.size() != n) return false;  // (no list yet)

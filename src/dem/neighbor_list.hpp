@@ -104,6 +104,15 @@ struct NeighborList {
     istart.clear(); inbr.clear(); ik.clear(); irow.clear(); ihist.clear(); inbr8.clear(); irow8.clear();
   }
   long inner_builds = 0;
+  // The inner level as a checkpoint restores it (System::load): the outer
+  // entries it keeps (`kept`, ascending), the positions and 1/q_i^2 of its
+  // build and the outer skins s_i, exactly as they were, so that the next
+  // inner builds come at the same steps and keep the same entries as in the
+  // run that was saved (a threaded pass cuts its work units by the inner
+  // entries: another inner list, other sums). The histories come from `hist`
+  // (saved synced). Returns false where the data do not fit the outer list.
+  bool restore_inner(const std::vector<std::uint32_t>& kept, std::vector<double> xi, std::vector<double> yi,
+                     std::vector<double> zi, std::vector<double> iq2, std::vector<double> s);
   // Rebuild the inner level from the outer list at the current positions.
   // Valid while no grain moves q_i from here if the outer list holds every
   // pair that comes that close meanwhile: inner_fits().

@@ -3,8 +3,11 @@
 // (load[] too: when the forces are current the next step starts from them),
 // the neighbour list exactly (its order fixes the order of the force sums,
 // so a rebuilt list would give a different, if equally valid, trajectory),
-// the floor history, time, step count and the ready flag. The per-thread
-// force buffers are scratch and are not saved.
+// the floor history, time, step count and the ready flag, and the inner
+// level with its build schedule (a threaded pass's work units follow it).
+// The per-thread force buffers and the work units (System::RowSplit, a
+// function of the inner list and the unit count) are scratch and are not
+// saved.
 #include <cmath>
 #include <string>
 
@@ -40,6 +43,24 @@ void System::save(core::CheckpointWriter& w) const {
   w.put("nl_z0", nl_.z0);
   w.put("nl_inv_s2", nl_.inv_s2);
   w.put("nl_builds", static_cast<std::int64_t>(nl_.builds));
+  // The inner level and its schedule (format 5): a threaded pass cuts its
+  // work units at equal numbers of inner entries, so a resume that built the
+  // inner list again (other entries, other build steps) summed the forces of
+  // 2 or more threads in another order than the run it continued.
+  const bool has_inner = nl_.istart.size() == p_.size() + 1 && !nl_.start.empty();
+  w.put("nl_has_inner", has_inner);
+  w.put("nl_inner_ik", has_inner ? nl_.ik : std::vector<std::uint32_t>{});
+  const std::vector<double> none;
+  w.put("nl_xi0", has_inner ? nl_.xi0 : none);
+  w.put("nl_yi0", has_inner ? nl_.yi0 : none);
+  w.put("nl_zi0", has_inner ? nl_.zi0 : none);
+  w.put("nl_inv_q2", has_inner ? nl_.inv_q2 : none);
+  w.put("nl_s_out", has_inner ? nl_.s_out : none);
+  w.put("nl_inner_builds", static_cast<std::int64_t>(nl_.inner_builds));
+  w.put("nl_inner_active", nl_.inner_active);
+  w.put("nl_inner_stale", nl_.inner_stale);
+  w.put("last_inner_step", static_cast<std::int64_t>(last_inner_step_));
+  w.put("inner_off_builds", static_cast<std::int64_t>(inner_off_builds_));
   w.put("floor_hist", floor_hist_);
   w.put("time", time_);
   w.put("step", static_cast<std::int64_t>(step_));
@@ -127,6 +148,25 @@ void System::load(core::CheckpointReader& r) {
   nl.inner_skin = nl_.inner_skin;
   nl.inner_time = nl_.inner_time;
   nl.builds = static_cast<long>(r.get<std::int64_t>("nl_builds"));
+  const bool has_inner = r.get_flag("nl_has_inner");
+  if (has_inner && nl.start.empty()) r.fail("inner neighbour list without an outer one");
+  const std::size_t ni = has_inner ? n : 0;
+  const auto ik = r.get_vector<std::uint32_t>("nl_inner_ik");
+  auto xi0 = r.get_vector<double>("nl_xi0", ni);
+  auto yi0 = r.get_vector<double>("nl_yi0", ni);
+  auto zi0 = r.get_vector<double>("nl_zi0", ni);
+  auto iq2 = r.get_vector<double>("nl_inv_q2", ni);
+  auto s_out = r.get_vector<double>("nl_s_out", ni);
+  if (!has_inner && !ik.empty()) r.fail("inner neighbour list entries without an inner level");
+  const auto inner_builds = r.get<std::int64_t>("nl_inner_builds");
+  nl.inner_active = r.get_flag("nl_inner_active");
+  const bool inner_stale = r.get_flag("nl_inner_stale");
+  const auto last_inner = r.get<std::int64_t>("last_inner_step");
+  const auto off_builds = r.get<std::int64_t>("inner_off_builds");
+  if (inner_builds < 0 || last_inner < 0 || off_builds < 0 || off_builds > inner_retry_builds)
+    r.fail("inner-list state (builds " + std::to_string(inner_builds) + ", last at step " + std::to_string(last_inner) +
+           ", off for " + std::to_string(off_builds) + " builds) out of range");
+  nl.inner_builds = static_cast<long>(inner_builds);
   auto fh = r.get_vector<double>("floor_hist", 2 * n);
   const double t = r.get<double>("time");
   const auto st = r.get<std::int64_t>("step");
@@ -139,6 +179,14 @@ void System::load(core::CheckpointReader& r) {
            std::to_string(last_sort) + ", count " + std::to_string(sorts) + ") out of range");
   if (!std::isfinite(t) || st < 0) r.fail("time " + std::to_string(t) + " or step " + std::to_string(st) + " out of range");
   if (ready && nl.start.empty() && n > 0) r.fail("forces marked current but no neighbour list");
+  if (last_inner > st) r.fail("last inner-list build at step " + std::to_string(last_inner) + " after step " + std::to_string(st));
+  if (has_inner) {
+    if (!all_finite(xi0) || !all_finite(yi0) || !all_finite(zi0) || !all_finite(iq2) ||
+        !nl.restore_inner(ik, std::move(xi0), std::move(yi0), std::move(zi0), std::move(iq2), std::move(s_out)))
+      r.fail("inner neighbour list (" + std::to_string(ik.size()) + " entries) does not fit the outer list of " +
+             std::to_string(nl.nbr.size()) + " entries, or its skins are not positive and finite");
+    nl.inner_stale = inner_stale;
+  }
   r.end_section();
   p_ = std::move(p);
   count_fixed();
@@ -152,10 +200,11 @@ void System::load(core::CheckpointReader& r) {
   sort_interval_ = static_cast<long>(sort_interval);
   last_sort_step_ = static_cast<long>(last_sort);
   sorts_ = static_cast<long>(sorts);
-  // The inner level is not saved: it does not change the forces
-  // (neighbor_list.hpp); built again here from the outer list
-  // (rebuild_inner_level: marked stale where that does not fit it).
-  rebuild_inner_level();
+  last_inner_step_ = static_cast<long>(last_inner);
+  inner_off_builds_ = static_cast<int>(off_builds);
+  // Without a saved inner level (no outer list yet) it is built here from
+  // the outer list (rebuild_inner_level: marked stale where that does not fit it).
+  if (!has_inner) rebuild_inner_level();
 }
 
 }  // namespace sedrans::dem

@@ -866,10 +866,11 @@ BOOST_AUTO_TEST_CASE(inner_build_is_the_same_at_any_thread_count) {
 BOOST_AUTO_TEST_CASE(checkpoint_where_the_outer_list_does_not_fit_resumes_bit_identical) {
   // Without reordering, the outer list is checked only at inner builds
   // (System::kick_drift), so a checkpoint can hold an outer list that no
-  // longer fits a new inner level. The load builds the inner level anyway
-  // and marks it stale; the next kick-drift rebuilds both before any force
-  // is computed. The resumed run must follow the uninterrupted one to the
-  // last bit.
+  // longer fits a new inner level. The load restores the saved inner level
+  // as it was (checkpoint format 5: its entries, reference positions and
+  // schedule), so nothing is rebuilt at the load and the next builds come
+  // at the same steps. The resumed run must follow the uninterrupted one to
+  // the last bit.
   for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d}) {
     const bool is3d = layout == Layout::periodic_3d;
     const Domain dom = floor_box(layout);
@@ -886,7 +887,9 @@ BOOST_AUTO_TEST_CASE(checkpoint_where_the_outer_list_does_not_fit_resumes_bit_id
       sedrans::core::CheckpointReader r(w.finish(0), "in memory", sedrans::core::CheckpointExpect{0, false, true, true});
       System b(dom, ContactModel{});
       b.load(r);
-      BOOST_TEST(b.neighbor_list().inner_stale);
+      BOOST_TEST(!b.neighbor_list().inner_stale);
+      BOOST_TEST(b.neighbor_list().ik == a.neighbor_list().ik);
+      BOOST_TEST(b.neighbor_list().inner_builds == a.neighbor_list().inner_builds);
       a.run(400);
       b.run(400);
       double worst = 0;
