@@ -90,7 +90,7 @@ BedReport relax_to_rest(System& sys, double rest_ke, double max_time) {
       std::ostringstream s;
       s << "bed relaxation: kinetic energy per grain " << ke << " still above " << rest_ke
         << " after t = " << max_time << " (step " << sys.step_count()
-        << "); raise max_time or rest_kinetic_energy";
+        << "); the bed needs a longer relaxation (BedSpec::max_time) or a higher rest_kinetic_energy";
       throw NumericalError(s.str());
     }
   }

@@ -1,6 +1,11 @@
 #include "scene/schema.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdlib>
+#include <cstdint>
+#include <limits>
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
@@ -18,6 +23,44 @@ std::vector<Problem> cross_checks(const Scene& scene);  // sections.cpp
 namespace {
 
 using TomlValue = toml::basic_value<toml::discard_comments, std::map, std::vector>;
+
+// An echo of user text in a message: at most 80 bytes, then the length.
+std::string clip(const std::string& s) {
+  constexpr std::size_t keep = 80;
+  if (s.size() <= keep) return s;
+  std::size_t n = keep;
+  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xc0) == 0x80) --n;  // (not inside a UTF-8 sequence)
+  return s.substr(0, n) + "... (" + std::to_string(s.size()) + " bytes)";
+}
+
+// An integer literal (TOML: decimal with optional sign and underscores, or
+// 0x / 0o / 0b) whose value does not fit a 64-bit signed integer: toml11
+// 3.7 reads it without a word as the nearest limit.
+bool integer_overflows(std::string lit) {
+  while (!lit.empty() && (lit.back() == ' ' || lit.back() == '\t')) lit.pop_back();
+  while (!lit.empty() && (lit.front() == ' ' || lit.front() == '\t')) lit.erase(0, 1);
+  std::string digits;
+  bool neg = false;
+  std::size_t i = 0;
+  if (i < lit.size() && (lit[i] == '+' || lit[i] == '-')) neg = lit[i++] == '-';
+  int base = 10;
+  if (lit.size() > i + 1 && lit[i] == '0' && (lit[i + 1] == 'x' || lit[i + 1] == 'o' || lit[i + 1] == 'b')) {
+    base = lit[i + 1] == 'x' ? 16 : lit[i + 1] == 'o' ? 8 : 2;
+    i += 2;
+  }
+  for (; i < lit.size(); ++i) {
+    const char c = lit[i];
+    if (c == '_') continue;
+    const bool ok = base == 16 ? std::isxdigit(static_cast<unsigned char>(c)) != 0 : (c >= '0' && c < '0' + std::min(base, 10));
+    if (!ok) return false;  // (not an integer literal)
+    digits += c;
+  }
+  if (digits.empty()) return false;
+  errno = 0;
+  const std::string text = (neg ? "-" : "") + digits;
+  (void)std::strtoll(text.c_str(), nullptr, base);
+  return errno == ERANGE;
+}
 
 std::string where_of(const TomlValue& v, const std::string& fallback) {
   const auto loc = v.location();
@@ -54,7 +97,7 @@ std::string range_text(const KeySpec& k) {
     os << (k.max_open ? "< " : "<= ") << core::format_double(k.max);
   else
     os << "any finite value";
-  return os.str();
+  return k.automatic ? "-1 (automatic) or " + os.str() : os.str();
 }
 
 std::string suggest(const std::string& word, const std::vector<std::string>& candidates) {
@@ -101,6 +144,17 @@ std::optional<Value> convert(const KeySpec& k, const TomlValue& v, const std::st
     case KeyType::Integer: {
       if (!v.is_integer()) return fail("wrong type: expected " + type_name(k.type) + ", allowed " + range_text(k));
       out.integer = v.as_integer();
+      if (out.integer == std::numeric_limits<std::int64_t>::max() || out.integer == std::numeric_limits<std::int64_t>::min()) {
+        // (toml11 reads a literal beyond the range as the limit: look at the text)
+        const std::string line = v.location().line_str();
+        const auto eq = line.find('=');
+        std::string lit = eq == std::string::npos ? line : line.substr(eq + 1);
+        if (const auto hash = lit.find('#'); hash != std::string::npos) lit.resize(hash);
+        if (integer_overflows(lit)) {
+          problems.push_back({where, key, clip(lit), "integer out of the 64-bit range; allowed " + range_text(k)});
+          return std::nullopt;
+        }
+      }
       out.real = static_cast<double>(out.integer);
       break;
     }
@@ -118,6 +172,7 @@ std::optional<Value> convert(const KeySpec& k, const TomlValue& v, const std::st
     }
   }
   const double x = out.real;
+  if (k.automatic && x == -1.0) return out;
   const bool below = k.min_open ? !(x > k.min) : !(x >= k.min);
   const bool above = k.max_open ? !(x < k.max) : !(x <= k.max);
   if (below || above)
@@ -173,9 +228,9 @@ std::string Value::literal() const {
 }
 
 std::string Problem::to_string() const {
-  std::string s = where + ": ";
-  if (!key.empty()) s += "'" + key + "'";
-  if (!value.empty()) s += " = " + value;
+  std::string s = clip(where) + ": ";
+  if (!key.empty()) s += "'" + clip(key) + "'";
+  if (!value.empty()) s += " = " + clip(value);
   if (!key.empty() || !value.empty()) s += ": ";
   return s + message;
 }
@@ -250,32 +305,46 @@ void check_encoding(const std::string& text, const std::string& path) {
       std::snprintf(hex, sizeof hex, "0x%02x", c);
       throw InputError(where() + ": control character " + hex + " is not allowed in a TOML file; remove it (is this a text file?)");
     }
-    // Well-formed UTF-8 (RFC 3629, Unicode Table 3-7): no overlong forms, no
-    // surrogates, nothing above U+10FFFF. The same rule as toml11's own
-    // check, whose failure path reads past its buffer (toml11 3.7.1,
+    // Well-formed UTF-8 (utf8_sequence_length). The same rule as toml11's
+    // own check, whose failure path reads past its buffer (toml11 3.7.1,
     // parse_literal_string resets a location with another buffer's
     // iterator; the fuzzer found it with a literal string holding F6 8F 97 91).
-    std::size_t len = 0;
-    unsigned char lo = 0x80, hi = 0xbf;  // range of the second byte
-    if (c < 0x80) len = 1;
-    else if (c >= 0xc2 && c <= 0xdf) len = 2;
-    else if (c >= 0xe0 && c <= 0xef) { len = 3; if (c == 0xe0) lo = 0xa0; if (c == 0xed) hi = 0x9f; }
-    else if (c >= 0xf0 && c <= 0xf4) { len = 4; if (c == 0xf0) lo = 0x90; if (c == 0xf4) hi = 0x8f; }
-    bool ok = len > 0 && i + len <= text.size();
-    for (std::size_t k = 1; ok && k < len; ++k) {
-      const unsigned char b = static_cast<unsigned char>(text[i + k]);
-      ok = k == 1 ? (b >= lo && b <= hi) : (b >> 6) == 0x2;
-    }
-    if (!ok) throw InputError(where() + ": invalid UTF-8 byte sequence; TOML files must be UTF-8 text");
+    const std::size_t len = utf8_sequence_length(text, i);
+    if (len == 0) throw InputError(where() + ": invalid UTF-8 byte sequence; TOML files must be UTF-8 text");
     i += len;
     ++col;
   }
 }
+
 }  // namespace
+
+std::size_t utf8_sequence_length(const std::string& text, std::size_t i) {
+  if (i >= text.size()) return 0;
+  const unsigned char c = static_cast<unsigned char>(text[i]);
+  std::size_t len = 0;
+  unsigned char lo = 0x80, hi = 0xbf;  // range of the second byte (Unicode Table 3-7)
+  if (c < 0x80) len = 1;
+  else if (c >= 0xc2 && c <= 0xdf) len = 2;
+  else if (c >= 0xe0 && c <= 0xef) { len = 3; if (c == 0xe0) lo = 0xa0; if (c == 0xed) hi = 0x9f; }
+  else if (c >= 0xf0 && c <= 0xf4) { len = 4; if (c == 0xf0) lo = 0x90; if (c == 0xf4) hi = 0x8f; }
+  bool ok = len > 0 && i + len <= text.size();
+  for (std::size_t k = 1; ok && k < len; ++k) {
+    const unsigned char b = static_cast<unsigned char>(text[i + k]);
+    ok = k == 1 ? (b >= lo && b <= hi) : (b >> 6) == 0x2;
+  }
+  return ok ? len : 0;
+}
 
 Scene load_scene_text(const std::string& text, const std::string& path, const std::vector<std::string>& overrides) {
   check_encoding(text, path);
-  for (const auto& o : overrides) check_encoding(o, "--set");
+  for (const auto& o : overrides) {
+    check_encoding(o, "--set");
+    // one line each: TOML would read text after a newline as a new key, or drop it
+    for (char c : o)
+      if (static_cast<unsigned char>(c) < 0x20)
+        throw InputError("--set " + clip(o) + ": a control character (byte " + std::to_string(static_cast<unsigned char>(c)) +
+                         ", e.g. a newline) in the value; give one key and one value per --set");
+  }
   TomlValue root;
   try {
     std::istringstream is(text);
@@ -299,6 +368,14 @@ Scene load_scene_text(const std::string& text, const std::string& path, const st
       continue;
     }
     const std::string section = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1), lit = o.substr(eq + 1);
+    if (set_values.count(section) && set_values[section].count(key)) {
+      problems.push_back({"--set", section + "." + key, clip(lit), "given twice; give each key once"});
+      continue;
+    }
+    if (integer_overflows(lit)) {
+      problems.push_back({"--set", section + "." + key, clip(lit), "integer out of the 64-bit range; give a smaller value"});
+      continue;
+    }
     try {
       std::istringstream is("v = " + lit);
       auto t = toml::parse<toml::discard_comments, std::map, std::vector>(is, "--set");
@@ -309,7 +386,7 @@ Scene load_scene_text(const std::string& text, const std::string& path, const st
         auto t = toml::parse<toml::discard_comments, std::map, std::vector>(is, "--set");
         set_values[section][key] = t.at("v");
       } catch (const std::exception&) {
-        problems.push_back({"--set", section + "." + key, lit, "cannot read this value as TOML"});
+        problems.push_back({"--set", section + "." + key, clip(lit), "cannot read this value as TOML"});
       }
     }
   }

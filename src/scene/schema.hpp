@@ -24,6 +24,9 @@ struct KeySpec {
   double min = -1e308, max = 1e308;
   bool min_open = false, max_open = false;  // strict bounds ("> 1" rather than ">= 1")
   std::vector<std::string> choices;         // for strings
+  // -1 is allowed besides [min, max] and means "automatic" (the doc says
+  // what it becomes); any other value outside the range is refused.
+  bool automatic = false;
 };
 
 struct SectionSpec {
@@ -80,6 +83,11 @@ Scene load_scene_text(const std::string& text, const std::string& path, const st
 
 // Markdown reference of every section and key (README, `sedrans keys`).
 std::string reference_markdown();
+
+// The length of the well-formed UTF-8 sequence (RFC 3629: no overlong
+// forms, no surrogates, nothing above U+10FFFF) starting at s[i]; 0 where
+// there is none.
+std::size_t utf8_sequence_length(const std::string& s, std::size_t i);
 
 // Edit distance, for "did you mean".
 std::size_t edit_distance(const std::string& a, const std::string& b);

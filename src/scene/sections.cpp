@@ -1,7 +1,10 @@
 // The table of scene sections and keys: the single place where a scene key is
 // declared (type, unit, default, range, meaning). Adding a component costs a
 // section here, a runner and a test.
+#include <cmath>
 #include <filesystem>
+
+#include "core/output.hpp"
 
 #include "scene/schema.hpp"
 
@@ -41,6 +44,11 @@ KeySpec text(std::string name, std::string def, std::string doc) {
   k.doc = std::move(doc);
   return k;
 }
+// -1 allowed besides the range, meaning "automatic" (KeySpec::automatic).
+KeySpec automatic(KeySpec k) {
+  k.automatic = true;
+  return k;
+}
 KeySpec integer(std::string name, std::string unit, std::string def, double lo, double hi, std::string doc) {
   KeySpec k = real(std::move(name), std::move(unit), std::move(def), lo, hi, std::move(doc));
   k.type = KeyType::Integer;
@@ -51,8 +59,12 @@ constexpr double kInf = 1e308;
 // Closure constants shared by every fluid section (paper eq:l, eq:l2).
 std::vector<KeySpec> closure_keys() {
   return {
-      real("kappa", "-", "0.4", 0.0, 1.0, "von Karman constant (paper: kappa ~ 0.4)", true, true),
-      real("R_c", "-", "7.0", 0.0, kInf, "critical Reynolds number of the differential mixing length eq:l (paper: 7)", true),
+      // lower bound: below ~1e-300 the mixing length kappa z underflows to 0,
+      // the fixed point of eq:l, and the solve refuses it after writing
+      real("kappa", "-", "0.4", 1e-3, 1.0, "von Karman constant (paper: kappa ~ 0.4)", false, true),
+      // upper bound: the differential closure's start value underflows to 0
+      // for R_c ~ 1e308 (1e6 solves)
+      real("R_c", "-", "7.0", 0.0, 1e6, "critical Reynolds number of the differential mixing length eq:l (paper: 7)", true),
   };
 }
 }  // namespace
@@ -80,7 +92,7 @@ const std::vector<SectionSpec>& section_specs() {
                     "The bed enters only through its volume-fraction profile phi(z). Builds no grains.",
                     true, {}, {}};
     bed.keys = {
-        real("Re_star", "-", "10.0", 0.0, 1e6, "shear Reynolds number Re* = d u*/nu", true),
+        real("Re_star", "-", "10.0", 1e-3, 1e6, "shear Reynolds number Re* = d u*/nu (the static-bed solver's range)"),
         real("phi_b", "-", "0.6", 0.0, 0.74, "bed volume fraction (random close packing ~0.64; 0.74 is the densest packing of spheres)", true),
         choice("profile", "erfc", {"erfc", "file"}, "phi(z): (phi_b/2) erfc(z/w) or a measured table (z [d], phi) from profile_file"),
         real("profile_width", "d", "0.5", 0.0, 10.0, "width w of the analytic erfc profile", true),
@@ -108,9 +120,9 @@ const std::vector<SectionSpec>& section_specs() {
         real("sample_interval", "sqrt(d/g)", "0.05", 1e-4, 100.0, "time between diagnostic samples"),
         integer("blocks", "-", "20", 2, 1000, "time blocks of the profile averages (error bars of lambda, z0)"),
         integer("batches", "-", "10", 2, 1000, "batch-means batches of the time series"),
-        real("exchange_start", "sqrt(d/g)", "-1.0", -1.0, 1e6, "t_E of the exchange ensemble (figExt); -1: 0.4 duration"),
-        real("log_z_min", "d", "-1.0", -1.0, 1e6, "bottom of the log region for z0; -1: max(20 d, 3 x transport-layer top)"),
-        real("log_z_max", "d", "-1.0", -1.0, 1e7, "top of the log region for z0; -1: 10 log_z_min"),
+        automatic(real("exchange_start", "sqrt(d/g)", "-1.0", 0.0, 1e6, "t_E of the exchange ensemble (figExt); -1: 0.4 duration")),
+        automatic(real("log_z_min", "d", "-1.0", 0.0, 1e6, "bottom of the log region for z0; -1: max(20 d, 3 x transport-layer top)", true)),
+        automatic(real("log_z_max", "d", "-1.0", 0.0, 1e7, "top of the log region for z0; -1: 10 log_z_min", true)),
         integer("threads", "-", "1", 1, 256, "DEM threads"),
         real("initial_kick", "sqrt(g d)", "0.0", 0.0, 1e3,
              "launch the surface grains at t = 0 with velocity (kick, kick/2): starts saltation below the static threshold (air)"),
@@ -130,8 +142,8 @@ const std::vector<SectionSpec>& section_specs() {
     st.keys = {
         real("s", "-", "2.0", 1.0, 1e5, "density ratio rho_p/rho_f", true),
         real("Re", "-", "10.0", 0.0, 1e5, "grain Reynolds number (d/nu) sqrt((s-1) g d)", true),
-        real("diameter", "d", "1.0", 0.0, 10.0, "grain diameter", true),
-        real("duration", "sqrt(d/g)", "-1.0", -1.0, 1e6, "simulated time; -1: 12 velocity-relaxation times"),
+        real("diameter", "d", "1.0", 1e-3, 10.0, "grain diameter (below 1e-3 d its Reynolds number underflows)"),
+        automatic(real("duration", "sqrt(d/g)", "-1.0", 0.0, 1e6, "simulated time; -1: 12 velocity-relaxation times", true)),
         real("cd_inf", "-", "0.5", 0.0, kInf, "turbulent-limit drag coefficient of CdofR", true),
         real("R_u_c", "-", "24.0", 0.0, kInf, "transitional particle Reynolds number of CdofR"),
         real("tolerance", "-", "0.01", 0.0, 1.0, "accepted relative error of the terminal velocity", true),
@@ -152,8 +164,11 @@ const std::vector<SectionSpec>& section_specs() {
 
     SectionSpec ct{"contact", "Contact law (src/dem/contact): linear spring-dashpot + Coulomb spring (paper values).", false, {}, {}};
     ct.keys = {
-        real("k", "m g/d", "5000.0", 0.0, 1e9, "normal stiffness (paper: 5000)", true),
-        real("gamma", "m sqrt(g/d)", "4.7", 0.0, 1e6, "normal damping (paper: 4.7)"),
+        // lower bound: at k = 10 a bed 10 d deep already overlaps by ~1 d;
+        // below, the contact time (hence dt) grows without bound
+        real("k", "m g/d", "5000.0", 10.0, 1e9, "normal stiffness (paper: 5000)"),
+        real("gamma", "m sqrt(g/d)", "4.7", 0.0, 1e6,
+             "normal damping (paper: 4.7); below 2 sqrt(k/2), the critical damping of two mean grains"),
         real("mu", "-", "0.5", 0.0, 10.0, "Coulomb friction coefficient (paper: 0.5)"),
         // 20: the cheapest N whose errors of e and t_c, averaged over the pairs
         // of a 20 % polydisperse bed and over contact onset phases, are within
@@ -221,6 +236,17 @@ std::vector<Problem> cross_checks(const Scene& s) {
       else if (!std::filesystem::exists(f.str))
         p.push_back({f.origin, "static_bed.profile_file", f.literal(), "file not found; give a path relative to where sedrans runs"});
     }
+  }
+  if (s.has("contact")) {
+    // the contact time of two mean grains (m_eff = 1/2) sets dt
+    // (dem::bed_system): an over-damped law has none
+    const auto& c = s.sections.at("contact");
+    const double k = c.at("k").real, gamma = c.at("gamma").real;
+    if (!(gamma < 2.0 * std::sqrt(0.5 * k)))
+      p.push_back({c.at("gamma").origin, "contact.gamma", c.at("gamma").literal(),
+                   "over-damped with contact.k = " + c.at("k").literal() + ": two mean grains have no contact time "
+                   "(need contact.gamma < 2 sqrt(contact.k / 2) = " + core::format_double(2.0 * std::sqrt(0.5 * k)) +
+                   "); lower contact.gamma or raise contact.k"});
   }
   if (s.has("transport") && s.has("grains")) {
     const auto& g = s.sections.at("grains");

@@ -100,13 +100,13 @@ BOOST_AUTO_TEST_CASE(bad_inputs_raise_errors_naming_the_key) {
   try { NormalLinear::from_targets(0.01, 1.5); BOOST_FAIL("no error"); }
   catch (const sedrans::InputError& e) { BOOST_TEST(message_names(e, "e = 1.5")); }
   try { NormalLinear{10.0, 100.0}.contact_time(0.5); BOOST_FAIL("no error"); }
-  catch (const sedrans::InputError& e) { BOOST_TEST(message_names(e, "contact.normal")); }
+  catch (const sedrans::InputError& e) { BOOST_TEST(message_names(e, "over-damped")); }
   try { System s2(dom, ContactModel{}, 0.0, -0.1); BOOST_FAIL("no error"); }
   catch (const sedrans::InputError& e) { BOOST_TEST(message_names(e, "skin")); }
   ContactModel bad;
   bad.tangential.mu = -1;
   try { System s3(dom, bad); BOOST_FAIL("no error"); }
-  catch (const sedrans::InputError& e) { BOOST_TEST(message_names(e, "contact.tangential.mu")); }
+  catch (const sedrans::InputError& e) { BOOST_TEST(message_names(e, "ContactModel tangential.mu")); }
   Domain tiny = test::open_box_3d(2.0, 2.0);
   System s4(tiny, ContactModel{});
   s4.add({1, 1, 1}, 1.0);

@@ -107,7 +107,7 @@ BOOST_AUTO_TEST_CASE(out_of_range_value_names_the_allowed_range) {
   BOOST_TEST(contains(m, "range.toml:2"));
   BOOST_TEST(contains(m, "static_bed.Re_star"));
   BOOST_TEST(contains(m, "-1"));
-  BOOST_TEST(contains(m, "allowed (0, 1e+06]"));
+  BOOST_TEST(contains(m, "allowed [0.001, 1e+06]"));
 }
 
 BOOST_AUTO_TEST_CASE(all_problems_of_one_file_are_reported_together) {

@@ -28,12 +28,12 @@ struct ContactModel {
   // Refuses impossible parameters before t = 0, naming the key.
   void validate() const {
     std::ostringstream s;
-    if (!(normal.k > 0)) s << "contact.normal.k = " << normal.k << " (allowed > 0); ";
-    if (!(normal.gamma >= 0)) s << "contact.normal.gamma = " << normal.gamma << " (allowed >= 0); ";
-    if (!(tangential.k_t > 0)) s << "contact.tangential.k_t = " << tangential.k_t << " (allowed > 0); ";
+    if (!(normal.k > 0)) s << "ContactModel normal.k = " << normal.k << " (allowed > 0); ";
+    if (!(normal.gamma >= 0)) s << "ContactModel normal.gamma = " << normal.gamma << " (allowed >= 0); ";
+    if (!(tangential.k_t > 0)) s << "ContactModel tangential.k_t = " << tangential.k_t << " (allowed > 0); ";
     if (!(tangential.gamma_t >= 0))
-      s << "contact.tangential.gamma_t = " << tangential.gamma_t << " (allowed >= 0); ";
-    if (!(tangential.mu >= 0)) s << "contact.tangential.mu = " << tangential.mu << " (allowed >= 0); ";
+      s << "ContactModel tangential.gamma_t = " << tangential.gamma_t << " (allowed >= 0); ";
+    if (!(tangential.mu >= 0)) s << "ContactModel tangential.mu = " << tangential.mu << " (allowed >= 0); ";
     if (!s.str().empty()) throw InputError("invalid contact model: " + s.str());
   }
 };

@@ -40,7 +40,7 @@ struct NormalLinear {
     const double w2 = k / m_eff - eta * eta;
     if (!(w2 > 0.0)) {
       std::ostringstream s;
-      s << "contact.normal: k = " << k << ", gamma = " << gamma << " is over-damped for m_eff = "
+      s << "normal contact law: k = " << k << ", gamma = " << gamma << " is over-damped for m_eff = "
         << m_eff << " (need gamma < 2 sqrt(k m_eff)); lower gamma or raise k";
       throw InputError(s.str());
     }
@@ -57,7 +57,7 @@ struct NormalLinear {
   static NormalLinear from_targets(double t_c, double e, double m_eff = 0.5) {
     if (!(t_c > 0.0) || !(e > 0.0 && e <= 1.0) || !(m_eff > 0.0)) {
       std::ostringstream s;
-      s << "contact.normal targets: t_c = " << t_c << " (allowed > 0), e = " << e
+      s << "normal contact law targets: t_c = " << t_c << " (allowed > 0), e = " << e
         << " (allowed 0 < e <= 1), m_eff = " << m_eff << " (allowed > 0)";
       throw InputError(s.str());
     }
