@@ -1,5 +1,6 @@
 #include "core/checkpoint.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -166,10 +167,24 @@ CheckpointReader::CheckpointReader(std::string bytes, std::string name, const Ch
 CheckpointReader CheckpointReader::from_file(const std::filesystem::path& path, const CheckpointExpect& expect) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("checkpoint " + path.string() + ": cannot open (missing or unreadable)");
-  std::stringstream b;
-  b << in.rdbuf();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError("checkpoint " + path.string() + ": not a regular file");
+  std::string bytes;
+  // Read in blocks up to the limit: a longer file is refused after
+  // max_bytes + 1 bytes, whatever its claimed size.
+  const std::uint64_t limit = expect.max_bytes > 0 ? expect.max_bytes : ~std::uint64_t{0};
+  char block[1 << 16];
+  while (in && bytes.size() <= limit) {
+    const std::uint64_t want = std::min<std::uint64_t>(sizeof block, limit - bytes.size() + 1);
+    in.read(block, static_cast<std::streamsize>(want));
+    bytes.append(block, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw InputError("checkpoint " + path.string() + ": read error");
-  return CheckpointReader(b.str(), path.string(), expect);
+  if (bytes.size() > limit)
+    throw InputError("checkpoint " + path.string() + ": larger than the " + std::to_string(limit) +
+                     " bytes a checkpoint of this scene can need (not a checkpoint of this run)");
+  return CheckpointReader(std::move(bytes), path.string(), expect);
 }
 
 void CheckpointReader::begin_section(std::string_view tag) {

@@ -4,12 +4,14 @@
 #include "scene/transport_checkpoint.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <functional>
 #include <iostream>
 #include <limits>
 
 #include "core/errors.hpp"
+#include "core/run_folder.hpp"
 #include "core/progress.hpp"
 #include "coupling/dem_access.hpp"
 #include "diagnostics/health.hpp"
@@ -165,14 +167,20 @@ Job prepare_transport(const Scene& s) {
   const double ckpt_interval = s.real("transport", "checkpoint_interval");
   const std::uint64_t hash = scene_hash(s);
   const std::string source = s.source;
-  return [c, vtk_interval, ckpt_interval, hash, source](const fs::path& out, core::Summary& sum) {
+  check_transport_memory(c);
+  const std::uint64_t ckpt_max = transport_memory(c).checkpoint_max;
+  return [c, vtk_interval, ckpt_interval, hash, source, ckpt_max](const fs::path& out, core::Summary& sum) {
     const RunOptions& opt = *g_options;
+    auto set_phase = [&](RunPhase p) {
+      if (opt.phase) *opt.phase = p;
+    };
     const fs::path ckpt_path = out / "checkpoint.bin";
     RestoredTransport run;
     TransportRunState& st = run.state;
     if (opt.resume) {
       core::CheckpointExpect ex;
       ex.scene_hash = hash;
+      ex.max_bytes = ckpt_max;
       auto reader = core::CheckpointReader::from_file(ckpt_path, ex);
       run = restore_transport(c, reader);
       if (!quiet_run())
@@ -214,13 +222,20 @@ Job prepare_transport(const Scene& s) {
     if (vtk_interval > 0) core::ensure_writable_dir(out / "vtk");
     const long ckpt_every = ckpt_interval > 0 ? std::max(1L, std::lround(ckpt_interval / sys.dt())) : 0;
     double ckpt_wall = 0, last_ckpt_t = -1;
-    bool stopped = false, injected = false;
+    bool stopped = false, injected = false, raised = false;
     auto write_checkpoint = [&](long step) {
       const auto t0 = std::chrono::steady_clock::now();
       diagnostics::check_health(sys, lim);  // never save a bad state over a good one
       st.steps_done = step;
+      set_phase(run_phase_checkpoint);  // (a signal now waits for the write)
       const std::string bytes = transport_checkpoint(hash, st, solver, diag);
+      if (opt.raise_in_checkpoint > 0 && !raised) {
+        raised = true;
+        std::raise(opt.raise_in_checkpoint);
+        std::raise(opt.raise_in_checkpoint);
+      }
       core::write_file_atomic(ckpt_path, bytes);
+      set_phase(run_phase_loop);
       last_ckpt_t = sys.time() - st.t_start;
       const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ckpt_wall += w;
@@ -253,6 +268,7 @@ Job prepare_transport(const Scene& s) {
       return !stopped;
     };
     long done = 0;
+    set_phase(run_phase_loop);
     try {
       done = solver.run_steps(static_cast<long>(st.steps_done), static_cast<long>(st.steps_total), every, observe, after);
     } catch (const NumericalError& e) {
@@ -262,6 +278,11 @@ Job prepare_transport(const Scene& s) {
                            (tk >= 0 ? " (t = " + short_time(tk) + " sqrt(d/g))" : std::string(" (the one resumed from)")) +
                            " is kept: sedrans run --resume " + out.string() + " continues from it");
     }
+    // The outputs (a few tables and summary.json, well under a second) are
+    // written with signals held, like the checkpoint: a stopped run's
+    // checkpoint is on disk, and a signal now waits for its outputs
+    // (run_scene sets run_phase_other once summary.json is written).
+    set_phase(run_phase_checkpoint);
     const bool complete = done >= st.steps_total;
     progress.finish();
     sum.set("complete", complete);
@@ -351,15 +372,39 @@ core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
   if (opt.resume && kind != "transport")
     throw InputError(scene.source + ": --resume continues transport runs only; a [" + kind +
                      "] scene finishes in seconds and writes no checkpoint");
-  core::ensure_writable_dir(opt.out_dir);
-  if (!opt.resume) core::write_file_atomic(opt.out_dir / "scene.resolved.toml", scene.to_toml());
+  if (opt.resume && !fs::exists(opt.out_dir / "checkpoint.bin"))
+    throw InputError("--resume " + opt.out_dir.string() + ": " + (opt.out_dir / "checkpoint.bin").string() +
+                     " is missing (the run wrote no checkpoint: transport.checkpoint_interval = 0, or it stopped "
+                     "before the first one)");
+  core::FolderLock lock(opt.out_dir);
+  const std::size_t stale = core::remove_stale_temporaries(opt.out_dir);
+  if (stale > 0 && !opt.quiet)
+    std::cerr << "sedrans: removed " << stale << " temporary file" << (stale > 1 ? "s" : "") << " left in "
+              << opt.out_dir.string() << " by a run that was killed while writing\n";
+  if (!opt.resume) {
+    const auto held = core::run_files(opt.out_dir);
+    if (!held.empty() && !opt.force) {
+      std::string names;
+      for (std::size_t i = 0; i < held.size() && i < 4; ++i) names += (i ? ", " : "") + held[i].string();
+      if (held.size() > 4) names += ", ... (" + std::to_string(held.size()) + " files)";
+      throw InputError("output folder '" + opt.out_dir.string() + "' holds a run (" + names +
+                       "); nothing was run or written: --force replaces it (its sedrans files are removed first), "
+                       "sedrans run --resume " + opt.out_dir.string() + " continues it, --out DIR writes elsewhere");
+    }
+    if (!held.empty()) core::remove_run_files(opt.out_dir);
+    core::write_file_atomic(opt.out_dir / "scene.resolved.toml", scene.to_toml());
+  }
   core::Summary sum;
   sum.set("scene", scene.source);
   sum.set("kind", scene.kind());
   g_options = &opt;
   struct Reset {
-    ~Reset() { g_options = nullptr; }
-  } reset;
+    const RunOptions& o;
+    ~Reset() {
+      g_options = nullptr;
+      if (o.phase) *o.phase = run_phase_other;
+    }
+  } reset{opt};
   job(opt.out_dir, sum);
   sum.set("run_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   core::write_file_atomic(opt.out_dir / "summary.json", sum.to_json());

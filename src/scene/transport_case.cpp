@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/memory.hpp"
 #include "core/output.hpp"
+#include "fluid/volume_fraction.hpp"
 
 namespace sedrans::scene {
 
@@ -82,10 +84,85 @@ TransportCase transport_case(const Scene& s) {
   return c;
 }
 
+MemoryEstimate transport_memory(const TransportCase& c, double node_cap) {
+  MemoryEstimate m;
+  const bool is3d = c.bed.layout == dem::Layout::periodic_3d;
+  const double n = static_cast<double>(c.bed.n_grains);
+  // the grains of the rough base too (one row per d of length and width)
+  const double base = c.bed.length_x * (is3d ? c.bed.width_y : 1.0);
+  m.grains = (n + base) * ((is3d ? 4000.0 : 2500.0) + 64.0 * c.threads);
+  // The column mesh as CoupledColumn builds it (coupling/column.cpp), counted
+  // without storing it, from z_surface = 0.
+  const double lambda_b = fluid::penetration_length(0.6);
+  const double dz_lin = c.column.dz_fraction * std::min(lambda_b, c.flow.nu_col());
+  const double lin = c.column.start_depth + c.column.z_lin_above;
+  double nodes = std::ceil(lin / dz_lin) + 1;
+  if (nodes < node_cap) {
+    double z = c.column.z_lin_above, step = lin / (nodes - 1);
+    const double top_layers = c.layers.height, z_top = c.column.z_top;
+    if (c.column.growth == 1.0 && step <= c.layers.dz) {
+      nodes += std::ceil((z_top - z) / step);  // (uniform: counted at once)
+    } else {
+      while (z < z_top && nodes < node_cap) {
+        step *= c.column.growth;
+        if (z < top_layers) step = std::min(step, c.layers.dz);
+        z += step;
+        ++nodes;
+      }
+    }
+  }
+  m.nodes = nodes;
+  m.column = nodes * 8.0 * (60.0 + 6.0 * c.diag.blocks);
+  m.samples = c.duration / c.diag.sample_interval;
+  m.series = m.samples * 400.0;
+  const double layers = c.layers.height / c.layers.dz + c.column.start_depth / c.layers.dz + 64;
+  m.fixed = 64e6 + layers * 8.0 * 8.0 * c.diag.blocks;
+  // checkpoint: grains (records, lists, histories), column, series, layers
+  const double ck = 16e6 + (n + base) * (is3d ? 6000.0 : 3000.0) + nodes * 8.0 * (40.0 + 6.0 * c.diag.blocks) +
+                    m.samples * 2.0 * 6.0 * 8.0 + layers * 8.0 * 8.0 * c.diag.blocks;
+  m.checkpoint_max = ck < 1.8e19 ? static_cast<std::uint64_t>(ck) : ~std::uint64_t{0};
+  return m;
+}
+
+void check_transport_memory(const TransportCase& c) {
+  const double avail = static_cast<double>(core::available_memory_bytes());
+  if (!(avail > 0)) return;
+  // (the mesh is counted only as far as the memory could hold it)
+  const double cap = avail / (8.0 * (60.0 + 6.0 * c.diag.blocks)) + 2;
+  const MemoryEstimate m = transport_memory(c, cap);
+  if (m.total() <= avail) return;
+  using core::format_bytes;
+  std::string what = "the run needs about " + format_bytes(m.total()) + " of memory, more than the " +
+                     format_bytes(avail) + " available (MemAvailable, cgroup limit or SEDRANS_MEMORY_BYTES): grains " +
+                     format_bytes(m.grains) + " (grains.count = " + std::to_string(c.bed.n_grains) +
+                     "), fluid column " + format_bytes(m.column) + " (" + core::format_double(std::round(m.nodes)) +
+                     (m.nodes >= cap ? " or more" : "") +
+                     " mesh nodes: coupling.z_top, coupling.growth, coupling.dz_fraction), time series " +
+                     format_bytes(m.series) + " (" + core::format_double(std::round(m.samples)) +
+                     " samples: transport.duration / transport.sample_interval); ";
+  // the keys of the largest share first
+  if (m.grains >= m.column && m.grains >= m.series) what += "lower grains.count";
+  else if (m.column >= m.series) what += "lower coupling.z_top, raise coupling.growth or coupling.dz_fraction";
+  else what += "shorten transport.duration or raise transport.sample_interval";
+  throw InputError(what);
+}
+
 PreparedBed prepare_transport_bed(const TransportCase& c) {
   const auto t0 = std::chrono::steady_clock::now();
   dem::BedReport rep;
-  PreparedBed b{dem::prepare_bed(c.bed, &rep), {}, rep, 0};
+  // (the engine's message names its own field; a scene user sets grains.relax_time)
+  auto bed = [&] {
+    try {
+      return dem::prepare_bed(c.bed, &rep);
+    } catch (const NumericalError& e) {
+      std::string m = e.what();
+      const auto cut = m.find("; the bed needs");
+      if (cut != std::string::npos) m.resize(cut);
+      throw NumericalError(m + "; raise grains.relax_time (now " + core::format_double(c.bed.max_time) +
+                           " sqrt(d/g)) so that the bed can come to rest before the flow starts");
+    }
+  };
+  PreparedBed b{bed(), {}, rep, 0};
   b.sys.set_threads(c.threads);
   b.sys.set_sort_interval(c.sort_interval);
   b.phi0 = dem::measure_phi_profile(b.sys, 0.1);

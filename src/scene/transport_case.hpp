@@ -34,6 +34,28 @@ struct TransportCase {
 // (naming the key) for combinations the schema cannot check alone.
 TransportCase transport_case(const Scene& s);
 
+// The memory a transport run needs, estimated from the case before anything
+// is allocated (issue 30: a scene beyond the machine is refused with exit 2
+// and the keys to change, not ended by std::bad_alloc after writing).
+// Per grain and per column node: the engine's arrays (particles, both
+// neighbour-list levels and their build scratch, per-thread buffers, the
+// coupling's per-grain arrays) and the copies a checkpoint makes, measured
+// on the quasi-2D and 3D water scenes (peak RSS over grains.count) with a
+// margin; per sample: the six time series, their copy in the results and
+// the table's rows.
+struct MemoryEstimate {
+  double grains = 0, column = 0, series = 0, fixed = 0;
+  double nodes = 0;       // column mesh nodes (counted up to node_cap)
+  double samples = 0;     // diagnostic samples of the run
+  double total() const { return grains + column + series + fixed; }
+  // The largest checkpoint this case can write (CheckpointExpect::max_bytes).
+  std::uint64_t checkpoint_max = 0;
+};
+MemoryEstimate transport_memory(const TransportCase& c, double node_cap = 1e12);
+// Throws InputError when transport_memory exceeds the available memory
+// (core::available_memory_bytes; nothing known: no check).
+void check_transport_memory(const TransportCase& c);
+
 // A prepared bed, ready for a CoupledSolver: the system (grains at rest),
 // its measured phi(z) (z_surface, phi_b) and the bed report.
 struct PreparedBed {

@@ -47,7 +47,9 @@ std::vector<StatCurve> run_transport_reference(unsigned seed, const std::filesys
   const std::string scene_file = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_water.toml";
   const auto sc = scene::load_scene(scene_file, {"grains.length=30", "grains.count=450", "transport.duration=60",
                                                  "grains.seed=" + std::to_string(seed), "transport.threads=1"});
-  const auto sum = scene::run_scene(sc, {dir, true});
+  scene::RunOptions ro{dir, true};
+  ro.force = true;  // (the driver's own folder: an earlier run is replaced)
+  const auto sum = scene::run_scene(sc, ro);
   const auto tp = core::read_table((dir / "transport_profile.dat").string());
   const auto fp = core::read_table((dir / "fluid_profile.dat").string());
   const std::string what = "water s = 2, Theta = 0.3, Re = 10, L = 30 d, 450 grains, 60 sqrt(d/g)";

@@ -195,7 +195,10 @@ inline Point run_point(const Driver& drv, const std::string& scene_file, double 
           break;
         }
     if (st == Stored::checkpoint) std::cout << "resuming " << p.dir.string() << " from its checkpoint" << std::endl;
-    p.summary = st == Stored::complete ? std::move(stored) : scene::run_scene(sc, {p.dir, true, st == Stored::checkpoint});
+    // (a run not kept replaces what the folder held: force)
+    scene::RunOptions ro{p.dir, true, st == Stored::checkpoint};
+    ro.force = true;
+    p.summary = st == Stored::complete ? std::move(stored) : scene::run_scene(sc, ro);
     // a run kept in data/full_tier/ has no timeseries.dat (report/tier_save.sh)
     if (std::filesystem::exists(p.dir / "timeseries.dat")) p.timeseries = core::read_table((p.dir / "timeseries.dat").string());
     p.transport_profile = core::read_table((p.dir / "transport_profile.dat").string());

@@ -176,7 +176,9 @@ int main(int argc, char** argv) {
   for (const std::string sc : {"settling_water", "settling_air"}) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto scene = scene::load_scene(std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + sc + ".toml");
-    const auto sum = scene::run_scene(scene, {drv.dir() / sc, true});
+    scene::RunOptions ro{drv.dir() / sc, true};
+    ro.force = true;  // (the driver's own folder: an earlier run is replaced)
+    const auto sum = scene::run_scene(scene, ro);
     const double w = std::get<double>(*sum.find("w_terminal")), wm = std::get<double>(*sum.find("w_model"));
     drv.add({sc + ": terminal velocity of a grain in still fluid", "w [sqrt(g d)]", w, 0, wm,
              "models/settling.hpp (CdofR + eq:drag vs buoyant weight)", nan, 0.01, validation::Driver::seconds_since(t0),
