@@ -10,3 +10,16 @@ set_tests_properties(cli.keys_reference_is_current PROPERTIES LABELS "unit;cli")
 # stop/resume/blow-up round trip of a 200-grain water run.
 sedrans_add_boost_test(test_checkpoint SOURCES test_checkpoint.cpp LIBS sedrans_scene
   SUITES checkpoint_format checkpoint_resume LABELS unit)
+# Runs that never lie (issue 30) and messages that name real keys (issue 32,
+# item 5): threaded resume, output folders, check against run, memory,
+# names and values. About a minute (the threaded resume runs 16 small runs).
+sedrans_add_boost_test(test_runs SOURCES test_runs.cpp LIBS sedrans_scene
+  SUITES threaded_resume output_folders check_matches_run memory names_and_values message_keys LABELS unit)
+# The same through the executable (cli_runs_test.sh): help and usage errors,
+# names, folders and their lock, signals, stale temporaries, memory (quick,
+# ~20 s); kill -9 and SIGTERM pairs during runs at 2 and 4 threads, resumed
+# and compared bit for bit (slow, about a minute: ctest -L slow -R cli.runs).
+add_test(NAME cli.runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_runs_test.sh $<TARGET_FILE:sedrans> ${CMAKE_SOURCE_DIR} quick)
+set_tests_properties(cli.runs PROPERTIES LABELS "unit;cli")
+add_test(NAME cli.runs_fault_injection COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_runs_test.sh $<TARGET_FILE:sedrans> ${CMAKE_SOURCE_DIR} slow)
+set_tests_properties(cli.runs_fault_injection PROPERTIES LABELS "slow;cli" TIMEOUT 300)
