@@ -258,7 +258,8 @@ std::string Scene::kind() const {
 
 std::string Scene::to_toml() const {
   std::ostringstream os;
-  os << "# resolved scene (defaults filled in) from " << source << "\n";
+  // (the path escaped: a newline in it would end the comment)
+  os << "# resolved scene (defaults filled in) from " << core::json_escape(source) << "\n";
   for (const auto& spec : section_specs()) {
     auto it = sections.find(spec.name);
     if (it == sections.end()) continue;

@@ -306,6 +306,17 @@ BOOST_AUTO_TEST_CASE(an_integer_beyond_64_bits_is_refused_as_written) {
   BOOST_TEST(has(m, "integer out of the 64-bit range"), m);
 }
 
+// The executable refuses such names (cli_runs_test.sh); what a library
+// caller writes stays valid UTF-8 JSON and one-line TOML comments.
+BOOST_AUTO_TEST_CASE(names_written_into_the_outputs_stay_valid_utf8_on_one_line) {
+  BOOST_TEST(core::json_escape("bad\xff.toml") == "bad\\ufffd.toml");
+  BOOST_TEST(core::json_escape("gr\xc3\xa8s") == "gr\xc3\xa8s");  // (well-formed UTF-8 kept)
+  auto sc = scene::load_scene(scene_file("static_bed.toml"));
+  sc.source = "two\nlines.toml";
+  const std::string toml = sc.to_toml();
+  BOOST_TEST(toml.substr(0, toml.find('\n')) == "# resolved scene (defaults filled in) from two\\nlines.toml");
+}
+
 BOOST_AUTO_TEST_CASE(a_huge_value_is_not_echoed_whole) {
   const std::string big(10 * 1000 * 1000, 'a');
   const std::string m = refusal({"grains.layout=" + big});
