@@ -97,21 +97,24 @@ MemoryEstimate transport_memory(const TransportCase& c, double node_cap) {
   const double dz_lin = c.column.dz_fraction * std::min(lambda_b, c.flow.nu_col());
   const double lin = c.column.start_depth + c.column.z_lin_above;
   double nodes = std::ceil(lin / dz_lin) + 1;
-  if (nodes < node_cap) {
+  bool capped = !(nodes < node_cap);
+  if (!capped) {
     double z = c.column.z_lin_above, step = lin / (nodes - 1);
     const double top_layers = c.layers.height, z_top = c.column.z_top;
     if (c.column.growth == 1.0 && step <= c.layers.dz) {
       nodes += std::ceil((z_top - z) / step);  // (uniform: counted at once)
     } else {
-      while (z < z_top && nodes < node_cap) {
+      while (z < z_top && !capped) {
         step *= c.column.growth;
         if (z < top_layers) step = std::min(step, c.layers.dz);
         z += step;
         ++nodes;
+        capped = !(nodes < node_cap);
       }
     }
   }
   m.nodes = nodes;
+  m.nodes_capped = capped;
   m.column = nodes * 8.0 * (60.0 + 6.0 * c.diag.blocks);
   m.samples = c.duration / c.diag.sample_interval;
   m.series = m.samples * 400.0;
@@ -136,7 +139,7 @@ void check_transport_memory(const TransportCase& c) {
                      format_bytes(avail) + " available (MemAvailable, cgroup limit or SEDRANS_MEMORY_BYTES): grains " +
                      format_bytes(m.grains) + " (grains.count = " + std::to_string(c.bed.n_grains) +
                      "), fluid column " + format_bytes(m.column) + " (" + core::format_double(std::round(m.nodes)) +
-                     (m.nodes >= cap ? " or more" : "") +
+                     (m.nodes_capped ? " or more" : "") +
                      " mesh nodes: coupling.z_top, coupling.growth, coupling.dz_fraction), time series " +
                      format_bytes(m.series) + " (" + core::format_double(std::round(m.samples)) +
                      " samples: transport.duration / transport.sample_interval); ";

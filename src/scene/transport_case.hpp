@@ -39,13 +39,18 @@ TransportCase transport_case(const Scene& s);
 // and the keys to change, not ended by std::bad_alloc after writing).
 // Per grain and per column node: the engine's arrays (particles, both
 // neighbour-list levels and their build scratch, per-thread buffers, the
-// coupling's per-grain arrays) and the copies a checkpoint makes, measured
-// on the quasi-2D and 3D water scenes (peak RSS over grains.count) with a
-// margin; per sample: the six time series, their copy in the results and
-// the table's rows.
+// coupling's per-grain arrays) and the copies a checkpoint makes. Measured
+// (peak RSS of the water scene, 20 grains per d of length, against
+// grains.count): 1.65 kB per grain in quasi-2D (2000 -> 10000 grains), 1.8 kB
+// in 3D (width 5 d, 1000 -> 5000); estimated 2.5 kB and 4 kB. Per column
+// node: the solver's and feedback arrays and six per diagnostics block; per
+// sample: the six time series, their copy in the results and the table's
+// rows. The checkpoint bound: 3 kB / 6 kB per grain (measured 0.32 kB in
+// quasi-2D) plus the column, series and layers.
 struct MemoryEstimate {
   double grains = 0, column = 0, series = 0, fixed = 0;
   double nodes = 0;       // column mesh nodes (counted up to node_cap)
+  bool nodes_capped = false;  // the count stopped at node_cap: at least `nodes`
   double samples = 0;     // diagnostic samples of the run
   double total() const { return grains + column + series + fixed; }
   // The largest checkpoint this case can write (CheckpointExpect::max_bytes).
