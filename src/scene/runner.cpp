@@ -376,6 +376,7 @@ core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
     throw InputError("--resume " + opt.out_dir.string() + ": " + (opt.out_dir / "checkpoint.bin").string() +
                      " is missing (the run wrote no checkpoint: transport.checkpoint_interval = 0, or it stopped "
                      "before the first one)");
+  const bool existed = fs::exists(opt.out_dir);
   core::FolderLock lock(opt.out_dir);
   const std::size_t stale = core::remove_stale_temporaries(opt.out_dir);
   if (stale > 0 && !opt.quiet)
@@ -405,7 +406,22 @@ core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
       if (o.phase) *o.phase = run_phase_other;
     }
   } reset{opt};
-  job(opt.out_dir, sum);
+  try {
+    job(opt.out_dir, sum);
+  } catch (const InputError&) {
+    // Exit 2 means nothing written: a bad input found only once the run had
+    // begun takes back what this run wrote (the folder held no run files when
+    // it began; a resume reads its checkpoint before it writes anything).
+    if (!opt.resume) {
+      core::remove_run_files(opt.out_dir);
+      std::error_code ec;
+      if (!existed) {
+        fs::remove(opt.out_dir / core::lock_file_name, ec);
+        fs::remove(opt.out_dir, ec);  // (only if empty)
+      }
+    }
+    throw;
+  }
   sum.set("run_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   core::write_file_atomic(opt.out_dir / "summary.json", sum.to_json());
   return sum;
