@@ -58,10 +58,11 @@ const char* kHeader =
     "(Duran, Andreotti & Claudin 2012, Phys. Fluids 24, 103306)\n";
 
 const char* kExitStatus =
-    "exit status: 0 ok, 1 usage, 2 bad input (nothing run or written: scene, names, memory, a folder in use or\n"
-    "  holding a run, a corrupt or foreign checkpoint), 3 numerical failure (the last good checkpoint is kept) or\n"
-    "  internal error, 4 file-system failure, 5 stopped by a signal before a checkpoint could be written,\n"
-    "  130/143 stopped by SIGINT/SIGTERM after writing a checkpoint (resume with --resume DIR); docs/runs.md\n";
+    "exit status: 0 ok, 1 usage, 2 bad input: nothing run or written (scene, names, memory,\n"
+    "  a folder in use or holding a run, a corrupt or foreign checkpoint), 3 numerical failure\n"
+    "  (the last good checkpoint is kept) or internal error, 4 file-system failure, 5 stopped by\n"
+    "  a signal before a checkpoint could be written, 130/143 stopped by SIGINT/SIGTERM after\n"
+    "  writing a checkpoint (resume with --resume DIR); see docs/runs.md\n";
 
 const char* kRunHelp =
     "usage: sedrans run SCENE.toml [--out DIR] [--set section.key=value ...] [--force] [--quiet]\n"
@@ -72,7 +73,7 @@ const char* kRunHelp =
     "also writes DIR/checkpoint.bin every transport.checkpoint_interval and on SIGINT/SIGTERM\n"
     "(smooth_wall, static_bed and settling scenes finish in seconds and write none).\n"
     "\n"
-    "  --out DIR        the output folder (not empty). A run holds a lock on it (DIR/.sedrans.lock):\n"
+    "  --out DIR        the output folder (a non-empty name). A run locks it (DIR/.sedrans.lock):\n"
     "                   a second run into DIR is refused (exit 2) naming the first one's pid\n"
     "  --set s.k=v      override one scene key (TOML literal; each key once)\n"
     "  --force          DIR holds a run: remove its sedrans files first (without --force: exit 2)\n"
@@ -81,6 +82,9 @@ const char* kRunHelp =
     "                   transport.threads. Takes no scene file, --set, --out or --force\n"
     "  --quiet, -q      no progress or messages on stderr except errors\n"
     "  --help, -h       this text\n"
+    "signals: SIGINT/SIGTERM in the transport step loop stop the run at the end of the step with a\n"
+    "  checkpoint (exit 130/143; a second signal waits, a third ends it: exit 5); elsewhere (bed\n"
+    "  preparation, first fluid solve, other kinds) the run ends at once with exit 5\n"
     "testing: --stop-after T (stop at T sqrt(d/g) as a signal would), --inject-blowup-at T,\n"
     "  --raise-in-checkpoint\n"
     "\n";
