@@ -152,6 +152,7 @@ for k in 1 2 3 4 5; do
   kill -TERM $pid; kill -TERM $pid; wait $pid; rc=$?
   if [ $rc = 0 ]; then continue; fi  # (the run had ended)
   check "two SIGTERMs ($k): exit 143" "[ $rc = 143 ]"
+  check "two SIGTERMs ($k): stopped with its outputs (not killed by the second)" "grep -q '\"complete\": false' $d/summary.json"
   check "two SIGTERMs ($k): resumable and bit-identical" "\"$exe\" run --resume $d -q && same_results $tmp/u2 $d"
 done
 fi
