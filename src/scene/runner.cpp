@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <exception>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -281,7 +282,7 @@ Job prepare_transport(const Scene& s) {
     // The outputs (a few tables and summary.json, well under a second) are
     // written with signals held, like the checkpoint: a stopped run's
     // checkpoint is on disk, and a signal now waits for its outputs
-    // (run_scene sets run_phase_other once summary.json is written).
+    // (and until the caller has reported it: run_scene leaves it held).
     set_phase(run_phase_checkpoint);
     const bool complete = done >= st.steps_total;
     progress.finish();
@@ -403,7 +404,9 @@ core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
     const RunOptions& o;
     ~Reset() {
       g_options = nullptr;
-      if (o.phase) *o.phase = run_phase_other;
+      // a failed run has nothing left to protect; a transport run that
+      // returns leaves its signals held (its caller reports and exits)
+      if (o.phase && std::uncaught_exceptions() > 0) *o.phase = run_phase_other;
     }
   } reset{opt};
   try {

@@ -39,7 +39,9 @@ struct RunOptions {
 // elsewhere (preparing the bed, the first fluid solve, a kind without
 // checkpoints) a stop can only end the process; in the transport step loop
 // a signal is heeded at the end of the current step (checkpoint + outputs);
-// while a checkpoint is written a signal must wait for the write to end.
+// while a checkpoint is written a signal must wait for the write to end. A
+// transport run that returns leaves run_phase_checkpoint (its outputs are
+// written, a signal waits for the caller's exit); one that throws, other.
 enum RunPhase : int { run_phase_other = 0, run_phase_loop = 1, run_phase_checkpoint = 2 };
 
 // Takes the folder's lock (core::FolderLock; a folder in use by another run
