@@ -82,7 +82,7 @@ bool is_run_file(const fs::path& rel) {
 std::vector<fs::path> run_files(const fs::path& dir) {
   std::vector<fs::path> out;
   std::error_code ec;
-  for (const fs::path sub : {fs::path(), fs::path("vtk")}) {
+  for (const fs::path& sub : {fs::path(), fs::path("vtk")}) {
     if (!fs::is_directory(dir / sub, ec)) continue;
     for (const auto& e : fs::directory_iterator(dir / sub, ec)) {
       const fs::path rel = sub / e.path().filename();
