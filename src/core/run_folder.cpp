@@ -47,14 +47,21 @@ FolderLock::~FolderLock() {
 const std::vector<std::string>& run_file_names() {
   static const std::vector<std::string> names{
       "scene.resolved.toml", "summary.json",          "checkpoint.bin",   "profile.dat",  "log_intercept.dat",
-      "settling.dat",        "timeseries.dat",        "transport_profile.dat", "fluid_profile.dat", "exchange.dat"};
+      "settling.dat",        "timeseries.dat",        "transport_profile.dat", "fluid_profile.dat", "exchange.dat",
+      "snapshots.pvd"};
   return names;
 }
 
 namespace {
-bool is_vtk_snapshot(const std::string& n) {  // grains_NNNNN.vtk
-  if (n.size() != 16 || n.rfind("grains_", 0) != 0 || n.substr(12) != ".vtk") return false;
-  return std::all_of(n.begin() + 7, n.begin() + 12, [](char c) { return c >= '0' && c <= '9'; });
+// vtk/PREFIXNNNNN.EXT: the ParaView series (grains_ and fluid_, .vtu) and
+// the legacy grains_NNNNN.vtk of older runs.
+bool is_numbered(const std::string& n, const std::string& prefix, const std::string& ext) {
+  if (n.size() != prefix.size() + 5 + ext.size() || n.rfind(prefix, 0) != 0 || n.substr(prefix.size() + 5) != ext) return false;
+  return std::all_of(n.begin() + static_cast<long>(prefix.size()), n.begin() + static_cast<long>(prefix.size()) + 5,
+                     [](char c) { return c >= '0' && c <= '9'; });
+}
+bool is_vtk_snapshot(const std::string& n) {
+  return is_numbered(n, "grains_", ".vtu") || is_numbered(n, "fluid_", ".vtu") || is_numbered(n, "grains_", ".vtk");
 }
 // The file a temporary ".NAME.tmp.PID" stands for ("" where it is none).
 std::string temporary_of(const std::string& n) {

@@ -19,8 +19,8 @@ small="$base --set transport.duration=10"
 same_results() {  # dir_a dir_b: the tables and summary.json (without wall-clock keys) byte for byte
   local f ok=0
   for f in "$1"/*.dat; do cmp -s "$f" "$2/$(basename "$f")" || { echo "  differs: $(basename "$f")"; ok=1; }; done
-  diff <(grep -v -e wall_s -e run_time_s -e fluid_share "$1/summary.json") \
-       <(grep -v -e wall_s -e run_time_s -e fluid_share "$2/summary.json") > /dev/null || { echo "  differs: summary.json"; ok=1; }
+  diff <(grep -v -e wall_s -e run_time_s -e fluid_share -e start_time_utc "$1/summary.json") \
+       <(grep -v -e wall_s -e run_time_s -e fluid_share -e start_time_utc "$2/summary.json") > /dev/null || { echo "  differs: summary.json"; ok=1; }
   return $ok
 }
 wait_for() {  # wait_for FILE SECONDS

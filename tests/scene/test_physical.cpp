@@ -5,6 +5,8 @@
 // scene; summary.json gains the results in SI.
 #include <boost/test/unit_test.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -137,8 +139,9 @@ BOOST_AUTO_TEST_CASE(resolved_scene_reads_back_into_the_same_scene) {
 BOOST_AUTO_TEST_CASE(settling_run_in_si_reports_its_velocities_and_times_in_si) {
   const auto s = load_scene_text("[settling]\n" + kPhysical, "si.toml");
   sedrans::scene::RunOptions o;
-  o.out_dir = fs::temp_directory_path() / "sedrans_test_physical_settling";
+  o.out_dir = fs::temp_directory_path() / ("sedrans_test_physical_settling_" + std::to_string(::getpid()));
   o.quiet = true;
+  o.force = true;  // the second run below replaces the first in the same folder
   const auto sum = sedrans::scene::run_scene(s, o);
   const double v = std::sqrt(9.81 * 2e-3), t = std::sqrt(2e-3 / 9.81);
   BOOST_TEST(number(sum, "w_terminal_m_per_s") == number(sum, "w_terminal") * v, tt::tolerance(1e-14));

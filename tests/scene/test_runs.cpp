@@ -57,7 +57,8 @@ std::string summary_without_timing(const fs::path& p) {
   std::istringstream in(core::read_file(p));
   std::string line, out;
   while (std::getline(in, line))
-    if (!has(line, "wall_s") && !has(line, "run_time_s") && !has(line, "fluid_share")) out += line + "\n";
+    if (!has(line, "wall_s") && !has(line, "run_time_s") && !has(line, "fluid_share") && !has(line, "start_time_utc"))
+      out += line + "\n";
   return out;
 }
 
@@ -163,7 +164,15 @@ BOOST_AUTO_TEST_CASE(every_file_a_run_writes_is_a_run_file) {
     if (rel == core::lock_file_name) continue;
     BOOST_TEST(core::is_run_file(rel), rel.string() << " is written by a run but not a run file (--force would keep it)");
   }
-  BOOST_TEST(fs::exists(dir / "vtk" / "grains_00000.vtk"));
+  BOOST_TEST(fs::exists(dir / "vtk" / "grains_00000.vtu"));
+  BOOST_TEST(fs::exists(dir / "vtk" / "fluid_00000.vtu"));
+  BOOST_TEST(fs::exists(dir / "snapshots.pvd"));
+  // --force empties the folder of them: a rerun without snapshots leaves none behind
+  auto of = options(dir);
+  of.force = true;
+  scene::run_scene(scene::load_scene(water_scene(), small(1)), of);
+  BOOST_TEST(!fs::exists(dir / "snapshots.pvd"));
+  BOOST_TEST(!fs::exists(dir / "vtk" / "grains_00000.vtu"));
 }
 
 BOOST_AUTO_TEST_CASE(stale_temporaries_of_a_killed_run_are_removed_by_the_next_run) {
