@@ -23,15 +23,15 @@ int main(int argc, char** argv) {
         std::cout << "blessed " << file.string() << " (" << c.x.size() << " points)\n";
       }
     }
-    // Reduced transport run: seed 1's profiles, tolerances from the spread
-    // of several bed seeds (statistical; see transport_reference.hpp).
+    // Reduced transport run: the ensemble mean of kBlessSeeds bed seeds,
+    // tolerances from their spread (statistical; see transport_reference.hpp).
     const auto work = std::filesystem::temp_directory_path() / "sedrans_bless_transport";
     for (const auto& c : sedrans::validation::bless_transport_reference(work)) {
       const auto file = dir / (c.name + ".ci.dat");
       sedrans::core::write_file_atomic(
           file, sedrans::validation::stat_curve_file(c, std::string("blessed by `make bless` on ") + date + ", commit " + SEDRANS_COMMIT +
-                                                            " (grains.seed = 1; tolerance from seeds 1-" +
-                                                            std::to_string(sedrans::validation::kTransportSeeds) + ")"));
+                                                            " (grains.seed = 1-" +
+                                                            std::to_string(sedrans::validation::kBlessSeeds) + ")"));
       std::cout << "blessed " << file.string() << " (" << c.x.size() << " points)\n";
     }
     std::filesystem::remove_all(work);

@@ -1,6 +1,9 @@
 #include "transport_reference.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
 #include <cmath>
 #include <stdexcept>
 #include <variant>
@@ -45,12 +48,12 @@ StatCurve sampled(std::string name, std::string title, std::string y_label, cons
 
 std::vector<StatCurve> run_transport_reference(unsigned seed, const std::filesystem::path& dir) {
   const std::string scene_file = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_water.toml";
-  const auto sc = scene::load_scene(scene_file, {"grains.length=30", "grains.count=450", "transport.duration=60",
+  const auto sc = scene::load_scene(scene_file, {"grains.length=30", "grains.count=450", "transport.duration=100",
                                                  "grains.seed=" + std::to_string(seed), "transport.threads=1"});
   const auto sum = scene::run_scene(sc, {dir, true});
   const auto tp = core::read_table((dir / "transport_profile.dat").string());
   const auto fp = core::read_table((dir / "fluid_profile.dat").string());
-  const std::string what = "water s = 2, Theta = 0.3, Re = 10, L = 30 d, 450 grains, 60 sqrt(d/g)";
+  const std::string what = "water s = 2, Theta = 0.3, Re = 10, L = 30 d, 450 grains, 100 sqrt(d/g)";
   std::vector<StatCurve> out;
   // Shapes, not amplitudes: the flux density normalised by q_sat (1/d) and
   // phi normalised by phi_b. The amplitudes (q_sat, phi_b) vary from bed to
@@ -74,33 +77,63 @@ std::vector<StatCurve> run_transport_reference(unsigned seed, const std::filesys
   return out;
 }
 
-std::vector<StatCurve> bless_transport_reference(const std::filesystem::path& work) {
-  std::vector<std::vector<StatCurve>> runs;
-  for (int seed = 1; seed <= kTransportSeeds; ++seed)
-    runs.push_back(run_transport_reference(static_cast<unsigned>(seed), work / ("seed_" + std::to_string(seed))));
+std::vector<StatCurve> ensemble_transport_reference(unsigned first_seed, int count, const std::filesystem::path& work,
+                                                    int threads) {
+  std::vector<std::vector<StatCurve>> runs(static_cast<std::size_t>(count));
+  std::vector<std::exception_ptr> failed(runs.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k; (k = next++) < runs.size();) {
+      const unsigned seed = first_seed + static_cast<unsigned>(k);
+      try {
+        runs[k] = run_transport_reference(seed, work / ("seed_" + std::to_string(seed)));
+      } catch (...) {
+        failed[k] = std::current_exception();
+      }
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+  }
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
   std::vector<StatCurve> out = runs.front();
   for (std::size_t c = 0; c < out.size(); ++c) {
     auto& cur = out[c];
-    const std::size_t n = cur.x.size();
-    std::vector<double> sd(n, 0.0);
-    double ymax = 0;
-    for (std::size_t i = 0; i < n; ++i) {
+    cur.samples = count;
+    cur.sd.assign(cur.x.size(), 0.0);
+    for (std::size_t i = 0; i < cur.x.size(); ++i) {
       double m = 0;
       for (const auto& r : runs) m += r[c].y[i];
-      m /= static_cast<double>(runs.size());
+      m /= static_cast<double>(count);
       double ss = 0;
       for (const auto& r : runs) ss += (r[c].y[i] - m) * (r[c].y[i] - m);
-      sd[i] = std::sqrt(ss / static_cast<double>(runs.size() - 1));
-      ymax = std::max(ymax, std::fabs(cur.y[i]));
+      cur.y[i] = m;
+      cur.sd[i] = count > 1 ? std::sqrt(ss / static_cast<double>(count - 1)) : 0.0;
     }
+  }
+  return out;
+}
+
+std::vector<StatCurve> bless_transport_reference(const std::filesystem::path& work) {
+  std::vector<StatCurve> out = ensemble_transport_reference(1, kBlessSeeds, work);
+  const double scale = kTransportSigma * std::sqrt(1.0 / kTestSeeds + 1.0 / kBlessSeeds);
+  for (auto& cur : out) {
+    const std::size_t n = cur.x.size();
+    double ymax = 0;
+    for (double v : cur.y) ymax = std::max(ymax, std::fabs(v));
     // scalars are separate quantities: no neighbour widening, atol from each value
     const bool scalars = cur.name == "transport_water_scalars";
+    cur.tol.clear();
     for (std::size_t i = 0; i < n; ++i) {
-      double s = sd[i];
+      double s = cur.sd[i];
       if (!scalars)
-        for (std::size_t j = i >= 1 ? i - 1 : 0; j <= std::min(n - 1, i + 1); ++j) s = std::max(s, sd[j]);
+        for (std::size_t j = i >= 1 ? i - 1 : 0; j <= std::min(n - 1, i + 1); ++j) s = std::max(s, cur.sd[j]);
       const double atol = 1e-3 * (scalars ? std::fabs(cur.y[i]) : ymax);
-      cur.tol.push_back(kTransportSigma * std::sqrt(2.0) * s + atol);
+      cur.tol.push_back(scale * s + atol);
     }
   }
   return out;
@@ -110,13 +143,16 @@ std::string stat_curve_file(const StatCurve& c, const std::string& provenance) {
   core::Table t;
   t.title = c.title;
   t.comments = {provenance,
-                "regression tolerance per point: |a - b| <= tol = " + core::format_double(kTransportSigma) +
-                    " sqrt(2) s + 1e-3 max|b|, s = standard deviation over " + std::to_string(kTransportSeeds) +
-                    " bed seeds (largest over +-1 neighbour); statistical, see data/blessed/README.md"};
+                "value: mean over " + std::to_string(c.samples) + " bed seeds; regression tolerance per point for the mean of " +
+                    std::to_string(kTestSeeds) + " other seeds: tol = " + core::format_double(kTransportSigma) + " sd sqrt(1/" +
+                    std::to_string(kTestSeeds) + " + 1/" + std::to_string(c.samples) +
+                    ") + 1e-3 max|value|, sd = seed-to-seed standard deviation (profiles: largest over +-1 neighbour); "
+                    "statistical, see data/blessed/README.md"};
   std::string y_name, y_unit;
   core::parse_column_token(c.y_label, &y_name, &y_unit);
-  t.columns = {c.x_label, c.y_label, "tol[" + (y_unit.empty() ? std::string("-") : y_unit) + "]"};
-  for (std::size_t i = 0; i < c.x.size(); ++i) t.rows.push_back({c.x[i], c.y[i], c.tol.at(i)});
+  const std::string u = "[" + (y_unit.empty() ? std::string("-") : y_unit) + "]";
+  t.columns = {c.x_label, c.y_label, "tol" + u, "sd" + u};
+  for (std::size_t i = 0; i < c.x.size(); ++i) t.rows.push_back({c.x[i], c.y[i], c.tol.at(i), c.sd.at(i)});
   return t.to_string();
 }
 
