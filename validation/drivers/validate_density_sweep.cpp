@@ -33,6 +33,8 @@
 #include <string>
 #include <vector>
 
+#include <gsl/gsl_cdf.h>
+
 #include "driver.hpp"
 #include "models/fits.hpp"
 #include "transport_sweep.hpp"
@@ -44,7 +46,7 @@ namespace {
 const double kNaN = std::nan("");
 
 struct RunResult {
-  double theta = 0, q = 0, q_err = 0, lambda = 0, lambda_err = 0, w2 = 0, w2_err = 0, n = 0, u_bar = 0;
+  double theta = 0, q = 0, q_err = 0, lambda = 0, lambda_err = 0, w2 = 0, w2_err = 0, n = 0, u_bar = 0, n_err = 0, u_bar_err = 0;
   bool steady = false;
   double wall_s = 0;
 };
@@ -53,6 +55,9 @@ struct SPoint {
   double s = 0;
   std::vector<RunResult> runs, dead;  // transporting runs; runs whose flux died out
   double theta_d = kNaN, theta_d_err = kNaN, lambda2 = kNaN, lambda2_err = kNaN, w2_2 = kNaN, w2_2_err = kNaN;
+  // figUU: u-bar extrapolated to Theta = Theta_d (linear in sqrt(Theta/Theta_d)),
+  // in sqrt((s-1) g d); figNU: mu_d from the slope of n(Theta) (nbedload).
+  double u_th = kNaN, u_th_err = kNaN, mu_d = kNaN, mu_d_err = kNaN;
   std::string method, note;
   double wall_s = 0;
 };
@@ -123,6 +128,7 @@ int main(int argc, char** argv) {
         rr.lambda = pt.get("lambda"); rr.lambda_err = pt.get("lambda_err");
         rr.w2 = pt.get("w2"); rr.w2_err = pt.get("w2_err");
         rr.n = pt.get("n"); rr.u_bar = pt.get("u_bar");
+        rr.n_err = pt.get("n_err"); rr.u_bar_err = pt.get("u_bar_err");
         rr.steady = pt.get("steady") > 0.5;
         if (std::isfinite(pt.get("bed_wall_s"))) bed_part += pt.get("bed_wall_s");
       } else {
@@ -199,6 +205,31 @@ int main(int argc, char** argv) {
     }
     std::tie(sp.lambda2, sp.lambda2_err) = interp(th, lam, lame, at);
     std::tie(sp.w2_2, sp.w2_2_err) = interp(th, w2, w2e, at);
+    // figUU and figNU at this density ratio (fits with honest errors: the
+    // scatter of the runs inflates their error bars)
+    if (std::isfinite(sp.theta_d) && sp.theta_d > 0 && sp.runs.size() >= 3) {
+      std::vector<double> x, ub, ube, nn, nne;
+      for (const auto& r : sp.runs) {
+        x.push_back(std::sqrt(r.theta / sp.theta_d));
+        ub.push_back(r.u_bar / std::sqrt(s - 1.0));
+        ube.push_back(fin(r.u_bar_err) / std::sqrt(s - 1.0));
+        nn.push_back(r.n);
+        nne.push_back(fin(r.n_err));
+      }
+      try {
+        const auto f = validation::transport::fit_linear_honest(x, ub, ube);
+        sp.u_th = f.intercept + f.slope;
+        sp.u_th_err = std::sqrt(std::max(0.0, f.intercept_err * f.intercept_err + f.slope_err * f.slope_err +
+                                                   2.0 * f.cov_intercept_slope));
+        const auto g = validation::transport::fit_linear_honest(th, nn, nne);
+        if (g.slope > 0) {
+          sp.mu_d = 6.0 / (M_PI * g.slope);
+          sp.mu_d_err = sp.mu_d * g.slope_err / g.slope;
+        }
+      } catch (const std::exception& e) {
+        sp.note += std::string("u-bar / n fits: ") + e.what() + "; ";
+      }
+    }
     return sp;
   };
   std::vector<SPoint> pts(s_list.size());
@@ -239,6 +270,44 @@ int main(int argc, char** argv) {
              fin(p.lambda2_err), kNaN, "", kNaN, kNaN, p.wall_s, "interpolated in Theta between the runs"});
     drv.add({"vertical energy at Theta = 2 Theta_d, s = " + core::format_double(p.s) + " (figLS)", "<w^2>/g [d]", p.w2_2,
              fin(p.w2_2_err), kNaN, "", kNaN, kNaN, p.wall_s, "flux-weighted <w^2> (src/diagnostics/transport.hpp)"});
+    drv.add({"grain velocity at the threshold, s = " + core::format_double(p.s) + " (figUU: u-bar at Theta = Theta_d)",
+             "u-bar(Theta_d) [sqrt((s-1) g d)]", p.u_th, fin(p.u_th_err), kNaN, "", kNaN, kNaN, p.wall_s,
+             "u-bar linear in sqrt(Theta/Theta_d) through the runs, extrapolated to 1"});
+    drv.add({"effective friction mu_d from n(Theta), s = " + core::format_double(p.s) + " (figNU, nbedload)", "mu_d", p.mu_d,
+             fin(p.mu_d_err), kNaN, "", 1.0, kNaN, p.wall_s, "paper: mu_d ~ 1 'in both cases' (bed load and saltation)"});
+  }
+  // figUU: "the different curves ... cross at Theta ~ Theta_d": the grain
+  // velocities at threshold of all density ratios agree with one value. A
+  // chi-square test of the extrapolated values against their weighted mean
+  // (no free tolerance: the 99 % quantile of chi^2 with n - 1 degrees of
+  // freedom, per degree of freedom).
+  {
+    double sw = 0, swx = 0;
+    std::vector<std::pair<double, double>> ut;
+    for (const auto& p : pts)
+      if (std::isfinite(p.u_th) && p.u_th_err > 0) ut.emplace_back(p.u_th, p.u_th_err);
+    if (ut.size() >= 2) {
+      for (const auto& [v, e] : ut) {
+        sw += 1.0 / (e * e);
+        swx += v / (e * e);
+      }
+      const double mean = swx / sw, mean_err = 1.0 / std::sqrt(sw);
+      double chi2 = 0;
+      for (const auto& [v, e] : ut) chi2 += (v - mean) * (v - mean) / (e * e);
+      const double dof = static_cast<double>(ut.size() - 1);
+      const double crit = gsl_cdf_chisq_Qinv(0.01, dof) / dof;
+      drv.add({"figUU: the u-bar curves of all s cross at Theta_d (one grain velocity at threshold, chi-square test)",
+               "chi2/dof of u-bar(Theta_d) about the weighted mean", chi2 / dof, 0, 0, "99 % quantile of chi2/dof", kNaN,
+               crit, validation::Driver::seconds_since(tb),
+               std::to_string(ut.size()) + " density ratios; weighted mean " + core::format_double(mean) + " +- " +
+                   core::format_double(mean_err) + " sqrt((s-1) g d)",
+               true});
+      drv.add({"figUU: the common grain velocity at threshold (weighted mean over s)", "u-bar(Theta_d) [sqrt((s-1) g d)]", mean,
+               mean_err, 1.0, "paper: 'a prefactor slightly smaller than unity, whatever the transport regime'", kNaN, kNaN,
+               validation::Driver::seconds_since(tb),
+               "informative: the paper gives no number; with its mu_d = 1, mu_s = 6 mu_d, C_d^inf its own (ud, upbedload) "
+               "give 2.37 (driver paper_open)"});
+    }
   }
   const auto& lo = pts.front();
   const auto& hi = pts.back();
@@ -267,8 +336,12 @@ int main(int argc, char** argv) {
     }
   }
   drv.add({"bed load: lambda ~ d at s = 2 (figLS dashed line; figQZ: d/2 to d)", "|ln(lambda / d)| / ln 2",
-           validation::factor2_metric(lo.lambda2, 1.0), 0, 1.0, "paper: lambda ~ d", kNaN, 1.0, lo.wall_s,
-           "lambda = " + core::format_double(lo.lambda2) + " d; tolerance: factor 2 (paper: 'from d/2 to d')", true});
+           validation::factor2_metric(lo.lambda2, 1.0), lo.lambda2 > 0 ? fin(lo.lambda2_err) / lo.lambda2 / std::log(2.0) : 0.0,
+           1.0, "paper: lambda ~ d", kNaN, 1.0, lo.wall_s,
+           "lambda = " + core::format_double(lo.lambda2) + " +- " + core::format_double(fin(lo.lambda2_err)) +
+               " d (batch-means error of the runs, no seed spread); tolerance: factor 2 (paper: 'from d/2 to d'), so "
+               "a lambda near the paper's own lower end d/2 sits on the boundary",
+           true});
   // large-s slope of lambda(s)
   std::vector<double> ls, ll;
   for (const auto& p : pts)
