@@ -279,8 +279,10 @@ int main(int argc, char** argv) {
   // figUU: "the different curves ... cross at Theta ~ Theta_d": the grain
   // velocities at threshold of all density ratios agree with one value. A
   // chi-square test of the extrapolated values against their weighted mean
-  // (no free tolerance: the 99 % quantile of chi^2 with n - 1 degrees of
-  // freedom, per degree of freedom).
+  // (the 99 % quantile of chi^2 with n - 1 degrees of freedom). Reported,
+  // not a verdict: each extrapolation is a line through the 3 runs of its
+  // density ratio, so its error bar rests on one degree of freedom and is
+  // itself uncertain by about 70 %; a verdict needs replicas (seeds) per s.
   {
     double sw = 0, swx = 0;
     std::vector<std::pair<double, double>> ut;
@@ -298,9 +300,12 @@ int main(int argc, char** argv) {
       const double crit = gsl_cdf_chisq_Qinv(0.01, dof) / dof;
       drv.add({"figUU: the u-bar curves of all s cross at Theta_d (one grain velocity at threshold, chi-square test)",
                "chi2/dof of u-bar(Theta_d) about the weighted mean", chi2 / dof, 0, 0, "99 % quantile of chi2/dof", kNaN,
-               crit, validation::Driver::seconds_since(tb),
-               std::to_string(ut.size()) + " density ratios; weighted mean " + core::format_double(mean) + " +- " +
-                   core::format_double(mean_err) + " sqrt((s-1) g d)",
+               kNaN, validation::Driver::seconds_since(tb),
+               std::string(chi2 / dof > crit ? "one common value rejected" : "consistent with one common value") +
+                   " at 99 % (chi2/dof " + core::format_double(chi2 / dof) + " against " + core::format_double(crit) +
+                   "), informative: each value's error bar rests on one degree of freedom; " + std::to_string(ut.size()) +
+                   " density ratios; weighted mean " + core::format_double(mean) + " +- " + core::format_double(mean_err) +
+                   " sqrt((s-1) g d)",
                true});
       drv.add({"figUU: the common grain velocity at threshold (weighted mean over s)", "u-bar(Theta_d) [sqrt((s-1) g d)]", mean,
                mean_err, 1.0, "paper: 'a prefactor slightly smaller than unity, whatever the transport regime'", kNaN, kNaN,
