@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   // and the slip-drag reading part.
   core::Table t;
   t.title = "bed-load grain velocity at threshold, prefactor in sqrt((s-1) g d), mu_d = 1, mu_s = 6";
-  t.columns = {"Re [-]", "P_Re [sqrt((s-1)gd)]", "P_inf [sqrt((s-1)gd)]", "Cd_static [-]", "Cd_moving [-]"};
+  t.columns = {"Re[-]", "P_Re[sqrt((s-1)*g*d)]", "P_inf[sqrt((s-1)*g*d)]", "Cd_static[-]", "Cd_moving[-]"};
   for (double lg = -0.5; lg <= 4.0001; lg += 0.125) {
     const double r = std::pow(10.0, lg);
     t.rows.push_back({r, models::threshold_grain_velocity_prefactor_at_re(w.mu_s, w.mu_d, r), p_inf,
