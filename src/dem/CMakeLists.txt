@@ -17,5 +17,5 @@ target_link_libraries(sedrans_dem PUBLIC sedrans_core Threads::Threads OpenMP::O
 # hand-written AVX passes (contact_pass.cpp, system.cpp), the compiler-vectorised batched pass
 # (whose AVX-512 / AVX2 / SSE2 clones would otherwise contract differently)
 # and the scalar code give the same roundings on every x86-64 CPU (test
-# vector_and_scalar_gather_scatter_agree).
+# every_engine_form_follows_the_reference_pass).
 target_compile_options(sedrans_dem PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno -fno-trapping-math -ffp-contract=off)

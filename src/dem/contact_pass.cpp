@@ -8,10 +8,14 @@
 
 #include <unistd.h>
 
+#include "dem/contact/pair_law.hpp"
+#include "dem/lanes.hpp"
 #include "dem/simd.hpp"
 #include "dem/system.hpp"
 
 namespace sedrans::dem::detail {
+
+bool reference_paths = false;  // set_reference_pass
 
 #if defined(__x86_64__)
 const bool cpu_has_avx = __builtin_cpu_supports("avx");
@@ -96,25 +100,13 @@ struct alignas(64) Batch3 {
 };
 
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-void batch_kernel_3d(Batch3& b, int n, const NormalLinear nl, const TangentialSpring tl, double h) {
+void batch_kernel_3d(Batch3& b, int n, const ContactModel m, double h) {
+  const ContactLanes<double> law(m, h);
   for (int q = 0; q < n; ++q) {
-    const double r = std::sqrt(b.r2[q]), inv = 1.0 / r;
-    const double nx = b.dx[q] * inv, ny = b.dy[q] * inv, nz = b.dz[q] * inv;
-    const double delta = b.rs[q] - r;
-    const double Wx = b.Wx[q], Wy = b.Wy[q], Wz = b.Wz[q];
-    const double vrx = b.dvx[q] - (Wy * nz - Wz * ny);
-    const double vry = b.dvy[q] - (Wz * nx - Wx * nz);
-    const double vrz = b.dvz[q] - (Wx * ny - Wy * nx);
-    const double vn = vrx * nx + vry * ny + vrz * nz;
-    const double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
-    const double fn = nl.force(delta, vn);
-    double hx = b.hx[q], hy = b.hy[q], hz = b.hz[q], ftx, fty, ftz;
-    tl.force_3d(hx, hy, hz, nx, ny, nz, vtx, vty, vtz, h, std::abs(fn), ftx, fty, ftz);
+    double hx = b.hx[q], hy = b.hy[q], hz = b.hz[q];
+    law.pair_3d(b.dx[q], b.dy[q], b.dz[q], b.r2[q], b.rs[q], b.dvx[q], b.dvy[q], b.dvz[q], b.Wx[q], b.Wy[q],
+                b.Wz[q], hx, hy, hz, true, b.Fx[q], b.Fy[q], b.Fz[q], b.cx[q], b.cy[q], b.cz[q]);
     b.hx[q] = hx; b.hy[q] = hy; b.hz[q] = hz;
-    b.Fx[q] = fn * nx + ftx; b.Fy[q] = fn * ny + fty; b.Fz[q] = fn * nz + ftz;
-    b.cx[q] = fty * nz - ftz * ny;  // m = F_t x n (both grains, Load)
-    b.cy[q] = ftz * nx - ftx * nz;
-    b.cz[q] = ftx * ny - fty * nx;
   }
 }
 
@@ -162,9 +154,18 @@ inline void scatter_3d(const Batch3& b, int n, double* hist, const Sink& acc) {
 // law's, operation for operation (no fused multiply-add: sedrans_dem is
 // built with -ffp-contract=off), and the touching pairs are added in list
 // order, so the loads and histories are bit-identical to the batched pass
-// (test vector_and_scalar_gather_scatter_agree).
-struct PairLaw4 {
-  __m256d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, kt, h;
+// (test every_engine_form_follows_the_reference_pass).
+// The constants of a pass: the periodic box and the contact law in lanes
+// (one and two groups of four).
+struct Pass4 {
+  __m256d L, hL, W, hW;
+  ContactLanes<lanes::Groups<lanes::Lanes4, 1>> law1;
+  ContactLanes<lanes::Groups<lanes::Lanes4, 2>> law2;
+  template <int G>
+  SEDRANS_LAW const auto& law() const {
+    if constexpr (G == 1) return law1;
+    else return law2;
+  }
 };
 
 // The gathers combine the two grains' rows before one transpose: row_i +
@@ -222,13 +223,6 @@ __attribute__((target("avx"), always_inline)) inline void add_loads(const Sink& 
   }
 }
 
-// The history after the step: x where sticking, -(t + gamma_t v)/k_t where sliding.
-__attribute__((target("avx"), always_inline)) inline __m256d slid_history(__m256d t, __m256d v, __m256d x,
-                                                                           __m256d slide, const PairLaw4& c) {
-  const __m256d s = _mm256_xor_pd(_mm256_set1_pd(-0.0), _mm256_add_pd(t, _mm256_mul_pd(c.gt, v)));
-  return blend(x, _mm256_mul_pd(s, c.ik), slide);
-}
-
 // G groups of four entries (G = 1 or 2), e = 4 g + p: row ii[e], neighbour
 // jj[e], history component c at hist[e + 8 c] (the entries lie in one block
 // of eight, NeighborList::hist_at; hist points at the first). Lanes whose bit is clear in
@@ -242,10 +236,10 @@ template <int G, bool Full>
 __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad* pos, const Motion* mot,
                                                                      double* hist, const Sink& sink,
                                                                      const std::uint32_t* ii, const std::uint32_t* jj,
-                                                                     const int* valid, const PairLaw4& c,
+                                                                     const int* valid, const Pass4& c,
                                                                      double* dummy_h) {
   const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
-  const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
+  const __m256d zero = _mm256_setzero_pd();
   __m256d sp[G][4], dx[G], dy[G], dz[G], r2[G], rs[G], touch[G];
   int tm[G], any = 0;
   double* hk[G][4];
@@ -285,62 +279,28 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_3d(const PosRad
       else hc[g][q] = _mm256_setr_pd(hk[g][0][8 * q], hk[g][1][8 * q], hk[g][2][8 * q], hk[g][3][8 * q]);
     }
   }
-  // the pair law (batch_kernel_3d, NormalLinear::force, TangentialSpring::force_3d)
-  __m256d r[G], nx[G], ny[G], nz[G], vrx[G], vry[G], vrz[G], vn[G], vtx[G], vty[G], vtz[G], fn[G];
-  __m256d xn[G], x[G], y[G], z[G], tx[G], ty[G], tz[G], f2[G], fmax[G], slide[G];
-  SEDRANS_EACH r[g] = _mm256_sqrt_pd(r2[g]);
-  SEDRANS_EACH r2[g] = _mm256_div_pd(one, r[g]);  // (now 1/r)
-  SEDRANS_EACH nx[g] = _mm256_mul_pd(dx[g], r2[g]);
-  SEDRANS_EACH ny[g] = _mm256_mul_pd(dy[g], r2[g]);
-  SEDRANS_EACH nz[g] = _mm256_mul_pd(dz[g], r2[g]);
-  SEDRANS_EACH vrx[g] = _mm256_sub_pd(dvx[g], _mm256_sub_pd(_mm256_mul_pd(Wy[g], nz[g]), _mm256_mul_pd(Wz[g], ny[g])));
-  SEDRANS_EACH vry[g] = _mm256_sub_pd(dvy[g], _mm256_sub_pd(_mm256_mul_pd(Wz[g], nx[g]), _mm256_mul_pd(Wx[g], nz[g])));
-  SEDRANS_EACH vrz[g] = _mm256_sub_pd(dvz[g], _mm256_sub_pd(_mm256_mul_pd(Wx[g], ny[g]), _mm256_mul_pd(Wy[g], nx[g])));
-  SEDRANS_EACH vn[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vrx[g], nx[g]), _mm256_mul_pd(vry[g], ny[g])),
-                                     _mm256_mul_pd(vrz[g], nz[g]));
-  SEDRANS_EACH vtx[g] = _mm256_sub_pd(vrx[g], _mm256_mul_pd(vn[g], nx[g]));
-  SEDRANS_EACH vty[g] = _mm256_sub_pd(vry[g], _mm256_mul_pd(vn[g], ny[g]));
-  SEDRANS_EACH vtz[g] = _mm256_sub_pd(vrz[g], _mm256_mul_pd(vn[g], nz[g]));
-  SEDRANS_EACH fn[g] = _mm256_sub_pd(_mm256_mul_pd(c.k, _mm256_sub_pd(rs[g], r[g])), _mm256_mul_pd(c.gamma, vn[g]));
-  SEDRANS_EACH xn[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(hc[g][0], nx[g]), _mm256_mul_pd(hc[g][1], ny[g])),
-                                     _mm256_mul_pd(hc[g][2], nz[g]));
-  SEDRANS_EACH x[g] = _mm256_add_pd(_mm256_sub_pd(hc[g][0], _mm256_mul_pd(xn[g], nx[g])), _mm256_mul_pd(vtx[g], c.h));
-  SEDRANS_EACH y[g] = _mm256_add_pd(_mm256_sub_pd(hc[g][1], _mm256_mul_pd(xn[g], ny[g])), _mm256_mul_pd(vty[g], c.h));
-  SEDRANS_EACH z[g] = _mm256_add_pd(_mm256_sub_pd(hc[g][2], _mm256_mul_pd(xn[g], nz[g])), _mm256_mul_pd(vtz[g], c.h));
-  SEDRANS_EACH tx[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, x[g]), _mm256_mul_pd(c.gt, vtx[g]));
-  SEDRANS_EACH ty[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, y[g]), _mm256_mul_pd(c.gt, vty[g]));
-  SEDRANS_EACH tz[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, z[g]), _mm256_mul_pd(c.gt, vtz[g]));
-  SEDRANS_EACH f2[g] = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(tx[g], tx[g]), _mm256_mul_pd(ty[g], ty[g])),
-                                     _mm256_mul_pd(tz[g], tz[g]));
-  SEDRANS_EACH fmax[g] = _mm256_mul_pd(c.mu, _mm256_andnot_pd(sign, fn[g]));
-  SEDRANS_EACH slide[g] = _mm256_cmp_pd(f2[g], _mm256_mul_pd(fmax[g], fmax[g]), _CMP_GT_OQ);
-  // Most contacts stick (95 % on the peer scene): the sqrt and division only
-  // when a touching lane slides (the other lanes are discarded).
-  SEDRANS_EACH if (_mm256_movemask_pd(_mm256_and_pd(slide[g], touch[g]))) {
-    const __m256d s = blend(one, _mm256_div_pd(fmax[g], _mm256_sqrt_pd(f2[g])), slide[g]);
-    tx[g] = _mm256_mul_pd(tx[g], s); ty[g] = _mm256_mul_pd(ty[g], s); tz[g] = _mm256_mul_pd(tz[g], s);
-    // the history after the step: (x, y, z) if sticking, -(t + gamma_t v)/k_t if sliding
-    x[g] = slid_history(tx[g], vtx[g], x[g], slide[g], c);
-    y[g] = slid_history(ty[g], vty[g], y[g], slide[g], c);
-    z[g] = slid_history(tz[g], vtz[g], z[g], slide[g], c);
+  // the pair law (contact/pair_law.hpp), the G groups operation by operation
+  using V = lanes::Groups<lanes::Lanes4, G>;
+  V Dx, Dy, Dz, R2, Rs, Dvx, Dvy, Dvz, WX, WY, WZ, Hx, Hy, Hz, Fx, Fy, Fz, Mx, My, Mz;
+  typename lanes::Traits<V>::Mask T;
+  SEDRANS_EACH {
+    Dx.g[g].v = dx[g]; Dy.g[g].v = dy[g]; Dz.g[g].v = dz[g]; R2.g[g].v = r2[g]; Rs.g[g].v = rs[g];
+    Dvx.g[g].v = dvx[g]; Dvy.g[g].v = dvy[g]; Dvz.g[g].v = dvz[g];
+    WX.g[g].v = Wx[g]; WY.g[g].v = Wy[g]; WZ.g[g].v = Wz[g];
+    Hx.g[g].v = hc[g][0]; Hy.g[g].v = hc[g][1]; Hz.g[g].v = hc[g][2];
+    T.g[g].v = touch[g];
   }
+  c.template law<G>().pair_3d(Dx, Dy, Dz, R2, Rs, Dvx, Dvy, Dvz, WX, WY, WZ, Hx, Hy, Hz, T, Fx, Fy, Fz, Mx, My, Mz);
   // scatter, pair after pair (scatter_3d's operations and order); open pairs
   // (valid, not touching) get history 0
   SEDRANS_EACH {
-    const __m256d hx = _mm256_and_pd(x[g], touch[g]);
-    const __m256d hy = _mm256_and_pd(y[g], touch[g]);
-    const __m256d hz = _mm256_and_pd(z[g], touch[g]);
-    const __m256d Fx = _mm256_add_pd(_mm256_mul_pd(fn[g], nx[g]), tx[g]);
-    const __m256d Fy = _mm256_add_pd(_mm256_mul_pd(fn[g], ny[g]), ty[g]);
-    const __m256d Fz = _mm256_add_pd(_mm256_mul_pd(fn[g], nz[g]), tz[g]);
-    // m = F_t x n, the same for both grains (Load)
-    const __m256d mx = _mm256_sub_pd(_mm256_mul_pd(ty[g], nz[g]), _mm256_mul_pd(tz[g], ny[g]));
-    const __m256d my = _mm256_sub_pd(_mm256_mul_pd(tz[g], nx[g]), _mm256_mul_pd(tx[g], nz[g]));
-    const __m256d mz = _mm256_sub_pd(_mm256_mul_pd(tx[g], ny[g]), _mm256_mul_pd(ty[g], nx[g]));
+    const __m256d hx = _mm256_and_pd(Hx.g[g].v, touch[g]);
+    const __m256d hy = _mm256_and_pd(Hy.g[g].v, touch[g]);
+    const __m256d hz = _mm256_and_pd(Hz.g[g].v, touch[g]);
     __m256d fi[4];
     __m128d m2[4];
-    rows(Fx, Fy, Fz, mx, fi);
-    halves(my, mz, m2);
+    rows(Fx.g[g].v, Fy.g[g].v, Fz.g[g].v, Mx.g[g].v, fi);
+    halves(My.g[g].v, Mz.g[g].v, m2);
     const __m256d hn[3] = {hx, hy, hz};
     for (int q = 0; q < 3; ++q) {
       if constexpr (Full) {
@@ -364,10 +324,10 @@ template <int G, bool Full>
 __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad* pos, const Motion* mot,
                                                                      double* hist, const Sink& sink,
                                                                      const std::uint32_t* ii, const std::uint32_t* jj,
-                                                                     const int* valid, const PairLaw4& c,
+                                                                     const int* valid, const Pass4& c,
                                                                      double* dummy_h) {
   const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
-  const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0), one = _mm256_set1_pd(1.0);
+  const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0);
   __m256d sp[G][4], dx[G], dz[G], r2[G], rs[G], touch[G];
   int tm[G], any = 0;
   double* hk[G][4];
@@ -400,32 +360,20 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
     if constexpr (Full) hc[g] = _mm256_loadu_pd(hist + 4 * g);
     else hc[g] = _mm256_setr_pd(*hk[g][0], *hk[g][1], *hk[g][2], *hk[g][3]);
   }
-  // the pair law (batch_kernel_2d, NormalLinear::force, TangentialSpring::force_2d)
-  __m256d r[G], nx[G], nz[G], vn[G], vt[G], fn[G], x[G], ft[G], fmax[G], slide[G];
-  SEDRANS_EACH r[g] = _mm256_sqrt_pd(r2[g]);
-  SEDRANS_EACH r2[g] = _mm256_div_pd(one, r[g]);  // (now 1/r)
-  SEDRANS_EACH nx[g] = _mm256_mul_pd(dx[g], r2[g]);
-  SEDRANS_EACH nz[g] = _mm256_mul_pd(dz[g], r2[g]);
-  SEDRANS_EACH vn[g] = _mm256_add_pd(_mm256_mul_pd(dvx[g], nx[g]), _mm256_mul_pd(dvz[g], nz[g]));
-  SEDRANS_EACH vt[g] = _mm256_sub_pd(_mm256_sub_pd(_mm256_mul_pd(dvx[g], nz[g]), _mm256_mul_pd(dvz[g], nx[g])), Wy[g]);
-  SEDRANS_EACH fn[g] = _mm256_sub_pd(_mm256_mul_pd(c.k, _mm256_sub_pd(rs[g], r[g])), _mm256_mul_pd(c.gamma, vn[g]));
-  SEDRANS_EACH x[g] = _mm256_add_pd(hc[g], _mm256_mul_pd(vt[g], c.h));
-  SEDRANS_EACH ft[g] = _mm256_sub_pd(_mm256_mul_pd(c.nkt, x[g]), _mm256_mul_pd(c.gt, vt[g]));
-  SEDRANS_EACH fmax[g] = _mm256_mul_pd(c.mu, _mm256_andnot_pd(sign, fn[g]));
-  SEDRANS_EACH slide[g] = _mm256_cmp_pd(_mm256_andnot_pd(sign, ft[g]), fmax[g], _CMP_GT_OQ);
-  // sliding lanes: F_t = copysign(fmax, F_t), history -(F_t + gamma_t v_t)/k_t
-  SEDRANS_EACH if (_mm256_movemask_pd(_mm256_and_pd(slide[g], touch[g]))) {
-    const __m256d fc = _mm256_or_pd(_mm256_andnot_pd(sign, fmax[g]), _mm256_and_pd(sign, ft[g]));
-    ft[g] = blend(ft[g], fc, slide[g]);
-    const __m256d xs = _mm256_div_pd(_mm256_xor_pd(sign, _mm256_add_pd(fc, _mm256_mul_pd(c.gt, vt[g]))), c.kt);
-    x[g] = blend(x[g], xs, slide[g]);
-  }
+  // the pair law (contact/pair_law.hpp), the G groups operation by operation
+  using V = lanes::Groups<lanes::Lanes4, G>;
+  V Dx, Dz, R2, Rs, Dvx, Dvz, WY, Hx, Fx, Fz, Ft;
+  typename lanes::Traits<V>::Mask T;
   SEDRANS_EACH {
-    const __m256d Fx = _mm256_add_pd(_mm256_mul_pd(fn[g], nx[g]), _mm256_mul_pd(ft[g], nz[g]));
-    const __m256d Fz = _mm256_sub_pd(_mm256_mul_pd(fn[g], nz[g]), _mm256_mul_pd(ft[g], nx[g]));
+    Dx.g[g].v = dx[g]; Dz.g[g].v = dz[g]; R2.g[g].v = r2[g]; Rs.g[g].v = rs[g];
+    Dvx.g[g].v = dvx[g]; Dvz.g[g].v = dvz[g]; WY.g[g].v = Wy[g]; Hx.g[g].v = hc[g];
+    T.g[g].v = touch[g];
+  }
+  c.template law<G>().pair_2d(Dx, Dz, R2, Rs, Dvx, Dvz, WY, Hx, T, Fx, Fz, Ft);
+  SEDRANS_EACH {
     alignas(32) double h[4];
-    if constexpr (Full) _mm256_storeu_pd(hist + 4 * g, _mm256_and_pd(x[g], touch[g]));  // open pairs: 0
-    else _mm256_store_pd(h, _mm256_and_pd(x[g], touch[g]));
+    if constexpr (Full) _mm256_storeu_pd(hist + 4 * g, _mm256_and_pd(Hx.g[g].v, touch[g]));  // open pairs: 0
+    else _mm256_store_pd(h, _mm256_and_pd(Hx.g[g].v, touch[g]));
     if constexpr (!Full)
       for (int p = 0; p < 4; ++p) *hk[g][p] = h[p];
     // contact_rows_2d's batched flush: li.fx += Fx, li.fz += Fz, li.my -= F_t; lj.fx -= Fx, lj.fz -= Fz,
@@ -433,8 +381,8 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
     // (-Fx, +0, -Fz, -0), (-F_t, -0); the zero lanes stay +0.
     __m256d fi[4];
     __m128d m2[4];
-    rows(Fx, sign, Fz, sign, fi);
-    halves(_mm256_xor_pd(sign, ft[g]), sign, m2);
+    rows(Fx.g[g].v, sign, Fz.g[g].v, sign, fi);
+    halves(_mm256_xor_pd(sign, Ft.g[g].v), sign, m2);
     add_loads(acc, ii + 4 * g, jj + 4 * g, tm[g], fi, m2);
   }
 }
@@ -442,19 +390,15 @@ __attribute__((target("avx"), always_inline)) inline void pairs4_2d(const PosRad
 
 // The entries of rows [i0, i1), eight (then four) at a time, in list order.
 using PairsFn = void (*)(const PosRad*, const Motion*, double*, const Sink&, const std::uint32_t*,
-                         const std::uint32_t*, const int*, const PairLaw4&, double*);
+                         const std::uint32_t*, const int*, const Pass4&, double*);
 template <PairsFn Pairs8, PairsFn Pairs2, PairsFn Pairs1>
 __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const Domain& dom, const ContactModel& m,
                                                       NeighborList& nl, double h, std::size_t i0, std::size_t i1,
                                                       const Sink& acc) {
   const std::uint32_t e0 = nl.istart[i0], e1 = nl.istart[i1];
   if (e0 == e1) return;
-  const PairLaw4 c{_mm256_set1_pd(dom.length_x), _mm256_set1_pd(0.5 * dom.length_x),
-                   _mm256_set1_pd(dom.width_y), _mm256_set1_pd(0.5 * dom.width_y),
-                   _mm256_set1_pd(m.normal.k), _mm256_set1_pd(m.normal.gamma),
-                   _mm256_set1_pd(-m.tangential.k_t), _mm256_set1_pd(m.tangential.gamma_t),
-                   _mm256_set1_pd(m.tangential.mu), _mm256_set1_pd(1.0 / m.tangential.k_t),
-                   _mm256_set1_pd(m.tangential.k_t), _mm256_set1_pd(h)};
+  const Pass4 c{_mm256_set1_pd(dom.length_x), _mm256_set1_pd(0.5 * dom.length_x),
+                _mm256_set1_pd(dom.width_y), _mm256_set1_pd(0.5 * dom.width_y), {m, h}, {m, h}};
   const PosRad* pos = p.pos.data();
   const Motion* mot = p.mot.data();
   const std::uint32_t* ir = nl.irow.data();
@@ -493,7 +437,7 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
 // ---- contacts with AVX-512: eight inner entries per register --------------
 // pairs4_3d's and pairs4_2d's operations, lane for lane, on eight entries at
 // a time (and the same loads and stores of the grains' records), so the same
-// values to the last bit (test vector_and_scalar_gather_scatter_agree runs
+// values to the last bit (test every_engine_form_follows_the_reference_pass runs
 // every form the CPU has). The law takes half the instructions, and the
 // records move as rows: each entry's two Motion (and PosRad) rows are
 // combined before one transpose, and each grain's Load row is one 64-byte
@@ -505,8 +449,16 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-struct PairLaw8 {
-  __m512d L, hL, W, hW, k, gamma, nkt, gt, mu, ik, kt, h;
+// Pass4 on eight lanes.
+struct Pass8 {
+  __m512d L, hL, W, hW;
+  ContactLanes<lanes::Groups<lanes::Lanes8, 1>> law1;
+  ContactLanes<lanes::Groups<lanes::Lanes8, 2>> law2;
+  template <int G>
+  SEDRANS_LAW const auto& law() const {
+    if constexpr (G == 1) return law1;
+    else return law2;
+  }
 };
 
 // The gathers combine the two grains' records row by row before a single
@@ -615,9 +567,9 @@ SEDRANS_AVX512 void add_loads8(const Sink& acc, const std::uint32_t* ii, const s
 #define SEDRANS_EACH for (int g = 0; g < G; ++g)
 template <int G, bool Full, bool Spill>
 SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist, const Sink& sink,
-                              const std::uint32_t* ii, const std::uint32_t* jj, int valid, const PairLaw8& c) {
+                              const std::uint32_t* ii, const std::uint32_t* jj, int valid, const Pass8& c) {
   const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
-  const __m512d zero = _mm512_setzero_pd(), sign = _mm512_set1_pd(-0.0), one = _mm512_set1_pd(1.0);
+  const __m512d zero = _mm512_setzero_pd();
   const int nv = Full ? 8 * G : __builtin_popcount(static_cast<unsigned>(valid));
   // (not Full: the valid entries' histories, padded with zeros; in blocks of
   // eight entries, component by component: neighbor_list.hpp)
@@ -660,56 +612,24 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
     Wx[g] = W[0]; Wy[g] = W[1]; Wz[g] = W[2];
     for (int q = 0; q < 3; ++q) hc[g][q] = _mm512_loadu_pd(hs + 24 * g + 8 * q);
   }
-  // the pair law (pairs4_3d's operations)
-  __m512d r[G], nx[G], ny[G], nz[G], vrx[G], vry[G], vrz[G], vn[G], vtx[G], vty[G], vtz[G], fn[G];
-  __m512d xn[G], x[G], y[G], z[G], tx[G], ty[G], tz[G], f2[G], fmax[G];
-  __mmask8 slide[G];
-  SEDRANS_EACH r[g] = _mm512_sqrt_pd(r2[g]);
-  SEDRANS_EACH r2[g] = _mm512_div_pd(one, r[g]);  // (now 1/r)
-  SEDRANS_EACH nx[g] = _mm512_mul_pd(dx[g], r2[g]);
-  SEDRANS_EACH ny[g] = _mm512_mul_pd(dy[g], r2[g]);
-  SEDRANS_EACH nz[g] = _mm512_mul_pd(dz[g], r2[g]);
-  SEDRANS_EACH vrx[g] = _mm512_sub_pd(dvx[g], _mm512_sub_pd(_mm512_mul_pd(Wy[g], nz[g]), _mm512_mul_pd(Wz[g], ny[g])));
-  SEDRANS_EACH vry[g] = _mm512_sub_pd(dvy[g], _mm512_sub_pd(_mm512_mul_pd(Wz[g], nx[g]), _mm512_mul_pd(Wx[g], nz[g])));
-  SEDRANS_EACH vrz[g] = _mm512_sub_pd(dvz[g], _mm512_sub_pd(_mm512_mul_pd(Wx[g], ny[g]), _mm512_mul_pd(Wy[g], nx[g])));
-  SEDRANS_EACH vn[g] = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(vrx[g], nx[g]), _mm512_mul_pd(vry[g], ny[g])),
-                                     _mm512_mul_pd(vrz[g], nz[g]));
-  SEDRANS_EACH vtx[g] = _mm512_sub_pd(vrx[g], _mm512_mul_pd(vn[g], nx[g]));
-  SEDRANS_EACH vty[g] = _mm512_sub_pd(vry[g], _mm512_mul_pd(vn[g], ny[g]));
-  SEDRANS_EACH vtz[g] = _mm512_sub_pd(vrz[g], _mm512_mul_pd(vn[g], nz[g]));
-  SEDRANS_EACH fn[g] = _mm512_sub_pd(_mm512_mul_pd(c.k, _mm512_sub_pd(rs[g], r[g])), _mm512_mul_pd(c.gamma, vn[g]));
-  SEDRANS_EACH xn[g] = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(hc[g][0], nx[g]), _mm512_mul_pd(hc[g][1], ny[g])),
-                                     _mm512_mul_pd(hc[g][2], nz[g]));
-  SEDRANS_EACH x[g] = _mm512_add_pd(_mm512_sub_pd(hc[g][0], _mm512_mul_pd(xn[g], nx[g])), _mm512_mul_pd(vtx[g], c.h));
-  SEDRANS_EACH y[g] = _mm512_add_pd(_mm512_sub_pd(hc[g][1], _mm512_mul_pd(xn[g], ny[g])), _mm512_mul_pd(vty[g], c.h));
-  SEDRANS_EACH z[g] = _mm512_add_pd(_mm512_sub_pd(hc[g][2], _mm512_mul_pd(xn[g], nz[g])), _mm512_mul_pd(vtz[g], c.h));
-  SEDRANS_EACH tx[g] = _mm512_sub_pd(_mm512_mul_pd(c.nkt, x[g]), _mm512_mul_pd(c.gt, vtx[g]));
-  SEDRANS_EACH ty[g] = _mm512_sub_pd(_mm512_mul_pd(c.nkt, y[g]), _mm512_mul_pd(c.gt, vty[g]));
-  SEDRANS_EACH tz[g] = _mm512_sub_pd(_mm512_mul_pd(c.nkt, z[g]), _mm512_mul_pd(c.gt, vtz[g]));
-  SEDRANS_EACH f2[g] = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(tx[g], tx[g]), _mm512_mul_pd(ty[g], ty[g])),
-                                     _mm512_mul_pd(tz[g], tz[g]));
-  SEDRANS_EACH fmax[g] = _mm512_mul_pd(c.mu, _mm512_andnot_pd(sign, fn[g]));
-  SEDRANS_EACH slide[g] = _mm512_cmp_pd_mask(f2[g], _mm512_mul_pd(fmax[g], fmax[g]), _CMP_GT_OQ);
-  SEDRANS_EACH if (slide[g] & touch[g]) {
-    const __m512d s = _mm512_mask_div_pd(one, slide[g], fmax[g], _mm512_sqrt_pd(f2[g]));
-    tx[g] = _mm512_mul_pd(tx[g], s); ty[g] = _mm512_mul_pd(ty[g], s); tz[g] = _mm512_mul_pd(tz[g], s);
-    // the history after the step: (x, y, z) if sticking, -(t + gamma_t v)/k_t if sliding
-    x[g] = _mm512_mask_mul_pd(x[g], slide[g], _mm512_xor_pd(sign, _mm512_add_pd(tx[g], _mm512_mul_pd(c.gt, vtx[g]))), c.ik);
-    y[g] = _mm512_mask_mul_pd(y[g], slide[g], _mm512_xor_pd(sign, _mm512_add_pd(ty[g], _mm512_mul_pd(c.gt, vty[g]))), c.ik);
-    z[g] = _mm512_mask_mul_pd(z[g], slide[g], _mm512_xor_pd(sign, _mm512_add_pd(tz[g], _mm512_mul_pd(c.gt, vtz[g]))), c.ik);
+  // the pair law (contact/pair_law.hpp), the G groups operation by operation
+  using V = lanes::Groups<lanes::Lanes8, G>;
+  V Dx, Dy, Dz, R2, Rs, Dvx, Dvy, Dvz, WX, WY, WZ, Hx, Hy, Hz, Fx, Fy, Fz, Mx, My, Mz;
+  typename lanes::Traits<V>::Mask T;
+  SEDRANS_EACH {
+    Dx.g[g].v = dx[g]; Dy.g[g].v = dy[g]; Dz.g[g].v = dz[g]; R2.g[g].v = r2[g]; Rs.g[g].v = rs[g];
+    Dvx.g[g].v = dvx[g]; Dvy.g[g].v = dvy[g]; Dvz.g[g].v = dvz[g];
+    WX.g[g].v = Wx[g]; WY.g[g].v = Wy[g]; WZ.g[g].v = Wz[g];
+    Hx.g[g].v = hc[g][0]; Hy.g[g].v = hc[g][1]; Hz.g[g].v = hc[g][2];
+    T.g[g].v = touch[g];
   }
+  c.template law<G>().pair_3d(Dx, Dy, Dz, R2, Rs, Dvx, Dvy, Dvz, WX, WY, WZ, Hx, Hy, Hz, T, Fx, Fy, Fz, Mx, My, Mz);
   // scatter, pair after pair (open pairs get history 0)
   SEDRANS_EACH {
-    _mm512_storeu_pd(hs + 24 * g, _mm512_maskz_mov_pd(touch[g], x[g]));
-    _mm512_storeu_pd(hs + 24 * g + 8, _mm512_maskz_mov_pd(touch[g], y[g]));
-    _mm512_storeu_pd(hs + 24 * g + 16, _mm512_maskz_mov_pd(touch[g], z[g]));
-    const __m512d Fx = _mm512_add_pd(_mm512_mul_pd(fn[g], nx[g]), tx[g]);
-    const __m512d Fy = _mm512_add_pd(_mm512_mul_pd(fn[g], ny[g]), ty[g]);
-    const __m512d Fz = _mm512_add_pd(_mm512_mul_pd(fn[g], nz[g]), tz[g]);
-    const __m512d mx = _mm512_sub_pd(_mm512_mul_pd(ty[g], nz[g]), _mm512_mul_pd(tz[g], ny[g]));
-    const __m512d my = _mm512_sub_pd(_mm512_mul_pd(tz[g], nx[g]), _mm512_mul_pd(tx[g], nz[g]));
-    const __m512d mz = _mm512_sub_pd(_mm512_mul_pd(tx[g], ny[g]), _mm512_mul_pd(ty[g], nx[g]));
-    const __m512d col[6] = {Fx, Fy, Fz, mx, my, mz};
+    _mm512_storeu_pd(hs + 24 * g, _mm512_maskz_mov_pd(touch[g], Hx.g[g].v));
+    _mm512_storeu_pd(hs + 24 * g + 8, _mm512_maskz_mov_pd(touch[g], Hy.g[g].v));
+    _mm512_storeu_pd(hs + 24 * g + 16, _mm512_maskz_mov_pd(touch[g], Hz.g[g].v));
+    const __m512d col[6] = {Fx.g[g].v, Fy.g[g].v, Fz.g[g].v, Mx.g[g].v, My.g[g].v, Mz.g[g].v};
     __m512d R[8];
     rows8(col, zero, R);  // (the pads add +0)
     add_loads8<Spill>(acc, ii + 8 * g, jj + 8 * g, tm[g], R);
@@ -724,9 +644,9 @@ SEDRANS_AVX512 void pairs8_3d(const PosRad* pos, const Motion* mot, double* hist
 #define SEDRANS_EACH for (int g = 0; g < G; ++g)
 template <int G, bool Full, bool Spill>
 SEDRANS_AVX512 void pairs8_2d(const PosRad* pos, const Motion* mot, double* hist, const Sink& sink,
-                              const std::uint32_t* ii, const std::uint32_t* jj, int valid, const PairLaw8& c) {
+                              const std::uint32_t* ii, const std::uint32_t* jj, int valid, const Pass8& c) {
   const Sink acc = sink;  // (a local copy: the stores to the loads cannot change it)
-  const __m512d sign = _mm512_set1_pd(-0.0), one = _mm512_set1_pd(1.0);
+  const __m512d sign = _mm512_set1_pd(-0.0);
   const int nv = Full ? 8 * G : __builtin_popcount(static_cast<unsigned>(valid));
   alignas(64) double hb[8 * G];  // (not Full: the valid entries' histories, padded with zeros)
   double* hs = hist;
@@ -759,32 +679,20 @@ SEDRANS_AVX512 void pairs8_2d(const PosRad* pos, const Motion* mot, double* hist
     Wy[g] = W[1];  // r_i w_i + r_j w_j
     hc[g] = _mm512_loadu_pd(hs + 8 * g);
   }
-  // the pair law (pairs4_2d's operations)
-  __m512d r[G], nx[G], nz[G], vn[G], vt[G], fn[G], x[G], ft[G], fmax[G];
-  __mmask8 slide[G];
-  SEDRANS_EACH r[g] = _mm512_sqrt_pd(r2[g]);
-  SEDRANS_EACH r2[g] = _mm512_div_pd(one, r[g]);  // (now 1/r)
-  SEDRANS_EACH nx[g] = _mm512_mul_pd(dx[g], r2[g]);
-  SEDRANS_EACH nz[g] = _mm512_mul_pd(dz[g], r2[g]);
-  SEDRANS_EACH vn[g] = _mm512_add_pd(_mm512_mul_pd(dvx[g], nx[g]), _mm512_mul_pd(dvz[g], nz[g]));
-  SEDRANS_EACH vt[g] = _mm512_sub_pd(_mm512_sub_pd(_mm512_mul_pd(dvx[g], nz[g]), _mm512_mul_pd(dvz[g], nx[g])), Wy[g]);
-  SEDRANS_EACH fn[g] = _mm512_sub_pd(_mm512_mul_pd(c.k, _mm512_sub_pd(rs[g], r[g])), _mm512_mul_pd(c.gamma, vn[g]));
-  SEDRANS_EACH x[g] = _mm512_add_pd(hc[g], _mm512_mul_pd(vt[g], c.h));
-  SEDRANS_EACH ft[g] = _mm512_sub_pd(_mm512_mul_pd(c.nkt, x[g]), _mm512_mul_pd(c.gt, vt[g]));
-  SEDRANS_EACH fmax[g] = _mm512_mul_pd(c.mu, _mm512_andnot_pd(sign, fn[g]));
-  SEDRANS_EACH slide[g] = _mm512_cmp_pd_mask(_mm512_andnot_pd(sign, ft[g]), fmax[g], _CMP_GT_OQ);
-  // sliding lanes: F_t = copysign(fmax, F_t), history -(F_t + gamma_t v_t)/k_t
-  SEDRANS_EACH if (slide[g] & touch[g]) {
-    const __m512d fc = _mm512_or_pd(_mm512_andnot_pd(sign, fmax[g]), _mm512_and_pd(sign, ft[g]));
-    ft[g] = _mm512_mask_mov_pd(ft[g], slide[g], fc);
-    x[g] = _mm512_mask_div_pd(x[g], slide[g], _mm512_xor_pd(sign, _mm512_add_pd(fc, _mm512_mul_pd(c.gt, vt[g]))), c.kt);
-  }
+  // the pair law (contact/pair_law.hpp), the G groups operation by operation
+  using V = lanes::Groups<lanes::Lanes8, G>;
+  V Dx, Dz, R2, Rs, Dvx, Dvz, WY, Hx, Fx, Fz, Ft;
+  typename lanes::Traits<V>::Mask T;
   SEDRANS_EACH {
-    const __m512d Fx = _mm512_add_pd(_mm512_mul_pd(fn[g], nx[g]), _mm512_mul_pd(ft[g], nz[g]));
-    const __m512d Fz = _mm512_sub_pd(_mm512_mul_pd(fn[g], nz[g]), _mm512_mul_pd(ft[g], nx[g]));
-    _mm512_storeu_pd(hs + 8 * g, _mm512_maskz_mov_pd(touch[g], x[g]));  // open pairs: 0
+    Dx.g[g].v = dx[g]; Dz.g[g].v = dz[g]; R2.g[g].v = r2[g]; Rs.g[g].v = rs[g];
+    Dvx.g[g].v = dvx[g]; Dvz.g[g].v = dvz[g]; WY.g[g].v = Wy[g]; Hx.g[g].v = hc[g];
+    T.g[g].v = touch[g];
+  }
+  c.template law<G>().pair_2d(Dx, Dz, R2, Rs, Dvx, Dvz, WY, Hx, T, Fx, Fz, Ft);
+  SEDRANS_EACH {
+    _mm512_storeu_pd(hs + 8 * g, _mm512_maskz_mov_pd(touch[g], Hx.g[g].v));  // open pairs: 0
     // pairs4_2d's loads as one row: i adds (Fx, -0, Fz, -0, -F_t, -0, -0, -0); j (-Fx, +0, -Fz, -0, -F_t, -0, -0, -0)
-    const __m512d col[6] = {Fx, sign, Fz, sign, _mm512_xor_pd(sign, ft[g]), sign};
+    const __m512d col[6] = {Fx.g[g].v, sign, Fz.g[g].v, sign, _mm512_xor_pd(sign, Ft.g[g].v), sign};
     __m512d R[8];
     rows8(col, sign, R);
     add_loads8<Spill>(acc, ii + 8 * g, jj + 8 * g, tm[g], R);
@@ -803,12 +711,8 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) void contact_rows_avx51
                                                                               const Sink& acc) {
   const std::uint32_t e0 = nl.istart[i0], e1 = nl.istart[i1];
   if (e0 == e1) return;
-  const PairLaw8 c{_mm512_set1_pd(dom.length_x), _mm512_set1_pd(0.5 * dom.length_x),
-                   _mm512_set1_pd(dom.width_y), _mm512_set1_pd(0.5 * dom.width_y),
-                   _mm512_set1_pd(m.normal.k), _mm512_set1_pd(m.normal.gamma),
-                   _mm512_set1_pd(-m.tangential.k_t), _mm512_set1_pd(m.tangential.gamma_t),
-                   _mm512_set1_pd(m.tangential.mu), _mm512_set1_pd(1.0 / m.tangential.k_t),
-                   _mm512_set1_pd(m.tangential.k_t), _mm512_set1_pd(h)};
+  const Pass8 c{_mm512_set1_pd(dom.length_x), _mm512_set1_pd(0.5 * dom.length_x),
+                _mm512_set1_pd(dom.width_y), _mm512_set1_pd(0.5 * dom.width_y), {m, h}, {m, h}};
   const PosRad* pos = p.pos.data();
   const Motion* mot = p.mot.data();
   const std::uint32_t* ir = nl.irow8.data();
@@ -864,14 +768,67 @@ void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, c
   }
   // velocities and histories of the touching pairs only
   gather_3d(b, n, mot, hist);
-  batch_kernel_3d(b, n, m.normal, m.tangential, h);
+  batch_kernel_3d(b, n, m, h);
   scatter_3d(b, n, hist, acc);
+}
+
+// ---- the reference pass: one pair at a time --------------------------------
+// No batching, no prefetch, no vector registers: the walk over the inner
+// list in order, the law (contact/pair_law.hpp) on each touching pair, its
+// force and torque added to the loads at once. Every other form must give
+// its values to the last bit (test every_engine_form_follows_the_reference_pass).
+template <bool Is3D>
+void contact_rows_reference(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
+                            std::size_t i0, std::size_t i1, const Sink& acc) {
+  const ContactLanes<double> law(m, h);
+  const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
+  double* hist = nl.ihist.data();  // (in inner order, neighbor_list.hpp)
+  for (std::size_t i = i0; i < i1; ++i) {
+    const PosRad& pi = p.pos[i];
+    const Motion& mi = p.mot[i];
+    for (std::uint32_t e = nl.istart[i]; e < nl.istart[i + 1]; ++e) {
+      const std::uint32_t j = nl.inbr[e];
+      const PosRad& pj = p.pos[j];
+      const Motion& mj = p.mot[j];
+      const double dx = min_image(pi.x - pj.x, L, hL), dz = pi.z - pj.z, rs = pi.r + pj.r;
+      Load& li = acc.main[i];
+      if constexpr (Is3D) {
+        const double dy = min_image(pi.y - pj.y, W, hW);
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        double* hk = hist + NeighborList::hist3_at(e);
+        if (!(r2 < rs * rs)) {
+          hk[0] = 0.0; hk[8] = 0.0; hk[16] = 0.0;
+          continue;
+        }
+        double Fx, Fy, Fz, mx, my, mz;
+        law.pair_3d(dx, dy, dz, r2, rs, mi.vx - mj.vx, mi.vy - mj.vy, mi.vz - mj.vz, mi.ux + mj.ux, mi.uy + mj.uy,
+                    mi.uz + mj.uz, hk[0], hk[8], hk[16], true, Fx, Fy, Fz, mx, my, mz);
+        Load& lj = acc.at(j);
+        li.fx += Fx; li.fy += Fy; li.fz += Fz;
+        li.mx += mx; li.my += my; li.mz += mz;
+        lj.fx += -Fx; lj.fy += -Fy; lj.fz += -Fz;
+        lj.mx += mx; lj.my += my; lj.mz += mz;
+      } else {
+        const double r2 = dx * dx + dz * dz;
+        if (!(r2 < rs * rs)) {
+          hist[e] = 0.0;
+          continue;
+        }
+        double Fx, Fz, ft;
+        law.pair_2d(dx, dz, r2, rs, mi.vx - mj.vx, mi.vz - mj.vz, mi.uy + mj.uy, hist[e], true, Fx, Fz, ft);
+        Load& lj = acc.at(j);
+        li.fx += Fx; li.fz += Fz; li.my -= ft;  // m = F_t x n = -F_t along y
+        lj.fx -= Fx; lj.fz -= Fz; lj.my -= ft;
+      }
+    }
+  }
 }
 
 }  // namespace
 
 void contact_rows_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
                      std::size_t i0, std::size_t i1, const Sink& acc) {
+  if (reference_paths) return contact_rows_reference<true>(p, dom, m, nl, h, i0, i1, acc);
 #if defined(__x86_64__)
   if (avx512_paths) {
     if (acc.spill) contact_rows_avx512<kGroups512, true, true>(p, dom, m, nl, h, i0, i1, acc);
@@ -931,20 +888,13 @@ struct alignas(64) Batch2 {
 };
 
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-void batch_kernel_2d(Batch2& b, int n, const NormalLinear nl, const TangentialSpring tl, double h) {
+void batch_kernel_2d(Batch2& b, int n, const ContactModel m, double h) {
+  const ContactLanes<double> law(m, h);
   for (int q = 0; q < n; ++q) {
-    const double r = std::sqrt(b.r2[q]), inv = 1.0 / r;
-    const double nx = b.dx[q] * inv, nz = b.dz[q] * inv;
-    const double delta = b.rs[q] - r;
-    const double vn = b.dvx[q] * nx + b.dvz[q] * nz;
-    const double vt = b.dvx[q] * nz - b.dvz[q] * nx - b.Wy[q];  // along t = (n_z, -n_x)
-    const double fn = nl.force(delta, vn);
     double xi = b.h[q];
-    const double ft = tl.force_2d(xi, vt, h, std::abs(fn));
+    law.pair_2d(b.dx[q], b.dz[q], b.r2[q], b.rs[q], b.dvx[q], b.dvz[q], b.Wy[q], xi, true, b.Fx[q], b.Fz[q],
+                b.ft[q]);
     b.h[q] = xi;
-    b.ft[q] = ft;
-    b.Fx[q] = fn * nx + ft * nz;
-    b.Fz[q] = fn * nz - ft * nx;
   }
 }
 
@@ -952,6 +902,7 @@ void batch_kernel_2d(Batch2& b, int n, const NormalLinear nl, const TangentialSp
 
 void contact_rows_2d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
                      std::size_t i0, std::size_t i1, const Sink& acc) {
+  if (reference_paths) return contact_rows_reference<false>(p, dom, m, nl, h, i0, i1, acc);
 #if defined(__x86_64__)
   if (avx512_paths) {
     if (acc.spill) contact_rows_avx512<kGroups512, false, true>(p, dom, m, nl, h, i0, i1, acc);
@@ -969,7 +920,7 @@ void contact_rows_2d(const Particles& p, const Domain& dom, const ContactModel& 
   Batch2 b;
   int n = 0;
   auto flush = [&] {
-    batch_kernel_2d(b, n, m.normal, m.tangential, h);
+    batch_kernel_2d(b, n, m, h);
     for (int q = 0; q < n; ++q) {
       const std::uint32_t i = b.i[q], j = b.j[q];
       hist[b.k[q]] = b.h[q];
@@ -1051,6 +1002,7 @@ void set_row_prefetch(RowPrefetch mode) {
 }
 
 std::string vector_forms() {
+  if (detail::reference_paths) return "contact passes reference (one pair at a time); kick-drift scalar";
 #if defined(__x86_64__)
   const std::string c = detail::avx512_paths ? "AVX-512" : detail::avx_paths ? "AVX" : "batched";
   const std::string k = detail::avx512_kick_paths ? "AVX-512" : detail::avx2_paths ? "AVX2" : "scalar";
@@ -1067,7 +1019,14 @@ std::string vector_forms() {
 #endif
 }
 
+bool set_reference_pass(bool on) {
+  set_vector_gather_scatter(!on);
+  detail::reference_paths = on;
+  return on;
+}
+
 bool set_vector_gather_scatter(bool on) {
+  if (on) detail::reference_paths = false;
 #if defined(__x86_64__)
   detail::avx_paths = on && detail::cpu_has_avx;
   detail::avx2_paths = on && detail::cpu_has_avx2;

@@ -12,7 +12,7 @@
 // so v_t = (v_i - v_j).t - (r_i w_i + r_j w_j) and m_y = -F_t for both grains.
 //
 // Three forms, the same values to the last bit (test
-// vector_and_scalar_gather_scatter_agree): on x86-64 with AVX a fused pass
+// every_engine_form_follows_the_reference_pass): on x86-64 with AVX a fused pass
 // (four and four inner entries in registers; eight and eight where the
 // CPU has AVX-512), elsewhere a batched pass with a
 // compiler-vectorised kernel (contact_pass.cpp).
@@ -26,6 +26,9 @@
 #include "dem/particles.hpp"
 
 namespace sedrans::dem::detail {
+
+// Whether the contact passes run the reference form (set_reference_pass).
+extern bool reference_paths;
 
 // Where the contact forces of a work unit go: grains below `hi` straight
 // into the load array (the unit owns the rows [lo, hi), and j > i, so no

@@ -11,6 +11,8 @@
 #include <cstddef>
 
 #include "dem/contact/contact_model.hpp"
+#include "dem/contact/pair_law.hpp"
+#include "dem/lanes.hpp"
 #include "dem/domain.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
@@ -31,18 +33,12 @@ inline void body_and_floor(Particles& p, const Domain& dom, const ContactModel& 
     const double r = p.pos[i].r, delta = r - (p.pos[i].z - *dom.floor_z);
     double* xi = fh + 2 * i;
     if (delta > 0.0) {
-      const double fn = m.normal.force(delta, mo.vz);
-      if constexpr (Is3D) {
-        const double vtx = mo.vx - mo.uy, vty = mo.vy + mo.ux;
-        double hz = 0.0, ftx, fty, ftz;
-        m.tangential.force_3d(xi[0], xi[1], hz, 0.0, 0.0, 1.0, vtx, vty, 0.0, h, std::abs(fn), ftx, fty, ftz);
-        fx += ftx; fy += fty; fz += fn;
-        mx += fty; my -= ftx;  // F_t x n, n = +z
-      } else {
-        const double vtx = mo.vx - mo.uy;
-        const double ftx = m.tangential.force_2d(xi[0], vtx, h, std::abs(fn));
-        fx += ftx; fz += fn; my -= ftx;
-      }
+      const ContactLanes<double> law(m, h);
+      double fn, ftx, fty = 0.0;
+      if constexpr (Is3D) law.floor_3d(delta, mo.vx, mo.vy, mo.vz, mo.ux, mo.uy, xi[0], xi[1], true, fn, ftx, fty);
+      else law.floor_2d(delta, mo.vx, mo.vz, mo.uy, xi[0], true, fn, ftx);
+      fx += ftx; fz += fn; my -= ftx;  // m = F_t x n, n = +z
+      if constexpr (Is3D) { fy += fty; mx += fty; }
     } else if (xi[0] != 0.0 || xi[1] != 0.0) {
       xi[0] = 0.0; xi[1] = 0.0;
     }
@@ -153,7 +149,7 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
 // m_x)) (1/m, 1/m, 1/m, r^2/I), ...; in quasi-2D only the lanes of x, z, v_x, v_z and u_y
 // change), and only the positions are transposed for the displacement
 // checks and the floor test. The same operations as the scalar form, so the
-// same values (test vector_and_scalar_gather_scatter_agree). A group with a
+// same values (test every_engine_form_follows_the_reference_pass). A group with a
 // fixed grain, and grains touching the floor or with a floor history to
 // clear, go through the scalar form (body_and_floor).
 // Squared displacements of four grains (c: their x, y, z, r columns) from
@@ -185,8 +181,7 @@ struct KickDrift4 {
   const double* mass;
   const double *xi0, *yi0, *zi0, *iq2, *x0, *y0, *z0, *is2;
   bool floor;
-  const NormalLinear normal;
-  const TangentialSpring tangential;
+  const ContactLanes<lanes::Lanes4> law;  // (the floor's, four grains at a time)
   // lanes that change: (x, y, z, r) / (vx, vy, vz, ux) and (uy, uz, 1/m, r^2/I)
   static constexpr int moving0 = Is3D ? 0xf : 0x5, moving1 = Is3D ? 0xf : 0x1;
   __m256d zero, hdt, dtv, Lrow, nLrow, Lcap, Lc, hLc, Wc, hWc, grow, fz0, amax, bmax;
@@ -198,8 +193,7 @@ struct KickDrift4 {
                                                              const NeighborList& l, double dt)
       : pos(p.pos.data()), mot(p.mot.data()), load(p.load.data()), mass(p.mass.data()), xi0(l.xi0.data()),
         yi0(l.yi0.data()), zi0(l.zi0.data()), iq2(l.inv_q2.data()), x0(l.x0.data()), y0(l.y0.data()),
-        z0(l.z0.data()), is2(l.inv_s2.data()), floor(dom.floor_z.has_value()), normal(m.normal),
-        tangential(m.tangential) {
+        z0(l.z0.data()), is2(l.inv_s2.data()), floor(dom.floor_z.has_value()), law(m, dt) {
     const double L = dom.length_x, W = Is3D ? dom.width_y : 0.0;
     zero = _mm256_setzero_pd();
     hdt = _mm256_set1_pd(0.5 * dt);
@@ -292,40 +286,22 @@ struct KickDrift4 {
   // floor are contiguous on a spatially sorted bed (cells by z first), and
   // four scalar calls per group each saved and restored the pass's registers.
   __attribute__((target("avx2"), always_inline)) void floor4(std::size_t i, const __m256d* c, int touching, int held,
-                                                             __m256d h0, __m256d h1, double* fh, double dt) const {
-    const __m256d one = _mm256_set1_pd(1.0), sign = _mm256_set1_pd(-0.0), h = _mm256_set1_pd(dt);
+                                                             __m256d h0, __m256d h1, double* fh, double /*dt: law.h*/) const {
     const __m256d delta = _mm256_sub_pd(c[3], _mm256_sub_pd(c[2], fz0));
     __m256d v[4];  // vx, vy, vz, ux after the kick
     rows(_mm256_load_pd(&mot[i].vx), _mm256_load_pd(&mot[i + 1].vx), _mm256_load_pd(&mot[i + 2].vx),
          _mm256_load_pd(&mot[i + 3].vx), v);
     const __m256d uy = _mm256_setr_pd(mot[i].uy, mot[i + 1].uy, mot[i + 2].uy, mot[i + 3].uy);
-    const __m256d fn = _mm256_sub_pd(_mm256_mul_pd(_mm256_set1_pd(normal.k), delta),
-                                     _mm256_mul_pd(_mm256_set1_pd(normal.gamma), v[2]));
-    const __m256d vtx = _mm256_sub_pd(v[0], uy), vty = _mm256_add_pd(v[1], v[3]);
-    // force_3d(hx, hy, hz = 0, n = (0, 0, 1), (vtx, vty, 0), dt, |fn|)
-    const __m256d hx = _mm256_permute4x64_pd(_mm256_unpacklo_pd(h0, h1), 0xd8);
-    const __m256d hy = _mm256_permute4x64_pd(_mm256_unpackhi_pd(h0, h1), 0xd8);
-    const __m256d hz = zero, nx = zero, ny = zero, nz = one, vz = zero;
-    const __m256d xn = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(hx, nx), _mm256_mul_pd(hy, ny)), _mm256_mul_pd(hz, nz));
-    const __m256d x = _mm256_add_pd(_mm256_sub_pd(hx, _mm256_mul_pd(xn, nx)), _mm256_mul_pd(vtx, h));
-    const __m256d y = _mm256_add_pd(_mm256_sub_pd(hy, _mm256_mul_pd(xn, ny)), _mm256_mul_pd(vty, h));
-    const __m256d z = _mm256_add_pd(_mm256_sub_pd(hz, _mm256_mul_pd(xn, nz)), _mm256_mul_pd(vz, h));
-    const __m256d nkt = _mm256_set1_pd(-tangential.k_t), gt = _mm256_set1_pd(tangential.gamma_t);
-    __m256d tx = _mm256_sub_pd(_mm256_mul_pd(nkt, x), _mm256_mul_pd(gt, vtx));
-    __m256d ty = _mm256_sub_pd(_mm256_mul_pd(nkt, y), _mm256_mul_pd(gt, vty));
-    const __m256d tz = _mm256_sub_pd(_mm256_mul_pd(nkt, z), _mm256_mul_pd(gt, vz));
-    const __m256d f2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(tx, tx), _mm256_mul_pd(ty, ty)), _mm256_mul_pd(tz, tz));
-    const __m256d fmax = _mm256_mul_pd(_mm256_set1_pd(tangential.mu), _mm256_andnot_pd(sign, fn));
-    const __m256d slide = _mm256_cmp_pd(f2, _mm256_mul_pd(fmax, fmax), _CMP_GT_OQ);
-    const __m256d s = blend(one, _mm256_div_pd(fmax, _mm256_sqrt_pd(f2)), slide);
-    tx = _mm256_mul_pd(tx, s);
-    ty = _mm256_mul_pd(ty, s);
-    const __m256d ik = _mm256_set1_pd(1.0 / tangential.k_t);
-    const __m256d nhx = blend(x, _mm256_mul_pd(_mm256_xor_pd(sign, _mm256_add_pd(tx, _mm256_mul_pd(gt, vtx))), ik), slide);
-    const __m256d nhy = blend(y, _mm256_mul_pd(_mm256_xor_pd(sign, _mm256_add_pd(ty, _mm256_mul_pd(gt, vty))), ik), slide);
+    // the floor law (contact/pair_law.hpp) on four lanes
+    const __m256d h0x = _mm256_permute4x64_pd(_mm256_unpacklo_pd(h0, h1), 0xd8);
+    const __m256d h0y = _mm256_permute4x64_pd(_mm256_unpackhi_pd(h0, h1), 0xd8);
+    using V = lanes::Lanes4;
+    V hx{h0x}, hy{h0y}, fn, tx, ty;
+    law.floor_3d(V{delta}, V{v[0]}, V{v[1]}, V{v[2]}, V{v[3]}, V{uy}, hx, hy, lanes::Mask4{_mm256_cmp_pd(delta, zero, _CMP_GT_OQ)}, fn, tx, ty);
+    const __m256d nhx = hx.v, nhy = hy.v;
     // the loads (gravity, stored by grain(), plus the floor force) and the histories
     alignas(32) double Tx[4], Ty[4], Fn[4], Hx[4], Hy[4];
-    _mm256_store_pd(Tx, tx); _mm256_store_pd(Ty, ty); _mm256_store_pd(Fn, fn);
+    _mm256_store_pd(Tx, tx.v); _mm256_store_pd(Ty, ty.v); _mm256_store_pd(Fn, fn.v);
     _mm256_store_pd(Hx, nhx); _mm256_store_pd(Hy, nhy);
     for (int q = 0; q < 4; ++q) {
       double* xi = fh + 2 * (i + q);
@@ -355,7 +331,7 @@ struct KickDrift4 {
 // The kick-drift of eight mobile grains at a time, with AVX-512 (the same
 // CPU test as the AVX-512 contact passes, set_avx512): KickDrift4's
 // operations lane for lane, so the same values (test
-// vector_and_scalar_gather_scatter_agree). Faster than KickDrift4 where it
+// every_engine_form_follows_the_reference_pass). Faster than KickDrift4 where it
 // follows the fused contact pass (no faster as a pass of its own, whose
 // records stream from L3). Each grain's Motion and Load
 // rows are one 64-byte register each (the lanes that do not change masked

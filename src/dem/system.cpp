@@ -337,7 +337,7 @@ void System::compute_forces(bool advance) {
 #if defined(__x86_64__)
 // kick_drift_one for four mobile grains at a time, with AVX2 (KickDrift4):
 // the same operations as the scalar form, so the same values (test
-// vector_and_scalar_gather_scatter_agree). A group with a fixed grain goes
+// every_engine_form_follows_the_reference_pass). A group with a fixed grain goes
 // through the scalar form; fixed = false: no grain is fixed (System::any_fixed_),
 // no test per group.
 // check = false: as in kick_drift_range8.

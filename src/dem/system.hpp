@@ -89,11 +89,17 @@ inline constexpr int inner_retry_builds = 8;
 // scatter fused), and with AVX2 the kick-drift pass updates four grains at a
 // time; elsewhere a batched pass with a compiler-vectorised kernel and a
 // scalar kick-drift run. All give the same values, to the last bit (test
-// vector_and_scalar_gather_scatter_agree). on = false forces the batched and
+// every_engine_form_follows_the_reference_pass). on = false forces the batched and
 // scalar forms (for that test and for timing them: sedrans_bench
 // --batched-pairs). Process-wide; call it between runs, not during one.
 // Returns whether the AVX forms are now in use.
 bool set_vector_gather_scatter(bool on);
+// The reference forms: the contact pass one pair at a time (no batching, no
+// prefetch, no vector registers) and the scalar kick-drift, the forms the
+// tests compare every other one with (every_engine_form_follows_the_reference_pass).
+// Process-wide, like set_vector_gather_scatter; on = false (or
+// set_vector_gather_scatter(true)) goes back to the fastest forms.
+bool set_reference_pass(bool on);
 // Where the CPU has AVX-512 (F, DQ, VL) and FMA, the contact passes run eight
 // entries at a time, and the kick-drift eight grains (the same values again);
 // on = false keeps the AVX forms of four (for that test and for timing:

@@ -2,6 +2,8 @@
 #include <boost/test/unit_test.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <numeric>
 
 #include "core/checkpoint.hpp"
@@ -574,20 +576,62 @@ BOOST_AUTO_TEST_CASE(inner_list_leaves_trajectories_bit_identical) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
-  // The contact passes run four and four inner entries in AVX registers
-  // (contact_pass.cpp, contact_rows_fused, both layouts), eight and eight
-  // with AVX-512 (contact_rows_avx512), and the kick-drift pass
-  // four grains at a time (AVX2) or eight (AVX-512; set_avx512_kick_drift(false)
-  // keeps it at four beside the AVX-512 contacts; set_row_prefetch(on) has the
-  // vector contacts prefetch rows ahead); set_avx512(false) keeps the AVX forms,
-  // set_vector_gather_scatter(false) forces the batched and scalar forms. A
-  // settling cloud with fast grains crossing the periodic boundaries, the
-  // floor, and a few fixed grains among the mobile ones (their groups of four
-  // go through the scalar kick-drift) must follow the same trajectories to
-  // the last bit in every form (on a CPU without AVX all runs are scalar and
-  // trivially agree; without AVX-512 the first two are the same form).
-  // Also without fixed grains, where the kick-drift skips its test for them.
+// One engine form: how the passes are chosen, and whether this CPU runs it.
+struct EngineForm {
+  const char* name;
+  int kind;  // 0 reference, 1 batched, 2 AVX, 3 AVX-512, 4 AVX-512 contacts + AVX2 kick-drift
+  bool prefetch;
+  int threads;
+};
+
+// Selects the form (process-wide switches); false where this CPU lacks it.
+bool select_form(const EngineForm& f) {
+  set_reference_pass(false);
+  set_avx512_kick_drift(true);
+  set_row_prefetch(f.prefetch ? RowPrefetch::on : RowPrefetch::automatic);
+  switch (f.kind) {
+    case 0: set_reference_pass(true); return true;
+    case 1: set_vector_gather_scatter(false); return true;
+    case 2: set_vector_gather_scatter(true); set_avx512(false); return set_vector_gather_scatter(true);
+    case 3: set_vector_gather_scatter(true); return set_avx512(true);
+    default: set_vector_gather_scatter(true); set_avx512_kick_drift(false); return set_avx512(true);
+  }
+}
+
+void restore_fastest_forms() {
+  set_reference_pass(false);
+  set_vector_gather_scatter(true);
+  set_avx512(true);
+  set_avx512_kick_drift(true);
+  set_row_prefetch(RowPrefetch::automatic);
+}
+
+BOOST_AUTO_TEST_CASE(every_engine_form_follows_the_reference_pass) {
+  // The contact law is written once (dem/contact/pair_law.hpp); the reference
+  // pass applies it one pair at a time (no batching, no prefetch, no vector
+  // registers) with the scalar kick-drift. Every other form the CPU can run
+  // must follow the same trajectory to the last bit: the batched pass, the
+  // AVX passes (four entries, kick-drift four grains), the AVX-512 passes
+  // (eight entries; kick-drift eight grains, or four beside them), each with
+  // rows prefetched too, and two threads with the same work units (their
+  // spill entries) against the reference with those units. A settling cloud
+  // with fast grains crossing the periodic boundaries, the floor, and a few
+  // fixed grains among the mobile ones (their kick-drift groups go through
+  // the scalar form); also without fixed grains. The forms this CPU cannot
+  // run are named in the output as skipped.
+  const EngineForm forms[] = {
+      {"batched", 1, false, 1},        {"AVX", 2, false, 1},
+      {"AVX, rows prefetched", 2, true, 1}, {"AVX-512", 3, false, 1},
+      {"AVX-512, rows prefetched", 3, true, 1}, {"AVX-512 contacts, AVX2 kick-drift", 4, false, 1},
+      {"AVX-512, 2 threads", 3, false, 2},  {"AVX, 2 threads", 2, false, 2},
+      {"batched, 2 threads", 1, false, 2},
+  };
+  std::string ran, skipped;
+  for (const EngineForm& f : forms) {
+    std::string& to = select_form(f) ? ran : skipped;
+    to += (to.empty() ? "" : " | ") + std::string(f.name);
+  }
+  restore_fastest_forms();
   for (Layout layout : {Layout::quasi_2d, Layout::periodic_3d})
     for (bool with_fixed : {true, false}) {
       const bool is3d = layout == Layout::periodic_3d;
@@ -597,49 +641,45 @@ BOOST_AUTO_TEST_CASE(vector_and_scalar_gather_scatter_agree) {
         Cloud c = make_cloud(is3d ? 150 : 40, 12.0, 6.0, is3d, 41);
         for (std::size_t k = 0; k < c.vel.size(); k += 9)
           c.vel[k] = {(k % 2 ? 15.0 : -15.0), is3d ? 2.0 : 0.0, -3.0};
-        System wide = build(dom, ContactModel{}, c, identity(c.d.size()));
-        System fetch = build(dom, ContactModel{}, c, identity(c.d.size()));  // AVX-512, rows prefetched
-        System mixed = build(dom, ContactModel{}, c, identity(c.d.size()));  // AVX-512 contacts, AVX2 kick-drift
-        System vec = build(dom, ContactModel{}, c, identity(c.d.size()));
-        System vec_fetch = build(dom, ContactModel{}, c, identity(c.d.size()));  // AVX, rows prefetched
-        System sca = build(dom, ContactModel{}, c, identity(c.d.size()));
-        if (with_fixed)
-          for (System* s : {&wide, &fetch, &mixed, &vec, &vec_fetch, &sca})
-            for (int q = 0; q < 5; ++q) s->add({1.0 + 2.3 * q, is3d ? 0.7 * q : 0.0, 0.5}, 1.0, {}, {}, /*fixed=*/true);
+        auto make = [&](int threads) {
+          System s = build(dom, ContactModel{}, c, identity(c.d.size()));
+          if (with_fixed)
+            for (int q = 0; q < 5; ++q) s.add({1.0 + 2.3 * q, is3d ? 0.7 * q : 0.0, 0.5}, 1.0, {}, {}, /*fixed=*/true);
+          if (threads > 1) {
+            s.set_threads(threads);
+            s.set_work_units(2);
+          }
+          return s;
+        };
+        // the reference, one thread and two threads with the same units
+        System ref1 = make(1), ref2 = make(2);
+        std::vector<System> runs;
+        std::vector<const EngineForm*> which;
+        for (const EngineForm& f : forms)
+          if (select_form(f)) { runs.push_back(make(f.threads)); which.push_back(&f); }
+        restore_fastest_forms();
         long contacts = 0;
-        const bool had_avx = set_vector_gather_scatter(true);
-        const bool had_avx512 = set_avx512(true);
         for (int block = 0; block < 20; ++block) {
-          set_vector_gather_scatter(true);
-          set_avx512(true);
-          wide.run(100);
-          set_row_prefetch(RowPrefetch::on);  // (this small cloud is below the automatic mode's size)
-          fetch.run(100);
-          set_row_prefetch(RowPrefetch::automatic);
-          set_avx512_kick_drift(false);
-          mixed.run(100);
-          set_avx512_kick_drift(true);
-          set_avx512(false);
-          vec.run(100);
-          set_row_prefetch(RowPrefetch::on);
-          vec_fetch.run(100);
-          set_row_prefetch(RowPrefetch::automatic);
-          set_vector_gather_scatter(false);
-          sca.run(100);
-          contacts += static_cast<long>(vec.contact_count());
+          select_form({"reference", 0, false, 1});
+          ref1.run(100);
+          ref2.run(100);
+          for (std::size_t q = 0; q < runs.size(); ++q) {
+            select_form(*which[q]);
+            runs[q].run(100);
+          }
+          restore_fastest_forms();
+          contacts += static_cast<long>(ref1.contact_count());
         }
-        set_vector_gather_scatter(true);
-        set_avx512(true);
         BOOST_TEST(contacts > 0);
-        BOOST_TEST(max_state_difference(vec, sca) == 0.0);
-        BOOST_TEST(max_state_difference(wide, sca) == 0.0);
-        BOOST_TEST(max_state_difference(fetch, sca) == 0.0);
-        BOOST_TEST(max_state_difference(vec_fetch, sca) == 0.0);
-        BOOST_TEST(max_state_difference(mixed, sca) == 0.0);
-        BOOST_TEST_MESSAGE("AVX paths available: " << had_avx << ", AVX-512: " << had_avx512
-                                                   << "; contacts summed over blocks " << contacts);
+        for (std::size_t q = 0; q < runs.size(); ++q)
+          BOOST_TEST_CONTEXT(which[q]->name) {
+            BOOST_TEST(max_state_difference(runs[q], which[q]->threads > 1 ? ref2 : ref1) == 0.0);
+          }
       }
     }
+  std::printf("every_engine_form_follows_the_reference_pass: compared with the reference pass: %s; "
+              "skipped (not on this CPU): %s\n",
+              ran.c_str(), skipped.empty() ? "none" : skipped.c_str());
 }
 
 BOOST_AUTO_TEST_CASE(pending_half_kick_is_invisible) {

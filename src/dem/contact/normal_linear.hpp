@@ -24,6 +24,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "dem/lanes.hpp"
 
 namespace sedrans::dem {
 
@@ -31,8 +32,18 @@ struct NormalLinear {
   double k = 5000.0;   // paper: k = 5000 m g/d
   double gamma = 4.7;  // paper: gamma = 4.7 m sqrt(g/d)
 
-  // The law itself: a tiny stateless kernel.
-  double force(double overlap, double v_n) const { return k * overlap - gamma * v_n; }
+  // The law itself, for every number type of dem/lanes.hpp (one contact,
+  // four or eight in a register): the constants broadcast once per pass.
+  template <class V>
+  struct Kernel {
+    V k, gamma;
+    SEDRANS_LAW V force(V overlap, V v_n) const { return k * overlap - gamma * v_n; }
+  };
+  template <class V>
+  SEDRANS_LAW Kernel<V> kernel() const {
+    return {lanes::all<V>(k), lanes::all<V>(gamma)};
+  }
+  double force(double overlap, double v_n) const { return kernel<double>().force(overlap, v_n); }
 
   double damping_rate(double m_eff) const { return gamma / (2.0 * m_eff); }
   double angular_frequency(double m_eff) const {

@@ -23,6 +23,8 @@
 // Units: k_t [m g/d], gamma_t [m sqrt(g/d)], mu [-], xi [d].
 #include <cmath>
 
+#include "dem/lanes.hpp"
+
 namespace sedrans::dem {
 
 struct TangentialSpring {
@@ -30,44 +32,76 @@ struct TangentialSpring {
   double gamma_t = 0.0;
   double mu = 0.5;  // paper: mu = 0.5
 
-  // Kernels are written select-style (no branch) so that the batched contact
-  // loops in system.cpp vectorise with them inlined.
+  // The law itself, for every number type V of dem/lanes.hpp (one contact,
+  // four or eight in a register), select-style: the sliding branch runs only
+  // where `needs(slide & active)` (always for double, so the batched loops
+  // vectorise; for the vector types where a lane in `active` slides; the
+  // other lanes' values are discarded).
+  template <class V>
+  struct Kernel {
+    using M = typename lanes::Traits<V>::Mask;
+    V nkt, gt, mu, ik, kt;  // -k_t, gamma_t, mu, 1/k_t, k_t
 
-  // 2D kernel (quasi-2D layout): scalar displacement along the tangent t;
-  // in the x-z plane the tangent turns with n, so the history rotates exactly.
-  // Returns F_t along t.
-  double force_2d(double& xi, double v_t, double dt, double fn_abs) const {
-    const double x = xi + v_t * dt;
-    const double ft = -k_t * x - gamma_t * v_t;
-    const double fmax = mu * fn_abs;
-    const bool slide = std::abs(ft) > fmax;
-    const double fc = slide ? std::copysign(fmax, ft) : ft;
-    xi = slide ? -(fc + gamma_t * v_t) / k_t : x;
-    return fc;
+    // 2D (quasi-2D layout): scalar displacement along the tangent t; in the
+    // x-z plane the tangent turns with n, so the history rotates exactly.
+    // Returns F_t along t.
+    SEDRANS_LAW V step_2d(V& xi, V v_t, V dt, V fn_abs, M active) const {
+      using namespace lanes;
+      V x = xi + v_t * dt;
+      V ft = nkt * x - gt * v_t;
+      const V fmax = mu * fn_abs;
+      const M slide = abs(ft) > fmax;
+      if (needs(slide & active)) {
+        const V fc = copysign(fmax, ft);
+        ft = select(slide, fc, ft);
+        x = select(slide, -(fc + gt * v_t) / kt, x);
+      }
+      xi = x;
+      return ft;
+    }
+
+    // 3D. n: unit normal; v: tangential relative velocity (orthogonal to n);
+    // h: history (in/out); returns F_t in (fx, fy, fz).
+    SEDRANS_LAW void step_3d(V& hx, V& hy, V& hz, V nx, V ny, V nz, V vx, V vy, V vz, V dt, V fn_abs, M active,
+                             V& fx, V& fy, V& fz) const {
+      using namespace lanes;
+      // Rotate the stored displacement with the contact: project it onto the
+      // current tangent plane. The normal turns by ~|v_t| dt/d per step
+      // (< 1e-4 rad), so the magnitude lost by projecting instead of rotating
+      // is ~1e-8 relative per step; we skip the rescaling (saves a sqrt and a
+      // division per contact).
+      const V xn = hx * nx + hy * ny + hz * nz;
+      V x = hx - xn * nx + vx * dt, y = hy - xn * ny + vy * dt, z = hz - xn * nz + vz * dt;
+      V tx = nkt * x - gt * vx, ty = nkt * y - gt * vy, tz = nkt * z - gt * vz;
+      const V f2 = tx * tx + ty * ty + tz * tz;
+      const V fmax = mu * fn_abs;
+      const M slide = f2 > fmax * fmax;
+      // Most contacts stick (95 % on the peer scene): the sqrt and division
+      // only where a lane slides.
+      if (needs(slide & active)) {
+        const V s = select(slide, fmax / sqrt(f2), all<V>(1.0));
+        tx = tx * s; ty = ty * s; tz = tz * s;
+        x = select(slide, -(tx + gt * vx) * ik, x);
+        y = select(slide, -(ty + gt * vy) * ik, y);
+        z = select(slide, -(tz + gt * vz) * ik, z);
+      }
+      hx = x; hy = y; hz = z;
+      fx = tx; fy = ty; fz = tz;
+    }
+  };
+  template <class V>
+  SEDRANS_LAW Kernel<V> kernel() const {
+    return {lanes::all<V>(-k_t), lanes::all<V>(gamma_t), lanes::all<V>(mu), lanes::all<V>(1.0 / k_t),
+            lanes::all<V>(k_t)};
   }
 
-  // 3D kernel. (nx, ny, nz): unit normal; (vx, vy, vz): tangential relative
-  // velocity (orthogonal to n); (hx, hy, hz): history (in/out); (fx, fy, fz): force.
+  // One contact (Kernel<double>).
+  double force_2d(double& xi, double v_t, double dt, double fn_abs) const {
+    return kernel<double>().step_2d(xi, v_t, dt, fn_abs, true);
+  }
   void force_3d(double& hx, double& hy, double& hz, double nx, double ny, double nz, double vx, double vy,
                 double vz, double dt, double fn_abs, double& fx, double& fy, double& fz) const {
-    // Rotate the stored displacement with the contact: project it onto the
-    // current tangent plane. The normal turns by ~|v_t| dt/d per step
-    // (< 1e-4 rad), so the magnitude lost by projecting instead of rotating is
-    // ~1e-8 relative per step; we skip the rescaling (saves a sqrt and a
-    // division per contact).
-    const double xn = hx * nx + hy * ny + hz * nz;
-    const double x = hx - xn * nx + vx * dt, y = hy - xn * ny + vy * dt, z = hz - xn * nz + vz * dt;
-    double tx = -k_t * x - gamma_t * vx, ty = -k_t * y - gamma_t * vy, tz = -k_t * z - gamma_t * vz;
-    const double f2 = tx * tx + ty * ty + tz * tz;
-    const double fmax = mu * fn_abs;
-    const bool slide = f2 > fmax * fmax;
-    const double s = slide ? fmax / std::sqrt(f2) : 1.0;
-    tx *= s; ty *= s; tz *= s;
-    const double ik = 1.0 / k_t;
-    hx = slide ? -(tx + gamma_t * vx) * ik : x;
-    hy = slide ? -(ty + gamma_t * vy) * ik : y;
-    hz = slide ? -(tz + gamma_t * vz) * ik : z;
-    fx = tx; fy = ty; fz = tz;
+    kernel<double>().step_3d(hx, hy, hz, nx, ny, nz, vx, vy, vz, dt, fn_abs, true, fx, fy, fz);
   }
 };
 
