@@ -12,6 +12,8 @@
 //                                      --print-blocks prints every block's time;
 //                                      --batched-pairs forces the batched (non-AVX) contact
 //                                      and kick-drift passes (same values, for timing them);
+//                                      --reference runs the reference contact pass (one pair
+//                                      at a time) and the scalar kick-drift (same values);
 //                                      --no-avx512 keeps the AVX forms of the contact passes
 //                                      on a CPU with AVX-512 (same values);
 //                                      --kick-drift-avx2 keeps only the kick-drift at AVX2;
@@ -472,6 +474,7 @@ int main(int argc, char** argv) {
       else if (k == "--inner-skin") inner_skin = std::stod(val());
       else if (k == "--print-blocks") print_blocks = true;
       else if (k == "--batched-pairs") sedrans::dem::set_vector_gather_scatter(false);
+      else if (k == "--reference") sedrans::dem::set_reference_pass(true);
       else if (k == "--no-avx512") sedrans::dem::set_avx512(false);
       else if (k == "--kick-drift-avx2") sedrans::dem::set_avx512_kick_drift(false);
       else if (k == "--unfused") g_unfused = true;
@@ -486,7 +489,7 @@ int main(int argc, char** argv) {
       else if (k == "--write-profile") profile = val();
       else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --no-avx512, --kick-drift-avx2, --unfused, --check-inner, --row-prefetch, --no-row-prefetch, --copies K, --units S, --force-pass CALLS, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --reference, --no-avx512, --kick-drift-avx2, --unfused, --check-inner, --row-prefetch, --no-row-prefetch, --copies K, --units S, --force-pass CALLS, --write-profile PATH)");
     }
     if (profile.empty()) print_machine();
     if (!time_file.empty()) return run_time_mode(time_file, steps, threads, blocks, inner_skin, print_blocks, force_pass);

@@ -17,7 +17,7 @@ System bed_system(const BedSpec& spec) {
   dom.length_x = spec.length_x;
   dom.width_y = spec.width_y;
   if (spec.base == Base::flat_floor) dom.floor_z = 0.0;
-  const double dt = spec.contact.normal.contact_time(0.5) / spec.steps_per_contact;
+  const double dt = spec.contact.pair_contact_time() / spec.steps_per_contact;
   System sys(dom, spec.contact, dt, spec.skin);
   sys.set_threads(spec.threads);
   return sys;

@@ -39,8 +39,9 @@ inline Collision collide(const ContactModel& m, double d0, double d1, bool fixed
   dom.layout = layout;
   const bool floor = d1 <= 0.0;
   if (floor) dom.floor_z = 0.0;
-  // m_eff of this collision, for the step size only
-  const double tc = m.normal.contact_time(collision_reduced_mass(d0, d1, fixed1));
+  // the contact time of this collision, for the step size only
+  const double R = floor ? 0.5 * d0 : 0.25 * d0 * d1 / (0.5 * (d0 + d1));  // r_0 r_1/(r_0 + r_1)
+  const double tc = m.contact_time(collision_reduced_mass(d0, d1, fixed1), R, vn0);
   System sys(dom, m, tc / steps_per_tc);
   const double gap0 = 0.01;
   const double zc = floor ? 0.5 * d0 + gap0 : 5.0 + 0.5 * (d0 + d1) + gap0;

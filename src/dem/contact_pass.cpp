@@ -777,10 +777,11 @@ void flush_batch_3d(Batch3& b, int n, int no, const ContactModel& m, double h, c
 // list in order, the law (contact/pair_law.hpp) on each touching pair, its
 // force and torque added to the loads at once. Every other form must give
 // its values to the last bit (test every_engine_form_follows_the_reference_pass).
-template <bool Is3D>
+// Kernel: the law (ContactLanes<double>, HertzContact).
+template <bool Is3D, class Kernel>
 void contact_rows_reference(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
                             std::size_t i0, std::size_t i1, const Sink& acc) {
-  const ContactLanes<double> law(m, h);
+  Kernel law(m, h);
   const double L = dom.length_x, hL = 0.5 * L, W = dom.width_y, hW = 0.5 * W;
   double* hist = nl.ihist.data();  // (in inner order, neighbor_list.hpp)
   for (std::size_t i = i0; i < i1; ++i) {
@@ -800,6 +801,7 @@ void contact_rows_reference(const Particles& p, const Domain& dom, const Contact
           hk[0] = 0.0; hk[8] = 0.0; hk[16] = 0.0;
           continue;
         }
+        law.set_pair(pi.r, pj.r, mi.inv_mass, mj.inv_mass);
         double Fx, Fy, Fz, mx, my, mz;
         law.pair_3d(dx, dy, dz, r2, rs, mi.vx - mj.vx, mi.vy - mj.vy, mi.vz - mj.vz, mi.ux + mj.ux, mi.uy + mj.uy,
                     mi.uz + mj.uz, hk[0], hk[8], hk[16], true, Fx, Fy, Fz, mx, my, mz);
@@ -814,6 +816,7 @@ void contact_rows_reference(const Particles& p, const Domain& dom, const Contact
           hist[e] = 0.0;
           continue;
         }
+        law.set_pair(pi.r, pj.r, mi.inv_mass, mj.inv_mass);
         double Fx, Fz, ft;
         law.pair_2d(dx, dz, r2, rs, mi.vx - mj.vx, mi.vz - mj.vz, mi.uy + mj.uy, hist[e], true, Fx, Fz, ft);
         Load& lj = acc.at(j);
@@ -828,7 +831,8 @@ void contact_rows_reference(const Particles& p, const Domain& dom, const Contact
 
 void contact_rows_3d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
                      std::size_t i0, std::size_t i1, const Sink& acc) {
-  if (reference_paths) return contact_rows_reference<true>(p, dom, m, nl, h, i0, i1, acc);
+  if (!m.is_linear()) return contact_rows_reference<true, HertzContact>(p, dom, m, nl, h, i0, i1, acc);
+  if (reference_paths) return contact_rows_reference<true, ContactLanes<double>>(p, dom, m, nl, h, i0, i1, acc);
 #if defined(__x86_64__)
   if (avx512_paths) {
     if (acc.spill) contact_rows_avx512<kGroups512, true, true>(p, dom, m, nl, h, i0, i1, acc);
@@ -902,7 +906,8 @@ void batch_kernel_2d(Batch2& b, int n, const ContactModel m, double h) {
 
 void contact_rows_2d(const Particles& p, const Domain& dom, const ContactModel& m, NeighborList& nl, double h,
                      std::size_t i0, std::size_t i1, const Sink& acc) {
-  if (reference_paths) return contact_rows_reference<false>(p, dom, m, nl, h, i0, i1, acc);
+  if (!m.is_linear()) return contact_rows_reference<false, HertzContact>(p, dom, m, nl, h, i0, i1, acc);
+  if (reference_paths) return contact_rows_reference<false, ContactLanes<double>>(p, dom, m, nl, h, i0, i1, acc);
 #if defined(__x86_64__)
   if (avx512_paths) {
     if (acc.spill) contact_rows_avx512<kGroups512, false, true>(p, dom, m, nl, h, i0, i1, acc);

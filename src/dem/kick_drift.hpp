@@ -33,10 +33,14 @@ inline void body_and_floor(Particles& p, const Domain& dom, const ContactModel& 
     const double r = p.pos[i].r, delta = r - (p.pos[i].z - *dom.floor_z);
     double* xi = fh + 2 * i;
     if (delta > 0.0) {
-      const ContactLanes<double> law(m, h);
       double fn, ftx, fty = 0.0;
-      if constexpr (Is3D) law.floor_3d(delta, mo.vx, mo.vy, mo.vz, mo.ux, mo.uy, xi[0], xi[1], true, fn, ftx, fty);
-      else law.floor_2d(delta, mo.vx, mo.vz, mo.uy, xi[0], true, fn, ftx);
+      auto floor = [&](auto law) {
+        law.set_floor(p.pos[i].r, mo.inv_mass);
+        if constexpr (Is3D) law.floor_3d(delta, mo.vx, mo.vy, mo.vz, mo.ux, mo.uy, xi[0], xi[1], true, fn, ftx, fty);
+        else law.floor_2d(delta, mo.vx, mo.vz, mo.uy, xi[0], true, fn, ftx);
+      };
+      if (m.is_linear()) floor(ContactLanes<double>(m, h));
+      else floor(HertzContact(m, h));
       fx += ftx; fz += fn; my -= ftx;  // m = F_t x n, n = +z
       if constexpr (Is3D) { fy += fty; mx += fty; }
     } else if (xi[0] != 0.0 || xi[1] != 0.0) {

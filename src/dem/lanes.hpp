@@ -12,7 +12,8 @@
 // mask, select(mask, yes, no) and needs(mask): whether a branch that only
 // matters in the lanes of the mask must run (false only where no lane is
 // set; always true for double, so the scalar law stays branch-free and the
-// batched kernel vectorises). Every operation rounds as the scalar one does
+// batched kernel vectorises); lazily(mask, f) runs such a branch (for
+// Groups, each group's where its own lanes need it). Every operation rounds as the scalar one does
 // (sedrans_dem is built with -ffp-contract=off), so all forms give the same
 // values to the last bit.
 //
@@ -185,6 +186,33 @@ SEDRANS_LAW bool needs(GroupMask<M, G> m) {
   bool any = false;
   for (int q = 0; q < G; ++q) any = any || needs(m.g[q]);
   return any;
+}
+
+// lazily(m, f): a branch that matters only in the lanes of m. f(at) runs
+// where needs(m) (for Groups: group by group, each where its own lanes need
+// it); `at` picks what f works on: at(x) is x itself, or the group's part
+// of a Groups value or mask.
+struct Whole {
+  template <class T>
+  SEDRANS_LAW T& operator()(T& x) const { return x; }
+};
+struct Part {
+  int q;
+  template <class V, int G>
+  SEDRANS_LAW V& operator()(Groups<V, G>& x) const { return x.g[q]; }
+  template <class V, int G>
+  SEDRANS_LAW const V& operator()(const Groups<V, G>& x) const { return x.g[q]; }
+  template <class M, int G>
+  SEDRANS_LAW const M& operator()(const GroupMask<M, G>& x) const { return x.g[q]; }
+};
+template <class M, class F>
+SEDRANS_LAW void lazily(M m, F f) {
+  if (needs(m)) f(Whole{});
+}
+template <class M, int G, class F>
+SEDRANS_LAW void lazily(GroupMask<M, G> m, F f) {
+  for (int q = 0; q < G; ++q)
+    if (needs(m.g[q])) f(Part{q});
 }
 
 }  // namespace sedrans::dem::lanes

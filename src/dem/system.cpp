@@ -303,7 +303,7 @@ System::System(Domain domain, ContactModel contact, double dt, double skin)
     throw InputError(s.str());
   }
   nl_.skin = skin;
-  if (dt_ <= 0.0) dt_ = model_.normal.contact_time(0.5) / default_steps_per_contact;
+  if (dt_ <= 0.0) dt_ = model_.pair_contact_time() / default_steps_per_contact;
   nl_.fast_time = fast_skin_steps * dt_;
   nl_.inner_time = inner_skin_steps * dt_;
 }
@@ -396,8 +396,10 @@ template <bool Is3D, bool Pending, bool Outer>
 Moved kick_drift_span(Particles& p, const Domain& dom, const ContactModel& model, const NeighborList& nl,
                       double* fh, double dt, std::size_t i0, std::size_t i1, bool fixed, bool check = true) {
 #if defined(__x86_64__)
-  if (avx512_kick_paths) return kick_drift_range8<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed, check);
-  if (avx2_paths) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed, check);
+  // (the vector kick-drift's floor is the linear law's; other laws: the scalar form)
+  if (avx512_kick_paths && model.is_linear())
+    return kick_drift_range8<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed, check);
+  if (avx2_paths && model.is_linear()) return kick_drift_range<Is3D, Pending, Outer>(p, dom, model, nl, fh, dt, i0, i1, fixed, check);
 #else
   (void)fixed;
 #endif
@@ -606,7 +608,7 @@ void System::run_fused(long steps) {
   // per step: |x + dt v - x| <= dt |v| (1 + 2^-52) + the rounding of the sum (2^-52 |x| <= 1e-12 (L + W + 1e4) here)
   const double slop = 1e-12 * (dom_.length_x + dom_.width_y + 1e4);
 #if defined(__x86_64__)
-  const bool vector_kick = avx512_kick_paths || avx2_paths;  // (the scalar kick-drift checks every step)
+  const bool vector_kick = (avx512_kick_paths || avx2_paths) && model_.is_linear();  // (the scalar kick-drift checks every step)
 #else
   const bool vector_kick = false;
 #endif
@@ -899,6 +901,11 @@ double System::potential_energy() const {
 double System::elastic_energy() const {
   const double L = dom_.length_x, W = dom_.width_y;
   const double k = model_.normal.k, kt = model_.tangential.k_t;
+  // Hertz-Mindlin: (8/15) E* sqrt(R) delta^(5/2) + k_t(delta) xi^2 / 2
+  auto hertz_energy = [&](double R, double delta, double xi2) {
+    const double a = std::sqrt(R * delta), E = model_.hertz.E_star;
+    return 8.0 / 15.0 * E * a * delta * delta + 0.5 * 2.0 * E * model_.hertz.shear_ratio() * a * xi2;
+  };
   double e = 0.0;
   const int hd = nl_.hist_dim;
   std::vector<double> hist;
@@ -915,15 +922,16 @@ double System::elastic_energy() const {
       if (delta <= 0) continue;
       double xi2 = 0;
       for (int c = 0; c < hd; ++c) xi2 += hist[q * hd + c] * hist[q * hd + c];
-      e += 0.5 * k * delta * delta + 0.5 * kt * xi2;
+      e += model_.is_linear() ? 0.5 * k * delta * delta + 0.5 * kt * xi2
+                              : hertz_energy(p_.pos[i].r * p_.pos[j].r / (p_.pos[i].r + p_.pos[j].r), delta, xi2);
     }
   }
   if (dom_.floor_z) {
     for (std::size_t i = 0; i < p_.size(); ++i) {
       const double delta = p_.pos[i].r - (p_.pos[i].z - *dom_.floor_z);
+      const double xi2 = floor_hist_[2 * i] * floor_hist_[2 * i] + floor_hist_[2 * i + 1] * floor_hist_[2 * i + 1];
       if (delta > 0 && p_.mot[i].inv_mass > 0)
-        e += 0.5 * k * delta * delta +
-             0.5 * kt * (floor_hist_[2 * i] * floor_hist_[2 * i] + floor_hist_[2 * i + 1] * floor_hist_[2 * i + 1]);
+        e += model_.is_linear() ? 0.5 * k * delta * delta + 0.5 * kt * xi2 : hertz_energy(p_.pos[i].r, delta, xi2);
     }
   }
   return e;

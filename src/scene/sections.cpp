@@ -150,10 +150,21 @@ const std::vector<SectionSpec>& section_specs() {
     };
     v.push_back(gr);
 
-    SectionSpec ct{"contact", "Contact law (src/dem/contact): linear spring-dashpot + Coulomb spring (paper values).", false, {}, {}};
+    SectionSpec ct{"contact", "Contact law (src/dem/contact): linear spring-dashpot + Coulomb spring (paper values), or Hertz-Mindlin.", false, {}, {}};
     ct.keys = {
-        real("k", "m g/d", "5000.0", 0.0, 1e9, "normal stiffness (paper: 5000)", true),
-        real("gamma", "m sqrt(g/d)", "4.7", 0.0, 1e6, "normal damping (paper: 4.7)"),
+        choice("law", "linear", {"linear", "hertz_mindlin"},
+               "contact law: linear spring-dashpot (paper) or Hertz-Mindlin (hertz_mindlin.hpp; reference engine forms only)"),
+        real("k", "m g/d", "5000.0", 0.0, 1e9, "normal stiffness (paper: 5000; linear law)", true),
+        real("gamma", "m sqrt(g/d)", "4.7", 0.0, 1e6, "normal damping (paper: 4.7; linear law)"),
+        real("restitution", "-", "0.8626", 0.0, 1.0,
+             "target restitution of two mean grains (linear: with contact_time instead of k and gamma; "
+             "hertz_mindlin: at every impact speed). Default: the paper's k, gamma", true),
+        real("contact_time", "sqrt(d/g)", "0.031451", 0.0, 1e3,
+             "target contact time of two mean grains (linear law, with restitution instead of k and gamma)", true),
+        real("hertz_modulus", "m g/d^2", "8e4", 0.0, 1e12,
+             "effective Young's modulus E* (hertz_mindlin; 8e4: t_c = 0.031 sqrt(d/g) at 1 sqrt(gd))", true),
+        real("poisson", "-", "0.3", 0.0, 0.5, "Poisson's ratio, for the Mindlin tangential stiffness (hertz_mindlin)",
+             false, true),
         real("mu", "-", "0.5", 0.0, 10.0, "Coulomb friction coefficient (paper: 0.5)"),
         // 20: the cheapest N whose errors of e and t_c, averaged over the pairs
         // of a 20 % polydisperse bed and over contact onset phases, are within
@@ -221,6 +232,29 @@ std::vector<Problem> cross_checks(const Scene& s) {
       else if (!std::filesystem::exists(f.str))
         p.push_back({f.origin, "static_bed.profile_file", f.literal(), "file not found; give a path relative to where sedrans runs"});
     }
+  }
+  if (s.has("contact")) {
+    // one form of the contact parameters: k and gamma, or the targets
+    // restitution and contact_time (linear); E*, nu, restitution (hertz_mindlin)
+    const auto& c = s.sections.at("contact");
+    auto given = [&](const char* k) { return c.count(k) && c.at(k).origin != "default"; };
+    const bool hertz = c.at("law").str == "hertz_mindlin";
+    const bool targets = given("restitution") || given("contact_time");
+    for (const char* k : {"k", "gamma"})
+      if (given(k) && (hertz || targets))
+        p.push_back({c.at(k).origin, std::string("contact.") + k, c.at(k).literal(),
+                     hertz ? "contact.law = \"hertz_mindlin\" has no k or gamma; remove it (the law takes "
+                             "hertz_modulus, poisson, restitution)"
+                           : "give either k and gamma or the targets restitution and contact_time, not both; "
+                             "remove k and gamma or the targets"});
+    if (hertz && given("contact_time"))
+      p.push_back({c.at("contact_time").origin, "contact.contact_time", c.at("contact_time").literal(),
+                   "the Hertz contact time depends on the impact speed; set hertz_modulus instead"});
+    if (!hertz)
+      for (const char* k : {"hertz_modulus", "poisson"})
+        if (given(k))
+          p.push_back({c.at(k).origin, std::string("contact.") + k, c.at(k).literal(),
+                       "only for contact.law = \"hertz_mindlin\"; remove it or set law = \"hertz_mindlin\""});
   }
   if (s.has("transport") && s.has("grains")) {
     const auto& g = s.sections.at("grains");

@@ -9,6 +9,23 @@
 
 namespace sedrans::scene {
 
+dem::ContactModel contact_model(const Scene& s) {
+  const auto& sec = s.sections.at("contact");
+  const double mu = s.real("contact", "mu"), e = s.real("contact", "restitution");
+  if (dem::contact_law_named(s.str("contact", "law")) == dem::ContactLaw::hertz_mindlin)
+    return dem::ContactModel::hertz_mindlin(s.real("contact", "hertz_modulus"), s.real("contact", "poisson"), e, mu);
+  dem::ContactModel m = dem::ContactModel::paper();
+  if (sec.at("restitution").origin != "default" || sec.at("contact_time").origin != "default") {
+    m = dem::ContactModel::from_targets(s.real("contact", "contact_time"), e, mu);  // (NormalLinear::from_targets)
+  } else {
+    m.normal.k = s.real("contact", "k");
+    m.normal.gamma = s.real("contact", "gamma");
+    m.tangential.k_t = 2.0 / 7.0 * m.normal.k;
+    m.tangential.mu = mu;
+  }
+  return m;
+}
+
 TransportCase transport_case(const Scene& s) {
   TransportCase c;
   c.flow.s = s.real("transport", "s");
@@ -47,11 +64,7 @@ TransportCase transport_case(const Scene& s) {
   c.bed.polydispersity = s.real("grains", "polydispersity");
   c.bed.seed = static_cast<std::uint64_t>(s.integer("grains", "seed"));
   c.bed.max_time = s.real("grains", "relax_time");
-  c.bed.contact = dem::ContactModel::paper();
-  c.bed.contact.normal.k = s.real("contact", "k");
-  c.bed.contact.normal.gamma = s.real("contact", "gamma");
-  c.bed.contact.tangential.k_t = 2.0 / 7.0 * c.bed.contact.normal.k;
-  c.bed.contact.tangential.mu = s.real("contact", "mu");
+  c.bed.contact = contact_model(s);
   c.bed.contact.validate();
   c.bed.steps_per_contact = static_cast<int>(s.integer("contact", "steps_per_contact"));
   c.bed.threads = c.threads;

@@ -33,6 +33,10 @@ struct TransportCase {
 // Reads sections transport, coupling, grains, contact; throws InputError
 // (naming the key) for combinations the schema cannot check alone.
 TransportCase transport_case(const Scene& s);
+// The [contact] section's model: contact.law, and k and gamma or the targets
+// restitution and contact_time (linear), or hertz_modulus, poisson and
+// restitution (hertz_mindlin); load_scene has refused mixed forms.
+dem::ContactModel contact_model(const Scene& s);
 
 // A prepared bed, ready for a CoupledSolver: the system (grains at rest),
 // its measured phi(z) (z_surface, phi_b) and the bed report.

@@ -9,8 +9,9 @@
 //
 // Pair (n from j to i, v_rel of i relative to j at the contact point):
 //   v_rel = v_i - v_j - (r_i w_i + r_j w_j) x n,  v_n = v_rel.n,  v_t = v_rel - v_n n
-//   F_n = NormalLinear (slot contact.normal), F_t = TangentialSpring (slot
-//   contact.tangential, history per pair)
+//   F_n = the law's normal force (NormalLinear, HertzMindlin), F_t = the
+//   Coulomb spring of TangentialSpring (history per pair) with the law's
+//   stiffness
 //   F_i = F_n n + F_t = -F_j,  m = F_t x n for both grains (Load: T / r).
 // Quasi-2D: x-z plane, rotation about y, tangent t = (n_z, -n_x),
 // v_t = (v_i - v_j).t - (r_i w_i + r_j w_j), m_y = -F_t for both grains.
@@ -20,17 +21,33 @@
 
 namespace sedrans::dem {
 
-// The contact model's constants broadcast to V, and the time step h the
-// tangential history advances by (0: forces only).
+// The linear law's slots (NormalLinear, TangentialSpring) with their
+// constants broadcast to V: the law of every engine form.
 template <class V>
-struct ContactLanes {
+struct LinearLaw {
+  typename NormalLinear::template Kernel<V> n;
+  typename TangentialSpring::template Kernel<V> t;
+  SEDRANS_LAW static LinearLaw from(const ContactModel& m) { return {m.normal.kernel<V>(), m.tangential.kernel<V>()}; }
+  void set_pair(double, double, double, double) {}  // (needs neither radii nor masses)
+  void set_floor(double, double) {}
+  SEDRANS_LAW V normal(V delta, V v_n) const { return n.force(delta, v_n); }
+  SEDRANS_LAW const typename TangentialSpring::template Kernel<V>& tangential(V) const { return t; }
+};
+
+// A contact law (Law: normal(delta, v_n), tangential(delta) -> a
+// TangentialSpring::Kernel, set_pair / set_floor for the laws that need the
+// contact's radii and masses) applied to a pair or a floor contact, with the
+// time step h the tangential history advances by (0: forces only).
+template <class V, class Law>
+struct ContactKernel {
   using M = typename lanes::Traits<V>::Mask;
-  typename NormalLinear::template Kernel<V> normal;
-  typename TangentialSpring::template Kernel<V> tangential;
+  Law law;
   V h;
 
-  SEDRANS_LAW ContactLanes(const ContactModel& m, double dt)
-      : normal(m.normal.kernel<V>()), tangential(m.tangential.kernel<V>()), h(lanes::all<V>(dt)) {}
+  SEDRANS_LAW ContactKernel(const ContactModel& m, double dt) : law(Law::from(m)), h(lanes::all<V>(dt)) {}
+  // The pair's radii and inverse masses (for the laws that use them).
+  void set_pair(double ri, double rj, double inv_mi, double inv_mj) { law.set_pair(ri, rj, inv_mi, inv_mj); }
+  void set_floor(double r, double inv_m) { law.set_floor(r, inv_m); }
 
   // 3D pair. d = x_i - x_j (minimum image), r2 = |d|^2, rs = r_i + r_j;
   // dv = v_i - v_j; W = u_i + u_j = r_i w_i + r_j w_j; h: the pair's history
@@ -46,9 +63,10 @@ struct ContactLanes {
     const V vrz = dvz - (Wx * ny - Wy * nx);
     const V vn = vrx * nx + vry * ny + vrz * nz;
     const V vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
-    const V fn = normal.force(rs - r, vn);
+    const V delta = rs - r;
+    const V fn = law.normal(delta, vn);
     V tx, ty, tz;
-    tangential.step_3d(hx, hy, hz, nx, ny, nz, vtx, vty, vtz, h, abs(fn), active, tx, ty, tz);
+    law.tangential(delta).step_3d(hx, hy, hz, nx, ny, nz, vtx, vty, vtz, h, abs(fn), active, tx, ty, tz);
     Fx = fn * nx + tx; Fy = fn * ny + ty; Fz = fn * nz + tz;
     mx = ty * nz - tz * ny;
     my = tz * nx - tx * nz;
@@ -65,8 +83,9 @@ struct ContactLanes {
     const V nx = dx * inv, nz = dz * inv;
     const V vn = dvx * nx + dvz * nz;
     const V vt = dvx * nz - dvz * nx - Wy;  // along t = (n_z, -n_x)
-    const V fn = normal.force(rs - r, vn);
-    ft = tangential.step_2d(h_t, vt, h, abs(fn), active);
+    const V delta = rs - r;
+    const V fn = law.normal(delta, vn);
+    ft = law.tangential(delta).step_2d(h_t, vt, h, abs(fn), active);
     Fx = fn * nx + ft * nz;
     Fz = fn * nz - ft * nx;
   }
@@ -78,18 +97,24 @@ struct ContactLanes {
                             V& fty) const {
     using namespace lanes;
     const V zero = all<V>(0.0);
-    fn = normal.force(delta, vz);
+    fn = law.normal(delta, vz);
     const V vtx = vx - uy, vty = vy + ux;
     V hz = zero, ftz;
-    tangential.step_3d(hx, hy, hz, zero, zero, all<V>(1.0), vtx, vty, zero, h, abs(fn), active, ftx, fty, ftz);
+    law.tangential(delta).step_3d(hx, hy, hz, zero, zero, all<V>(1.0), vtx, vty, zero, h, abs(fn), active, ftx, fty, ftz);
   }
 
   // Quasi-2D floor: F_n and F_t along x (m_y = -F_t).
   SEDRANS_LAW void floor_2d(V delta, V vx, V vz, V uy, V& hx, M active, V& fn, V& ftx) const {
     using namespace lanes;
-    fn = normal.force(delta, vz);
-    ftx = tangential.step_2d(hx, vx - uy, h, abs(fn), active);
+    fn = law.normal(delta, vz);
+    ftx = law.tangential(delta).step_2d(hx, vx - uy, h, abs(fn), active);
   }
 };
+
+// The linear law in every engine form.
+template <class V>
+using ContactLanes = ContactKernel<V, LinearLaw<V>>;
+// Hertz-Mindlin, one contact at a time (the reference pass, the scalar floor).
+using HertzContact = ContactKernel<double, HertzMindlin::Law>;
 
 }  // namespace sedrans::dem

@@ -35,8 +35,8 @@ struct TangentialSpring {
   // The law itself, for every number type V of dem/lanes.hpp (one contact,
   // four or eight in a register), select-style: the sliding branch runs only
   // where `needs(slide & active)` (always for double, so the batched loops
-  // vectorise; for the vector types where a lane in `active` slides; the
-  // other lanes' values are discarded).
+  // vectorise; for the vector types where a lane in `active` slides, group
+  // by group (lanes::lazily); the other lanes' values are discarded).
   template <class V>
   struct Kernel {
     using M = typename lanes::Traits<V>::Mask;
@@ -51,11 +51,11 @@ struct TangentialSpring {
       V ft = nkt * x - gt * v_t;
       const V fmax = mu * fn_abs;
       const M slide = abs(ft) > fmax;
-      if (needs(slide & active)) {
-        const V fc = copysign(fmax, ft);
-        ft = select(slide, fc, ft);
-        x = select(slide, -(fc + gt * v_t) / kt, x);
-      }
+      lazily(slide & active, [&](auto at) __attribute__((always_inline)) {
+        const auto fc = copysign(at(fmax), at(ft));
+        at(ft) = select(at(slide), fc, at(ft));
+        at(x) = select(at(slide), -(fc + at(gt) * at(v_t)) / at(kt), at(x));
+      });
       xi = x;
       return ft;
     }
@@ -78,13 +78,15 @@ struct TangentialSpring {
       const M slide = f2 > fmax * fmax;
       // Most contacts stick (95 % on the peer scene): the sqrt and division
       // only where a lane slides.
-      if (needs(slide & active)) {
-        const V s = select(slide, fmax / sqrt(f2), all<V>(1.0));
-        tx = tx * s; ty = ty * s; tz = tz * s;
-        x = select(slide, -(tx + gt * vx) * ik, x);
-        y = select(slide, -(ty + gt * vy) * ik, y);
-        z = select(slide, -(tz + gt * vz) * ik, z);
-      }
+      const V one = all<V>(1.0);
+      lazily(slide & active, [&](auto at) __attribute__((always_inline)) {
+        const auto sl = at(slide);
+        const auto s = select(sl, at(fmax) / sqrt(at(f2)), at(one));
+        at(tx) = at(tx) * s; at(ty) = at(ty) * s; at(tz) = at(tz) * s;
+        at(x) = select(sl, -(at(tx) + at(gt) * at(vx)) * at(ik), at(x));
+        at(y) = select(sl, -(at(ty) + at(gt) * at(vy)) * at(ik), at(y));
+        at(z) = select(sl, -(at(tz) + at(gt) * at(vz)) * at(ik), at(z));
+      });
       hx = x; hy = y; hz = z;
       fx = tx; fy = ty; fz = tz;
     }
