@@ -2,6 +2,7 @@
 // (paper "Contact forces"; NormalLinear header for the formulas).
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <string>
 
 #include "helpers.hpp"
 
@@ -146,6 +147,93 @@ BOOST_AUTO_TEST_CASE(oblique_grain_pair_sticks_and_reverses_tangential_velocity)
   // grain 1 gets the opposite impulse: v_t,rel after = 2 (v_x0 - 0.5 w_y0) for equal grains
   const double vt_after = 2.0 * r.v_after.x - psi - r.w_after.y;
   BOOST_TEST(-vt_after / psi == 1.0, tt::tolerance(2e-2));
+}
+
+// ---- Hertz-Mindlin (contact/hertz_mindlin.hpp) ----
+
+BOOST_AUTO_TEST_CASE(hertz_contact_time_constant_is_the_beta_function_integral) {
+  // t_c = 2 (delta_max/v) int_0^1 dx/sqrt(1 - x^(5/2)) = (4/5) B(2/5, 1/2) delta_max/v
+  const double c = 0.8 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9);
+  BOOST_TEST(c == 2.943275, tt::tolerance(2e-7));
+  // in the form t_c = C (m_eff^2/(R E*^2 v))^(1/5): C = c (15/16)^(2/5)
+  const HertzMindlin h;
+  const double m = 0.5, R = 0.25, v = 1.7;
+  const double form = 2.868266 * std::pow(m * m / (R * h.E_star * h.E_star * v), 0.2);
+  BOOST_TEST(c * std::pow(15.0 / 16.0, 0.4) == 2.868266, tt::tolerance(1e-6));
+  BOOST_TEST(h.contact_time_elastic(m, R, v) == form, tt::tolerance(1e-6));
+  // the scaled collision without damping: e = 1, s_c = c (5/4)^(2/5)
+  const auto [e0, s0] = HertzMindlin::scaled_collision(0.0);
+  BOOST_TEST(e0 == 1.0, tt::tolerance(1e-6));
+  BOOST_TEST(s0 == c * std::pow(1.25, 0.4), tt::tolerance(1e-6));
+  BOOST_TEST_MESSAGE("Hertz: C = " << c << ", t_c(m = 1/2, R = 1/4, E* = 8e4, v = 1) = "
+                                   << h.contact_time_elastic(0.5, 0.25, 1.0));
+}
+
+BOOST_AUTO_TEST_CASE(hertz_elastic_collision_lasts_the_hertz_contact_time) {
+  // alpha = 0: the simulated contact time against the closed form, at
+  // several impact speeds (t_c ~ v^(-1/5)), equal and unequal grains, a
+  // fixed grain and the floor; the energy comes back (e = 1).
+  const ContactModel m = ContactModel::hertz_mindlin(8e4, 0.3, 1.0, 0.5);
+  struct Case { double d0, d1; bool fixed; };
+  for (Case c : {Case{1, 1, false}, Case{0.8, 1.2, false}, Case{1, 1, true}, Case{1.1, 0.0, true}}) {
+    for (double v : {0.3, 1.0, 5.0}) {
+      const bool floor = c.d1 <= 0.0;
+      const double meff = c.fixed ? c.d0 * c.d0 * c.d0 : reduced_mass(c.d0, c.d1);
+      const double R = floor ? 0.5 * c.d0 : 0.5 * c.d0 * c.d1 / (c.d0 + c.d1);
+      const Collision r = collide(m, c.d0, c.d1, c.fixed, v, 0.0, 200);
+      BOOST_TEST_CONTEXT("d = " << c.d0 << "," << c.d1 << (c.fixed ? " fixed" : "") << " v = " << v) {
+        BOOST_TEST(r.contact_time == m.hertz.contact_time_elastic(meff, R, v), tt::tolerance(5e-3));
+        BOOST_TEST(r.restitution == 1.0, tt::tolerance(1e-3));
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(hertz_damping_gives_one_restitution_at_every_impact_speed) {
+  // The Tsuji-form damping (delta^(1/4)) makes e a function of alpha alone:
+  // the simulated restitution equals the target at impact speeds 0.3 to 5,
+  // for a pair and against the floor, and the contact time follows the
+  // scaled collision (t* s_c(alpha)).
+  for (double e : {0.5, 0.8626, 0.95}) {
+    const ContactModel m = ContactModel::hertz_mindlin(8e4, 0.3, e, 0.5);
+    BOOST_TEST(m.hertz.restitution() == e, tt::tolerance(1e-6));
+    for (double v : {0.3, 1.0, 5.0})
+      for (bool floor : {false, true}) {
+        const Collision r = collide(m, 1.0, floor ? 0.0 : 1.0, floor, v, 0.0, 200);
+        const double meff = floor ? 1.0 : 0.5, R = floor ? 0.5 : 0.25;
+        BOOST_TEST_CONTEXT("e = " << e << " v = " << v << (floor ? " floor" : " pair")) {
+          BOOST_TEST(r.restitution == e, tt::tolerance(5e-3));
+          BOOST_TEST(r.contact_time == m.hertz.contact_time(meff, R, v), tt::tolerance(5e-3));
+        }
+        if (v == 1.0 && !floor)
+          BOOST_TEST_MESSAGE("Hertz e = " << e << " (alpha = " << m.hertz.alpha << "): simulated e = "
+                                          << r.restitution << ", t_c = " << r.contact_time);
+      }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(mindlin_tangential_stiffness_follows_the_contact_radius) {
+  // k_t = 8 G* sqrt(R delta), k_t / (2 E* sqrt(R delta)) = 2 (1 - nu)/(2 - nu)
+  ContactModel m = ContactModel::hertz_mindlin(8e4, 0.25, 0.9, 0.5);
+  auto law = HertzMindlin::Law::from(m);
+  law.set_pair(0.5, 0.5, 1.0, 1.0);
+  for (double delta : {1e-4, 1e-3, 1e-2}) {
+    const double kn_tangent = 2.0 * m.hertz.E_star * std::sqrt(0.25 * delta);
+    BOOST_TEST(law.tangential(delta).kt / kn_tangent == 2.0 * 0.75 / 1.75, tt::tolerance(1e-12));
+    // the elastic normal force (4/3) E* sqrt(R) delta^(3/2)
+    BOOST_TEST(law.normal(delta, 0.0) == 4.0 / 3.0 * m.hertz.E_star * 0.5 * std::pow(delta, 1.5), tt::tolerance(1e-12));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(hertz_parameters_are_refused_by_name) {
+  try { ContactModel::hertz_mindlin(8e4, 0.3, 1.5, 0.5); BOOST_FAIL("e = 1.5 accepted"); }
+  catch (const sedrans::InputError& x) { BOOST_TEST(std::string(x.what()).find("contact.restitution") != std::string::npos); }
+  ContactModel m = ContactModel::hertz_mindlin(8e4, 0.3, 0.9, 0.5);
+  m.hertz.E_star = -1;
+  try { m.validate(); BOOST_FAIL("E* < 0 accepted"); }
+  catch (const sedrans::InputError& x) { BOOST_TEST(std::string(x.what()).find("contact.hertz_modulus") != std::string::npos); }
+  try { contact_law_named("hooke"); BOOST_FAIL("unknown law accepted"); }
+  catch (const sedrans::InputError& x) { BOOST_TEST(std::string(x.what()).find("hertz_mindlin") != std::string::npos); }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

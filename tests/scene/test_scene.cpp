@@ -229,4 +229,60 @@ BOOST_AUTO_TEST_CASE(edit_distance_is_levenshtein) {
   BOOST_TEST(sedrans::scene::edit_distance("same", "same") == 0u);
 }
 
+// ---- [contact]: the law and its physical targets ----
+namespace {
+const std::string transport_head = "[transport]\ns = 2.0\ntheta = 0.3\n[grains]\nlength = 200.0\ncount = 3000\n[contact]\n";
+}
+
+BOOST_AUTO_TEST_CASE(contact_targets_replace_stiffness_and_damping) {
+  const auto s = load_scene(write_scene("targets.toml", transport_head + "restitution = 0.9\ncontact_time = 0.02\n").string());
+  const auto m = sedrans::scene::contact_model(s);
+  BOOST_TEST(m.is_linear());
+  BOOST_TEST(m.normal.restitution(0.5) == 0.9, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(m.normal.contact_time(0.5) == 0.02, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(m.tangential.k_t == 2.0 / 7.0 * m.normal.k, boost::test_tools::tolerance(1e-12));
+  // one target alone: the other at its default (the paper's pair: t_c = 0.031451)
+  const auto s1 = load_scene(write_scene("target1.toml", transport_head + "restitution = 0.7\n").string());
+  const auto m1 = sedrans::scene::contact_model(s1);
+  BOOST_TEST(m1.normal.restitution(0.5) == 0.7, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(m1.normal.contact_time(0.5) == 0.031451, boost::test_tools::tolerance(1e-12));
+  // neither: k and gamma (the paper's)
+  const auto m0 = sedrans::scene::contact_model(load_scene(write_scene("paper.toml", transport_head).string()));
+  BOOST_TEST(m0.normal.k == 5000.0);
+  BOOST_TEST(m0.normal.gamma == 4.7);
+}
+
+BOOST_AUTO_TEST_CASE(stiffness_and_targets_together_are_refused_by_name) {
+  const std::string m = error_of(write_scene("both.toml", transport_head + "k = 6000\nrestitution = 0.9\n"));
+  BOOST_TEST(contains(m, "both.toml:8"));
+  BOOST_TEST(contains(m, "contact.k"));
+  BOOST_TEST(contains(m, "either k and gamma or the targets restitution and contact_time"));
+  const std::string g = error_of(write_scene("both2.toml", transport_head + "gamma = 3\ncontact_time = 0.02\n"));
+  BOOST_TEST(contains(g, "contact.gamma"));
+}
+
+BOOST_AUTO_TEST_CASE(hertz_mindlin_is_selected_by_contact_law) {
+  const auto s = load_scene(write_scene("hertz.toml", transport_head + "law = \"hertz_mindlin\"\nrestitution = 0.8\n"
+                                                                       "hertz_modulus = 1e5\npoisson = 0.25\n").string());
+  const auto m = sedrans::scene::contact_model(s);
+  BOOST_TEST(!m.is_linear());
+  BOOST_TEST(m.hertz.E_star == 1e5);
+  BOOST_TEST(m.hertz.poisson == 0.25);
+  BOOST_TEST(m.hertz.restitution() == 0.8, boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(m.tangential.mu == 0.5);
+}
+
+BOOST_AUTO_TEST_CASE(keys_of_the_other_law_are_refused_by_name) {
+  const std::string h = error_of(write_scene("hk.toml", transport_head + "law = \"hertz_mindlin\"\nk = 6000\ncontact_time = 0.02\n"));
+  BOOST_TEST(contains(h, "contact.k"));
+  BOOST_TEST(contains(h, "has no k or gamma"));
+  BOOST_TEST(contains(h, "contact.contact_time"));
+  const std::string l = error_of(write_scene("lh.toml", transport_head + "hertz_modulus = 1e5\n"));
+  BOOST_TEST(contains(l, "contact.hertz_modulus"));
+  BOOST_TEST(contains(l, "only for contact.law = \"hertz_mindlin\""));
+  const std::string u = error_of(write_scene("lu.toml", transport_head + "law = \"hooke\"\n"));
+  BOOST_TEST(contains(u, "contact.law"));
+  BOOST_TEST(contains(u, "hertz_mindlin"));
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -22,7 +22,7 @@
 // Elastic contact time (alpha = 0; Hertz, see Johnson 1985, sec. 11.4):
 //     t_c = 2 (delta_max/v) int_0^1 dx / sqrt(1 - x^(5/2)) = 2.94328 delta_max / v,
 //     delta_max = (15 m_eff v^2 / (16 E* sqrt(R)))^(2/5),
-// i.e. t_c = 2.8682 (m_eff^2 / (R E*^2 v))^(1/5) (2.94328 (15/16)^(2/5));
+// i.e. t_c = 2.86827 (m_eff^2 / (R E*^2 v))^(1/5) (2.94328 (15/16)^(2/5));
 // the constant 2.94328 = (4/5) B(2/5, 1/2).
 //
 // Tangential (Mindlin 1949, no-slip: the tangential stiffness of a contact
@@ -112,7 +112,7 @@ struct HertzMindlin {
     return std::pow(15.0 * m_eff * v * v / (16.0 * E_star * std::sqrt(R)), 0.4);
   }
   double contact_time_elastic(double m_eff, double R, double v) const {
-    return 2.943275 * max_overlap_elastic(m_eff, R, v) / v;
+    return 2.9432752 * max_overlap_elastic(m_eff, R, v) / v;
   }
   // With the damping (the scaled collision's s_c times t*).
   double contact_time(double m_eff, double R, double v) const {
