@@ -2,20 +2,17 @@
 // The grain-grain contact passes over the inner neighbour list (internal to
 // src/dem; System::compute_forces calls them per work unit, System::RowSplit).
 //
-// Pair law (n from j to i, v_rel of i relative to j at the contact point):
-//   v_rel = v_i - v_j - (r_i w_i + r_j w_j) x n,  v_n = v_rel.n,  v_t = v_rel - v_n n
-//   F_n = NormalLinear::force(delta, v_n), F_t = TangentialSpring (history per pair)
-//   F_i = F_n n + F_t = -F_j,   T_i = -r_i n x F_t,   T_j = -r_j n x F_t
-// Both grains get the same m = T / r = F_t x n (Load): the passes add F and m
-// to grain i, -F and m to grain j, and the kick adds dt/2 (r^2/I) m to u = r w.
-// Quasi-2D: x-z plane, rotation about y, tangent t = (n_z, -n_x), (n x t)_y = 1,
-// so v_t = (v_i - v_j).t - (r_i w_i + r_j w_j) and m_y = -F_t for both grains.
+// The law of a pair is written once, in contact/pair_law.hpp (the formulas
+// there); these passes gather its inputs, call it and scatter its outputs:
+// F on grain i, -F on grain j, and the same m = T / r = F_t x n on both
+// (Load); the kick adds dt/2 (r^2/I) m to u = r w.
 //
-// Three forms, the same values to the last bit (test
-// every_engine_form_follows_the_reference_pass): on x86-64 with AVX a fused pass
-// (four and four inner entries in registers; eight and eight where the
-// CPU has AVX-512), elsewhere a batched pass with a
-// compiler-vectorised kernel (contact_pass.cpp).
+// Four forms, the same values to the last bit (test
+// every_engine_form_follows_the_reference_pass): the reference pass (one
+// pair at a time, set_reference_pass; the only form of the laws other than
+// the linear one), on x86-64 with AVX a fused pass (four and four inner
+// entries in registers; eight and eight where the CPU has AVX-512),
+// elsewhere a batched pass with a compiler-vectorised kernel (contact_pass.cpp).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>

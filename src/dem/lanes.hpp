@@ -214,5 +214,15 @@ SEDRANS_LAW void lazily(GroupMask<M, G> m, F f) {
   for (int q = 0; q < G; ++q)
     if (needs(m.g[q])) f(Part{q});
 }
+// lazily_joint(m, f): the same branch once for all groups, where a lane of
+// any group needs it (f(at) with at(x) = x). The 3D law runs its sliding
+// branch this way: per group, Clang 14 no longer interleaves the two groups'
+// square roots and divisions (their chains are sunk past the first branch),
+// and the 3D pass is slower; the quasi-2D branch, a division only, is
+// faster per group.
+template <class M, class F>
+SEDRANS_LAW void lazily_joint(M m, F f) {
+  if (needs(m)) f(Whole{});
+}
 
 }  // namespace sedrans::dem::lanes

@@ -79,7 +79,7 @@ struct TangentialSpring {
       // Most contacts stick (95 % on the peer scene): the sqrt and division
       // only where a lane slides.
       const V one = all<V>(1.0);
-      lazily(slide & active, [&](auto at) __attribute__((always_inline)) {
+      lazily_joint(slide & active, [&](auto at) __attribute__((always_inline)) {
         const auto sl = at(slide);
         const auto s = select(sl, at(fmax) / sqrt(at(f2)), at(one));
         at(tx) = at(tx) * s; at(ty) = at(ty) * s; at(tz) = at(tz) * s;
