@@ -19,3 +19,9 @@ target_link_libraries(sedrans_dem PUBLIC sedrans_core Threads::Threads OpenMP::O
 # and the scalar code give the same roundings on every x86-64 CPU (test
 # every_engine_form_follows_the_reference_pass).
 target_compile_options(sedrans_dem PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno -fno-trapping-math -ffp-contract=off)
+# -falign-loops=64 on the contact passes: the quasi-2D AVX-512 pass is short
+# enough that where its loop heads fall in 64-byte fetch windows shows in its
+# speed (about 4 % on an AMD EPYC host between two builds of the same code
+# placed 32 bytes apart); pinned, a change elsewhere in the file no longer
+# moves it (validation/perf/ab_pairs.sh).
+set_source_files_properties(contact_pass.cpp PROPERTIES COMPILE_OPTIONS "-falign-loops=64")

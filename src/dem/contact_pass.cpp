@@ -159,8 +159,8 @@ inline void scatter_3d(const Batch3& b, int n, double* hist, const Sink& acc) {
 // (one and two groups of four).
 struct Pass4 {
   __m256d L, hL, W, hW;
-  ContactLanes<lanes::Groups<lanes::Lanes4, 1>> law1;
-  ContactLanes<lanes::Groups<lanes::Lanes4, 2>> law2;
+  ContactLanes<lanes::Groups<lanes::Lanes4, 1>, lanes::Lanes4> law1;
+  ContactLanes<lanes::Groups<lanes::Lanes4, 2>, lanes::Lanes4> law2;
   template <int G>
   SEDRANS_LAW const auto& law() const {
     if constexpr (G == 1) return law1;
@@ -452,8 +452,8 @@ __attribute__((target("avx"))) void contact_rows_fused(const Particles& p, const
 // Pass4 on eight lanes.
 struct Pass8 {
   __m512d L, hL, W, hW;
-  ContactLanes<lanes::Groups<lanes::Lanes8, 1>> law1;
-  ContactLanes<lanes::Groups<lanes::Lanes8, 2>> law2;
+  ContactLanes<lanes::Groups<lanes::Lanes8, 1>, lanes::Lanes8> law1;
+  ContactLanes<lanes::Groups<lanes::Lanes8, 2>, lanes::Lanes8> law2;
   template <int G>
   SEDRANS_LAW const auto& law() const {
     if constexpr (G == 1) return law1;

@@ -20,6 +20,22 @@
 
 namespace sedrans::dem::detail {
 
+// The floor law (contact/pair_law.hpp) on grain (r, mo) with overlap delta
+// and floor history xi: F_n, F_t (x, y).
+template <bool Is3D, class Kernel>
+inline void floor_contact(Kernel law, double r, const Motion& mo, double delta, double* xi, double& fn, double& ftx,
+                          double& fty) {
+  law.set_floor(r, mo.inv_mass);
+  if constexpr (Is3D) law.floor_3d(delta, mo.vx, mo.vy, mo.vz, mo.ux, mo.uy, xi[0], xi[1], true, fn, ftx, fty);
+  else law.floor_2d(delta, mo.vx, mo.vz, mo.uy, xi[0], true, fn, ftx);
+}
+// The laws other than the linear one, out of the kick-drift's hot loops.
+template <bool Is3D>
+[[gnu::noinline, gnu::cold]] void floor_contact_other(const ContactModel& m, double h, double r, const Motion& mo,
+                                                     double delta, double* xi, double& fn, double& ftx, double& fty) {
+  floor_contact<Is3D>(HertzContact(m, h), r, mo, delta, xi, fn, ftx, fty);
+}
+
 // ---- body forces (gravity) and the flat frictional floor, grain i ---------
 // Floor contact: n = +z, contact point at -r z; v_rel = v + w x (-r z).
 template <bool Is3D>
@@ -34,13 +50,10 @@ inline void body_and_floor(Particles& p, const Domain& dom, const ContactModel& 
     double* xi = fh + 2 * i;
     if (delta > 0.0) {
       double fn, ftx, fty = 0.0;
-      auto floor = [&](auto law) {
-        law.set_floor(p.pos[i].r, mo.inv_mass);
-        if constexpr (Is3D) law.floor_3d(delta, mo.vx, mo.vy, mo.vz, mo.ux, mo.uy, xi[0], xi[1], true, fn, ftx, fty);
-        else law.floor_2d(delta, mo.vx, mo.vz, mo.uy, xi[0], true, fn, ftx);
-      };
-      if (m.is_linear()) floor(ContactLanes<double>(m, h));
-      else floor(HertzContact(m, h));
+      if (m.is_linear()) [[likely]]
+        floor_contact<Is3D>(ContactLanes<double>(m, h), p.pos[i].r, mo, delta, xi, fn, ftx, fty);
+      else
+        floor_contact_other<Is3D>(m, h, p.pos[i].r, mo, delta, xi, fn, ftx, fty);
       fx += ftx; fz += fn; my -= ftx;  // m = F_t x n, n = +z
       if constexpr (Is3D) { fy += fty; mx += fty; }
     } else if (xi[0] != 0.0 || xi[1] != 0.0) {

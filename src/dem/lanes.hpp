@@ -140,6 +140,27 @@ SEDRANS_GROUPS_BINARY(-)
 SEDRANS_GROUPS_BINARY(*)
 SEDRANS_GROUPS_BINARY(/)
 #undef SEDRANS_GROUPS_BINARY
+// A constant of the element type with every group (the law's constants are
+// held once, not once per group: the two groups of the quasi-2D AVX-512
+// pass then fit the 32 registers).
+#define SEDRANS_GROUPS_MIXED(OP)                                                 \
+  template <class V, int G>                                                      \
+  SEDRANS_LAW Groups<V, G> operator OP(V a, Groups<V, G> b) {                    \
+    Groups<V, G> r;                                                              \
+    for (int q = 0; q < G; ++q) r.g[q] = a OP b.g[q];                            \
+    return r;                                                                    \
+  }                                                                              \
+  template <class V, int G>                                                      \
+  SEDRANS_LAW Groups<V, G> operator OP(Groups<V, G> a, V b) {                    \
+    Groups<V, G> r;                                                              \
+    for (int q = 0; q < G; ++q) r.g[q] = a.g[q] OP b;                            \
+    return r;                                                                    \
+  }
+SEDRANS_GROUPS_MIXED(+)
+SEDRANS_GROUPS_MIXED(-)
+SEDRANS_GROUPS_MIXED(*)
+SEDRANS_GROUPS_MIXED(/)
+#undef SEDRANS_GROUPS_MIXED
 #define SEDRANS_GROUPS_UNARY(NAME, EXPR)                                         \
   template <class V, int G>                                                      \
   SEDRANS_LAW Groups<V, G> NAME(Groups<V, G> a) {                                \
@@ -198,6 +219,8 @@ struct Whole {
 };
 struct Part {
   int q;
+  template <class T>
+  SEDRANS_LAW const T& operator()(const T& x) const { return x; }  // (a constant, the same for every group)
   template <class V, int G>
   SEDRANS_LAW V& operator()(Groups<V, G>& x) const { return x.g[q]; }
   template <class V, int G>

@@ -124,6 +124,7 @@ struct HertzMindlin {
   // set_floor give the contact's R and m_eff, then normal() and
   // tangential() as NormalLinear::Kernel and TangentialSpring::Kernel.
   struct Law {
+    using Constant = double;
     double c_n, c_t, alpha, mu;  // (4/3) E*, 8 G* = (4/3) E* (3/2) shear_ratio, alpha, mu
     double R = 0.0, m_eff = 0.0;
     template <class Model>

@@ -34,10 +34,12 @@ struct NormalLinear {
 
   // The law itself, for every number type of dem/lanes.hpp (one contact,
   // four or eight in a register): the constants broadcast once per pass.
-  template <class V>
+  // (C: the constants' type, W: the values', e.g. two groups of C.)
+  template <class C>
   struct Kernel {
-    V k, gamma;
-    SEDRANS_LAW V force(V overlap, V v_n) const { return k * overlap - gamma * v_n; }
+    C k, gamma;
+    template <class W>
+    SEDRANS_LAW W force(W overlap, W v_n) const { return k * overlap - gamma * v_n; }
   };
   template <class V>
   SEDRANS_LAW Kernel<V> kernel() const {

@@ -23,28 +23,34 @@ namespace sedrans::dem {
 
 // The linear law's slots (NormalLinear, TangentialSpring) with their
 // constants broadcast to V: the law of every engine form.
-template <class V>
+template <class C>
 struct LinearLaw {
-  typename NormalLinear::template Kernel<V> n;
-  typename TangentialSpring::template Kernel<V> t;
-  SEDRANS_LAW static LinearLaw from(const ContactModel& m) { return {m.normal.kernel<V>(), m.tangential.kernel<V>()}; }
+  using Constant = C;
+  typename NormalLinear::template Kernel<C> n;
+  typename TangentialSpring::template Kernel<C> t;
+  SEDRANS_LAW static LinearLaw from(const ContactModel& m) { return {m.normal.kernel<C>(), m.tangential.kernel<C>()}; }
   void set_pair(double, double, double, double) {}  // (needs neither radii nor masses)
   void set_floor(double, double) {}
-  SEDRANS_LAW V normal(V delta, V v_n) const { return n.force(delta, v_n); }
-  SEDRANS_LAW const typename TangentialSpring::template Kernel<V>& tangential(V) const { return t; }
+  template <class W>
+  SEDRANS_LAW W normal(W delta, W v_n) const { return n.force(delta, v_n); }
+  template <class W>
+  SEDRANS_LAW const typename TangentialSpring::template Kernel<C>& tangential(W) const { return t; }
 };
 
 // A contact law (Law: normal(delta, v_n), tangential(delta) -> a
 // TangentialSpring::Kernel, set_pair / set_floor for the laws that need the
 // contact's radii and masses) applied to a pair or a floor contact, with the
 // time step h the tangential history advances by (0: forces only).
+// V: the values' type; the law's constants are of Law::Constant (V, or the
+// element of V = Groups).
 template <class V, class Law>
 struct ContactKernel {
   using M = typename lanes::Traits<V>::Mask;
+  using C = typename Law::Constant;
   Law law;
-  V h;
+  C h;
 
-  SEDRANS_LAW ContactKernel(const ContactModel& m, double dt) : law(Law::from(m)), h(lanes::all<V>(dt)) {}
+  SEDRANS_LAW ContactKernel(const ContactModel& m, double dt) : law(Law::from(m)), h(lanes::all<C>(dt)) {}
   // The pair's radii and inverse masses (for the laws that use them).
   void set_pair(double ri, double rj, double inv_mi, double inv_mj) { law.set_pair(ri, rj, inv_mi, inv_mj); }
   void set_floor(double r, double inv_m) { law.set_floor(r, inv_m); }
@@ -111,9 +117,9 @@ struct ContactKernel {
   }
 };
 
-// The linear law in every engine form.
-template <class V>
-using ContactLanes = ContactKernel<V, LinearLaw<V>>;
+// The linear law in every engine form (C: its constants, V or V's element).
+template <class V, class C = V>
+using ContactLanes = ContactKernel<V, LinearLaw<C>>;
 // Hertz-Mindlin, one contact at a time (the reference pass, the scalar floor).
 using HertzContact = ContactKernel<double, HertzMindlin::Law>;
 

@@ -37,19 +37,20 @@ struct TangentialSpring {
   // where `needs(slide & active)` (always for double, so the batched loops
   // vectorise; for the vector types where a lane in `active` slides, group
   // by group (lanes::lazily); the other lanes' values are discarded).
-  template <class V>
+  // (C: the constants' type, W: the values', e.g. two groups of C.)
+  template <class C>
   struct Kernel {
-    using M = typename lanes::Traits<V>::Mask;
-    V nkt, gt, mu, ik, kt;  // -k_t, gamma_t, mu, 1/k_t, k_t
+    C nkt, gt, mu, ik, kt;  // -k_t, gamma_t, mu, 1/k_t, k_t
 
     // 2D (quasi-2D layout): scalar displacement along the tangent t; in the
     // x-z plane the tangent turns with n, so the history rotates exactly.
     // Returns F_t along t.
-    SEDRANS_LAW V step_2d(V& xi, V v_t, V dt, V fn_abs, M active) const {
+    template <class W, class M = typename lanes::Traits<W>::Mask>
+    SEDRANS_LAW W step_2d(W& xi, W v_t, C dt, W fn_abs, M active) const {
       using namespace lanes;
-      V x = xi + v_t * dt;
-      V ft = nkt * x - gt * v_t;
-      const V fmax = mu * fn_abs;
+      W x = xi + v_t * dt;
+      W ft = nkt * x - gt * v_t;
+      const W fmax = mu * fn_abs;
       const M slide = abs(ft) > fmax;
       lazily(slide & active, [&](auto at) __attribute__((always_inline)) {
         const auto fc = copysign(at(fmax), at(ft));
@@ -62,23 +63,24 @@ struct TangentialSpring {
 
     // 3D. n: unit normal; v: tangential relative velocity (orthogonal to n);
     // h: history (in/out); returns F_t in (fx, fy, fz).
-    SEDRANS_LAW void step_3d(V& hx, V& hy, V& hz, V nx, V ny, V nz, V vx, V vy, V vz, V dt, V fn_abs, M active,
-                             V& fx, V& fy, V& fz) const {
+    template <class W, class M = typename lanes::Traits<W>::Mask>
+    SEDRANS_LAW void step_3d(W& hx, W& hy, W& hz, W nx, W ny, W nz, W vx, W vy, W vz, C dt, W fn_abs, M active,
+                             W& fx, W& fy, W& fz) const {
       using namespace lanes;
       // Rotate the stored displacement with the contact: project it onto the
       // current tangent plane. The normal turns by ~|v_t| dt/d per step
       // (< 1e-4 rad), so the magnitude lost by projecting instead of rotating
       // is ~1e-8 relative per step; we skip the rescaling (saves a sqrt and a
       // division per contact).
-      const V xn = hx * nx + hy * ny + hz * nz;
-      V x = hx - xn * nx + vx * dt, y = hy - xn * ny + vy * dt, z = hz - xn * nz + vz * dt;
-      V tx = nkt * x - gt * vx, ty = nkt * y - gt * vy, tz = nkt * z - gt * vz;
-      const V f2 = tx * tx + ty * ty + tz * tz;
-      const V fmax = mu * fn_abs;
+      const W xn = hx * nx + hy * ny + hz * nz;
+      W x = hx - xn * nx + vx * dt, y = hy - xn * ny + vy * dt, z = hz - xn * nz + vz * dt;
+      W tx = nkt * x - gt * vx, ty = nkt * y - gt * vy, tz = nkt * z - gt * vz;
+      const W f2 = tx * tx + ty * ty + tz * tz;
+      const W fmax = mu * fn_abs;
       const M slide = f2 > fmax * fmax;
       // Most contacts stick (95 % on the peer scene): the sqrt and division
       // only where a lane slides.
-      const V one = all<V>(1.0);
+      const W one = all<W>(1.0);
       lazily_joint(slide & active, [&](auto at) __attribute__((always_inline)) {
         const auto sl = at(slide);
         const auto s = select(sl, at(fmax) / sqrt(at(f2)), at(one));
