@@ -211,6 +211,7 @@ std::string Scene::to_toml() const {
     for (const auto& k : spec.keys) {
       auto jt = it->second.find(k.name);
       if (jt == it->second.end()) continue;
+      if (k.form_key && jt->second.origin == "default") os << "# ";  // (KeySpec::form_key)
       os << k.name << " = " << jt->second.literal() << "  # [" << k.unit << "] from " << jt->second.origin << "\n";
     }
   }

@@ -24,6 +24,14 @@ struct KeySpec {
   double min = -1e308, max = 1e308;
   bool min_open = false, max_open = false;  // strict bounds ("> 1" rather than ">= 1")
   std::vector<std::string> choices;         // for strings
+  // One of alternative forms of the same input (contact: k and gamma, or the
+  // targets): while at its default it is written to the resolved scene as a
+  // comment, so that the resolved scene reloads as the same form.
+  bool form_key = false;
+  // false for a key added after checkpoints were written whose default
+  // leaves the run unchanged: at its default it stays out of the scene hash
+  // (scene_hash), so that those checkpoints still resume.
+  bool hashed_at_default = true;
 };
 
 struct SectionSpec {

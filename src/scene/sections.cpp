@@ -177,6 +177,12 @@ const std::vector<SectionSpec>& section_specs() {
                 "DEM steps per binary contact time of two mean grains (20: cheapest N with e and t_c within 0.5 % "
                 "on average over a 20 % polydisperse bed; see validate_collisions)"),
     };
+    for (auto& k : ct.keys)  // (the alternative forms of the law's parameters, cross_checks)
+      k.form_key = k.name == "k" || k.name == "gamma" || k.name == "restitution" || k.name == "contact_time" ||
+                   k.name == "hertz_modulus" || k.name == "poisson";
+    for (auto& k : ct.keys)  // (added with contact.law; at their defaults the run is the paper's linear law)
+      k.hashed_at_default = !(k.name == "law" || k.name == "restitution" || k.name == "contact_time" ||
+                              k.name == "hertz_modulus" || k.name == "poisson");
     v.push_back(ct);
 
     SectionSpec cp{"coupling", "DEM-RANS coupling schedule, feedback layers and fluid column (src/coupling).", false, {}, {}};

@@ -9,7 +9,13 @@ namespace sedrans::scene {
 std::uint64_t scene_hash(const Scene& s) {
   std::string canon;
   for (const auto& [sec, keys] : s.sections)
-    for (const auto& [key, v] : keys) canon += sec + "." + key + " = " + v.literal() + "\n";
+    for (const auto& [key, v] : keys) {
+      const SectionSpec* spec = find_section(sec);
+      const KeySpec* k = spec ? spec->find(key) : nullptr;
+      if (k && !k->hashed_at_default && (v.origin == "default" || (!k->form_key && v.literal() == k->default_value)))
+        continue;  // (KeySpec::hashed_at_default)
+      canon += sec + "." + key + " = " + v.literal() + "\n";
+    }
   return core::fnv1a64(canon);
 }
 
