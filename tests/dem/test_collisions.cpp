@@ -182,9 +182,12 @@ BOOST_AUTO_TEST_CASE(hertz_elastic_collision_lasts_the_hertz_contact_time) {
       const double R = floor ? 0.5 * c.d0 : 0.5 * c.d0 * c.d1 / (c.d0 + c.d1);
       const Collision r = collide(m, c.d0, c.d1, c.fixed, v, 0.0, 200);
       BOOST_TEST_CONTEXT("d = " << c.d0 << "," << c.d1 << (c.fixed ? " fixed" : "") << " v = " << v) {
-        BOOST_TEST(r.contact_time == m.hertz.contact_time_elastic(meff, R, v), tt::tolerance(5e-3));
-        BOOST_TEST(r.restitution == 1.0, tt::tolerance(1e-3));
+        BOOST_TEST(r.contact_time == m.hertz.contact_time_elastic(meff, R, v), tt::tolerance(1e-4));  // (200 steps per t_c)
+        BOOST_TEST(r.restitution == 1.0, tt::tolerance(1e-5));
       }
+      BOOST_TEST_MESSAGE("Hertz elastic d = " << c.d0 << "," << c.d1 << (c.fixed ? " fixed" : "") << " v = " << v
+                                             << ": t_c " << r.contact_time << " (closed form "
+                                             << m.hertz.contact_time_elastic(meff, R, v) << "), e " << r.restitution);
     }
   }
 }
