@@ -297,9 +297,8 @@ struct KickDrift4 {
     }
   }
   // body_and_floor<true> on the four mobile grains from i (c: their x, y, z,
-  // r columns after the drift; h0, h1: their floor histories), the same
-  // operations lane for lane (NormalLinear::force, TangentialSpring::force_3d
-  // with n = +z, h_z = 0, v_z = 0), so the same values: the grains on the
+  // r columns after the drift; h0, h1: their floor histories): the floor law
+  // of contact/pair_law.hpp on four lanes, so the same values: the grains on the
   // floor are contiguous on a spatially sorted bed (cells by z first), and
   // four scalar calls per group each saved and restored the pass's registers.
   __attribute__((target("avx2"), always_inline)) void floor4(std::size_t i, const __m256d* c, int touching, int held,
