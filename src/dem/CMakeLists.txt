@@ -17,5 +17,11 @@ target_link_libraries(sedrans_dem PUBLIC sedrans_core Threads::Threads OpenMP::O
 # hand-written AVX passes (contact_pass.cpp, system.cpp), the compiler-vectorised batched pass
 # (whose AVX-512 / AVX2 / SSE2 clones would otherwise contract differently)
 # and the scalar code give the same roundings on every x86-64 CPU (test
-# vector_and_scalar_gather_scatter_agree).
+# every_engine_form_follows_the_reference_pass).
 target_compile_options(sedrans_dem PRIVATE $<$<CONFIG:Release>:-O3> -fno-math-errno -fno-trapping-math -ffp-contract=off)
+# -falign-loops=64 on the contact passes: the quasi-2D AVX-512 pass is short
+# enough that where its loop heads fall in 64-byte fetch windows shows in its
+# speed (about 4 % on an AMD EPYC host between two builds of the same code
+# placed 32 bytes apart); pinned, a change elsewhere in the file no longer
+# moves it (validation/perf/ab_pairs.sh).
+set_source_files_properties(contact_pass.cpp PROPERTIES COMPILE_OPTIONS "-falign-loops=64")

@@ -268,7 +268,10 @@ std::string Scene::to_toml() const {
     for (const auto& k : spec.keys) {
       auto jt = it->second.find(k.name);
       if (jt == it->second.end()) continue;
-      os << (jt->second.derived ? "# " : "") << k.name << " = " << jt->second.literal() << "  # [" << k.unit << "] "
+      // a derived value ([physical]) and a contact form key at its default
+      // (KeySpec::form_key) are written as comments: the scene reloads as given
+      const bool as_comment = jt->second.derived || (k.form_key && jt->second.origin == "default");
+      os << (as_comment ? "# " : "") << k.name << " = " << jt->second.literal() << "  # [" << k.unit << "] "
          << (jt->second.derived ? "" : "from ") << jt->second.origin << "\n";
     }
     if (auto nt = notes.find(spec.name); nt != notes.end())

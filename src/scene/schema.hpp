@@ -27,6 +27,14 @@ struct KeySpec {
   // -1 is allowed besides [min, max] and means "automatic" (the doc says
   // what it becomes); any other value outside the range is refused.
   bool automatic = false;
+  // One of alternative forms of the same input (contact: k and gamma, or the
+  // targets): while at its default it is written to the resolved scene as a
+  // comment, so that the resolved scene reloads as the same form.
+  bool form_key = false;
+  // false for a key added after checkpoints were written whose default
+  // leaves the run unchanged: at its default it stays out of the scene hash
+  // (scene_hash), so that those checkpoints still resume.
+  bool hashed_at_default = true;
 };
 
 struct SectionSpec {

@@ -185,13 +185,24 @@ const std::vector<SectionSpec>& section_specs() {
     };
     v.push_back(gr);
 
-    SectionSpec ct{"contact", "Contact law (src/dem/contact): linear spring-dashpot + Coulomb spring (paper values).", false, {}, {}};
+    SectionSpec ct{"contact", "Contact law (src/dem/contact): linear spring-dashpot + Coulomb spring (paper values), or Hertz-Mindlin.", false, {}, {}};
     ct.keys = {
+        choice("law", "linear", {"linear", "hertz_mindlin"},
+               "contact law: linear spring-dashpot (paper) or Hertz-Mindlin (hertz_mindlin.hpp; reference engine forms only)"),
         // lower bound: at k = 10 a bed 10 d deep already overlaps by ~1 d;
         // below, the contact time (hence dt) grows without bound
-        real("k", "m g/d", "5000.0", 10.0, 1e9, "normal stiffness (paper: 5000)"),
+        real("k", "m g/d", "5000.0", 10.0, 1e9, "normal stiffness (paper: 5000; linear law)"),
         real("gamma", "m sqrt(g/d)", "4.7", 0.0, 1e6,
-             "normal damping (paper: 4.7); below 2 sqrt(k/2), the critical damping of two mean grains"),
+             "normal damping (paper: 4.7; linear law); below 2 sqrt(k/2), the critical damping of two mean grains"),
+        real("restitution", "-", "0.8626", 0.0, 1.0,
+             "target restitution of two mean grains (linear: with contact_time instead of k and gamma; "
+             "hertz_mindlin: at every impact speed). Default: the paper's k, gamma", true),
+        real("contact_time", "sqrt(d/g)", "0.031451", 0.0, 1e3,
+             "target contact time of two mean grains (linear law, with restitution instead of k and gamma)", true),
+        real("hertz_modulus", "m g/d^2", "8e4", 0.0, 1e12,
+             "effective Young's modulus E* (hertz_mindlin; 8e4: t_c = 0.031 sqrt(d/g) at 1 sqrt(gd))", true),
+        real("poisson", "-", "0.3", 0.0, 0.5, "Poisson's ratio, for the Mindlin tangential stiffness (hertz_mindlin)",
+             false, true),
         real("mu", "-", "0.5", 0.0, 10.0, "Coulomb friction coefficient (paper: 0.5)"),
         // 20: the cheapest N whose errors of e and t_c, averaged over the pairs
         // of a 20 % polydisperse bed and over contact onset phases, are within
@@ -204,6 +215,12 @@ const std::vector<SectionSpec>& section_specs() {
                 "DEM steps per binary contact time of two mean grains (20: cheapest N with e and t_c within 0.5 % "
                 "on average over a 20 % polydisperse bed; see validate_collisions)"),
     };
+    for (auto& k : ct.keys)  // (the alternative forms of the law's parameters, cross_checks)
+      k.form_key = k.name == "k" || k.name == "gamma" || k.name == "restitution" || k.name == "contact_time" ||
+                   k.name == "hertz_modulus" || k.name == "poisson";
+    for (auto& k : ct.keys)  // (added with contact.law; at their defaults the run is the paper's linear law)
+      k.hashed_at_default = !(k.name == "law" || k.name == "restitution" || k.name == "contact_time" ||
+                              k.name == "hertz_modulus" || k.name == "poisson");
     v.push_back(ct);
 
     SectionSpec cp{"coupling", "DEM-RANS coupling schedule, feedback layers and fluid column (src/coupling).", false, {}, {}};
@@ -261,11 +278,31 @@ std::vector<Problem> cross_checks(const Scene& s) {
     }
   }
   if (s.has("contact")) {
+    // one form of the contact parameters: k and gamma, or the targets
+    // restitution and contact_time (linear); E*, nu, restitution (hertz_mindlin)
+    const auto& c = s.sections.at("contact");
+    auto given = [&](const char* k) { return c.count(k) && c.at(k).origin != "default"; };
+    const bool hertz = c.at("law").str == "hertz_mindlin";
+    const bool targets = given("restitution") || given("contact_time");
+    for (const char* k : {"k", "gamma"})
+      if (given(k) && (hertz || targets))
+        p.push_back({c.at(k).origin, std::string("contact.") + k, c.at(k).literal(),
+                     hertz ? "contact.law = \"hertz_mindlin\" has no k or gamma; remove it (the law takes "
+                             "hertz_modulus, poisson, restitution)"
+                           : "give either k and gamma or the targets restitution and contact_time, not both; "
+                             "remove k and gamma or the targets"});
+    if (hertz && given("contact_time"))
+      p.push_back({c.at("contact_time").origin, "contact.contact_time", c.at("contact_time").literal(),
+                   "the Hertz contact time depends on the impact speed; set hertz_modulus instead"});
+    if (!hertz)
+      for (const char* k : {"hertz_modulus", "poisson"})
+        if (given(k))
+          p.push_back({c.at(k).origin, std::string("contact.") + k, c.at(k).literal(),
+                       "only for contact.law = \"hertz_mindlin\"; remove it or set law = \"hertz_mindlin\""});
     // the contact time of two mean grains (m_eff = 1/2) sets dt
     // (dem::bed_system): an over-damped law has none
-    const auto& c = s.sections.at("contact");
     const double k = c.at("k").real, gamma = c.at("gamma").real;
-    if (!(gamma < 2.0 * std::sqrt(0.5 * k)))
+    if (!hertz && !targets && !(gamma < 2.0 * std::sqrt(0.5 * k)))
       p.push_back({c.at("gamma").origin, "contact.gamma", c.at("gamma").literal(),
                    "over-damped with contact.k = " + c.at("k").literal() + ": two mean grains have no contact time "
                    "(need contact.gamma < 2 sqrt(contact.k / 2) = " + core::format_double(2.0 * std::sqrt(0.5 * k)) +

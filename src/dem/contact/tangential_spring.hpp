@@ -23,6 +23,8 @@
 // Units: k_t [m g/d], gamma_t [m sqrt(g/d)], mu [-], xi [d].
 #include <cmath>
 
+#include "dem/lanes.hpp"
+
 namespace sedrans::dem {
 
 struct TangentialSpring {
@@ -30,44 +32,80 @@ struct TangentialSpring {
   double gamma_t = 0.0;
   double mu = 0.5;  // paper: mu = 0.5
 
-  // Kernels are written select-style (no branch) so that the batched contact
-  // loops in system.cpp vectorise with them inlined.
+  // The law itself, for every number type V of dem/lanes.hpp (one contact,
+  // four or eight in a register), select-style: the sliding branch runs only
+  // where `needs(slide & active)` (always for double, so the batched loops
+  // vectorise; for the vector types where a lane in `active` slides, group
+  // by group (lanes::lazily); the other lanes' values are discarded).
+  // (C: the constants' type, W: the values', e.g. two groups of C.)
+  template <class C>
+  struct Kernel {
+    C nkt, gt, mu, ik, kt;  // -k_t, gamma_t, mu, 1/k_t, k_t
 
-  // 2D kernel (quasi-2D layout): scalar displacement along the tangent t;
-  // in the x-z plane the tangent turns with n, so the history rotates exactly.
-  // Returns F_t along t.
-  double force_2d(double& xi, double v_t, double dt, double fn_abs) const {
-    const double x = xi + v_t * dt;
-    const double ft = -k_t * x - gamma_t * v_t;
-    const double fmax = mu * fn_abs;
-    const bool slide = std::abs(ft) > fmax;
-    const double fc = slide ? std::copysign(fmax, ft) : ft;
-    xi = slide ? -(fc + gamma_t * v_t) / k_t : x;
-    return fc;
+    // 2D (quasi-2D layout): scalar displacement along the tangent t; in the
+    // x-z plane the tangent turns with n, so the history rotates exactly.
+    // Returns F_t along t.
+    template <class W, class M = typename lanes::Traits<W>::Mask>
+    SEDRANS_LAW W step_2d(W& xi, W v_t, C dt, W fn_abs, M active) const {
+      using namespace lanes;
+      W x = xi + v_t * dt;
+      W ft = nkt * x - gt * v_t;
+      const W fmax = mu * fn_abs;
+      const M slide = abs(ft) > fmax;
+      lazily(slide & active, [&](auto at) __attribute__((always_inline)) {
+        const auto fc = copysign(at(fmax), at(ft));
+        at(ft) = select(at(slide), fc, at(ft));
+        at(x) = select(at(slide), -(fc + at(gt) * at(v_t)) / at(kt), at(x));
+      });
+      xi = x;
+      return ft;
+    }
+
+    // 3D. n: unit normal; v: tangential relative velocity (orthogonal to n);
+    // h: history (in/out); returns F_t in (fx, fy, fz).
+    template <class W, class M = typename lanes::Traits<W>::Mask>
+    SEDRANS_LAW void step_3d(W& hx, W& hy, W& hz, W nx, W ny, W nz, W vx, W vy, W vz, C dt, W fn_abs, M active,
+                             W& fx, W& fy, W& fz) const {
+      using namespace lanes;
+      // Rotate the stored displacement with the contact: project it onto the
+      // current tangent plane. The normal turns by ~|v_t| dt/d per step
+      // (< 1e-4 rad), so the magnitude lost by projecting instead of rotating
+      // is ~1e-8 relative per step; we skip the rescaling (saves a sqrt and a
+      // division per contact).
+      const W xn = hx * nx + hy * ny + hz * nz;
+      W x = hx - xn * nx + vx * dt, y = hy - xn * ny + vy * dt, z = hz - xn * nz + vz * dt;
+      W tx = nkt * x - gt * vx, ty = nkt * y - gt * vy, tz = nkt * z - gt * vz;
+      const W f2 = tx * tx + ty * ty + tz * tz;
+      const W fmax = mu * fn_abs;
+      const M slide = f2 > fmax * fmax;
+      // Most contacts stick (95 % on the peer scene): the sqrt and division
+      // only where a lane slides.
+      const W one = all<W>(1.0);
+      lazily_joint(slide & active, [&](auto at) __attribute__((always_inline)) {
+        const auto sl = at(slide);
+        const auto s = select(sl, at(fmax) / sqrt(at(f2)), at(one));
+        at(tx) = at(tx) * s; at(ty) = at(ty) * s; at(tz) = at(tz) * s;
+        at(x) = select(sl, -(at(tx) + at(gt) * at(vx)) * at(ik), at(x));
+        at(y) = select(sl, -(at(ty) + at(gt) * at(vy)) * at(ik), at(y));
+        at(z) = select(sl, -(at(tz) + at(gt) * at(vz)) * at(ik), at(z));
+      });
+      hx = x; hy = y; hz = z;
+      fx = tx; fy = ty; fz = tz;
+    }
+  };
+  template <class V>
+  SEDRANS_LAW Kernel<V> kernel() const {
+    return {lanes::all<V>(-k_t), lanes::all<V>(gamma_t), lanes::all<V>(mu), lanes::all<V>(1.0 / k_t),
+            lanes::all<V>(k_t)};
   }
 
-  // 3D kernel. (nx, ny, nz): unit normal; (vx, vy, vz): tangential relative
-  // velocity (orthogonal to n); (hx, hy, hz): history (in/out); (fx, fy, fz): force.
+  // One contact (Kernel<double>).
+  double force_2d(double& xi, double v_t, double dt, double fn_abs) const {
+    return kernel<double>().step_2d(xi, v_t, dt, fn_abs, true);
+  }
   void force_3d(double& hx, double& hy, double& hz, double nx, double ny, double nz, double vx, double vy,
                 double vz, double dt, double fn_abs, double& fx, double& fy, double& fz) const {
-    // Rotate the stored displacement with the contact: project it onto the
-    // current tangent plane. The normal turns by ~|v_t| dt/d per step
-    // (< 1e-4 rad), so the magnitude lost by projecting instead of rotating is
-    // ~1e-8 relative per step; we skip the rescaling (saves a sqrt and a
-    // division per contact).
-    const double xn = hx * nx + hy * ny + hz * nz;
-    const double x = hx - xn * nx + vx * dt, y = hy - xn * ny + vy * dt, z = hz - xn * nz + vz * dt;
-    double tx = -k_t * x - gamma_t * vx, ty = -k_t * y - gamma_t * vy, tz = -k_t * z - gamma_t * vz;
-    const double f2 = tx * tx + ty * ty + tz * tz;
-    const double fmax = mu * fn_abs;
-    const bool slide = f2 > fmax * fmax;
-    const double s = slide ? fmax / std::sqrt(f2) : 1.0;
-    tx *= s; ty *= s; tz *= s;
-    const double ik = 1.0 / k_t;
-    hx = slide ? -(tx + gamma_t * vx) * ik : x;
-    hy = slide ? -(ty + gamma_t * vy) * ik : y;
-    hz = slide ? -(tz + gamma_t * vz) * ik : z;
-    fx = tx; fy = ty; fz = tz;
+    kernel<double>().step_3d(hx, hy, hz, nx, ny, nz, vx, vy, vz, dt, fn_abs, true, fx, fy, fz);
   }
 };
 
