@@ -10,7 +10,7 @@ std::string git_commit();       // short commit of the built tree, "-dirty" if m
 std::string compiler();         // e.g. "clang 14.0.6"
 // The CPU's model name (/proc/cpuinfo "model name"), "unknown" where unreadable.
 std::string cpu_model();
-// Now, UTC, ISO 8601 to the second: "2026-12-22T01:10:00Z".
+// Now, UTC, ISO 8601 to the second: YYYY-MM-DDThh:mm:ssZ.
 std::string utc_now_iso8601();
 
 }  // namespace sedrans::core

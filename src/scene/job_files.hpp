@@ -4,7 +4,7 @@
 // folder) and the two launchers written beside it,
 //   commands.txt      one command per line: the GNU parallel job file
 //                     (parallel < commands.txt) and the Slurm array's input
-//   run_parallel.sh   GNU parallel on this machine, a job per core; rerun it
+//   run_parallel.sh   GNU parallel on the machine it runs on, a job per core; rerun it
 //                     to continue (--joblog + --resume-failed)
 //   slurm.sbatch      a Slurm array job, task i runs line i of commands.txt
 //                     (sbatch slurm.sbatch); logs in slurm/
