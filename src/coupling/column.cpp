@@ -33,7 +33,13 @@ CoupledColumn::CoupledColumn(const FlowParams& flow, const ColumnSpec& spec, dou
   // Paper's mesh: uniform in and near the bed (a fraction of the smallest of
   // lambda_b and nu/u_*), exponential above; the step is capped at the layer
   // thickness while grains can be there so the drag profile is resolved.
-  const double lambda_b = fluid::penetration_length(0.6);
+  double lambda_b = fluid::penetration_length(0.6);
+  // Hindered drag (FlowParams::hindrance_exponent): the bed's drag is
+  // (1 - phi_b)^(-n) times larger, its Darcy penetration length
+  // sqrt(nu (1 - phi_b)/A1) shorter by (1 - phi_b)^(n/2) (0.24 at n = 3.1):
+  // the mesh step and the matching depth scale with it (below).
+  const double hind_scale = flow.hindered() ? std::pow(1.0 - 0.6, 0.5 * flow.hindrance_exponent) : 1.0;
+  if (flow.hindered()) lambda_b *= hind_scale;
   const double dz_lin = spec.dz_fraction * std::min(lambda_b, nu_);
   const double z_s = z_surface - spec.start_depth;
   if (z_s < grid.z0)
@@ -64,7 +70,16 @@ CoupledColumn::CoupledColumn(const FlowParams& flow, const ColumnSpec& spec, dou
     mesh_.push_back(next);
   }
   // Matching height between the in-bed linear solve and the full column.
-  const double z_m = z_surface - spec.match_depth;
+  // Above z_m the column is shot upward, and its growing in-bed mode
+  // exp((z_surface - z_m)/lambda) amplifies the residual of tau_top: with
+  // the unhindered lambda_b ~ 0.19 d, match_depth = 1.5 d gives e^8; the
+  // hindered lambda ~ 0.046 d would give e^32 ~ 1e14, past what the
+  // shooting can resolve in double precision. Hindered, z_m moves up with
+  // the penetration length (the same e^8); the stable Riccati solve covers
+  // the bed below.
+  double match_depth = spec.match_depth;
+  if (flow.hindered()) match_depth *= hind_scale;
+  const double z_m = z_surface - match_depth;
   i_match_ = 1;
   while (i_match_ + 1 < mesh_.size() && mesh_[i_match_] < z_m) ++i_match_;
 }

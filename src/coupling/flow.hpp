@@ -39,6 +39,14 @@ struct FlowParams {
   // the fluid's weight along the slope drives the column (ColumnSpec::
   // channel_depth), whose stress gradient gives eq:arch's streamwise part.
   double slope = 0.0;
+  // Richardson-Zaki hindrance of the drag (not in the paper; Maurin et al.
+  // 2015, Phys. Fluids 27, 113302, eq. 5, exponent 3.1, as Yade's expoRZ):
+  // the drag of eq:drag on a grain, and with it its feedback on the column,
+  // multiplied by (1 - phi)^(-n), phi the time-averaged volume fraction of
+  // the column at the grain's centre (models::richardson_zaki_hindrance).
+  // 0: no hindrance (the paper's drag).
+  double hindrance_exponent = 0.0;
+  bool hindered() const { return hindrance_exponent > 0.0; }
 
   double u_star() const { return std::sqrt(theta * (s - 1.0)); }   // [sqrt(g d)]
   double nu() const { return std::sqrt(s - 1.0) / re; }            // [d sqrt(g d)]
@@ -58,6 +66,8 @@ struct FlowParams {
     if (!(closure.kappa > 0.0 && closure.kappa < 1.0)) e << "kappa = " << closure.kappa << " (allowed (0, 1)); ";
     if (!(closure.r_c > 0.0)) e << "R_c = " << closure.r_c << " (allowed > 0); ";
     if (!(slope >= 0.0 && slope < 0.5 * M_PI)) e << "slope = " << slope << " rad (allowed [0, pi/2)); ";
+    if (!(hindrance_exponent >= 0.0 && hindrance_exponent <= 10.0))
+      e << "hindrance_exponent = " << hindrance_exponent << " (allowed [0, 10]); ";
     if (!e.str().empty()) throw InputError("flow parameters: " + e.str());
   }
 };

@@ -8,12 +8,13 @@ namespace sedrans::coupling {
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 void fluid_force_batch(const FluidForceLaw& law, FluidForceBatch& b, int n) {
   const double s1 = law.s1, kd = law.k_drag, rc_nu = law.rc_nu, ax = law.arch_x, az = law.arch_z;
+  const bool hind = law.hindered;
   for (int q = 0; q < n; ++q) {
     const double d = b.d[q], wx = b.wx[q], wy = b.wy[q], wz = b.wz[q];
     const double a2 = wx * wx + wy * wy + wz * wz;
     const double d2 = d * d, d3 = d2 * d;
     const double s2 = std::sqrt(rc_nu / d);
-    const double k = kd * d2;
+    const double k = kd * d2 * (hind ? b.h[q] : 1.0);
     const bool moving = a2 > 0.0;
     const double a = std::sqrt(moving ? a2 : 1.0), ra = std::sqrt(a);
     const double g = s1 * s1 * a + 2.0 * s1 * s2 * ra + s2 * s2;

@@ -85,6 +85,35 @@ double CoupledSolver::segment_dtau(const Segment& sg, double z) const {
   return sg.t_g[k] + w * (sg.t_g[k + 1] - sg.t_g[k]);
 }
 
+void CoupledSolver::tabulate_hindrance(Segment& sg) const {
+  sg.t_h.clear();
+  if (!flow_.hindered() || !sg.cf.ready) return;
+  const auto& mesh = col_.mesh();
+  const auto& phi = sg.cf.phi;  // at the evaluation points: 2i node i, 2i+1 the midpoint of [z_i, z_i+1]
+  auto z_e = [&](std::size_t e) { return e % 2 == 0 ? mesh[e / 2] : 0.5 * (mesh[e / 2] + mesh[e / 2 + 1]); };
+  const std::size_t nt = sg.t_u.size(), ne = phi.size();
+  sg.t_h.assign(nt, 1.0);
+  std::size_t e = 0;
+  for (std::size_t k = 0; k < nt; ++k) {
+    const double z = t_z0_ + t_dz_ * static_cast<double>(k);
+    while (e + 2 < ne && z_e(e + 1) < z) ++e;
+    const double w = std::clamp((z - z_e(e)) / (z_e(e + 1) - z_e(e)), 0.0, 1.0);
+    // (phi < 0.95: a grain overlapping a packed layer cannot make the factor infinite)
+    const double ph = std::clamp(phi[e] + w * (phi[e + 1] - phi[e]), 0.0, 0.95);
+    sg.t_h[k] = models::richardson_zaki_hindrance(ph, flow_.hindrance_exponent);
+  }
+}
+
+double CoupledSolver::segment_hindrance(const Segment& sg, double z) const {
+  if (sg.t_h.empty()) return 1.0;
+  std::size_t k = 0;
+  double w = 0;
+  const int where = table_locate(z, k, w);
+  if (where < 0) return sg.t_h.front();
+  if (where > 0) return 1.0;
+  return sg.t_h[k] + w * (sg.t_h[k + 1] - sg.t_h[k]);
+}
+
 void CoupledSolver::segment_at(const Segment& sg, double z, double& u, double& gr) const {
   std::size_t k = 0;
   double w = 0;
@@ -247,6 +276,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
             bs.wy[j] = -g.vy;
             bs.wz[j] = -g.vz;
             bs.gr[j] = gr;
+            if (law_.hindered) bs.h[j] = segment_hindrance(seg_[a], g.z);
           }
           u = 0.0;
           gr = 0.0;
@@ -278,6 +308,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
         b.wz[m] = -g.vz;
       }
       b.gr[m] = gr;
+      if (law_.hindered) b.h[m] = segment_hindrance(single ? seg_.front() : seg_[sa[m]], g.z);
       ++m;
     }
     fluid_force_batch(law_, b, m);
@@ -329,6 +360,7 @@ void CoupledSolver::tabulate(Segment& sg) {
   sg.t_u = std::move(u);
   sg.t_g = std::move(gr);
   if (fl_.enabled) tabulate_fluctuation_scales(sg);
+  tabulate_hindrance(sg);
 }
 
 void CoupledSolver::update_fluid() {

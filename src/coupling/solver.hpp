@@ -219,8 +219,15 @@ class CoupledSolver {
     // with fluctuations: l |du/dz| [sqrt(g d)] and du/dz [1/sqrt(d/g)] on the
     // same uniform grid, from the solution (not relaxed, so load() rebuilds them)
     std::vector<double> t_ut, t_s;
+    // with hindrance (FlowParams::hindrance_exponent): (1 - phi)^(-n) on the
+    // same grid from the averaged phi of cf (rebuilt by load() from cf)
+    std::vector<double> t_h;
   };
   void tabulate(Segment& sg);
+  void tabulate_hindrance(Segment& sg) const;
+  // the hindrance factor at z: the table's, its first value below the start
+  // (the bed goes on), 1 above the table (no grains) or before any table
+  double segment_hindrance(const Segment& sg, double z) const;
   void tabulate_fluctuation_scales(Segment& sg) const;
   void segment_scales(const Segment& sg, double z, double& u_tau, double& dudz) const;
   void reset_segments(const BinGrid& g);

@@ -300,7 +300,13 @@ const std::vector<SectionSpec>& section_specs() {
         real("z_top", "d", "1e4", 100.0, 1e8, "top of the column above the bed"),
         real("cd_inf", "-", "0.5", 0.0, kInf, "turbulent-limit drag coefficient of CdofR", true),
         real("R_u_c", "-", "24.0", 0.0, kInf, "transitional particle Reynolds number of CdofR"),
+        real("hindrance_exponent", "-", "0.0", 0.0, 10.0,
+             "Richardson-Zaki hindrance, not in the paper: each grain's drag (and its feedback on the fluid) times "
+             "(1 - phi)^(-n), phi the averaged volume fraction at its centre (Maurin et al. 2015 and Yade's expoRZ: "
+             "3.1); 0: none"),
     };
+    for (auto& k : cp.keys)  // (added after checkpoints were written; at its default the run is unchanged)
+      if (k.name == "hindrance_exponent") k.hashed_at_default = false;
     for (auto& k : closure_keys()) cp.keys.push_back(k);
     v.push_back(cp);
 

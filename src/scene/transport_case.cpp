@@ -37,6 +37,7 @@ TransportCase transport_case(const Scene& s) {
   c.flow.drag.r_c = s.real("coupling", "R_u_c");
   c.flow.closure.kappa = s.real("coupling", "kappa");
   c.flow.closure.r_c = s.real("coupling", "R_c");
+  c.flow.hindrance_exponent = s.real("coupling", "hindrance_exponent");
   c.flow.validate();
   c.duration = s.real("transport", "duration");
   c.threads = static_cast<int>(s.integer("transport", "threads"));
