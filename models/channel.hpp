@@ -44,6 +44,7 @@
 //
 // Units: any set in which rho_f = 1 (lengths and velocities consistent).
 // Pure functions; GSL only in channel.cpp.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -101,5 +102,46 @@ inline double wall_friction_sink(const WallFrictionLaw& law, double u, double wi
 
 // Richardson-Zaki hindrance (1 - phi)^(-n), phi in [0, 1).
 inline double richardson_zaki_hindrance(double phi, double n) { return std::pow(1.0 - phi, -n); }
+
+// Friction of the lateral walls of a quasi-2D flume on the grains (a model,
+// not in the paper; issue 35). Frey's flume is 6.5 mm wide for 6 mm beads:
+// the grains touch both walls. Yade's validation of it (validMaurin2015.py)
+// resolves the walls as two planes of the grains' material (ViscElMat,
+// friction 0.4); sedrans' quasi-2D box has no lateral degree of freedom, so
+// the walls' normal load is modelled instead, as in Janssen's silo: the
+// lateral stress is K times the vertical one, the buoyant weight of the
+// grains above,
+//   sigma_yy(z) = K P(z),   P(z) = cos(alpha) int_z^inf phi dz'   [(rho_p - rho_f) g d],
+// shared by the grains at that height: with phi grains' volume per box
+// volume in a box W wide, a grain takes the wall area (pi/6) d^2/(phi W) on
+// each of the two walls, so its normal load on them together is
+//   N = 2 K P (1 - 1/s)/(phi W)                                   [m g]
+// and the Coulomb friction -mu_w N v/|v| opposes its slip (in the x-z plane
+// of the box, v + omega x r = v at a wall of normal y for a rotation about
+// y). Regularised below v_reg (-mu_w N v/v_reg: no stick state, a resting
+// grain feels no friction). K: Jaky's 1 - sin(30 deg) = 0.5 by default
+// (an at-rest coefficient; the active and passive Rankine values are 0.33
+// and 3). Units: DEM units (d, sqrt(g d), m g).
+struct GrainWallFriction {
+  double mu = 0.0;       // wall-grain friction coefficient (0: none)
+  double k_janssen = 0.5;
+  double v_reg = 1e-3;   // [sqrt(g d)]
+  double width = 1.0;    // box width W [d]
+  bool enabled() const { return mu > 0.0; }
+};
+// Normal load N of the walls on one grain [m g] at granular pressure P
+// [(rho_p - rho_f) g d] and volume fraction phi (floored at 0.05: in the
+// dilute top of the layer P -> 0 faster than phi, and a lone grain there
+// does not touch both walls in a state this model describes).
+inline double grain_wall_load(const GrainWallFriction& w, double pressure, double phi, double s) {
+  return 2.0 * w.k_janssen * std::max(pressure, 0.0) * (1.0 - 1.0 / s) / (std::max(phi, 0.05) * w.width);
+}
+// The friction force (fx, fz) [m g] on a grain of velocity (vx, vz) under the load n.
+inline void grain_wall_friction(const GrainWallFriction& w, double n, double vx, double vz, double& fx, double& fz) {
+  const double v = std::sqrt(vx * vx + vz * vz);
+  const double c = w.mu * n / std::max(v, w.v_reg);
+  fx = -c * vx;
+  fz = -c * vz;
+}
 
 }  // namespace sedrans::models

@@ -87,21 +87,61 @@ double CoupledSolver::segment_dtau(const Segment& sg, double z) const {
 
 void CoupledSolver::tabulate_hindrance(Segment& sg) const {
   sg.t_h.clear();
-  if (!flow_.hindered() || !sg.cf.ready) return;
+  sg.t_n.clear();
+  const bool hind = flow_.hindered(), walls = gwall_.enabled();
+  if ((!hind && !walls) || !sg.cf.ready) return;
   const auto& mesh = col_.mesh();
   const auto& phi = sg.cf.phi;  // at the evaluation points: 2i node i, 2i+1 the midpoint of [z_i, z_i+1]
   auto z_e = [&](std::size_t e) { return e % 2 == 0 ? mesh[e / 2] : 0.5 * (mesh[e / 2] + mesh[e / 2 + 1]); };
   const std::size_t nt = sg.t_u.size(), ne = phi.size();
-  sg.t_h.assign(nt, 1.0);
+  // walls: the granular pressure P = cos(alpha) int_z^top phi dz' at the
+  // evaluation points (Simpson over each mesh interval at the nodes, the
+  // trapezoid of the half interval at the midpoints)
+  std::vector<double> pres;
+  if (walls) {
+    pres.assign(ne, 0.0);
+    const double ca = std::cos(flow_.slope);
+    for (std::size_t i = mesh.size() - 1; i > 0; --i) {
+      const double h = mesh[i] - mesh[i - 1];
+      const std::size_t e = 2 * i;
+      pres[e - 2] = pres[e] + ca * h / 6.0 * (phi[e - 2] + 4.0 * phi[e - 1] + phi[e]);
+      pres[e - 1] = pres[e] + ca * 0.25 * h * (phi[e - 1] + phi[e]);
+    }
+    sg.t_n.assign(nt, 0.0);
+  }
+  if (hind) sg.t_h.assign(nt, 1.0);
   std::size_t e = 0;
   for (std::size_t k = 0; k < nt; ++k) {
     const double z = t_z0_ + t_dz_ * static_cast<double>(k);
     while (e + 2 < ne && z_e(e + 1) < z) ++e;
     const double w = std::clamp((z - z_e(e)) / (z_e(e + 1) - z_e(e)), 0.0, 1.0);
+    const double ph = phi[e] + w * (phi[e + 1] - phi[e]);
     // (phi < 0.95: a grain overlapping a packed layer cannot make the factor infinite)
-    const double ph = std::clamp(phi[e] + w * (phi[e + 1] - phi[e]), 0.0, 0.95);
-    sg.t_h[k] = models::richardson_zaki_hindrance(ph, flow_.hindrance_exponent);
+    if (hind) sg.t_h[k] = models::richardson_zaki_hindrance(std::clamp(ph, 0.0, 0.95), flow_.hindrance_exponent);
+    if (walls) sg.t_n[k] = models::grain_wall_load(gwall_, pres[e] + w * (pres[e + 1] - pres[e]), ph, flow_.s);
   }
+}
+
+double CoupledSolver::segment_wall_load(const Segment& sg, double z) const {
+  if (sg.t_n.empty()) return 0.0;
+  std::size_t k = 0;
+  double w = 0;
+  const int where = table_locate(z, k, w);
+  if (where < 0) return sg.t_n.front();
+  if (where > 0) return 0.0;
+  return sg.t_n[k] + w * (sg.t_n[k + 1] - sg.t_n[k]);
+}
+
+void CoupledSolver::set_grain_wall_friction(const models::GrainWallFriction& w) {
+  if (w.enabled()) {
+    if (sys_.domain().is_3d())
+      throw InputError("grain-wall friction: the lateral walls of a quasi-2D box; this box is 3D (periodic in y)");
+    if (!(w.k_janssen > 0.0) || !(w.v_reg > 0.0) || !(w.width > 0.0) || !(w.mu <= 10.0))
+      throw InputError("grain-wall friction: mu <= 10, k_janssen > 0, v_reg > 0 and width > 0 are required");
+  }
+  gwall_ = w;
+  for (auto& sg : seg_)
+    if (sg.sol.ok) tabulate_hindrance(sg);
 }
 
 double CoupledSolver::segment_hindrance(const Segment& sg, double z) const {
@@ -318,6 +358,18 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
       for (int j = 0; j < ns; ++j) {
         b.dx[band_[j]] = bs.dx[j];
         b.dfdu[band_[j]] = bs.dfdu[j];
+      }
+    }
+    if (gwall_.enabled()) {
+      // the walls' friction on the moving grains (not part of the feedback: b.dx stays the drag)
+      for (int q = 0; q < m; ++q) {
+        if (!moves[q] || zc[q] == kNoSample) continue;
+        const auto g = dem_access::grain(p, idx[q]);
+        const double nw = segment_wall_load(single ? seg_.front() : seg_[sa[q]], g.z);
+        double wx = 0, wz = 0;
+        models::grain_wall_friction(gwall_, nw, g.vx, g.vz, wx, wz);
+        b.fx[q] += wx;
+        b.fz[q] += wz;
       }
     }
     for (int q = 0; q < m; ++q) {

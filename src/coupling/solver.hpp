@@ -193,6 +193,11 @@ class CoupledSolver {
   // as it is applied). A grain below the column start or in the still band
   // sees no fluctuation.
   void set_fluctuations(const FluctuationSpec& spec);
+  // Friction of the lateral walls of a quasi-2D box on the mobile grains
+  // (models::GrainWallFriction: Janssen's lateral load from the averaged phi,
+  // Coulomb friction against the grain's velocity; not a fluid force: not in
+  // the feedback). Off (mu = 0) by default; InputError in a 3D box.
+  void set_grain_wall_friction(const models::GrainWallFriction& w);
   const GrainFluctuations* fluctuations() const { return fl_.enabled ? &fl_.state : nullptr; }
   // Local u_tau = l |du/dz| [sqrt(g d)] and du/dz [1/sqrt(d/g)] at height z
   // (segment 0), the inputs of the fluctuation law (0 below the column start).
@@ -222,12 +227,18 @@ class CoupledSolver {
     // with hindrance (FlowParams::hindrance_exponent): (1 - phi)^(-n) on the
     // same grid from the averaged phi of cf (rebuilt by load() from cf)
     std::vector<double> t_h;
+    // with grain-wall friction (set_grain_wall_friction): the walls' normal
+    // load per grain [m g] on the same grid (models::grain_wall_load)
+    std::vector<double> t_n;
   };
   void tabulate(Segment& sg);
+  // t_h and t_n from the averaged phi of cf (either may be off: empty)
   void tabulate_hindrance(Segment& sg) const;
   // the hindrance factor at z: the table's, its first value below the start
   // (the bed goes on), 1 above the table (no grains) or before any table
   double segment_hindrance(const Segment& sg, double z) const;
+  // the walls' load on a grain at z (0 above the table or before any table)
+  double segment_wall_load(const Segment& sg, double z) const;
   void tabulate_fluctuation_scales(Segment& sg) const;
   void segment_scales(const Segment& sg, double z, double& u_tau, double& dudz) const;
   void reset_segments(const BinGrid& g);
@@ -265,6 +276,7 @@ class CoupledSolver {
   bool fixed_in_feedback_ = false;  // LayerSpec::fixed_in_feedback
   double t_z0_ = 0, t_dz_ = 0.01;  // start and step of the u(z) tables
   SolverStats stats_;
+  models::GrainWallFriction gwall_{};
   double band_x0_ = 0, band_w_ = 0;  // still-fluid band (width 0: none)
   bool sample_ = false;
   struct Fluct {

@@ -222,6 +222,7 @@ Job prepare_transport(const Scene& s) {
       }
       run.solver = std::make_unique<coupling::CoupledSolver>(*run.sys, c.flow, c.column, c.layers, c.schedule, st.z_surface);
       run.solver->set_fluctuations(c.fluctuations);
+      run.solver->set_grain_wall_friction(c.grain_walls);
       run.solver->initialise();
       st.kicked = c.kick > 0 && !continued ? static_cast<long long>(run.solver->kick_surface(c.kick)) : 0;
       run.diag = std::make_unique<diagnostics::TransportDiagnostics>(*run.solver, c.diag, st.phi_b);

@@ -221,7 +221,15 @@ const std::vector<SectionSpec>& section_specs() {
         choice("wall_friction", "prandtl", {"prandtl", "yade"},
                "wall friction factor: 1/sqrt(f) = 2 log10(Re_W sqrt f) - 0.8 (Prandtl-von Karman smooth walls) or "
                "2 ln(Re_W sqrt f) + 0.32 as Yade's HydroForceEngine codes it (~5x smaller f at Re_W = 1e4)"),
+        real("grain_wall_mu", "-", "0.0", 0.0, 10.0,
+             "friction of the box's lateral walls on the grains (quasi-2D only; a model, models/channel.hpp): "
+             "-mu N v/|v| with Janssen's wall load N = 2 K P (1 - 1/s)/(phi W), P the buoyant weight of the grains "
+             "above (Frey's walls, as Yade resolves them: the beads' friction 0.4); 0: none"),
+        real("grain_wall_k", "-", "0.5", 0.01, 10.0,
+             "Janssen's ratio K of lateral to vertical stress of grain_wall_mu (0.5: Jaky's 1 - sin 30 deg)"),
     };
+    for (auto& k : ch.keys)  // (added after checkpoints were written; at their defaults the run is unchanged)
+      if (k.name == "grain_wall_mu" || k.name == "grain_wall_k") k.hashed_at_default = false;
     v.push_back(ch);
 
     SectionSpec gr{"grains", "The granular bed (src/dem/bed.hpp): periodic in x, quasi-2D (L x 1 d) or 3D.", false, {}, {}};

@@ -82,6 +82,12 @@ TransportCase transport_case(const Scene& s) {
     c.column.channel_depth = s.real("channel", "water_depth");
     c.column.wall_width = s.real("channel", "wall_width");
     if (s.str("channel", "wall_friction") == "yade") c.column.wall_law = models::WallFrictionLaw{};
+    c.grain_walls.mu = s.real("channel", "grain_wall_mu");
+    c.grain_walls.k_janssen = s.real("channel", "grain_wall_k");
+    if (c.grain_walls.enabled() && s.str("grains", "layout") != "quasi_2d")
+      throw InputError(s.sections.at("channel").at("grain_wall_mu").origin + ": channel.grain_wall_mu = " +
+                       core::format_double(c.grain_walls.mu) +
+                       " needs grains.layout = \"quasi_2d\" (the walls of a box 1 d wide; a 3D box is periodic in y)");
     c.flow.theta = c.column.channel_depth * std::sin(c.flow.slope) / (c.flow.s - 1.0);
     c.flow.validate();
   }

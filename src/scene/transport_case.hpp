@@ -22,6 +22,7 @@ struct TransportCase {
   dem::BedSpec bed;
   diagnostics::TransportSpec diag;
   coupling::FluctuationSpec fluctuations;  // [fluctuations]; disabled when the section is absent
+  models::GrainWallFriction grain_walls;    // channel.grain_wall_mu (0: off)
   double duration = 100;  // the run's length; with a target error its maximum (max_duration)
   // transport.target_rel_error (0: a fixed duration), its quantities and the
   // shortest run (diagnostics::target_check_times).

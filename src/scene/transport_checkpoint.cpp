@@ -77,6 +77,7 @@ RestoredTransport restore_transport(const TransportCase& c, core::CheckpointRead
            std::to_string(total));
   out.solver = std::make_unique<coupling::CoupledSolver>(*out.sys, c.flow, c.column, c.layers, c.schedule, st.z_surface);
   out.solver->set_fluctuations(c.fluctuations);
+  out.solver->set_grain_wall_friction(c.grain_walls);
   out.solver->load(r);
   out.diag = std::make_unique<diagnostics::TransportDiagnostics>(*out.solver, c.diag, st.phi_b);
   out.diag->load(r, *out.solver);

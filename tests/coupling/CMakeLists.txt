@@ -18,8 +18,9 @@ sedrans_add_boost_test(test_coupling
     test_channel.cpp
     test_fluctuations.cpp
     test_hindrance.cpp
+    test_grain_walls.cpp
   LIBS sedrans_scene sedrans_diagnostics sedrans_coupling
-  SUITES fluid_force feedback column settling schedule diagnostics_defs scene_keys run_guards reproducibility transient segments rigid_bed channel fluctuations hindrance
+  SUITES fluid_force feedback column settling schedule diagnostics_defs scene_keys run_guards reproducibility transient segments rigid_bed channel fluctuations hindrance grain_walls
   LABELS unit)
 
 # A short coupled bed-load run to a steady state (~1 min).

@@ -11,10 +11,10 @@
 //     the cases with the fluctuation model are to be added where it exists);
 //  3. the peer scene of Yade's two-way coupled HydroForceEngine example (6 mm
 //     glass beads, 10 d x 10 d periodic, slope 0.05, 17.5 d of water):
-//     sedrans' profiles, and Yade's beside them when
-//     data/external/yade_hydroforceengine/profiles.dat exists (columns z
-//     above the bed surface [d], phi, u_p [m/s], u_f [m/s]; the run's flux
-//     per unit width [m^2/s] as a comment line "# q = ...").
+//     sedrans' profiles with each model difference switched (hindrance,
+//     fluctuations, the peer's fluid period), and Yade's beside them from
+//     data/external/yade_hydroforceengine/ (profiles.tsv, summary.txt;
+//     peer_profiles.hpp): q*, RMS differences of phi(z), u_p(z), u_f(z).
 // Model differences to the peer (named for item 2 of the issue): drag law
 // (CdofR, C_d^inf = 0.5, R_u^c = 24, against Dallavalle's 0.44 + 24/Re_p
 // with the Richardson-Zaki hindrance (1 - phi)^(-3.1)); mixing length (eq:l
@@ -48,6 +48,7 @@
 #include "core/compare.hpp"
 #include "driver.hpp"
 #include "models/channel.hpp"
+#include "peer_profiles.hpp"
 
 using namespace sedrans;
 namespace fs = std::filesystem;
@@ -150,25 +151,32 @@ int main(int argc, char** argv) {
   // ([fluctuations] model = "langevin"; Maurin et al. 2015 needed a random
   // walk of the fluid velocity to reproduce these experiments). Quick: the
   // three cases without (40 sqrt(d/g)) and EXP14 with (150); full: all six.
+  // EXP14 also with the Richardson-Zaki hindrance of the drag
+  // (coupling.hindrance_exponent = 3.1, the peer's expoRZ), informative.
   struct FreyRun {
     int n;
     bool fluct;
     double duration;
+    bool hind = false;
   };
   std::vector<FreyRun> frey_runs;
   for (int n : {6, 14, 20}) frey_runs.push_back({n, false, full ? 2000.0 : 40.0});
   for (int n : {6, 14, 20})
     if (full || n == 14) frey_runs.push_back({n, true, full ? 2000.0 : 150.0});
+  frey_runs.push_back({14, false, full ? 2000.0 : 40.0, true});
+  if (full) frey_runs.push_back({14, true, 2000.0, true});
   std::vector<std::string> plots_phi, plots_u;
   for (const FreyRun& fr : frey_runs) {
     const int n = fr.n;
     const double duration = fr.duration;
     std::vector<std::string> ov = {"transport.duration=" + core::format_double(duration)};
     if (fr.fluct) ov.push_back("fluctuations.model=\"langevin\"");
+    if (fr.hind) ov.push_back("coupling.hindrance_exponent=3.1");
     for (const auto& o : drv.scene_overrides()) ov.push_back(o);
     const std::string exp_name = "exp" + std::to_string(n);
-    const std::string name = exp_name + (fr.fluct ? "_fluct" : "");
-    const std::string model = fr.fluct ? "with fluctuations" : "no fluctuations";
+    const std::string name = exp_name + (fr.fluct ? "_fluct" : "") + (fr.hind ? "_hind" : "");
+    const std::string model = std::string(fr.fluct ? "with fluctuations" : "no fluctuations") +
+                              (fr.hind ? ", hindrance n = 3.1" : "");
     const std::string scene = src + "/validation/scenes/channel_frey2014_" + exp_name + ".toml";
     const auto r = validation::cli::run(scene, drv.dir() / ("run_" + name), ov, reuse, &drv);
     if (drv.listing()) continue;
@@ -261,9 +269,10 @@ int main(int argc, char** argv) {
                "RMS(u_sim - u_exp)/RMS(u_exp)", std::sqrt(s_u / s_u2), 0, 0, "Frey 2014 profile", nan, nan, r.cpu_s,
                "informative", true});
     }
-    const std::string measured_phi = fr.fluct ? "" : "'" + exp_name + "_measured.dat' u 2:1 w p pt 7 ps 0.6 t '" + exp_name + " Frey 2014', ";
-    const std::string measured_u = fr.fluct ? "" : "'" + exp_name + "_measured.dat' u 3:1 w p pt 7 ps 0.6 t '" + exp_name + " Frey 2014', ";
-    const std::string style = fr.fluct ? "w l lw 2 dt 2" : "w l lw 2";
+    const bool first_of_case = !fr.fluct && !fr.hind;
+    const std::string measured_phi = !first_of_case ? "" : "'" + exp_name + "_measured.dat' u 2:1 w p pt 7 ps 0.6 t '" + exp_name + " Frey 2014', ";
+    const std::string measured_u = !first_of_case ? "" : "'" + exp_name + "_measured.dat' u 3:1 w p pt 7 ps 0.6 t '" + exp_name + " Frey 2014', ";
+    const std::string style = fr.hind ? "w l lw 1 dt 3" : fr.fluct ? "w l lw 2 dt 2" : "w l lw 2";
     plots_phi.push_back(measured_phi + "'" + name + "_sedrans.dat' u 2:1 " + style + " t '" + exp_name + " sedrans, " + model + "'");
     plots_u.push_back(measured_u + "'" + name + "_sedrans.dat' u 3:1 " + style + " t '" + exp_name + " sedrans, " + model + "'");
   }
@@ -287,52 +296,136 @@ int main(int argc, char** argv) {
   }
 
   // ---- 3. the peer scene (Yade's HydroForceEngine two-way example) ----------
+  // sedrans with each model difference to the peer switched (hindrance of
+  // the drag, the fluid's fluctuations, the column solved at the peer's
+  // period fluidResolPeriod = 0.01 s = 0.40 sqrt(d/g) instead of the scene's
+  // 0.2), against Yade's stored profiles (data/external/yade_hydroforceengine,
+  // validation/drivers/peer_profiles.hpp): the flux q* = q/sqrt((s-1) g
+  // cos(slope) d^3) and the RMS differences of phi(z), u_p(z), u_f(z) on the
+  // peer's cells, z from each code's bed surface (phi = phi_b/2, the peer's
+  // phi_b the mean over its lowest 2 d). Quick: the scene and the hindered
+  // one, 10 sqrt(d/g) (the start-up transient: informative only); full:
+  // 1000 each (the peer's own window is 283 sqrt(d/g)).
   {
     const std::string scene = src + "/validation/scenes/channel_peer_yade.toml";
-    std::vector<std::string> pov = {"transport.duration=" + core::format_double(full ? 1000.0 : 10.0)};
-    for (const auto& o : drv.scene_overrides()) pov.push_back(o);
-    const auto r = validation::cli::run(scene, drv.dir() / "run_peer", pov, reuse, &drv);
-    if (!drv.listing()) {
+    const fs::path ydir = fs::path(data) / "external/yade_hydroforceengine";
+    const bool have_yade = fs::exists(ydir / "profiles.tsv") && fs::exists(ydir / "summary.txt");
+    validation::PeerProfiles yade;
+    std::vector<double> yz;  // the peer's heights from its bed surface [d]
+    if (have_yade && !drv.listing()) {
+      yade = validation::read_yade_peer(ydir);
+      double pb = 0;
+      const double zs = bed_surface(yade.z_d, yade.phi, pb);
+      for (double z : yade.z_d) yz.push_back(z - zs);
+      auto t = validation::peer_table(yade);
+      for (std::size_t i = 0; i < yz.size(); ++i) t.rows[i][0] = yz[i];
+      t.comments.push_back("z shifted to the peer's bed surface (phi = phi_b/2, phi_b = " + fmt(pb, 3) +
+                           " over its lowest 2 d), as sedrans' profiles");
+      drv.write_table("peer_yade.dat", t);
+    }
+    struct PeerRun {
+      std::string name, what;
+      std::vector<std::string> sets;
+    };
+    std::vector<PeerRun> runs = {{"peer", "the scene (paper's drag)", {}},
+                                 {"peer_hind", "hindrance n = 3.1", {"coupling.hindrance_exponent=3.1"}}};
+    if (full) {
+      runs.push_back({"peer_fluct", "with fluctuations", {"fluctuations.model=\"langevin\""}});
+      runs.push_back({"peer_hind_fluct", "hindrance n = 3.1 and fluctuations",
+                      {"coupling.hindrance_exponent=3.1", "fluctuations.model=\"langevin\""}});
+      runs.push_back({"peer_period", "column solved every 0.40 sqrt(d/g) (the peer's fluidResolPeriod)",
+                      {"coupling.fluid_interval=0.4045"}});
+    }
+    std::string plot, plot_phi;
+    for (const PeerRun& pr : runs) {
+      std::vector<std::string> pov = {"transport.duration=" + core::format_double(full ? 1000.0 : 10.0)};
+      for (const auto& o : pr.sets) pov.push_back(o);
+      for (const auto& o : drv.scene_overrides()) pov.push_back(o);
+      const auto r = validation::cli::run(scene, drv.dir() / ("run_" + pr.name), pov, reuse, &drv);
+      if (drv.listing()) continue;
       if (r.exit_status != 0 || !r.has_summary) {
-        drv.add({"peer scene (Yade example): sedrans run", "exit status", static_cast<double>(r.exit_status), 0, 0, "",
-                 nan, 0, r.wall_s, r.message()});
-      } else {
-        const double uv = r.get("unit_velocity_m_per_s"), uq = r.get("unit_flux_m2_per_s");
-        core::Table ts;
-        ts.title = "sedrans, the peer scene (channel_peer_yade.toml), z from the bed surface";
-        ts.columns = {"z[d]", "phi[-]", "u_p[m/s]"};
-        for (const auto& row : core::read_table((r.dir / "transport_profile.dat").string()))
-          ts.rows.push_back({row[0], row[1], row[4] * uv});
-        drv.write_table("peer_sedrans.dat", ts);
-        core::Table tf;
-        tf.title = "sedrans fluid, the peer scene";
-        tf.columns = {"z[d]", "u_f[m/s]"};
-        for (const auto& row : core::read_table((r.dir / "fluid_profile.dat").string()))
-          tf.rows.push_back({row[0], row[2] * uv});
-        drv.write_table("peer_sedrans_fluid.dat", tf);
-        const double q = r.get("q_sat") * uq;
-        std::string plot = "'peer_sedrans.dat' u 3:1 w l lw 2 t 'u_p sedrans', 'peer_sedrans_fluid.dat' u 2:1 w l lw 2 "
-                           "t 'u_f sedrans'";
-        const fs::path yade = fs::path(data) / "external/yade_hydroforceengine/profiles.dat";
-        double q_yade = nan;
-        if (fs::exists(yade)) {
-          std::ifstream in(yade);
-          std::string line;
-          while (std::getline(in, line))
-            if (line.rfind("# q = ", 0) == 0) q_yade = std::stod(line.substr(6));
-          plot += ", '" + yade.string() + "' u 3:1 w p pt 7 ps 0.5 t 'u_p Yade', '" + yade.string() +
-                  "' u 4:1 w p pt 6 ps 0.5 t 'u_f Yade'";
-        }
-        drv.add({"peer scene (Yade's two-way example): sediment flux per unit width", "q [m^2/s]", q,
-                 r.get("q_sat_err") * uq, std::isfinite(q_yade) ? q_yade : 0.0,
-                 std::isfinite(q_yade) ? "Yade HydroForceEngine run (data/external/yade_hydroforceengine)" : "",
-                 nan, nan, r.cpu_s,
-                 "informative; Theta = " + fmt(r.get("theta")) + (fs::exists(yade) ? "" : "; Yade's profiles not present")});
-        drv.add_figure("channel_peer", "The peer scene (6 mm glass beads, slope 0.05, 17.5 d of water): grain and fluid "
-                                       "velocity against the height above the bed surface, sedrans (lines) and Yade's "
-                                       "HydroForceEngine (points, where its profiles are present)",
-                       "set xlabel 'u [m/s]'\nset ylabel 'z [d]'\nset key top left\nplot " + plot);
+        drv.add({"peer scene (Yade example), " + pr.what + ": sedrans run", "exit status",
+                 static_cast<double>(r.exit_status), 0, 0, "", nan, 0, r.wall_s, r.message()});
+        continue;
       }
+      const double uv = r.get("unit_velocity_m_per_s"), uq = r.get("unit_flux_m2_per_s");
+      std::vector<double> pz, pphi, pup, fz, fu;
+      core::Table ts;
+      ts.title = "sedrans, the peer scene (channel_peer_yade.toml), " + pr.what + ", z from the bed surface";
+      ts.columns = {"z[d]", "phi[-]", "u_p[m/s]", "u_p_sqrt_gd[sqrt(g*d)]"};
+      for (const auto& row : core::read_table((r.dir / "transport_profile.dat").string())) {
+        ts.rows.push_back({row[0], row[1], row[4] * uv, row[4]});
+        pz.push_back(row[0]); pphi.push_back(row[1]); pup.push_back(row[4]);
+      }
+      drv.write_table(pr.name + "_sedrans.dat", ts);
+      core::Table tf;
+      tf.title = "sedrans fluid, the peer scene, " + pr.what;
+      tf.columns = {"z[d]", "u_f[m/s]", "u_f_sqrt_gd[sqrt(g*d)]"};
+      for (const auto& row : core::read_table((r.dir / "fluid_profile.dat").string())) {
+        tf.rows.push_back({row[0], row[2] * uv, row[2]});
+        fz.push_back(row[0]); fu.push_back(row[2]);
+      }
+      drv.write_table(pr.name + "_sedrans_fluid.dat", tf);
+      const double q = r.get("q_sat") * uq;
+      // q* of the peer's summary: q/sqrt((s-1) g cos(slope) d^3)
+      const double qs_unit = 1.0 / std::sqrt((r.get("s") - 1.0) * std::cos(r.get("channel_slope")));
+      const std::string split = "fluid column " + fmt(r.get("fluid_wall_s"), 3) + " s, DEM " +
+                                fmt(r.get("dem_wall_s"), 3) + " s wall (" + fmt(r.get("fluid_solves"), 4) +
+                                " solves, " + fmt(r.get("shoot_solves"), 5) + " shooting trials)";
+      drv.add({"peer scene (Yade's two-way example), " + pr.what + ": sediment flux q*", "q* [-]",
+               r.get("q_sat") * qs_unit, r.get("q_sat_err") * qs_unit, have_yade ? yade.q_star : 0.0,
+               have_yade ? "Yade HydroForceEngine run (data/external/yade_hydroforceengine), +- " + fmt(yade.q_star_se, 2)
+                         : "",
+               nan, nan, r.cpu_s,
+               "informative; q = " + fmt(q, 3) + " m^2/s; Theta = " + fmt(r.get("theta")) + "; " + split +
+                   (have_yade ? "" : "; Yade's profiles not present")});
+      const std::string sty = pr.name == "peer" ? "w l lw 2" : "w l lw 1";
+      plot += std::string(plot.empty() ? "" : ", ") + "'" + pr.name + "_sedrans.dat' u 4:1 " + sty + " t 'u_p sedrans, " +
+              pr.what + "', '" + pr.name + "_sedrans_fluid.dat' u 3:1 " + sty + " dt 2 t 'u_f sedrans, " + pr.what + "'";
+      plot_phi += std::string(plot_phi.empty() ? "" : ", ") + "'" + pr.name + "_sedrans.dat' u 2:1 " + sty +
+                  " t 'sedrans, " + pr.what + "'";
+      if (!have_yade) continue;
+      // RMS differences on the peer's cells: phi over -3 d..5 d; u_p where
+      // grains are (-1 d..3 d, relative to the peer's RMS u_p there); u_f
+      // over -1 d..16 d (relative)
+      auto rms = [&](const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& ref,
+                     double lo, double hi, bool relative) {
+        double s2 = 0, r2 = 0;
+        int n = 0;
+        for (std::size_t i = 0; i < yz.size(); ++i) {
+          if (yz[i] < lo || yz[i] > hi) continue;
+          const double v = interp(x, y, yz[i]);
+          if (!std::isfinite(v)) continue;
+          s2 += (v - ref[i]) * (v - ref[i]);
+          r2 += ref[i] * ref[i];
+          ++n;
+        }
+        if (n == 0) return nan;
+        return relative ? std::sqrt(s2 / r2) : std::sqrt(s2 / n);
+      };
+      drv.add({"peer scene, " + pr.what + ": phi(z) RMS difference to Yade, -3 d < z < 5 d", "RMS(phi - phi_yade)",
+               rms(pz, pphi, yade.phi, -3.0, 5.0, false), 0, 0, "Yade profile", nan, nan, r.cpu_s, "informative", true});
+      drv.add({"peer scene, " + pr.what + ": u_p(z) RMS difference to Yade relative to Yade's RMS, -1 d < z < 3 d",
+               "RMS(u_p - u_p_yade)/RMS(u_p_yade)", rms(pz, pup, yade.u_p, -1.0, 3.0, true), 0, 0, "Yade profile", nan,
+               nan, r.cpu_s, "informative", true});
+      drv.add({"peer scene, " + pr.what + ": u_f(z) RMS difference to Yade relative to Yade's RMS, -1 d < z < 16 d",
+               "RMS(u_f - u_f_yade)/RMS(u_f_yade)", rms(fz, fu, yade.u_f, -1.0, 16.0, true), 0, 0, "Yade profile", nan,
+               nan, r.cpu_s, "informative", true});
+    }
+    if (!drv.listing() && !plot.empty()) {
+      if (have_yade) {
+        plot += ", 'peer_yade.dat' u 3:1 w p pt 7 ps 0.4 t 'u_p Yade', 'peer_yade.dat' u 4:1 w p pt 6 ps 0.4 t 'u_f Yade'";
+        plot_phi += ", 'peer_yade.dat' u 2:1 w p pt 7 ps 0.4 t 'Yade'";
+      }
+      drv.add_figure("channel_peer", "The peer scene (6 mm glass beads, slope 0.05, 17.5 d of water): grain (solid) and "
+                                     "fluid (dashed) velocity against the height above the bed surface, sedrans with each "
+                                     "model difference switched (lines) and Yade's HydroForceEngine (points)",
+                     "set xlabel 'u [sqrt(g d)]'\nset ylabel 'z [d] (bed surface: {/Symbol f} = {/Symbol f}_b/2)'\n"
+                     "set yrange [-4:18]\nset key top left\nplot " + plot);
+      drv.add_figure("channel_peer_phi", "The peer scene: solid volume fraction against the height above the bed surface, "
+                                         "sedrans (lines) and Yade (points)",
+                     "set xlabel '{/Symbol f}'\nset ylabel 'z [d]'\nset yrange [-4:6]\nset key top right\nplot " +
+                         plot_phi);
     }
   }
   return drv.finish();
