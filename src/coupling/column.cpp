@@ -40,7 +40,7 @@ CoupledColumn::CoupledColumn(const FlowParams& flow, const ColumnSpec& spec, dou
   // the mesh step and the matching depth scale with it (below).
   const double hind_scale = flow.hindered() ? std::pow(1.0 - 0.6, 0.5 * flow.hindrance_exponent) : 1.0;
   if (flow.hindered()) lambda_b *= hind_scale;
-  const double dz_lin = spec.dz_fraction * std::min(lambda_b, nu_);
+  const double dz_lin = spec.viscous_mesh ? spec.dz_fraction * std::min(lambda_b, nu_) : spec.dz_fraction * lambda_b;
   const double z_s = z_surface - spec.start_depth;
   if (z_s < grid.z0)
     throw InputError("coupled column: the start z_s = " + num(z_s) + " d lies below the feedback layers (from " +

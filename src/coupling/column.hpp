@@ -40,6 +40,14 @@ enum class FeedbackMode { implicit_drag, prescribed_stress };
 struct ColumnSpec {
   double start_depth = 5.0;    // z_s = z_surface - start_depth [d] (paper: 4-5 grains)
   double dz_fraction = 0.05;   // uniform step / min(lambda_b, nu/u_*)
+  // false: the uniform step is dz_fraction lambda_b, without the viscous
+  // length nu/u_* (a rough bed at Re_* >> 1, where nu/u_* is far below the
+  // grain and the penetration length and no viscous sublayer forms above
+  // the grains; the peer scene: nu/u_* = 7e-4 d, lambda_b = 0.19 d). The
+  // step must still resolve the Brinkman length of the turbulent drag in
+  // the pores, sqrt(nu d/(C_d |u|)) (~0.02 d at Re_* ~ 1000): dz_fraction
+  // <= 0.02 (tests/coupling channel suite).
+  bool viscous_mesh = true;
   double z_lin_above = 3.0;    // uniform mesh up to z_surface + this [d]
   double growth = 1.03;        // exponential mesh ratio above
   double z_top = 1e4;          // top of the column above the surface [d]

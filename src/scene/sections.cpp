@@ -304,6 +304,10 @@ const std::vector<SectionSpec>& section_specs() {
         real("layer_height", "d", "60.0", 3.0, 1e5, "layers reach this height above the bed surface (air: several 100 d)"),
         real("start_depth", "d", "5.0", 1.0, 50.0, "start of the column below the bed surface (paper: 4-5 grains)"),
         real("dz_fraction", "-", "0.05", 1e-3, 0.5, "uniform mesh step / min(lambda_b, nu/u*)"),
+        flag("viscous_mesh", true,
+             "true: the paper's uniform step dz_fraction min(lambda_b, nu/u*); false: dz_fraction lambda_b (a rough "
+             "bed at Re* >> 1, where nu/u* is far below the grain and penetration scales; a coarser, cheaper column; "
+             "keep dz_fraction <= 0.02 there: the step must resolve the pores' Brinkman length sqrt(nu d/(C_d |u|)))"),
         real("growth", "-", "1.03", 1.0, 1.5, "exponential mesh ratio above the bed"),
         real("z_top", "d", "1e4", 100.0, 1e8, "top of the column above the bed"),
         real("cd_inf", "-", "0.5", 0.0, kInf, "turbulent-limit drag coefficient of CdofR", true),
@@ -314,7 +318,7 @@ const std::vector<SectionSpec>& section_specs() {
              "3.1); 0: none"),
     };
     for (auto& k : cp.keys)  // (added after checkpoints were written; at its default the run is unchanged)
-      if (k.name == "hindrance_exponent") k.hashed_at_default = false;
+      if (k.name == "hindrance_exponent" || k.name == "viscous_mesh") k.hashed_at_default = false;
     for (auto& k : closure_keys()) cp.keys.push_back(k);
     v.push_back(cp);
 

@@ -72,6 +72,7 @@ TransportCase transport_case(const Scene& s) {
   c.layers.table_dz = std::min(0.01, c.layers.dz);
   c.column.start_depth = s.real("coupling", "start_depth");
   c.column.dz_fraction = s.real("coupling", "dz_fraction");
+  c.column.viscous_mesh = s.boolean("coupling", "viscous_mesh");
   c.column.growth = s.real("coupling", "growth");
   c.column.z_top = s.real("coupling", "z_top");
   if (s.has("channel")) {

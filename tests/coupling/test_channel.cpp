@@ -126,6 +126,51 @@ BOOST_AUTO_TEST_CASE(lateral_walls_take_their_share_of_the_stress_and_slow_the_f
   BOOST_TEST(fluid::interpolate(fw.z, fw.u, flume.z_fs()) < fluid::interpolate(fo.z, fo.u, open.z_fs()));
 }
 
+BOOST_AUTO_TEST_CASE(mesh_without_the_viscous_length_keeps_a_rough_channel_column_at_high_re) {
+  // ColumnSpec::viscous_mesh = false: the uniform step is dz_fraction
+  // lambda_b instead of dz_fraction min(lambda_b, nu/u_*). At the peer
+  // scene's Re (s = 2.5, Re = 1783, Re_* = 1361: nu/u_* = 7e-4 d against
+  // lambda_b = 0.19 d) the paper's mesh (dz_fraction 0.5: 3.7e-4 d) and the
+  // coarse one (0.02 lambda_b = 3.8e-3 d, 9x fewer nodes) give the same
+  // static-bed column to 1e-3 of u above the bed surface: no viscous
+  // sublayer forms over the grains there. The step must still resolve the
+  // Brinkman length of the turbulent drag in the pores, sqrt(nu d/(C_d |u|))
+  // ~ 0.02 d here: at 0.05 lambda_b (9.6e-3 d) this hex bed's shooting
+  // fails. At Re = 3 nu/u_* > lambda_b and the two meshes coincide.
+  auto make = [](double re, bool viscous, double dz_fraction, std::size_t& nodes) {
+    auto sys = std::make_unique<dem::System>(test::quasi2d(20.0), dem::ContactModel::paper());
+    const double zs = test::hex_bed(*sys, 12, 20);
+    coupling::FlowParams flow;
+    flow.s = 2.5;
+    flow.re = re;
+    flow.slope = 0.05;
+    flow.theta = 17.5 * std::sin(flow.slope) / (flow.s - 1.0);
+    coupling::ColumnSpec spec;
+    spec.channel_depth = 17.5;
+    spec.start_depth = 3.0;
+    spec.dz_fraction = dz_fraction;
+    spec.viscous_mesh = viscous;
+    coupling::LayerSpec l;
+    l.height = 20.0;
+    coupling::CoupledSolver solver(*sys, flow, spec, l, coupling::Schedule{}, zs);
+    solver.initialise();
+    nodes = solver.column().mesh().size();
+    const auto f = solver.fluid();
+    std::vector<double> u;
+    for (double dz : {0.0, 0.5, 1.0, 3.0, 8.0, 17.0}) u.push_back(fluid::interpolate(f.z, f.u, zs + dz));
+    return u;
+  };
+  std::size_t n_fine = 0, n_coarse = 0;
+  const auto fine = make(1783.0, true, 0.5, n_fine), coarse = make(1783.0, false, 0.02, n_coarse);
+  BOOST_TEST_MESSAGE("nodes: paper's mesh " << n_fine << ", without the viscous length " << n_coarse);
+  BOOST_TEST(n_coarse * 8 < n_fine);
+  for (std::size_t k = 0; k < fine.size(); ++k) BOOST_TEST(coarse[k] == fine[k], tt::tolerance(1e-3));
+  std::size_t a = 0, b = 0;
+  make(3.0, true, 0.05, a);
+  make(3.0, false, 0.05, b);
+  BOOST_TEST(a == b);
+}
+
 BOOST_AUTO_TEST_CASE(slope_tilts_the_buoyancy_with_the_bed_normal) {
   coupling::FlowParams f;
   f.s = 2.5;

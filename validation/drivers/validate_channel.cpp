@@ -17,14 +17,17 @@
 //     peer_profiles.hpp): q*, RMS differences of phi(z), u_p(z), u_f(z).
 // Model differences to the peer (named for item 2 of the issue): drag law
 // (CdofR, C_d^inf = 0.5, R_u^c = 24, against Dallavalle's 0.44 + 24/Re_p
-// with the Richardson-Zaki hindrance (1 - phi)^(-3.1)); mixing length (eq:l
+// with the Richardson-Zaki hindrance (1 - phi)^(-3.1); sedrans' hindrance:
+// coupling.hindrance_exponent, switched here); mixing length (eq:l
 // integrated from inside the bed, damped by sqrt(1 - z/h), against Li &
 // Sawamoto's kappa int (phi_max - phi)/phi_max dz, undamped, ilm = 2); the
 // contact law (linear spring-dashpot at 20 steps per contact against
 // ViscElMat with the same restitution); the fluid's stress-gradient force on
 // the grains (eq:arch with dtau/dz, against Yade's full-vector buoyancy);
 // the quasi-2D box of sedrans is 1 d thick with no grain-wall contacts
-// (Frey's walls are 6.5 mm apart and touch the beads).
+// (Frey's walls are 6.5 mm apart and touch the beads; Yade resolves them as
+// planes of the beads' material; sedrans' channel.grain_wall_mu models their
+// friction from Janssen's lateral load, switched here in the full tier).
 //
 // Units: the runs are SI scenes ([physical]); the comparison is in SI with
 // z measured from the bed surface (phi = phi_b/2). phi of the quasi-2D box
@@ -152,19 +155,26 @@ int main(int argc, char** argv) {
   // walk of the fluid velocity to reproduce these experiments). Quick: the
   // three cases without (40 sqrt(d/g)) and EXP14 with (150); full: all six.
   // EXP14 also with the Richardson-Zaki hindrance of the drag
-  // (coupling.hindrance_exponent = 3.1, the peer's expoRZ), informative.
+  // (coupling.hindrance_exponent = 3.1, the peer's expoRZ), and in the full
+  // tier with the walls' friction on the grains (channel.grain_wall_mu =
+  // 0.4, the beads' friction Yade gives its walls), informative.
   struct FreyRun {
     int n;
     bool fluct;
     double duration;
     bool hind = false;
+    bool walls = false;
   };
   std::vector<FreyRun> frey_runs;
   for (int n : {6, 14, 20}) frey_runs.push_back({n, false, full ? 2000.0 : 40.0});
   for (int n : {6, 14, 20})
     if (full || n == 14) frey_runs.push_back({n, true, full ? 2000.0 : 150.0});
   frey_runs.push_back({14, false, full ? 2000.0 : 40.0, true});
-  if (full) frey_runs.push_back({14, true, 2000.0, true});
+  if (full) {
+    frey_runs.push_back({14, true, 2000.0, true});
+    frey_runs.push_back({14, false, 2000.0, false, true});
+    frey_runs.push_back({14, true, 2000.0, true, true});
+  }
   std::vector<std::string> plots_phi, plots_u;
   for (const FreyRun& fr : frey_runs) {
     const int n = fr.n;
@@ -172,11 +182,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> ov = {"transport.duration=" + core::format_double(duration)};
     if (fr.fluct) ov.push_back("fluctuations.model=\"langevin\"");
     if (fr.hind) ov.push_back("coupling.hindrance_exponent=3.1");
+    if (fr.walls) ov.push_back("channel.grain_wall_mu=0.4");
     for (const auto& o : drv.scene_overrides()) ov.push_back(o);
     const std::string exp_name = "exp" + std::to_string(n);
-    const std::string name = exp_name + (fr.fluct ? "_fluct" : "") + (fr.hind ? "_hind" : "");
+    const std::string name = exp_name + (fr.fluct ? "_fluct" : "") + (fr.hind ? "_hind" : "") + (fr.walls ? "_walls" : "");
     const std::string model = std::string(fr.fluct ? "with fluctuations" : "no fluctuations") +
-                              (fr.hind ? ", hindrance n = 3.1" : "");
+                              (fr.hind ? ", hindrance n = 3.1" : "") + (fr.walls ? ", grain-wall friction 0.4" : "");
     const std::string scene = src + "/validation/scenes/channel_frey2014_" + exp_name + ".toml";
     const auto r = validation::cli::run(scene, drv.dir() / ("run_" + name), ov, reuse, &drv);
     if (drv.listing()) continue;
@@ -238,15 +249,19 @@ int main(int argc, char** argv) {
     const double tol = 0.5;
     const double drift = std::fabs(q_last - q_first) / std::max(std::fabs(r.get("q_sat")), 1e-300);
     const bool undetermined = !full && !(drift <= tol);
+    // the hindered runs are a model variant beside the claim: informative
+    const bool variant = fr.hind || fr.walls;
     std::string note = "Theta = " + fmt(r.get("theta")) + ", " + fmt(duration) + " sqrt(d/g) = " +
                        fmt(duration * r.get("unit_time_s")) + " s of flume time; ratio " + fmt(q_sim / q_exp) +
                        "; flux over the window's first and last fifths " + fmt(q_first * uq / W, 3) + ", " +
                        fmt(q_last * uq / W, 3) + " m^2/s (drift " + fmt(drift, 3) + " of q)";
+    if (variant) note = "informative (a model variant: hindrance or grain-wall friction as the peer's); " + note;
     if (undetermined)
       note = "undetermined in the quick tier: the window's flux drifts by more than the tolerance (the prepared bed "
              "still relaxing), the full tier decides; " + note;
     drv.add({"Frey 2014 " + exp_name + ": sediment flux per unit width (" + model + ")", "q [m^2/s]", q_sim, q_sim_err,
-             q_exp, "Frey 2014 profiles, int phi u_p dz (data/external/frey2014)", nan, undetermined ? nan : tol,
+             q_exp, "Frey 2014 profiles, int phi u_p dz (data/external/frey2014)", nan,
+             undetermined || variant ? nan : tol,
              r.cpu_s, note, false});
     // profiles on the measured heights inside both ranges
     double s_phi = 0, s_u = 0, s_u2 = 0;
@@ -269,10 +284,10 @@ int main(int argc, char** argv) {
                "RMS(u_sim - u_exp)/RMS(u_exp)", std::sqrt(s_u / s_u2), 0, 0, "Frey 2014 profile", nan, nan, r.cpu_s,
                "informative", true});
     }
-    const bool first_of_case = !fr.fluct && !fr.hind;
+    const bool first_of_case = !fr.fluct && !fr.hind && !fr.walls;
     const std::string measured_phi = !first_of_case ? "" : "'" + exp_name + "_measured.dat' u 2:1 w p pt 7 ps 0.6 t '" + exp_name + " Frey 2014', ";
     const std::string measured_u = !first_of_case ? "" : "'" + exp_name + "_measured.dat' u 3:1 w p pt 7 ps 0.6 t '" + exp_name + " Frey 2014', ";
-    const std::string style = fr.hind ? "w l lw 1 dt 3" : fr.fluct ? "w l lw 2 dt 2" : "w l lw 2";
+    const std::string style = fr.hind || fr.walls ? "w l lw 1 dt 3" : fr.fluct ? "w l lw 2 dt 2" : "w l lw 2";
     plots_phi.push_back(measured_phi + "'" + name + "_sedrans.dat' u 2:1 " + style + " t '" + exp_name + " sedrans, " + model + "'");
     plots_u.push_back(measured_u + "'" + name + "_sedrans.dat' u 3:1 " + style + " t '" + exp_name + " sedrans, " + model + "'");
   }
