@@ -342,7 +342,7 @@ int main(int argc, char** argv) {
       std::string name, what;
       std::vector<std::string> sets;
     };
-    std::vector<PeerRun> runs = {{"peer", "the scene (paper's drag)", {}},
+    std::vector<PeerRun> runs = {{"peer", "the scene (CdofR drag, no hindrance)", {}},
                                  {"peer_hind", "hindrance n = 3.1", {"coupling.hindrance_exponent=3.1"}}};
     if (full) {
       runs.push_back({"peer_fluct", "with fluctuations", {"fluctuations.model=\"langevin\""}});
