@@ -90,6 +90,37 @@ BOOST_AUTO_TEST_CASE(channel_derives_the_shields_number_from_slope_and_depth) {
   BOOST_TEST(!c.column.channel());
 }
 
+BOOST_AUTO_TEST_CASE(hindrance_grain_walls_and_mesh_keys_are_read_bounded_and_refused_by_name) {
+  const auto a = scene::transport_case(scene::load_scene_text(
+      "[transport]\ns = 2.5\n[coupling]\nhindrance_exponent = 3.1\nviscous_mesh = false\n[channel]\nslope = 0.1\n"
+      "water_depth = 2.0\ngrain_wall_mu = 0.4\ngrain_wall_k = 0.6\n",
+      "a.toml"));
+  BOOST_TEST(a.flow.hindrance_exponent == 3.1);
+  BOOST_TEST(!a.column.viscous_mesh);
+  BOOST_TEST(a.grain_walls.mu == 0.4);
+  BOOST_TEST(a.grain_walls.k_janssen == 0.6);
+  // off by default
+  const auto b = scene::transport_case(scene::load_scene_text("[transport]\n", "b.toml"));
+  BOOST_TEST(!b.flow.hindered());
+  BOOST_TEST(b.column.viscous_mesh);
+  BOOST_TEST(!b.grain_walls.enabled());
+  BOOST_TEST(error_of("[transport]\n[coupling]\nhindrance_exponent = -1.0\n").find("coupling.hindrance_exponent") !=
+             std::string::npos);
+  BOOST_TEST(error_of("[transport]\n[channel]\nslope = 0.1\nwater_depth = 2.0\ngrain_wall_mu = -0.1\n")
+                 .find("channel.grain_wall_mu") != std::string::npos);
+  // the walls of a quasi-2D box only
+  std::string e;
+  try {
+    scene::transport_case(scene::load_scene_text(
+        "[transport]\n[grains]\nlayout = \"periodic_3d\"\nwidth = 4.0\n[channel]\nslope = 0.1\nwater_depth = 2.0\n"
+        "grain_wall_mu = 0.4\n",
+        "c.toml"));
+  } catch (const InputError& x) {
+    e = x.what();
+  }
+  BOOST_TEST(e.find("channel.grain_wall_mu") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(shipped_channel_scenes_are_valid) {
   for (const char* f : {"channel_frey2014_exp6.toml", "channel_frey2014_exp14.toml", "channel_frey2014_exp20.toml",
                         "channel_peer_yade.toml"})
