@@ -314,7 +314,8 @@ int main(int argc, char** argv) {
   // sedrans with each model difference to the peer switched (hindrance of
   // the drag, the fluid's fluctuations, the column solved at the peer's
   // period fluidResolPeriod = 0.01 s = 0.40 sqrt(d/g) instead of the scene's
-  // 0.2), against Yade's stored profiles (data/external/yade_hydroforceengine,
+  // 0.2, the coarser column mesh of coupling.viscous_mesh = false), against
+  // Yade's stored profiles (data/external/yade_hydroforceengine,
   // validation/drivers/peer_profiles.hpp): the flux q* = q/sqrt((s-1) g
   // cos(slope) d^3) and the RMS differences of phi(z), u_p(z), u_f(z) on the
   // peer's cells, z from each code's bed surface (phi = phi_b/2, the peer's
@@ -350,6 +351,8 @@ int main(int argc, char** argv) {
                       {"coupling.hindrance_exponent=3.1", "fluctuations.model=\"langevin\""}});
       runs.push_back({"peer_period", "column solved every 0.40 sqrt(d/g) (the peer's fluidResolPeriod)",
                       {"coupling.fluid_interval=0.4045"}});
+      runs.push_back({"peer_coarse", "column mesh without the viscous length (viscous_mesh = false, dz_fraction 0.02)",
+                      {"coupling.viscous_mesh=false", "coupling.dz_fraction=0.02"}});
     }
     std::string plot, plot_phi;
     for (const PeerRun& pr : runs) {
