@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
+#include "core/table.hpp"
 
 namespace sedrans::core {
 
@@ -64,23 +65,11 @@ std::vector<std::vector<double>> read_table(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw IoError("cannot read table '" + path + "'");
   std::vector<std::vector<double>> rows;
-  std::string line;
-  std::size_t lineno = 0;
-  while (std::getline(in, line)) {
-    ++lineno;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#' || line[first] == '%') continue;
-    std::istringstream is(line);
-    std::vector<double> row;
-    std::string tok;
-    while (is >> tok) {
-      try {
-        row.push_back(std::stod(tok));
-      } catch (const std::exception&) {
-        throw IoError(path + ":" + std::to_string(lineno) + ": not a number: '" + tok + "'");
-      }
-    }
-    rows.push_back(std::move(row));
+  try {
+    scan_table(in, path, "#%", [](std::size_t, const std::string&) {},
+               [&](std::size_t, std::vector<double>& row) { rows.push_back(row); });
+  } catch (const InputError& e) {
+    throw IoError(e.what());  // (a run's own output that does not read back: not the user's input)
   }
   return rows;
 }

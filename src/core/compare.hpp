@@ -24,7 +24,8 @@ CurveComparison compare_curves(const std::vector<double>& x, const std::vector<d
 // Linear interpolation of (xs, ys) at x; xs increasing. Clamped at the ends.
 double interp_linear(const std::vector<double>& xs, const std::vector<double>& ys, double x);
 
-// Read a whitespace table; lines starting with '#' or '%' are comments.
+// Read a whitespace table by position (core::scan_table); lines starting
+// with '#' or '%' are comments. Columns by name: core::read_named_table.
 std::vector<std::vector<double>> read_table(const std::string& path);
 
 }  // namespace sedrans::core

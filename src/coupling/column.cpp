@@ -314,6 +314,26 @@ ColumnSolution CoupledColumn::solve_implicit(const ColumnFeedback& cf, const Col
       if ((fm > 0.0) == a_pos) a = m; else b = m;
     }
   }
+  // Bisection to the floating-point resolution of x, past the 1e-13 above,
+  // where the bracket collapsed and the residual is still above the 1e-4
+  // accepted below: a dense layer of grains above z_m (the stock of a rigid
+  // bed, grains.bed = "rigid", lying on the frozen surface that z_m hangs
+  // from: 2 layers at grains.stock = 2 L) multiplies the growing mode above
+  // by exp(thickness/lambda_b) and makes tau_top(x) so steep (~1e9 per unit
+  // x) that 1e-13 in x (~30 ulp at x ~ 19) leaves tau_top - 1 ~ 1e-4 to
+  // 4e-4. Halving down to adjacent doubles reaches ~1e-5 there. Only runs
+  // where the solve would otherwise fail: every solve accepted before is
+  // unchanged.
+  if (!(std::fabs(fx) <= 1e3 * spec_.shoot_tol) && !(std::fabs(b - a) > 1e-13) && !(std::fabs(fx) <= 1e-4)) {
+    const bool a_pos = fa > 0.0;
+    for (int it = 0; it < 64 && std::fabs(fx) > spec_.shoot_tol; ++it, ++bisections) {
+      const double m = 0.5 * (a + b);
+      if (!(m > std::min(a, b) && m < std::max(a, b))) break;  // a and b adjacent doubles
+      const double fm = r(m);
+      if (std::fabs(fm) < std::fabs(fx)) { x = m; fx = fm; }
+      if ((fm > 0.0) == a_pos) a = m; else b = m;
+    }
+  }
   // Converged, or the bracket collapsed to round-off: then tau_top(u_s) has no
   // finer root in floating point (the fixed-step column makes it piecewise
   // smooth at the 1e-6 level near threshold), and a residual below 1e-4

@@ -146,6 +146,22 @@ void CoupledSolver::set_fluctuations(const FluctuationSpec& spec) {
     if (sg.sol.ok) tabulate_fluctuation_scales(sg);
 }
 
+namespace {
+
+// The fluctuations' scales at height z between the column solution's nodes j
+// and j + 1 (clamped to them), linear in z: u_tau = l |du/dz| (eq:l's mixing
+// length, models::local_friction_velocity) and the shear rate, both in the
+// units of u_star. The one interpolation of the table and of the heights above it.
+void scales_between_nodes(const ColumnSolution& sol, std::size_t j, double z, double u_star, double& u_tau, double& dudz) {
+  const double w = std::clamp((z - sol.z[j]) / (sol.z[j + 1] - sol.z[j]), 0.0, 1.0);
+  const double l = sol.l[j] + w * (sol.l[j + 1] - sol.l[j]);
+  const double g = sol.dudz[j] + w * (sol.dudz[j + 1] - sol.dudz[j]);  // [u_*/d]
+  u_tau = u_star * models::local_friction_velocity(l, g);
+  dudz = u_star * g;
+}
+
+}  // namespace
+
 void CoupledSolver::tabulate_fluctuation_scales(Segment& sg) const {
   const auto& sol = sg.sol;
   const std::size_t nt = sg.t_u.size();
@@ -156,11 +172,7 @@ void CoupledSolver::tabulate_fluctuation_scales(Segment& sg) const {
   for (std::size_t k = 0; k < nt; ++k) {
     const double z = t_z0_ + t_dz_ * static_cast<double>(k);
     while (j + 2 < sol.z.size() && sol.z[j + 1] < z) ++j;
-    const double w = std::clamp((z - sol.z[j]) / (sol.z[j + 1] - sol.z[j]), 0.0, 1.0);
-    const double l = sol.l[j] + w * (sol.l[j + 1] - sol.l[j]);
-    const double dudz = sol.dudz[j] + w * (sol.dudz[j + 1] - sol.dudz[j]);  // [u_*/d]
-    sg.t_ut[k] = us * models::local_friction_velocity(l, dudz);
-    sg.t_s[k] = us * dudz;
+    scales_between_nodes(sol, j, z, us, sg.t_ut[k], sg.t_s[k]);
   }
 }
 
@@ -181,11 +193,7 @@ void CoupledSolver::segment_scales(const Segment& sg, double z, double& u_tau, d
   const auto it = std::upper_bound(sol.z.begin(), sol.z.end(), zc);
   const std::size_t j = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - sol.z.begin(), 1)) - 1,
                                               sol.z.size() - 2);
-  const double t = std::clamp((zc - sol.z[j]) / (sol.z[j + 1] - sol.z[j]), 0.0, 1.0);
-  const double l = sol.l[j] + t * (sol.l[j + 1] - sol.l[j]);
-  const double g = sol.dudz[j] + t * (sol.dudz[j + 1] - sol.dudz[j]);
-  u_tau = flow_.u_star() * models::local_friction_velocity(l, g);
-  dudz = flow_.u_star() * g;
+  scales_between_nodes(sol, j, zc, flow_.u_star(), u_tau, dudz);
 }
 
 void CoupledSolver::fluctuation_scales(double z, double& u_tau, double& dudz) const {

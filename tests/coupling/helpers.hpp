@@ -1,12 +1,16 @@
 #pragma once
 // Shared fixtures of the coupling tests: a static hexagonal bed of mobile
-// grains (no relaxation needed: the tests hold the grains still), and a
-// poured, relaxed bed under water with its coupled solver (the runs).
+// grains (no relaxation needed: the tests hold the grains still), a poured,
+// relaxed bed under water with its coupled solver (the runs), and the
+// message a refused scene text gives.
 #include <cmath>
 #include <memory>
+#include <string>
 
+#include "core/errors.hpp"
 #include "coupling/solver.hpp"
 #include "dem/bed.hpp"
+#include "scene/schema.hpp"
 
 namespace sedrans::test {
 
@@ -53,5 +57,16 @@ struct WaterRun {
     return dem::prepare_bed(b);
   }
 };
+
+// The InputError message of loading `text` as a scene ("inline.toml"), or
+// "" when it loads (the refusal tests check the message names the key).
+inline std::string error_of(const std::string& text) {
+  try {
+    scene::load_scene_text(text, "inline.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 }  // namespace sedrans::test

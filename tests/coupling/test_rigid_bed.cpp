@@ -16,6 +16,7 @@
 #include "coupling/dem_access.hpp"
 #include "diagnostics/transport.hpp"
 #include "dem/bed.hpp"
+#include "helpers.hpp"
 #include "scene/schema.hpp"
 
 namespace tt = boost::test_tools;
@@ -39,14 +40,7 @@ Frozen frozen_of(const dem::Particles& p) {
     if (p.fixed[i]) f.pos.push_back(p.pos[i]);
   return f;
 }
-std::string error_of(const std::string& text) {
-  try {
-    scene::load_scene_text(text, "inline.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(rigid_bed)

@@ -5,20 +5,14 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "helpers.hpp"
 #include "scene/schema.hpp"
 #include "scene/transport_case.hpp"
 
 using namespace sedrans;
 
 namespace {
-std::string error_of(const std::string& text) {
-  try {
-    scene::load_scene_text(text, "inline.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(scene_keys)

@@ -112,7 +112,9 @@ BOOST_AUTO_TEST_CASE(a_sweep_table_is_read_by_name_with_its_threshold) {
   const auto [th_d, err] = ex::comment_value(t, "Theta_d (this sweep)");
   BOOST_TEST(th_d == 0.005);
   BOOST_TEST(err == 0.0001);
-  BOOST_CHECK_THROW(t.col("n"), std::invalid_argument);
+  BOOST_CHECK_EXCEPTION(t.col("n"), sedrans::InputError, [](const sedrans::InputError& e) {
+    return std::string(e.what()).find("no column 'n'") != std::string::npos;
+  });
 }
 
 BOOST_AUTO_TEST_CASE(a_short_row_or_a_missing_header_is_an_error) {

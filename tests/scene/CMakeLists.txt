@@ -1,5 +1,5 @@
-sedrans_add_boost_test(test_scene SOURCES test_scene.cpp test_output.cpp test_physical.cpp LIBS sedrans_scene
-  SUITES scene_validation core_output physical_units LABELS unit)
+sedrans_add_boost_test(test_scene SOURCES test_scene.cpp test_output.cpp test_table.cpp test_physical.cpp LIBS sedrans_scene
+  SUITES scene_validation core_output named_table physical_units LABELS unit)
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:sedrans> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.end_to_end PROPERTIES LABELS "unit;cli")
 # The scene-file reference in validation/scenes/REFERENCE.md is `sedrans keys`

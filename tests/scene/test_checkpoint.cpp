@@ -113,6 +113,33 @@ bool complete(const core::Summary& s) {
   return v && std::get<bool>(*v);
 }
 
+// The run in `dir` has the outputs of the run in `ref`: every .dat file (and
+// scene.resolved.toml with `with_scene`) byte for byte, and summary.json but
+// its wall-clock keys. `what` says how `dir` was made, for the messages.
+// Returns the number of files compared.
+int outputs_match(const fs::path& ref, const fs::path& dir, const std::string& what, bool with_scene = false) {
+  int compared = 0;
+  for (const auto& e : fs::directory_iterator(ref)) {
+    const auto f = e.path().filename();
+    if (f.extension() != ".dat" && !(with_scene && f == "scene.resolved.toml")) continue;
+    ++compared;
+    BOOST_TEST((slurp(e.path()) == slurp(dir / f)), f << " differs after " << what);
+  }
+  BOOST_TEST((summary_without_timing(ref / "summary.json") == summary_without_timing(dir / "summary.json")),
+             "summary.json differs after " << what);
+  return compared;
+}
+
+// Runs `sc` in `dir` stopped at t = stop_after (incomplete), resumes it to
+// the end, and compares it with the uninterrupted run in `ref` (outputs_match).
+int stop_resume_matches(const scene::Scene& sc, const fs::path& ref, const fs::path& dir, double stop_after) {
+  auto o = options(dir);
+  o.stop_after = stop_after;
+  BOOST_TEST(!complete(scene::run_scene(sc, o)));
+  BOOST_TEST(complete(resume(dir)));
+  return outputs_match(ref, dir, "stop + resume");
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(checkpoint_format)
@@ -254,20 +281,9 @@ BOOST_AUTO_TEST_CASE(resumed_run_is_bit_identical_and_bad_checkpoints_are_refuse
   BOOST_TEST(has(blowup, "is kept: sedrans run --resume"), blowup);
   BOOST_TEST(complete(resume(root / "c")));
 
-  int compared = 0;
-  for (const auto& e : fs::directory_iterator(root / "a")) {
-    const auto f = e.path().filename();
-    if (f.extension() != ".dat" && f != "scene.resolved.toml") continue;
-    ++compared;
-    const std::string a = slurp(e.path());
-    BOOST_TEST((a == slurp(root / "b" / f)), f << " differs after stop + resume");
-    BOOST_TEST((a == slurp(root / "c" / f)), f << " differs after blow-up + resume");
-  }
-  BOOST_TEST(compared >= 5);
-  const std::string sa = summary_without_timing(root / "a" / "summary.json");
-  BOOST_TEST(has(sa, "\"q_sat\""));
-  BOOST_TEST(sa == summary_without_timing(root / "b" / "summary.json"));
-  BOOST_TEST(sa == summary_without_timing(root / "c" / "summary.json"));
+  BOOST_TEST(outputs_match(root / "a", root / "b", "stop + resume", true) >= 5);
+  BOOST_TEST(outputs_match(root / "a", root / "c", "blow-up + resume", true) >= 5);
+  BOOST_TEST(has(summary_without_timing(root / "a" / "summary.json"), "\"q_sat\""));
 
   // D: a corrupt checkpoint (one payload byte flipped) is refused; the
   // results in the folder are untouched
@@ -326,20 +342,7 @@ BOOST_AUTO_TEST_CASE(resumed_rigid_bed_run_is_bit_identical) {
     sets.push_back(k);
   const auto sc = scene::load_scene(water_scene(), sets);
   BOOST_TEST(complete(scene::run_scene(sc, options(root / "a"))));
-  auto ob = options(root / "b");
-  ob.stop_after = 1.5;
-  BOOST_TEST(!complete(scene::run_scene(sc, ob)));
-  BOOST_TEST(complete(resume(root / "b")));
-  int compared = 0;
-  for (const auto& e : fs::directory_iterator(root / "a")) {
-    const auto f = e.path().filename();
-    if (f.extension() != ".dat") continue;
-    ++compared;
-    BOOST_TEST((slurp(e.path()) == slurp(root / "b" / f)), f << " differs after stop + resume");
-  }
-  BOOST_TEST(compared >= 4);
-  const std::string sa = summary_without_timing(root / "a" / "summary.json");
-  BOOST_TEST(sa == summary_without_timing(root / "b" / "summary.json"));
+  BOOST_TEST(stop_resume_matches(sc, root / "a", root / "b", 1.5) >= 4);
   fs::remove_all(root);
 }
 
@@ -375,19 +378,7 @@ BOOST_AUTO_TEST_CASE(adaptive_run_stops_at_its_target_and_resumes_bit_identicall
     on_look = on_look || std::fabs(T - std::round(tc / dt) * dt) < 1e-6 * dt;
   BOOST_TEST(on_look);
   // stopped between two looks and resumed
-  auto ob = options(root / "b");
-  ob.stop_after = 0.5 * (T + 16.0);
-  BOOST_TEST(!complete(scene::run_scene(sc, ob)));
-  BOOST_TEST(complete(resume(root / "b")));
-  int compared = 0;
-  for (const auto& e : fs::directory_iterator(root / "a")) {
-    const auto f = e.path().filename();
-    if (f.extension() != ".dat") continue;
-    ++compared;
-    BOOST_TEST((slurp(e.path()) == slurp(root / "b" / f)), f << " differs after stop + resume");
-  }
-  BOOST_TEST(compared >= 4);
-  BOOST_TEST(summary_without_timing(root / "a" / "summary.json") == summary_without_timing(root / "b" / "summary.json"));
+  BOOST_TEST(stop_resume_matches(sc, root / "a", root / "b", 0.5 * (T + 16.0)) >= 4);
   // an impossible target runs to max_duration and says so
   auto hard = small_sets;
   for (const char* k : {"transport.target_rel_error=1e-6", "transport.min_duration=2", "transport.max_duration=3"})

@@ -11,7 +11,9 @@
 //   DIR/tables.tsv    table stem, caption (text tables shown in the report)
 //   DIR/<stem>.tsv    one text table: header line, then rows (tab-separated)
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -28,6 +30,19 @@ inline std::string fmt(double v, int digits = 3) {
   o.precision(digits);
   o << v;
   return o.str();
+}
+
+// a / b with its error bar, the relative errors of two independent
+// estimates added in quadrature; NaN (both) where a or b is not finite or b = 0.
+struct Ratio {
+  double value = std::numeric_limits<double>::quiet_NaN(), err = std::numeric_limits<double>::quiet_NaN();
+};
+inline Ratio ratio_with_error(double a, double a_err, double b, double b_err) {
+  Ratio r;
+  if (!(std::isfinite(a) && std::isfinite(b) && b != 0)) return r;
+  r.value = a / b;
+  r.err = std::fabs(r.value) * std::hypot(a_err / a, b_err / b);
+  return r;
 }
 
 struct Row {

@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.hpp"
+#include "core/table.hpp"
 #include "driver.hpp"
 #include "models/conversions.hpp"
 #include "models/fits.hpp"
@@ -34,25 +36,12 @@ namespace sedrans::validation::experiments {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// A whitespace table whose comment header names its columns as
-// "[1]name [unit] [2]name ...". Names are the text after "]" up to the next
-// blank (e.g. "u_bar", "u*", "sqrt(Theta)").
-struct NamedTable {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> columns;  // columns[k][row]
-  std::vector<std::string> comments;         // every '#' line, without the '#'
-  std::string error;                         // empty: read
-  bool has(const std::string& name) const {
-    for (const auto& n : names)
-      if (n == name) return true;
-    return false;
-  }
-  const std::vector<double>& col(const std::string& name) const {
-    for (std::size_t k = 0; k < names.size(); ++k)
-      if (names[k] == name) return columns[k];
-    throw std::invalid_argument("column '" + name + "' not in the table");
-  }
-  std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
+// A whitespace table read by core::parse_named_table, with the header forms
+// of header_names below; `error` instead of an exception, so that a missing
+// or unreadable input is a row of the report, not a crash.
+struct NamedTable : core::NamedTable {
+  std::string error;  // empty: read
+  const std::vector<double>& col(const std::string& name) const { return column(name); }
 };
 
 // Column names from a header comment: every token "[k]name" in order (the
@@ -89,41 +78,28 @@ inline std::vector<std::string> header_names(const std::string& line) {
   return names;
 }
 
-inline NamedTable parse_named_table(std::istream& in) {
-  NamedTable t;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      t.comments.push_back(line.substr(1));
-      const auto n = header_names(line);
-      if (n.size() >= 2 && t.names.empty()) {
-        t.names = n;
-        t.columns.assign(n.size(), {});
-      }
-      continue;
-    }
-    if (t.names.empty()) {
-      t.error = "data before a header naming the columns (\"# columns: name[unit] ...\" or \"[1]name ...\")";
-      return t;
-    }
-    std::istringstream ls(line);
-    std::vector<double> v;
-    std::string tok;
-    while (ls >> tok) {
-      try {
-        v.push_back(std::stod(tok));
-      } catch (const std::exception&) {
-        v.push_back(kNaN);
-      }
-    }
-    if (v.size() < t.names.size()) {
-      t.error = "a row with " + std::to_string(v.size()) + " values for " + std::to_string(t.names.size()) + " columns";
-      return t;
-    }
-    for (std::size_t k = 0; k < t.names.size(); ++k) t.columns[k].push_back(v[k]);
+// header_names as a core::ColumnHeader: the first comment line naming two
+// columns or more (units are kept for the "# columns:" form only).
+inline bool experiments_header(const std::string& comment, std::vector<std::string>& names, std::vector<std::string>& units) {
+  auto n = header_names(comment);
+  if (n.size() < 2) return false;
+  units.clear();
+  if (comment.rfind("columns:", 0) == 0) {
+    std::vector<std::string> raw;
+    core::columns_header(comment, raw, units);
   }
-  if (t.names.empty()) t.error = "no header naming the columns";
+  names = std::move(n);
+  return true;
+}
+
+inline NamedTable parse_named_table(std::istream& in, const std::string& file = "table") {
+  NamedTable t;
+  try {
+    static_cast<core::NamedTable&>(t) = core::parse_named_table(in, file, experiments_header);
+  } catch (const InputError& e) {
+    t = NamedTable{};
+    t.error = e.what();
+  }
   return t;
 }
 
@@ -134,7 +110,7 @@ inline NamedTable read_named_table(const std::filesystem::path& file) {
     t.error = "not found";
     return t;
   }
-  return parse_named_table(in);
+  return parse_named_table(in, file.string());
 }
 
 // "key = X +- Y" (or "key = X") in the comments; NaN when absent.
@@ -358,14 +334,6 @@ struct Inputs {
   std::vector<Claim> claims;
   double s_water = 2.0, s_air = 2000.0, re = 10.0;  // the runs' control parameters
 };
-
-inline std::string fmt(double x, int digits = 3) {
-  if (!std::isfinite(x)) return "NaN";
-  std::ostringstream o;
-  o.precision(digits);
-  o << x;
-  return o.str();
-}
 
 // Grain Reynolds number Re = (d/nu) sqrt((s-1) g d) of an experiment, from
 // its SI grains and fluid (NaN where they are not known).

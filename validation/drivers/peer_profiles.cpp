@@ -1,78 +1,11 @@
 #include "peer_profiles.hpp"
 
 #include <fstream>
-#include <sstream>
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
 
 namespace sedrans::validation {
-
-const std::vector<double>& NamedTable::column(const std::string& name) const {
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return columns[i];
-  std::string have;
-  for (const auto& n : names) have += (have.empty() ? "" : ", ") + n;
-  throw InputError(file + ": no column '" + name + "' (it has: " + have + ")");
-}
-
-bool NamedTable::has(const std::string& name) const {
-  for (const auto& n : names)
-    if (n == name) return true;
-  return false;
-}
-
-NamedTable read_named_table(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read '" + file + "'");
-  NamedTable t;
-  t.file = file;
-  std::string line;
-  std::size_t lineno = 0;
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++lineno;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos) continue;
-    if (line[first] == '#') {
-      std::string c = line.substr(first + 1);
-      if (!c.empty() && c[0] == ' ') c.erase(0, 1);
-      if (c.rfind("columns:", 0) == 0) {
-        std::istringstream is(c.substr(8));
-        std::string tok;
-        while (is >> tok) {
-          std::string name, unit;
-          if (!core::parse_column_token(tok, &name, &unit))
-            throw InputError(file + ":" + std::to_string(lineno) + ": column '" + tok + "' is not name[unit]");
-          t.names.push_back(name);
-          t.units.push_back(unit);
-        }
-        t.columns.assign(t.names.size(), {});
-        header = true;
-      } else {
-        t.comments.push_back(c);
-      }
-      continue;
-    }
-    if (!header) throw InputError(file + ":" + std::to_string(lineno) + ": data before the '# columns:' line");
-    std::istringstream is(line);
-    std::vector<double> row;
-    std::string tok;
-    while (is >> tok) {
-      try {
-        row.push_back(std::stod(tok));
-      } catch (const std::exception&) {
-        throw InputError(file + ":" + std::to_string(lineno) + ": not a number: '" + tok + "'");
-      }
-    }
-    if (row.size() != t.names.size())
-      throw InputError(file + ":" + std::to_string(lineno) + ": " + std::to_string(row.size()) + " values, the header names " +
-                       std::to_string(t.names.size()));
-    for (std::size_t i = 0; i < row.size(); ++i) t.columns[i].push_back(row[i]);
-  }
-  if (!header) throw InputError(file + ": no '# columns:' header line");
-  return t;
-}
 
 std::map<std::string, std::string> read_key_values(const std::string& file) {
   std::ifstream in(file);

@@ -11,24 +11,15 @@
 #include <vector>
 
 #include "core/output.hpp"
+#include "core/table.hpp"
 
 namespace sedrans::validation {
 
-// A table with a "# columns: name[unit] ..." header, its columns by name.
-struct NamedTable {
-  std::string file;
-  std::vector<std::string> names;                 // "z_d", "phi", ... (the unit stripped)
-  std::vector<std::string> units;                 // "d", "-", ...
-  std::vector<std::vector<double>> columns;       // columns[i][row]
-  std::vector<std::string> comments;              // the '#' lines, without the leading "# "
-  // The column `name`; InputError naming the file, the column and the names it has.
-  const std::vector<double>& column(const std::string& name) const;
-  bool has(const std::string& name) const;
-};
-
-// Reads FILE; InputError when the header is missing or a row has the wrong
-// number of values (naming the file and line).
-NamedTable read_named_table(const std::string& file);
+// Tables with a "# columns: name[unit] ..." header, their columns by name
+// (core/table.hpp: InputError naming the file and line for a missing header
+// or a row with the wrong number of values).
+using core::NamedTable;
+using core::read_named_table;
 
 // The "key value" lines of a summary.txt.
 std::map<std::string, std::string> read_key_values(const std::string& file);

@@ -41,15 +41,6 @@ namespace sedrans::validation::transport {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// `digits` significant digits, for captions and notes (values in tables use
-// core::format_double, the shortest round-trip form).
-inline std::string fmt(double v, int digits = 3) {
-  std::ostringstream o;
-  o.precision(digits);
-  o << v;
-  return o.str();
-}
-
 // A summary scalar as a double (NaN when absent or not a number).
 inline double summary_value(const core::Summary& s, const std::string& key) {
   const auto* v = s.find(key);
@@ -521,7 +512,7 @@ inline double theta_d_guess(double s) {
 }
 
 // Three significant digits, for captions and notes.
-inline std::string num3(double v) { return transport::fmt(v, 3); }
+inline std::string num3(double v) { return validation::fmt(v, 3); }
 
 // |ln(a/b)|/ln 2: <= 1 means a and b agree within a factor 2.
 inline double factor2_metric(double a, double b) { return std::fabs(std::log(a / b)) / std::log(2.0); }

@@ -45,7 +45,7 @@
 
 using namespace sedrans;
 namespace tr = sedrans::validation::transport;
-using tr::fmt;
+using validation::fmt;
 
 namespace {
 // Batch-means estimate of column 1 (q) of a time series over t > t_from.

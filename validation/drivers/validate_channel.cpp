@@ -54,13 +54,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string fmt(double v, int p = 4) {
-  std::ostringstream s;
-  s.precision(p);
-  s << v;
-  return s.str();
-}
-
 struct Profile {
   std::vector<double> z, phi, u;  // z above the bed surface [m], phi per flume width, u_p [m/s]
 };
@@ -114,7 +107,7 @@ int main(int argc, char** argv) {
     drv.add({"clear-water smooth channel: depth-averaged velocity against the log-law mean (1/kappa)(ln h+ - 1) + B",
              "U+", U, 0, closed, "models/channel.hpp closed form, B of the same closure", nan, 1e-3,
              validation::Driver::seconds_since(t0),
-             "h+ = 1e4, van Driest R_vD = 26 with sqrt(1 - z/h) damping; B = " + fmt(B, 6)});
+             "h+ = 1e4, van Driest R_vD = 26 with sqrt(1 - z/h) damping; B = " + validation::fmt(B, 6)});
     // the profile of a deeper channel, h+ = 1e5, whose inner region
     // (z/h <= 0.1) reaches z+ = 1e4
     models::SmoothChannel deep = c;
@@ -230,10 +223,10 @@ int main(int argc, char** argv) {
     const double tol = 0.5;
     const double drift = std::fabs(q_last - q_first) / std::max(std::fabs(r.get("q_sat")), 1e-300);
     const bool undetermined = !full && !(drift <= tol);
-    std::string note = "Theta = " + fmt(r.get("theta")) + ", " + fmt(duration) + " sqrt(d/g) = " +
-                       fmt(duration * r.get("unit_time_s")) + " s of flume time; ratio " + fmt(q_sim / q_exp) +
-                       "; flux over the window's first and last fifths " + fmt(q_first * uq / W, 3) + ", " +
-                       fmt(q_last * uq / W, 3) + " m^2/s (drift " + fmt(drift, 3) + " of q)";
+    std::string note = "Theta = " + validation::fmt(r.get("theta"), 4) + ", " + validation::fmt(duration, 4) + " sqrt(d/g) = " +
+                       validation::fmt(duration * r.get("unit_time_s"), 4) + " s of flume time; ratio " + validation::fmt(q_sim / q_exp, 4) +
+                       "; flux over the window's first and last fifths " + validation::fmt(q_first * uq / W, 3) + ", " +
+                       validation::fmt(q_last * uq / W, 3) + " m^2/s (drift " + validation::fmt(drift, 3) + " of q)";
     if (undetermined)
       note = "undetermined in the quick tier: the window's flux drifts by more than the tolerance (the prepared bed "
              "still relaxing), the full tier decides; " + note;
@@ -327,7 +320,7 @@ int main(int argc, char** argv) {
                  r.get("q_sat_err") * uq, std::isfinite(q_yade) ? q_yade : 0.0,
                  std::isfinite(q_yade) ? "Yade HydroForceEngine run (data/external/yade_hydroforceengine)" : "",
                  nan, nan, r.cpu_s,
-                 "informative; Theta = " + fmt(r.get("theta")) + (fs::exists(yade) ? "" : "; Yade's profiles not present")});
+                 "informative; Theta = " + validation::fmt(r.get("theta"), 4) + (fs::exists(yade) ? "" : "; Yade's profiles not present")});
         drv.add_figure("channel_peer", "The peer scene (6 mm glass beads, slope 0.05, 17.5 d of water): grain and fluid "
                                        "velocity against the height above the bed surface, sedrans (lines) and Yade's "
                                        "HydroForceEngine (points, where its profiles are present)",

@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     const bool air = c->rho_p / c->rho_f > 100;
     drv.add({std::string("conditions: grain Reynolds number of ") + c->source, "Re", ex::experiment_reynolds(*c), 0, in.re,
              "these runs' Re", std::nan(""), std::nan(""), validation::Driver::seconds_since(t0),
-             std::string("s = ") + ex::fmt(c->rho_p / c->rho_f, 4) + " (runs: " + ex::fmt(air ? in.s_air : in.s_water, 4) +
+             std::string("s = ") + validation::fmt(c->rho_p / c->rho_f, 4) + " (runs: " + validation::fmt(air ? in.s_air : in.s_water, 4) +
                  "); Re from d, rho_p, rho_f, nu of claims.tsv (models::reynolds_from_nu_si)"});
   }
 
@@ -105,8 +105,8 @@ int main(int argc, char** argv) {
     const auto v = ex::fit_velocity_slope(w, in.s_water);
     core::Table t;
     t.title = "water sweep (s = 2): mean grain velocity against sqrt(Theta), from transport_water/sweep.dat";
-    t.comments = {"fit: u_bar/sqrt((s-1)gd) = a (sqrt(Theta) - sqrt(Theta_0)), a = " + ex::fmt(v.a) + " +- " + ex::fmt(v.a_err, 2) +
-                  ", Theta_0 = " + ex::fmt(v.theta_zero) + " +- " + ex::fmt(v.theta_zero_err, 2)};
+    t.comments = {"fit: u_bar/sqrt((s-1)gd) = a (sqrt(Theta) - sqrt(Theta_0)), a = " + validation::fmt(v.a) + " +- " + validation::fmt(v.a_err, 2) +
+                  ", Theta_0 = " + validation::fmt(v.theta_zero) + " +- " + validation::fmt(v.theta_zero_err, 2)};
     t.columns = {"sqrt_Theta[-]", "u_bar_scaled[sqrt((s-1)gd)]", "u_bar_scaled_err[sqrt((s-1)gd)]", "fit[sqrt((s-1)gd)]"};
     const auto& th = w.col("Theta");
     const double sc = std::sqrt(in.s_water - 1.0);
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
                    "and the line u_p = a (u_* - u_*c) fitted to it; the form of the flume experiments (Lajeunesse et al. 2010)",
                    "set xlabel '{/Symbol Q}^{1/2} = u_*/((s-1)gd)^{1/2}'\nset ylabel 'u_{mean}/((s-1)gd)^{1/2} (u_{mean} = q/n)'\nset key top left\n"
                    "plot 'experiments_water_velocity.dat' u 1:2:3 w yerrorbars pt 7 lc rgb 'blue' t 'sedrans', \\\n"
-                   "  '' u 1:4 w l lw 2 lc rgb 'black' t sprintf('a = %.2f', " + ex::fmt(v.a, 4) + ")");
+                   "  '' u 1:4 w l lw 2 lc rgb 'black' t sprintf('a = %.2f', " + validation::fmt(v.a, 4) + ")");
   }
   if (in.air && !in.air_profiles.empty()) {
     const auto& a = *in.air;
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
     const double zq = cq ? cq->value : std::nan("");
     core::Table h;
     h.title = "air sweep (s = 2000): decay heights of the concentration (l_c) and flux density (l_q) over z >= 10 d, lambda";
-    h.comments = {"experiment: z_q = " + ex::fmt(zq) + " d (Creyssels et al. 2009 as compiled by Martin & Kok 2017)"};
+    h.comments = {"experiment: z_q = " + validation::fmt(zq) + " d (Creyssels et al. 2009 as compiled by Martin & Kok 2017)"};
     h.columns = {"u_star[sqrt(gd)]", "l_c[d]", "l_c_err[d]", "l_q[d]", "l_q_err[d]", "lambda[d]", "lambda_err[d]", "u_bar[sqrt(gd)]",
                  "u_bar_err[sqrt(gd)]", "u_p_bed[sqrt(gd)]"};
     for (const auto& p : in.air_profiles) {
@@ -141,8 +141,8 @@ int main(int argc, char** argv) {
                         a.col("u_bar")[i], a.col("u_bar_err")[i], p.u_p_bed});
     }
     drv.write_table("experiments_air.dat", h);
-    const std::string zq_line = std::isfinite(zq) ? ", \\\n  " + ex::fmt(zq) + " w l lw 2 dt 2 lc rgb 'black' t 'z_q, Creyssels et al. 2009 (Re = " +
-                                                        ex::fmt(ex::experiment_reynolds(*cq), 2) + ")'"
+    const std::string zq_line = std::isfinite(zq) ? ", \\\n  " + validation::fmt(zq) + " w l lw 2 dt 2 lc rgb 'black' t 'z_q, Creyssels et al. 2009 (Re = " +
+                                                        validation::fmt(ex::experiment_reynolds(*cq), 2) + ")'"
                                                   : std::string();
     drv.add_figure("experiments_air_heights",
                    "saltation (s = 2000, Re = 10): decay heights of the concentration and of the flux density (exponential fits over "
@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
                    "set xlabel 'u_* [(gd)^{1/2}]'\nset ylabel 'grain velocity [(gd)^{1/2}]'\nset key top left\nset logscale xy\n"
                    "plot 'experiments_air.dat' u 1:8:9 w yerrorbars pt 7 lc rgb 'blue' t 'u_{mean} = q/n (sedrans)', \\\n"
                    "  '' u 1:10 w lp pt 5 lc rgb 'red' t 'u_p, 0 <= z <= 2 d (sedrans)', \\\n"
-                   "  '' u 1:(" + ex::fmt(u0, 6) + "*$1/" + ex::fmt(x0, 6) + ") w l dt 2 lc rgb 'black' t 'u_p proportional to u_*'");
+                   "  '' u 1:(" + validation::fmt(u0, 6) + "*$1/" + validation::fmt(x0, 6) + ") w l dt 2 lc rgb 'black' t 'u_p proportional to u_*'");
     // flux profiles normalised at z = 10 d, with exp(-(z - 10)/z_q)
     std::string plot = "plot ";
     int k = 0;
@@ -183,15 +183,15 @@ int main(int argc, char** argv) {
           break;
         }
       core::Table pt;
-      pt.title = "air, Theta = " + ex::fmt(theta) + ": flux density over its value at z = 10 d";
+      pt.title = "air, Theta = " + validation::fmt(theta) + ": flux density over its value at z = 10 d";
       pt.columns = {"z[d]", "vartheta_over_vartheta_10d[-]"};
       for (std::size_t i = 0; i < z.size(); ++i)
         if (z[i] >= 0 && z[i] <= 200.0 && q[i] > 0) pt.rows.push_back({z[i], q[i] / q10});  // the figure's range
-      const std::string file = "experiments_air_profile_" + ex::fmt(theta, 4) + ".dat";
+      const std::string file = "experiments_air_profile_" + validation::fmt(theta, 4) + ".dat";
       drv.write_table(file, pt);
-      plot += std::string(k++ ? ", \\\n  " : "") + "'" + file + "' u 1:2 w l lw 1.5 t '{/Symbol Q} = " + ex::fmt(theta, 4) + "'";
+      plot += std::string(k++ ? ", \\\n  " : "") + "'" + file + "' u 1:2 w l lw 1.5 t '{/Symbol Q} = " + validation::fmt(theta, 4) + "'";
     }
-    if (std::isfinite(zq)) plot += ", \\\n  exp(-(x - 10)/" + ex::fmt(zq) + ") w l lw 2 dt 2 lc rgb 'black' t 'exp(-z/z_q), z_q = " + ex::fmt(zq) + " d'";
+    if (std::isfinite(zq)) plot += ", \\\n  exp(-(x - 10)/" + validation::fmt(zq) + ") w l lw 2 dt 2 lc rgb 'black' t 'exp(-z/z_q), z_q = " + validation::fmt(zq) + " d'";
     if (k > 0)
       drv.add_figure("experiments_air_profiles",
                      "saltation flux-density profiles vartheta(z)/vartheta(10 d) of the air sweep and the exponential decay with the "

@@ -28,7 +28,7 @@
 
 using namespace sedrans;
 namespace tr = sedrans::validation::transport;
-using tr::fmt;
+using validation::fmt;
 using tr::kNaN;
 
 namespace {
@@ -42,17 +42,6 @@ struct Job {
   std::vector<std::string> overrides;
   tr::Point result;
 };
-
-struct Ratio {
-  double value = kNaN, err = kNaN;
-};
-Ratio ratio(double a, double ae, double b, double be) {
-  Ratio r;
-  if (!(std::isfinite(a) && std::isfinite(b) && b != 0)) return r;
-  r.value = a / b;
-  r.err = std::fabs(r.value) * std::hypot(ae / a, be / b);
-  return r;
-}
 
 // Volume fraction of the transport profile (columns z, phi) averaged in
 // log-spaced bins between z_a and z_b: the layers of a bin are neighbours
@@ -181,7 +170,7 @@ int main(int argc, char** argv) {
       const double qa = a->get("q_sat"), qae = a->get("q_sat_err"), qb = b->get("q_sat"), qbe = b->get("q_sat_err");
       th_off.push_back(th); q_off.push_back(qa); qe_off.push_back(qae);
       th_on.push_back(th); q_on.push_back(qb); qe_on.push_back(qbe);
-      const Ratio r = ratio(qb, qbe, qa, qae);
+      const validation::Ratio r = validation::ratio_with_error(qb, qbe, qa, qae);
       const bool sig = std::fabs(r.value - 1.0) > 2.0 * r.err;
       drv.add({medium + ", Theta = " + core::format_double(th) + ": q_sat with fluctuations / without", "ratio", r.value, r.err,
                0, "", kNaN, kNaN, a->wall_s + b->wall_s,

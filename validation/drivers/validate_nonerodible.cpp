@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
   // (~10^2 sqrt(d/g), src/coupling/solver.hpp), the full tier at the air
   // scenes' 0.2. Both beds alike.
   if (!full) common.push_back("coupling.fluid_interval=0.4");
-  const std::string setup = "air s = 2000, Re = 10, kicked; L = " + tr::fmt(length) + " d, " + tr::fmt(duration) +
+  const std::string setup = "air s = 2000, Re = 10, kicked; L = " + validation::fmt(length) + " d, " + validation::fmt(duration) +
                             " sqrt(d/g) per run; erodible bed " + std::to_string(erodible_count) + " grains, rigid bed " +
                             std::to_string(rigid_count) + " frozen grains; tier " + drv.tier();
 
@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
       if (!(p.get("lambda") >= 1.0)) {
         drv.add({s.label + ": run at Theta = " + core::format_double(th) + ": saltation died out, left out of the fits",
                  "lambda [d]", p.get("lambda"), 0, 0, "", kNaN, kNaN, p.wall_s,
-                 "q_sat = " + tr::fmt(p.get("q_sat")) + ", u-bar = " + tr::fmt(p.get("u_bar")) + "; " + setup});
+                 "q_sat = " + validation::fmt(p.get("q_sat")) + ", u-bar = " + validation::fmt(p.get("u_bar")) + "; " + setup});
         continue;
       }
       std::cout << "nonerodible: " << s.label << ", Theta = " << th << ": q_sat = " << p.get("q_sat")
@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
     const Fit fr = ubar_slope(r);
     drv.add({r.label + ": u-bar grows with u* (Ho11: varies significantly over a non-erodible bed)",
              "-(d u-bar / d u*) [-]", -fr.slope, fin(fr.err), 0, src, kNaN, 0.0, total,
-             "slope " + tr::fmt(fr.slope) + " +- " + tr::fmt(fr.err, 2) + " (weighted line, errors inflated by the "
+             "slope " + validation::fmt(fr.slope) + " +- " + validation::fmt(fr.err, 2) + " (weighted line, errors inflated by the "
              "scatter); passes for a positive slope, its margin is the slope in error bars; " + setup,
              true});
     if (std::isfinite(fe.slope) && std::isfinite(fr.slope) && fr.slope != 0) {
@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
       drv.add({r.label + ": the transport layer is wider over the rigid bed than over the erodible bed (issue 34; Ho11: "
                          "longer saltation over a non-erodible bed)",
                "lambda_erodible / lambda_rigid (weighted mean over Theta)", q, qe, 0, src, kNaN, tol, total,
-               std::to_string(m) + " Shields numbers, error inflated by their scatter (chi2/dof " + tr::fmt(chi2_dof, 2) + ")" +
+               std::to_string(m) + " Shields numbers, error inflated by their scatter (chi2/dof " + validation::fmt(chi2_dof, 2) + ")" +
                    (full ? "" : "; quick tier: undetermined, the run-to-run spread over bed seeds is as large as the "
                                 "distance from 1 (validation/README.md), decided in the full tier") +
                    "; " + setup,
@@ -271,7 +271,7 @@ int main(int argc, char** argv) {
     const double ze = em->get("z0"), zr = rm->get("z0");
     drv.add({series[k].label + ": z0 over the rigid bed at Theta = " + core::format_double(theta_mid) + " against the erodible bed",
              "z0_rigid / z0_erodible", zr / ze, fin(zr / ze * std::hypot(fin(rm->get("z0_err")) / zr, fin(em->get("z0_err")) / ze)),
-             0, "", kNaN, kNaN, total, "informative: z0 (rigid) = " + tr::fmt(zr) + " d, z0 (erodible) = " + tr::fmt(ze) + " d"});
+             0, "", kNaN, kNaN, total, "informative: z0 (rigid) = " + validation::fmt(zr) + " d, z0 (erodible) = " + validation::fmt(ze) + " d"});
     // grain velocity and the wind near the bed: the fluid feedback of both beds
     const double ube = em->get("u_bar"), ubr = rm->get("u_bar");
     drv.add({series[k].label + ": u-bar over the rigid bed at Theta = " + core::format_double(theta_mid) +
@@ -287,7 +287,7 @@ int main(int argc, char** argv) {
                    ", rigid against erodible bed",
                "u_f(5 d)_rigid / u_f(5 d)_erodible", fr5 / fe5, 0, 0, "", kNaN, kNaN, total,
                "informative: below 1 when the saltation over the rigid bed slows the wind near the bed more; u_f(5 d) = " +
-                   tr::fmt(fr5) + " (rigid), " + tr::fmt(fe5) + " (erodible) sqrt(g d)"});
+                   validation::fmt(fr5) + " (rigid), " + validation::fmt(fe5) + " (erodible) sqrt(g d)"});
     }
     const double qe = em->get("q_sat"), qr = rm->get("q_sat");
     drv.add({series[k].label + ": q_sat over the rigid bed at Theta = " + core::format_double(theta_mid) + " against the erodible bed",
@@ -299,7 +299,7 @@ int main(int argc, char** argv) {
     const double z0b = bare.get("z0");
     drv.add({"bare rigid bed (no stock): z0 against the rough-wall law z0 = d/30", "z0 [d]", z0b, fin(bare.get("z0_err")), 1.0 / 30.0,
              "Nikuradse 1933 (data/external/rough_wall_z0.tsv)", kNaN, kNaN, bare.wall_s,
-             "informative: Re* = " + tr::fmt(bare.get("Re_star")) +
+             "informative: Re* = " + validation::fmt(bare.get("Re_star")) +
                  " is transitional, not fully rough; the frozen grains give the fluid of the same bed at rest (test "
                  "fluid_over_a_frozen_bed_is_the_fluid_over_the_same_bed_at_rest)"});
   } else {

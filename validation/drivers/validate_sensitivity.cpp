@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
 
   std::vector<Variant> variants{
       {"reference", "paper values: k = 5000, gamma = 4.7 (pair e = 0.863), polydispersity 0.2, quasi-2D, R_e = 10", {}},
-      {"pair_e_0.9", "pair restitution 0.9 at the same pair t_c (k = " + tr::fmt(e09.k, 5) + ", gamma = " + tr::fmt(e09.gamma, 4) + ")",
+      {"pair_e_0.9", "pair restitution 0.9 at the same pair t_c (k = " + validation::fmt(e09.k, 5) + ", gamma = " + validation::fmt(e09.gamma, 4) + ")",
        {"contact.k=" + core::format_double(e09.k), "contact.gamma=" + core::format_double(e09.gamma)}},
       {"poly_0.1", "polydispersity 0.1", {"grains.polydispersity=0.1"}},
       {"poly_0.3", "polydispersity 0.3", {"grains.polydispersity=0.3"}},
@@ -142,8 +142,8 @@ int main(int argc, char** argv) {
         failed += results[j].ok ? 0 : 1;
       }
   }
-  const std::string setup = "water s = 2, Theta = " + tr::fmt(theta) + ", L = " + tr::fmt(length) + " d, " + std::to_string(count) +
-                            " grains (quasi-2D), " + tr::fmt(duration) + " sqrt(d/g), " + std::to_string(seeds) +
+  const std::string setup = "water s = 2, Theta = " + validation::fmt(theta) + ", L = " + validation::fmt(length) + " d, " + std::to_string(count) +
+                            " grains (quasi-2D), " + validation::fmt(duration) + " sqrt(d/g), " + std::to_string(seeds) +
                             " bed seeds per variant";
   drv.add({"sensitivity runs completed", "failed runs", static_cast<double>(failed), 0, 0, "", std::nan(""), std::nan(""), total,
            setup});
@@ -154,13 +154,13 @@ int main(int argc, char** argv) {
     for (std::size_t q = 0; q < quantities.size(); ++q) {
       const Stat& a = st[v][q];
       const Stat& r = st[0][q];
-      std::string cell = tr::fmt(a.mean) + " +- " + tr::fmt(a.err, 2);
+      std::string cell = validation::fmt(a.mean) + " +- " + validation::fmt(a.err, 2);
       if (v > 0 && std::isfinite(a.mean) && std::isfinite(r.mean) && r.mean != 0) {
         // relative change and its error bar: both ensemble means' standard errors
-        const double rel = a.mean / r.mean - 1.0;
-        const double rel_err = std::fabs(a.mean / r.mean) * std::hypot(a.err / a.mean, r.err / r.mean);
+        const validation::Ratio ratio = validation::ratio_with_error(a.mean, a.err, r.mean, r.err);
+        const double rel = ratio.value - 1.0, rel_err = ratio.err;
         const bool significant = std::fabs(rel) > 2.0 * rel_err;
-        cell += " (" + std::string(rel >= 0 ? "+" : "") + tr::fmt(100.0 * rel, 2) + " +- " + tr::fmt(100.0 * rel_err, 2) + " %" +
+        cell += " (" + std::string(rel >= 0 ? "+" : "") + validation::fmt(100.0 * rel, 2) + " +- " + validation::fmt(100.0 * rel_err, 2) + " %" +
                 (significant ? ", > 2 sigma" : "") + ")";
         drv.add({"sensitivity of " + quantities[q].first + " to " + variants[v].what, "relative change", rel, rel_err, 0, "",
                  std::nan(""), std::nan(""), wall[v],
@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
       }
       row.push_back(cell);
     }
-    row.push_back(tr::fmt(st[v][quantities.size()].mean, 4));
+    row.push_back(validation::fmt(st[v][quantities.size()].mean, 4));
     rows.push_back(row);
   }
   drv.add_text_table("sensitivity",

@@ -36,7 +36,7 @@
 
 using namespace sedrans;
 namespace tr = sedrans::validation::transport;
-using tr::fmt;
+using validation::fmt;
 namespace fs = std::filesystem;
 
 namespace {

@@ -32,7 +32,7 @@
 
 using namespace sedrans;
 namespace tr = sedrans::validation::transport;
-using tr::fmt;
+using validation::fmt;
 
 
 int main(int argc, char** argv) {
