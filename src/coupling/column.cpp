@@ -13,6 +13,12 @@ namespace sedrans::coupling {
 
 namespace {
 
+// The largest |tau_top - 1| [rho_f u*^2] accepted where the shooting bracket
+// closed to adjacent doubles of u_m (CoupledColumn::solve_implicit): the
+// floor that round-off leaves there, 50 times under the 0.05 of the drivers'
+// momentum-balance check (validation/drivers/transport_sweep.hpp).
+constexpr double kResolvedResidual = 1e-3;
+
 std::string num(double v) {
   std::ostringstream s;
   s.precision(8);
@@ -314,24 +320,41 @@ ColumnSolution CoupledColumn::solve_implicit(const ColumnFeedback& cf, const Col
       if ((fm > 0.0) == a_pos) a = m; else b = m;
     }
   }
-  // Bisection to the floating-point resolution of x, past the 1e-13 above,
-  // where the bracket collapsed and the residual is still above the 1e-4
-  // accepted below: a dense layer of grains above z_m (the stock of a rigid
-  // bed, grains.bed = "rigid", lying on the frozen surface that z_m hangs
-  // from: 2 layers at grains.stock = 2 L) multiplies the growing mode above
-  // by exp(thickness/lambda_b) and makes tau_top(x) so steep (~1e9 per unit
-  // x) that 1e-13 in x (~30 ulp at x ~ 19) leaves tau_top - 1 ~ 1e-4 to
-  // 4e-4. Halving down to adjacent doubles reaches ~1e-5 there. Only runs
+  // Bisection in u_m itself, down to adjacent doubles, where the bracket in
+  // x collapsed (|b - a| <= 1e-13) with the residual still above the 1e-4
+  // accepted below. x = asinh(u_m/eps) spends ~4 bits of the mantissa on its
+  // integer part (x ~ 19 at u_m ~ 1e-4 u_*): its adjacent doubles are ~30
+  // times farther apart in u_m than u_m's own. That resolution is what a very
+  // steep tau_top(u_m) needs: a rigid bed (grains.bed = "rigid") with a stock
+  // of two layers (grains.stock = 2 L) during the kick's burst gave
+  // dtau_top/du_m ~ 5e14 (tau_top - 1 = +9.5e-5 and -3.1e-4 at two adjacent
+  // x, u_m = 1.2513e-4): the growing mode above z_m, amplified by the stock
+  // (it stays as steep with z_m raised 1 to 3 d, above the stock's packing,
+  // so the saltating stock contributes, not its packing alone). Only runs
   // where the solve would otherwise fail: every solve accepted before is
   // unchanged.
+  double u_root = eps * std::sinh(x);
+  int refinements = 0;
+  bool u_resolved = false;  // the u_m bracket closed to adjacent doubles
   if (!(std::fabs(fx) <= 1e3 * spec_.shoot_tol) && !(std::fabs(b - a) > 1e-13) && !(std::fabs(fx) <= 1e-4)) {
-    const bool a_pos = fa > 0.0;
-    for (int it = 0; it < 64 && std::fabs(fx) > spec_.shoot_tol; ++it, ++bisections) {
-      const double m = 0.5 * (a + b);
-      if (!(m > std::min(a, b) && m < std::max(a, b))) break;  // a and b adjacent doubles
-      const double fm = r(m);
-      if (std::fabs(fm) < std::fabs(fx)) { x = m; fx = fm; }
-      if ((fm > 0.0) == a_pos) a = m; else b = m;
+    auto f_of_u = [&](double u) {
+      ++solves;
+      const double v = integrate(u, n_shoot, nullptr) - tau_target;
+      return std::isfinite(v) ? v : 1e300;
+    };
+    double ua = eps * std::sinh(a), ub = eps * std::sinh(b);
+    const double fua = f_of_u(ua);  // (fa may be Illinois-scaled: the end's own residual)
+    if (std::fabs(fua) < std::fabs(fx)) { u_root = ua; fx = fua; }
+    const bool a_pos = fua > 0.0;
+    for (int it = 0; it < 200 && std::fabs(fx) > spec_.shoot_tol; ++it, ++refinements) {
+      const double um = 0.5 * (ua + ub);
+      if (!(um > std::min(ua, ub) && um < std::max(ua, ub))) {  // ua, ub adjacent doubles
+        u_resolved = true;
+        break;
+      }
+      const double fm = f_of_u(um);
+      if (std::fabs(fm) < std::fabs(fx)) { u_root = um; fx = fm; }
+      if ((fm > 0.0) == a_pos) ua = um; else ub = um;
     }
   }
   // Converged, or the bracket collapsed to round-off: then tau_top(u_s) has no
@@ -339,15 +362,19 @@ ColumnSolution CoupledColumn::solve_implicit(const ColumnFeedback& cf, const Col
   // smooth at the 1e-6 level near threshold), and a residual below 1e-4
   // rho_f u*^2 -- 500x under the momentum-balance tolerance and far under the
   // statistical noise of tau_p -- is accepted; anything larger is an error.
+  // Where the bisection in u_m reached adjacent doubles, no double lies
+  // nearer the root, and the round-off floor of the shooting, up to
+  // kResolvedResidual, is accepted.
   const bool collapsed = !(std::fabs(b - a) > 1e-13);
-  if (!(std::fabs(fx) <= 1e3 * spec_.shoot_tol) && !(collapsed && std::fabs(fx) <= 1e-4))
+  if (!(std::fabs(fx) <= 1e3 * spec_.shoot_tol) && !(collapsed && std::fabs(fx) <= 1e-4) &&
+      !(u_resolved && std::fabs(fx) <= kResolvedResidual))
     throw NumericalError("coupled column: shooting did not converge, tau_top - 1 = " + num(fx) + " after " +
-                         std::to_string(solves) + " solves (" + std::to_string(bisections) +
-                         " of them bisections; bracket u_m in [" + num(eps * std::sinh(std::min(a, b))) + ", " +
+                         std::to_string(solves) + " solves (" + std::to_string(bisections) + " of them bisections, " +
+                         std::to_string(refinements) + " bisections in u_m; bracket u_m in [" + num(eps * std::sinh(std::min(a, b))) + ", " +
                          num(eps * std::sinh(std::max(a, b))) + "] at z_m = " + num(mesh_[im]) + " d)");
   ColumnSolution s;
-  s.tau_top = integrate(eps * std::sinh(x), nm, &s);
-  s.u_s = eps * std::sinh(x);  // (u at the matching height z_m: the shooting parameter)
+  s.tau_top = integrate(u_root, nm, &s);
+  s.u_s = u_root;  // (u at the matching height z_m: the shooting parameter)
   s.lambda_s = lam;
   s.shoot_solves = solves;
   s.shoot_bisections = bisections;

@@ -239,7 +239,9 @@ const std::vector<SectionSpec>& section_specs() {
                "not of the flux) and stock mobile grains are dropped onto it (Ho et al. 2011, PRL 106, 094501)"),
         integer("stock", "-", "0", 0, 1e8,
                 "mobile grains on the rigid bed (grains.bed = \"rigid\"): the finite stock of the saltation over a "
-                "non-erodible bed; less than one layer (~ length/d grains in quasi-2D) leaves the floor partly bare"),
+                "non-erodible bed; less than one layer (~ length/d grains in quasi-2D) leaves the floor partly bare; "
+                "at most two layers (2 length width / d^2 grains): the fluid column's shooting loses the resolution "
+                "of double precision under a thicker stock (src/coupling/column.cpp)"),
     };
     for (auto& k : gr.keys)  // (added after checkpoints were written; at their defaults the run is unchanged)
       if (k.name == "bed" || k.name == "stock") k.hashed_at_default = false;
@@ -413,6 +415,24 @@ std::vector<Problem> cross_checks(const Scene& s) {
       p.push_back({g.at("stock").origin, "grains.stock", g.at("stock").literal(),
                    "a stock of mobile grains is only for a rigid bed: set grains.bed = \"rigid\" or remove stock "
                    "(an erodible bed's mobile grains are grains.count)"});
+    // The stock amplifies the growing mode that the shooting of
+    // coupling::CoupledColumn crosses above its matching height: the
+    // round-off floor of tau_top - 1 at adjacent doubles of the shooting
+    // parameter grows ~7-fold a layer (L = 100 d, Theta = 0.015, seed 1: at
+    // most 4.7e-4 with stock 200, 1.2e-3 with 300, 8e-3 with 400, against the
+    // 1e-3 the column accepts there), so three layers stop the run. Two layers
+    // run at Theta = 0.025 and 0.04, and at 0.015 for two seeds of four (the
+    // other two reach 1.1e-3 and 1.6e-2). A layer holds ~ L W grains.
+    if (g.at("bed").str == "rigid") {
+      const double w = g.at("layout").str == "periodic_3d" ? g.at("width").real : 1.0;
+      const double max_stock = std::floor(2.0 * g.at("length").real * w);
+      if (static_cast<double>(g.at("stock").integer) > max_stock)
+        p.push_back({g.at("stock").origin, "grains.stock", g.at("stock").literal(),
+                     "more than two layers of mobile grains on the rigid bed (at most 2 length width / d^2 = " +
+                         core::format_double(max_stock) + " grains here): under a thicker stock the fluid column's "
+                         "shooting cannot reach its tolerance in double precision; lower grains.stock or raise "
+                         "grains.length"});
+    }
   }
   return p;
 }

@@ -9,17 +9,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
+#include <unistd.h>
 
 #include "core/errors.hpp"
 #include "coupling/dem_access.hpp"
 #include "diagnostics/transport.hpp"
 #include "dem/bed.hpp"
 #include "helpers.hpp"
+#include "scene/runner.hpp"
 #include "scene/schema.hpp"
 
 namespace tt = boost::test_tools;
+namespace fs = std::filesystem;
 using namespace sedrans;
 
 namespace {
@@ -206,6 +210,42 @@ BOOST_AUTO_TEST_CASE(unknown_bed_kind_is_refused_by_name) {
   const auto e = error_of("[transport]\n[grains]\nbed = \"solid\"\n");
   BOOST_TEST(e.find("grains.bed") != std::string::npos);
   BOOST_TEST(error_of("[transport]\n[grains]\nbed = \"rigid\"\nstock = -1\n").find("grains.stock") != std::string::npos);
+}
+
+// Two layers of stock (grains.stock = 2 L) kicked off the frozen bed: the
+// stock's dense, slow packing above the column's matching height makes
+// tau_top(u_m) so steep that the shooting parameter x = asinh(u_m/eps) ran
+// out of resolution during the kick's burst (t ~ 2-3 sqrt(d/g); "shooting did
+// not converge" with a collapsed bracket, issue 34); the column now bisects
+// in u_m itself down to adjacent doubles. The run goes through the burst and
+// its fluid still balances the grains' stress.
+BOOST_AUTO_TEST_CASE(two_layer_stock_runs_through_the_kick) {
+  const fs::path root = fs::temp_directory_path() / ("sedrans_test_rigid_stock_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const auto sc = scene::load_scene(std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/saltation_rigid_bed_air.toml",
+                                    {"grains.stock=200", "transport.duration=5"});
+  scene::RunOptions o;
+  o.out_dir = root;
+  o.quiet = true;
+  const auto sum = scene::run_scene(sc, o);
+  BOOST_TEST(std::get<bool>(*sum.find("complete")));
+  BOOST_TEST(std::get<double>(*sum.find("momentum_residual_max")) < 0.05);
+  fs::remove_all(root);
+}
+
+// Three layers of stock are beyond the double-precision resolution of the
+// column's shooting (the round-off floor of tau_top - 1 grows ~7-fold a
+// layer): refused before the run, naming the key and the bound.
+BOOST_AUTO_TEST_CASE(stock_of_more_than_two_layers_is_refused_with_its_bound) {
+  const std::string base = "[transport]\n[grains]\nlength = 100.0\ncount = 700\nbed = \"rigid\"\n";
+  BOOST_TEST(error_of(base + "stock = 200\n") == "");
+  const auto e = error_of(base + "stock = 201\n");
+  BOOST_TEST(e.find("grains.stock") != std::string::npos, e);
+  BOOST_TEST(e.find("at most 2 length width / d^2 = 200 grains") != std::string::npos, e);
+  // 3D: a layer holds ~ L W grains
+  const std::string b3 = "[transport]\n[grains]\nlayout = \"periodic_3d\"\nlength = 20.0\nwidth = 5.0\ncount = 700\nbed = \"rigid\"\n";
+  BOOST_TEST(error_of(b3 + "stock = 200\n") == "");
+  BOOST_TEST(error_of(b3 + "stock = 201\n").find("= 200 grains") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
