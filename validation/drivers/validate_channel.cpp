@@ -58,13 +58,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string fmt(double v, int p = 4) {
-  std::ostringstream s;
-  s.precision(p);
-  s << v;
-  return s.str();
-}
-
 struct Profile {
   std::vector<double> z, phi, u;  // z above the bed surface [m], phi per flume width, u_p [m/s]
 };
@@ -118,7 +111,7 @@ int main(int argc, char** argv) {
     drv.add({"clear-water smooth channel: depth-averaged velocity against the log-law mean (1/kappa)(ln h+ - 1) + B",
              "U+", U, 0, closed, "models/channel.hpp closed form, B of the same closure", nan, 1e-3,
              validation::Driver::seconds_since(t0),
-             "h+ = 1e4, van Driest R_vD = 26 with sqrt(1 - z/h) damping; B = " + fmt(B, 6)});
+             "h+ = 1e4, van Driest R_vD = 26 with sqrt(1 - z/h) damping; B = " + validation::fmt(B, 6)});
     // the profile of a deeper channel, h+ = 1e5, whose inner region
     // (z/h <= 0.1) reaches z+ = 1e4
     models::SmoothChannel deep = c;
@@ -251,10 +244,10 @@ int main(int argc, char** argv) {
     const bool undetermined = !full && !(drift <= tol);
     // the hindered runs are a model variant beside the claim: informative
     const bool variant = fr.hind || fr.walls;
-    std::string note = "Theta = " + fmt(r.get("theta")) + ", " + fmt(duration) + " sqrt(d/g) = " +
-                       fmt(duration * r.get("unit_time_s")) + " s of flume time; ratio " + fmt(q_sim / q_exp) +
-                       "; flux over the window's first and last fifths " + fmt(q_first * uq / W, 3) + ", " +
-                       fmt(q_last * uq / W, 3) + " m^2/s (drift " + fmt(drift, 3) + " of q)";
+    std::string note = "Theta = " + validation::fmt(r.get("theta"), 4) + ", " + validation::fmt(duration, 4) + " sqrt(d/g) = " +
+                       validation::fmt(duration * r.get("unit_time_s"), 4) + " s of flume time; ratio " + validation::fmt(q_sim / q_exp, 4) +
+                       "; flux over the window's first and last fifths " + validation::fmt(q_first * uq / W, 3) + ", " +
+                       validation::fmt(q_last * uq / W, 3) + " m^2/s (drift " + validation::fmt(drift, 3) + " of q)";
     if (variant) note = "informative (a model variant: hindrance or grain-wall friction as the peer's); " + note;
     if (undetermined)
       note = "undetermined in the quick tier: the window's flux drifts by more than the tolerance (the prepared bed "
@@ -335,7 +328,7 @@ int main(int argc, char** argv) {
       for (double z : yade.z_d) yz.push_back(z - zs);
       auto t = validation::peer_table(yade);
       for (std::size_t i = 0; i < yz.size(); ++i) t.rows[i][0] = yz[i];
-      t.comments.push_back("z shifted to the peer's bed surface (phi = phi_b/2, phi_b = " + fmt(pb, 3) +
+      t.comments.push_back("z shifted to the peer's bed surface (phi = phi_b/2, phi_b = " + validation::fmt(pb, 3) +
                            " over its lowest 2 d), as sedrans' profiles");
       drv.write_table("peer_yade.dat", t);
     }
@@ -387,15 +380,15 @@ int main(int argc, char** argv) {
       const double q = r.get("q_sat") * uq;
       // q* of the peer's summary: q/sqrt((s-1) g cos(slope) d^3)
       const double qs_unit = 1.0 / std::sqrt((r.get("s") - 1.0) * std::cos(r.get("channel_slope")));
-      const std::string split = "fluid column " + fmt(r.get("fluid_wall_s"), 3) + " s, DEM " +
-                                fmt(r.get("dem_wall_s"), 3) + " s wall (" + fmt(r.get("fluid_solves"), 4) +
-                                " solves, " + fmt(r.get("shoot_solves"), 5) + " shooting trials)";
+      const std::string split = "fluid column " + validation::fmt(r.get("fluid_wall_s"), 3) + " s, DEM " +
+                                validation::fmt(r.get("dem_wall_s"), 3) + " s wall (" + validation::fmt(r.get("fluid_solves"), 4) +
+                                " solves, " + validation::fmt(r.get("shoot_solves"), 5) + " shooting trials)";
       drv.add({"peer scene (Yade's two-way example), " + pr.what + ": sediment flux q*", "q* [-]",
                r.get("q_sat") * qs_unit, r.get("q_sat_err") * qs_unit, have_yade ? yade.q_star : 0.0,
-               have_yade ? "Yade HydroForceEngine run (data/external/yade_hydroforceengine), +- " + fmt(yade.q_star_se, 2)
+               have_yade ? "Yade HydroForceEngine run (data/external/yade_hydroforceengine), +- " + validation::fmt(yade.q_star_se, 2)
                          : "",
                nan, nan, r.cpu_s,
-               "informative; q = " + fmt(q, 3) + " m^2/s; Theta = " + fmt(r.get("theta")) + "; " + split +
+               "informative; q = " + validation::fmt(q, 3) + " m^2/s; Theta = " + validation::fmt(r.get("theta"), 4) + "; " + split +
                    (have_yade ? "" : "; Yade's profiles not present")});
       const std::string sty = pr.name == "peer" ? "w l lw 2" : "w l lw 1";
       plot += std::string(plot.empty() ? "" : ", ") + "'" + pr.name + "_sedrans.dat' u 4:1 " + sty + " t 'u_p sedrans, " +
