@@ -463,4 +463,30 @@ BatchMeans batch_means(std::span<const double> x, std::size_t n_batches) {
   return b;
 }
 
+MeanErr mean_err(std::span<const double> v) {
+  MeanErr r;
+  if (v.empty()) return r;
+  for (double x : v) r.mean += x;
+  r.mean /= static_cast<double>(v.size());
+  if (v.size() < 2) {
+    r.err = kNaN;
+    return r;
+  }
+  double ss = 0;
+  for (double x : v) ss += (x - r.mean) * (x - r.mean);
+  r.err = std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+  return r;
+}
+
+double jackknife_err(std::span<const double> loo) {
+  const double n = static_cast<double>(loo.size());
+  if (loo.size() < 2) return kNaN;
+  double m = 0;
+  for (double x : loo) m += x;
+  m /= n;
+  double ss = 0;
+  for (double x : loo) ss += (x - m) * (x - m);
+  return std::sqrt((n - 1.0) / n * ss);
+}
+
 }  // namespace sedrans::models

@@ -159,4 +159,16 @@ struct BatchMeans {
 // n_batches, or non-finite samples.
 BatchMeans batch_means(std::span<const double> x, std::size_t n_batches = 20);
 
+// ---- independent values ---------------------------------------------------
+
+struct MeanErr {
+  double mean = 0, err = 0;
+};
+// Mean and standard error sqrt(sum (x - m)^2 / ((n - 1) n)) of independent
+// values (err NaN below 2 values; both 0 for none).
+MeanErr mean_err(std::span<const double> v);
+// Jackknife standard error sqrt((n - 1)/n sum (x_j - mean)^2) of an estimator
+// from its n leave-one-out values (NaN below 2).
+double jackknife_err(std::span<const double> loo);
+
 }  // namespace sedrans::models

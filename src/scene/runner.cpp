@@ -1,5 +1,6 @@
 #include "scene/runner.hpp"
 
+#include "scene/inflow_run.hpp"
 #include "scene/physical.hpp"
 #include "scene/transport_case.hpp"
 #include "scene/summary_units.hpp"
@@ -176,7 +177,17 @@ Job prepare_static_bed(const Scene& s) {
 // written to DIR/checkpoint.bin, only after the health check has passed, so
 // a blow-up never replaces the last good checkpoint. A resumed run continues
 // the same step loop (CoupledSolver::run_steps) from the saved step.
+// A transport scene with [inflow]: the zero-flux inflow of the L_sat
+// measurement (inflow_run.hpp), its own step loop, no checkpoints.
+Job prepare_inflow(const Scene& s) {
+  TransportCase c = transport_case(s);
+  const InflowCase in = inflow_case(s, c);
+  check_transport_memory(c);
+  return [c, in](const fs::path& out, core::Summary& sum, const RunOptions& opt) { run_inflow(c, in, out, sum, opt); };
+}
+
 Job prepare_transport(const Scene& s) {
+  if (s.has("inflow")) return prepare_inflow(s);
   const TransportCase c = transport_case(s);
   const double vtk_interval = s.real("transport", "vtk_interval");
   const double ckpt_interval = s.real("transport", "checkpoint_interval");
@@ -477,6 +488,9 @@ core::Summary run_scene(const Scene& scene, const RunOptions& opt) {
   if (opt.resume && kind != "transport")
     throw InputError(scene.source + ": --resume continues transport runs only; a [" + kind +
                      "] scene finishes in seconds and writes no checkpoint");
+  if (opt.resume && scene.has("inflow"))
+    throw InputError(scene.source + ": --resume continues transport runs only; a transport scene with [inflow] "
+                     "writes no checkpoint (its strip, sink and feeder are not part of one): run it again");
   if (opt.resume && !fs::exists(opt.out_dir / "checkpoint.bin"))
     throw InputError("--resume " + opt.out_dir.string() + ": " + (opt.out_dir / "checkpoint.bin").string() +
                      " is missing (the run wrote no checkpoint: transport.checkpoint_interval = 0, or it stopped "

@@ -164,7 +164,8 @@ const std::vector<SectionSpec>& section_specs() {
     tr.uses = {"grains", "contact", "coupling"};
     // channel: an open channel on a slope instead of the boundary layer;
     // fluctuations: the optional turbulent fluctuation model where it exists
-    tr.optional_uses = {"physical", "channel", "fluctuations"};
+    // inflow: the zero-flux inflow of the direct L_sat measurement (inflow_run.hpp)
+    tr.optional_uses = {"physical", "channel", "fluctuations", "inflow"};
     v.push_back(tr);
 
     SectionSpec st{"settling",
@@ -223,6 +224,52 @@ const std::vector<SectionSpec>& section_specs() {
                "2 ln(Re_W sqrt f) + 0.32 as Yade's HydroForceEngine codes it (~5x smaller f at Re_W = 1e4)"),
     };
     v.push_back(ch);
+
+    // ---- zero-flux inflow: direct measurement of L_sat (inflow_run.hpp) ----
+    SectionSpec in{"inflow",
+                   "Optional for [transport]: a zero-flux inflow in the periodic box, the direct measurement of the "
+                   "saturation length L_sat (paper, section 'Saturation length and time'; coupling/inflow.hpp). A "
+                   "strip of still fluid [x0, x0 + width); upstream of it a sink takes out every grain in transport "
+                   "(the catch zone), so the flux starts from zero at the strip's downstream end; the bed is fed "
+                   "from below where the growing flux takes grains away; one 1D fluid column per fluid_segment. "
+                   "The run lasts spin_up + transport.duration; q(x) of the growth region (from the strip to the "
+                   "catch zone) is averaged over transport.duration and fitted with q_sat + (q_0 - q_sat) "
+                   "exp(-x/L_sat): inflow_profile.dat, bed_level.dat, l_sat, x10, x50 in summary.json. No "
+                   "checkpoint (transport.checkpoint_interval is not read); not with target_rel_error, start_from, "
+                   "end_checkpoint, vtk_interval, [channel] or a rigid bed.",
+                   false, {}, {}};
+    in.keys = {
+        real("x0", "d", "0.0", 0.0, 1e5, "upstream edge of the strip of still fluid (inside the box)"),
+        real("width", "d", "20.0", 0.0, 1e5,
+             "length of the strip of still fluid: its grains feel the fluid at rest (below grains.length / 2)", true),
+        real("catch_length", "d", "5.0", 0.0, 1e5,
+             "catch zone upstream of the strip (it reaches over the strip's upstream half): a mobile grain there "
+             "above the cut or faster than v_catch is taken out (below grains.length / 4)"),
+        real("cut", "d", "0.5", -1.0, 3.0, "a grain of the catch zone higher than the bed surface + cut is caught", true,
+             true),
+        real("v_catch", "sqrt(g*d)", "0.3", 0.0, 1e3, "a grain of the catch zone faster than this is caught", true),
+        real("fixed_depth", "d", "0.5", 0.0, 1e3,
+             "the bed of the strip and the catch zone deeper than this below the surface is fixed at t = 0 (else the "
+             "sink digs into its own bed)"),
+        flag("feed", true,
+             "feed the bed from below: the base under each feed_segment is raised by the bed height the segment has "
+             "lost, so that no scour hole forms where the flux grows (coupling::BedFeeder)"),
+        real("feed_segment", "d", "5.0", 1.0, 1e5, "segment length of the bed feeder (at most grains.length / 4)"),
+        real("feed_interval", "sqrt(d/g)", "0.05", 0.0, 1e3, "time between updates of the bed feeder", true),
+        real("feed_max_rate", "d/sqrt(d/g)", "0.2", 0.0, 1e3, "fastest lift of the base by the bed feeder", true),
+        real("fluid_segment", "d", "10.0", 0.0, 1e5,
+             "one 1D fluid column per segment of about this length (local equilibrium, grains.length / round(grains."
+             "length / fluid_segment)), so that the fluid over the entry is that of a bed without transport; 0: one "
+             "horizontally averaged column (the paper's)"),
+        real("spin_up", "sqrt(d/g)", "30.0", 0.0, 1e6, "time before q(x) is averaged (the averaging lasts transport.duration)"),
+        real("bin", "d", "2.0", 0.0, 1e5, "bin length of q(x)", true),
+        integer("batches", "-", "8", 2, 1000, "time batches of the averaging: q_err and the jackknife error of l_sat"),
+        choice("fit", "whole", {"whole", "from_x50"},
+               "L_sat fit over the whole profile with q_0 free (bed load), or from x_50 on with x measured from "
+               "there (saltation: the splash avalanche first grows the flux as a sigmoid)"),
+        real("level_segment", "d", "5.0", 0.0, 1e5, "segment length of bed_level.dat", true),
+    };
+    v.push_back(in);
 
     SectionSpec gr{"grains", "The granular bed (src/dem/bed.hpp): periodic in x, quasi-2D (L x 1 d) or 3D.", false, {}, {}};
     gr.keys = {

@@ -17,8 +17,9 @@ sedrans_add_boost_test(test_coupling
     test_rigid_bed.cpp
     test_channel.cpp
     test_fluctuations.cpp
+    test_inflow.cpp
   LIBS sedrans_scene sedrans_diagnostics sedrans_coupling
-  SUITES fluid_force feedback column settling schedule diagnostics_defs scene_keys run_guards reproducibility transient segments rigid_bed channel fluctuations
+  SUITES fluid_force feedback column settling schedule diagnostics_defs scene_keys run_guards reproducibility transient segments rigid_bed channel fluctuations inflow_profile
   LABELS unit)
 
 # A short coupled bed-load run to a steady state (~1 min).

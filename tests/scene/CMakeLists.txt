@@ -25,8 +25,9 @@ set_tests_properties(cli.sweep_parallel_slurm PROPERTIES LABELS "unit;cli")
 # Runs that never lie (issue 30) and messages that name real keys (issue 32,
 # item 5): threaded resume, output folders, check against run, memory,
 # names and values. About a minute (the threaded resume runs 16 small runs).
-sedrans_add_boost_test(test_runs SOURCES test_runs.cpp LIBS sedrans_scene
-  SUITES threaded_resume output_folders check_matches_run memory names_and_values message_keys LABELS unit)
+# inflow_scene: a transport scene with [inflow] (q(x), its keys, no resume).
+sedrans_add_boost_test(test_runs SOURCES test_runs.cpp test_inflow_scene.cpp LIBS sedrans_scene
+  SUITES threaded_resume output_folders check_matches_run memory names_and_values message_keys inflow_scene LABELS unit)
 # The same through the executable (cli_runs_test.sh): help and usage errors,
 # names, folders and their lock, signals, stale temporaries, memory (quick,
 # ~20 s); kill -9 and SIGTERM pairs during runs at 2 and 4 threads, resumed

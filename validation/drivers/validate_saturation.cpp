@@ -16,7 +16,7 @@
 //      out the grains in transport that arrive at a strip of still fluid);
 //      q(x) time-averaged downstream of the strip is fitted with
 //      q(x) = q_sat + (q_0 - q_sat) exp(-x/L_sat) (q_0 free, expected ~ 0;
-//      saltation: from x_50 on, x measured from x_50, see measure_lsat).
+//      saltation: from x_50 on, x measured from x_50, see diagnostics::fit_lsat_profile).
 // Model parameters (mu_s, mu_d, Theta_d) are given twice: the paper's water
 // values (models::paper_water_bedload) and values measured in (a) from the
 // plateaus at Theta_1 and Theta_2 (nbedload: n = (Theta - Theta_d)/((pi/6)
@@ -31,22 +31,25 @@
 // homogeneous while the transport is not. Still a limitation: the paper
 // notes that inhomogeneous situations need a finer fluid (2D RANS).
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <numeric>
 #include <optional>
 #include <random>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "core/compare.hpp"
 #include "core/output.hpp"
-#include "coupling/inflow.hpp"
+#include "cli_run.hpp"
 #include "driver.hpp"
 #include "models/fits.hpp"
 #include "models/saturation.hpp"
@@ -173,211 +176,74 @@ Measured bedload_params(double th1, double th2, validation::MeanErr n1, validati
   return m;
 }
 
-// ---- (b) inflow strip ------------------------------------------------------
-// The verdict's inputs (ok, failure, bin, x_max, l_sat, l_err, x10, q_far,
-// q_far_err, far_first, far_last) are the LsatFit part: lsat_undetermined
-// reads the run itself.
+// ---- (b) inflow strip: a transport scene with [inflow], run by `sedrans run`
+// (src/scene/inflow_run.hpp); q(x), its fit (diagnostics::fit_lsat_profile)
+// and the bed level are read back from the run folder.
 struct LsatRun : validation::LsatFit {
   std::vector<double> x, q, q_err;  // bin centres downstream of the strip [d], q(x) [d sqrt(g d)]
   double q_sat = kNaN, q0 = kNaN, chi2_dof = kNaN;
   long caught = 0;          // grains taken out by the inflow sink
   double caught_volume = 0;  // their volume [d^3]
-  double max_lift = kNaN, mean_lift = kNaN;  // base raised by the bed feeder (inflow.hpp), largest and mean [d]
+  double max_lift = kNaN, mean_lift = kNaN;  // base raised by the bed feeder, largest and mean [d]
   int loo_rejected = 0;  // leave-one-out fits left out of the jackknife (ran away or failed)
-  double run_s = 0, t_meas = 0;
-  // bed level (volume of the grains per segment / (phi_b seg W), plus the lift
-  // of the base under the segment's centre by the bed feeder) at t = 0, at the
-  // start and the end of the measurement, per 5 d segment downstream
+  double run_s = 0;
+  // bed level per 5 d segment downstream: t = 0, end of the spin-up, end
   std::vector<double> seg_x, level0, level_m, level_e;
   double scour = kNaN, far_change = kNaN;
   double x50 = kNaN;  // first x with q > 50 % of the far-field flux (x10, q_far: LsatFit)
-  // the profile's range, for the verdict: bin width and downstream end of the last bin
-  void set_range(double bin_width) {
-    bin = bin_width;
-    x_max = x.empty() ? 0.0 : x.back() + 0.5 * bin_width;
-  }
+  double cd_inf = kNaN;  // coupling.cd_inf of the run's resolved scene
+  std::string error;  // why the run gave no result (empty: it did)
 };
 
-// segment: length of the fluid's x segments (LayerSpec::segments; 0: one
-// horizontally averaged column). tail: fit only the approach to saturation,
-// from x_50 on (saltation, see below).
-LsatRun measure_lsat(const scene::TransportCase& c, const coupling::InflowSpec& in, double spin, double meas, double bin,
-                     int batches, double segment, bool tail) {
-  const auto t0 = std::chrono::steady_clock::now();
+LsatRun read_lsat(const validation::cli::Result& res) {
   LsatRun r;
-  auto bed = scene::prepare_transport_bed(c);
-  coupling::LayerSpec layers = c.layers;
-  if (segment > 0.0) layers.segments = std::max(1, static_cast<int>(std::lround(c.bed.length_x / segment)));
-  coupling::CoupledSolver solver(bed.sys, c.flow, c.column, layers, c.schedule, bed.phi0.z_surface);
-  solver.initialise();
-  if (c.kick > 0) solver.kick_surface(c.kick);
-  coupling::InflowStrip strip(solver, in);
-  coupling::BedFeeder feeder(bed.sys, strip, bed.phi0.z_surface, bed.phi0.phi_b);
-  const double phi_b = bed.phi0.phi_b, L = c.bed.length_x, W = c.bed.width_y;
-  // the growth region ends where the catch zone begins
-  const double span = L - in.width - in.catch_length;
-  const auto nb = static_cast<std::size_t>(std::floor(span / bin));
-  std::vector<std::vector<double>> acc(static_cast<std::size_t>(batches), std::vector<double>(nb, 0.0));
-  std::vector<long> ns(static_cast<std::size_t>(batches), 0);
-  const long every = std::max(1L, std::lround(0.05 / bed.sys.dt()));
-  long step = 0;
-  bool measuring = false;
-  double t_start = 0;
-  auto observe = [&](const coupling::CoupledSolver& cs) {
-    strip.apply(bed.sys);
-    feeder.apply(bed.sys);
-    if (!measuring || ++step % every != 0) return;
-    const double t = cs.system().time() - t_start;
-    const auto b = std::min<std::size_t>(static_cast<std::size_t>(batches) - 1, static_cast<std::size_t>(t / meas * batches));
-    const auto& p = cs.system().particles();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const auto g = coupling::dem_access::grain(p, i);
-      const double x = strip.downstream(g.x);
-      if (!g.mobile || x >= span) continue;
-      const auto k = static_cast<std::size_t>(x / bin);
-      if (k < nb) acc[b][k] += 8.0 * g.r * g.r * g.r * g.vx;
-    }
-    ++ns[b];
-  };
-  const double seg = 5.0;
-  const auto nseg = static_cast<std::size_t>(std::floor(span / seg));
-  auto level = [&]() {
-    std::vector<double> v(nseg, 0.0);
-    const auto& p = solver.system().particles();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const auto g = coupling::dem_access::grain(p, i);
-      const double x = strip.downstream(g.x);
-      if (!g.mobile || x >= span) continue;
-      const auto k = static_cast<std::size_t>(x / seg);
-      if (k < nseg) v[k] += M_PI / 6.0 * 8.0 * g.r * g.r * g.r / (phi_b * seg * W);
-    }
-    // the base under the segment centre, raised by the feeder
-    for (std::size_t k = 0; k < nseg; ++k)
-      v[k] += feeder.lift_at(std::fmod(in.x0 + in.width + (static_cast<double>(k) + 0.5) * seg, L));
-    return v;
-  };
-  r.level0 = level();
-  solver.run(spin, 1, observe);
-  r.level_m = level();
-  measuring = true;
-  t_start = solver.system().time();
-  solver.run(meas, 1, observe);
-  r.level_e = level();
-  for (std::size_t k = 0; k < nseg; ++k) r.seg_x.push_back((static_cast<double>(k) + 0.5) * seg);
-  r.caught = strip.stats().caught;
-  r.caught_volume = strip.stats().caught_volume;
-  r.max_lift = feeder.max_lift();
-  r.mean_lift = feeder.mean_lift();
-  if (const char* dump = std::getenv("SEDRANS_SATURATION_DUMP")) {  // debugging aid: final grains (x z vx mobile)
-    core::Table g;
-    g.title = "grains at the end of the L_sat run";
-    g.columns = {"x[d]", "z[d]", "vx[sqrt(g*d)]", "mobile[0/1]"};
-    const auto& p = solver.system().particles();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const auto q = coupling::dem_access::grain(p, i);
-      g.rows.push_back({q.x, q.z, q.vx, q.mobile ? 1.0 : 0.0});
-    }
-    core::write_file_atomic(dump, g.to_string());
+  r.run_s = res.wall_s;
+  if (res.exit_status != 0 || !res.has_summary) {
+    r.error = "sedrans run exited with status " + std::to_string(res.exit_status) + ": " + res.message();
+    return r;
   }
-  r.t_meas = meas;
-  const double norm = M_PI / 6.0 / (phi_b * bin * W);
-  std::vector<std::vector<double>> qb(static_cast<std::size_t>(batches), std::vector<double>(nb));
-  for (std::size_t b = 0; b < qb.size(); ++b)
-    for (std::size_t k = 0; k < nb; ++k) qb[b][k] = ns[b] ? acc[b][k] * norm / static_cast<double>(ns[b]) : 0.0;
-  r.x.resize(nb);
-  r.q.resize(nb);
-  r.q_err.resize(nb);
-  for (std::size_t k = 0; k < nb; ++k) {
-    r.x[k] = (static_cast<double>(k) + 0.5) * bin;
-    std::vector<double> v;
-    for (const auto& q : qb) v.push_back(q[k]);
-    const auto me = validation::mean_err(v);
-    r.q[k] = me.mean;
-    r.q_err[k] = me.err;
-  }
-  {
-    // far-field flux: the downstream-half mean, per time batch and overall
-    // (the mean of the batch means is the mean of r.q over the same bins)
-    std::vector<double> fb;
-    for (const auto& q : qb) {
-      double f = 0;
-      for (std::size_t k = nb / 2; k < nb; ++k) f += q[k];
-      fb.push_back(nb - nb / 2 ? f / static_cast<double>(nb - nb / 2) : kNaN);
-    }
-    r.q_far = fb.empty() ? kNaN : std::accumulate(fb.begin(), fb.end(), 0.0) / static_cast<double>(fb.size());
-    if (fb.size() >= 4) {
-      const std::size_t m = fb.size() / 4;
-      r.q_far_err = validation::mean_err(fb).err;
-      r.far_first = std::accumulate(fb.begin(), fb.begin() + static_cast<long>(m), 0.0) / static_cast<double>(m);
-      r.far_last = std::accumulate(fb.end() - static_cast<long>(m), fb.end(), 0.0) / static_cast<double>(m);
-    }
-    for (std::size_t k = 0; k < nb; ++k)
-      if (r.q[k] > 0.1 * r.q_far) { r.x10 = r.x[k]; break; }
-    for (std::size_t k = 0; k < nb; ++k)
-      if (r.q[k] > 0.5 * r.q_far) { r.x50 = r.x[k]; break; }
-  }
-  // L_sat: the length of the relaxation towards saturation (eq:l's flux
-  // equation, dq/dx = (q_sat - q)/L_sat), fitted with q_0 free. Bed load:
-  // over the whole profile. The profile need not be of that form near the
-  // inflow (quick water case with the sink: q grows about linearly to q_sat
-  // over ~45 d, then overshoots by ~10 %); x_10 and x_50 are reported beside
-  // it. Saltation (tail): from a zero flux the flux first grows by the splash
-  // avalanche, each grain ejecting more (a sigmoid, not a relaxation: the
-  // full-tier s = 20 and 50 profiles fitted whole give runaway lengths of
-  // 1e3 d and more); the linear relaxation eq:lsatsal describes
-  // is its approach to saturation, fitted from x_50 on with x measured from x_50.
-  std::size_t k0 = 0;
-  if (tail && std::isfinite(r.x50)) {
-    while (k0 < nb && r.x[k0] < r.x50) ++k0;
-    r.fit_x0 = r.x50;
-  }
-  std::vector<double> xf;
-  for (std::size_t k = k0; k < nb; ++k) xf.push_back(r.x[k] - r.fit_x0);
-  auto part = [&](const std::vector<double>& q) { return std::vector<double>(q.begin() + static_cast<long>(k0), q.end()); };
-  auto fit = [&](const std::vector<double>& q, std::optional<models::ExpoDecayGuess> g) {
-    return models::fit_expo_decay_nt(xf, part(q), g);
-  };
   try {
-    const double q_end = r.q.back();
-    const auto f = fit(r.q, models::ExpoDecayGuess{tail ? r.q[k0] : 0.0, q_end, 10.0});
-    r.l_sat = f.t_ex; r.q_sat = f.n_inf; r.q0 = f.n0; r.chi2_dof = f.chi2_dof;
-    std::vector<double> loo;
-    for (std::size_t j = 0; j < qb.size(); ++j) {
-      std::vector<double> m(nb, 0.0);
-      for (std::size_t b = 0; b < qb.size(); ++b)
-        if (b != j)
-          for (std::size_t k = 0; k < nb; ++k) m[k] += qb[b][k] / static_cast<double>(qb.size() - 1);
-      try {
-        // A leave-one-out fit whose length leaves (0, x_max) has run away
-        // (seen: 1e9 d when the flux saturates within the first bins), and
-        // one such value made the jackknife error 6e8 d: such fits are left
-        // out and counted in the note.
-        const double l = fit(m, models::ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex;
-        if (l > 0.0 && !xf.empty() && l < xf.back()) loo.push_back(l); else ++r.loo_rejected;
-      } catch (const std::exception&) {
-        ++r.loo_rejected;
-      }
+    for (const auto& row : core::read_table((res.dir / "inflow_profile.dat").string())) {
+      r.x.push_back(row.at(0));
+      r.q.push_back(row.at(1));
+      r.q_err.push_back(row.at(2));
     }
-    r.l_err = loo.size() >= 2 ? validation::jackknife_err(loo) : f.t_ex_err;
-    r.ok = true;
+    for (const auto& row : core::read_table((res.dir / "bed_level.dat").string())) {
+      r.seg_x.push_back(row.at(0));
+      r.level0.push_back(row.at(1));
+      r.level_m.push_back(row.at(2));
+      r.level_e.push_back(row.at(3));
+    }
+    r.cd_inf = scene::load_scene((res.dir / "scene.resolved.toml").string()).real("coupling", "cd_inf");
   } catch (const std::exception& e) {
-    r.failure = e.what();
+    r.error = e.what();
+    return r;
   }
-  {
-    // scour: largest drop of the bed level within 3 L_sat (at least 20 d) of
-    // the strip, t = 0 -> end; far field: mean change over the last half
-    const double reach = std::max(20.0, 3.0 * (std::isfinite(r.l_sat) ? r.l_sat : 10.0));
-    double mx = 0, far = 0;
-    int nf = 0;
-    for (std::size_t k = 0; k < r.seg_x.size(); ++k) {
-      const double ch = r.level_e[k] - r.level0[k];
-      if (r.seg_x[k] < reach) mx = std::max(mx, -ch);
-      if (k >= r.seg_x.size() / 2) { far += ch; ++nf; }
-    }
-    r.scour = mx;
-    r.far_change = nf ? far / nf : kNaN;
-  }
-  r.run_s = validation::Driver::seconds_since(t0);
+  const auto& s = res.summary;
+  auto get = [&](const char* k) { return validation::transport::summary_value(s, k); };
+  r.ok = get("lsat_fit_ok") > 0.5;
+  if (const auto* v = s.find("lsat_fit_failure"))
+    if (const auto* str = std::get_if<std::string>(v)) r.failure = *str;
+  r.x_max = get("inflow_x_max");
+  r.l_sat = get("l_sat");
+  r.l_err = get("l_sat_err");
+  r.x10 = get("x10");
+  r.x50 = get("x50");
+  r.q_far = get("q_far");
+  r.q_far_err = get("q_far_err");
+  r.far_first = get("q_far_first");
+  r.far_last = get("q_far_last");
+  r.fit_x0 = get("lsat_fit_x0");
+  r.q_sat = get("lsat_q_sat");
+  r.q0 = get("lsat_q0");
+  r.chi2_dof = get("lsat_chi2_dof");
+  r.caught = std::lround(get("inflow_caught"));
+  r.caught_volume = get("inflow_caught_volume");
+  r.max_lift = get("feeder_max_lift");
+  r.mean_lift = get("feeder_mean_lift");
+  r.loo_rejected = static_cast<int>(std::lround(get("lsat_loo_rejected")));
+  r.scour = get("scour");
+  r.far_change = get("far_change");
   return r;
 }
 
@@ -464,58 +330,6 @@ bool stored_steps(const fs::path& dir, const std::string& key, StepRun& r) {
     x.phi_b = value_of(m, "phi_b");
     x.run_s = value_of(m, "run_s");
     if (x.up.q.empty() || x.down.q.empty() || !std::isfinite(x.phi_b)) return false;
-    r = std::move(x);
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-// The scalars of an L_sat case in part.json, one list for writing and reading.
-constexpr std::pair<const char*, double LsatRun::*> kLsatScalars[] = {
-    {"l_sat", &LsatRun::l_sat},         {"l_err", &LsatRun::l_err},         {"q_sat", &LsatRun::q_sat},
-    {"q0", &LsatRun::q0},               {"chi2_dof", &LsatRun::chi2_dof},   {"caught_volume", &LsatRun::caught_volume},
-    {"max_lift", &LsatRun::max_lift},   {"mean_lift", &LsatRun::mean_lift}, {"run_s", &LsatRun::run_s},
-    {"fit_x0", &LsatRun::fit_x0},
-    {"t_meas", &LsatRun::t_meas},       {"scour", &LsatRun::scour},         {"far_change", &LsatRun::far_change},
-    {"x10", &LsatRun::x10},             {"q_far", &LsatRun::q_far},         {"x50", &LsatRun::x50},
-    {"q_far_err", &LsatRun::q_far_err}, {"far_first", &LsatRun::far_first}, {"far_last", &LsatRun::far_last},
-};
-
-void keep_lsat(const fs::path& dir, const std::string& key, const LsatRun& r) {
-  core::Table pr;
-  pr.title = "q(x) of an L_sat case, part (b) of validate_saturation (kept for --reuse-runs)";
-  pr.columns = {"x[d]", "q[d*sqrt(g*d)]", "q_err[d*sqrt(g*d)]"};
-  for (std::size_t k = 0; k < r.x.size(); ++k) pr.rows.push_back({r.x[k], r.q[k], r.q_err[k]});
-  core::Table lv;
-  lv.title = "bed level per segment: t = 0, start and end of the measurement";
-  lv.columns = {"x[d]", "level_0[d]", "level_m[d]", "level_e[d]"};
-  for (std::size_t k = 0; k < r.seg_x.size(); ++k) lv.rows.push_back({r.seg_x[k], r.level0[k], r.level_m[k], r.level_e[k]});
-  core::Summary m;
-  for (const auto& [name, field] : kLsatScalars) m.set(name, r.*field);
-  m.set("caught", static_cast<long long>(r.caught));
-  m.set("loo_rejected", static_cast<long long>(r.loo_rejected));
-  m.set("ok", r.ok); m.set("note", r.failure);  // (key "note": the parts stored so far)
-  keep_part(dir, key, {{"profile.dat", pr}, {"levels.dat", lv}}, m);
-}
-bool stored_lsat(const fs::path& dir, const std::string& key, LsatRun& r) {
-  if (!part_stored(dir, key)) return false;
-  try {
-    LsatRun x;
-    for (const auto& row : core::read_table((dir / "profile.dat").string())) {
-      x.x.push_back(row.at(0)); x.q.push_back(row.at(1)); x.q_err.push_back(row.at(2));
-    }
-    for (const auto& row : core::read_table((dir / "levels.dat").string())) {
-      x.seg_x.push_back(row.at(0)); x.level0.push_back(row.at(1)); x.level_m.push_back(row.at(2)); x.level_e.push_back(row.at(3));
-    }
-    const auto m = validation::transport::read_summary(dir / "part.json");
-    for (const auto& [name, field] : kLsatScalars) x.*field = value_of(m, name);
-    x.caught = std::lround(value_of(m, "caught"));
-    x.loo_rejected = static_cast<int>(std::lround(value_of(m, "loo_rejected")));
-    x.ok = value_of(m, "ok") > 0.5;
-    if (const auto* n = m.find("note"))
-      if (const auto* str = std::get_if<std::string>(n)) x.failure = *str;
-    if (x.x.empty()) return false;
     r = std::move(x);
     return true;
   } catch (const std::exception&) {
@@ -784,7 +598,7 @@ int main(int argc, char** argv) {
     double s, theta, length, spin, meas, bin;
     int grains;
     bool bedload;
-    double segment;  // length of the fluid's x segments [d] (measure_lsat)
+    double segment;  // inflow.fluid_segment [d]
   };
   std::vector<LCase> lcases;
   // Theta = 0.3 (~2.5 Theta_d measured in (a)); the scour downstream of the strip is reported below.
@@ -797,7 +611,7 @@ int main(int argc, char** argv) {
   // equilibrium), short against L_sat. One horizontally averaged column
   // averages the unsaturated entry with the far field: the whole box runs
   // under a faster fluid, and L_sat then depends on the domain length.
-  lcases.push_back({"water", "transport_water.toml", 2.0, thw, full ? 600.0 : 200.0, 30, 240.0, 2.0,
+  lcases.push_back({"water", "lsat_water.toml", 2.0, thw, full ? 600.0 : 200.0, 30, 240.0, 2.0,
                     full ? 9000 : 3000, true, 10.0});
   if (full) {
     // saltation-side cases: L_sat ~ c s d/C_d with c unknown (eq:lsatsal): domains of ~ 20 s d,
@@ -810,7 +624,7 @@ int main(int argc, char** argv) {
     // s = 50. Fluid segments of s/2 d, 15 grains per d.
     for (double s : {20.0, 50.0}) {
       const double len = (s < 30.0 ? 50.0 : 30.0) * s;
-      lcases.push_back({"s = " + core::format_double(s), "transport_air.toml", s, 5.0 * validation::theta_d_guess(s), len,
+      lcases.push_back({"s = " + core::format_double(s), "lsat_air.toml", s, 5.0 * validation::theta_d_guess(s), len,
                         200.0, 600.0, 0.05 * s, static_cast<int>(15 * len), false, 0.5 * s});
     }
   }
@@ -832,36 +646,53 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  for (const auto& lc : lcases) {
+  // The cases' runs: `sedrans run` of the scene with the case's keys, --jobs
+  // of them at a time (make validate RESUME=1: a complete run of the same
+  // resolved scene is taken as it is; make validate-jobs lists them).
+  const double strip_width = 20.0;  // still fluid; its upstream half and 5 d before it catch the arriving flux
+  std::vector<LsatRun> runs(lcases.size());
+  {
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < lcases.size(); ++i)
+      if (!only_case || lcases[i].name == only_case) todo.push_back(i);
+    std::atomic<std::size_t> next{0};
+    std::mutex out;
+    auto worker = [&] {
+      for (std::size_t j; (j = next++) < todo.size();) {
+        const auto& lc = lcases[todo[j]];
+        std::vector<std::string> sets = {
+            "transport.s=" + core::format_double(lc.s),          "transport.theta=" + core::format_double(lc.theta),
+            "grains.length=" + core::format_double(lc.length),   "grains.count=" + std::to_string(lc.grains),
+            "transport.duration=" + core::format_double(lc.meas), "inflow.spin_up=" + core::format_double(lc.spin),
+            "inflow.bin=" + core::format_double(lc.bin),         "inflow.fluid_segment=" + core::format_double(lc.segment),
+            "inflow.width=" + core::format_double(strip_width)};
+        if (!lc.bedload) sets.push_back("coupling.layer_height=" + core::format_double(std::max(30.0, 0.3 * lc.s)));
+        for (const auto& o : drv.scene_overrides()) sets.push_back(o);
+        const std::string scene = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + lc.scene;
+        const fs::path dir = drv.dir() / "runs" / ("lsat_s" + core::format_double(lc.s));
+        runs[todo[j]] = read_lsat(validation::cli::run(scene, dir, sets, reuse, &drv));
+        std::lock_guard<std::mutex> lock(out);
+        std::cout << "saturation: L_sat case " << lc.name << ": " << (runs[todo[j]].error.empty() ? "done" : runs[todo[j]].error)
+                  << ", " << runs[todo[j]].run_s << " s" << std::endl;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::min<int>(drv.jobs(), static_cast<int>(todo.size())); ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+  }
+  for (std::size_t li = 0; li < lcases.size(); ++li) {
+    const auto& lc = lcases[li];
     if (only_case && lc.name != only_case) continue;
-    std::vector<std::string> ov = {"transport.s=" + core::format_double(lc.s), "transport.theta=" + core::format_double(lc.theta),
-                                   "grains.length=" + core::format_double(lc.length), "grains.count=" + std::to_string(lc.grains)};
-    if (!lc.bedload)
-      ov.push_back("coupling.layer_height=" + core::format_double(std::max(30.0, 0.3 * lc.s)));
-    for (const auto& o : drv.scene_overrides()) ov.push_back(o);
-    const auto c = validation::load_transport(lc.scene, ov);
-    coupling::InflowSpec in;
-    in.width = 20.0;  // still fluid; its upstream half and 5 d before it catch the arriving flux
-    const fs::path dir_b = drv.dir() / "runs" / ("lsat_s" + core::format_double(lc.s));
-    const std::string key_b = part_key(lc.scene, ov,
-                                       "lsat sink: strip " + core::format_double(in.width) + ", catch " +
-                                           core::format_double(in.catch_length) + ", cut " + core::format_double(in.cut) +
-                                           ", v_catch " + core::format_double(in.v_catch) +
-                                           ", fixed " + core::format_double(in.fixed_depth) + ", fed from below" +
-                                           ", spin " + core::format_double(lc.spin) + ", meas " + core::format_double(lc.meas) +
-                                           ", profile bin " + core::format_double(lc.bin) + ", batches 8, batch far-field fluxes" +
-                                           ", fluid segments " + core::format_double(lc.segment) + " d" +
-                                           (lc.bedload ? ", whole-profile fit" : ", fit from x_50"));
-    LsatRun r;
-    if (reuse && stored_lsat(dir_b, key_b, r)) {
-      std::cout << "saturation: L_sat case " << lc.name << " taken from " << dir_b.string() << std::endl;
-    } else {
-      r = measure_lsat(c, in, lc.spin, lc.meas, lc.bin, 8, lc.segment, !lc.bedload);
-      keep_lsat(dir_b, key_b, r);
+    LsatRun& r = runs[li];
+    if (!r.error.empty()) {
+      drv.add({"L_sat run completes (" + lc.name + ")", "run", 0, 0, 1, "sedrans run", kNaN, 0, r.run_s, r.error});
+      ++ci;
+      continue;
     }
     const std::string setup = "s = " + core::format_double(lc.s) + ", Theta = " + core::format_double(lc.theta) + ", L = " +
                               core::format_double(lc.length) + " d, " + std::to_string(lc.grains) + " grains, strip " +
-                              core::format_double(in.width) + " d, q(x) averaged over " + core::format_double(lc.meas) +
+                              core::format_double(strip_width) + " d, q(x) averaged over " + core::format_double(lc.meas) +
                               " sqrt(d/g) after " + core::format_double(lc.spin) + ", " + std::to_string(r.caught) +
                               " grains caught by the inflow sink (" + validation::num3(r.caught_volume) +
                               " d^3), bed fed from below by up to " + validation::num3(r.max_lift) + " d (mean " +
@@ -870,8 +701,8 @@ int main(int argc, char** argv) {
                               (lc.bedload ? "" : "; fitted from x_50 = " + validation::num3(r.fit_x0) +
                                                      " d on (the approach to saturation, after the splash avalanche)");
     // an undetermined L_sat is reported without a value (empty cell, the
-    // factor-2 rows below FAIL) and with the reason; the stored part keeps the raw fit
-    r.set_range(lc.bin);
+    // factor-2 rows below FAIL) and with the reason; summary.json keeps the raw fit
+    r.bin = lc.bin;
     const std::string undetermined = validation::lsat_undetermined(r);
     const bool determined = undetermined.empty();
     const double l_val = determined ? r.l_sat : kNaN, l_bar = determined ? r.l_err : kNaN;
@@ -934,8 +765,8 @@ int main(int argc, char** argv) {
                      validation::num3(t_comb) + " sqrt(d/g): u_bar T_sat = " + validation::num3(lk) + " +- " +
                      validation::num3(lk_err) + " d"});
     } else if (determined) {
-      const double c_fit = r.l_sat * c.flow.drag.cd_inf / lc.s;
-      c_lsat_s.push_back(lc.s); c_lsat.push_back(c_fit); c_lsat_err.push_back(r.l_err * c.flow.drag.cd_inf / lc.s);
+      const double c_fit = r.l_sat * r.cd_inf / lc.s;
+      c_lsat_s.push_back(lc.s); c_lsat.push_back(c_fit); c_lsat_err.push_back(r.l_err * r.cd_inf / lc.s);
       drv.add({"eq:lsatsal prefactor c = L_sat C_d^inf / (s d) (" + lc.name + ")", "c_lsat", c_fit, c_lsat_err.back(), kNaN, "",
                kNaN, kNaN, r.run_s, "the paper leaves the prefactor unknown (depends on e, Andreotti 2004)"});
     }
