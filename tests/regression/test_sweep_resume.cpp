@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "core/output.hpp"
+#include "scene/runner.hpp"
 #include "transport_sweep.hpp"
 
 namespace tr = sedrans::validation::transport;

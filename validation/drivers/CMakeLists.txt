@@ -25,7 +25,8 @@ sedrans_add_driver(fig_z0 sedrans_fluid)
 sedrans_add_driver(work_precision sedrans_fluid sedrans_scene)
 
 # Blessed curves of a reduced transport run (needs the scene layer).
-add_library(sedrans_validation_transport STATIC transport_reference.cpp)
+# transport_sweep.cpp: the helpers of the transport drivers (transport_sweep.hpp).
+add_library(sedrans_validation_transport STATIC transport_reference.cpp transport_sweep.cpp)
 target_link_libraries(sedrans_validation_transport PUBLIC sedrans_validation sedrans_scene)
 target_compile_definitions(sedrans_validation_transport PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -41,25 +42,25 @@ set_target_properties(bless_reference_curves PROPERTIES RUNTIME_OUTPUT_DIRECTORY
 sedrans_add_driver(bedload_flume sedrans_models)
 sedrans_add_driver(collisions sedrans_dem sedrans_scene)
 target_compile_definitions(validate_collisions PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-sedrans_add_driver(saturation sedrans_scene sedrans_coupling)
+sedrans_add_driver(saturation sedrans_validation_transport sedrans_scene sedrans_coupling)
 # part (b) runs the [inflow] scenes through the `sedrans` executable (cli_run.hpp)
 target_compile_definitions(validate_saturation PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SEDRANS_BINARY="$<TARGET_FILE:sedrans>")
 add_dependencies(validate_saturation sedrans)
-sedrans_add_driver(density_sweep sedrans_scene)
+sedrans_add_driver(density_sweep sedrans_validation_transport sedrans_scene)
 target_compile_definitions(validate_density_sweep PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-sedrans_add_driver(transport_water sedrans_scene)
+sedrans_add_driver(transport_water sedrans_validation_transport sedrans_scene)
 target_compile_definitions(validate_transport_water PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-sedrans_add_driver(transport_air sedrans_scene)
+sedrans_add_driver(transport_air sedrans_validation_transport sedrans_scene)
 target_compile_definitions(validate_transport_air PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Drivers that run the `sedrans` executable itself (exit status, messages, files).
-sedrans_add_driver(extremes sedrans_scene)
+sedrans_add_driver(extremes sedrans_validation_transport sedrans_scene)
 target_compile_definitions(validate_extremes PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SEDRANS_BINARY="$<TARGET_FILE:sedrans>")
 add_dependencies(validate_extremes sedrans)
-sedrans_add_driver(work_precision_transport sedrans_scene sedrans_models)
+sedrans_add_driver(work_precision_transport sedrans_validation_transport sedrans_scene sedrans_models)
 target_compile_definitions(validate_work_precision_transport PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SEDRANS_BINARY="$<TARGET_FILE:sedrans>")
 add_dependencies(validate_work_precision_transport sedrans)
 # Open-channel bed load on a slope (issue 35): clear water, Frey 2014, the Yade peer scene.
-sedrans_add_driver(channel sedrans_scene sedrans_models)
+sedrans_add_driver(channel sedrans_validation_transport sedrans_scene sedrans_models)
 target_compile_definitions(validate_channel PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SEDRANS_BINARY="$<TARGET_FILE:sedrans>")
 add_dependencies(validate_channel sedrans)
 # What the paper's own equations give for its own numbers (no simulation).
@@ -71,20 +72,20 @@ target_link_libraries(job_files PRIVATE sedrans_scene)
 set_target_properties(job_files PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/validation)
 add_dependencies(validation_drivers job_files)
 # What the paper leaves unsaid, and how much it matters (ensembles of small runs).
-sedrans_add_driver(sensitivity sedrans_scene)
+sedrans_add_driver(sensitivity sedrans_validation_transport sedrans_scene)
 target_compile_definitions(validate_sensitivity PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Saltation over a non-erodible bed fed by a finite stock, beside the erodible bed (issue 34).
-sedrans_add_driver(nonerodible sedrans_scene)
+sedrans_add_driver(nonerodible sedrans_validation_transport sedrans_scene)
 target_compile_definitions(validate_nonerodible PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Runs that stop at the error asked for, and sweeps by continuation, against fixed runs from rest.
-sedrans_add_driver(adaptive sedrans_scene)
+sedrans_add_driver(adaptive sedrans_validation_transport sedrans_scene)
 target_compile_definitions(validate_adaptive PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The drivers without a simulation run in a second: run them as tests, so a
 # table or figure they cannot write fails make test, not the report.
 add_test(NAME validate.paper_open COMMAND validate_paper_open --out ${CMAKE_BINARY_DIR}/test_validate_paper_open)
 set_tests_properties(validate.paper_open PROPERTIES LABELS unit)
 # The fluid's turbulent fluctuations ([fluctuations]): q_sat and Theta_d with and without, suspension against Rouse.
-sedrans_add_driver(fluctuations sedrans_scene sedrans_models)
+sedrans_add_driver(fluctuations sedrans_validation_transport sedrans_scene sedrans_models)
 target_compile_definitions(validate_fluctuations PRIVATE SEDRANS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # sedrans against published experiments: reads what transport_water and
 # transport_air wrote in the same report folder (report.mk runs it after them).

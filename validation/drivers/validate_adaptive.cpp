@@ -33,6 +33,7 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <mutex>
 #include <span>
 #include <string>

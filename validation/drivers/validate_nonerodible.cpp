@@ -35,6 +35,7 @@
 // 400 sqrt(d/g) per run.
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <string>
 #include <vector>

@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <iostream>
 #include <mutex>
 #include <string>
 #include <thread>
