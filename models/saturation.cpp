@@ -132,4 +132,22 @@ GrainVelocityHistory integrate_accgrainbedload(const BedloadParams& p, double u,
   return h;
 }
 
+std::optional<BedloadParams> bedload_params_from_two_shields(double theta_1, double theta_2, double n_1, double n_2,
+                                                            double u_1, double u_2, double phi_b, double cd_inf,
+                                                            double s) {
+  const double slope = (n_2 - n_1) / (theta_2 - theta_1);
+  if (!(slope > 0)) return std::nullopt;
+  BedloadParams p;
+  p.mu_d = 1.0 / (M_PI / 6.0 * slope);
+  p.theta_d = theta_1 - n_1 / slope;
+  if (!(p.theta_d > 0 && p.theta_d < theta_1)) return std::nullopt;
+  const double u_d = (u_2 - u_1) * std::sqrt(p.theta_d) / (std::sqrt(theta_2) - std::sqrt(theta_1));
+  if (!(u_d > 0)) return std::nullopt;
+  p.mu_s = 3.0 * cd_inf * u_d * u_d / (4.0 * (s - 1.0));
+  p.phi_b = phi_b;
+  p.cd_inf = cd_inf;
+  p.s = s;
+  return p;
+}
+
 }  // namespace sedrans::models

@@ -23,6 +23,7 @@
 // Units (tab:units): velocity sqrt(g d), time sqrt(d/g), length d,
 // acceleration g; s = rho_p / rho_f.
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "models/bedload.hpp"
@@ -83,5 +84,16 @@ struct GrainVelocityHistory {
 GrainVelocityHistory integrate_accgrainbedload(const BedloadParams& p, double u, double up0,
                                                double t_end, std::size_t n_out,
                                                double tol = 1e-12);
+
+// The bed-load parameters from the steady states at two Shields numbers
+// theta_1 < theta_2 (the inverse of nbedload and upbedload): n linear in
+// Theta gives mu_d = 1/((pi/6) dn/dTheta) and Theta_d (its zero); u_bar
+// linear in sqrt(Theta) gives u_d = (u_2 - u_1) sqrt(Theta_d)/(sqrt(theta_2)
+// - sqrt(theta_1)), and ud then mu_s = 3 C_d^inf u_d^2/(4 (s - 1)).
+// phi_b, cd_inf, s are passed through. Empty when the values give no
+// positive slope of n, no Theta_d in (0, theta_1) or no u_d > 0.
+std::optional<BedloadParams> bedload_params_from_two_shields(double theta_1, double theta_2, double n_1, double n_2,
+                                                            double u_1, double u_2, double phi_b, double cd_inf,
+                                                            double s);
 
 }  // namespace sedrans::models

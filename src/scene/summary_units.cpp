@@ -86,6 +86,7 @@ const std::map<std::string, std::string>& table() {
       // transport with [inflow] (scene/inflow_run.cpp)
       {"spin_up", "sqrt(d/g)"},
       {"inflow_fixed", "-"},
+      {"grains_below_base", "-"},
       {"inflow_caught", "-"},
       {"inflow_caught_volume", "d^3"},
       {"feeder_max_lift", "d"},

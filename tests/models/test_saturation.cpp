@@ -31,6 +31,26 @@ double e_folding_time(const GrainVelocityHistory& h, double up_star) {
 
 BOOST_AUTO_TEST_SUITE(saturation)
 
+BOOST_AUTO_TEST_CASE(two_steady_states_give_back_the_bedload_parameters_of_nbedload_and_upbedload) {
+  // n and u_bar of the model at two Shields numbers, inverted
+  BedloadParams p = paper_water_bedload();
+  for (double mu_s : {6.0, 1.5}) {
+    p.mu_s = mu_s;
+    const double t1 = 0.2, t2 = 0.4;
+    const auto q = bedload_params_from_two_shields(t1, t2, nbedload(p, t1), nbedload(p, t2), upbedload(p, t1),
+                                                   upbedload(p, t2), p.phi_b, p.cd_inf, p.s);
+    BOOST_REQUIRE(q.has_value());
+    BOOST_TEST(q->mu_d == p.mu_d, tt::tolerance(1e-12));
+    BOOST_TEST(q->theta_d == p.theta_d, tt::tolerance(1e-12));
+    BOOST_TEST(q->mu_s == p.mu_s, tt::tolerance(1e-12));
+    BOOST_TEST(tsat_bedload(*q) == tsat_bedload(p), tt::tolerance(1e-12));
+  }
+  // a number of moving grains that falls with Theta has no threshold
+  BOOST_TEST(!bedload_params_from_two_shields(0.2, 0.4, 2.0, 1.0, 1.0, 2.0, 0.6, 0.5, 2.0).has_value());
+  // nor one whose zero lies above theta_1
+  BOOST_TEST(!bedload_params_from_two_shields(0.2, 0.4, -0.1, 1.0, 1.0, 2.0, 0.6, 0.5, 2.0).has_value());
+}
+
 BOOST_AUTO_TEST_CASE(e_folding_time_of_accgrainbedload_equals_tsat) {
   BedloadParams p = paper_water_bedload();
   for (double s : {2.0, 2.65, 10.0}) {

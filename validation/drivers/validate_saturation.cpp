@@ -142,18 +142,9 @@ struct Measured {
 Measured bedload_params(double th1, double th2, validation::MeanErr n1, validation::MeanErr n2, validation::MeanErr u1,
                         validation::MeanErr u2, double phi_b, double cd_inf, double s) {
   auto solve = [&](double a1, double a2, double b1, double b2, models::BedloadParams& p) {
-    const double slope = (a2 - a1) / (th2 - th1);
-    if (!(slope > 0)) return false;
-    p.mu_d = 1.0 / (M_PI / 6.0 * slope);
-    p.theta_d = th1 - a1 / slope;
-    if (!(p.theta_d > 0 && p.theta_d < th1)) return false;
-    const double u_d = (b2 - b1) * std::sqrt(p.theta_d) / (std::sqrt(th2) - std::sqrt(th1));
-    if (!(u_d > 0)) return false;
-    p.mu_s = 3.0 * cd_inf * u_d * u_d / (4.0 * (s - 1.0));
-    p.phi_b = phi_b;
-    p.cd_inf = cd_inf;
-    p.s = s;
-    return true;
+    const auto q = models::bedload_params_from_two_shields(th1, th2, a1, a2, b1, b2, phi_b, cd_inf, s);
+    if (q) p = *q;
+    return q.has_value();
   };
   Measured m;
   if (!solve(n1.mean, n2.mean, u1.mean, u2.mean, m.p)) return m;
@@ -183,6 +174,7 @@ struct LsatRun : validation::LsatFit {
   std::vector<double> x, q, q_err;  // bin centres downstream of the strip [d], q(x) [d sqrt(g d)]
   double q_sat = kNaN, q0 = kNaN, chi2_dof = kNaN;
   long caught = 0;          // grains taken out by the inflow sink
+  long below_base = 0;      // grains that fell through the base (summary grains_below_base)
   double caught_volume = 0;  // their volume [d^3]
   double max_lift = kNaN, mean_lift = kNaN;  // base raised by the bed feeder, largest and mean [d]
   int loo_rejected = 0;  // leave-one-out fits left out of the jackknife (ran away or failed)
@@ -238,6 +230,7 @@ LsatRun read_lsat(const validation::cli::Result& res) {
   r.q0 = get("lsat_q0");
   r.chi2_dof = get("lsat_chi2_dof");
   r.caught = std::lround(get("inflow_caught"));
+  r.below_base = std::lround(get("grains_below_base"));
   r.caught_volume = get("inflow_caught_volume");
   r.max_lift = get("feeder_max_lift");
   r.mean_lift = get("feeder_mean_lift");
@@ -696,7 +689,8 @@ int main(int argc, char** argv) {
                               " sqrt(d/g) after " + core::format_double(lc.spin) + ", " + std::to_string(r.caught) +
                               " grains caught by the inflow sink (" + validation::num3(r.caught_volume) +
                               " d^3), bed fed from below by up to " + validation::num3(r.max_lift) + " d (mean " +
-                              validation::num3(r.mean_lift) + " d); error bar: jackknife over 8 time batches; fluid: one 1D column per " +
+                              validation::num3(r.mean_lift) + " d), " + std::to_string(r.below_base) +
+                              " grains fell through the base; error bar: jackknife over 8 time batches; fluid: one 1D column per " +
                               core::format_double(lc.segment) + " d segment (local equilibrium)" +
                               (lc.bedload ? "" : "; fitted from x_50 = " + validation::num3(r.fit_x0) +
                                                      " d on (the approach to saturation, after the splash avalanche)");
