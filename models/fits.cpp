@@ -489,4 +489,47 @@ double jackknife_err(std::span<const double> loo) {
   return std::sqrt((n - 1.0) / n * ss);
 }
 
+namespace {
+// The mean over the cycles, leaving out cycle `skip` (none: skip = size).
+std::vector<double> cycle_mean(const std::vector<std::vector<double>>& c, std::size_t skip) {
+  std::vector<double> m(c.front().size(), 0.0);
+  double k = 0;
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    if (j == skip) continue;
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] += c[j][i];
+    k += 1;
+  }
+  for (auto& x : m) x /= k;
+  return m;
+}
+}  // namespace
+
+CycleRelaxationFit fit_cycle_relaxation(std::span<const double> tau, const std::vector<std::vector<double>>& cycles) {
+  CycleRelaxationFit r;
+  if (cycles.empty()) {
+    r.note = "no cycles";
+    return r;
+  }
+  r.mean = cycle_mean(cycles, cycles.size());
+  try {
+    const auto f = fit_expo_decay_nt(tau, r.mean);
+    r.t = f.t_ex;
+    r.x0 = f.n0;
+    r.x_inf = f.n_inf;
+    r.chi2_dof = f.chi2_dof;
+    std::vector<double> loo;
+    for (std::size_t j = 0; j < cycles.size(); ++j) {
+      try {
+        loo.push_back(fit_expo_decay_nt(tau, cycle_mean(cycles, j), ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex);
+      } catch (const std::exception&) {
+      }
+    }
+    r.t_err = loo.size() + 1 >= cycles.size() && loo.size() >= 2 ? jackknife_err(loo) : f.t_ex_err;
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.note = e.what();
+  }
+  return r;
+}
+
 }  // namespace sedrans::models

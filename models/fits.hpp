@@ -22,8 +22,10 @@
 // std::runtime_error when a fit fails (singular or not converged).
 #include <Eigen/Core>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <span>
+#include <string>
 
 namespace sedrans::models {
 
@@ -170,5 +172,22 @@ MeanErr mean_err(std::span<const double> v);
 // Jackknife standard error sqrt((n - 1)/n sum (x_j - mean)^2) of an estimator
 // from its n leave-one-out values (NaN below 2).
 double jackknife_err(std::span<const double> loo);
+
+// ---- a transient repeated in cycles ----------------------------------------
+
+// ExpoDecaynt fitted to the mean over the cycles of a repeated transient
+// x_c(tau) (each cycle sampled at the same tau since its start), with the
+// jackknife error of T over the leave-one-cycle-out fits (their failures
+// left out; with more than one failure, or fewer than 2 left, the fit's own
+// error). ok = false (note: why) when the fit of the mean fails.
+struct CycleRelaxationFit {
+  double t = std::numeric_limits<double>::quiet_NaN(), t_err = std::numeric_limits<double>::quiet_NaN();
+  double x0 = std::numeric_limits<double>::quiet_NaN(), x_inf = std::numeric_limits<double>::quiet_NaN();
+  double chi2_dof = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> mean;  // the mean over the cycles at each tau
+  bool ok = false;
+  std::string note;
+};
+CycleRelaxationFit fit_cycle_relaxation(std::span<const double> tau, const std::vector<std::vector<double>>& cycles);
 
 }  // namespace sedrans::models

@@ -296,4 +296,39 @@ BOOST_AUTO_TEST_CASE(rejects_bad_inputs_naming_them) {
                         std::runtime_error, names("slope"));
 }
 
+BOOST_AUTO_TEST_CASE(mean_err_and_jackknife_of_known_values) {
+  const std::vector<double> v = {1.0, 3.0, 5.0, 7.0};
+  const auto m = mean_err(v);
+  BOOST_TEST(m.mean == 4.0, tt::tolerance(1e-15));
+  BOOST_TEST(m.err == std::sqrt(20.0 / 3.0 / 4.0), tt::tolerance(1e-14));
+  BOOST_TEST(std::isnan(mean_err(std::vector<double>{2.0}).err));
+  // leave-one-out means of v: their jackknife error is the standard error of the mean
+  std::vector<double> loo;
+  for (std::size_t j = 0; j < v.size(); ++j) loo.push_back((16.0 - v[j]) / 3.0);
+  BOOST_TEST(jackknife_err(loo) == m.err, tt::tolerance(1e-13));
+}
+
+BOOST_AUTO_TEST_CASE(cycle_relaxation_recovers_the_time_of_a_repeated_transient) {
+  // x_c(tau) = 1 + 2 exp(-tau/T) with a different offset pattern per cycle
+  const double T = 7.5;
+  std::vector<double> tau;
+  for (int i = 1; i <= 400; ++i) tau.push_back(0.1 * i);
+  std::vector<std::vector<double>> cycles;
+  for (int c = 0; c < 6; ++c) {
+    std::vector<double> x;
+    for (std::size_t i = 0; i < tau.size(); ++i)
+      x.push_back(1.0 + 2.0 * std::exp(-tau[i] / T) + 0.02 * std::sin(0.37 * static_cast<double>(i) + 1.3 * c));
+    cycles.push_back(x);
+  }
+  const auto f = fit_cycle_relaxation(tau, cycles);
+  BOOST_REQUIRE(f.ok);
+  BOOST_TEST(f.t == T, tt::tolerance(0.01));
+  BOOST_TEST(f.x0 == 3.0, tt::tolerance(0.01));
+  BOOST_TEST(f.x_inf == 1.0, tt::tolerance(0.01));
+  BOOST_TEST(f.t_err > 0.0);
+  BOOST_TEST(std::fabs(f.t - T) < 3.0 * f.t_err + 0.01 * T);
+  BOOST_TEST(f.mean.size() == tau.size());
+  BOOST_TEST(!fit_cycle_relaxation(tau, {}).ok);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -73,50 +73,11 @@ struct StepSeries {
   std::vector<std::vector<double>> n, ub;  // per cycle
 };
 
-struct RelaxFit {
-  double t = kNaN, t_err = kNaN, q0 = kNaN, q_inf = kNaN, chi2_dof = kNaN;
-  std::vector<double> q_mean;
-  bool ok = false;
-  std::string note;
-};
-
-std::vector<double> average(const std::vector<std::vector<double>>& c, std::size_t skip) {
-  std::vector<double> m(c.front().size(), 0.0);
-  double k = 0;
-  for (std::size_t j = 0; j < c.size(); ++j) {
-    if (j == skip) continue;
-    for (std::size_t i = 0; i < m.size(); ++i) m[i] += c[j][i];
-    k += 1;
-  }
-  for (auto& x : m) x /= k;
-  return m;
-}
-
+// The relaxation of q (which 0), n (1) or u_bar (2) after the steps,
+// phase-averaged over the cycles.
+using RelaxFit = models::CycleRelaxationFit;
 RelaxFit fit_relaxation(const StepSeries& st, int which = 0) {
-  RelaxFit r;
-  StepSeries s;
-  s.tau = st.tau;
-  s.q = which == 0 ? st.q : which == 1 ? st.n : st.ub;
-  r.q_mean = average(s.q, s.q.size());
-  try {
-    const auto f = models::fit_expo_decay_nt(s.tau, r.q_mean);
-    r.t = f.t_ex;
-    r.q0 = f.n0;
-    r.q_inf = f.n_inf;
-    r.chi2_dof = f.chi2_dof;
-    std::vector<double> loo;
-    for (std::size_t j = 0; j < s.q.size(); ++j) {
-      try {
-        loo.push_back(models::fit_expo_decay_nt(s.tau, average(s.q, j), models::ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex);
-      } catch (const std::exception&) {
-      }
-    }
-    r.t_err = loo.size() + 1 >= s.q.size() && loo.size() >= 2 ? validation::jackknife_err(loo) : f.t_ex_err;
-    r.ok = true;
-  } catch (const std::exception& e) {
-    r.note = e.what();
-  }
-  return r;
+  return models::fit_cycle_relaxation(st.tau, which == 0 ? st.q : which == 1 ? st.n : st.ub);
 }
 
 // Plateau (second half of each half-period), one value per cycle.
@@ -488,7 +449,7 @@ int main(int argc, char** argv) {
     t.title = "normalised relaxation (x - x_inf)/(x_0 - x_inf) of q, n and u_bar after the steps (fitted x_0, x_inf)";
     t.columns = {"t_since_step[sqrt(d/g)]", "q_up[-]", "n_up[-]", "u_bar_up[-]", "q_down[-]", "n_down[-]", "u_bar_down[-]"};
     auto nz = [](const RelaxFit& f, std::size_t i) {
-      return f.ok && f.q0 != f.q_inf ? (f.q_mean[i] - f.q_inf) / (f.q0 - f.q_inf) : 0.0;
+      return f.ok && f.x0 != f.x_inf ? (f.mean[i] - f.x_inf) / (f.x0 - f.x_inf) : 0.0;
     };
     for (std::size_t i = 0; i < npts; ++i)
       t.rows.push_back({up.tau[i], nz(fu, i), nz(fun, i), nz(fuu, i), nz(fd, i), nz(fdn, i), nz(fdu, i)});
@@ -553,8 +514,8 @@ int main(int argc, char** argv) {
     t.columns = {"t_since_step[sqrt(d/g)]", "q_up[d*sqrt(g*d)]", "q_up_fit[d*sqrt(g*d)]", "q_down[d*sqrt(g*d)]", "q_down_fit[d*sqrt(g*d)]"};
     for (std::size_t i = 0; i < npts; ++i) {
       const double x = up.tau[i];
-      t.rows.push_back({x, fu.q_mean[i], fu.ok ? models::expo_decay_nt(x, fu.q0, fu.q_inf, fu.t) : 0.0, fd.q_mean[i],
-                        fd.ok ? models::expo_decay_nt(x, fd.q0, fd.q_inf, fd.t) : 0.0});
+      t.rows.push_back({x, fu.mean[i], fu.ok ? models::expo_decay_nt(x, fu.x0, fu.x_inf, fu.t) : 0.0, fd.mean[i],
+                        fd.ok ? models::expo_decay_nt(x, fd.x0, fd.x_inf, fd.t) : 0.0});
     }
     drv.write_table("tsat_relaxation.dat", t);
     core::Table s;
