@@ -463,4 +463,73 @@ BatchMeans batch_means(std::span<const double> x, std::size_t n_batches) {
   return b;
 }
 
+MeanErr mean_err(std::span<const double> v) {
+  MeanErr r;
+  if (v.empty()) return r;
+  for (double x : v) r.mean += x;
+  r.mean /= static_cast<double>(v.size());
+  if (v.size() < 2) {
+    r.err = kNaN;
+    return r;
+  }
+  double ss = 0;
+  for (double x : v) ss += (x - r.mean) * (x - r.mean);
+  r.err = std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+  return r;
+}
+
+double jackknife_err(std::span<const double> loo) {
+  const double n = static_cast<double>(loo.size());
+  if (loo.size() < 2) return kNaN;
+  double m = 0;
+  for (double x : loo) m += x;
+  m /= n;
+  double ss = 0;
+  for (double x : loo) ss += (x - m) * (x - m);
+  return std::sqrt((n - 1.0) / n * ss);
+}
+
+namespace {
+// The mean over the cycles, leaving out cycle `skip` (none: skip = size).
+std::vector<double> cycle_mean(const std::vector<std::vector<double>>& c, std::size_t skip) {
+  std::vector<double> m(c.front().size(), 0.0);
+  double k = 0;
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    if (j == skip) continue;
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] += c[j][i];
+    k += 1;
+  }
+  for (auto& x : m) x /= k;
+  return m;
+}
+}  // namespace
+
+CycleRelaxationFit fit_cycle_relaxation(std::span<const double> tau, const std::vector<std::vector<double>>& cycles) {
+  CycleRelaxationFit r;
+  if (cycles.empty()) {
+    r.note = "no cycles";
+    return r;
+  }
+  r.mean = cycle_mean(cycles, cycles.size());
+  try {
+    const auto f = fit_expo_decay_nt(tau, r.mean);
+    r.t = f.t_ex;
+    r.x0 = f.n0;
+    r.x_inf = f.n_inf;
+    r.chi2_dof = f.chi2_dof;
+    std::vector<double> loo;
+    for (std::size_t j = 0; j < cycles.size(); ++j) {
+      try {
+        loo.push_back(fit_expo_decay_nt(tau, cycle_mean(cycles, j), ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex);
+      } catch (const std::exception&) {
+      }
+    }
+    r.t_err = loo.size() + 1 >= cycles.size() && loo.size() >= 2 ? jackknife_err(loo) : f.t_ex_err;
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.note = e.what();
+  }
+  return r;
+}
+
 }  // namespace sedrans::models
