@@ -69,8 +69,14 @@ RestoredTransport restore_transport(const TransportCase& c, core::CheckpointRead
            ", vtk index " + std::to_string(st.vtk_index) + ")");
   r.end_section();
   out.sys = std::make_unique<dem::System>(dem::bed_system(c.bed));
-  out.sys->load(r);
+  // The channel's tilt before load(), not after: set_gravity marks the
+  // forces stale, and after load() that would discard the checkpoint's
+  // ready flag, so the first resumed step would rebuild the neighbour list
+  // and recompute the forces (other sums, other round-off) where the
+  // uninterrupted run steps on with its list and forces (which were
+  // computed under the tilted gravity).
   if (c.flow.slope > 0.0) out.sys->set_gravity(channel_gravity(c.flow.slope));
+  out.sys->load(r);
   const long long total = std::llround(c.duration / out.sys->dt());
   if (st.steps_total != total)
     r.fail("scene mismatch: the checkpoint's run has " + std::to_string(st.steps_total) + " steps, the scene's " +

@@ -138,6 +138,56 @@ BOOST_AUTO_TEST_CASE(stopped_and_resumed_runs_with_fluctuations_are_bit_identica
   }
 }
 
+// An open channel ([channel]: gravity tilted by the slope) stopped and
+// resumed is the uninterrupted run to the bit, with each channel option on
+// in turn: none, the walls' friction on the fluid (wall_width, both laws),
+// on the grains (grain_wall_mu), the hindered drag (hindrance_exponent) and
+// the fluctuations, then all of them at 2 threads. The tilt used to be set after
+// the checkpoint's grains were loaded, which marked its forces stale: the
+// first resumed step rebuilt the neighbour list and recomputed the forces,
+// and the runs parted at that step (timeseries.dat of EXP14 differed).
+BOOST_AUTO_TEST_CASE(stopped_and_resumed_channel_runs_are_bit_identical_with_each_channel_option) {
+  TempRoot t("sedrans_test_runs_channel");
+  // EXP14's flume shortened: 150 grains on L = 20 d
+  const std::vector<std::string> base{"grains.length=20",           "grains.count=150",
+                                      "grains.relax_time=100",      "transport.duration=4",
+                                      "transport.checkpoint_interval=1"};
+  const std::vector<std::pair<std::string, std::vector<std::string>>> variants{
+      {"slope", {"channel.wall_width=0"}},
+      {"wall_friction_prandtl", {"channel.wall_friction=prandtl"}},  // (the scene's walls, 1.0833 d apart)
+      {"wall_friction_yade", {"channel.wall_friction=yade"}},
+      {"grain_wall_mu", {"channel.grain_wall_mu=0.4"}},
+      {"hindrance", {"coupling.hindrance_exponent=3.1"}},
+      {"fluctuations", {"fluctuations.model=langevin", "fluctuations.seed=7"}},
+      {"all_2_threads",
+       {"channel.grain_wall_mu=0.4", "coupling.hindrance_exponent=3.1",
+        "fluctuations.model=langevin", "fluctuations.seed=7", "transport.threads=2"}}};
+  const char* tables[] = {"timeseries.dat", "transport_profile.dat", "fluid_profile.dat", "exchange.dat"};
+  std::vector<std::string> series;
+  for (const auto& [name, keys] : variants) {
+    auto ov = base;
+    ov.insert(ov.end(), keys.begin(), keys.end());
+    const auto sc = scene::load_scene(scene_file("channel_frey2014_exp14.toml"), ov);
+    const fs::path a = t.root / (name + "_a"), b = t.root / (name + "_b");
+    scene::run_scene(sc, options(a));
+    auto ob = options(b);
+    ob.stop_after = 1.5;  // (between two checkpoints)
+    scene::run_scene(sc, ob);
+    auto orb = options(b);
+    orb.resume = true;
+    scene::run_scene(scene::load_scene((b / "scene.resolved.toml").string()), orb);
+    for (const char* f : tables)
+      BOOST_TEST((core::read_file(a / f) == core::read_file(b / f)), f << " differs after stop + resume (" << name << ")");
+    BOOST_TEST((summary_without_timing(a / "summary.json") == summary_without_timing(b / "summary.json")),
+               "summary.json differs after stop + resume (" << name << ")");
+    // each option is on: its run is none of the others
+    const std::string ts = core::read_file(a / "timeseries.dat");
+    for (std::size_t k = 0; k < series.size(); ++k)
+      BOOST_TEST((ts != series[k]), name << " runs as " << variants[k].first << " does");
+    series.push_back(ts);
+  }
+}
+
 // Off by default: a [fluctuations] section with model = "none" is the scene
 // without it (same scene hash, so its checkpoints are interchangeable, and
 // the same run to the bit); model = "langevin" changes the run.
