@@ -131,6 +131,7 @@ bench-deps:
 bench: build bench-deps
 	$(BUILD)/sedrans_bench
 	$(BUILD)/sedrans_bench_coupled --bed $(BUILD)/bench_coupled_bed.data
+	$(BUILD)/sedrans_bench_coupled --bed $(BUILD)/bench_coupled_bed.data --threads 2
 	bash validation/perf/developed_window.sh $(BUILD)
 	@if [ -x validation/perf/run_peers.sh ]; then bash validation/perf/run_peers.sh $(BUILD); fi
 	bash validation/perf/run_yade_peer.sh $(BUILD) $(YADE_PEER_SCENE)

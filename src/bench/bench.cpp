@@ -1,7 +1,10 @@
 // sedrans_bench: cost of the DEM engine on settled beds.
 //
 //   sedrans_bench                      full table (quasi-2D + 3D peer scene, 1/2 threads,
-//                                      memory, scaling 1e3..1e5), exports the peer scene
+//                                      memory, scaling 1e3..1e6), exports the peer scene
+//   sedrans_bench --scaling N [--rounds R]
+//                                      the scaling table alone, up to N grains (1e6: the
+//                                      full table's), R timed blocks per bed (default 5)
 //   sedrans_bench --time FILE [--steps N] [--threads T] [--blocks B]
 //                                      time N steps of the bed in a LAMMPS data file
 //                                      (the peer scene: used by validation/perf/run_peers.sh);
@@ -49,6 +52,8 @@
 #include <thread>
 #include <fstream>
 #include <iostream>
+#include <numeric>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -126,17 +131,37 @@ System from_data(const std::vector<GrainRecord>& g, const Domain& dom, const Con
   return sys;
 }
 
-// Copy a periodic bed `tiles` times along x.
-System tiled(const System& src, int tiles) {
+// Copy a periodic bed `tx` times along x and `ty` times along y (ty > 1:
+// a 3D bed only), in the engine's spatial order (sort_spatially).
+System tiled(const System& src, int tx, int ty = 1) {
   Domain dom = src.domain();
-  const double L = dom.length_x;
-  dom.length_x = L * tiles;
+  const double L = dom.length_x, W = dom.width_y;
+  dom.length_x = L * tx;
+  if (ty > 1) {
+    if (!dom.is_3d()) throw sedrans::InputError("tiled: copies along y need a 3D bed");
+    dom.width_y = W * ty;
+  }
   System sys(dom, src.contact(), src.dt());
   const Particles& p = src.particles();
-  for (int t = 0; t < tiles; ++t)
-    for (std::size_t i = 0; i < p.size(); ++i)
-      sys.add({p.pos[i].x + t * L, p.pos[i].y, p.pos[i].z}, 2 * p.pos[i].r, {}, {}, p.fixed[i]);
+  for (int u = 0; u < ty; ++u)
+    for (int t = 0; t < tx; ++t)
+      for (std::size_t i = 0; i < p.size(); ++i)
+        sys.add({p.pos[i].x + t * L, p.pos[i].y + u * W, p.pos[i].z}, 2 * p.pos[i].r, {}, {}, p.fixed[i]);
   sys.sort_spatially();
+  return sys;
+}
+
+// The grains of `src` (at rest, no contact history) in a random memory
+// order: a bed whose order is not local, as a bed whose grains have mixed
+// over a long run without reordering (the worst case of it).
+System shuffled(const System& src, std::uint64_t seed) {
+  const Particles& p = src.particles();
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  System sys(src.domain(), src.contact(), src.dt());
+  for (std::size_t i : order) sys.add({p.pos[i].x, p.pos[i].y, p.pos[i].z}, 2 * p.pos[i].r, {}, {}, p.fixed[i]);
   return sys;
 }
 
@@ -346,6 +371,115 @@ int run_profile_mode(const std::string& path) {
   return 0;
 }
 
+// Engine data of a system [bytes per grain]: the grain arrays, both list
+// levels and the floor history (2 doubles per grain).
+double engine_bytes_per_grain(const System& s) {
+  const std::size_t n = s.particles().size();
+  return static_cast<double>(s.particles().bytes() + s.neighbor_list().state_bytes()) / n + 16;
+}
+
+// Cost per particle-step as the bed grows, from copies of the settled
+// 1000-grain tiles (tile3: the 3D peer scene's, 13.3 x 5 d; tileq: the
+// quasi-2D paper bed's, 66.7 d). 3D beds "wide": tiled along x and y to a
+// nearly square bed (1e6 grains: 267 x 250 d, the wide 3D domain of a
+// user); "strip": tiled along x only (5 d wide, the peer scene's shape);
+// "shuffled": the wide bed with its grains in a random memory order (a bed
+// whose order is lost), "resorted": that bed after one
+// System::reorder_keep_history (what set_sort_interval does at its next
+// list build). Each bed is timed in `rounds` blocks, each right after a
+// block of the 1e4-grain bed of its layout (wide 3D / quasi-2D); the ratio
+// printed is the median of the ratios of those pairs, robust to a host
+// whose speed changes between blocks. 1 thread.
+void scaling_table(const System& tile3, const System& tileq, const EngineOptions& e, std::size_t max_n, int rounds) {
+  struct Size {
+    int tx, ty;
+  };
+  const Size wide[] = {{1, 1}, {2, 5}, {5, 20}, {10, 30}, {20, 50}};  // 1e3, 1e4, 1e5, 3e5, 1e6
+  auto steps_for = [](std::size_t n) { return std::max(20L, static_cast<long>(1e7 / static_cast<double>(n))); };
+  System ref3 = tiled(tile3, 2, 5), refq = tiled(tileq, 10);
+  const long ref3_steps = steps_for(ref3.particles().size()), refq_steps = steps_for(refq.particles().size());
+  time_steps(ref3, e, 1, ref3_steps);
+  time_steps(refq, e, 1, refq_steps);
+  struct Result {
+    double ns = 0, cpu = 0, ratio = 0, bytes = 0;
+    long builds = 0, inner_builds = 0, steps = 0;
+  };
+  // rounds of (reference block, bed block); bed is warmed up by time_steps' own 20 steps
+  auto measure = [&](System& bed, System& ref, long ref_steps) {
+    const long st = steps_for(bed.particles().size());
+    const long b0 = bed.neighbor_list().builds, i0 = bed.neighbor_list().inner_builds, s0 = bed.step_count();
+    std::vector<double> ns, cpu, ratio;
+    for (int r = 0; r < rounds; ++r) {
+      double c_ref = 0, c = 0;
+      time_steps(ref, e, 1, ref_steps, &c_ref);
+      ns.push_back(time_steps(bed, e, 1, st, &c));
+      cpu.push_back(c);
+      ratio.push_back(c / c_ref);
+    }
+    return Result{median(ns), median(cpu), median(ratio), engine_bytes_per_grain(bed), bed.neighbor_list().builds - b0,
+                  bed.neighbor_list().inner_builds - i0, bed.step_count() - s0};
+  };
+  std::printf("\nscaling (copies of the settled 1000-grain tiles, 1 thread; ns per particle-step in wall and in "
+              "process CPU time, medians of %d blocks; to 1e4: median over the blocks of the ratio of CPU times to "
+              "the 1e4-grain bed of the layout timed just before each; engine data per grain; wide: tiled along x "
+              "and y, strip: along x, shuffled: the wide bed in a random memory order, resorted: that bed after "
+              "one reorder_keep_history):\n",
+              rounds);
+  std::printf("%9s %-17s %9s %8s %8s %8s %11s  %s\n", "N", "bed", "L x W [d]", "ns/p-st", "CPU ns", "to 1e4", "bytes/grain",
+              "list builds outer/inner in steps");
+  for (const Size& z : wide) {
+    const std::size_t tiles = static_cast<std::size_t>(z.tx) * z.ty;
+    if (tiles * tile3.particles().size() > max_n) break;
+    auto row = [&](const char* label, System& s, System& ref, long ref_steps) {
+      const Result r = measure(s, ref, ref_steps);
+      std::printf("%9zu %-17s %4.0f x %-4.0f %8.2f %8.2f %8.3f %11.0f  %ld/%ld in %ld\n", s.particles().mobile_count(), label,
+                  s.domain().length_x, s.domain().is_3d() ? s.domain().width_y : 1.0, r.ns, r.cpu, r.ratio, r.bytes,
+                  r.builds, r.inner_builds, r.steps);
+      return r;
+    };
+    {
+      System w = tiled(tile3, z.tx, z.ty);
+      row("3D wide", w, ref3, ref3_steps);
+      if (tiles >= 10) {
+        System sh = shuffled(w, 1234);
+        row("3D wide shuffled", sh, ref3, ref3_steps);
+        sh.reorder_keep_history();
+        row("3D wide resorted", sh, ref3, ref3_steps);
+      }
+    }
+    if (z.ty > 1) {
+      System strip = tiled(tile3, z.tx * z.ty);
+      row("3D strip", strip, ref3, ref3_steps);
+    }
+    // the quasi-2D bed (L x 1 d) stops at 1e5 grains, L = 6667 d: 7 times the paper's domain
+    if (tiles <= 100) {
+      System q = tiled(tileq, static_cast<int>(tiles));
+      row("quasi-2D", q, refq, refq_steps);
+    }
+  }
+  std::printf("peak RSS of the process %.0f MiB (at most two beds of the largest size alive at once, with the "
+              "two 1e4 references)\n",
+              status_kb("VmHWM:") / 1024.0);
+}
+
+// The 3D peer scene's settled 1000-grain tile (200/15 x 5 d; 15 copies
+// side by side along x are the peer scene).
+System peer_tile(BedReport* rep) {
+  BedSpec tile_spec = peer_spec();
+  tile_spec.n_grains = 1000;
+  tile_spec.length_x = 200.0 / 15.0;
+  return prepare_bed(tile_spec, rep);
+}
+
+// sedrans_bench --scaling N: the scaling table alone, up to N grains.
+int run_scaling_mode(const EngineOptions& e, std::size_t max_n, int rounds) {
+  BedReport rep;
+  const System tile3 = peer_tile(&rep);
+  const System tileq = prepare_bed(quasi2d_spec(1000, 1000.0 / 15.0), &rep);
+  scaling_table(tile3, tileq, e, max_n, rounds);
+  return 0;
+}
+
 int run_full(const EngineOptions& e) {
   std::printf("== sedrans DEM benchmark ==\n");
   const ContactModel m = ContactModel::paper();
@@ -365,10 +499,7 @@ int run_full(const EngineOptions& e) {
   const fs::path data = exe_dir() / "peer_scene.data";
   double t0 = now();
   BedReport rep;
-  BedSpec tile_spec = peer_spec();
-  tile_spec.n_grains = 1000;
-  tile_spec.length_x = 200.0 / 15.0;
-  const System tile3 = prepare_bed(tile_spec, &rep);
+  const System tile3 = peer_tile(&rep);
   System bed3 = tiled(tile3, 15);
   std::printf("\n3D peer scene: 15000 grains, 200 x 5 d, flat floor: 15 copies of a 1000-grain tile settled in "
               "%.1f sqrt(d/g) (%ld steps, %.0f s wall, 1 thread) to KE/grain %.2g m g d\n",
@@ -435,22 +566,7 @@ int run_full(const EngineOptions& e) {
                 (hwm - kb0) * 1024.0 / 30000.0, bytes, static_cast<double>(nl.pair_count()) / n, inner);
   }
 
-  // ---- scaling 1e3 .. 1e5 (3D W = 5d, tiles of a settled 1000-grain bed)
-  const System& tile = tile3;
-  const System& tileq = tile2;
-  std::printf("\nscaling (settled tiles of 1000 grains, 1 thread, median of 3):\n%10s %14s %14s\n", "N",
-              "3D ns/p-step", "q2D ns/p-step");
-  for (int tiles : {1, 3, 10, 30, 100}) {
-    std::vector<double> a, b;
-    const long st = std::max(50L, 200000L / (1000L * tiles));
-    for (int r = 0; r < 3; ++r) {
-      System s = tiled(tile, tiles);
-      a.push_back(time_steps(s, e, 1, st));
-      System q = tiled(tileq, tiles);
-      b.push_back(time_steps(q, e, 1, st));
-    }
-    std::printf("%10d %14.2f %14.2f\n", 1000 * tiles, median(a), median(b));
-  }
+  scaling_table(tile3, tile2, e, 1000000, 5);
   return 0;
 }
 
@@ -465,6 +581,8 @@ int main(int argc, char** argv) {
     double inner_skin = -1;  // < 0: the engine's default
     bool print_blocks = false;
     int force_pass = 0;
+    long scaling = 0;
+    int rounds = 5;
     BenchOptions opt;
     using Form = EngineOptions::Form;
     for (int a = 1; a < argc; ++a) {
@@ -494,12 +612,18 @@ int main(int argc, char** argv) {
       else if (k == "--units") opt.units = std::stoi(val());  // (System::set_work_units refuses what it cannot use)
       else if (k == "--write-profile") profile = val();
       else if (k == "--force-pass") force_pass = std::max(1, std::stoi(val()));
+      else if (k == "--scaling") {
+        scaling = std::stol(val());
+        if (scaling < 1000) throw sedrans::InputError("--scaling " + std::to_string(scaling) + " (at least 1000 grains)");
+      }
+      else if (k == "--rounds") rounds = std::max(1, std::stoi(val()));
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --reference, --no-avx512, --kick-drift-avx2, --unfused, --check-inner, --row-prefetch, --no-row-prefetch, --copies K, --units S, --force-pass CALLS, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --reference, --no-avx512, --kick-drift-avx2, --unfused, --check-inner, --row-prefetch, --no-row-prefetch, --copies K, --units S, --force-pass CALLS, --scaling MAX_GRAINS, --rounds R, --write-profile PATH)");
     }
     if (profile.empty()) print_machine(opt.engine);
     if (!time_file.empty()) return run_time_mode(opt, time_file, steps, threads, blocks, inner_skin, print_blocks, force_pass);
     if (!profile.empty()) return run_profile_mode(profile);
+    if (scaling > 0) return run_scaling_mode(opt.engine, static_cast<std::size_t>(scaling), rounds);
     return run_full(opt.engine);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sedrans_bench: %s\n", e.what());

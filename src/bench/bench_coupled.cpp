@@ -12,9 +12,11 @@
 // `time` sqrt(d/g) are timed. Printed per regime: wall time per simulated
 // sqrt(d/g), the share in the fluid solve, in the per-grain fluid forces and
 // in the DEM, neighbour-list rebuilds per 1000 steps, ns per particle-step
-// all-in, and the projected wall time of the paper's run (1000 sqrt(d/g)),
-// whose target is 10 minutes on one core.
+// all-in, the process CPU time per sqrt(d/g), and the projected wall time of
+// the paper's run (1000 sqrt(d/g)) with that thread count, whose target is
+// 5 minutes with 2 threads.
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -39,6 +41,12 @@ std::string loadavg() {
   std::fclose(f);
   std::string s = ok ? std::string(buf) : "n/a";
   return s.substr(0, s.find(' ', s.find(' ', s.find(' ') + 1) + 1));  // 1, 5, 15 min
+}
+
+double cpu_now() {  // process CPU time, all threads summed
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 double now() {
@@ -98,9 +106,9 @@ void run_regime(const std::string& name, const scene::TransportCase& c, const sc
   solver.run(o.spin, 0, {});
   const auto s0 = solver.stats();
   const long b0 = sys.neighbor_list().builds, n0 = sys.step_count(), ib0 = sys.neighbor_list().inner_builds;
-  const double t0 = now();
+  const double t0 = now(), c0 = cpu_now();
   solver.run(o.time, 0, {});
-  const double wall = now() - t0;
+  const double wall = now() - t0, cpu = cpu_now() - c0;
   const auto s1 = solver.stats();
   const long steps = sys.step_count() - n0, builds = sys.neighbor_list().builds - b0;
   const long inner_builds = sys.neighbor_list().inner_builds - ib0;
@@ -126,8 +134,10 @@ void run_regime(const std::string& name, const scene::TransportCase& c, const sc
               static_cast<double>(sys.contact_count()) / grains);
   std::printf("  load average (1/5/15 min) at the end: %s (this machine has %u hardware threads)\n", loadavg().c_str(),
               std::thread::hardware_concurrency());
-  std::printf("  paper_run_minutes         %.1f  (1000 sqrt(d/g) at %0.f grains; target 10)\n", per_unit * 1000.0 / 60.0,
-              grains);
+  std::printf("  cpu_s_per_time_unit       %.3f  (process CPU time, %d thread(s) summed)\n", cpu / o.time, o.threads);
+  std::printf("  paper_run_minutes         %.1f  (predicted wall time of 1000 sqrt(d/g) at %.0f grains with %d thread(s), "
+              "the bed's preparation left out; target 5 with 2 threads)\n",
+              per_unit * 1000.0 / 60.0, grains, o.threads);
 }
 
 }  // namespace

@@ -371,6 +371,10 @@ Job prepare_transport(const Scene& s) {
         diagnostics::TransportDiagnostics::write(out, res, solver, sum);
       } catch (const NumericalError& e) {
         if (!opt.quiet) std::cerr << "sedrans: outputs so far not written (" << e.what() << ")\n";
+        // the cost so far still (what a timed window of a run reads)
+        const auto& cost = solver.stats();
+        sum.set("fluid_wall_s", cost.fluid_wall_s);
+        sum.set("dem_wall_s", cost.dem_wall_s);
       }
     }
     sum.set("s", c.flow.s);

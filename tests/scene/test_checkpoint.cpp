@@ -236,6 +236,11 @@ BOOST_AUTO_TEST_CASE(resumed_run_is_bit_identical_and_bad_checkpoints_are_refuse
   const auto sb = scene::run_scene(sc, ob);
   BOOST_TEST(!complete(sb));
   BOOST_REQUIRE(fs::exists(root / "b" / "checkpoint.bin"));
+  {  // a stopped run reports its cost so far, whether or not its outputs so far could be written
+    const std::string stopped = slurp(root / "b" / "summary.json");
+    BOOST_TEST(has(stopped, "\"dem_wall_s\""), stopped);
+    BOOST_TEST(has(stopped, "\"fluid_wall_s\""), stopped);
+  }
   fs::copy_file(root / "b" / "checkpoint.bin", root / "b_checkpoint_at_1.5.bin");
   BOOST_TEST(complete(resume(root / "b")));
   // C: a blow-up at t = 2.5 keeps the checkpoint of t = 2; resuming from it
