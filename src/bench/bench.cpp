@@ -5,6 +5,10 @@
 //   sedrans_bench --scaling N [--rounds R]
 //                                      the scaling table alone, up to N grains (1e6: the
 //                                      full table's), R timed blocks per bed (default 5)
+//   sedrans_bench --order-study [--rounds R]
+//                                      the 1e6-grain wide 3D bed in other cell orders
+//                                      (y-strips, Morton) against the engine's, and the
+//                                      1e6-grain strip: ratios to the 1e4-grain bed
 //   sedrans_bench --time FILE [--steps N] [--threads T] [--blocks B]
 //                                      time N steps of the bed in a LAMMPS data file
 //                                      (the peer scene: used by validation/perf/run_peers.sh);
@@ -44,6 +48,8 @@
 //
 // Timings are medians of interleaved repeats (the machine is shared).
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -371,6 +377,83 @@ int run_profile_mode(const std::string& path) {
   return 0;
 }
 
+System peer_tile(BedReport* rep);
+
+// The grains of `src` (at rest, no contact history) in another memory
+// order of the cells (size c = 2 r_max + skin, as the engine's), for
+// sedrans_bench --order-study: strip_cells > 0: the (x, y) plane cut into
+// strips of that many cells along y, each ordered by (x-column, z-slab, y)
+// (a strip as wide as the box: the engine's order); 0: the (x, y) columns
+// in Morton (Z-curve) order, z within a column.
+enum class CellOrder { strips, morton };
+System reordered(const System& src, CellOrder how, std::uint64_t strip_cells) {
+  const Particles& p = src.particles();
+  const double c = 2.0 * p.max_radius() + src.neighbor_list().skin;
+  std::vector<std::array<std::uint64_t, 4>> key(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto ix = static_cast<std::uint64_t>(std::max(0.0, std::floor(p.pos[i].x / c)));
+    const auto iz = static_cast<std::uint64_t>(std::max(0.0, std::floor(p.pos[i].z / c + 1e3)));
+    const auto iy = static_cast<std::uint64_t>(std::max(0.0, std::floor(p.pos[i].y / c)));
+    if (how == CellOrder::morton) {
+      std::uint64_t m = 0;
+      for (int b = 0; b < 21; ++b) m |= ((ix >> b) & 1u) << (2 * b) | ((iy >> b) & 1u) << (2 * b + 1);
+      key[i] = {m, iz, 0, 0};
+    } else {
+      key[i] = {iy / strip_cells, ix, iz, iy % strip_cells};
+    }
+  }
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return key[a] < key[b]; });
+  System sys(src.domain(), src.contact(), src.dt());
+  for (std::size_t i : order) sys.add({p.pos[i].x, p.pos[i].y, p.pos[i].z}, 2 * p.pos[i].r, {}, {}, p.fixed[i]);
+  return sys;
+}
+
+// sedrans_bench --order-study: the 1e6-grain wide 3D bed of the scaling
+// table (267 x 250 d) in other cell orders, and the 1e6-grain strip; each
+// timed in `rounds` blocks of 20 whole steps and of 4 force evaluations
+// (ForcePassProbe), each right after the same on the 1e4-grain wide bed;
+// printed: the medians of the ratios (steps: of CPU times).
+int run_order_study(const EngineOptions& e, int rounds) {
+  BedReport rep;
+  const System tile3 = peer_tile(&rep);
+  System ref = tiled(tile3, 2, 5);
+  std::vector<System> beds;
+  std::vector<std::string> names;
+  {
+    const System w = tiled(tile3, 20, 50);
+    beds.push_back(reordered(w, CellOrder::strips, std::uint64_t{1} << 40));
+    names.emplace_back("wide, (x, z, y) cells (boxes under 32 columns)");
+    beds.push_back(reordered(w, CellOrder::strips, 16));
+    names.emplace_back("wide, y-strips of 16 cells");
+    beds.push_back(reordered(w, CellOrder::strips, 4));
+    names.emplace_back("wide, y-strips of 4 cells");
+    beds.push_back(reordered(w, CellOrder::morton, 0));
+    names.emplace_back("wide, Morton order of columns (the engine)");
+  }
+  beds.push_back(tiled(tile3, 1000));
+  names.emplace_back("strip 13333 x 5 d (the engine's order)");
+  double c;
+  time_steps(ref, e, 1, 1000, &c);
+  for (auto& b : beds) time_steps(b, e, 1, 20, &c);
+  std::vector<std::vector<double>> step_ratio(beds.size()), force_ratio(beds.size());
+  for (int r = 0; r < rounds; ++r)
+    for (std::size_t k = 0; k < beds.size(); ++k) {
+      double c_ref, c_bed;
+      time_steps(ref, e, 1, 1000, &c_ref);
+      time_steps(beds[k], e, 1, 20, &c_bed);
+      step_ratio[k].push_back(c_bed / c_ref);
+      const double f_ref = sedrans::dem::ForcePassProbe::ns_per_grain(ref, 200);
+      force_ratio[k].push_back(sedrans::dem::ForcePassProbe::ns_per_grain(beds[k], 4) / f_ref);
+    }
+  std::printf("1e6-grain 3D beds against the 1e4-grain wide bed (1 thread, medians of %d paired blocks):\n", rounds);
+  std::printf("%-44s %12s %18s\n", "order", "steps (CPU)", "force pass (wall)");
+  for (std::size_t k = 0; k < beds.size(); ++k)
+    std::printf("%-44s %12.3f %18.3f\n", names[k].c_str(), median(step_ratio[k]), median(force_ratio[k]));
+  return 0;
+}
+
 // Engine data of a system [bytes per grain]: the grain arrays, both list
 // levels and the floor history (2 doubles per grain).
 double engine_bytes_per_grain(const System& s) {
@@ -582,6 +665,7 @@ int main(int argc, char** argv) {
     bool print_blocks = false;
     int force_pass = 0;
     long scaling = 0;
+    bool order_study = false;
     int rounds = 5;
     BenchOptions opt;
     using Form = EngineOptions::Form;
@@ -617,12 +701,14 @@ int main(int argc, char** argv) {
         if (scaling < 1000) throw sedrans::InputError("--scaling " + std::to_string(scaling) + " (at least 1000 grains)");
       }
       else if (k == "--rounds") rounds = std::max(1, std::stoi(val()));
+      else if (k == "--order-study") order_study = true;
       else throw sedrans::InputError("sedrans_bench: unknown option '" + k +
-                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --reference, --no-avx512, --kick-drift-avx2, --unfused, --check-inner, --row-prefetch, --no-row-prefetch, --copies K, --units S, --force-pass CALLS, --scaling MAX_GRAINS, --rounds R, --write-profile PATH)");
+                                     "' (allowed: --time FILE|quasi2d, --steps N, --threads T, --blocks B, --inner-skin S, --print-blocks, --batched-pairs, --reference, --no-avx512, --kick-drift-avx2, --unfused, --check-inner, --row-prefetch, --no-row-prefetch, --copies K, --units S, --force-pass CALLS, --scaling MAX_GRAINS, --rounds R, --order-study, --write-profile PATH)");
     }
     if (profile.empty()) print_machine(opt.engine);
     if (!time_file.empty()) return run_time_mode(opt, time_file, steps, threads, blocks, inner_skin, print_blocks, force_pass);
     if (!profile.empty()) return run_profile_mode(profile);
+    if (order_study) return run_order_study(opt.engine, rounds);
     if (scaling > 0) return run_scaling_mode(opt.engine, static_cast<std::size_t>(scaling), rounds);
     return run_full(opt.engine);
   } catch (const std::exception& e) {

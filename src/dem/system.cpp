@@ -546,20 +546,38 @@ void System::kick() const {
 }
 
 std::vector<std::size_t> System::spatial_permutation() const {
-  // Order by (x-column, z-slab, y) cell of size ~ 1 d: neighbours end up
-  // close in memory (the rows of the half list reach the next x-column).
+  // Cells of size c ~ 1 d. Boxes narrower than morton_min_columns cells in
+  // y (every quasi-2D box, the peer scene, the channels): ordered by
+  // (x-column, z-slab, y), so that neighbours end up close in memory (the
+  // rows of the half list reach the next x-column). Wider 3D boxes: the
+  // (x, y) columns in Morton (Z-curve) order, z within a column; there an
+  // x-column holds thousands of grains and the Z-curve keeps most
+  // neighbouring columns close (measured with sedrans_bench --order-study:
+  // about 15 % fewer CPU-ns per particle-step on a 1e6-grain 267 x 250 d bed).
   const std::size_t n = p_.size();
-  std::vector<std::uint64_t> key(n);
   const double c = 2.0 * p_.max_radius() + nl_.skin;
+  const bool morton = dom_.is_3d() && dom_.width_y >= morton_min_columns * c;
+  struct Key {
+    std::uint64_t hi, lo;
+  };
+  std::vector<Key> key(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto ix = static_cast<std::uint64_t>(std::max(0.0, std::floor(p_.pos[i].x / c)));
     const auto iy = static_cast<std::uint64_t>(std::max(0.0, std::floor(p_.pos[i].y / c)));
     const auto iz = static_cast<std::uint64_t>(std::max(0.0, std::floor(p_.pos[i].z / c + 1e3)));
-    key[i] = (ix << 40) | (iz << 20) | iy;
+    if (morton) {
+      std::uint64_t m = 0;  // (x, y) bits interleaved, 32 each
+      for (int b = 0; b < 32; ++b) m |= ((ix >> b) & 1u) << (2 * b) | ((iy >> b) & 1u) << (2 * b + 1);
+      key[i] = {m, iz};
+    } else {
+      key[i] = {(ix << 40) | (iz << 20) | iy, 0};
+    }
   }
   std::vector<std::size_t> perm(n);
   std::iota(perm.begin(), perm.end(), 0);
-  std::stable_sort(perm.begin(), perm.end(), [&](auto a, auto b) { return key[a] < key[b]; });
+  std::stable_sort(perm.begin(), perm.end(), [&](auto a, auto b) {
+    return key[a].hi < key[b].hi || (key[a].hi == key[b].hi && key[a].lo < key[b].lo);
+  });
   return perm;
 }
 

@@ -85,6 +85,11 @@ inline constexpr int inner_skin_steps = 10;
 inline constexpr long inner_min_steps = 20;
 inline constexpr int inner_retry_builds = 8;
 
+// Spatial order (sort_spatially, reorder_keep_history): 3D boxes at least
+// this many cells wide in y order their (x, y) columns along a Morton curve,
+// narrower ones by (x-column, z-slab, y) cells (system.cpp).
+inline constexpr double morton_min_columns = 32;
+
 struct ForcePassProbe;  // (sedrans_bench --force-pass: times compute_forces alone)
 
 class System {
