@@ -2,6 +2,8 @@
 
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_fft_halfcomplex.h>
+#include <gsl/gsl_fft_real.h>
 #include <gsl/gsl_fit.h>
 #include <gsl/gsl_matrix.h>
 #include <gsl/gsl_multifit_nlinear.h>
@@ -461,6 +463,62 @@ BatchMeans batch_means(std::span<const double> x, std::size_t n_batches) {
   for (std::size_t k = 0; k + 1 < n_batches; ++k) c1 += (means[k] - b.mean) * (means[k + 1] - b.mean);
   b.lag1 = ss > 0.0 ? c1 / ss : 0.0;
   return b;
+}
+
+// ---- integrated autocorrelation time --------------------------------------
+
+AutocorrelationMean autocorrelation_mean(std::span<const double> x, double c) {
+  constexpr const char* where = "autocorrelation_mean";
+  if (x.size() < 4) bad(where, "series of " + std::to_string(x.size()) + " samples: at least 4 are needed");
+  if (!(c > 0.0) || !std::isfinite(c)) bad(where, "c = " + std::to_string(c) + " is out of range (0, inf)");
+  check_finite(where, "x", x);
+  const std::size_t n = x.size();
+  const double nd = static_cast<double>(n);
+  AutocorrelationMean r;
+  r.mean = std::accumulate(x.begin(), x.end(), 0.0) / nd;
+  // autocovariance by FFT, zero-padded to a power of two >= 2N (no wrap-around)
+  std::size_t m = 1;
+  while (m < 2 * n) m <<= 1;
+  std::vector<double> y(m, 0.0);
+  for (std::size_t i = 0; i < n; ++i) y[i] = x[i] - r.mean;
+  gsl_fft_real_radix2_transform(y.data(), 1, m);
+  // half-complex order: y[0] = Re_0, y[k] = Re_k, y[m-k] = Im_k, y[m/2] = Re_{m/2}
+  y[0] *= y[0];
+  y[m / 2] *= y[m / 2];
+  for (std::size_t k = 1; k < m / 2; ++k) {
+    y[k] = y[k] * y[k] + y[m - k] * y[m - k];
+    y[m - k] = 0.0;
+  }
+  gsl_fft_halfcomplex_radix2_inverse(y.data(), 1, m);  // y[t] = sum_i d_i d_{i+t}
+  const double g0 = y[0] / nd;
+  if (!(g0 > 0.0)) {  // a constant series
+    r.variance = 0.0;
+    r.tau_int = 0.5;
+    r.n_eff = nd;
+    r.window_found = true;
+    return r;
+  }
+  const std::size_t m_max = n / 2;
+  double s = g0, var_mean = g0 / nd, tau = 0.5;
+  std::size_t w = 0;
+  for (std::size_t lag = 1; lag <= m_max; ++lag) {
+    s += 2.0 * y[lag] / nd;
+    const double ld = static_cast<double>(lag);
+    const double k_m = (2.0 * ld + 1.0) - ld * (ld + 1.0) / nd;
+    var_mean = std::max(s, 0.0) / (nd - k_m);
+    tau = nd * var_mean / (2.0 * (g0 + var_mean));
+    w = lag;
+    if (ld >= c * tau) {
+      r.window_found = true;
+      break;
+    }
+  }
+  r.window = w;
+  r.variance = g0 + var_mean;
+  r.tau_int = tau;
+  r.std_error = std::sqrt(var_mean);
+  r.n_eff = tau > 0.0 ? nd / (2.0 * tau) : nd;
+  return r;
 }
 
 }  // namespace sedrans::models

@@ -14,6 +14,10 @@
 //                          lambda = ((1/q) int (z - z-bar)^2 theta dz)^{1/2}
 //                          (section "Transport layer", eq. after figQZ)
 //   batch_means            mean and standard error of a correlated series
+//   autocorrelation_mean   the same from the integrated autocorrelation time
+//                          (Sokal's automatic window, the bias of the
+//                          subtracted mean corrected): the transport
+//                          diagnostics' error bars
 //
 // Source: Duran, Andreotti & Claudin (2012), Phys. Fluids 24, 103306.
 // Units: whatever the inputs carry (paper: t in sqrt(d/g), z in d, q in
@@ -158,5 +162,36 @@ struct BatchMeans {
 // Throws std::invalid_argument for n_batches < 2, series shorter than
 // n_batches, or non-finite samples.
 BatchMeans batch_means(std::span<const double> x, std::size_t n_batches = 20);
+
+// ---- integrated autocorrelation time ---------------------------------------
+
+struct AutocorrelationMean {
+  double mean = 0;       // of all the samples
+  double std_error = 0;  // sqrt(var of the mean) = sqrt(2 tau_int variance / N)
+  double variance = 0;   // of one sample, corrected for the subtracted mean
+  double tau_int = 0;    // integrated autocorrelation time [samples], 1/2 + sum_t rho(t)
+  double n_eff = 0;      // effective independent samples, N / (2 tau_int)
+  std::size_t window = 0;     // the lags summed, M
+  bool window_found = false;  // M >= c tau_int was reached below the largest window N/2;
+                              // false: the series is too short for its own error bar
+                              // (the one given, at M = N/2, is then most likely too small)
+};
+
+// Mean and standard error of a stationary correlated series x_1 .. x_N from
+// its autocovariance (Sokal 1997, "Monte Carlo methods in statistical
+// mechanics", sec. 3; Madras & Sokal 1988): with the sample autocovariances
+// g(t) = (1/N) sum_i (x_i - m)(x_{i+t} - m) and the window M,
+//   var(m) = [g(0) + 2 sum_{t=1..M} g(t)] / (N - K_M),
+//   K_M = (2M + 1) - M (M + 1)/N,
+// where K_M corrects the bias of the sample mean m: E g(t) = (1 - t/N)
+// (C(t) - var(m)) for the true autocovariance C, so the plain sum (divided
+// by N) falls short by var(m) K_M / N, a large part when M is not small
+// against N (a run a few tens of correlation times long). The window is the
+// smallest M with M >= c tau_int(M), tau_int = N var(m) / (2 var(x)) (the
+// automatic window; c = 5 for a nearly exponential autocorrelation: the
+// truncated tail e^-5 of it). The autocovariance comes from an FFT.
+// Throws std::invalid_argument for fewer than 4 samples, c <= 0 or
+// non-finite samples.
+AutocorrelationMean autocorrelation_mean(std::span<const double> x, double c = 5.0);
 
 }  // namespace sedrans::models

@@ -15,18 +15,6 @@ namespace sedrans::diagnostics {
 
 namespace {
 
-Estimate from_batches(const std::vector<double>& x, std::size_t from, int batches) {
-  std::span<const double> s(x.data() + from, x.size() - from);
-  if (s.size() < static_cast<std::size_t>(2 * batches)) {
-    Estimate e;
-    if (!s.empty()) e.value = std::accumulate(s.begin(), s.end(), 0.0) / static_cast<double>(s.size());
-    e.error = NAN;
-    return e;
-  }
-  const auto b = models::batch_means(s, static_cast<std::size_t>(batches));
-  return {b.mean, b.std_error};
-}
-
 Estimate mean_err(const std::vector<double>& v) {
   Estimate e;
   if (v.empty()) return e;
@@ -48,6 +36,25 @@ double surface_of(const std::vector<double>& zc, const std::vector<double>& phi,
 }
 
 }  // namespace
+
+Estimate steady_estimate(const std::vector<double>& t, const std::vector<double>& x, std::size_t from, int batches) {
+  std::span<const double> s(x.data() + from, x.size() - from);
+  Estimate e;
+  if (s.size() < static_cast<std::size_t>(2 * batches) || s.size() < 4) {
+    if (!s.empty()) e.value = std::accumulate(s.begin(), s.end(), 0.0) / static_cast<double>(s.size());
+    e.error = NAN;
+    return e;
+  }
+  const auto a = models::autocorrelation_mean(s);
+  const double dt = (t[x.size() - 1] - t[from]) / static_cast<double>(s.size() - 1);
+  e.value = a.mean;
+  e.error = a.std_error;
+  e.tau_int = a.tau_int * dt;
+  e.n_eff = a.n_eff;
+  e.window_found = a.window_found;
+  e.error_batch_means = models::batch_means(s, static_cast<std::size_t>(batches)).std_error;
+  return e;
+}
 
 TransportDiagnostics::TransportDiagnostics(const coupling::CoupledSolver& s, const TransportSpec& spec, double phi_b0)
     : spec_(spec), phi_b0_(phi_b0), area_(s.area()), t0_(s.system().time()), grid_(s.feedback().grid()) {
@@ -225,14 +232,12 @@ Precision batch_precision(const std::vector<double>& t, const std::vector<double
   const SteadyState ss = detect_steady(t, q, n, batches, alpha);
   p.steady = ss.steady;
   p.t_steady = t[ss.from];
-  const double lag1_crit = 1.645 / std::sqrt(static_cast<double>(batches));
   for (const auto& [name, x] : quantities) {
-    const std::size_t ns = x->size() - ss.from;
     double rel = INFINITY;
-    if (ns >= static_cast<std::size_t>(2 * batches)) {
-      const auto b = models::batch_means(std::span<const double>(x->data() + ss.from, ns), static_cast<std::size_t>(batches));
-      if (b.mean != 0.0 && std::isfinite(b.std_error)) rel = std::fabs(b.std_error / b.mean);
-      if (b.lag1 > lag1_crit) p.correlated = true;
+    const Estimate e = steady_estimate(t, *x, ss.from, batches);
+    if (std::isfinite(e.error)) {
+      if (e.value != 0.0) rel = std::fabs(e.error / e.value);
+      if (!e.window_found) p.correlated = true;
     }
     if (p.worst.empty() || !(rel <= p.worst_rel_error)) {
       p.worst_rel_error = rel;
@@ -276,11 +281,11 @@ TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) 
   const std::size_t from = ss.from;
   r.steady = ss.steady;
   r.t_steady = t_[from];
-  r.q_sat = from_batches(q_, from, spec_.batches);
-  r.n = from_batches(n_, from, spec_.batches);
-  r.u_bar = from_batches(ub_, from, spec_.batches);
-  r.w2 = from_batches(w2_, from, spec_.batches);
-  r.u_1 = from_batches(u1_, from, spec_.batches);
+  r.q_sat = steady_estimate(t_, q_, from, spec_.batches);
+  r.n = steady_estimate(t_, n_, from, spec_.batches);
+  r.u_bar = steady_estimate(t_, ub_, from, spec_.batches);
+  r.w2 = steady_estimate(t_, w2_, from, spec_.batches);
+  r.u_1 = steady_estimate(t_, u1_, from, spec_.batches);
   {
     double ss = 0;
     for (std::size_t i = from; i < u1_.size(); ++i) ss += (u1_[i] - r.u_1.value) * (u1_[i] - r.u_1.value);
@@ -491,15 +496,24 @@ void TransportDiagnostics::write(const std::filesystem::path& dir, const Transpo
     sum.set(k, e.value);
     if (std::isfinite(e.error)) sum.set(k + "_err", e.error);
   };
+  // the time-series scalars: tau_int and n_eff of their error bars
+  auto put_series = [&](const std::string& k, const Estimate& e) {
+    put(k, e);
+    if (std::isfinite(e.tau_int)) sum.set(k + "_tau_int", e.tau_int);
+    if (std::isfinite(e.n_eff)) sum.set(k + "_n_eff", e.n_eff);
+  };
+  sum.set("error_estimator", std::string("autocorrelation_sokal_c5"));
   sum.set("steady", r.steady);
   sum.set("t_steady", r.t_steady);
-  put("q_sat", r.q_sat);
+  put_series("q_sat", r.q_sat);
+  if (std::isfinite(r.q_sat.error_batch_means)) sum.set("q_sat_err_batch_means", r.q_sat.error_batch_means);
+  sum.set("q_sat_err_window_found", r.q_sat.window_found);
   sum.set("q_sat_over_theta_buoyant", r.q_sat.value / (fl.theta * std::sqrt(fl.s - 1.0)));
   put("q_sat_profile", r.q_profile);
-  put("n", r.n);
-  put("u_bar", r.u_bar);
-  put("w2", r.w2);
-  put("u_1d", r.u_1);
+  put_series("n", r.n);
+  put_series("u_bar", r.u_bar);
+  put_series("w2", r.w2);
+  put_series("u_1d", r.u_1);
   sum.set("u_1d_sd", r.u_1_sd);
   put("lambda", r.lambda);
   put("z_bar", r.z_bar);

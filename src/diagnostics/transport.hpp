@@ -15,8 +15,19 @@
 //            fitted with models::fit_expo_decay_nt (ExpoDecaynt).
 // v_p = (d_p/d)^3 weights a polydisperse grain by its volume (V_p = (pi/6) v_p
 // d^3), so q_sat = (pi/6) n u-bar / phi_b holds exactly (qsatnup).
-// Error bars: batch means over the steady part of the run (models::batch_means);
-// profile-derived numbers (lambda, z-bar, z0, tau residual) from the scatter
+// Error bars of the time-series scalars (q_sat, n, u-bar, <w^2>, u_1d): the
+// integrated autocorrelation time of the steady part with Sokal's automatic
+// window and the subtracted mean's bias corrected (models::
+// autocorrelation_mean); summary.json gives it as X_err with X_tau_int
+// [sqrt(d/g)], X_n_eff and, for q_sat, the batch-means error of the same
+// part (q_sat_err_batch_means, the estimator before) and whether the window
+// was found (q_sat_err_window_found; false: the run is shorter than ~10
+// tau_int, too short for its own error bar). Batch means with 10 batches
+// over the steady part of a quick-tier run are shorter than 2 tau_int of
+// the flux (tau_int ~ 12 sqrt(d/g) in water at 2.5 Theta_d): their error
+// bars were 2-3 times too small against an ensemble of seeds (validation/
+// README.md, "Error bars of time averages").
+// Profile-derived numbers (lambda, z-bar, z0, tau residual) from the scatter
 // of the values of the time blocks of the steady part.
 // Steady state (detect_steady): the earliest t_ss in {0.1, 0.2, ..., 0.6} T
 // whose [t_ss, T] passes three tests for q_sat and for n: the means of its
@@ -67,6 +78,11 @@ struct TransportSpec {
 
 struct Estimate {
   double value = 0, error = 0;
+  // time-series scalars: integrated autocorrelation time [sqrt(d/g)],
+  // effective independent samples, and whether the automatic window was found
+  double tau_int = NAN, n_eff = NAN;
+  bool window_found = false;
+  double error_batch_means = NAN;  // the batch-means error of the same samples
 };
 
 struct TransportResults {
@@ -117,21 +133,25 @@ const std::vector<std::string>& target_quantity_names();
 
 // What a check sees: the steady state detected on [0, T] (detect_steady on
 // q_sat and n, as finish() does), and for each target quantity the
-// batch-means estimate over [t_ss, T] with `batches` batches (as in
-// summary.json) and its relative error |err/value|. `met` holds when the
-// steady state is detected, every quantity has a finite error at or below
-// `target`, and the lag-1 autocorrelation of every quantity's batch means is
-// below 1.645/sqrt(batches) (one-sided 5 % for independent batches: a
-// positive correlation means the batches are shorter than the correlation
-// time and the standard error is too small).
+// estimate over [t_ss, T] of summary.json (steady_estimate) and its
+// relative error |err/value|. `met` holds when the steady state is
+// detected, every quantity has a finite error at or below `target`, and the
+// automatic window of every quantity's autocorrelation was found (else the
+// part is shorter than ~10 tau_int and its error bar is not to be trusted:
+// `correlated`).
 struct Precision {
   bool steady = false;
   double t_steady = 0;
   double worst_rel_error = 0;  // the largest relative error of the quantities (inf: undetermined)
   std::string worst;           // the quantity with it
-  bool correlated = false;     // some batch means failed the lag-1 check
+  bool correlated = false;     // some quantity's part is too short for its autocorrelation window
   bool met = false;
 };
+// The estimate of a time-series scalar x over its steady part, samples
+// from .. end of x sampled at t: models::autocorrelation_mean (tau_int in
+// the units of t), with the batch-means error of `batches` batches beside
+// it; error NaN with fewer than 2 batches' worth (2 x batches) of samples.
+Estimate steady_estimate(const std::vector<double>& t, const std::vector<double>& x, std::size_t from, int batches);
 // Only the samples with t <= t_end count (the series as it was at an
 // earlier look).
 Precision batch_precision(const std::vector<double>& t, const std::vector<double>& q, const std::vector<double>& n,
