@@ -495,6 +495,7 @@ AutocorrelationMean autocorrelation_mean(std::span<const double> x, double c) {
     r.variance = 0.0;
     r.tau_int = 0.5;
     r.n_eff = nd;
+    r.dof = nd;
     r.window_found = true;
     return r;
   }
@@ -514,6 +515,7 @@ AutocorrelationMean autocorrelation_mean(std::span<const double> x, double c) {
     }
   }
   r.window = w;
+  r.dof = nd / (2.0 * static_cast<double>(w) + 1.0);
   r.variance = g0 + var_mean;
   r.tau_int = tau;
   r.std_error = std::sqrt(var_mean);

@@ -171,6 +171,11 @@ struct AutocorrelationMean {
   double variance = 0;   // of one sample, corrected for the subtracted mean
   double tau_int = 0;    // integrated autocorrelation time [samples], 1/2 + sum_t rho(t)
   double n_eff = 0;      // effective independent samples, N / (2 tau_int)
+  // Degrees of freedom of the error estimate, N / (2M + 1): the relative
+  // variance of tau_int (and of std_error^2) is 2 (2M + 1)/N (Sokal 1997,
+  // eq. 3.19), that of a chi^2 of nu degrees of freedom over nu is 2/nu; a
+  // 95 % interval is mean +- t_{0.975, dof} std_error.
+  double dof = 0;
   std::size_t window = 0;     // the lags summed, M
   bool window_found = false;  // M >= c tau_int was reached below the largest window N/2;
                               // false: the series is too short for its own error bar

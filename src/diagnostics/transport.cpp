@@ -51,6 +51,7 @@ Estimate steady_estimate(const std::vector<double>& t, const std::vector<double>
   e.error = a.std_error;
   e.tau_int = a.tau_int * dt;
   e.n_eff = a.n_eff;
+  e.dof = a.dof;
   e.window_found = a.window_found;
   e.error_batch_means = models::batch_means(s, static_cast<std::size_t>(batches)).std_error;
   return e;
@@ -508,6 +509,7 @@ void TransportDiagnostics::write(const std::filesystem::path& dir, const Transpo
   put_series("q_sat", r.q_sat);
   if (std::isfinite(r.q_sat.error_batch_means)) sum.set("q_sat_err_batch_means", r.q_sat.error_batch_means);
   sum.set("q_sat_err_window_found", r.q_sat.window_found);
+  if (std::isfinite(r.q_sat.dof)) sum.set("q_sat_err_dof", r.q_sat.dof);
   sum.set("q_sat_over_theta_buoyant", r.q_sat.value / (fl.theta * std::sqrt(fl.s - 1.0)));
   put("q_sat_profile", r.q_profile);
   put_series("n", r.n);

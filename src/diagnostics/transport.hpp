@@ -80,7 +80,7 @@ struct Estimate {
   double value = 0, error = 0;
   // time-series scalars: integrated autocorrelation time [sqrt(d/g)],
   // effective independent samples, and whether the automatic window was found
-  double tau_int = NAN, n_eff = NAN;
+  double tau_int = NAN, n_eff = NAN, dof = NAN;  // dof: of the error estimate (models::AutocorrelationMean)
   bool window_found = false;
   double error_batch_means = NAN;  // the batch-means error of the same samples
 };

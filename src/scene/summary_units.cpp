@@ -65,6 +65,7 @@ const std::map<std::string, std::string>& table() {
       {"w2_tau_int", "sqrt(d/g)"},
       {"u_1d_tau_int", "sqrt(d/g)"},
       {"q_sat_n_eff", "-"},
+      {"q_sat_err_dof", "-"},
       {"n_n_eff", "-"},
       {"u_bar_n_eff", "-"},
       {"w2_n_eff", "-"},

@@ -10,6 +10,7 @@ sedrans_add_boost_test(test_models
     test_roughness.cpp
     test_saturation.cpp
     test_fits.cpp
+    test_mean_error.cpp
     test_conversions.cpp
     test_paper_consistency.cpp
     test_conversions_si.cpp
@@ -17,5 +18,5 @@ sedrans_add_boost_test(test_models
     test_rouse.cpp
     test_turbulent_fluctuations.cpp
   LIBS sedrans_models
-  SUITES drag settling bed bedload saltation roughness saturation fits conversions paper_consistency conversions_si channel rouse turbulent_fluctuations
+  SUITES drag settling bed bedload saltation roughness saturation fits mean_error conversions paper_consistency conversions_si channel rouse turbulent_fluctuations
   LABELS unit)
