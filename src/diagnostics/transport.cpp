@@ -15,6 +15,23 @@ namespace sedrans::diagnostics {
 
 namespace {
 
+// Batch means of x[from..]: the steadiness tests of detect_steady (their
+// critical values are those of the batches' degrees of freedom).
+Estimate from_batches(const std::vector<double>& x, std::size_t from, int batches) {
+  std::span<const double> s(x.data() + from, x.size() - from);
+  if (s.size() < static_cast<std::size_t>(2 * batches)) {
+    Estimate e;
+    if (!s.empty()) e.value = std::accumulate(s.begin(), s.end(), 0.0) / static_cast<double>(s.size());
+    e.error = NAN;
+    return e;
+  }
+  const auto b = models::batch_means(s, static_cast<std::size_t>(batches));
+  Estimate e;
+  e.value = b.mean;
+  e.error = b.std_error;
+  return e;
+}
+
 Estimate mean_err(const std::vector<double>& v) {
   Estimate e;
   if (v.empty()) return e;
@@ -34,6 +51,9 @@ double surface_of(const std::vector<double>& zc, const std::vector<double>& phi,
     if (phi[k - 1] >= lv && phi[k] < lv) return zc[k - 1] + (phi[k - 1] - lv) / (phi[k - 1] - phi[k]) * (zc[k] - zc[k - 1]);
   return zc.front();
 }
+
+// The steady part starts at least this many tau_int after the flow starts.
+constexpr double kTransientTauInt = 4.0;
 
 }  // namespace
 
@@ -195,7 +215,20 @@ SteadyState detect_steady(const std::vector<double>& t, const std::vector<double
         }
       }
     }
-    if (ok) { out.from = i0; out.steady = true; return out; }
+    if (ok) {
+      // The transient from the start of the flow relaxes as the fluctuations
+      // do (their autocorrelation): the steady part begins no earlier than
+      // kTransientTauInt integrated autocorrelation times of q_sat or n
+      // (the longer) after the start, and no later than the half.
+      double tau = 0;
+      const double dt = (t.back() - t[i0]) / static_cast<double>(ns - 1 - i0);
+      for (const auto* x : {&x1, &x2})
+        if (ns - i0 >= 4) tau = std::max(tau, models::autocorrelation_mean(std::span<const double>(x->data() + i0, ns - i0)).tau_int * dt);
+      const auto ig = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), kTransientTauInt * tau) - t.begin());
+      out.from = std::max(i0, std::min(ig, ns / 2));
+      out.steady = true;
+      return out;
+    }
   }
   return out;
 }

@@ -37,7 +37,14 @@
 // trend. Each test is at the Student-t critical value of its degrees of
 // freedom (5 batches a part: 8; 10 batch means: 8) for a false-alarm
 // probability `steady_alpha` over the six tests together (Bonferroni); if
-// none passes, the last half is used and steady = false. (Before: halves and
+// none passes, the last half is used and steady = false. A start that
+// passes is moved, if need be, to 4 integrated autocorrelation times of
+// q_sat or n (the longer, measured on the part) after the flow started
+// (at most to the half): the transient from the start relaxes on the time
+// of the fluctuations, and after 4 tau_int it is e^-4 of its amplitude
+// (in the quick tier's water box, tau_int ~ 12 sqrt(d/g), the tests above
+// let runs of 150 start at 15, and the mean over [15, 150] is 3.3 +- 1.7 %
+// below the long-run mean over 16 beds). (Before: halves and
 // trend only, at a fixed 2 standard errors, i.e. ~8 % tests with so few
 // batches, four of them. On synthetic stationary series of a paper run's
 // length, thresholds of ~2 standard errors lose the first start in about a

@@ -10,8 +10,8 @@
 // keys, the adaptive run is the start of the fixed one, step for step, so
 //  - bias: the mean over seeds of (adaptive - fixed) q_sat, with the
 //    standard error of that mean from the seeds' own scatter: a stopping
-//    rule that picked lucky moments would shift it (claim: within half the
-//    asked-for error, given its error bar);
+//    rule that picked lucky moments would shift it (claim: within 2 % of
+//    q_sat, given its error bar);
 //  - coverage: the adaptive estimate against the fixed run's own later part
 //    [T_stop, T_f] (disjoint samples of the same bed, independent beyond the
 //    correlation time): z = difference / both error bars in quadrature; the
@@ -28,8 +28,10 @@
 // other) tells the error bars of batch means in general from the stopping
 // rule's (INFO).
 //
-// Tiers: quick 4 seeds (T_min = 50, T_f = 150) and 3 Theta, L = 30 d, 450
-// grains; full 10 seeds (T_min = 100, T_f = 400), L = 100 d, 1500 grains.
+// Error bars: models::autocorrelation_mean (summary.json's q_sat_err).
+// Tiers: quick 4 seeds (target 5 %, T_min = 120, T_f = 360) and 3 Theta,
+// L = 30 d, 450 grains; full 10 seeds (target 4 %, T_min = 100, T_f = 400),
+// L = 100 d, 1500 grains.
 #include <atomic>
 #include <cmath>
 #include <functional>
@@ -48,15 +50,27 @@ namespace tr = sedrans::validation::transport;
 using tr::fmt;
 
 namespace {
-// Batch-means estimate of column 1 (q) of a time series over t > t_from.
-validation::MeanErr later_part(const std::vector<std::vector<double>>& ts, double t_from, int batches) {
+// Column 1 (q) of a time series for t_from < t <= t_to.
+std::vector<double> flux_between(const std::vector<std::vector<double>>& ts, double t_from, double t_to) {
   std::vector<double> q;
   for (const auto& r : ts)
-    if (r.size() > 1 && r[0] > t_from + 1e-9) q.push_back(r[1]);
+    if (r.size() > 1 && r[0] > t_from + 1e-9 && r[0] <= t_to + 1e-9) q.push_back(r[1]);
+  return q;
+}
+// Mean of q over (t_from, t_to] of a fixed run, with the error of a part of
+// that length from the autocorrelation of the run's whole steady part
+// (models::autocorrelation_mean: var(mean) = 2 tau_int var(q) / N): a part
+// of a few tau_int is too short to measure its own tau_int, the steady part
+// of the same bed measures it better. NaN below 20 samples.
+validation::MeanErr part_of(const std::vector<std::vector<double>>& ts, double t_steady, double t_from, double t_to) {
+  const auto q = flux_between(ts, t_from, t_to), all = flux_between(ts, t_steady - 1e-9, INFINITY);
   validation::MeanErr m{tr::kNaN, tr::kNaN};
-  if (q.size() < static_cast<std::size_t>(2 * batches)) return m;
-  const auto b = models::batch_means(q, static_cast<std::size_t>(batches));
-  return {b.mean, b.std_error};
+  if (q.size() < 20 || all.size() < 20) return m;
+  const auto a = models::autocorrelation_mean(all);
+  double mean = 0;
+  for (double x : q) mean += x / static_cast<double>(q.size());
+  const double nq = static_cast<double>(q.size());
+  return {mean, std::sqrt(2.0 * std::max(a.tau_int, 0.5) * a.variance / nq)};
 }
 }  // namespace
 
@@ -67,13 +81,24 @@ int main(int argc, char** argv) {
   const double nan = tr::kNaN;
   const std::string scene = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_water.toml";
   const int seeds = full ? 10 : 4;
-  const double length = full ? 100.0 : 30.0, t_fixed = full ? 400.0 : 150.0;
+  // The flux of this box has an integrated autocorrelation time of ~12
+  // sqrt(d/g) (validation/README.md, "Error bars of time averages"): an
+  // error bar needs a steady part of >= 10 tau_int (the automatic window of
+  // models::autocorrelation_mean), so no run stops before ~120 + t_steady,
+  // and the fixed run's later part [t_stop, T_f], the coverage yardstick,
+  // must be as long again. In the quick tier's 30 d box the relative error
+  // of q_sat over 135 sqrt(d/g) is ~5.5 %: the target is 5 % there (4 %
+  // would stop near 300, leaving no later part before T_f).
+  const double length = full ? 100.0 : 30.0, t_fixed = full ? 400.0 : 360.0;
   // The shortest run: two relaxation times of the flux after a change of
   // Theta (~25 sqrt(d/g) in water, validate_saturation), so that the
-  // steady-state test sees the transient of a fresh or a continued start.
-  const double t_min = full ? 100.0 : 50.0;
+  // steady-state test sees the transient of a fresh or a continued start,
+  // and at least 10 tau_int.
+  const double t_min = full ? 100.0 : 120.0;
   const int count = full ? 1500 : 450;
-  const double target = 0.04;  // relative error on q_sat asked for
+  const double target = full ? 0.04 : 0.05;  // relative error on q_sat asked for
+  // |bias| tolerance: 2 % of q_sat in both tiers (half the full tier's target)
+  const double bias_tolerance = 0.02;
   const std::vector<double> sweep{0.5, 0.4, 0.3};
   const std::vector<std::string> box{"grains.length=" + core::format_double(length), "grains.count=" + std::to_string(count)};
   const std::vector<std::string> adaptive{"transport.target_rel_error=" + core::format_double(target),
@@ -142,12 +167,16 @@ int main(int argc, char** argv) {
 
   // ---- part A: bias, coverage, time saved -----------------------------------
   std::vector<double> d, z, t_stop;
-  int met = 0;
+  int met = 0, no_later = 0;
   double wall_fixed = 0, wall_adapt = 0;
   core::Table tab;
   tab.title = "adaptive (target " + fmt(100 * target) + " %) against fixed-length runs, Theta = 0.3, per bed seed";
   tab.columns = {"seed[-]",       "q_fixed[d*sqrt(g*d)]", "q_fixed_err[d*sqrt(g*d)]", "q_adaptive[d*sqrt(g*d)]",
-                 "q_adaptive_err[d*sqrt(g*d)]", "q_later[d*sqrt(g*d)]", "q_later_err[d*sqrt(g*d)]", "t_stop[sqrt(d/g)]"};
+                 "q_adaptive_err[d*sqrt(g*d)]", "q_later[d*sqrt(g*d)]", "q_later_err[d*sqrt(g*d)]", "t_stop[sqrt(d/g)]",
+                 "q_tau_int[sqrt(d/g)]",   "q_n_eff[-]"};
+  tab.comments = {"q_later: the fixed run over [t_stop, T_f] (0 where the adaptive run reached T_f), its error from "
+                  "the fixed run's tau_int and variance (models::autocorrelation_mean of its steady part); q_tau_int, "
+                  "q_n_eff: the adaptive run's"};
   for (int k = 0; k < seeds; ++k) {
     const auto& f = fixed[static_cast<std::size_t>(k)];
     const auto& a = adapt[static_cast<std::size_t>(k)];
@@ -155,12 +184,16 @@ int main(int argc, char** argv) {
     t_stop.push_back(ts);
     met += a.summary.find("stop_reason") && std::get<std::string>(*a.summary.find("stop_reason")) == "target_rel_error";
     d.push_back(a.get("q_sat") - f.get("q_sat"));
-    const auto g = later_part(f.timeseries, ts, 10);
-    z.push_back((a.get("q_sat") - g.mean) / std::hypot(a.get("q_sat_err"), g.err));
+    const auto g = part_of(f.timeseries, f.get("t_steady"), ts, INFINITY);
+    const bool later = std::isfinite(g.mean) && std::isfinite(g.err);  // no later part: the run went to T_f
+    if (later)
+      z.push_back((a.get("q_sat") - g.mean) / std::hypot(a.get("q_sat_err"), g.err));
+    else
+      ++no_later;
     wall_fixed += f.wall_s;
     wall_adapt += a.wall_s;
     tab.rows.push_back({static_cast<double>(k + 1), f.get("q_sat"), f.get("q_sat_err"), a.get("q_sat"), a.get("q_sat_err"),
-                        g.mean, g.err, ts});
+                        later ? g.mean : 0.0, later ? g.err : 0.0, ts, a.get("q_sat_tau_int"), a.get("q_sat_n_eff")});
   }
   drv.write_table("ensemble.dat", tab);
   const auto dm = validation::mean_err(d);
@@ -172,19 +205,26 @@ int main(int argc, char** argv) {
   drv.add({"adaptive stop: CPU saved against the fixed runs (sum of run wall times)", "adaptive / fixed wall",
            wall_adapt / wall_fixed, 0, 0, "", nan, nan, wall_adapt / seeds,
            "fixed " + fmt(wall_fixed) + " s, adaptive " + fmt(wall_adapt) + " s over " + std::to_string(seeds) + " seeds"});
-  // Tolerance: half the asked-for relative error. A rule that selected lucky
+  // Tolerance: 2 % (half the full tier's target). A rule that selected lucky
   // batches stops where the running mean sits low (or high) with a small
   // scatter; its shift would be a sizeable fraction of the target.
+  // With an error bar of the bias at or above its tolerance, neither verdict
+  // means anything (a true bias of 0 and one of the tolerance are within one
+  // error bar): the row is undetermined, informative (INFO); the full tier's
+  // ten seeds and longer runs decide it.
+  const bool bias_undetermined = !(dm.err / qf.mean < bias_tolerance);
   drv.add({"adaptive q_sat is unbiased against the long fixed runs of the same beds: |mean(adaptive - fixed)| / q_sat",
            "|bias| / q_sat", std::fabs(dm.mean) / qf.mean, dm.err / qf.mean, 0, "fixed-length runs (same seeds)", nan,
-           0.5 * target, wall_adapt / seeds,
-           "mean difference " + fmt(dm.mean, 3) + " +- " + fmt(dm.err, 2) + " (standard error from the " +
-               std::to_string(seeds) + " seeds' scatter of the paired differences); tolerance half the target " +
-               fmt(100 * target) + " %",
+           bias_undetermined ? nan : bias_tolerance, wall_adapt / seeds,
+           std::string(bias_undetermined ? "undetermined: its error bar is at or above the tolerance with " +
+                                               std::to_string(seeds) + " seeds; " : "") +
+               "mean difference " + fmt(dm.mean, 3) + " +- " + fmt(dm.err, 2) + " (standard error from the " +
+               std::to_string(seeds) + " seeds' scatter of the paired differences); tolerance " + fmt(100 * bias_tolerance) +
+               " % (target " + fmt(100 * target) + " %)",
            true});
   double z2 = 0;
   for (double x : z) z2 += x * x;
-  const double zrms = std::sqrt(z2 / static_cast<double>(z.size()));
+  const double zrms = z.empty() ? nan : std::sqrt(z2 / static_cast<double>(z.size()));
   // rms z of n standard normals: sqrt(chi2_n / n); its sd ~ 1/sqrt(2 n).
   drv.add({"adaptive error bar covers the scatter: rms of (adaptive - fixed run's later part) / both error bars",
            "rms z", zrms, 1.0 / std::sqrt(2.0 * static_cast<double>(z.size())), 0,
@@ -193,7 +233,8 @@ int main(int argc, char** argv) {
              std::string s;
              for (double x : z) s += " " + fmt(x, 2);
              return s;
-           }() + "; tolerance 2: the error bar within a factor 2 of the scatter",
+           }() + "; tolerance 2: the error bar within a factor 2 of the scatter" +
+               (no_later ? "; " + std::to_string(no_later) + " seed(s) without a later part (stopped at T_f), left out" : ""),
            true});
   {
     // the fixed runs' halves of their steady part against each other: the
@@ -202,17 +243,15 @@ int main(int argc, char** argv) {
     std::string zs;
     for (const auto& f : fixed) {
       const double ts0 = f.get("t_steady"), mid = 0.5 * (ts0 + t_fixed);
-      std::vector<std::vector<double>> first;
-      for (const auto& r : f.timeseries)
-        if (r[0] <= mid) first.push_back(r);
-      const auto a = later_part(first, ts0 - 1e-9, 10), b = later_part(f.timeseries, mid, 10);
+      const auto a = part_of(f.timeseries, ts0, ts0 - 1e-9, mid), b = part_of(f.timeseries, ts0, mid, INFINITY);
       const double zz = (a.mean - b.mean) / std::hypot(a.err, b.err);
       h2 += zz * zz;
       zs += " " + fmt(zz, 2);
     }
     drv.add({"fixed runs: rms of (first half - second half of the steady part) / both error bars (no stopping rule)",
              "rms z", std::sqrt(h2 / static_cast<double>(fixed.size())), 0, 0, "", nan, nan, wall_fixed / seeds,
-             "z per seed:" + zs + "; ~1 when batch means give honest error bars at this run length"});
+             "z per seed:" + zs + "; errors of each half from the run's tau_int and variance; ~1 when they are honest "
+             "at this run length"});
   }
   {
     // across beds: the seed-to-seed spread includes the packing of each bed
