@@ -161,6 +161,52 @@ BOOST_AUTO_TEST_CASE(steady_part_after_a_transient_is_unbiased_and_a_drift_is_re
   BOOST_TEST(drift_steady <= 1);
 }
 
+BOOST_AUTO_TEST_CASE(steady_part_starts_after_four_tau_int) {
+  // A relaxation from half the final value on the fluctuations' own time
+  // (tau = 20, AR(1) noise with tau = 20, sd 0.02) over a run of 250: the
+  // first candidate start (0.1 T = 25) can pass the steadiness tests with
+  // the transient still at 29 % of its amplitude; the steady part begins at
+  // >= 4 tau_int (~80), and the means of the parts so chosen are unbiased
+  // against the truth within their error bars over 40 replicas, while
+  // those from 0.1 T are low.
+  int late = 0;
+  double z_guard = 0, z_early = 0, start = 0;
+  const int reps = 40;
+  for (unsigned seed = 1; seed <= static_cast<unsigned>(reps); ++seed) {
+    std::mt19937_64 rng(5000 + seed);
+    std::normal_distribution<double> xi(0.0, 1.0);
+    const double dt = 0.05, tau = 20.0, rho = std::exp(-dt / tau), kick = std::sqrt(1.0 - rho * rho) * 0.02;
+    std::vector<double> t, qa, qb;
+    double na = 0.02 * xi(rng), nb = 0.02 * xi(rng);
+    for (int k = 1; k <= 5000; ++k) {
+      na = rho * na + kick * xi(rng);
+      nb = rho * nb + kick * xi(rng);
+      t.push_back(dt * k);
+      const double m = 1.0 - 0.5 * std::exp(-dt * k / tau);
+      qa.push_back(m + na);
+      qb.push_back(m + nb);
+    }
+    const auto d = diagnostics::detect_steady(t, qa, qb, 10, 0.05);
+    const auto e = diagnostics::steady_estimate(t, qa, d.from, 10);
+    // (the guard's tau_int is measured on the part the tests passed, with a
+    // scatter of ~30 %: at least 2 true correlation times in 90 % of the
+    // replicas, 3 on average)
+    if (d.steady) late += t[d.from] >= 2.0 * tau ? 1 : 0;
+    start += t[d.from] / reps;
+    z_guard += (e.value - 1.0) / e.error / reps;
+    const auto i10 = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), 25.0) - t.begin());
+    const auto e10 = diagnostics::steady_estimate(t, qa, i10, 10);
+    z_early += (e10.value - 1.0) / e10.error / reps;
+  }
+  BOOST_TEST_MESSAGE("transient on the fluctuations' time: start >= 2 tau in " << late << " of " << reps << ", mean start " << start
+                     << "; mean z from the steady start " << z_guard << ", from 0.1 T " << z_early);
+  BOOST_TEST(late >= reps * 9 / 10);
+  BOOST_TEST(start >= 3.0 * 20.0);
+  // the mean z of unbiased parts is 0 +- 1/sqrt(40) = 0.16
+  BOOST_TEST(std::fabs(z_guard) < 0.5);
+  BOOST_TEST(z_early < -0.5);
+}
+
 // Stop at the error asked for (transport.target_rel_error): the runner's
 // rule (diagnostics::target_reached at the looks of target_check_times)
 // applied to the synthetic series above. The error of the mean of AR(1)
@@ -172,14 +218,14 @@ struct Stopped {
   double t_stop = 0, value = 0, error = 0;
   bool met = false;
 };
-// The estimate of finish() (detect_steady, 10 batch means) on [0, T].
+// The estimate of finish() (detect_steady, steady_estimate) on [0, T].
 Stopped estimate_at(const Series& s, double T) {
   const auto n = static_cast<std::size_t>(std::upper_bound(s.t.begin(), s.t.end(), T + 1e-9) - s.t.begin());
   const std::vector<double> t(s.t.begin(), s.t.begin() + static_cast<long>(n)), a(s.a.begin(), s.a.begin() + static_cast<long>(n)),
       b(s.b.begin(), s.b.begin() + static_cast<long>(n));
   const auto d = diagnostics::detect_steady(t, a, b, 10, 0.05);
-  const auto bm = models::batch_means(std::span<const double>(a.data() + d.from, a.size() - d.from), 10);
-  return {T, bm.mean, bm.std_error, false};
+  const auto e = diagnostics::steady_estimate(t, a, d.from, 10);
+  return {T, e.value, e.error, false};
 }
 Stopped adaptive_stop(const Series& s, double target, double t_min, double t_max) {
   const auto looks = diagnostics::target_check_times(t_min, t_max);
@@ -231,14 +277,23 @@ BOOST_AUTO_TEST_CASE(target_checks_are_geometric_between_min_and_max) {
   BOOST_TEST(diagnostics::target_check_times(100.0, 100.0).empty());
 }
 
-BOOST_AUTO_TEST_CASE(precision_is_the_relative_batch_means_error_of_the_steady_part) {
+BOOST_AUTO_TEST_CASE(precision_is_the_relative_error_of_the_steady_part) {
   const auto s = synthetic(7, [](double) { return 1.0; });
   const auto d = diagnostics::detect_steady(s.t, s.a, s.b, 10, 0.05);
-  const auto bm = models::batch_means(std::span<const double>(s.a.data() + d.from, s.a.size() - d.from), 10);
+  const auto e = diagnostics::steady_estimate(s.t, s.a, d.from, 10);
   const auto p = diagnostics::batch_precision(s.t, s.a, s.b, {{"q_sat", &s.a}, {"n", &s.b}}, 10, 0.05, 1.0);
   BOOST_TEST(p.steady == d.steady);
   BOOST_TEST(p.t_steady == s.t[d.from]);
-  BOOST_TEST(p.worst_rel_error >= bm.std_error / bm.mean * (1 - 1e-12));
+  BOOST_TEST(p.worst_rel_error >= e.error / e.value * (1 - 1e-12));
+  // the estimate is models::autocorrelation_mean of the steady part, tau_int in time units
+  const auto ac = models::autocorrelation_mean(std::span<const double>(s.a.data() + d.from, s.a.size() - d.from));
+  BOOST_TEST(e.error == ac.std_error);
+  BOOST_TEST(e.tau_int == ac.tau_int * 0.05, tt::tolerance(1e-9));
+  // the series' correlation time, within three of its statistical errors
+  // sqrt(2 (2M + 1)/N) (Sokal 1997, eq. 3.19; ~30 % here)
+  const double rel = std::sqrt(2.0 * (2.0 * static_cast<double>(ac.window) + 1.0) / static_cast<double>(s.a.size() - d.from));
+  BOOST_TEST(e.tau_int == 5.0, tt::tolerance(3.0 * rel));
+  BOOST_TEST(e.window_found);
   BOOST_TEST(p.met == (d.steady && !p.correlated));
   // the expected error of a mean of AR(1) noise: sd sqrt(2 tau / T) (tau << T)
   const double T = s.t.back() - p.t_steady;
