@@ -219,11 +219,18 @@ SteadyState detect_steady(const std::vector<double>& t, const std::vector<double
       // The transient from the start of the flow relaxes as the fluctuations
       // do (their autocorrelation): the steady part begins no earlier than
       // kTransientTauInt integrated autocorrelation times of q_sat or n
-      // (the longer) after the start, and no later than the half.
+      // (the longer) after the start, and no later than the half. A tau_int
+      // whose window is not found (a part shorter than ~10 tau_int, or a
+      // slow drift the tests let through) moves nothing: cutting on it would
+      // keep a shorter part whose error bar hides the drift; the error bar
+      // of the whole part, large and flagged (window_found false), shows it.
       double tau = 0;
       const double dt = (t.back() - t[i0]) / static_cast<double>(ns - 1 - i0);
       for (const auto* x : {&x1, &x2})
-        if (ns - i0 >= 4) tau = std::max(tau, models::autocorrelation_mean(std::span<const double>(x->data() + i0, ns - i0)).tau_int * dt);
+        if (ns - i0 >= 4) {
+          const auto ac = models::autocorrelation_mean(std::span<const double>(x->data() + i0, ns - i0));
+          if (ac.window_found) tau = std::max(tau, ac.tau_int * dt);
+        }
       const auto ig = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), kTransientTauInt * tau) - t.begin());
       out.from = std::max(i0, std::min(ig, ns / 2));
       out.steady = true;

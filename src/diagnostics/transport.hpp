@@ -40,7 +40,8 @@
 // none passes, the last half is used and steady = false. A start that
 // passes is moved, if need be, to 4 integrated autocorrelation times of
 // q_sat or n (the longer, measured on the part) after the flow started
-// (at most to the half): the transient from the start relaxes on the time
+// (at most to the half; not where that tau_int's window is not found): the
+// transient from the start relaxes on the time
 // of the fluctuations, and after 4 tau_int it is e^-4 of its amplitude
 // (in the quick tier's water box, tau_int ~ 12 sqrt(d/g), the tests above
 // let runs of 150 start at 15, and the mean over [15, 150] is 3.3 +- 1.7 %
