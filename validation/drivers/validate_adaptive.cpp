@@ -260,7 +260,7 @@ int main(int argc, char** argv) {
     drv.add({"adaptive runs: seed-to-seed spread of q_sat over the mean error bar (beds differ)", "sd / error bar", sd / eb, 0,
              0, "", nan, nan, wall_adapt / seeds,
              "the spread between beds includes each bed's own packing (validate_sensitivity's yardstick), beyond one run's "
-             "batch-means error"});
+             "error bar"});
   }
   drv.add_figure("adaptive_ensemble",
                  "q_sat per bed seed at Theta = 0.3: fixed runs of " + fmt(t_fixed) + " sqrt(d/g), the adaptive runs (target " +
