@@ -73,7 +73,7 @@ struct TransportSpec {
   double duration = 100.0;        // run length [sqrt(d/g)] (sets the time blocks)
   double sample_interval = 0.05;  // [sqrt(d/g)] between samples
   int blocks = 20;                // time blocks of the profile averages
-  int batches = 10;               // batch means of the time series
+  int batches = 10;               // batches of the steadiness tests (and of q_sat_err_batch_means)
   double steady_alpha = 0.05;     // false-alarm probability of the steadiness tests together
   double exchange_start = -1.0;   // t_E [sqrt(d/g)]; < 0: 0.4 duration
   double exchange_speed = 0.5;    // [sqrt(g d)] (paper: sqrt(g d)/2)

@@ -137,7 +137,7 @@ const std::vector<SectionSpec>& section_specs() {
                        "with target_rel_error: the longest run (stop_reason max_duration); -1: duration", true)),
         real("sample_interval", "sqrt(d/g)", "0.05", 1e-4, 100.0, "time between diagnostic samples"),
         integer("blocks", "-", "20", 2, 1000, "time blocks of the profile averages (error bars of lambda, z0)"),
-        integer("batches", "-", "10", 2, 1000, "batch-means batches of the time series"),
+        integer("batches", "-", "10", 2, 1000, "batches of the steady-state tests and of q_sat_err_batch_means (error bars: tau_int)"),
         automatic(real("exchange_start", "sqrt(d/g)", "-1.0", 0.0, 1e6, "t_E of the exchange ensemble (figExt); -1: 0.4 duration")),
         automatic(real("log_z_min", "d", "-1.0", 0.0, 1e6, "bottom of the log region for z0; -1: max(20 d, 3 x transport-layer top)", true)),
         automatic(real("log_z_max", "d", "-1.0", 0.0, 1e7, "top of the log region for z0; -1: 10 log_z_min", true)),
