@@ -348,12 +348,18 @@ int main(int argc, char** argv) {
                "a lambda near the paper's own lower end d/2 sits on the boundary",
            true});
   // large-s slope of lambda(s)
-  std::vector<double> ls, ll;
+  std::vector<double> ls, ll, lr;  // lr: relative error of lambda (the error of ln lambda)
   for (const auto& p : pts)
-    if (p.s >= (full ? 100.0 : 10.0) && p.lambda2 > 0) { ls.push_back(std::log(p.s)); ll.push_back(std::log(p.lambda2)); }
+    if (p.s >= (full ? 100.0 : 10.0) && p.lambda2 > 0) {
+      ls.push_back(std::log(p.s));
+      ll.push_back(std::log(p.lambda2));
+      lr.push_back(fin(p.lambda2_err) / p.lambda2);
+    }
   double slope = kNaN, slope_err = 0;
   if (ls.size() == 2) {
+    // two points: the slope's error from the two lambdas' errors
     slope = (ll[1] - ll[0]) / (ls[1] - ls[0]);
+    slope_err = std::hypot(lr[0], lr[1]) / std::fabs(ls[1] - ls[0]);
   } else if (ls.size() > 2) {
     const auto f = models::fit_linear(ls, ll);
     slope = f.slope; slope_err = f.slope_err;
