@@ -15,6 +15,8 @@ namespace sedrans::diagnostics {
 
 namespace {
 
+// Batch means of x[from..]: the steadiness tests of detect_steady (their
+// critical values are those of the batches' degrees of freedom).
 Estimate from_batches(const std::vector<double>& x, std::size_t from, int batches) {
   std::span<const double> s(x.data() + from, x.size() - from);
   if (s.size() < static_cast<std::size_t>(2 * batches)) {
@@ -24,7 +26,10 @@ Estimate from_batches(const std::vector<double>& x, std::size_t from, int batche
     return e;
   }
   const auto b = models::batch_means(s, static_cast<std::size_t>(batches));
-  return {b.mean, b.std_error};
+  Estimate e;
+  e.value = b.mean;
+  e.error = b.std_error;
+  return e;
 }
 
 Estimate mean_err(const std::vector<double>& v) {
@@ -47,7 +52,30 @@ double surface_of(const std::vector<double>& zc, const std::vector<double>& phi,
   return zc.front();
 }
 
+// The steady part starts at least this many tau_int after the flow starts.
+constexpr double kTransientTauInt = 4.0;
+
 }  // namespace
+
+Estimate steady_estimate(const std::vector<double>& t, const std::vector<double>& x, std::size_t from, int batches) {
+  std::span<const double> s(x.data() + from, x.size() - from);
+  Estimate e;
+  if (s.size() < static_cast<std::size_t>(2 * batches) || s.size() < 4) {
+    if (!s.empty()) e.value = std::accumulate(s.begin(), s.end(), 0.0) / static_cast<double>(s.size());
+    e.error = NAN;
+    return e;
+  }
+  const auto a = models::autocorrelation_mean(s);
+  const double dt = (t[x.size() - 1] - t[from]) / static_cast<double>(s.size() - 1);
+  e.value = a.mean;
+  e.error = a.std_error;
+  e.tau_int = a.tau_int * dt;
+  e.n_eff = a.n_eff;
+  e.dof = a.dof;
+  e.window_found = a.window_found;
+  e.error_batch_means = models::batch_means(s, static_cast<std::size_t>(batches)).std_error;
+  return e;
+}
 
 TransportDiagnostics::TransportDiagnostics(const coupling::CoupledSolver& s, const TransportSpec& spec, double phi_b0)
     : spec_(spec), phi_b0_(phi_b0), area_(s.area()), t0_(s.system().time()), grid_(s.feedback().grid()) {
@@ -187,7 +215,27 @@ SteadyState detect_steady(const std::vector<double>& t, const std::vector<double
         }
       }
     }
-    if (ok) { out.from = i0; out.steady = true; return out; }
+    if (ok) {
+      // The transient from the start of the flow relaxes as the fluctuations
+      // do (their autocorrelation): the steady part begins no earlier than
+      // kTransientTauInt integrated autocorrelation times of q_sat or n
+      // (the longer) after the start, and no later than the half. A tau_int
+      // whose window is not found (a part shorter than ~10 tau_int, or a
+      // slow drift the tests let through) moves nothing: cutting on it would
+      // keep a shorter part whose error bar hides the drift; the error bar
+      // of the whole part, large and flagged (window_found false), shows it.
+      double tau = 0;
+      const double dt = (t.back() - t[i0]) / static_cast<double>(ns - 1 - i0);
+      for (const auto* x : {&x1, &x2})
+        if (ns - i0 >= 4) {
+          const auto ac = models::autocorrelation_mean(std::span<const double>(x->data() + i0, ns - i0));
+          if (ac.window_found) tau = std::max(tau, ac.tau_int * dt);
+        }
+      const auto ig = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), kTransientTauInt * tau) - t.begin());
+      out.from = std::max(i0, std::min(ig, ns / 2));
+      out.steady = true;
+      return out;
+    }
   }
   return out;
 }
@@ -225,14 +273,12 @@ Precision batch_precision(const std::vector<double>& t, const std::vector<double
   const SteadyState ss = detect_steady(t, q, n, batches, alpha);
   p.steady = ss.steady;
   p.t_steady = t[ss.from];
-  const double lag1_crit = 1.645 / std::sqrt(static_cast<double>(batches));
   for (const auto& [name, x] : quantities) {
-    const std::size_t ns = x->size() - ss.from;
     double rel = INFINITY;
-    if (ns >= static_cast<std::size_t>(2 * batches)) {
-      const auto b = models::batch_means(std::span<const double>(x->data() + ss.from, ns), static_cast<std::size_t>(batches));
-      if (b.mean != 0.0 && std::isfinite(b.std_error)) rel = std::fabs(b.std_error / b.mean);
-      if (b.lag1 > lag1_crit) p.correlated = true;
+    const Estimate e = steady_estimate(t, *x, ss.from, batches);
+    if (std::isfinite(e.error)) {
+      if (e.value != 0.0) rel = std::fabs(e.error / e.value);
+      if (!e.window_found) p.correlated = true;
     }
     if (p.worst.empty() || !(rel <= p.worst_rel_error)) {
       p.worst_rel_error = rel;
@@ -276,11 +322,11 @@ TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) 
   const std::size_t from = ss.from;
   r.steady = ss.steady;
   r.t_steady = t_[from];
-  r.q_sat = from_batches(q_, from, spec_.batches);
-  r.n = from_batches(n_, from, spec_.batches);
-  r.u_bar = from_batches(ub_, from, spec_.batches);
-  r.w2 = from_batches(w2_, from, spec_.batches);
-  r.u_1 = from_batches(u1_, from, spec_.batches);
+  r.q_sat = steady_estimate(t_, q_, from, spec_.batches);
+  r.n = steady_estimate(t_, n_, from, spec_.batches);
+  r.u_bar = steady_estimate(t_, ub_, from, spec_.batches);
+  r.w2 = steady_estimate(t_, w2_, from, spec_.batches);
+  r.u_1 = steady_estimate(t_, u1_, from, spec_.batches);
   {
     double ss = 0;
     for (std::size_t i = from; i < u1_.size(); ++i) ss += (u1_[i] - r.u_1.value) * (u1_[i] - r.u_1.value);
@@ -491,15 +537,25 @@ void TransportDiagnostics::write(const std::filesystem::path& dir, const Transpo
     sum.set(k, e.value);
     if (std::isfinite(e.error)) sum.set(k + "_err", e.error);
   };
+  // the time-series scalars: tau_int and n_eff of their error bars
+  auto put_series = [&](const std::string& k, const Estimate& e) {
+    put(k, e);
+    if (std::isfinite(e.tau_int)) sum.set(k + "_tau_int", e.tau_int);
+    if (std::isfinite(e.n_eff)) sum.set(k + "_n_eff", e.n_eff);
+  };
+  sum.set("error_estimator", std::string("autocorrelation_sokal_c5"));
   sum.set("steady", r.steady);
   sum.set("t_steady", r.t_steady);
-  put("q_sat", r.q_sat);
+  put_series("q_sat", r.q_sat);
+  if (std::isfinite(r.q_sat.error_batch_means)) sum.set("q_sat_err_batch_means", r.q_sat.error_batch_means);
+  sum.set("q_sat_err_window_found", r.q_sat.window_found);
+  if (std::isfinite(r.q_sat.dof)) sum.set("q_sat_err_dof", r.q_sat.dof);
   sum.set("q_sat_over_theta_buoyant", r.q_sat.value / (fl.theta * std::sqrt(fl.s - 1.0)));
   put("q_sat_profile", r.q_profile);
-  put("n", r.n);
-  put("u_bar", r.u_bar);
-  put("w2", r.w2);
-  put("u_1d", r.u_1);
+  put_series("n", r.n);
+  put_series("u_bar", r.u_bar);
+  put_series("w2", r.w2);
+  put_series("u_1d", r.u_1);
   sum.set("u_1d_sd", r.u_1_sd);
   put("lambda", r.lambda);
   put("z_bar", r.z_bar);
