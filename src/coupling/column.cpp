@@ -345,9 +345,9 @@ ColumnSolution CoupledColumn::solve_implicit(const ColumnFeedback& cf, const Col
   // dtau_top/du_m ~ 5e14 (tau_top - 1 = +9.5e-5 and -3.1e-4 at two adjacent
   // x, u_m = 1.2513e-4): the growing mode above z_m, amplified by the stock
   // (it stays as steep with z_m raised 1 to 3 d, above the stock's packing,
-  // so the saltating stock contributes, not its packing alone). Only runs
-  // where the solve would otherwise fail: every solve accepted before is
-  // unchanged.
+  // so the saltating stock contributes, not its packing alone). It runs only
+  // where the secant/bracket solve fails, so a solve that converges there
+  // is not changed by it.
   double u_root = eps * std::sinh(x);
   int refinements = 0;
   bool u_resolved = false;  // the u_m bracket closed to adjacent doubles

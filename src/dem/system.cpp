@@ -552,8 +552,8 @@ std::vector<std::size_t> System::spatial_permutation() const {
   // rows of the half list reach the next x-column). Wider 3D boxes: the
   // (x, y) columns in Morton (Z-curve) order, z within a column; there an
   // x-column holds thousands of grains and the Z-curve keeps most
-  // neighbouring columns close (measured with sedrans_bench --order-study:
-  // about 15 % fewer CPU-ns per particle-step on a 1e6-grain 267 x 250 d bed).
+  // neighbouring columns close (sedrans_bench --order-study compares the
+  // orders; figures in validation/perf/README.md).
   const std::size_t n = p_.size();
   const double c = 2.0 * p_.max_radius() + nl_.skin;
   const bool morton = dom_.is_3d() && dom_.width_y >= morton_min_columns * c;

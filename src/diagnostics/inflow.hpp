@@ -8,7 +8,7 @@
 //   downstream end to the catch zone) along x, one profile per time batch:
 //   q_b(x) = (pi/6) sum_bin (d_p/d)^3 u_x / (phi_b bin W), averaged over the
 //   samples of batch b (defqsatnum per unit bed width, binned in x).
-// - reduce_inflow_profile: the batch profiles -> q(x) with its standard error
+// - make_inflow_profile, fit_lsat_profile: the batch profiles -> q(x) with its standard error
 //   over the batches, the far-field flux (mean over the downstream half), the
 //   entry lengths x_10 and x_50 and the fit of the relaxation above, with a
 //   jackknife error over the batches.
@@ -41,8 +41,9 @@ class InflowSampler {
   std::vector<long> ns_;                  // samples per batch
 };
 
-// q(x) and its reduction (see above). The names of the scalars are those of
-// summary.json (docs/output.md).
+// q(x) and its reduction (see above). summary.json writes these scalars
+// under its own names (l_err as l_sat_err, far_first/far_last as
+// q_far_first/q_far_last, q_sat/q0 as lsat_q_sat/lsat_q0; docs/output.md).
 struct InflowProfile {
   double bin = 0;                        // [d]
   std::vector<double> x, q, q_err;       // bin centres downstream of the strip [d], q and its standard error

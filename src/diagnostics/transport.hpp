@@ -25,7 +25,7 @@
 // tau_int, too short for its own error bar). Batch means with 10 batches
 // over the steady part of a quick-tier run are shorter than 2 tau_int of
 // the flux (tau_int ~ 12 sqrt(d/g) in water at 2.5 Theta_d): their error
-// bars were 2-3 times too small against an ensemble of seeds (validation/
+// bars were about 2.2 times too small against an ensemble of seeds (validation/
 // README.md, "Error bars of time averages").
 // Profile-derived numbers (lambda, z-bar, z0, tau residual) from the scatter
 // of the values of the time blocks of the steady part.

@@ -102,8 +102,7 @@ void run_inflow(const TransportCase& c, const InflowCase& in, const fs::path& ou
   diagnostics::InflowSampler sampler(span, in.bin, in.batches, c.duration);
   // Blow-up detection as in a transport run (non-finite state, deep
   // overlaps, a grain above the column), except the floor: a grain that
-  // falls through the base (seen in the water case, one grain in 3000 over
-  // 270 sqrt(d/g), next to the bed the feeder moves) leaves the growth
+  // falls through the base (next to the bed the feeder moves) leaves the growth
   // region's flux and bed level unchanged; it is counted in summary.json
   // (grains_below_base) instead of stopping the run.
   diagnostics::HealthLimits lim;
@@ -112,7 +111,7 @@ void run_inflow(const TransportCase& c, const InflowCase& in, const fs::path& ou
   for (std::size_t i = 0; i < sys.particles().size(); ++i)
     z_base = std::min(z_base, coupling::dem_access::grain(sys.particles(), i).z);
   const long every = std::max(1L, std::lround(c.diag.sample_interval / sys.dt()));
-  long step = 0;
+  long step = 0, spin_step = 0;
   bool measuring = false;
   double t_start = 0;
   core::Progress progress("inflow s=" + core::format_double(c.flow.s) + " Theta=" + core::format_double(c.flow.theta),
@@ -123,7 +122,16 @@ void run_inflow(const TransportCase& c, const InflowCase& in, const fs::path& ou
   auto observe = [&](const coupling::CoupledSolver& cs) {
     strip.apply(sys);
     if (feeder) feeder->apply(sys);
-    if (!measuring || ++step % every != 0) return;
+    // health and progress in both phases (a blow-up in the spin-up stops the
+    // run too); q(x) only while measuring, on its own step count
+    if (!measuring) {
+      if (++spin_step % every == 0) {
+        diagnostics::check_health(cs.system(), lim);
+        progress.update(cs.system().time() - t0);
+      }
+      return;
+    }
+    if (++step % every != 0) return;
     diagnostics::check_health(cs.system(), lim);
     progress.update(cs.system().time() - t0);
     sampler.sample(cs.system().particles(), strip, cs.system().time() - t_start);

@@ -229,7 +229,7 @@ const std::vector<SectionSpec>& section_specs() {
         real("grain_wall_k", "-", "0.5", 0.01, 10.0,
              "Janssen's ratio K of lateral to vertical stress of grain_wall_mu (0.5: Jaky's 1 - sin 30 deg)"),
     };
-    for (auto& k : ch.keys)  // (added after checkpoints were written; at their defaults the run is unchanged)
+    for (auto& k : ch.keys)  // (out of the scene hash at their defaults: there the run is the one without them)
       if (k.name == "grain_wall_mu" || k.name == "grain_wall_k") k.hashed_at_default = false;
     v.push_back(ch);
 
@@ -298,7 +298,7 @@ const std::vector<SectionSpec>& section_specs() {
                 "at most two layers (2 length width / d^2 grains): the fluid column's shooting loses the resolution "
                 "of double precision under a thicker stock (src/coupling/column.cpp)"),
     };
-    for (auto& k : gr.keys)  // (added after checkpoints were written; at their defaults the run is unchanged)
+    for (auto& k : gr.keys)  // (out of the scene hash at their defaults: there the run is the one without them)
       if (k.name == "bed" || k.name == "stock") k.hashed_at_default = false;
     v.push_back(gr);
 
@@ -366,7 +366,7 @@ const std::vector<SectionSpec>& section_specs() {
              "(1 - phi)^(-n), phi the averaged volume fraction at its centre (Maurin et al. 2015 and Yade's expoRZ: "
              "3.1); 0: none"),
     };
-    for (auto& k : cp.keys)  // (added after checkpoints were written; at its default the run is unchanged)
+    for (auto& k : cp.keys)  // (out of the scene hash at its default: there the run is the one without it)
       if (k.name == "hindrance_exponent" || k.name == "viscous_mesh") k.hashed_at_default = false;
     for (auto& k : closure_keys()) cp.keys.push_back(k);
     v.push_back(cp);

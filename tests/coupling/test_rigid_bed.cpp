@@ -212,12 +212,11 @@ BOOST_AUTO_TEST_CASE(unknown_bed_kind_is_refused_by_name) {
   BOOST_TEST(error_of("[transport]\n[grains]\nbed = \"rigid\"\nstock = -1\n").find("grains.stock") != std::string::npos);
 }
 
-// Two layers of stock (grains.stock = 2 L) kicked off the frozen bed: the
-// stock's dense, slow packing above the column's matching height makes
-// tau_top(u_m) so steep that the shooting parameter x = asinh(u_m/eps) ran
-// out of resolution during the kick's burst (t ~ 2-3 sqrt(d/g); "shooting did
-// not converge" with a collapsed bracket, issue 34); the column now bisects
-// in u_m itself down to adjacent doubles. The run goes through the burst.
+// Two layers of stock (grains.stock = 2 L) kicked off the frozen bed: during
+// the kick's burst (t ~ 2-3 sqrt(d/g)) the saltating stock makes tau_top(u_m)
+// so steep that adjacent values of the shooting parameter x = asinh(u_m/eps)
+// straddle the root; the column's bisection in u_m itself, down to adjacent
+// doubles (src/coupling/column.cpp), carries the run through the burst.
 BOOST_AUTO_TEST_CASE(two_layer_stock_runs_through_the_kick) {
   const fs::path root = fs::temp_directory_path() / ("sedrans_test_rigid_stock_" + std::to_string(::getpid()));
   fs::remove_all(root);

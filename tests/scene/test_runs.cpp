@@ -142,10 +142,10 @@ BOOST_AUTO_TEST_CASE(stopped_and_resumed_runs_with_fluctuations_are_bit_identica
 // resumed is the uninterrupted run to the bit, with each channel option on
 // in turn: none, the walls' friction on the fluid (wall_width, both laws),
 // on the grains (grain_wall_mu), the hindered drag (hindrance_exponent) and
-// the fluctuations, then all of them at 2 threads. The tilt used to be set after
-// the checkpoint's grains were loaded, which marked its forces stale: the
-// first resumed step rebuilt the neighbour list and recomputed the forces,
-// and the runs parted at that step (timeseries.dat of EXP14 differed).
+// the fluctuations, then all of them at 2 threads. The tilt must be set
+// before the checkpoint's grains are loaded: set after, it marks the loaded
+// forces stale, the first resumed step rebuilds the neighbour list and sums
+// the forces in another order, and the runs part at that step.
 BOOST_AUTO_TEST_CASE(stopped_and_resumed_channel_runs_are_bit_identical_with_each_channel_option) {
   TempRoot t("sedrans_test_runs_channel");
   // EXP14's flume shortened: 150 grains on L = 20 d

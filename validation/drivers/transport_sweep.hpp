@@ -116,7 +116,7 @@ TierSetup tier_setup(const Driver& drv, double duration, const std::vector<std::
 double at(const std::vector<std::vector<double>>& t, std::size_t xc, std::size_t yc, double x);
 
 // Weighted linear fit whose standard errors are inflated by sqrt(chi2/dof)
-// when the scatter exceeds the error bars (chi2/dof > 1): batch-means errors
+// when the scatter exceeds the error bars (chi2/dof > 1): autocorrelation errors
 // of short runs underestimate the run-to-run scatter, and a fit must not
 // claim more precision than its residuals show.
 models::LinearFit fit_linear_honest(std::span<const double> x, std::span<const double> y,

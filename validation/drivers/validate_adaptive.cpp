@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
     wall_fixed += f.wall_s;
     wall_adapt += a.wall_s;
     tab.rows.push_back({static_cast<double>(k + 1), f.get("q_sat"), f.get("q_sat_err"), a.get("q_sat"), a.get("q_sat_err"),
-                        later ? g.mean : 0.0, later ? g.err : 0.0, ts, a.get("q_sat_tau_int"), a.get("q_sat_n_eff")});
+                        later ? g.mean : tr::kNaN, later ? g.err : tr::kNaN, ts, a.get("q_sat_tau_int"), a.get("q_sat_n_eff")});
   }
   drv.write_table("ensemble.dat", tab);
   const auto dm = validation::mean_err(d);

@@ -16,7 +16,7 @@
 // the fits); each run is a `sedrans run` of the coupled DEM-RANS periodic
 // box in its own folder (run_point; scenes transport_water.toml
 // for s < 10, transport_air.toml with its initial kick for s >= 10) reduced by
-// src/diagnostics/transport (q_sat, lambda, <w^2> with batch-means errors).
+// src/diagnostics/transport (q_sat, lambda, <w^2> with autocorrelation errors).
 // Theta_d: models::fit_threshold, q^{2/3} linear in Theta (bed load, s < 10)
 // or q linear in Theta (saltation, s >= 10), weighted by the q errors.
 // lambda and <w^2> at 2 Theta_d: linear interpolation in Theta between the
@@ -344,7 +344,7 @@ int main(int argc, char** argv) {
            validation::factor2_metric(lo.lambda2, 1.0), lo.lambda2 > 0 ? fin(lo.lambda2_err) / lo.lambda2 / std::log(2.0) : 0.0,
            1.0, "paper: lambda ~ d", kNaN, 1.0, lo.wall_s,
            "lambda = " + core::format_double(lo.lambda2) + " +- " + core::format_double(fin(lo.lambda2_err)) +
-               " d (batch-means error of the runs, no seed spread); tolerance: factor 2 (paper: 'from d/2 to d'), so "
+               " d (autocorrelation error of the runs, no seed spread); tolerance: factor 2 (paper: 'from d/2 to d'), so "
                "a lambda near the paper's own lower end d/2 sits on the boundary",
            true});
   // large-s slope of lambda(s)

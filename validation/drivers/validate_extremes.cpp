@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
       "stiff and extreme cases, each run by `sedrans run` of this build (" + std::string(full ? "full" : "quick") +
           " tier: L = " + L + " d, " + N + " grains, " + T +
           " sqrt(d/g) per transport case unless the case says otherwise). Exit status: 0 ok, 2 bad input (refused, "
-          "nothing run), 3 numerical failure. q_sat and lambda with batch-means / block errors; NaN/inf = non-finite "
+          "nothing run), 3 numerical failure. q_sat and lambda with autocorrelation / block errors; NaN/inf = non-finite "
           "numbers found in the case's output files; CPU = user + system time of the process.",
       {"case", "outcome", "exit", "steady", "q_sat [d (gd)^1/2]", "+-", "lambda [d]", "+-", "dt [(d/g)^1/2]", "static bed",
        "NaN/inf in outputs", "CPU [s]", "message / details"},

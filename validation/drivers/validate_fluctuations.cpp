@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
       drv.add({medium + ", Theta = " + core::format_double(th) + ": q_sat with fluctuations / without", "ratio", r.value, r.err,
                0, "", kNaN, kNaN, a->wall_s + b->wall_s,
                std::string(sig ? "differs from 1 by more than two error bars" : "within two error bars of 1") +
-                   " (batch-means errors of the two runs; one bed seed)"});
+                   " (autocorrelation errors of the two runs; one bed seed)"});
       rows.push_back({medium, core::format_double(th), fmt(qa, 4) + " +- " + fmt(qae, 2), fmt(qb, 4) + " +- " + fmt(qbe, 2),
                       fmt(r.value, 4) + " +- " + fmt(r.err, 2), fmt(a->get("lambda"), 3), fmt(b->get("lambda"), 3),
                       fmt(a->get("u_bar"), 3), fmt(b->get("u_bar"), 3)});
@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
     }
   }
   drv.add_text_table("fluct_qsat",
-                     "q_sat [d sqrt(g d)] with and without the fluid fluctuations (batch-means error bars; Theta_d: "
+                     "q_sat [d sqrt(g d)] with and without the fluid fluctuations (autocorrelation error bars; Theta_d: "
                      "threshold fit of the sweep, full tier), lambda [d] and u-bar [sqrt(g d)]" +
                          std::string(full ? "" : "; quick tier: small boxes, one Shields number per medium"),
                      {"medium", "Theta", "q_sat without", "q_sat with", "with / without", "lambda without", "lambda with",

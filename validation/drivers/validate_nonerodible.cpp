@@ -211,7 +211,7 @@ int main(int argc, char** argv) {
       // Error bar inflated by the scatter of the per-Theta ratios about their
       // mean (sqrt(chi2/dof) when above 1, as fit_linear_honest): with a few
       // saltating grains in the box the run-to-run spread of lambda (over bed
-      // seeds) is several times its batch-means error, and the Shields
+      // seeds) is several times its autocorrelation error, and the Shields
       // numbers of the sweep are the only replicas the driver has.
       double chi2 = 0;
       for (const auto& pr : r.pts)
@@ -279,7 +279,7 @@ int main(int argc, char** argv) {
                  " against the erodible bed (Ho11: faster over the rigid bed at high u*)",
              "u_bar_rigid / u_bar_erodible", ubr / ube,
              fin(ubr / ube * std::hypot(fin(rm->get("u_bar_err")) / ubr, fin(em->get("u_bar_err")) / ube)), 0, src, kNaN, kNaN,
-             total, "informative: batch-means errors of one run each"});
+             total, "informative: autocorrelation errors of one run each"});
     if (!em->fluid_profile.empty() && !rm->fluid_profile.empty()) {
       // fluid_profile.dat: z [d] (0 at the bed surface), u [u*], u_dem [sqrt(g d)]
       const double z_near = 5.0;

@@ -4,7 +4,7 @@
 // the averaging time T. Each setting is one `sedrans run` of duration
 // t_transient + T (the steady-state test of the diagnostics then picks the
 // start of the average, so the actual averaging time D - t_ss is reported
-// beside the nominal T). Errors shown: the run's own batch-means error of
+// beside the nominal T). Errors shown: the run's own error bar (autocorrelation) of
 // q_sat and block error of lambda (relative), and the deviation from the
 // largest and longest run. The cheapest setting (CPU time) that meets the
 // stated tolerances is reported, and the setting of the quick tier of
@@ -218,18 +218,18 @@ int main(int argc, char** argv) {
   // the scene accepts), 10, 20 (the scene default), 50 (the engine default)
   // and 100 (full tier only), each N in `reps` replicas (independent beds: grains.seed).
   //
-  // Why replicas: one run's batch-means error underestimates its true error.
-  // The bed relaxes on T_ex ~ 70-90 sqrt(d/g) (figExt), comparable to T, so
-  // the batches are correlated: single runs at different N can all lie 3-4
-  // times their combined batch-means errors away from a run at N = 100,
-  // with no trend in N among themselves.
+  // Why replicas: one run's own error bar underestimates its true error when
+  // the run is not many correlation times long: the bed relaxes on T_ex ~
+  // 70-90 sqrt(d/g) (figExt), comparable to T, so single runs at different N
+  // can all lie 3-4 times their combined own errors away from a run at
+  // N = 100, with no trend in N among themselves.
   //
   // Model: the dt error of the contact law is first order in dt (t_c and e
   // of one collision converge as 1/N, wp_grain-grain.dat of
   // validate_collisions), so q(N) = q_inf + a/N, fitted by least squares
   // over every run. The run-to-run error is taken from the data, the larger
   // of the fit's residual scatter and the scatter between replicas of the
-  // same N (pooled), so it neither trusts the batch means nor hides a lack
+  // same N (pooled), so it neither trusts one run's error bar nor hides a lack
   // of fit. The dt bias at N is a/N; it is below the tolerance at 2 sigma
   // when (|a| + 2 sigma_a)/N <= tol_q q_inf, which gives the cheapest N.
   {
@@ -316,7 +316,7 @@ int main(int argc, char** argv) {
                  " replicas (seeds) per N";
       td.comments = {"fit q = q_inf + a/N over all runs: q_inf = " + num(q_inf) + " +- " + num(q_inf_err, 2) + ", a = " + num(a) +
                          " +- " + num(a_err, 2) + " (errors from the run-to-run scatter " + num(s_run, 2) + ")",
-                     "q_sat_err: batch means; bias_over_q_inf: the fit's dt bias a/N / q_inf; bias_bound_2sigma: (|a| + 2 sigma_a)/N/q_inf; "
+                     "q_sat_err: the run's own error (autocorrelation); bias_over_q_inf: the fit's dt bias a/N / q_inf; bias_bound_2sigma: (|a| + 2 sigma_a)/N/q_inf; "
                      "q_dev_from_q_inf: |q - q_inf| / q_inf"};
       td.columns = {"N[-]",           "seed[-]",          "CPU[s]",           "q_sat[d*sqrt(g*d)]",
                     "q_sat_err[d*sqrt(g*d)]", "bias_over_q_inf[-]", "bias_bound_2sigma[-]", "q_dev_from_q_inf[-]"};
@@ -333,7 +333,7 @@ int main(int argc, char** argv) {
                "scatter / batch-means error", s_run / batch_rms, 0, 0, "", nan, nan, cpu_dt,
                "informative; scatter " + num(s_run / q_inf, 2) + " of q (residuals of the fit: " + num(s_fit / q_inf, 2) +
                    ", between seeds of one N: " + num(s_within / q_inf, 2) + "), batch-means error " + num(batch_rms / q_inf, 2) +
-                   ": above 1, the batch means underestimate the error of a run this long"});
+                   ": above 1, one run's own error bar underestimates the error of a run this long"});
       drv.add({"cheapest dt = t_c/N on the grid whose dt bias of q_sat is below 2 % (2 sigma)", "N", cheapest < 0 ? nan : cheapest, 0,
                0, "", nan, nan, cpu_dt,
                (cheapest < 0 ? "none of N = " + ns_list + " resolves it at this statistical error; "
