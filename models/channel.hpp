@@ -136,6 +136,24 @@ struct GrainWallFriction {
 inline double grain_wall_load(const GrainWallFriction& w, double pressure, double phi, double s) {
   return 2.0 * w.k_janssen * std::max(pressure, 0.0) * (1.0 - 1.0 / s) / (std::max(phi, 0.05) * w.width);
 }
+// The granular pressure P(z) = cos(alpha) int_z^top phi dz' of the Janssen
+// load above, on a mesh z_0 < ... < z_m with phi at its evaluation points
+// (2i: node i, 2i + 1: the midpoint of [z_i, z_i+1]; 2m + 1 values): at the
+// nodes by Simpson's rule over each interval (exact for phi quadratic on an
+// interval), at the midpoints by the trapezoid of the upper half interval
+// added to the node above (exact for phi linear there); P = 0 at the top
+// node. Returns the 2m + 1 values at the evaluation points.
+inline std::vector<double> grain_pressure(const std::vector<double>& mesh, const std::vector<double>& phi,
+                                          double cos_slope) {
+  std::vector<double> pres(phi.size(), 0.0);
+  for (std::size_t i = mesh.size() - 1; i > 0; --i) {
+    const double h = mesh[i] - mesh[i - 1];
+    const std::size_t e = 2 * i;
+    pres[e - 2] = pres[e] + cos_slope * h / 6.0 * (phi[e - 2] + 4.0 * phi[e - 1] + phi[e]);
+    pres[e - 1] = pres[e] + cos_slope * 0.25 * h * (phi[e - 1] + phi[e]);
+  }
+  return pres;
+}
 // The friction force (fx, fz) [m g] on a grain of velocity (vx, vz) under the load n.
 inline void grain_wall_friction(const GrainWallFriction& w, double n, double vx, double vz, double& fx, double& fz) {
   const double v = std::sqrt(vx * vx + vz * vz);

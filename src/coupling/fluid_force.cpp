@@ -14,6 +14,8 @@ void fluid_force_batch(const FluidForceLaw& law, FluidForceBatch& b, int n) {
     const double a2 = wx * wx + wy * wy + wz * wz;
     const double d2 = d * d, d3 = d2 * d;
     const double s2 = std::sqrt(rc_nu / d);
+    // (hind is loop-invariant: off, a select of 1 and an exact multiplication,
+    // beside the division and three square roots of the law)
     const double k = kd * d2 * (hind ? b.h[q] : 1.0);
     const bool moving = a2 > 0.0;
     const double a = std::sqrt(moving ? a2 : 1.0), ra = std::sqrt(a);

@@ -85,7 +85,7 @@ double CoupledSolver::segment_dtau(const Segment& sg, double z) const {
   return sg.t_g[k] + w * (sg.t_g[k + 1] - sg.t_g[k]);
 }
 
-void CoupledSolver::tabulate_hindrance(Segment& sg) const {
+void CoupledSolver::tabulate_hindrance_and_wall_load(Segment& sg) const {
   sg.t_h.clear();
   sg.t_n.clear();
   const bool hind = flow_.hindered(), walls = gwall_.enabled();
@@ -95,18 +95,10 @@ void CoupledSolver::tabulate_hindrance(Segment& sg) const {
   auto z_e = [&](std::size_t e) { return e % 2 == 0 ? mesh[e / 2] : 0.5 * (mesh[e / 2] + mesh[e / 2 + 1]); };
   const std::size_t nt = sg.t_u.size(), ne = phi.size();
   // walls: the granular pressure P = cos(alpha) int_z^top phi dz' at the
-  // evaluation points (Simpson over each mesh interval at the nodes, the
-  // trapezoid of the half interval at the midpoints)
+  // evaluation points (models::grain_pressure)
   std::vector<double> pres;
   if (walls) {
-    pres.assign(ne, 0.0);
-    const double ca = std::cos(flow_.slope);
-    for (std::size_t i = mesh.size() - 1; i > 0; --i) {
-      const double h = mesh[i] - mesh[i - 1];
-      const std::size_t e = 2 * i;
-      pres[e - 2] = pres[e] + ca * h / 6.0 * (phi[e - 2] + 4.0 * phi[e - 1] + phi[e]);
-      pres[e - 1] = pres[e] + ca * 0.25 * h * (phi[e - 1] + phi[e]);
-    }
+    pres = models::grain_pressure(mesh, phi, std::cos(flow_.slope));
     sg.t_n.assign(nt, 0.0);
   }
   if (hind) sg.t_h.assign(nt, 1.0);
@@ -122,14 +114,14 @@ void CoupledSolver::tabulate_hindrance(Segment& sg) const {
   }
 }
 
-double CoupledSolver::segment_wall_load(const Segment& sg, double z) const {
-  if (sg.t_n.empty()) return 0.0;
+double CoupledSolver::segment_table(const std::vector<double>& t, double z, double above) const {
+  if (t.empty()) return above;
   std::size_t k = 0;
   double w = 0;
   const int where = table_locate(z, k, w);
-  if (where < 0) return sg.t_n.front();
-  if (where > 0) return 0.0;
-  return sg.t_n[k] + w * (sg.t_n[k + 1] - sg.t_n[k]);
+  if (where < 0) return t.front();
+  if (where > 0) return above;
+  return t[k] + w * (t[k + 1] - t[k]);
 }
 
 void CoupledSolver::set_grain_wall_friction(const models::GrainWallFriction& w) {
@@ -141,17 +133,7 @@ void CoupledSolver::set_grain_wall_friction(const models::GrainWallFriction& w) 
   }
   gwall_ = w;
   for (auto& sg : seg_)
-    if (sg.sol.ok) tabulate_hindrance(sg);
-}
-
-double CoupledSolver::segment_hindrance(const Segment& sg, double z) const {
-  if (sg.t_h.empty()) return 1.0;
-  std::size_t k = 0;
-  double w = 0;
-  const int where = table_locate(z, k, w);
-  if (where < 0) return sg.t_h.front();
-  if (where > 0) return 1.0;
-  return sg.t_h[k] + w * (sg.t_h[k + 1] - sg.t_h[k]);
+    if (sg.sol.ok) tabulate_hindrance_and_wall_load(sg);
 }
 
 void CoupledSolver::segment_at(const Segment& sg, double z, double& u, double& gr) const {
@@ -324,7 +306,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
             bs.wy[j] = -g.vy;
             bs.wz[j] = -g.vz;
             bs.gr[j] = gr;
-            if (law_.hindered) bs.h[j] = segment_hindrance(seg_[a], g.z);
+            if (law_.hindered) bs.h[j] = segment_table(seg_[a].t_h, g.z, 1.0);
           }
           u = 0.0;
           gr = 0.0;
@@ -356,7 +338,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
         b.wz[m] = -g.vz;
       }
       b.gr[m] = gr;
-      if (law_.hindered) b.h[m] = segment_hindrance(single ? seg_.front() : seg_[sa[m]], g.z);
+      if (law_.hindered) b.h[m] = segment_table((single ? seg_.front() : seg_[sa[m]]).t_h, g.z, 1.0);
       ++m;
     }
     fluid_force_batch(law_, b, m);
@@ -373,7 +355,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
       for (int q = 0; q < m; ++q) {
         if (!moves[q] || zc[q] == kNoSample) continue;
         const auto g = dem_access::grain(p, idx[q]);
-        const double nw = segment_wall_load(single ? seg_.front() : seg_[sa[q]], g.z);
+        const double nw = segment_table((single ? seg_.front() : seg_[sa[q]]).t_n, g.z, 0.0);
         double wx = 0, wz = 0;
         models::grain_wall_friction(gwall_, nw, g.vx, g.vz, wx, wz);
         b.fx[q] += wx;
@@ -420,7 +402,7 @@ void CoupledSolver::tabulate(Segment& sg) {
   sg.t_u = std::move(u);
   sg.t_g = std::move(gr);
   if (fl_.enabled) tabulate_fluctuation_scales(sg);
-  tabulate_hindrance(sg);
+  tabulate_hindrance_and_wall_load(sg);
 }
 
 void CoupledSolver::update_fluid() {

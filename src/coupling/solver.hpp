@@ -233,12 +233,11 @@ class CoupledSolver {
   };
   void tabulate(Segment& sg);
   // t_h and t_n from the averaged phi of cf (either may be off: empty)
-  void tabulate_hindrance(Segment& sg) const;
-  // the hindrance factor at z: the table's, its first value below the start
-  // (the bed goes on), 1 above the table (no grains) or before any table
-  double segment_hindrance(const Segment& sg, double z) const;
-  // the walls' load on a grain at z (0 above the table or before any table)
-  double segment_wall_load(const Segment& sg, double z) const;
+  void tabulate_hindrance_and_wall_load(Segment& sg) const;
+  // A grain-fraction table of a segment (t_h, t_n) at z: its value, its first
+  // value below the start (the bed goes on), `above` above the table (no
+  // grains: hindrance factor 1, wall load 0) or when the table is off (empty)
+  double segment_table(const std::vector<double>& t, double z, double above) const;
   void tabulate_fluctuation_scales(Segment& sg) const;
   void segment_scales(const Segment& sg, double z, double& u_tau, double& dudz) const;
   void reset_segments(const BinGrid& g);

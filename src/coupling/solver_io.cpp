@@ -181,7 +181,7 @@ void CoupledSolver::load(core::CheckpointReader& r) {
     fl_.state.load(r);
     if (sg.sol.ok && !sg.t_u.empty()) tabulate_fluctuation_scales(sg);
   }
-  if (sg.sol.ok && !sg.t_u.empty()) tabulate_hindrance(sg);
+  if (sg.sol.ok && !sg.t_u.empty()) tabulate_hindrance_and_wall_load(sg);
 }
 
 }  // namespace sedrans::coupling

@@ -114,4 +114,43 @@ BOOST_AUTO_TEST_CASE(richardson_zaki_hindrance_limits) {
   BOOST_TEST(richardson_zaki_hindrance(0.5, 3.1) == std::pow(2.0, 3.1), tt::tolerance(1e-14));
 }
 
+BOOST_AUTO_TEST_CASE(grain_pressure_is_the_integral_of_phi_above_exact_for_a_linear_profile) {
+  // P(z) = cos(alpha) int_z^top phi dz' on a non-uniform mesh, phi at the
+  // nodes and midpoints (the column's evaluation points)
+  const std::vector<double> mesh = {0.0, 0.3, 0.5, 1.1, 1.6, 2.0, 3.2};
+  const double ca = std::cos(0.05), top = mesh.back();
+  auto points = [&](auto&& phi) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < mesh.size(); ++i) {
+      v.push_back(phi(mesh[i]));
+      if (i + 1 < mesh.size()) v.push_back(phi(0.5 * (mesh[i] + mesh[i + 1])));
+    }
+    return v;
+  };
+  auto z_at = [&](std::size_t e) { return e % 2 == 0 ? mesh[e / 2] : 0.5 * (mesh[e / 2] + mesh[e / 2 + 1]); };
+  // linear phi = a + b z: both rules exact, P = cos(alpha) [a (top - z) + b (top^2 - z^2)/2]
+  const double a = 0.6, b = -0.15;
+  const auto lin = grain_pressure(mesh, points([&](double z) { return a + b * z; }), ca);
+  BOOST_REQUIRE_EQUAL(lin.size(), 2 * mesh.size() - 1);
+  for (std::size_t e = 0; e < lin.size(); ++e) {
+    const double z = z_at(e);
+    BOOST_TEST(lin[e] == ca * (a * (top - z) + 0.5 * b * (top * top - z * z)), tt::tolerance(1e-13));
+  }
+  BOOST_TEST(lin.back() == 0.0);
+  // quadratic phi = c z^2: Simpson exact at the nodes; at a midpoint the
+  // trapezoid of the half interval h/2 above it over-estimates by
+  // (h/2)^3 phi''/12 = c h^3/48
+  const double c = 0.2;
+  const auto quad = grain_pressure(mesh, points([&](double z) { return c * z * z; }), ca);
+  for (std::size_t e = 0; e < quad.size(); ++e) {
+    const double z = z_at(e);
+    double exact = ca * c * (top * top * top - z * z * z) / 3.0;
+    if (e % 2 == 1) {
+      const double h = mesh[e / 2 + 1] - mesh[e / 2];
+      exact += ca * c * h * h * h / 48.0;
+    }
+    BOOST_TEST(quad[e] == exact, tt::tolerance(1e-12));
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
