@@ -491,6 +491,31 @@ double jackknife_err(std::span<const double> loo) {
   return std::sqrt((n - 1.0) / n * ss);
 }
 
+const char* error_source_name(ErrorSource s) { return s == ErrorSource::jackknife ? "jackknife" : "fit"; }
+
+LeaveOneOutError leave_one_out_error(std::size_t n, const std::function<double(std::size_t)>& refit, double fit_err,
+                                     const std::function<bool(double)>& accept) {
+  LeaveOneOutError r;
+  std::vector<double> loo;
+  for (std::size_t j = 0; j < n; ++j) {
+    try {
+      const double v = refit(j);
+      if (!accept || accept(v)) loo.push_back(v);
+      else ++r.rejected;
+    } catch (const std::exception&) {
+      ++r.rejected;
+    }
+  }
+  r.kept = loo.size();
+  if (loo.size() >= 2) {
+    r.err = jackknife_err(loo);
+    r.source = ErrorSource::jackknife;
+  } else {
+    r.err = fit_err;
+  }
+  return r;
+}
+
 namespace {
 // The mean over the cycles, leaving out cycle `skip` (none: skip = size).
 std::vector<double> cycle_mean(const std::vector<std::vector<double>>& c, std::size_t skip) {
@@ -519,14 +544,15 @@ CycleRelaxationFit fit_cycle_relaxation(std::span<const double> tau, const std::
     r.x0 = f.n0;
     r.x_inf = f.n_inf;
     r.chi2_dof = f.chi2_dof;
-    std::vector<double> loo;
-    for (std::size_t j = 0; j < cycles.size(); ++j) {
-      try {
-        loo.push_back(fit_expo_decay_nt(tau, cycle_mean(cycles, j), ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex);
-      } catch (const std::exception&) {
-      }
-    }
-    r.t_err = loo.size() + 1 >= cycles.size() && loo.size() >= 2 ? jackknife_err(loo) : f.t_ex_err;
+    const auto e = leave_one_out_error(
+        cycles.size(),
+        [&](std::size_t j) {
+          return fit_expo_decay_nt(tau, cycle_mean(cycles, j), ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex;
+        },
+        f.t_ex_err);
+    r.t_err = e.err;
+    r.t_err_source = e.source;
+    r.loo_rejected = e.rejected;
     r.ok = true;
   } catch (const std::exception& e) {
     r.note = e.what();

@@ -26,6 +26,7 @@
 // std::runtime_error when a fit fails (singular or not converged).
 #include <Eigen/Core>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <span>
@@ -178,17 +179,45 @@ MeanErr mean_err(std::span<const double> v);
 // from its n leave-one-out values (NaN below 2).
 double jackknife_err(std::span<const double> loo);
 
+// ---- jackknife of a refitted estimator --------------------------------------
+
+// Where a reported standard error comes from.
+enum class ErrorSource {
+  jackknife,  // the jackknife over the leave-one-out refits that were kept
+  fit,        // the fit's own standard error: fewer than 2 refits were kept
+};
+const char* error_source_name(ErrorSource s);  // "jackknife", "fit"
+
+struct LeaveOneOutError {
+  double err = std::numeric_limits<double>::quiet_NaN();
+  ErrorSource source = ErrorSource::fit;
+  std::size_t kept = 0;  // refits whose value entered the jackknife
+  int rejected = 0;      // refits that failed (threw) or that `accept` refused
+};
+// The jackknife error of an estimator fitted to n members (time batches,
+// cycles) from its n leave-one-out refits: refit(j) is the estimate without
+// member j, and throws when that fit fails; accept(v), when given, refuses a
+// value that ran away. The refused and failed ones are left out and counted,
+// and the jackknife is taken over those kept (jackknife_err). One rule for
+// every such error bar: with at least 2 kept, the jackknife; with fewer, the
+// fit's own error fit_err, said by `source`.
+LeaveOneOutError leave_one_out_error(std::size_t n, const std::function<double(std::size_t)>& refit, double fit_err,
+                                     const std::function<bool(double)>& accept = {});
+
 // ---- a transient repeated in cycles ----------------------------------------
 
 // ExpoDecaynt fitted to the mean over the cycles of a repeated transient
 // x_c(tau) (each cycle sampled at the same tau since its start), with the
-// jackknife error of T over the leave-one-cycle-out fits (their failures
-// left out; with more than one failure, or fewer than 2 left, the fit's own
-// error). ok = false (note: why) when the fit of the mean fails.
+// error of T from leave_one_out_error over the leave-one-cycle-out fits
+// (their failures left out and counted; fewer than 2 left: the fit's own
+// error, t_err_source = fit). ok = false (note: why) when the fit of the
+// mean fails.
 struct CycleRelaxationFit {
   double t = std::numeric_limits<double>::quiet_NaN(), t_err = std::numeric_limits<double>::quiet_NaN();
   double x0 = std::numeric_limits<double>::quiet_NaN(), x_inf = std::numeric_limits<double>::quiet_NaN();
   double chi2_dof = std::numeric_limits<double>::quiet_NaN();
+  ErrorSource t_err_source = ErrorSource::fit;
+  int loo_rejected = 0;      // leave-one-cycle-out fits that failed
   std::vector<double> mean;  // the mean over the cycles at each tau
   bool ok = false;
   std::string note;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "helpers.hpp"
@@ -308,6 +309,42 @@ BOOST_AUTO_TEST_CASE(mean_err_and_jackknife_of_known_values) {
   BOOST_TEST(jackknife_err(loo) == m.err, tt::tolerance(1e-13));
 }
 
+BOOST_AUTO_TEST_CASE(leave_one_out_error_is_the_jackknife_of_the_refits_kept_else_the_fits_own) {
+  // the estimator the mean: its leave-one-out jackknife is the standard error of the mean
+  const std::vector<double> v = {1.0, 3.0, 5.0, 7.0, 4.0};
+  double sum = 0;
+  for (double x : v) sum += x;
+  auto mean_without = [&](std::size_t j) { return (sum - v[j]) / static_cast<double>(v.size() - 1); };
+  const auto all = leave_one_out_error(v.size(), mean_without, -1.0);
+  BOOST_TEST(all.err == mean_err(v).err, tt::tolerance(1e-13));
+  BOOST_TEST((all.source == ErrorSource::jackknife));
+  BOOST_TEST(all.kept == v.size());
+  BOOST_TEST(all.rejected == 0);
+  // refused values and failed refits are left out and counted; the
+  // jackknife of the rest is that of their values
+  auto refit = [&](std::size_t j) {
+    if (j == 1) throw std::runtime_error("refit failed");
+    return mean_without(j);
+  };
+  const auto some = leave_one_out_error(v.size(), refit, -1.0, [](double m) { return m < 4.5; });
+  std::vector<double> kept;
+  for (std::size_t j = 0; j < v.size(); ++j)
+    if (j != 1 && mean_without(j) < 4.5) kept.push_back(mean_without(j));
+  BOOST_REQUIRE_EQUAL(kept.size(), 3u);  // (without 7 the mean is 3.25; without 1, 4.75: refused)
+  BOOST_TEST(some.kept == 3u);
+  BOOST_TEST(some.rejected == 2);
+  BOOST_TEST(some.err == jackknife_err(kept), tt::tolerance(1e-14));
+  BOOST_TEST((some.source == ErrorSource::jackknife));
+  // fewer than 2 kept: the fit's own error, and the source says so
+  const auto one = leave_one_out_error(v.size(), refit, 0.25, [](double m) { return m < 3.5; });
+  BOOST_TEST(one.kept == 1u);
+  BOOST_TEST(one.rejected == 4);
+  BOOST_TEST(one.err == 0.25);
+  BOOST_TEST((one.source == ErrorSource::fit));
+  BOOST_TEST(std::string(error_source_name(one.source)) == "fit");
+  BOOST_TEST(std::string(error_source_name(all.source)) == "jackknife");
+}
+
 BOOST_AUTO_TEST_CASE(cycle_relaxation_recovers_the_time_of_a_repeated_transient) {
   // x_c(tau) = 1 + 2 exp(-tau/T) with a different offset pattern per cycle
   const double T = 7.5;
@@ -328,6 +365,8 @@ BOOST_AUTO_TEST_CASE(cycle_relaxation_recovers_the_time_of_a_repeated_transient)
   BOOST_TEST(f.t_err > 0.0);
   BOOST_TEST(std::fabs(f.t - T) < 3.0 * f.t_err + 0.01 * T);
   BOOST_TEST(f.mean.size() == tau.size());
+  BOOST_TEST((f.t_err_source == ErrorSource::jackknife));
+  BOOST_TEST(f.loo_rejected == 0);
   BOOST_TEST(!fit_cycle_relaxation(tau, {}).ok);
 }
 
