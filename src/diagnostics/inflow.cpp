@@ -23,14 +23,36 @@ InflowSampler::InflowSampler(double span, double bin, int batches, double durati
 void InflowSampler::sample(const dem::Particles& p, const coupling::InflowStrip& strip, double t) {
   const std::size_t nbatch = acc_.size();
   const auto b = std::min<std::size_t>(nbatch - 1, static_cast<std::size_t>(t / duration_ * static_cast<double>(nbatch)));
+  double far = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto g = coupling::dem_access::grain(p, i);
     const double x = strip.downstream(g.x);
     if (!g.mobile || x >= span_) continue;
     const auto k = static_cast<std::size_t>(x / bin_);
-    if (k < nb_) acc_[b][k] += 8.0 * g.r * g.r * g.r * g.vx;
+    if (k < nb_) {
+      acc_[b][k] += 8.0 * g.r * g.r * g.r * g.vx;
+      if (k >= nb_ / 2) far += 8.0 * g.r * g.r * g.r * g.vx;
+    }
   }
   ++ns_[b];
+  t_.push_back(t);
+  far_.push_back(far);
+}
+
+BatchCorrelation batch_correlation(const std::vector<double>& t, const std::vector<double>& x, double batch_length) {
+  BatchCorrelation c;
+  c.batch_length = batch_length;
+  if (x.size() < 4 || t.size() != x.size() || !(t.back() > t.front())) return c;
+  const auto ac = models::autocorrelation_mean(x);
+  c.tau_int = ac.tau_int * (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  c.window_found = ac.window_found;
+  c.correlated = !ac.window_found || batch_length < 2.0 * c.tau_int;
+  return c;
+}
+
+BatchCorrelation InflowSampler::batch_correlation() const {
+  // (the normalisation of q_far does not change tau_int)
+  return diagnostics::batch_correlation(t_, far_, duration_ / static_cast<double>(acc_.size()));
 }
 
 std::vector<std::vector<double>> InflowSampler::batch_profiles(double phi_b, double width) const {
@@ -110,25 +132,23 @@ LsatProfileFit fit_lsat_profile(const InflowProfile& p, bool from_x50) {
     r.q_sat = f.n_inf;
     r.q0 = f.n0;
     r.chi2_dof = f.chi2_dof;
-    std::vector<double> loo;
-    for (std::size_t j = 0; j < qb.size(); ++j) {
-      std::vector<double> m(nb, 0.0);
-      for (std::size_t b = 0; b < qb.size(); ++b)
-        if (b != j)
-          for (std::size_t k = 0; k < nb; ++k) m[k] += qb[b][k] / static_cast<double>(qb.size() - 1);
-      try {
-        // A leave-one-out fit whose length leaves (0, x_max) has run away
-        // (1e9 d when the flux saturates within the first bins), and one such
-        // value makes the jackknife error of that order: such fits are left
-        // out and counted.
-        const double l = fit(m, models::ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex;
-        if (l > 0.0 && !xf.empty() && l < xf.back()) loo.push_back(l);
-        else ++r.loo_rejected;
-      } catch (const std::exception&) {
-        ++r.loo_rejected;
-      }
-    }
-    r.l_err = loo.size() >= 2 ? models::jackknife_err(loo) : f.t_ex_err;
+    // A leave-one-out fit whose length leaves (0, x_max) has run away (1e9 d
+    // when the flux saturates within the first bins), and one such value
+    // makes the jackknife error of that order: such fits are left out and
+    // counted.
+    const auto e = models::leave_one_out_error(
+        qb.size(),
+        [&](std::size_t j) {
+          std::vector<double> m(nb, 0.0);
+          for (std::size_t b = 0; b < qb.size(); ++b)
+            if (b != j)
+              for (std::size_t k = 0; k < nb; ++k) m[k] += qb[b][k] / static_cast<double>(qb.size() - 1);
+          return fit(m, models::ExpoDecayGuess{f.n0, f.n_inf, f.t_ex}).t_ex;
+        },
+        f.t_ex_err, [&](double l) { return l > 0.0 && !xf.empty() && l < xf.back(); });
+    r.l_err = e.err;
+    r.l_err_source = e.source;
+    r.loo_rejected = e.rejected;
     r.ok = true;
   } catch (const std::exception& e) {
     r.failure = e.what();

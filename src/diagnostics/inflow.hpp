@@ -19,8 +19,31 @@
 #include <vector>
 
 #include "coupling/inflow.hpp"
+#include "models/fits.hpp"
 
 namespace sedrans::diagnostics {
+
+// Whether the time batches of q(x) are independent, as the standard errors
+// over them assume (q_err, q_far_err, the jackknife of l_sat): the mean of a
+// batch of length T_b of a series with integrated autocorrelation time
+// tau_int is correlated with its neighbours' unless T_b is well above
+// tau_int, and with T_b < 2 tau_int the spread of the batch means
+// understates the error (a batch must span about two correlation times).
+// tau_int is that of the far-field flux q_far(t) (the mean over the
+// downstream half of the bins, sampled with q(x); models::
+// autocorrelation_mean, in the units of t).
+struct BatchCorrelation {
+  static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  double batch_length = nan;  // duration / batches [sqrt(d/g)]
+  double tau_int = nan;       // of q_far(t) [sqrt(d/g)]
+  bool window_found = false;  // the automatic window of tau_int was found (else the series is too short for it)
+  // batch_length < 2 tau_int, or tau_int not measured (window not found, or
+  // fewer than 4 samples): the error bars over the batches are too small
+  bool correlated = true;
+};
+// The check of a series x sampled at equally spaced times t (t in the units
+// of batch_length).
+BatchCorrelation batch_correlation(const std::vector<double>& t, const std::vector<double>& x, double batch_length);
 
 class InflowSampler {
  public:
@@ -33,12 +56,15 @@ class InflowSampler {
   std::vector<std::vector<double>> batch_profiles(double phi_b, double width) const;
   std::size_t bins() const { return nb_; }
   double bin() const { return bin_; }
+  // The batches' independence, from the far-field flux of every sample.
+  BatchCorrelation batch_correlation() const;
 
  private:
   double span_, bin_, duration_;
   std::size_t nb_;
   std::vector<std::vector<double>> acc_;  // per batch and bin: sum of (d_p/d)^3 u_x
   std::vector<long> ns_;                  // samples per batch
+  std::vector<double> t_, far_;           // each sample's time and sum of (d_p/d)^3 u_x over the downstream half
 };
 
 // q(x) and its reduction (see above). summary.json writes these scalars
@@ -60,7 +86,10 @@ struct LsatProfileFit {
   double fit_x0 = 0;                        // start of the fitted range (0, or x_50 with from_x50) [d]
   bool ok = false;                          // the fit converged
   std::string failure;                      // why it did not
-  double l_sat = nan, l_err = nan;          // fitted length and its jackknife error [d]
+  double l_sat = nan, l_err = nan;          // fitted length and its error [d] (models::leave_one_out_error)
+  // l_err: the jackknife over the time batches, or the fit's own error when
+  // fewer than 2 leave-one-out fits are kept
+  models::ErrorSource l_err_source = models::ErrorSource::fit;
   double q_sat = nan, q0 = nan, chi2_dof = nan;
   int loo_rejected = 0;  // leave-one-out fits left out of the jackknife (outside (0, fitted range) or failed)
 };

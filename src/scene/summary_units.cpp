@@ -119,6 +119,11 @@ const std::map<std::string, std::string>& table() {
       {"lsat_q0", "d*sqrt(g*d)"},
       {"lsat_chi2_dof", "-"},
       {"lsat_loo_rejected", "-"},
+      {"l_sat_err_source", "-"},
+      {"inflow_batch_length", "sqrt(d/g)"},
+      {"q_far_tau_int", "sqrt(d/g)"},
+      {"inflow_batches_correlated", "0/1"},
+      {"grains_mobile_end", "-"},
       {"scour", "d"},
       {"far_change", "d"},
       // settling

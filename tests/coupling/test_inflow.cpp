@@ -6,6 +6,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "diagnostics/inflow.hpp"
@@ -64,6 +65,57 @@ BOOST_AUTO_TEST_CASE(fit_recovers_the_saturation_length_of_a_relaxation_from_zer
   BOOST_TEST(f.x50 < l * std::log(2.0) + bin);
   BOOST_TEST(f.fit_x0 == 0.0);
   BOOST_TEST(f.loo_rejected == 0);
+  BOOST_TEST((f.l_err_source == models::ErrorSource::jackknife));
+}
+
+BOOST_AUTO_TEST_CASE(l_sat_error_falls_back_to_the_fits_own_visibly_when_the_jackknife_has_too_few_fits) {
+  // two batches: one a relaxation with L = 12 d, the other a flux growing
+  // linearly over the whole range (no saturation within it). Their mean
+  // relaxes and is fitted; left out of the jackknife is the ramp's own fit,
+  // whose length runs beyond the range: one leave-one-out fit is kept, too
+  // few for a jackknife, so l_err is the fit's own error, and says so.
+  const double l = 12.0, q_sat = 0.6, bin = 2.0;
+  auto qb = synthetic(q_sat, l, 0.0, bin, 60, 2, 0.0);
+  for (std::size_t k = 0; k < qb[1].size(); ++k) qb[1][k] = 1e-3 * (static_cast<double>(k) + 0.5) * bin;
+  const auto f = diagnostics::fit_lsat_profile(diagnostics::make_inflow_profile(qb, bin), false);
+  BOOST_REQUIRE(f.ok);
+  BOOST_TEST(f.loo_rejected == 1);
+  BOOST_TEST((f.l_err_source == models::ErrorSource::fit));
+  BOOST_TEST(std::isfinite(f.l_err));
+  BOOST_TEST(f.l_err > 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(batches_shorter_than_two_autocorrelation_times_are_flagged_as_correlated) {
+  // AR(1) samples x_i = rho x_{i-1} + sqrt(1 - rho^2) xi_i, rho = exp(-dt/T):
+  // tau_int = dt (1 + rho)/(2 (1 - rho)) (1.0 sqrt(d/g) for T = 1, dt = 0.05)
+  const double dt = 0.05, T = 1.0, rho = std::exp(-dt / T);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> xi(0.0, 1.0);
+  std::vector<double> t, x;
+  double v = xi(rng);
+  for (int i = 0; i < 200000; ++i) {
+    v = rho * v + std::sqrt(1.0 - rho * rho) * xi(rng);
+    t.push_back(dt * i);
+    x.push_back(v);
+  }
+  const double tau = dt * 0.5 * (1.0 + rho) / (1.0 - rho);
+  // the estimate's relative sd is sqrt(2 (2M + 1)/N) = 4.5 % at the window
+  // M ~ 5 tau_int/dt = 100 samples (Sokal 1997, eq. 3.19): 15 % is 3.3 sd
+  const auto c = diagnostics::batch_correlation(t, x, 10.0 * tau);
+  BOOST_TEST(c.window_found);
+  BOOST_TEST(c.tau_int == tau, tt::tolerance(0.15));
+  BOOST_TEST(!c.correlated);
+  BOOST_TEST(c.batch_length == 10.0 * tau);
+  BOOST_TEST(diagnostics::batch_correlation(t, x, 1.5 * tau).correlated);
+  // a drift (a series far shorter than its correlation) has no window: it
+  // is flagged whatever the batch
+  const std::vector<double> ts(t.begin(), t.begin() + 200);
+  std::vector<double> xs;
+  for (double ti : ts) xs.push_back(ti);
+  const auto s = diagnostics::batch_correlation(ts, xs, 100.0);
+  BOOST_TEST(!s.window_found);
+  BOOST_TEST(s.correlated);
+  BOOST_TEST(diagnostics::batch_correlation({0.0, 1.0}, {1.0, 2.0}, 1.0).correlated);
 }
 
 BOOST_AUTO_TEST_CASE(fit_from_x50_measures_the_approach_to_saturation_after_a_delayed_start) {

@@ -85,6 +85,20 @@ BOOST_AUTO_TEST_CASE(inflow_run_writes_q_of_x_that_grows_from_zero_downstream_of
   BOOST_TEST(std::get<long long>(*sum.find("inflow_caught")) > 0);
   BOOST_TEST(std::get<long long>(*sum.find("fluid_segments")) == 6);
   BOOST_TEST(std::get<bool>(*sum.find("complete")));
+  // the jackknife of l_sat says which error it is; the time batches (30/8 =
+  // 3.75 sqrt(d/g) here) are checked against the far-field flux's tau_int
+  const auto src = std::get<std::string>(*sum.find("l_sat_err_source"));
+  BOOST_TEST((src == "jackknife" || src == "fit"), src);
+  BOOST_TEST(get("inflow_batch_length") == 30.0 / 8.0, boost::test_tools::tolerance(1e-14));
+  const double tau = get("q_far_tau_int");
+  BOOST_TEST(tau > 0.0);
+  // (flagged also where the series is too short for the window of its tau_int)
+  BOOST_TEST((std::get<bool>(*sum.find("inflow_batches_correlated")) || get("inflow_batch_length") >= 2.0 * tau));
+  // grains: the box's; the mobile ones at the end are those not fixed under
+  // the strip at t = 0 nor caught by the sink
+  const auto count = [&](const char* k) { return std::get<long long>(*sum.find(k)); };
+  BOOST_TEST(count("grains") == 900);
+  BOOST_TEST(count("grains_mobile_end") == count("grains") - count("inflow_fixed") - count("inflow_caught"));
   fs::remove_all(dir);
 }
 
