@@ -18,8 +18,6 @@ namespace fs = std::filesystem;
 
 InflowCase inflow_case(const Scene& s, TransportCase& c) {
   InflowCase in;
-  const auto& sec = s.sections.at("inflow");
-  auto origin = [&](const char* k) { return sec.count(k) ? sec.at(k).origin : s.source; };
   in.strip.x0 = s.real("inflow", "x0");
   in.strip.width = s.real("inflow", "width");
   in.strip.catch_length = s.real("inflow", "catch_length");
@@ -36,51 +34,8 @@ InflowCase inflow_case(const Scene& s, TransportCase& c) {
   in.batches = static_cast<int>(s.integer("inflow", "batches"));
   in.from_x50 = s.str("inflow", "fit") == "from_x50";
   in.level_segment = s.real("inflow", "level_segment");
+  // (its checks against the box and the transport keys: cross_checks, sections.cpp, with the scene's other problems)
   const double L = c.bed.length_x;
-  const std::string box = " on grains.length = " + core::format_double(L) + " d";
-  if (!(in.strip.width < 0.5 * L))
-    throw InputError(origin("width") + ": inflow.width = " + core::format_double(in.strip.width) +
-                     " must be below half the box" + box + ": lower width or raise grains.length");
-  if (!(in.strip.x0 < L))
-    throw InputError(origin("x0") + ": inflow.x0 = " + core::format_double(in.strip.x0) + " lies outside the box" + box);
-  if (!(in.strip.catch_length < 0.25 * L))
-    throw InputError(origin("catch_length") + ": inflow.catch_length = " + core::format_double(in.strip.catch_length) +
-                     " must be below a quarter of the box" + box);
-  if (in.feed && !(in.feeder.segment <= 0.25 * L))
-    throw InputError(origin("feed_segment") + ": inflow.feed_segment = " + core::format_double(in.feeder.segment) +
-                     " must be at most a quarter of the box" + box);
-  const double span = L - in.strip.width - in.strip.catch_length;
-  if (!(span >= in.bin))
-    throw InputError(origin("bin") + ": inflow.bin = " + core::format_double(in.bin) + " exceeds the growth region (" +
-                     core::format_double(span) + " d = grains.length - inflow.width - inflow.catch_length)");
-  if (!(span >= in.level_segment))
-    throw InputError(origin("level_segment") + ": inflow.level_segment = " + core::format_double(in.level_segment) +
-                     " exceeds the growth region (" + core::format_double(span) + " d)");
-  if (in.fluid_segment > 0.0 && !(in.fluid_segment <= L))
-    throw InputError(origin("fluid_segment") + ": inflow.fluid_segment = " + core::format_double(in.fluid_segment) +
-                     " exceeds the box" + box + " (0: one horizontally averaged column)");
-  in.strip.validate(L);
-  if (in.feed) in.feeder.validate(L);
-  // the transport keys this kind does not use: refused rather than ignored
-  const auto& tr = s.sections.at("transport");
-  if (c.target_rel_error > 0)
-    throw InputError(tr.at("target_rel_error").origin +
-                     ": transport.target_rel_error is not for an [inflow] run (it averages q(x) over transport.duration)");
-  if (!c.start_from.empty())
-    throw InputError(tr.at("start_from").origin + ": transport.start_from is not for an [inflow] run (its bed starts at rest)");
-  // (transport.checkpoint_interval is not read: this kind writes no checkpoint)
-  if (c.end_checkpoint)
-    throw InputError(tr.at("end_checkpoint").origin +
-                     ": an [inflow] run writes no checkpoint (the strip, sink and feeder are not in it): remove "
-                     "transport.end_checkpoint");
-  if (s.real("transport", "vtk_interval") > 0)
-    throw InputError(tr.at("vtk_interval").origin + ": transport.vtk_interval is not written by an [inflow] run");
-  if (s.has("channel"))
-    throw InputError(s.source + ": [inflow] and [channel] together are not supported (the strip's still fluid is "
-                                "a band of the boundary-layer column)");
-  if (c.bed.rigid)
-    throw InputError(s.sections.at("grains").at("bed").origin +
-                     ": grains.bed = \"rigid\" with [inflow]: the bed feeder and the sink act on an erodible bed");
   if (in.fluid_segment > 0.0) c.layers.segments = std::max(1, static_cast<int>(std::lround(L / in.fluid_segment)));
   return in;
 }

@@ -428,8 +428,57 @@ const std::vector<SectionSpec>& section_specs() {
   return specs;
 }
 
+namespace {
+
+// The [inflow] section against its transport scene (inflow_run.hpp): its
+// lengths inside the box, and the transport keys and sections this kind does
+// not use, refused rather than ignored; every problem at once.
+void inflow_checks(const Scene& s, std::vector<Problem>& p) {
+  const auto& in = s.sections.at("inflow");
+  const auto& tr = s.sections.at("transport");
+  const auto& g = s.sections.at("grains");
+  const double L = g.at("length").real;
+  const std::string box = " on grains.length = " + core::format_double(L) + " d";
+  auto add = [&](const std::map<std::string, Value>& sec, const std::string& section, const char* key,
+                 const std::string& msg) {
+    const auto& v = sec.at(key);
+    p.push_back({v.origin, section + "." + key, v.literal(), msg});
+  };
+  const double width = in.at("width").real, catch_length = in.at("catch_length").real;
+  if (!(width < 0.5 * L)) add(in, "inflow", "width", "must be below half the box" + box + ": lower width or raise grains.length");
+  if (!(in.at("x0").real < L)) add(in, "inflow", "x0", "lies outside the box" + box);
+  if (!(catch_length < 0.25 * L)) add(in, "inflow", "catch_length", "must be below a quarter of the box" + box);
+  if (in.at("feed").boolean && !(in.at("feed_segment").real <= 0.25 * L))
+    add(in, "inflow", "feed_segment", "must be at most a quarter of the box" + box);
+  const double span = L - width - catch_length;
+  if (!(span >= in.at("bin").real))
+    add(in, "inflow", "bin",
+        "exceeds the growth region (" + core::format_double(span) + " d = grains.length - inflow.width - inflow.catch_length)");
+  if (!(span >= in.at("level_segment").real))
+    add(in, "inflow", "level_segment", "exceeds the growth region (" + core::format_double(span) + " d)");
+  const double fs = in.at("fluid_segment").real;
+  if (fs > 0.0 && !(fs <= L)) add(in, "inflow", "fluid_segment", "exceeds the box" + box + " (0: one horizontally averaged column)");
+  if (tr.at("target_rel_error").real > 0)
+    add(tr, "transport", "target_rel_error", "not for an [inflow] run (it averages q(x) over transport.duration)");
+  if (!tr.at("start_from").str.empty())
+    add(tr, "transport", "start_from", "not for an [inflow] run (its bed starts at rest)");
+  // (transport.checkpoint_interval is not read: this kind writes no checkpoint)
+  if (tr.at("end_checkpoint").boolean)
+    add(tr, "transport", "end_checkpoint",
+        "an [inflow] run writes no checkpoint (the strip, sink and feeder are not in it): remove transport.end_checkpoint");
+  if (tr.at("vtk_interval").real > 0) add(tr, "transport", "vtk_interval", "not written by an [inflow] run");
+  if (s.has("channel"))
+    p.push_back({s.source, "[channel]", "", "[inflow] and [channel] together are not supported (the strip's still "
+                                            "fluid is a band of the boundary-layer column)"});
+  if (g.at("bed").str == "rigid")
+    add(g, "grains", "bed", "a rigid bed with [inflow]: the bed feeder and the sink act on an erodible bed");
+}
+
+}  // namespace
+
 std::vector<Problem> cross_checks(const Scene& s) {
   std::vector<Problem> p;
+  if (s.has("inflow") && s.has("transport")) inflow_checks(s, p);
   if (s.has("static_bed")) {
     const auto& sec = s.sections.at("static_bed");
     if (sec.at("profile").str == "file") {

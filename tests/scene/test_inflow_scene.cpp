@@ -113,18 +113,35 @@ BOOST_AUTO_TEST_CASE(resume_of_an_inflow_run_is_refused_it_writes_no_checkpoint)
   BOOST_TEST(!fs::exists(dir));
 }
 
-BOOST_AUTO_TEST_CASE(inflow_keys_that_do_not_fit_the_box_are_refused_before_anything_runs) {
-  auto bad = tiny();
-  bad.push_back("inflow.width=40");
-  BOOST_CHECK_EXCEPTION(scene::check_scene(scene::load_scene(lsat_scene(), bad)), InputError, [](const InputError& e) {
-    return std::string(e.what()).find("inflow.width = 40") != std::string::npos;
-  });
-  auto bin = tiny();
-  bin.push_back("inflow.bin=50");
-  BOOST_CHECK_THROW(scene::check_scene(scene::load_scene(lsat_scene(), bin)), InputError);
-  auto vtk = tiny();
-  vtk.push_back("transport.vtk_interval=1");
-  BOOST_CHECK_THROW(scene::check_scene(scene::load_scene(lsat_scene(), vtk)), InputError);
+BOOST_AUTO_TEST_CASE(inflow_keys_that_do_not_fit_the_box_are_refused_together_before_anything_runs) {
+  // each problem alone, then all at once: one message names every key
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"inflow.width=40", "'inflow.width' = 40"},
+      {"inflow.bin=50", "'inflow.bin' = 50"},
+      {"transport.vtk_interval=1", "'transport.vtk_interval' = 1"},
+      {"transport.target_rel_error=0.05", "'transport.target_rel_error' = 0.05"},
+      {"grains.bed=\"rigid\"", "'grains.bed' = \"rigid\""},
+  };
+  auto message = [&](const std::vector<std::string>& sets) {
+    auto o = tiny();
+    o.insert(o.end(), sets.begin(), sets.end());
+    try {
+      scene::load_scene(lsat_scene(), o);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::vector<std::string> all;
+  for (const auto& [set, named] : bad) {
+    const auto m = message({set});
+    BOOST_TEST(m.find(named) != std::string::npos, set << ": " << m);
+    BOOST_TEST(m.find("1 problem ") != std::string::npos, m);
+    all.push_back(set);
+  }
+  const auto m = message(all);
+  BOOST_TEST(m.find(std::to_string(bad.size()) + " problems") != std::string::npos, m);
+  for (const auto& [set, named] : bad) BOOST_TEST(m.find(named) != std::string::npos, named);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
