@@ -16,30 +16,7 @@
 namespace tt = boost::test_tools;
 using namespace sedrans;
 
-namespace {
-struct StaticChannel {
-  dem::System sys{test::quasi2d(20.0), dem::ContactModel::paper()};
-  double zs, h;
-  coupling::FlowParams flow;
-  coupling::ColumnSpec spec;
-  std::unique_ptr<coupling::CoupledSolver> solver;
-  explicit StaticChannel(double depth, double wall_width = 0.0) : h(depth) {
-    zs = test::hex_bed(sys, 12, 20);
-    flow.s = 2.5;
-    flow.re = 300.0;
-    flow.slope = 0.02;
-    flow.theta = h * std::sin(flow.slope) / (flow.s - 1.0);
-    spec.channel_depth = h;
-    spec.wall_width = wall_width;
-    spec.dz_fraction = 0.5;
-    coupling::LayerSpec l;
-    l.height = 10.0;
-    solver = std::make_unique<coupling::CoupledSolver>(sys, flow, spec, l, coupling::Schedule{}, zs);
-    solver->initialise();
-  }
-  double z_fs() const { return zs + h; }
-};
-}  // namespace
+using test::StaticChannel;
 
 BOOST_AUTO_TEST_SUITE(channel)
 
@@ -112,7 +89,7 @@ BOOST_AUTO_TEST_CASE(free_surface_damping_keeps_the_log_law_up_to_the_surface) {
 }
 
 BOOST_AUTO_TEST_CASE(lateral_walls_take_their_share_of_the_stress_and_slow_the_flow) {
-  StaticChannel open(10.0), flume(10.0, 1.0);
+  StaticChannel open(10.0), flume(10.0, {.wall_width = 1.0});
   const auto& fo = open.solver->fluid();
   const auto& fw = flume.solver->fluid();
   BOOST_TEST(std::fabs(fw.tau.back()) < 1e3 * flume.spec.shoot_tol);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "coupling/dem_access.hpp"
 #include "helpers.hpp"
@@ -74,40 +75,47 @@ BOOST_AUTO_TEST_CASE(a_grain_sliding_along_the_walls_decelerates_at_mu_n_over_m)
   BOOST_TEST(sys.particles().velocity(0).x >= 0.0);
 }
 
-BOOST_AUTO_TEST_CASE(walls_slow_the_grains_of_a_kicked_channel_bed_and_leave_the_static_fluid_unchanged) {
-  auto run = [](double mu, double& u_grains, double& u_s) {
-    dem::System sys{test::quasi2d(20.0), dem::ContactModel::paper()};
-    const double zs = test::hex_bed(sys, 12, 20);
-    coupling::FlowParams flow;
-    flow.s = 2.5;
-    flow.re = 300.0;
-    flow.slope = 0.02;
-    flow.theta = 10.0 * std::sin(flow.slope) / (flow.s - 1.0);
-    coupling::ColumnSpec spec;
-    spec.channel_depth = 10.0;
-    spec.dz_fraction = 0.5;
-    coupling::LayerSpec l;
-    l.height = 10.0;
-    coupling::CoupledSolver solver(sys, flow, spec, l, coupling::Schedule{}, zs);
-    models::GrainWallFriction w;
-    w.mu = mu;
-    solver.set_grain_wall_friction(w);
-    solver.initialise();
-    u_s = solver.fluid().u_s;
-    solver.kick_surface(2.0);
-    solver.run(0.5, 0, {});
-    const auto& p = sys.particles();
+BOOST_AUTO_TEST_CASE(walls_load_the_grains_of_a_channel_bed_leave_them_at_rest_alone_and_slow_them_when_kicked) {
+  test::StaticChannel free(10.0), walls(10.0, {.grain_wall_mu = 0.4});
+  auto forces = [](test::StaticChannel& c) {
+    c.sys.prepare();
+    std::vector<dem::Load> f(c.sys.particles().size());
+    c.solver->add_fluid_forces(c.sys.particles(), coupling::dem_access::make_view(f), false);
+    return f;
+  };
+  // at rest the regularised friction vanishes: the same fluid forces on
+  // every grain of the static bed, with walls and without
+  const auto f0 = forces(free), f1 = forces(walls);
+  for (std::size_t i = 0; i < f0.size(); ++i) {
+    BOOST_TEST_REQUIRE(f1[i].fx == f0[i].fx);
+    BOOST_TEST_REQUIRE(f1[i].fz == f0[i].fz);
+  }
+  // a grain deep in the bed sliding along x (above v_reg) is held back by
+  // mu N, N > 0 the walls' load of the grains above it (Janssen); the
+  // vertical force is unchanged (no vertical slip)
+  std::size_t deep = 0;
+  for (std::size_t i = 0; i < free.sys.particles().size(); ++i)
+    if (std::fabs(free.sys.particles().position(i).z - (free.zs - 4.0)) <
+        std::fabs(free.sys.particles().position(deep).z - (free.zs - 4.0)))
+      deep = i;
+  for (auto* c : {&free, &walls}) coupling::dem_access::set_velocity(c->sys.mutable_particles(), deep, 0.5, 0.0);
+  const auto m0 = forces(free), m1 = forces(walls);
+  BOOST_TEST(m1[deep].fx < m0[deep].fx);
+  BOOST_TEST(m1[deep].fz == m0[deep].fz);
+  for (auto* c : {&free, &walls}) coupling::dem_access::set_velocity(c->sys.mutable_particles(), deep, 0.0, 0.0);
+  // kicked: the surface grains slow down faster with the walls
+  auto kicked = [](test::StaticChannel& c) {
+    c.solver->kick_surface(2.0);
+    c.solver->run(0.5, 0, {});
+    const auto& p = c.sys.particles();
     double su = 0;
     int k = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.position(i).z > zs - 0.5) { su += p.velocity(i).x; ++k; }
-    u_grains = su / k;
+      if (p.position(i).z > c.zs - 0.5) { su += p.velocity(i).x; ++k; }
+    return su / k;
   };
-  double u0 = 0, u1 = 0, s0 = 0, s1 = 0;
-  run(0.0, u0, s0);
-  run(0.4, u1, s1);
+  const double u0 = kicked(free), u1 = kicked(walls);
   BOOST_TEST_MESSAGE("surface grains' mean u after a kick: " << u0 << " without walls, " << u1 << " with");
-  BOOST_TEST(s1 == s0);  // grains at rest: no friction, the same static fixed point
   BOOST_TEST(u1 < u0);
 }
 

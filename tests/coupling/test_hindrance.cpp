@@ -157,21 +157,9 @@ BOOST_AUTO_TEST_CASE(hindered_grains_of_a_static_channel_bed_balance_the_fluid_w
   // seepage flows) give a factor between the hindrance of the gaps (~3-6)
   // and of the layers (~40): more than 2 is claimed.
   auto run = [](double n) {
-    auto sys = std::make_unique<dem::System>(test::quasi2d(20.0), dem::ContactModel::paper());
-    const double zs = test::hex_bed(*sys, 12, 20);
-    coupling::FlowParams flow;
-    flow.s = 2.5;
-    flow.re = 300.0;
-    flow.slope = 0.02;
-    flow.theta = 30.0 * std::sin(flow.slope) / (flow.s - 1.0);
-    flow.hindrance_exponent = n;
-    coupling::ColumnSpec spec;
-    spec.channel_depth = 30.0;
-    spec.dz_fraction = 0.5;
-    coupling::LayerSpec l;
-    l.height = 10.0;
-    coupling::CoupledSolver solver(*sys, flow, spec, l, coupling::Schedule{}, zs);
-    solver.initialise();
+    test::StaticChannel c(30.0, {.hindrance_exponent = n});
+    auto& solver = *c.solver;
+    const double zs = c.zs;
     // Hindered, the static fixed point converges linearly (~0.75 per pass
     // here, against quadratically without): the column linearises the drag
     // at each height while a grain's drag depends on u at its centre, and the

@@ -21,10 +21,12 @@
 #include "scene/schema.hpp"
 #include "scene/transport_checkpoint.hpp"
 #include "diagnostics/transport.hpp"
+#include "run_compare.hpp"
 #include <cmath>
 
 namespace fs = std::filesystem;
 using namespace sedrans;
+using namespace sedrans::test;
 
 namespace {
 
@@ -74,19 +76,7 @@ std::string refusal(const std::string& bytes, core::CheckpointExpect ex = {42, t
   return "";
 }
 
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
 std::string slurp(const fs::path& p) { return sedrans::core::read_file(p); }
-
-// summary.json without the wall-clock keys (not reproducible by nature)
-std::string summary_without_timing(const fs::path& p) {
-  std::istringstream in(slurp(p));
-  std::string line, out;
-  while (std::getline(in, line))
-    if (!has(line, "wall_s") && !has(line, "run_time_s") && !has(line, "fluid_share") && !has(line, "start_time_utc") && !has(line, "wall_s_per"))
-      out += line + "\n";
-  return out;
-}
 
 // A small water scene (200 grains, L = 20 d): a few seconds per run.
 const std::vector<std::string> small_sets{"grains.length=20",        "grains.count=200",
@@ -94,51 +84,6 @@ const std::vector<std::string> small_sets{"grains.length=20",        "grains.cou
                                           "grains.seed=11",          "transport.checkpoint_interval=1",
                                           "transport.sample_interval=0.05"};
 std::string water_scene() { return std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_water.toml"; }
-
-scene::RunOptions options(const fs::path& dir) {
-  scene::RunOptions o;
-  o.out_dir = dir;
-  o.quiet = true;
-  return o;
-}
-
-core::Summary resume(const fs::path& dir) {
-  auto o = options(dir);
-  o.resume = true;
-  return scene::run_scene(scene::load_scene((dir / "scene.resolved.toml").string()), o);
-}
-
-bool complete(const core::Summary& s) {
-  const auto* v = s.find("complete");
-  return v && std::get<bool>(*v);
-}
-
-// The run in `dir` has the outputs of the run in `ref`: every .dat file (and
-// scene.resolved.toml with `with_scene`) byte for byte, and summary.json but
-// its wall-clock keys. `what` says how `dir` was made, for the messages.
-// Returns the number of files compared.
-int outputs_match(const fs::path& ref, const fs::path& dir, const std::string& what, bool with_scene = false) {
-  int compared = 0;
-  for (const auto& e : fs::directory_iterator(ref)) {
-    const auto f = e.path().filename();
-    if (f.extension() != ".dat" && !(with_scene && f == "scene.resolved.toml")) continue;
-    ++compared;
-    BOOST_TEST((slurp(e.path()) == slurp(dir / f)), f << " differs after " << what);
-  }
-  BOOST_TEST((summary_without_timing(ref / "summary.json") == summary_without_timing(dir / "summary.json")),
-             "summary.json differs after " << what);
-  return compared;
-}
-
-// Runs `sc` in `dir` stopped at t = stop_after (incomplete), resumes it to
-// the end, and compares it with the uninterrupted run in `ref` (outputs_match).
-int stop_resume_matches(const scene::Scene& sc, const fs::path& ref, const fs::path& dir, double stop_after) {
-  auto o = options(dir);
-  o.stop_after = stop_after;
-  BOOST_TEST(!complete(scene::run_scene(sc, o)));
-  BOOST_TEST(complete(resume(dir)));
-  return outputs_match(ref, dir, "stop + resume");
-}
 
 }  // namespace
 

@@ -26,13 +26,13 @@
 #include "scene/schema.hpp"
 #include "scene/transport_case.hpp"
 #include "scene/transport_checkpoint.hpp"
+#include "run_compare.hpp"
 
 namespace fs = std::filesystem;
 using namespace sedrans;
+using namespace sedrans::test;
 
 namespace {
-
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 std::string water_scene() { return std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/transport_water.toml"; }
 std::string scene_file(const std::string& name) {
@@ -45,22 +45,6 @@ std::vector<std::string> small(int threads) {
           "grains.relax_time=100",     "transport.duration=8",
           "transport.checkpoint_interval=2", "coupling.layer_height=10",
           "transport.threads=" + std::to_string(threads)};
-}
-
-scene::RunOptions options(const fs::path& dir) {
-  scene::RunOptions o;
-  o.out_dir = dir;
-  o.quiet = true;
-  return o;
-}
-
-std::string summary_without_timing(const fs::path& p) {
-  std::istringstream in(core::read_file(p));
-  std::string line, out;
-  while (std::getline(in, line))
-    if (!has(line, "wall_s") && !has(line, "run_time_s") && !has(line, "fluid_share") && !has(line, "start_time_utc"))
-      out += line + "\n";
-  return out;
 }
 
 // What a call throws (type name + message), "" when it does not.
@@ -96,20 +80,8 @@ BOOST_AUTO_TEST_CASE(stopped_and_resumed_runs_are_bit_identical_at_1_to_4_thread
     const auto sc = scene::load_scene(water_scene(), small(threads));
     const fs::path a = t.root / ("a" + std::to_string(threads)), b = t.root / ("b" + std::to_string(threads));
     scene::run_scene(sc, options(a));
-    auto ob = options(b);
-    ob.stop_after = 3.1;  // (between two checkpoints)
-    scene::run_scene(sc, ob);
-    auto orb = options(b);
-    orb.resume = true;
-    scene::run_scene(scene::load_scene((b / "scene.resolved.toml").string()), orb);
-    int compared = 0;
-    for (const char* f : {"timeseries.dat", "transport_profile.dat", "fluid_profile.dat", "exchange.dat"}) {
-      ++compared;
-      BOOST_TEST((core::read_file(a / f) == core::read_file(b / f)), f << " differs after stop + resume at " << threads << " threads");
-    }
-    BOOST_TEST(compared == 4);
-    BOOST_TEST((summary_without_timing(a / "summary.json") == summary_without_timing(b / "summary.json")),
-               "summary.json differs after stop + resume at " << threads << " threads");
+    // (stopped between two checkpoints)
+    BOOST_TEST(stop_resume_matches(sc, a, b, 3.1, "stop + resume at " + std::to_string(threads) + " threads") >= 4);
   }
 }
 
@@ -125,16 +97,8 @@ BOOST_AUTO_TEST_CASE(stopped_and_resumed_runs_with_fluctuations_are_bit_identica
     const auto sc = scene::load_scene(water_scene(), ov);
     const fs::path a = t.root / ("a" + std::to_string(threads)), b = t.root / ("b" + std::to_string(threads));
     scene::run_scene(sc, options(a));
-    auto ob = options(b);
-    ob.stop_after = 3.1;
-    scene::run_scene(sc, ob);
-    auto orb = options(b);
-    orb.resume = true;
-    scene::run_scene(scene::load_scene((b / "scene.resolved.toml").string()), orb);
-    for (const char* f : {"timeseries.dat", "transport_profile.dat", "fluid_profile.dat", "exchange.dat"})
-      BOOST_TEST((core::read_file(a / f) == core::read_file(b / f)),
-                 f << " differs after stop + resume with fluctuations at " << threads << " threads");
-    BOOST_TEST((summary_without_timing(a / "summary.json") == summary_without_timing(b / "summary.json")));
+    BOOST_TEST(stop_resume_matches(sc, a, b, 3.1,
+                                   "stop + resume with fluctuations at " + std::to_string(threads) + " threads") >= 4);
   }
 }
 
@@ -162,7 +126,6 @@ BOOST_AUTO_TEST_CASE(stopped_and_resumed_channel_runs_are_bit_identical_with_eac
       {"all_2_threads",
        {"channel.grain_wall_mu=0.4", "coupling.hindrance_exponent=3.1",
         "fluctuations.model=langevin", "fluctuations.seed=7", "transport.threads=2"}}};
-  const char* tables[] = {"timeseries.dat", "transport_profile.dat", "fluid_profile.dat", "exchange.dat"};
   std::vector<std::string> series;
   for (const auto& [name, keys] : variants) {
     auto ov = base;
@@ -170,16 +133,8 @@ BOOST_AUTO_TEST_CASE(stopped_and_resumed_channel_runs_are_bit_identical_with_eac
     const auto sc = scene::load_scene(scene_file("channel_frey2014_exp14.toml"), ov);
     const fs::path a = t.root / (name + "_a"), b = t.root / (name + "_b");
     scene::run_scene(sc, options(a));
-    auto ob = options(b);
-    ob.stop_after = 1.5;  // (between two checkpoints)
-    scene::run_scene(sc, ob);
-    auto orb = options(b);
-    orb.resume = true;
-    scene::run_scene(scene::load_scene((b / "scene.resolved.toml").string()), orb);
-    for (const char* f : tables)
-      BOOST_TEST((core::read_file(a / f) == core::read_file(b / f)), f << " differs after stop + resume (" << name << ")");
-    BOOST_TEST((summary_without_timing(a / "summary.json") == summary_without_timing(b / "summary.json")),
-               "summary.json differs after stop + resume (" << name << ")");
+    // (stopped between two checkpoints)
+    BOOST_TEST(stop_resume_matches(sc, a, b, 1.5, "stop + resume (" + name + ")") >= 4);
     // each option is on: its run is none of the others
     const std::string ts = core::read_file(a / "timeseries.dat");
     for (std::size_t k = 0; k < series.size(); ++k)
