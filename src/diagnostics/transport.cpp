@@ -251,7 +251,7 @@ const std::vector<std::string>& target_quantity_names() {
   return names;
 }
 
-Precision batch_precision(const std::vector<double>& t, const std::vector<double>& q, const std::vector<double>& n,
+Precision steady_precision(const std::vector<double>& t, const std::vector<double>& q, const std::vector<double>& n,
                           const std::vector<std::pair<std::string, const std::vector<double>*>>& quantities,
                           int batches, double alpha, double target, double t_end) {
   if (!t.empty() && t.back() > t_end) {
@@ -263,7 +263,7 @@ Precision batch_precision(const std::vector<double>& t, const std::vector<double
     for (const auto& qv : quantities) xs.push_back(head(*qv.second));
     std::vector<std::pair<std::string, const std::vector<double>*>> cut;
     for (std::size_t i = 0; i < quantities.size(); ++i) cut.emplace_back(quantities[i].first, &xs[i]);
-    return batch_precision(tt, qq, nn, cut, batches, alpha, target);
+    return steady_precision(tt, qq, nn, cut, batches, alpha, target);
   }
   Precision p;
   if (t.size() < 8) {
@@ -278,22 +278,22 @@ Precision batch_precision(const std::vector<double>& t, const std::vector<double
     const Estimate e = steady_estimate(t, *x, ss.from, batches);
     if (std::isfinite(e.error)) {
       if (e.value != 0.0) rel = std::fabs(e.error / e.value);
-      if (!e.window_found) p.correlated = true;
+      if (!e.window_found) p.window_not_found = true;
     }
     if (p.worst.empty() || !(rel <= p.worst_rel_error)) {
       p.worst_rel_error = rel;
       p.worst = name;
     }
   }
-  p.met = p.steady && !p.correlated && !quantities.empty() && p.worst_rel_error <= target;
+  p.met = p.steady && !p.window_not_found && !quantities.empty() && p.worst_rel_error <= target;
   return p;
 }
 
 bool target_reached(const std::vector<double>& t, const std::vector<double>& q, const std::vector<double>& n,
                     const std::vector<std::pair<std::string, const std::vector<double>*>>& quantities, int batches,
                     double alpha, double target, double t_look, double t_previous_look) {
-  return batch_precision(t, q, n, quantities, batches, alpha, target, t_look).met &&
-         batch_precision(t, q, n, quantities, batches, alpha, target, t_previous_look).met;
+  return steady_precision(t, q, n, quantities, batches, alpha, target, t_look).met &&
+         steady_precision(t, q, n, quantities, batches, alpha, target, t_previous_look).met;
 }
 
 bool TransportDiagnostics::target_reached(const std::vector<std::string>& quantities, double target, double t_look,
@@ -310,7 +310,7 @@ Precision TransportDiagnostics::precision(const std::vector<std::string>& quanti
                              "u_bar, w2, u_1d)");
     xs.emplace_back(name, x);
   }
-  return batch_precision(t_, q_, n_, xs, spec_.batches, spec_.steady_alpha, target, t_end);
+  return steady_precision(t_, q_, n_, xs, spec_.batches, spec_.steady_alpha, target, t_end);
 }
 
 TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) const {

@@ -146,13 +146,13 @@ const std::vector<std::string>& target_quantity_names();
 // detected, every quantity has a finite error at or below `target`, and the
 // automatic window of every quantity's autocorrelation was found (else the
 // part is shorter than ~10 tau_int and its error bar is not to be trusted:
-// `correlated`).
+// `window_not_found`).
 struct Precision {
   bool steady = false;
   double t_steady = 0;
   double worst_rel_error = 0;  // the largest relative error of the quantities (inf: undetermined)
   std::string worst;           // the quantity with it
-  bool correlated = false;     // some quantity's part is too short for its autocorrelation window
+  bool window_not_found = false;  // some quantity's part is too short for its autocorrelation window
   bool met = false;
 };
 // The estimate of a time-series scalar x over its steady part, samples
@@ -162,7 +162,7 @@ struct Precision {
 Estimate steady_estimate(const std::vector<double>& t, const std::vector<double>& x, std::size_t from, int batches);
 // Only the samples with t <= t_end count (the series as it was at an
 // earlier look).
-Precision batch_precision(const std::vector<double>& t, const std::vector<double>& q, const std::vector<double>& n,
+Precision steady_precision(const std::vector<double>& t, const std::vector<double>& q, const std::vector<double>& n,
                           const std::vector<std::pair<std::string, const std::vector<double>*>>& quantities,
                           int batches, double alpha, double target, double t_end = INFINITY);
 
@@ -181,7 +181,7 @@ class TransportDiagnostics {
   TransportDiagnostics(const coupling::CoupledSolver& s, const TransportSpec& spec, double phi_b0);
   void sample(const coupling::CoupledSolver& s);
   TransportResults finish(const coupling::CoupledSolver& s) const;
-  // batch_precision of the series so far for the named quantities
+  // steady_precision of the series so far for the named quantities
   // (target_quantity_names), with the spec's batches and steady_alpha.
   Precision precision(const std::vector<std::string>& quantities, double target, double t_end = INFINITY) const;
   // target_reached on the series so far (times since the flow started).

@@ -411,7 +411,7 @@ Job prepare_transport(const Scene& s) {
       const auto fin = diag.precision(c.target_quantities, c.target_rel_error);
       sum.set("target_rel_error_reached", std::isfinite(fin.worst_rel_error) ? fin.worst_rel_error : -1.0);
       sum.set("target_worst_quantity", fin.worst);
-      sum.set("target_batches_correlated", fin.correlated);
+      sum.set("target_window_not_found", fin.window_not_found);
       const auto checks = std::upper_bound(check_steps.begin(), check_steps.end(), done) - check_steps.begin();
       sum.set("target_checks", static_cast<long long>(checks));
     } else {

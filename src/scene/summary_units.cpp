@@ -96,6 +96,7 @@ const std::map<std::string, std::string>& table() {
       {"target_rel_error", "-"},
       {"target_rel_error_reached", "-"},
       {"target_checks", "-"},
+      {"target_window_not_found", "0/1"},
       // transport with [inflow] (scene/inflow_run.cpp)
       {"spin_up", "sqrt(d/g)"},
       {"inflow_fixed", "-"},

@@ -281,7 +281,7 @@ BOOST_AUTO_TEST_CASE(precision_is_the_relative_error_of_the_steady_part) {
   const auto s = synthetic(7, [](double) { return 1.0; });
   const auto d = diagnostics::detect_steady(s.t, s.a, s.b, 10, 0.05);
   const auto e = diagnostics::steady_estimate(s.t, s.a, d.from, 10);
-  const auto p = diagnostics::batch_precision(s.t, s.a, s.b, {{"q_sat", &s.a}, {"n", &s.b}}, 10, 0.05, 1.0);
+  const auto p = diagnostics::steady_precision(s.t, s.a, s.b, {{"q_sat", &s.a}, {"n", &s.b}}, 10, 0.05, 1.0);
   BOOST_TEST(p.steady == d.steady);
   BOOST_TEST(p.t_steady == s.t[d.from]);
   BOOST_TEST(p.worst_rel_error >= e.error / e.value * (1 - 1e-12));
@@ -294,21 +294,21 @@ BOOST_AUTO_TEST_CASE(precision_is_the_relative_error_of_the_steady_part) {
   const double rel = std::sqrt(2.0 * (2.0 * static_cast<double>(ac.window) + 1.0) / static_cast<double>(s.a.size() - d.from));
   BOOST_TEST(e.tau_int == 5.0, tt::tolerance(3.0 * rel));
   BOOST_TEST(e.window_found);
-  BOOST_TEST(p.met == (d.steady && !p.correlated));
+  BOOST_TEST(p.met == (d.steady && !p.window_not_found));
   // the expected error of a mean of AR(1) noise: sd sqrt(2 tau / T) (tau << T)
   const double T = s.t.back() - p.t_steady;
   BOOST_TEST(p.worst_rel_error == 0.02 * std::sqrt(2.0 * 5.0 / T), tt::tolerance(0.6));
   // the series up to t_end: as if it ended there
-  const auto half = diagnostics::batch_precision(s.t, s.a, s.b, {{"q_sat", &s.a}}, 10, 0.05, 1.0, 500.0);
+  const auto half = diagnostics::steady_precision(s.t, s.a, s.b, {{"q_sat", &s.a}}, 10, 0.05, 1.0, 500.0);
   const std::vector<double> t(s.t.begin(), s.t.begin() + 10000), a(s.a.begin(), s.a.begin() + 10000),
       b(s.b.begin(), s.b.begin() + 10000);
-  const auto cut = diagnostics::batch_precision(t, a, b, {{"q_sat", &a}}, 10, 0.05, 1.0);
+  const auto cut = diagnostics::steady_precision(t, a, b, {{"q_sat", &a}}, 10, 0.05, 1.0);
   BOOST_TEST(half.worst_rel_error == cut.worst_rel_error);
   BOOST_TEST(half.t_steady == cut.t_steady);
   // a target below the error is not met; a drift is never met
-  BOOST_TEST(!diagnostics::batch_precision(s.t, s.a, s.b, {{"q_sat", &s.a}}, 10, 0.05, 0.1 * p.worst_rel_error).met);
+  BOOST_TEST(!diagnostics::steady_precision(s.t, s.a, s.b, {{"q_sat", &s.a}}, 10, 0.05, 0.1 * p.worst_rel_error).met);
   const auto g = synthetic(7, [](double t) { return 1.0 + 0.2 * t / 1000.0; });
-  BOOST_TEST(!diagnostics::batch_precision(g.t, g.a, g.b, {{"q_sat", &g.a}}, 10, 0.05, 1.0).met);
+  BOOST_TEST(!diagnostics::steady_precision(g.t, g.a, g.b, {{"q_sat", &g.a}}, 10, 0.05, 1.0).met);
 }
 
 BOOST_AUTO_TEST_CASE(batch_means_lag1_is_near_zero_for_long_batches_and_large_for_short) {
