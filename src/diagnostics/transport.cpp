@@ -86,7 +86,14 @@ TransportDiagnostics::TransportDiagnostics(const coupling::CoupledSolver& s, con
     throw InputError("transport diagnostics: duration > 0, sample_interval > 0, blocks >= 2, batches >= 2 required");
   block_len_ = spec.duration / spec.blocks;
   blocks_.resize(static_cast<std::size_t>(spec.blocks));
-  const std::size_t nl = grid_.n, nm = s.column().mesh().size();
+  const std::size_t nl = grid_.n;
+  std::size_t nm = s.column().mesh().size();
+  if (spec_.fluid_theta > 0.0 && s.flow().theta != spec_.fluid_theta) {
+    // (a run resumed under the other Theta of its steps: the fluid sums are on the mesh of fluid_theta)
+    coupling::FlowParams f = s.flow();
+    f.theta = spec_.fluid_theta;
+    nm = coupling::CoupledColumn(f, s.column().spec(), s.z_surface(), grid_).mesh().size();
+  }
   for (auto& b : blocks_) {
     for (auto* v : {&b.vol, &b.flux, &b.u2v, &b.w2v}) v->assign(nl, 0.0);
     for (auto* v : {&b.u, &b.l, &b.tau, &b.visc, &b.turb, &b.taup}) v->assign(nm, 0.0);
@@ -129,17 +136,20 @@ void TransportDiagnostics::sample(const coupling::CoupledSolver& s) {
   ub_.push_back(su != 0 ? su2 / su : 0.0);
   w2_.push_back(su != 0 ? sw2 / su : 0.0);
   u1_.push_back(s.fluid_u(s.z_surface() + 1.0) / s.flow().u_star());
-  // fluid
-  const auto& f = s.fluid();
-  const auto taup = s.column().grain_stress(s.averaged_feedback());
-  const double nu = s.column().nu();
-  for (std::size_t j = 0; j < f.z.size(); ++j) {
-    B.u[j] += f.u[j];
-    B.l[j] += f.l[j];
-    B.tau[j] += f.tau[j];
-    B.visc[j] += nu * f.dudz[j];
-    B.turb[j] += f.l[j] * f.l[j] * std::fabs(f.dudz[j]) * f.dudz[j];
-    B.taup[j] += taup[j];
+  // fluid (under steps of Theta only at spec_.fluid_theta, on its mesh)
+  if (!(spec_.fluid_theta > 0.0) || s.flow().theta == spec_.fluid_theta) {
+    const auto& f = s.fluid();
+    const auto taup = s.column().grain_stress(s.averaged_feedback());
+    const double nu = s.column().nu();
+    for (std::size_t j = 0; j < f.z.size(); ++j) {
+      B.u[j] += f.u[j];
+      B.l[j] += f.l[j];
+      B.tau[j] += f.tau[j];
+      B.visc[j] += nu * f.dudz[j];
+      B.turb[j] += f.l[j] * f.l[j] * std::fabs(f.dudz[j]) * f.dudz[j];
+      B.taup[j] += taup[j];
+    }
+    ++B.fluid_samples;
   }
   ++B.samples;
   // exchange ensemble (figExt)
@@ -415,7 +425,7 @@ TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) 
     for (auto* v : {&u, &l, &tau, &vi, &tu, &tp}) v->assign(nm, 0.0);
     for (auto b : bl) {
       const Block& B = blocks_[b];
-      ns += B.samples;
+      ns += B.fluid_samples;
       for (std::size_t j = 0; j < nm; ++j) {
         u[j] += B.u[j]; l[j] += B.l[j]; tau[j] += B.tau[j];
         vi[j] += B.visc[j]; tu[j] += B.turb[j]; tp[j] += B.taup[j];
@@ -453,6 +463,7 @@ TransportResults TransportDiagnostics::finish(const coupling::CoupledSolver& s) 
   };
   std::vector<double> z0b;
   for (auto b : use) {
+    if (blocks_[b].fluid_samples == 0) continue;  // (under steps of Theta: a block at the other Theta)
     std::vector<double> u, l, tau, vi, tu, tp;
     fluid_avg({b}, u, l, tau, vi, tu, tp);
     z0b.push_back(z0_of(u));
@@ -495,7 +506,16 @@ void TransportDiagnostics::write(const std::filesystem::path& dir, const Transpo
     t.comments.push_back("t: time since the flow started (bed preparation not counted), the clock of the VTK series");
     t.comments.push_back("u_1d: fluid velocity 1 d above the initial bed surface z_s0");
     t.columns = {"t[sqrt(d/g)]", "q[d*sqrt(g*d)]", "n[1/d^2]", "u_bar[sqrt(g*d)]", "w2[g*d]", "u_1d[u_*]"};
-    for (std::size_t i = 0; i < r.t.size(); ++i) t.rows.push_back({r.t[i], r.q[i], r.nn[i], r.ub[i], r.ww[i], r.u1[i]});
+    const bool stepped = r.theta_imposed.size() == r.t.size() && !r.t.empty();
+    if (stepped) {
+      t.columns.push_back("theta[-]");
+      t.comments.push_back("theta: the Shields number imposed during the step that ends at the sample (transport.theta_step); "
+                           "u_1d is in the u_* of that Theta");
+    }
+    for (std::size_t i = 0; i < r.t.size(); ++i) {
+      t.rows.push_back({r.t[i], r.q[i], r.nn[i], r.ub[i], r.ww[i], r.u1[i]});
+      if (stepped) t.rows.back().push_back(r.theta_imposed[i]);
+    }
     core::write_file_atomic(dir / "timeseries.dat", t.to_string());
   }
   {

@@ -76,6 +76,10 @@ struct TransportSpec {
   int batches = 10;               // batches of the steadiness tests (and of q_sat_err_batch_means)
   double steady_alpha = 0.05;     // false-alarm probability of the steadiness tests together
   double exchange_start = -1.0;   // t_E [sqrt(d/g)]; < 0: 0.4 duration
+  // Under steps of Theta (transport.theta_step): the fluid profiles average
+  // only the samples taken at this Shields number (their units u_* and
+  // nu/u_*, and the column mesh, change with Theta); 0: every sample.
+  double fluid_theta = 0.0;
   double exchange_speed = 0.5;    // [sqrt(g d)] (paper: sqrt(g d)/2)
   double log_z_min = -1.0;        // log region for z0 (above the surface) [d]; < 0: auto
   double log_z_max = -1.0;
@@ -112,6 +116,9 @@ struct TransportResults {
   std::vector<double> fz, fu, fl, ftau, fvisc, fturb, ftaup;
   // time series
   std::vector<double> t, q, nn, ub, ww, u1;  // u1: fluid u at 1 d above the initial surface [u_*]
+  // the imposed Theta of each sample, under steps of Theta (transport.theta_step; empty: none);
+  // filled by the caller, written as a last column of timeseries.dat
+  std::vector<double> theta_imposed;
   std::vector<double> et, ent;
 };
 
@@ -200,6 +207,7 @@ class TransportDiagnostics {
  private:
   struct Block {
     long samples = 0;
+    long fluid_samples = 0;  // those in the fluid sums (all of them unless spec_.fluid_theta is set)
     std::vector<double> vol, flux, u2v, w2v;        // per layer
     std::vector<double> u, l, tau, visc, turb, taup;  // per column node
   };

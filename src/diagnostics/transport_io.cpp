@@ -21,6 +21,7 @@ void TransportDiagnostics::save(core::CheckpointWriter& w) const {
   w.put("blocks", static_cast<std::uint64_t>(blocks_.size()));
   for (const auto& b : blocks_) {
     w.put("samples", static_cast<std::int64_t>(b.samples));
+    if (spec_.fluid_theta > 0.0) w.put("fluid_samples", static_cast<std::int64_t>(b.fluid_samples));
     for (const auto* v : {&b.vol, &b.flux, &b.u2v, &b.w2v, &b.u, &b.l, &b.tau, &b.visc, &b.turb, &b.taup})
       w.put("sum", *v);
   }
@@ -56,6 +57,12 @@ void TransportDiagnostics::load(core::CheckpointReader& r, const coupling::Coupl
     const auto s = r.get<std::int64_t>("samples");
     if (s < 0) r.fail("negative block sample count");
     b.samples = static_cast<long>(s);
+    b.fluid_samples = b.samples;
+    if (spec_.fluid_theta > 0.0) {
+      const auto fs = r.get<std::int64_t>("fluid_samples");
+      if (fs < 0 || fs > s) r.fail("block fluid sample count out of range");
+      b.fluid_samples = static_cast<long>(fs);
+    }
     for (auto* v : {&b.vol, &b.flux, &b.u2v, &b.w2v}) *v = r.get_vector<double>("sum", nl);
     for (auto* v : {&b.u, &b.l, &b.tau, &b.visc, &b.turb, &b.taup}) *v = r.get_vector<double>("sum", nm);
   }

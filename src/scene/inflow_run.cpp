@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -82,6 +84,86 @@ InflowCase inflow_case(const Scene& s, TransportCase& c) {
     throw InputError(s.sections.at("grains").at("bed").origin +
                      ": grains.bed = \"rigid\" with [inflow]: the bed feeder and the sink act on an erodible bed");
   if (in.fluid_segment > 0.0) c.layers.segments = std::max(1, static_cast<int>(std::lround(L / in.fluid_segment)));
+  return in;
+}
+
+void write_inflow_summary(core::Summary& sum, const InflowSummary& in) {
+  sum.set("grains_below_base", in.below_base);
+  sum.set("grains_kicked", in.kicked);
+  sum.set("inflow_fixed", in.fixed);
+  sum.set("inflow_caught", in.caught);
+  sum.set("inflow_caught_volume", in.caught_volume);
+  sum.set("feeder_max_lift", in.feeder_max_lift);
+  sum.set("feeder_mean_lift", in.feeder_mean_lift);
+  sum.set("fluid_segments", in.fluid_segments);
+  sum.set("inflow_bins", in.bins);
+  const auto& f = in.fit;
+  sum.set("inflow_x_max", f.x_max);
+  sum.set("q_far", f.q_far);
+  sum.set("q_far_err", f.q_far_err);
+  sum.set("q_far_first", f.far_first);
+  sum.set("q_far_last", f.far_last);
+  sum.set("x10", f.x10);
+  sum.set("x50", f.x50);
+  sum.set("lsat_fit_ok", f.ok);
+  sum.set("lsat_fit_failure", f.failure);
+  sum.set("lsat_fit_x0", f.fit_x0);
+  sum.set("l_sat", f.l_sat);
+  sum.set("l_sat_err", f.l_err);
+  sum.set("lsat_q_sat", f.q_sat);
+  sum.set("lsat_q0", f.q0);
+  sum.set("lsat_chi2_dof", f.chi2_dof);
+  sum.set("lsat_loo_rejected", static_cast<long long>(f.loo_rejected));
+  sum.set("scour", in.scour.scour);
+  sum.set("far_change", in.scour.far_change);
+}
+
+InflowSummary read_inflow_summary(const core::Summary& sum) {
+  // a number as written (double or count) or as read back from the file (double)
+  auto number = [&](const char* k) {
+    const auto* v = sum.find(k);
+    if (!v) return std::numeric_limits<double>::quiet_NaN();
+    if (const auto* d = std::get_if<double>(v)) return *d;
+    if (const auto* n = std::get_if<long long>(v)) return static_cast<double>(*n);
+    throw InputError(std::string("summary of an [inflow] run: ") + k + " is not a number");
+  };
+  auto count = [&](const char* k) {
+    const double v = number(k);
+    if (!std::isfinite(v)) throw InputError(std::string("summary of an [inflow] run: no count ") + k);
+    return static_cast<long long>(std::llround(v));
+  };
+  InflowSummary in;
+  in.below_base = count("grains_below_base");
+  in.kicked = count("grains_kicked");
+  in.fixed = count("inflow_fixed");
+  in.caught = count("inflow_caught");
+  in.caught_volume = number("inflow_caught_volume");
+  in.feeder_max_lift = number("feeder_max_lift");
+  in.feeder_mean_lift = number("feeder_mean_lift");
+  in.fluid_segments = count("fluid_segments");
+  in.bins = count("inflow_bins");
+  auto& f = in.fit;
+  f.x_max = number("inflow_x_max");
+  f.q_far = number("q_far");
+  f.q_far_err = number("q_far_err");
+  f.far_first = number("q_far_first");
+  f.far_last = number("q_far_last");
+  f.x10 = number("x10");
+  f.x50 = number("x50");
+  const auto* ok = sum.find("lsat_fit_ok");
+  if (!ok || !std::get_if<bool>(ok)) throw InputError("summary of an [inflow] run: no flag lsat_fit_ok");
+  f.ok = std::get<bool>(*ok);
+  if (const auto* v = sum.find("lsat_fit_failure"))
+    if (const auto* str = std::get_if<std::string>(v)) f.failure = *str;
+  f.fit_x0 = number("lsat_fit_x0");
+  f.l_sat = number("l_sat");
+  f.l_err = number("l_sat_err");
+  f.q_sat = number("lsat_q_sat");
+  f.q0 = number("lsat_q0");
+  f.chi2_dof = number("lsat_chi2_dof");
+  f.loo_rejected = static_cast<int>(count("lsat_loo_rejected"));
+  in.scour.scour = number("scour");
+  in.scour.far_change = number("far_change");
   return in;
 }
 
@@ -212,39 +294,20 @@ void run_inflow(const TransportCase& c, const InflowCase& in, const fs::path& ou
     if (g.mobile && g.z < z_base - 2.0) ++below;
   }
   sum.set("complete", true);
-  sum.set("grains_below_base", below);
-  sum.set("grains_kicked", static_cast<long long>(kicked));
-  sum.set("inflow_fixed", static_cast<long long>(strip.stats().fixed));
-  sum.set("inflow_caught", static_cast<long long>(strip.stats().caught));
-  sum.set("inflow_caught_volume", strip.stats().caught_volume);
-  sum.set("feeder_max_lift", feeder ? feeder->max_lift() : 0.0);
-  sum.set("feeder_mean_lift", feeder ? feeder->mean_lift() : 0.0);
-  sum.set("fluid_segments", static_cast<long long>(c.layers.segments));
-  sum.set("inflow_bins", static_cast<long long>(prof.x.size()));
-  sum.set("inflow_x_max", fit.x_max);
-  sum.set("q_far", fit.q_far);
-  sum.set("q_far_err", fit.q_far_err);
-  sum.set("q_far_first", fit.far_first);
-  sum.set("q_far_last", fit.far_last);
-  sum.set("x10", fit.x10);
-  sum.set("x50", fit.x50);
-  sum.set("lsat_fit_ok", fit.ok);
-  sum.set("lsat_fit_failure", fit.failure);
-  sum.set("lsat_fit_x0", fit.fit_x0);
-  sum.set("l_sat", fit.l_sat);
-  sum.set("l_sat_err", fit.l_err);
-  sum.set("lsat_q_sat", fit.q_sat);
-  sum.set("lsat_q0", fit.q0);
-  sum.set("lsat_chi2_dof", fit.chi2_dof);
-  sum.set("lsat_loo_rejected", static_cast<long long>(fit.loo_rejected));
-  sum.set("scour", sc.scour);
-  sum.set("far_change", sc.far_change);
-  sum.set("s", c.flow.s);
-  sum.set("theta", c.flow.theta);
-  sum.set("Re", c.flow.re);
-  sum.set("u_star", c.flow.u_star());
-  sum.set("grains", static_cast<long long>(sys.particles().mobile_count()));
-  sum.set("length", L);
+  InflowSummary is;
+  is.below_base = below;
+  is.kicked = kicked;
+  is.fixed = static_cast<long long>(strip.stats().fixed);
+  is.caught = static_cast<long long>(strip.stats().caught);
+  is.caught_volume = strip.stats().caught_volume;
+  is.feeder_max_lift = feeder ? feeder->max_lift() : 0.0;
+  is.feeder_mean_lift = feeder ? feeder->mean_lift() : 0.0;
+  is.fluid_segments = c.layers.segments;
+  is.bins = static_cast<long long>(prof.x.size());
+  is.fit = fit;
+  is.scour = sc;
+  write_inflow_summary(sum, is);
+  set_flow_summary(sum, c, sys);
   sum.set("spin_up", in.spin_up);
   sum.set("duration", c.duration);
   sum.set("dt", sys.dt());

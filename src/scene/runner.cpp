@@ -231,7 +231,10 @@ Job prepare_transport(const Scene& s) {
         st.bed_relax_time = bed.report.settle_time;
         st.bed_wall_s = bed.wall_s;
       }
-      run.solver = std::make_unique<coupling::CoupledSolver>(*run.sys, c.flow, c.column, c.layers, c.schedule, st.z_surface);
+      // the Theta of the first step (transport.theta; theta_step where the steps start at 0)
+      coupling::FlowParams flow0 = c.flow;
+      flow0.theta = c.theta_wave.after(0, run.sys->dt(), sample_steps(c, *run.sys));
+      run.solver = std::make_unique<coupling::CoupledSolver>(*run.sys, flow0, c.column, c.layers, c.schedule, st.z_surface);
       run.solver->set_fluctuations(c.fluctuations);
       run.solver->set_grain_wall_friction(c.grain_walls);
       run.solver->initialise();
@@ -255,7 +258,7 @@ Job prepare_transport(const Scene& s) {
     sum.set("scene", st.source);
     sum.set("grains_kicked", st.kicked);
     if (!c.start_from.empty()) sum.set("start_from", c.start_from);
-    const long every = std::max(1L, std::lround(c.diag.sample_interval / sys.dt()));
+    const long every = sample_steps(c, sys);
     diagnostics::HealthLimits lim;
     lim.z_max = c.column.z_top;
     lim.z_min = st.z_min;
@@ -326,6 +329,10 @@ Job prepare_transport(const Scene& s) {
       }
     };
     auto after = [&](long step) {
+      // a step of Theta (transport.theta_step) before this step's checkpoint,
+      // so that a run resumed from it goes on under the new Theta
+      if (c.theta_wave.switches_after(step, sys.dt(), every) && step < st.steps_total)
+        solver.set_theta(c.theta_wave.after(step, sys.dt(), every));
       const double t = sys.time() - st.t_start;
       stopped = (opt.interrupt && *opt.interrupt != 0) || (opt.stop_after >= 0 && t >= opt.stop_after - half_dt);
       const auto look = adaptive ? std::lower_bound(check_steps.begin(), check_steps.end(), step) : check_steps.end();
@@ -367,19 +374,29 @@ Job prepare_transport(const Scene& s) {
     if (complete && c.end_checkpoint && last_ckpt_t != sys.time() - st.t_start) write_checkpoint(done);
     set_phase(run_phase_checkpoint);
     progress.finish();
+    // under steps of Theta the fluid profiles are those of transport.theta
+    // (TransportSpec::fluid_theta): the outputs are made with the solver there
+    if (c.theta_wave.on() && solver.flow().theta != c.theta_wave.base) solver.set_theta(c.theta_wave.base);
     sum.set("complete", complete);
     if (!complete) sum.set("stopped_at_t", sys.time() - st.t_start);
     if (complete)
       sum.set("stop_reason", std::string(!adaptive ? "duration" : target_met ? "target_rel_error" : "max_duration"));
     sum.set("vtk_snapshots", st.vtk_index);
+    // the imposed Theta of each sample (the Theta of the DEM step that ends at it)
+    auto finish = [&]() {
+      auto res = diag.finish(solver);
+      if (c.theta_wave.on())
+        for (double t : res.t) res.theta_imposed.push_back(c.theta_wave.after(std::lround(t / sys.dt()) - 1, sys.dt(), every));
+      return res;
+    };
     if (complete) {
-      const auto res = diag.finish(solver);
+      const auto res = finish();
       diagnostics::TransportDiagnostics::write(out, res, solver, sum);
     } else {
       // outputs so far, where the few samples allow them (a block without
       // samples has no profile); the checkpoint is written either way
       try {
-        const auto res = diag.finish(solver);
+        const auto res = finish();
         diagnostics::TransportDiagnostics::write(out, res, solver, sum);
       } catch (const NumericalError& e) {
         if (!opt.quiet) std::cerr << "sedrans: outputs so far not written (" << e.what() << ")\n";
@@ -389,14 +406,15 @@ Job prepare_transport(const Scene& s) {
         sum.set("dem_wall_s", cost.dem_wall_s);
       }
     }
-    sum.set("s", c.flow.s);
-    sum.set("theta", c.flow.theta);
-    sum.set("Re", c.flow.re);
-    sum.set("Re_star", c.flow.re_star());
-    sum.set("u_star", c.flow.u_star());
-    sum.set("nu", c.flow.nu());
-    sum.set("grains", static_cast<long long>(sys.particles().mobile_count()));
-    sum.set("length", c.bed.length_x);
+    set_flow_summary(sum, c, sys);
+    if (c.theta_wave.on()) {
+      // the steps as run: the switches fall on the samples (ThetaSquareWave)
+      const auto& w = c.theta_wave;
+      sum.set("theta_step", w.other);
+      sum.set("step_start", static_cast<double>(w.first_step(sys.dt(), every)) * sys.dt());
+      const long ni = w.interval_steps(sys.dt(), every);
+      sum.set("step_interval", ni > 0 ? static_cast<double>(ni) * sys.dt() : -1.0);
+    }
     if (adaptive) {
       // the run's length, and the target it was given
       sum.set("duration", sys.time() - st.t_start);

@@ -157,10 +157,22 @@ const std::vector<SectionSpec>& section_specs() {
              "where averaging begins (initial_kick is not applied); empty: a bed at rest"),
         flag("end_checkpoint", false,
              "also write DIR/checkpoint.bin at the run's end: the state a continuation (start_from) starts from"),
+        // steps of Theta (ThetaSquareWave, transport_case.hpp; docs/scenes.md)
+        real("theta_step", "-", "0.0", 0.0, 10.0,
+             "steps of the Shields number, a flume's or wind tunnel's step experiment: from step_start on, Theta "
+             "switches between transport.theta and theta_step every step_interval (a square wave; timeseries.dat "
+             "gets the imposed Theta as a column); 0: off, Theta stays transport.theta"),
+        real("step_start", "sqrt(d/g)", "0.0", 0.0, 1e6,
+             "with theta_step: time of the first switch to theta_step (below duration; rounded to a whole "
+             "sample_interval, as every switch)"),
+        automatic(real("step_interval", "sqrt(d/g)", "-1.0", 0.0, 1e6,
+                       "with theta_step: time between two switches, half the period of the square wave (at least "
+                       "sample_interval); -1: a single step, Theta stays theta_step", true)),
     };
-    for (auto& k : tr.keys)  // (added with the target error and continuation; at their defaults the run is unchanged)
+    for (auto& k : tr.keys)  // (added with the target error, continuation and steps; at their defaults the run is unchanged)
       k.hashed_at_default = !(k.name == "target_rel_error" || k.name == "target_quantities" || k.name == "min_duration" ||
-                              k.name == "max_duration" || k.name == "start_from" || k.name == "end_checkpoint");
+                              k.name == "max_duration" || k.name == "start_from" || k.name == "end_checkpoint" ||
+                              k.name == "theta_step" || k.name == "step_start" || k.name == "step_interval");
     tr.uses = {"grains", "contact", "coupling"};
     // channel: an open channel on a slope instead of the boundary layer;
     // fluctuations: the optional turbulent fluctuation model where it exists

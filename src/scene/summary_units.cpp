@@ -32,6 +32,9 @@ const std::map<std::string, std::string>& table() {
       // transport: control parameters and run set-up
       {"s", "-"},
       {"theta", "-"},
+      {"theta_step", "-"},
+      {"step_start", "sqrt(d/g)"},
+      {"step_interval", "sqrt(d/g)"},
       {"Re", "-"},
       {"u_star", "sqrt(g*d)"},
       {"nu", "d*sqrt(g*d)"},

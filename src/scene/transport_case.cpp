@@ -28,6 +28,26 @@ dem::ContactModel contact_model(const Scene& s) {
   return m;
 }
 
+long ThetaSquareWave::first_step(double dt, long sample_steps) const {
+  return sample_steps * std::lround(start / (dt * static_cast<double>(sample_steps)));
+}
+long ThetaSquareWave::interval_steps(double dt, long sample_steps) const {
+  if (!(interval > 0.0)) return 0;
+  return sample_steps * std::max(1L, std::lround(interval / (dt * static_cast<double>(sample_steps))));
+}
+double ThetaSquareWave::after(long done, double dt, long sample_steps) const {
+  const long n0 = first_step(dt, sample_steps);
+  if (!on() || done < n0) return base;
+  const long ni = interval_steps(dt, sample_steps);
+  if (ni == 0) return other;
+  return ((done - n0) / ni) % 2 == 0 ? other : base;
+}
+bool ThetaSquareWave::switches_after(long done, double dt, long sample_steps) const {
+  if (!on()) return false;
+  const long n0 = first_step(dt, sample_steps), ni = interval_steps(dt, sample_steps);
+  return done == n0 || (ni > 0 && done > n0 && (done - n0) % ni == 0);
+}
+
 TransportCase transport_case(const Scene& s) {
   TransportCase c;
   c.flow.s = s.real("transport", "s");
@@ -140,6 +160,48 @@ TransportCase transport_case(const Scene& s) {
   c.start_from = s.str("transport", "start_from");
   c.end_checkpoint = s.boolean("transport", "end_checkpoint");
   c.target_rel_error = s.real("transport", "target_rel_error");
+  {
+    // the square wave of Theta (ThetaSquareWave): refused where it means nothing
+    const auto& keys = s.sections.at("transport");
+    // (by value: a resolved scene gives every key, at its default too)
+    auto given = [&](const char* k) {
+      return std::string(k) == "step_start" ? s.real("transport", k) != 0.0 : s.real("transport", k) != -1.0;
+    };
+    auto origin = [&](const char* k) { return keys.count(k) ? keys.at(k).origin : s.source; };
+    ThetaSquareWave& w = c.theta_wave;
+    w.base = c.flow.theta;
+    w.other = s.real("transport", "theta_step");
+    w.start = s.real("transport", "step_start");
+    w.interval = s.real("transport", "step_interval");
+    if (!w.on()) {
+      for (const char* k : {"step_start", "step_interval"})
+        if (given(k))
+          throw InputError(origin(k) + ": transport." + k + " = " + core::format_double(s.real("transport", k)) +
+                           " without transport.theta_step: give the other Shields number of the steps (theta_step > 0) "
+                           "or remove " + k);
+    } else {
+      const std::string ts = origin("theta_step") + ": transport.theta_step = " + core::format_double(w.other);
+      if (w.other == w.base)
+        throw InputError(ts + " equals transport.theta: the steps would change nothing; give another Shields number");
+      if (!(w.start < c.duration))
+        throw InputError(origin("step_start") + ": transport.step_start = " + core::format_double(w.start) +
+                         " is not before the end of the run (transport.duration = " + core::format_double(c.duration) +
+                         "): no step would happen; lower step_start or raise duration");
+      if (w.interval > 0.0 && !(w.interval >= c.diag.sample_interval))
+        throw InputError(origin("step_interval") + ": transport.step_interval = " + core::format_double(w.interval) +
+                         " is shorter than transport.sample_interval = " + core::format_double(c.diag.sample_interval) +
+                         ": the switches fall on the samples, so a plateau lasts at least one sample interval");
+      if (c.target_rel_error > 0)
+        throw InputError(ts + " with transport.target_rel_error: a run under steps of Theta has no steady state to "
+                              "stop in; remove one of them");
+      if (s.has("channel"))
+        throw InputError(ts + " with [channel]: the channel's Theta follows from its slope and water depth; steps of "
+                              "Theta are for the boundary layer");
+      if (s.has("inflow"))
+        throw InputError(ts + " with [inflow]: the L_sat measurement runs at one Shields number; remove theta_step");
+      c.diag.fluid_theta = w.base;  // the fluid profiles: the samples at transport.theta
+    }
+  }
   if (c.target_rel_error > 0) {
     const auto& keys = s.sections.at("transport");
     auto origin = [&](const char* k) { return keys.count(k) ? keys.at(k).origin : s.source; };
@@ -187,6 +249,17 @@ TransportCase transport_case(const Scene& s) {
                          "set target_rel_error or remove " + k);
   }
   return c;
+}
+
+void set_flow_summary(core::Summary& sum, const TransportCase& c, const dem::System& sys) {
+  sum.set("s", c.flow.s);
+  sum.set("theta", c.flow.theta);
+  sum.set("Re", c.flow.re);
+  sum.set("Re_star", c.flow.re_star());
+  sum.set("u_star", c.flow.u_star());
+  sum.set("nu", c.flow.nu());
+  sum.set("grains", static_cast<long long>(sys.particles().mobile_count()));
+  sum.set("length", c.bed.length_x);
 }
 
 MemoryEstimate transport_memory(const TransportCase& c, double node_cap) {

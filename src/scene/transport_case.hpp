@@ -4,15 +4,39 @@
 // from it: the bed prepared and relaxed, the phi(z) of the bed at rest.
 // Shared by the scene runner (runner.cpp) and the validation drivers that
 // need a transport run with extra control (step of Theta, inflow strip).
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
+#include "core/output.hpp"
 #include "coupling/solver.hpp"
 #include "dem/bed.hpp"
 #include "diagnostics/transport.hpp"
 #include "scene/schema.hpp"
 
 namespace sedrans::scene {
+
+// transport.theta_step: a square wave of the Shields number, the step
+// experiment of a flume or a wind tunnel (the T_sat measurement of
+// validate_saturation). Theta is transport.theta up to `start`, then
+// theta_step, and switches between the two every `interval` (-1: never
+// back, a single step). The switches are counted in DEM steps and fall on
+// diagnostic samples (every `sample_steps` DEM steps), so that every
+// plateau is sampled at the same whole sample intervals after its switch
+// and a resumed run switches where the uninterrupted one does.
+struct ThetaSquareWave {
+  double base = 0, other = 0;        // transport.theta, transport.theta_step (0: off)
+  double start = 0, interval = -1;   // [sqrt(d/g)]
+  bool on() const { return other > 0.0; }
+  // DEM steps to the first switch and between switches (0: no switch back),
+  // with steps of dt and samples every sample_steps steps
+  long first_step(double dt, long sample_steps) const;
+  long interval_steps(double dt, long sample_steps) const;
+  // Theta of the steps after the first `done` DEM steps (base when off)
+  double after(long done, double dt, long sample_steps) const;
+  // Theta changes after DEM step `done`
+  bool switches_after(long done, double dt, long sample_steps) const;
+};
 
 struct TransportCase {
   coupling::FlowParams flow;
@@ -32,6 +56,7 @@ struct TransportCase {
   // transport.start_from (empty: a bed at rest) and transport.end_checkpoint
   std::string start_from;
   bool end_checkpoint = false;
+  ThetaSquareWave theta_wave;  // transport.theta_step (off by default)
   int threads = 1;
   double kick = 0;
   // DEM steps between spatial reorderings of the grains (history kept,
@@ -87,6 +112,15 @@ struct PreparedBed {
 // With an open channel (flow.slope > 0) the bed is relaxed under vertical
 // gravity and the returned system has gravity channel_gravity(slope).
 PreparedBed prepare_transport_bed(const TransportCase& c);
+// DEM steps between diagnostic samples (transport.sample_interval, at least 1).
+inline long sample_steps(const TransportCase& c, const dem::System& sys) {
+  return std::max(1L, std::lround(c.diag.sample_interval / sys.dt()));
+}
+// The flow scalars of a transport run's summary.json, the same for every
+// transport scene ([inflow] included): s, theta (transport.theta), Re,
+// Re_star, u_star, nu, grains (the mobile ones), length.
+void set_flow_summary(core::Summary& sum, const TransportCase& c, const dem::System& sys);
+
 // (sin alpha, 0, -cos alpha) [g]: gravity in the frame of a bed inclined by alpha.
 inline dem::Vec3 channel_gravity(double slope) { return {std::sin(slope), 0.0, -std::cos(slope)}; }
 

@@ -81,7 +81,10 @@ RestoredTransport restore_transport(const TransportCase& c, core::CheckpointRead
   if (st.steps_total != total)
     r.fail("scene mismatch: the checkpoint's run has " + std::to_string(st.steps_total) + " steps, the scene's " +
            std::to_string(total));
-  out.solver = std::make_unique<coupling::CoupledSolver>(*out.sys, c.flow, c.column, c.layers, c.schedule, st.z_surface);
+  // the Theta in force at the saved step (transport.theta_step; load() checks it)
+  coupling::FlowParams flow = c.flow;
+  flow.theta = c.theta_wave.after(st.steps_done, out.sys->dt(), sample_steps(c, *out.sys));
+  out.solver = std::make_unique<coupling::CoupledSolver>(*out.sys, flow, c.column, c.layers, c.schedule, st.z_surface);
   out.solver->set_fluctuations(c.fluctuations);
   out.solver->set_grain_wall_friction(c.grain_walls);
   out.solver->load(r);

@@ -6,9 +6,15 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
+#include <unistd.h>
 
+#include "core/errors.hpp"
+#include "core/output.hpp"
 #include "lsat_verdict.hpp"
+#include "scene/inflow_run.hpp"
+#include "transport_sweep.hpp"
 
 namespace v = sedrans::validation;
 
@@ -80,6 +86,67 @@ BOOST_AUTO_TEST_CASE(a_flux_that_dies_out_or_is_not_resolved_gives_no_l_sat_what
   BOOST_TEST(has(v::lsat_undetermined(f), "not resolved"));
   f.q_far = 0.3; f.q_far_err = 0.01; f.far_first = 0.31; f.far_last = 0.29;
   BOOST_TEST(v::lsat_undetermined(f).empty());
+}
+
+// The scalars of an [inflow] run's summary.json come back as they were
+// written (scene::write_inflow_summary / read_inflow_summary), through the
+// file and the reader validate_saturation uses: every value, a failed fit's
+// reason, and a NaN (null in the file) as NaN; a missing count is refused by name.
+BOOST_AUTO_TEST_CASE(inflow_summary_round_trips_through_summary_json) {
+  sedrans::scene::InflowSummary in;
+  in.below_base = 3; in.kicked = 0; in.fixed = 412; in.caught = 1234; in.caught_volume = 1234.5678;
+  in.feeder_max_lift = 0.75; in.feeder_mean_lift = 1.0 / 3.0; in.fluid_segments = 20; in.bins = 87;
+  auto& f = in.fit;
+  f.q_far = 0.3141592653589793; f.q_far_err = 0.012; f.far_first = 0.31; f.far_last = 0.32;
+  f.x10 = 1.0; f.x50 = 7.0; f.x_max = 174.0; f.fit_x0 = 0.0; f.ok = false; f.failure = "no \"convergence\" after 100 steps";
+  f.l_sat = 12.345678901234567; f.l_err = std::nan(""); f.q_sat = 0.315; f.q0 = -0.001; f.chi2_dof = 1.25; f.loo_rejected = 2;
+  in.scour.scour = 0.5; in.scour.far_change = -0.125;
+  sedrans::core::Summary sum;
+  sedrans::scene::write_inflow_summary(sum, in);
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("sedrans_test_inflow_summary_" + std::to_string(::getpid()) + ".json");
+  sedrans::core::write_file_atomic(file, sum.to_json());
+  for (const auto& back : {sedrans::scene::read_inflow_summary(sum),
+                           sedrans::scene::read_inflow_summary(v::transport::read_summary(file))}) {
+    BOOST_TEST(back.below_base == in.below_base);
+    BOOST_TEST(back.fixed == in.fixed);
+    BOOST_TEST(back.caught == in.caught);
+    BOOST_TEST(back.caught_volume == in.caught_volume);
+    BOOST_TEST(back.feeder_max_lift == in.feeder_max_lift);
+    BOOST_TEST(back.feeder_mean_lift == in.feeder_mean_lift);
+    BOOST_TEST(back.fluid_segments == in.fluid_segments);
+    BOOST_TEST(back.bins == in.bins);
+    const auto& b = back.fit;
+    BOOST_TEST(b.q_far == f.q_far);
+    BOOST_TEST(b.q_far_err == f.q_far_err);
+    BOOST_TEST(b.far_first == f.far_first);
+    BOOST_TEST(b.far_last == f.far_last);
+    BOOST_TEST(b.x10 == f.x10);
+    BOOST_TEST(b.x50 == f.x50);
+    BOOST_TEST(b.x_max == f.x_max);
+    BOOST_TEST(b.fit_x0 == f.fit_x0);
+    BOOST_TEST(b.ok == f.ok);
+    BOOST_TEST(b.l_sat == f.l_sat);
+    BOOST_TEST(std::isnan(b.l_err));
+    BOOST_TEST(b.q_sat == f.q_sat);
+    BOOST_TEST(b.q0 == f.q0);
+    BOOST_TEST(b.chi2_dof == f.chi2_dof);
+    BOOST_TEST(b.loo_rejected == f.loo_rejected);
+    BOOST_TEST(back.scour.scour == in.scour.scour);
+    BOOST_TEST(back.scour.far_change == in.scour.far_change);
+  }
+  // (the file's reader keeps a string's escapes; the in-memory one the text)
+  BOOST_TEST(sedrans::scene::read_inflow_summary(sum).fit.failure == f.failure);
+  std::filesystem::remove(file);
+  sedrans::core::Summary partial;
+  partial.set("grains_below_base", 1LL);
+  std::string m;
+  try {
+    sedrans::scene::read_inflow_summary(partial);
+  } catch (const sedrans::InputError& e) {
+    m = e.what();
+  }
+  BOOST_TEST(has(m, "grains_kicked"), m);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -351,6 +351,50 @@ BOOST_AUTO_TEST_CASE(resumed_rigid_bed_run_is_bit_identical) {
   fs::remove_all(root);
 }
 
+// Steps of Theta (transport.theta_step): timeseries.dat carries the imposed
+// Theta, which follows the square wave as summary.json reports it (switches
+// on whole samples), and a run stopped under the other Theta and resumed
+// writes the files of the uninterrupted run.
+BOOST_AUTO_TEST_CASE(theta_steps_follow_the_schedule_and_resume_bit_identically) {
+  const fs::path root = fs::temp_directory_path() / ("sedrans_test_ckpt_steps_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  auto sets = small_sets;
+  for (const char* k : {"transport.theta_step=0.5", "transport.step_start=1", "transport.step_interval=1.2"})
+    sets.push_back(k);
+  const auto sc = scene::load_scene(water_scene(), sets);
+  const auto sa = scene::run_scene(sc, options(root / "a"));
+  BOOST_TEST(complete(sa));
+  const double dt = std::get<double>(*sa.find("dt"));
+  const double t0 = std::get<double>(*sa.find("step_start")), ti = std::get<double>(*sa.find("step_interval"));
+  // within half a sample of the times asked for
+  BOOST_TEST(std::fabs(t0 - 1.0) <= 0.5 * 0.05 + dt);
+  BOOST_TEST(std::fabs(ti - 1.2) <= 0.5 * 0.05 + dt);
+  const auto rows = core::read_table((root / "a" / "timeseries.dat").string());
+  BOOST_REQUIRE(rows.size() > 40u);
+  int low = 0, high = 0;
+  for (const auto& row : rows) {
+    BOOST_REQUIRE(row.size() == 7u);
+    // the sample at t ends DEM step round(t/dt): Theta 0.3 up to the first switch, then 0.5, 0.3, 0.5, ...
+    const long k = std::lround(row[0] / dt), n0 = std::lround(t0 / dt), ni = std::lround(ti / dt);
+    const double expect = k <= n0 ? 0.3 : ((k - n0 - 1) / ni) % 2 == 0 ? 0.5 : 0.3;
+    BOOST_TEST(row[6] == expect, "t = " << row[0]);
+    (row[6] == 0.3 ? low : high) += 1;
+  }
+  BOOST_TEST(low > 10);
+  BOOST_TEST(high > 10);
+  // the flux answers the steps: higher on the plateau at 0.5 than before the first step
+  double q_before = 0, q_high = 0;
+  int nb = 0, nh = 0;
+  for (const auto& row : rows) {
+    if (row[0] < t0) { q_before += row[1]; ++nb; }
+    else if (row[0] > t0 + 0.5 * ti && row[0] <= t0 + ti) { q_high += row[1]; ++nh; }
+  }
+  BOOST_TEST(q_high / nh > q_before / nb);
+  // stopped at 1.5, under theta_step, and resumed
+  BOOST_TEST(stop_resume_matches(sc, root / "a", root / "b", 1.5) >= 4);
+  fs::remove_all(root);
+}
+
 // Stop at the error asked for (transport.target_rel_error): the run stops at
 // one of the looks of diagnostics::target_check_times once the target is
 // met, says why in summary.json, and a run stopped by a signal between two

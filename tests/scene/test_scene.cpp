@@ -161,6 +161,79 @@ BOOST_AUTO_TEST_CASE(bed_thinner_than_the_fluid_start_depth_is_refused) {
         load_scene(std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + f)));
 }
 
+// transport.theta_step (ThetaSquareWave): bad steps are refused naming the
+// key, its value and the fix, before anything runs; the shipped T_sat scene passes.
+BOOST_AUTO_TEST_CASE(bad_theta_steps_are_refused_by_name) {
+  const std::string base = "[transport]\ns = 2.0\ntheta = 0.3\nduration = 100.0\n";
+  auto refusal = [&](const std::string& name, const std::string& extra, const std::vector<std::string>& sets = {}) {
+    const auto p = write_scene(name, base + extra);
+    std::string m;
+    try {
+      sedrans::scene::transport_case(load_scene(p.string(), sets));
+    } catch (const InputError& e) {
+      m = e.what();
+    }
+    return m;
+  };
+  // schema bounds: negative times, a Shields number outside (0, 10]
+  BOOST_TEST(contains(error_of(write_scene("neg.toml", base + "theta_step = 0.5\nstep_start = -1.0\n")),
+                      "transport.step_start"));
+  BOOST_TEST(contains(error_of(write_scene("big.toml", base + "theta_step = 12.0\n")), "transport.theta_step"));
+  BOOST_TEST(contains(error_of(write_scene("neg2.toml", base + "theta_step = 0.5\nstep_interval = -3.0\n")),
+                      "transport.step_interval"));
+  // the cross-checks of transport_case
+  std::string m = refusal("late.toml", "theta_step = 0.5\nstep_start = 100.0\n");
+  BOOST_TEST(contains(m, "late.toml:6"));
+  BOOST_TEST(contains(m, "transport.step_start = 100"));
+  BOOST_TEST(contains(m, "no step would happen"));
+  m = refusal("same.toml", "theta_step = 0.3\n");
+  BOOST_TEST(contains(m, "transport.theta_step = 0.3 equals transport.theta"));
+  m = refusal("orphan.toml", "step_start = 10.0\n");
+  BOOST_TEST(contains(m, "transport.step_start = 10 without transport.theta_step"));
+  m = refusal("short.toml", "theta_step = 0.5\nstep_interval = 0.01\n");
+  BOOST_TEST(contains(m, "transport.step_interval = 0.01 is shorter than transport.sample_interval"));
+  m = refusal("target.toml", "theta_step = 0.5\ntarget_rel_error = 0.05\n");
+  BOOST_TEST(contains(m, "with transport.target_rel_error"));
+  m = refusal("inflow.toml", "theta_step = 0.5\n[grains]\nlength = 200.0\ncount = 3000\n[inflow]\nwidth = 20.0\n");
+  BOOST_TEST(contains(m, "with [inflow]"));
+  BOOST_CHECK_NO_THROW(sedrans::scene::transport_case(
+      load_scene(std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/tsat_water.toml")));
+}
+
+// The square wave counts DEM steps: switches on whole samples, Theta after
+// each switch the other value, a single step with interval -1, and off
+// (theta_step = 0) Theta is transport.theta at every step.
+BOOST_AUTO_TEST_CASE(theta_square_wave_switches_on_whole_samples) {
+  sedrans::scene::ThetaSquareWave w;
+  w.base = 0.2;
+  w.other = 0.4;
+  w.start = 1.03;    // 10.3 samples of 10 steps of 0.01: the first switch after step 100
+  w.interval = 0.47;  // 4.7 samples: 50 steps
+  const double dt = 0.01;
+  const long every = 10;
+  BOOST_TEST(w.first_step(dt, every) == 100);
+  BOOST_TEST(w.interval_steps(dt, every) == 50);
+  BOOST_TEST(w.after(0, dt, every) == 0.2);
+  BOOST_TEST(w.after(99, dt, every) == 0.2);
+  BOOST_TEST(!w.switches_after(99, dt, every));
+  BOOST_TEST(w.switches_after(100, dt, every));
+  BOOST_TEST(w.after(100, dt, every) == 0.4);
+  BOOST_TEST(w.after(149, dt, every) == 0.4);
+  BOOST_TEST(w.switches_after(150, dt, every));
+  BOOST_TEST(w.after(150, dt, every) == 0.2);
+  BOOST_TEST(w.after(200, dt, every) == 0.4);
+  BOOST_TEST(!w.switches_after(175, dt, every));
+  w.interval = -1.0;  // a single step
+  BOOST_TEST(w.interval_steps(dt, every) == 0);
+  BOOST_TEST(w.after(10000, dt, every) == 0.4);
+  BOOST_TEST(!w.switches_after(150, dt, every));
+  w.other = 0.0;  // off
+  for (long k : {0L, 100L, 150L, 10000L}) {
+    BOOST_TEST(w.after(k, dt, every) == 0.2);
+    BOOST_TEST(!w.switches_after(k, dt, every));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(missing_profile_file_is_refused) {
   auto p = write_scene("prof.toml", "[static_bed]\nprofile = \"file\"\nprofile_file = \"/no/such/phi.dat\"\n");
   const std::string m = error_of(p);

@@ -4,10 +4,12 @@
 //  (a) T_sat: in bed load the number of moving grains adapts at once and the
 //      grain velocity relaxes on T_sat = sqrt(mu_s/mu_d) 2 rho_p d/(3 C_d^inf
 //      rho_f u_d) (linearised accgrainbedload), "on the order of few
-//      sqrt(d/g)". Measured here: the periodic box at s = 2 is run to steady
-//      state at Theta_1, then Theta is stepped to Theta_2 and back, many times;
-//      the phase-averaged flux q(t) after each step is fitted with an
-//      exponential relaxation (the form of ExpoDecaynt, models::fit_expo_decay_nt).
+//      sqrt(d/g)". Measured here: the periodic box at s = 2 under a square
+//      wave of Theta (validation/scenes/tsat_water.toml, transport.theta_step,
+//      run by `sedrans run`): Theta_1 to steady state, then Theta_2 and
+//      Theta_1 in turn, many times; the phase-averaged flux q(t) (and n,
+//      u_bar) of timeseries.dat after each step is fitted with an exponential
+//      relaxation (models::fit_cycle_relaxation).
 //  (b) L_sat: the flux grows downstream of an inflow of zero flux over
 //      L_sat = (2/3) rho_p d/(C_d^inf rho_f) (sqrt(mu_s/mu_d) u/u_d - 1) in bed
 //      load ("a few grain diameters"), and L_sat propto rho_p d/(C_d^inf rho_f)
@@ -54,7 +56,7 @@
 #include "models/fits.hpp"
 #include "models/saturation.hpp"
 #include "scene/schema.hpp"
-#include "scene/transport_checkpoint.hpp"
+#include "scene/inflow_run.hpp"
 #include "lsat_verdict.hpp"
 #include "transport_sweep.hpp"
 
@@ -128,22 +130,90 @@ Measured bedload_params(double th1, double th2, validation::MeanErr n1, validati
   return m;
 }
 
+// The step run: tsat_water.toml (transport.theta_step) through `sedrans run`.
+// Its timeseries.dat (q, n, u_bar and the imposed Theta, a sample every
+// transport.sample_interval) is cut into the plateaus after the switches,
+// which fall on samples (scene::ThetaSquareWave): plateau j holds the
+// samples of the DEM steps n0 + j ni + 1 .. n0 + (j + 1) ni (n0, ni: the
+// step_start and step_interval of summary.json over dt). Even plateaus
+// follow a step up, odd ones a step down; only complete cycles are kept.
+struct StepRun {
+  StepSeries up, down;              // per cycle
+  std::vector<double> tq, qq, thq;  // the full time series and the imposed Theta
+  double phi_b = kNaN, run_s = 0, step_interval = kNaN;
+  std::string error;  // why the run gave no result (empty: it did)
+};
+
+StepRun read_steps(const validation::cli::Result& res) {
+  StepRun r;
+  r.run_s = res.wall_s;
+  if (res.exit_status != 0 || !res.has_summary) {
+    r.error = "sedrans run exited with status " + std::to_string(res.exit_status) + ": " + res.message();
+    return r;
+  }
+  auto get = [&](const char* k) { return validation::transport::summary_value(res.summary, k); };
+  const double dt = get("dt");
+  r.phi_b = get("phi_b_initial");
+  r.step_interval = get("step_interval");
+  const long n0 = std::lround(get("step_start") / dt), ni = std::lround(r.step_interval / dt);
+  if (!(dt > 0.0) || !(ni > 0) || !(r.phi_b > 0.0)) {
+    r.error = "summary.json of the step run has no dt, step_interval or phi_b_initial";
+    return r;
+  }
+  struct Sample { double tau, q, n, ub; long step; };
+  std::vector<std::vector<Sample>> plateaus;
+  try {
+    for (const auto& row : core::read_table((res.dir / "timeseries.dat").string())) {
+      if (row.size() < 7) throw std::runtime_error("timeseries.dat of the step run has no theta column");
+      r.tq.push_back(row[0]);
+      r.qq.push_back(row[1]);
+      r.thq.push_back(row[6]);
+      const long k = std::lround(row[0] / dt);
+      if (k <= n0) continue;
+      const auto j = static_cast<std::size_t>((k - n0 - 1) / ni);
+      if (plateaus.size() <= j) plateaus.resize(j + 1);
+      plateaus[j].push_back({static_cast<double>(k - n0 - static_cast<long>(j) * ni) * dt, row[1], row[2], row[3], k});
+    }
+  } catch (const std::exception& e) {
+    r.error = e.what();
+    return r;
+  }
+  // a plateau is complete when its last sample is the step of the next switch
+  auto complete = [&](std::size_t j) {
+    return j < plateaus.size() && !plateaus[j].empty() && plateaus[j].back().step == n0 + static_cast<long>(j + 1) * ni;
+  };
+  for (std::size_t c = 0; complete(2 * c) && complete(2 * c + 1); ++c)
+    for (int leg = 0; leg < 2; ++leg) {
+      StepSeries& s = leg == 0 ? r.up : r.down;
+      s.q.emplace_back(); s.n.emplace_back(); s.ub.emplace_back();
+      for (const auto& x : plateaus[2 * c + leg]) {
+        if (c == 0 && leg == 0) s.tau.push_back(x.tau);
+        s.q.back().push_back(x.q); s.n.back().push_back(x.n); s.ub.back().push_back(x.ub);
+      }
+    }
+  if (r.up.q.empty()) {
+    r.error = "the step run has no complete cycle (step up and down) in its timeseries.dat";
+    return r;
+  }
+  r.down.tau = r.up.tau;
+  const std::size_t n_min = std::min(r.up.q.front().size(), r.down.q.front().size());
+  for (auto* s : {&r.up, &r.down}) {
+    s->tau.resize(n_min);
+    for (auto* v : {&s->q, &s->n, &s->ub})
+      for (auto& x : *v) x.resize(n_min);
+  }
+  return r;
+}
+
 // ---- (b) inflow strip: a transport scene with [inflow], run by `sedrans run`
 // (src/scene/inflow_run.hpp); q(x), its fit (diagnostics::fit_lsat_profile)
 // and the bed level are read back from the run folder.
 struct LsatRun : validation::LsatFit {
   std::vector<double> x, q, q_err;  // bin centres downstream of the strip [d], q(x) [d sqrt(g d)]
-  double q_sat = kNaN, q0 = kNaN, chi2_dof = kNaN;
-  long caught = 0;          // grains taken out by the inflow sink
-  long below_base = 0;      // grains that fell through the base (summary grains_below_base)
-  double caught_volume = 0;  // their volume [d^3]
-  double max_lift = kNaN, mean_lift = kNaN;  // base raised by the bed feeder, largest and mean [d]
-  int loo_rejected = 0;  // leave-one-out fits left out of the jackknife (ran away or failed)
+  scene::InflowSummary in;          // the scalars of summary.json (fit, sink, feeder, scour)
   double run_s = 0;
   // bed level per 5 d segment downstream: t = 0, end of the spin-up, end
   std::vector<double> seg_x, level0, level_m, level_e;
-  double scour = kNaN, far_change = kNaN;
-  double x50 = kNaN;  // first x with q > 50 % of the far-field flux (x10, q_far: LsatFit)
   double cd_inf = kNaN;  // coupling.cd_inf of the run's resolved scene
   std::string error;  // why the run gave no result (empty: it did)
 };
@@ -172,192 +242,155 @@ LsatRun read_lsat(const validation::cli::Result& res) {
     r.error = e.what();
     return r;
   }
-  const auto& s = res.summary;
-  auto get = [&](const char* k) { return validation::transport::summary_value(s, k); };
-  r.ok = get("lsat_fit_ok") > 0.5;
-  if (const auto* v = s.find("lsat_fit_failure"))
-    if (const auto* str = std::get_if<std::string>(v)) r.failure = *str;
-  r.x_max = get("inflow_x_max");
-  r.l_sat = get("l_sat");
-  r.l_err = get("l_sat_err");
-  r.x10 = get("x10");
-  r.x50 = get("x50");
-  r.q_far = get("q_far");
-  r.q_far_err = get("q_far_err");
-  r.far_first = get("q_far_first");
-  r.far_last = get("q_far_last");
-  r.fit_x0 = get("lsat_fit_x0");
-  r.q_sat = get("lsat_q_sat");
-  r.q0 = get("lsat_q0");
-  r.chi2_dof = get("lsat_chi2_dof");
-  r.caught = std::lround(get("inflow_caught"));
-  r.below_base = std::lround(get("grains_below_base"));
-  r.caught_volume = get("inflow_caught_volume");
-  r.max_lift = get("feeder_max_lift");
-  r.mean_lift = get("feeder_mean_lift");
-  r.loo_rejected = static_cast<int>(std::lround(get("lsat_loo_rejected")));
-  r.scour = get("scour");
-  r.far_change = get("far_change");
+  try {
+    r.in = scene::read_inflow_summary(res.summary);
+  } catch (const std::exception& e) {
+    r.error = e.what();
+    return r;
+  }
+  const auto& f = r.in.fit;
+  r.ok = f.ok;
+  r.failure = f.failure;
+  r.x_max = f.x_max;
+  r.l_sat = f.l_sat;
+  r.l_err = f.l_err;
+  r.x10 = f.x10;
+  r.q_far = f.q_far;
+  r.q_far_err = f.q_far_err;
+  r.far_first = f.far_first;
+  r.far_last = f.far_last;
+  r.fit_x0 = f.fit_x0;
   return r;
 }
-
-// ---- parts kept between sittings (make validate RESUME=1: --reuse-runs) -----
-// Each part of this driver (the step run of (a), each L_sat case of (b)) is
-// one long in-process run. It writes its raw data to runs/<part>/ and, last,
-// a file `key` naming all that defines it: the hash of the resolved scene
-// and the driver's settings for the part. With --reuse-runs a part whose key
-// matches is read back instead of run again, so an interrupted full tier
-// loses at most the part it was in.
-std::string part_key(const std::string& scene_name, const std::vector<std::string>& ov, const std::string& settings) {
-  const auto sc = scene::load_scene(std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + scene_name, ov);
-  char h[32];
-  std::snprintf(h, sizeof h, "%016llx", static_cast<unsigned long long>(scene::scene_hash(sc)));
-  return std::string(h) + " " + settings + "\n";
-}
-bool part_stored(const fs::path& dir, const std::string& key) {
-  try {
-    return core::read_file(dir / "key") == key;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-double value_of(const core::Summary& s, const std::string& k) { return validation::transport::summary_value(s, k); }
-// Writes the files, then the key. A table with a non-finite value is not
-// kept (core::Table refuses it): the part then simply runs again next time.
-void keep_part(const fs::path& dir, const std::string& key, const std::vector<std::pair<std::string, core::Table>>& tables,
-               const core::Summary& scalars) {
-  try {
-    std::vector<std::pair<std::string, std::string>> text;
-    for (const auto& [name, t] : tables) text.emplace_back(name, t.to_string());
-    fs::create_directories(dir);
-    for (const auto& [name, body] : text) core::write_file_atomic(dir / name, body);
-    core::write_file_atomic(dir / "part.json", scalars.to_json());
-    core::write_file_atomic(dir / "key", key);
-  } catch (const std::exception& e) {
-    std::cout << "saturation: " << dir.string() << " not kept (" << e.what() << ")" << std::endl;
-  }
-}
-
-struct StepRun {
-  StepSeries up, down;              // per cycle, npts samples each (tau filled by the caller)
-  std::vector<double> tq, qq, thq;  // full time series
-  double phi_b = kNaN, run_s = 0;
-};
-void keep_steps(const fs::path& dir, const std::string& key, const StepRun& r) {
-  core::Table t;
-  t.title = "raw samples of the T_sat step run, part (a) of validate_saturation (kept for --reuse-runs)";
-  t.comments = {"leg: 0 the step up, 1 the step down"};
-  t.columns = {"leg[0/1]", "cycle[-]", "q[d*sqrt(g*d)]", "n[1/d^2]", "u_bar[sqrt(g*d)]"};
-  for (int leg = 0; leg < 2; ++leg) {
-    const StepSeries& s = leg == 0 ? r.up : r.down;
-    for (std::size_t c = 0; c < s.q.size(); ++c)
-      for (std::size_t i = 0; i < s.q[c].size(); ++i)
-        t.rows.push_back({static_cast<double>(leg), static_cast<double>(c), s.q[c][i], s.n[c][i], s.ub[c][i]});
-  }
-  core::Table ts;
-  ts.title = "flux time series of the step run";
-  ts.columns = {"t[sqrt(d/g)]", "q[d*sqrt(g*d)]", "Theta[-]"};
-  for (std::size_t i = 0; i < r.tq.size(); ++i) ts.rows.push_back({r.tq[i], r.qq[i], r.thq[i]});
-  core::Summary m;
-  m.set("phi_b", r.phi_b);
-  m.set("run_s", r.run_s);
-  keep_part(dir, key, {{"steps.dat", t}, {"series.dat", ts}}, m);
-}
-bool stored_steps(const fs::path& dir, const std::string& key, StepRun& r) {
-  if (!part_stored(dir, key)) return false;
-  try {
-    StepRun x;
-    for (const auto& row : core::read_table((dir / "steps.dat").string())) {
-      StepSeries& s = row.at(0) == 0.0 ? x.up : x.down;
-      const auto c = static_cast<std::size_t>(row.at(1));
-      while (s.q.size() <= c) { s.q.emplace_back(); s.n.emplace_back(); s.ub.emplace_back(); }
-      s.q[c].push_back(row.at(2));
-      s.n[c].push_back(row.at(3));
-      s.ub[c].push_back(row.at(4));
-    }
-    for (const auto& row : core::read_table((dir / "series.dat").string())) {
-      x.tq.push_back(row.at(0));
-      x.qq.push_back(row.at(1));
-      x.thq.push_back(row.at(2));
-    }
-    const auto m = validation::transport::read_summary(dir / "part.json");
-    x.phi_b = value_of(m, "phi_b");
-    x.run_s = value_of(m, "run_s");
-    if (x.up.q.empty() || x.down.q.empty() || !std::isfinite(x.phi_b)) return false;
-    r = std::move(x);
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   validation::Driver drv("saturation", argc, argv);
   const bool full = drv.full();
-
-  // ---------------- (a) T_sat: step change of Theta, s = 2 ----------------
-  const double th1 = 0.2, th2 = 0.4;   // ~2 and ~4 x the sedrans water threshold (figQ, ~0.1)
-  // half-period: the first runs (15 sqrt(d/g) half-periods) showed a flux
-  // relaxation time ~ 20 sqrt(d/g), not the model's ~ 1.6: 80 gives ~ 4 times it
-  const double half = full ? 100.0 : 80.0;
-  const int cycles = full ? 16 : 4;
-  const double spin = 30.0;
-  const std::string len = full ? "1000" : "100", cnt = full ? "15000" : "1500";
   const bool reuse = validation::transport::reuse_runs(argc, argv);
-  std::vector<std::string> ova = {"transport.theta=" + std::to_string(th1), "grains.length=" + len, "grains.count=" + cnt};
+
+  // ---------------- (a) T_sat: steps of Theta, s = 2 (tsat_water.toml) ----------------
+  // Theta 0.2 <-> 0.4 (~2 and ~4 x the sedrans water threshold, figQ, ~0.1) after 30
+  // sqrt(d/g) at 0.2; half-period: the first runs (15 sqrt(d/g) half-periods) showed a
+  // flux relaxation time ~ 20 sqrt(d/g), not the model's ~ 1.6: 80 gives ~ 4 times it.
+  // The quick tier is the scene file as it is (4 cycles of 2 x 80 on L = 100 d); the
+  // run lasts 1 sqrt(d/g) more than the cycles, so that the last plateau is complete
+  // whichever way the switches round to the samples (the extra samples are left out).
+  std::vector<std::string> ova;
+  if (full)
+    ova = {"grains.length=1000", "grains.count=15000", "transport.step_interval=100", "transport.duration=3231"};
   for (const auto& o : drv.scene_overrides()) ova.push_back(o);
-  auto ca = validation::load_transport("transport_water.toml", ova);
-  const double dt_sample = 0.05;
+  const std::string scene_a = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/tsat_water.toml";
+  const auto ca = scene::transport_case(scene::load_scene(scene_a, ova));
+  const double th1 = ca.flow.theta, th2 = ca.theta_wave.other;
   StepRun sa;
-  const fs::path dir_a = drv.dir() / "runs" / "tsat_steps";
-  const std::string key_a = part_key("transport_water.toml", ova,
-                                     "steps Theta " + core::format_double(th1) + " <-> " + core::format_double(th2) + ", half " +
-                                         core::format_double(half) + ", cycles " + std::to_string(cycles) + ", spin " +
-                                         core::format_double(spin) + ", sample " + core::format_double(dt_sample));
-  if (reuse && stored_steps(dir_a, key_a, sa)) {
-    std::cout << "saturation: step run (a) taken from " << dir_a.string() << std::endl;
-  } else {
-    const auto ta = std::chrono::steady_clock::now();
-    auto bed = scene::prepare_transport_bed(ca);
-    coupling::CoupledSolver solver(bed.sys, ca.flow, ca.column, ca.layers, ca.schedule, bed.phi0.z_surface);
-    solver.initialise();
-    sa.phi_b = bed.phi0.phi_b;
-    const double phi_b = sa.phi_b;
-    const long every = std::max(1L, std::lround(dt_sample / bed.sys.dt()));
-    StepSeries& up = sa.up;
-    StepSeries& down = sa.down;
-    std::vector<double>& tq = sa.tq;
-    std::vector<double>& qq = sa.qq;
-    std::vector<double>& thq = sa.thq;
-    double t_origin = 0;
-    std::vector<double>*cur_q = nullptr, *cur_n = nullptr, *cur_u = nullptr;
-    auto obs = [&](const coupling::CoupledSolver& cs) {
-      const auto m = validation::bulk_moments(cs, phi_b);
-      tq.push_back(cs.system().time() - t_origin);
-      qq.push_back(m.q);
-      thq.push_back(cs.flow().theta);
-      if (cur_q) { cur_q->push_back(m.q); cur_n->push_back(m.n); cur_u->push_back(m.u_bar); }
-    };
-    t_origin = solver.system().time();
-    solver.run(spin, every, obs);
-    for (int c = 0; c < cycles; ++c) {
-      for (int leg = 0; leg < 2; ++leg) {
-        StepSeries& s = leg == 0 ? up : down;
-        solver.set_theta(leg == 0 ? th2 : th1);
-        s.q.emplace_back(); s.n.emplace_back(); s.ub.emplace_back();
-        cur_q = &s.q.back(); cur_n = &s.n.back(); cur_u = &s.ub.back();
-        solver.run(half, every, obs);
-        cur_q = cur_n = cur_u = nullptr;
-      }
+
+  // ---------------- (b) L_sat: inflow of zero flux ----------------
+  core::Table lt;
+  lt.title = "time-averaged flux q(x) downstream of an inflow strip of zero flux";
+  lt.columns = {"x[d]", "q_over_q_sat[-]", "q_err_over_q_sat[-]", "q_fit_over_q_sat[-]", "case[-]"};
+  std::string plot = "set xlabel 'x downstream of the inflow [d]'\nset ylabel 'q(x) / q_{sat} (fitted, or far-field mean)'\nset key bottom right\nplot ";
+  struct LCase {
+    std::string name, scene;
+    double s, theta, length, spin, meas, bin;
+    int grains;
+    bool bedload;
+    double segment;  // inflow.fluid_segment [d]
+  };
+  std::vector<LCase> lcases;
+  // Theta = 0.3 (~2.5 Theta_d measured in (a)); the scour downstream of the strip is reported below.
+  // 240 sqrt(d/g) in both tiers: the sink takes out bed at q_sat, so a longer run digs a deeper scour
+  // (600 in the full tier, before the sink, would take out ~2.5 times as much)
+  // (a first quick run at 0.25 with 120 sqrt(d/g) of averaging was dominated by the intermittency of the
+  // flux near threshold: 0.3 and 240)
+  const double thw = 0.3;
+  // The fluid: one column per 10 d segment (LayerSpec::segments, local
+  // equilibrium), short against L_sat. One horizontally averaged column
+  // averages the unsaturated entry with the far field: the whole box runs
+  // under a faster fluid, and L_sat then depends on the domain length.
+  lcases.push_back({"water", "lsat_water.toml", 2.0, thw, full ? 600.0 : 200.0, 30, 240.0, 2.0,
+                    full ? 9000 : 3000, true, 10.0});
+  if (full) {
+    // saltation-side cases: L_sat ~ c s d/C_d with c unknown (eq:lsatsal): domains of ~ 20 s d,
+    // at about twice our dynamic threshold. theta_d_guess (the paper's two end points joined in
+    // log-log) undershoots our thresholds at intermediate s by 2-2.5x (quick density sweep:
+    // Theta_d(10) = 0.099 against 0.054, Theta_d(100) = 0.041 against 0.017; full sweep: the flux
+    // died out at s = 20, Theta = 0.077 = 2 x the guess), so 5 x the guess, not 2 x.
+    // Domains: 20 s d leaves both fluxes still growing at the end (x_50 at a
+    // third and at two thirds of the domain): 50 s d at s = 20, 30 s d at
+    // s = 50. Fluid segments of s/2 d, 15 grains per d.
+    for (double s : {20.0, 50.0}) {
+      const double len = (s < 30.0 ? 50.0 : 30.0) * s;
+      lcases.push_back({"s = " + core::format_double(s), "lsat_air.toml", s, 5.0 * validation::theta_d_guess(s), len,
+                        200.0, 600.0, 0.05 * s, static_cast<int>(15 * len), false, 0.5 * s});
     }
-    const std::size_t n_min = std::min(up.q.front().size(), down.q.front().size());
-    for (auto* s : {&up, &down})
-      for (auto* v : {&s->q, &s->n, &s->ub})
-        for (auto& x : *v) x.resize(n_min);
-    sa.run_s = validation::Driver::seconds_since(ta);
-    keep_steps(dir_a, key_a, sa);
+  }
+  int ci = 0;
+  std::vector<double> c_lsat_s, c_lsat, c_lsat_err;
+  // SEDRANS_SATURATION_LSAT_CASE=<name> ("water", "s = 20", ...): run that L_sat
+  // case only, e.g. in a second folder beside a running driver, whose
+  // runs/lsat_s<s>/ part is then copied into the main folder and taken by a
+  // --reuse-runs rerun there (the per-point route of the sweep drivers).
+  const char* only_case = std::getenv("SEDRANS_SATURATION_LSAT_CASE");
+  if (only_case) {
+    bool known = false;
+    for (const auto& lc : lcases) known = known || lc.name == only_case;
+    if (!known) {
+      std::cerr << "saturation: SEDRANS_SATURATION_LSAT_CASE = '" << only_case << "' names no L_sat case of the "
+                << (full ? "full" : "quick") << " tier (";
+      for (const auto& lc : lcases) std::cerr << "'" << lc.name << "' ";
+      std::cerr << ")" << std::endl;
+      return 2;
+    }
+  }
+  // The cases' runs: `sedrans run` of the scene with the case's keys, --jobs
+  // of them at a time (make validate RESUME=1: a complete run of the same
+  // resolved scene is taken as it is; make validate-jobs lists them).
+  const double strip_width = 20.0;  // still fluid; its upstream half and 5 d before it catch the arriving flux
+  // (and the step run of (a), first)
+  std::vector<LsatRun> runs(lcases.size());
+  {
+    const std::size_t step_job = lcases.size();
+    std::vector<std::size_t> todo = {step_job};
+    for (std::size_t i = 0; i < lcases.size(); ++i)
+      if (!only_case || lcases[i].name == only_case) todo.push_back(i);
+    std::atomic<std::size_t> next{0};
+    std::mutex out;
+    auto worker = [&] {
+      for (std::size_t j; (j = next++) < todo.size();) {
+        if (todo[j] == step_job) {
+          sa = read_steps(validation::cli::run(scene_a, drv.dir() / "runs" / "tsat_steps", ova, reuse, &drv));
+          std::lock_guard<std::mutex> lock(out);
+          std::cout << "saturation: step run (a): " << (sa.error.empty() ? "done" : sa.error) << ", " << sa.run_s << " s"
+                    << std::endl;
+          continue;
+        }
+        const auto& lc = lcases[todo[j]];
+        std::vector<std::string> sets = {
+            "transport.s=" + core::format_double(lc.s),          "transport.theta=" + core::format_double(lc.theta),
+            "grains.length=" + core::format_double(lc.length),   "grains.count=" + std::to_string(lc.grains),
+            "transport.duration=" + core::format_double(lc.meas), "inflow.spin_up=" + core::format_double(lc.spin),
+            "inflow.bin=" + core::format_double(lc.bin),         "inflow.fluid_segment=" + core::format_double(lc.segment),
+            "inflow.width=" + core::format_double(strip_width)};
+        if (!lc.bedload) sets.push_back("coupling.layer_height=" + core::format_double(std::max(30.0, 0.3 * lc.s)));
+        for (const auto& o : drv.scene_overrides()) sets.push_back(o);
+        const std::string scene = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + lc.scene;
+        const fs::path dir = drv.dir() / "runs" / ("lsat_s" + core::format_double(lc.s));
+        runs[todo[j]] = read_lsat(validation::cli::run(scene, dir, sets, reuse, &drv));
+        std::lock_guard<std::mutex> lock(out);
+        std::cout << "saturation: L_sat case " << lc.name << ": " << (runs[todo[j]].error.empty() ? "done" : runs[todo[j]].error)
+                  << ", " << runs[todo[j]].run_s << " s" << std::endl;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::min<int>(drv.jobs(), static_cast<int>(todo.size())); ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+  }
+  if (!sa.error.empty()) {
+    drv.add({"T_sat step run completes", "run", 0, 0, 1, "sedrans run", kNaN, 0, sa.run_s, sa.error});
+    sa.up.q = sa.down.q = sa.up.n = sa.down.n = sa.up.ub = sa.down.ub = {std::vector<double>(1, kNaN)};
+    sa.up.tau = sa.down.tau = {kNaN};
   }
   StepSeries& up = sa.up;
   StepSeries& down = sa.down;
@@ -366,8 +399,9 @@ int main(int argc, char** argv) {
   const std::vector<double>& thq = sa.thq;
   const double phi_b = sa.phi_b;
   const std::size_t npts = std::min(up.q.front().size(), down.q.front().size());
-  for (auto* s : {&up, &down})
-    for (std::size_t i = 0; i < npts; ++i) s->tau.push_back(dt_sample * static_cast<double>(i + 1));
+  const int cycles = static_cast<int>(up.q.size());
+  const double half = ca.theta_wave.interval;  // (as the scene gives it; the run rounds it to whole samples)
+  const std::string len = core::format_double(ca.bed.length_x), cnt = std::to_string(ca.bed.n_grains);
   const double run_a = sa.run_s;
   const auto fu = fit_relaxation(up), fd = fit_relaxation(down);
   const auto fun = fit_relaxation(up, 1), fdn = fit_relaxation(down, 1);
@@ -542,99 +576,6 @@ int main(int argc, char** argv) {
                  "set xlabel 't [(d/g)^{1/2}]'\nset ylabel 'q [d (gd)^{1/2}]'\nset y2label '{/Symbol Q}'\nset y2tics\nset ytics nomirror\n"
                  "plot 'tsat_timeseries.dat' u 1:2 w l lc rgb 'black' t 'q(t)', '' u 1:3 axes x1y2 w l lc rgb 'red' t '{/Symbol Q}(t)'");
 
-  // ---------------- (b) L_sat: inflow of zero flux ----------------
-  core::Table lt;
-  lt.title = "time-averaged flux q(x) downstream of an inflow strip of zero flux";
-  lt.columns = {"x[d]", "q_over_q_sat[-]", "q_err_over_q_sat[-]", "q_fit_over_q_sat[-]", "case[-]"};
-  std::string plot = "set xlabel 'x downstream of the inflow [d]'\nset ylabel 'q(x) / q_{sat} (fitted, or far-field mean)'\nset key bottom right\nplot ";
-  struct LCase {
-    std::string name, scene;
-    double s, theta, length, spin, meas, bin;
-    int grains;
-    bool bedload;
-    double segment;  // inflow.fluid_segment [d]
-  };
-  std::vector<LCase> lcases;
-  // Theta = 0.3 (~2.5 Theta_d measured in (a)); the scour downstream of the strip is reported below.
-  // 240 sqrt(d/g) in both tiers: the sink takes out bed at q_sat, so a longer run digs a deeper scour
-  // (600 in the full tier, before the sink, would take out ~2.5 times as much)
-  // (a first quick run at 0.25 with 120 sqrt(d/g) of averaging was dominated by the intermittency of the
-  // flux near threshold: 0.3 and 240)
-  const double thw = 0.3;
-  // The fluid: one column per 10 d segment (LayerSpec::segments, local
-  // equilibrium), short against L_sat. One horizontally averaged column
-  // averages the unsaturated entry with the far field: the whole box runs
-  // under a faster fluid, and L_sat then depends on the domain length.
-  lcases.push_back({"water", "lsat_water.toml", 2.0, thw, full ? 600.0 : 200.0, 30, 240.0, 2.0,
-                    full ? 9000 : 3000, true, 10.0});
-  if (full) {
-    // saltation-side cases: L_sat ~ c s d/C_d with c unknown (eq:lsatsal): domains of ~ 20 s d,
-    // at about twice our dynamic threshold. theta_d_guess (the paper's two end points joined in
-    // log-log) undershoots our thresholds at intermediate s by 2-2.5x (quick density sweep:
-    // Theta_d(10) = 0.099 against 0.054, Theta_d(100) = 0.041 against 0.017; full sweep: the flux
-    // died out at s = 20, Theta = 0.077 = 2 x the guess), so 5 x the guess, not 2 x.
-    // Domains: 20 s d leaves both fluxes still growing at the end (x_50 at a
-    // third and at two thirds of the domain): 50 s d at s = 20, 30 s d at
-    // s = 50. Fluid segments of s/2 d, 15 grains per d.
-    for (double s : {20.0, 50.0}) {
-      const double len = (s < 30.0 ? 50.0 : 30.0) * s;
-      lcases.push_back({"s = " + core::format_double(s), "lsat_air.toml", s, 5.0 * validation::theta_d_guess(s), len,
-                        200.0, 600.0, 0.05 * s, static_cast<int>(15 * len), false, 0.5 * s});
-    }
-  }
-  int ci = 0;
-  std::vector<double> c_lsat_s, c_lsat, c_lsat_err;
-  // SEDRANS_SATURATION_LSAT_CASE=<name> ("water", "s = 20", ...): run that L_sat
-  // case only, e.g. in a second folder beside a running driver, whose
-  // runs/lsat_s<s>/ part is then copied into the main folder and taken by a
-  // --reuse-runs rerun there (the per-point route of the sweep drivers).
-  const char* only_case = std::getenv("SEDRANS_SATURATION_LSAT_CASE");
-  if (only_case) {
-    bool known = false;
-    for (const auto& lc : lcases) known = known || lc.name == only_case;
-    if (!known) {
-      std::cerr << "saturation: SEDRANS_SATURATION_LSAT_CASE = '" << only_case << "' names no L_sat case of the "
-                << (full ? "full" : "quick") << " tier (";
-      for (const auto& lc : lcases) std::cerr << "'" << lc.name << "' ";
-      std::cerr << ")" << std::endl;
-      return 2;
-    }
-  }
-  // The cases' runs: `sedrans run` of the scene with the case's keys, --jobs
-  // of them at a time (make validate RESUME=1: a complete run of the same
-  // resolved scene is taken as it is; make validate-jobs lists them).
-  const double strip_width = 20.0;  // still fluid; its upstream half and 5 d before it catch the arriving flux
-  std::vector<LsatRun> runs(lcases.size());
-  {
-    std::vector<std::size_t> todo;
-    for (std::size_t i = 0; i < lcases.size(); ++i)
-      if (!only_case || lcases[i].name == only_case) todo.push_back(i);
-    std::atomic<std::size_t> next{0};
-    std::mutex out;
-    auto worker = [&] {
-      for (std::size_t j; (j = next++) < todo.size();) {
-        const auto& lc = lcases[todo[j]];
-        std::vector<std::string> sets = {
-            "transport.s=" + core::format_double(lc.s),          "transport.theta=" + core::format_double(lc.theta),
-            "grains.length=" + core::format_double(lc.length),   "grains.count=" + std::to_string(lc.grains),
-            "transport.duration=" + core::format_double(lc.meas), "inflow.spin_up=" + core::format_double(lc.spin),
-            "inflow.bin=" + core::format_double(lc.bin),         "inflow.fluid_segment=" + core::format_double(lc.segment),
-            "inflow.width=" + core::format_double(strip_width)};
-        if (!lc.bedload) sets.push_back("coupling.layer_height=" + core::format_double(std::max(30.0, 0.3 * lc.s)));
-        for (const auto& o : drv.scene_overrides()) sets.push_back(o);
-        const std::string scene = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + lc.scene;
-        const fs::path dir = drv.dir() / "runs" / ("lsat_s" + core::format_double(lc.s));
-        runs[todo[j]] = read_lsat(validation::cli::run(scene, dir, sets, reuse, &drv));
-        std::lock_guard<std::mutex> lock(out);
-        std::cout << "saturation: L_sat case " << lc.name << ": " << (runs[todo[j]].error.empty() ? "done" : runs[todo[j]].error)
-                  << ", " << runs[todo[j]].run_s << " s" << std::endl;
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::min<int>(drv.jobs(), static_cast<int>(todo.size())); ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-  }
   for (std::size_t li = 0; li < lcases.size(); ++li) {
     const auto& lc = lcases[li];
     if (only_case && lc.name != only_case) continue;
@@ -647,10 +588,10 @@ int main(int argc, char** argv) {
     const std::string setup = "s = " + core::format_double(lc.s) + ", Theta = " + core::format_double(lc.theta) + ", L = " +
                               core::format_double(lc.length) + " d, " + std::to_string(lc.grains) + " grains, strip " +
                               core::format_double(strip_width) + " d, q(x) averaged over " + core::format_double(lc.meas) +
-                              " sqrt(d/g) after " + core::format_double(lc.spin) + ", " + std::to_string(r.caught) +
-                              " grains caught by the inflow sink (" + validation::num3(r.caught_volume) +
-                              " d^3), bed fed from below by up to " + validation::num3(r.max_lift) + " d (mean " +
-                              validation::num3(r.mean_lift) + " d), " + std::to_string(r.below_base) +
+                              " sqrt(d/g) after " + core::format_double(lc.spin) + ", " + std::to_string(r.in.caught) +
+                              " grains caught by the inflow sink (" + validation::num3(r.in.caught_volume) +
+                              " d^3), bed fed from below by up to " + validation::num3(r.in.feeder_max_lift) + " d (mean " +
+                              validation::num3(r.in.feeder_mean_lift) + " d), " + std::to_string(r.in.below_base) +
                               " grains fell through the base; error bar: jackknife over 8 time batches; fluid: one 1D column per " +
                               core::format_double(lc.segment) + " d segment (local equilibrium)" +
                               (lc.bedload ? "" : "; fitted from x_50 = " + validation::num3(r.fit_x0) +
@@ -664,20 +605,20 @@ int main(int argc, char** argv) {
     drv.add({"L_sat, flux growth downstream of a zero-flux inflow (" + lc.name + ")", "L_sat [d]", l_val, l_bar, kNaN, "", kNaN,
              kNaN, r.run_s,
              (determined ? "" : "undetermined: " + undetermined + ". ") + setup +
-                 (r.ok ? "; fit q_sat = " + validation::num3(r.q_sat) + ", q_0 = " + validation::num3(r.q0) +
-                             ", chi2/dof = " + validation::num3(r.chi2_dof) : "") +
-                 (r.loo_rejected ? "; " + std::to_string(r.loo_rejected) + " of 8 leave-one-out fits left the domain or failed" : "")});
+                 (r.ok ? "; fit q_sat = " + validation::num3(r.in.fit.q_sat) + ", q_0 = " + validation::num3(r.in.fit.q0) +
+                             ", chi2/dof = " + validation::num3(r.in.fit.chi2_dof) : "") +
+                 (r.in.fit.loo_rejected ? "; " + std::to_string(r.in.fit.loo_rejected) + " of 8 leave-one-out fits left the domain or failed" : "")});
     drv.add({"entry length: first x where q exceeds 10 % of the far-field flux (" + lc.name + ")", "x_10 [d]", r.x10, 0, kNaN, "",
              kNaN, kNaN, r.run_s,
              "far-field flux (mean over the downstream half) " + validation::num3(r.q_far) +
                  " d sqrt(g d); for q_sat (1 - exp(-x/L_sat)) x_10 = 0.105 L_sat"});
-    drv.add({"entry length: first x where q exceeds 50 % of the far-field flux (" + lc.name + ")", "x_50 [d]", r.x50, 0, kNaN, "",
+    drv.add({"entry length: first x where q exceeds 50 % of the far-field flux (" + lc.name + ")", "x_50 [d]", r.in.fit.x50, 0, kNaN, "",
              kNaN, kNaN, r.run_s,
              "for q_sat (1 - exp(-x/L_sat)) x_50 = 0.69 L_sat"});
-    drv.add({"bed-level drop (scour) downstream of the strip during the L_sat run (" + lc.name + ")", "scour depth [d]", r.scour, 0,
+    drv.add({"bed-level drop (scour) downstream of the strip during the L_sat run (" + lc.name + ")", "scour depth [d]", r.in.scour.scour, 0,
              kNaN, "", kNaN, kNaN, r.run_s,
              "largest drop of the bed level within 3 L_sat of the strip from t = 0 to the end; far-field change " +
-                 validation::num3(r.far_change) + " d. Grains in a scour hole sit lower in their segment's horizontally averaged flow "
+                 validation::num3(r.in.scour.far_change) + " d. Grains in a scour hole sit lower in their segment's horizontally averaged flow "
                  "(sheltered): a scour of order d biases L_sat upward"});
     if (lc.bedload) {
       const double lp = models::lsat_bedload(paper, lc.theta);
@@ -735,9 +676,9 @@ int main(int argc, char** argv) {
     }
     for (std::size_t k = 0; k < r.x.size(); ++k) {
       // undetermined: q over its far-field mean, no fit curve (column 4 repeats column 2)
-      const double qs = determined && r.q_sat > 0 ? r.q_sat : (r.q_far > 0 ? r.q_far : 1.0);
+      const double qs = determined && r.in.fit.q_sat > 0 ? r.in.fit.q_sat : (r.q_far > 0 ? r.q_far : 1.0);
       lt.rows.push_back({r.x[k], r.q[k] / qs, (std::isfinite(r.q_err[k]) ? r.q_err[k] : 0.0) / qs,
-                         determined && r.x[k] >= r.fit_x0 ? models::expo_decay_nt(r.x[k] - r.fit_x0, r.q0, r.q_sat, r.l_sat) / qs
+                         determined && r.x[k] >= r.fit_x0 ? models::expo_decay_nt(r.x[k] - r.fit_x0, r.in.fit.q0, r.in.fit.q_sat, r.l_sat) / qs
                                                           : r.q[k] / qs,
                          static_cast<double>(ci)});
     }
