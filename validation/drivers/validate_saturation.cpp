@@ -265,7 +265,7 @@ LsatRun read_lsat(const validation::cli::Result& res) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  validation::Driver drv("saturation", argc, argv);
+  validation::Driver drv("saturation", argc, argv, true);  // (every run is a `sedrans run`)
   const bool full = drv.full();
   const bool reuse = validation::transport::reuse_runs(argc, argv);
 
@@ -479,6 +479,10 @@ int main(int argc, char** argv) {
     drv.add({"bed-load model assumption: the number of moving grains adapts at once (T_n << T_u)", "T_n / T_u", tn / tu, 0, kNaN,
              "", kNaN, kNaN, run_a,
              "mean of the up and down steps; > 1 means n (erosion/deposition) is the slower process and sets the flux relaxation"});
+  }
+  // the tables and figures of (a), where the step run gave samples
+  if (sa.error.empty()) {
+    const double tn = 0.5 * (fun.t + fdn.t), tu = 0.5 * (fuu.t + fdu.t);
     core::Table t;
     t.title = "normalised relaxation (x - x_inf)/(x_0 - x_inf) of q, n and u_bar after the steps (fitted x_0, x_inf)";
     t.columns = {"t_since_step[sqrt(d/g)]", "q_up[-]", "n_up[-]", "u_bar_up[-]", "q_down[-]", "n_down[-]", "u_bar_down[-]"};
@@ -538,7 +542,7 @@ int main(int argc, char** argv) {
   drv.add({"saturation vs exchange time: paper T_ex / measured T_sat", "T_ex,paper / T_sat", 70.0 / t_comb, 0, kNaN, "", kNaN,
            kNaN, run_a, "paper figExt: T_ex ~ 70 sqrt(d/g), 'larger at least by one order of magnitude than the saturation time'"});
 
-  {
+  if (sa.error.empty()) {
     core::Table t;
     t.title = "phase-averaged flux after a step of Theta (s = 2), with the exponential fits";
     t.comments = {setup_a, "up: Theta " + core::format_double(th1) + " -> " + core::format_double(th2) + ", T_sat = " +
@@ -558,7 +562,6 @@ int main(int argc, char** argv) {
     s.columns = {"t[sqrt(d/g)]", "q[d*sqrt(g*d)]", "Theta[-]"};
     for (std::size_t i = 0; i < tq.size(); i += 4) s.rows.push_back({tq[i], qq[i], thq[i]});
     drv.write_table("tsat_timeseries.dat", s);
-  }
   const std::string tlab = "T_sat up = " + validation::num3(fu.t) + " +- " + validation::num3(fu.t_err) + ", down = " +
                            validation::num3(fd.t) + " +- " + validation::num3(fd.t_err) + " sqrt(d/g); model tsat_bedload: " +
                            validation::num3(tsat_paper) + " (paper parameters), " + validation::num3(meas.tsat) +
@@ -575,6 +578,7 @@ int main(int argc, char** argv) {
   drv.add_figure("tsat_timeseries", "Flux time series of the T_sat run: spin-up at Theta_1, then steps Theta_1 <-> Theta_2",
                  "set xlabel 't [(d/g)^{1/2}]'\nset ylabel 'q [d (gd)^{1/2}]'\nset y2label '{/Symbol Q}'\nset y2tics\nset ytics nomirror\n"
                  "plot 'tsat_timeseries.dat' u 1:2 w l lc rgb 'black' t 'q(t)', '' u 1:3 axes x1y2 w l lc rgb 'red' t '{/Symbol Q}(t)'");
+  }
 
   for (std::size_t li = 0; li < lcases.size(); ++li) {
     const auto& lc = lcases[li];
