@@ -100,8 +100,14 @@ for d in transport_water transport_air density_sweep work_precision_transport; d
   check "validate_$d: listing writes no results" "[ ! -e $real/$d/results.tsv ] && [ ! -e $real/$d/runs ]"
 done
 check "the full tier lists 85 runs (8 water, 8 air, 30 density sweep, 39 work-precision)" "[ $total = 85 ]"
-"$build/validation/validate_saturation" --out "$real/saturation" --tier full --list-runs "$real/sat.runs" > /dev/null 2>&1; rc=$?
-check "validate_saturation (step-by-step runs) exits 3 under --list-runs, at once" "[ $rc = 3 ]"
+# saturation: the step run (transport.theta_step) and the three L_sat cases are sedrans runs too
+d=saturation
+"$build/validation/validate_$d" --out "$real/$d" --tier full --list-runs "$real/$d.runs" > "$real.$d.log" 2>&1; rc=$?
+n=$(wc -l < "$real/$d.runs" 2> /dev/null || echo 0)
+check "validate_saturation --list-runs (full tier) exits 0 and lists its 4 runs (the step run, 3 L_sat cases) ($n)" "[ $rc = 0 ] && [ $n = 4 ]"
+check "validate_saturation: every line is a sedrans run into its own folder" \
+  "[ \$(grep -c \"^'$FAKE_SEDRANS' run '.*' --out '$real/$d/runs[^']*/[^']*' --quiet\" $real/$d.runs) = $n ] && [ \$(grep -o -- \"--out '[^']*'\" $real/$d.runs | sort -u | wc -l) = $n ]"
+check "validate_saturation: listing writes no results" "[ ! -e $real/$d/results.tsv ] && [ ! -e $real/$d/runs ]"
 
 echo "$pass passed, $fail failed"
 [ $fail = 0 ]
