@@ -74,7 +74,7 @@ bless:
 # (commands.txt, run_parallel.sh, slurm.sbatch; scene/job_files.hpp) instead
 # of running it here. Each driver is asked with --list-runs: one whose runs
 # are separate `sedrans run`s (transport_water, transport_air, density_sweep,
-# work_precision_transport) lists one command line per run not complete yet,
+# work_precision_transport, saturation) lists one command line per run not complete yet,
 # writing into the run folder it reads; any other (exit 3) becomes one job
 # that runs the whole driver through run-<driver> above (RESUME=1). A driver
 # that finished in this tier already is kept, as run-<driver> keeps it. After the jobs, make validate RESUME=1 takes
