@@ -32,7 +32,8 @@ all: build
 help:
 	@echo "make validate [TIER=quick|full]     build and write the report to $(BUILD)/report/index.html"
 	@echo "make validate TIER=full RESUME=1 keep finished runs, resume interrupted ones (a tier over several sittings)"
-	@echo "make validate-stability          the tier with Clang, GCC and another bed seed; names claims whose verdict differs"
+	@echo "make validate-stability [ONLY=\"d1 d2\"]  the tier (or these drivers) with Clang, GCC and another bed seed; names claims whose verdict differs"
+	@echo "make validate ONLY=\"d1 d2\"       run these drivers only (others' folders in the report are kept)"
 	@echo "make validate-jobs TIER=full     write the tier's runs as GNU parallel / Slurm job files ($(BUILD)/report/jobs), run nothing"
 	@echo "make validate-status             where a long tier stands: drivers finished, runs to resume, not started"
 	@echo "make validate-save               keep the full tier's finished drivers and complete runs in data/full_tier/ (commit it)"
@@ -81,20 +82,23 @@ validate: build-drivers
 	$(call install_missing,$(VALIDATE_PACKAGES))
 	@if [ "$(TIER)" = full ] && [ -n "$(RESUME)" ]; then bash report/tier_restore.sh $(FULL_STORE) $(BUILD)/report; fi
 	$(MAKE) -f report/report.mk BUILD=$(BUILD) TIER=$(TIER) RESUME=$(RESUME) DRIVER_JOBS=$(JOBS) $(if $(REPORT),R=$(REPORT)) \
-	  $(if $(BED_SEED),DRIVER_ARGS="--bed-seed $(BED_SEED)") -j $(JOBS) report
+	  $(if $(ONLY),ONLY="$(ONLY)") $(if $(BED_SEED),DRIVER_ARGS="--bed-seed $(BED_SEED)") -j $(JOBS) report
 
 # Do the verdicts depend on the compiler or the bed? The tier (TIER, quick by
 # default) three times: the Clang build, a GCC build (build-gcc), and the
 # Clang build with another bed seed (BED_SEED=2, report in
 # $(BUILD)/report-seed2); report/compare_verdicts.sh names every claim whose
-# verdict differs from the first run. Exits non-zero if any does. About three
-# times the tier's wall time.
+# verdict differs from the first run: CONTRADICTS (PASS in one, FAIL in the
+# other) and, apart, changes to or from UNRESOLVED (a claim within one error
+# bar of its bound). Exits non-zero if any claim contradicts. About three
+# times the tier's wall time. ONLY="driver ..." runs and compares these
+# drivers only (e.g. ONLY="density_sweep nonerodible").
 STABILITY_SEED ?= 2
 validate-stability:
-	-$(MAKE) validate BUILD=$(BUILD) TIER=$(TIER)
-	-$(MAKE) validate BUILD=build-gcc SEDRANS_CXX=g++ TIER=$(TIER)
-	-$(MAKE) validate BUILD=$(BUILD) TIER=$(TIER) BED_SEED=$(STABILITY_SEED) REPORT=$(BUILD)/report-seed$(STABILITY_SEED)
-	@rc=0; \
+	-$(MAKE) validate BUILD=$(BUILD) TIER=$(TIER) ONLY="$(ONLY)"
+	-$(MAKE) validate BUILD=build-gcc SEDRANS_CXX=g++ TIER=$(TIER) ONLY="$(ONLY)"
+	-$(MAKE) validate BUILD=$(BUILD) TIER=$(TIER) ONLY="$(ONLY)" BED_SEED=$(STABILITY_SEED) REPORT=$(BUILD)/report-seed$(STABILITY_SEED)
+	@rc=0; export ONLY="$(ONLY)"; \
 	bash report/compare_verdicts.sh $(BUILD)/report/results.tsv build-gcc/report/results.tsv clang gcc || rc=1; \
 	bash report/compare_verdicts.sh $(BUILD)/report/results.tsv $(BUILD)/report-seed$(STABILITY_SEED)/results.tsv \
 	  seed-default seed-$(STABILITY_SEED) || rc=1; \

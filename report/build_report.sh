@@ -3,7 +3,10 @@
 #   R/<driver>/results.tsv, figures.tsv, *.png, *.svg, log.txt, exit_code, wall_s,
 #   cpu_s (the driver's getrusage CPU time), span (its start and end, epoch s)
 # into R/index.html and R/results.tsv. Exits 1 if any claim failed or any
-# driver crashed, after writing the report.
+# driver crashed, after writing the report. An UNRESOLVED claim (within one
+# error bar of its bound: validation/drivers/driver.hpp, Row) is listed apart
+# and does not fail the report: its statistics cannot decide it, and a rerun
+# with another seed or compiler could land on either side.
 set -euo pipefail
 R=${1:?report folder}
 TIER=${2:-quick}
@@ -24,6 +27,7 @@ npass=$(awk -F'\t' 'NR>1 && $11=="PASS"' results.tsv | wc -l)
 nfail=$(awk -F'\t' 'NR>1 && $11=="FAIL"' results.tsv | wc -l)
 ninfo=$(awk -F'\t' 'NR>1 && $11=="INFO"' results.tsv | wc -l)
 ndiff=$(awk -F'\t' 'NR>1 && $11=="DIFFERS"' results.tsv | wc -l)
+nunres=$(awk -F'\t' 'NR>1 && $11=="UNRESOLVED"' results.tsv | wc -l)
 crashed=()
 for d in "${drivers[@]}"; do rc=$(cat "$d/exit_code"); if [ "$rc" -gt 1 ]; then crashed+=("$d"); fi; done
 
@@ -38,7 +42,7 @@ table{border-collapse:collapse;font-size:13px;margin:1em 0}
 th,td{border:1px solid #bbb;padding:3px 6px;vertical-align:top}
 th{background:#eee;position:sticky;top:0}
 td.num{text-align:right;font-family:DejaVu Sans Mono,monospace}
-tr.PASS td.v{background:#d8f5d8} tr.FAIL td.v{background:#f8d0d0} tr.INFO td.v{background:#e8e8f8} tr.DIFFERS td.v{background:#f8ecc8}
+tr.PASS td.v{background:#d8f5d8} tr.FAIL td.v{background:#f8d0d0} tr.INFO td.v{background:#e8e8f8} tr.DIFFERS td.v{background:#f8ecc8} tr.UNRESOLVED td.v{background:#f4f4a8}
 figure{display:inline-block;margin:0.5em;max-width:900px;vertical-align:top}
 figure img{max-width:100%;border:1px solid #ccc}
 figcaption{font-size:13px}
@@ -48,10 +52,14 @@ pre{background:#f6f6f6;padding:0.5em;overflow-x:auto;font-size:12px}
 <p>Tier <b>${TIER}</b>, built $(date -u '+%Y-%m-%d %H:%M UTC') on $(uname -n) ($(nproc) cores),
 commit $(git -C "$OLDPWD" rev-parse --short HEAD 2>/dev/null || echo unknown).
 Specification: Dur&aacute;n, Andreotti &amp; Claudin (2012), Phys. Fluids 24, 103306.
-Claims: <b>${npass} pass</b>, <b>${nfail} fail</b>, ${ndiff} differ from the paper with an explanation
+Claims: <b>${npass} pass</b>, <b>${nfail} fail</b>, ${nunres} <a href='#unresolved'>unresolved</a>
+(within one error bar of their bound: they need more statistics; not a pass, not counted as failures),
+${ndiff} differ from the paper with an explanation
 (<a href='#explained'>DIFFERS</a>, not counted as failures), ${ninfo} informative (no tolerance).
 The margin of a verdict is the distance of the value from its tolerance boundary in error bars
-(positive inside); a verdict within one error bar of its boundary is not robust.
+(positive inside). A claim is decided only at least one error bar from its boundary (PASS inside, FAIL
+outside); nearer, it is UNRESOLVED. A claim without an error bar ("exact" in the margin column) is a
+deterministic value (an ODE, a closed form, a count, a numerical residual), decided by its tolerance.
 Merged data: <a href="results.tsv">results.tsv</a>.</p>
 HTML
 if [ ${#crashed[@]} -gt 0 ]; then
@@ -60,7 +68,7 @@ fi
 # Figures of the paper: each paper figure (report/paper_figures.tsv), the
 # report figures that regenerate it, and the verdicts of the claims on it.
 echo "<h2 id='paper_figures'>Figures of the paper</h2>"
-echo "<table><tr><th>paper</th><th>what it shows</th><th>report figures</th><th>claims: pass / fail / informative</th><th>verdict</th></tr>"
+echo "<table><tr><th>paper</th><th>what it shows</th><th>report figures</th><th>claims: pass / fail / unresolved / informative</th><th>verdict</th></tr>"
 nmissing=0
 while IFS=$'\t' read -r label what stems re; do
   [ -n "$label" ] && [ "${label:0:1}" != "#" ] || continue
@@ -69,12 +77,13 @@ while IFS=$'\t' read -r label what stems re; do
     png=$(ls -- */"$st.png" 2>/dev/null | head -1 || true)
     if [ -n "$png" ]; then links+="<a href='$png'>$st</a> "; else links+="<span style='color:#a00'>$st (missing)</span> "; nmissing=$((nmissing + 1)); fi
   done
-  read -r np nf ni < <(awk -F'\t' -v L="$label" -v re="$re" '
+  read -r np nf nu ni < <(awk -F'\t' -v L="$label" -v re="$re" '
     function names(s,   i, c) { while ((i = index(s, L)) > 0) { c = substr(s, i + length(L), 1); if (c !~ /[A-Za-z0-9_]/) return 1; s = substr(s, i + length(L)) } return 0 }
     NR > 1 && (names($2) || (re != "" && ($1 "\t" $2) ~ re)) { n[$11]++ }
-    END { printf "%d %d %d\n", n["PASS"], n["FAIL"], n["INFO"] + n["DIFFERS"] }' results.tsv)
-  if [ "$nf" -gt 0 ]; then v=FAIL; vt="fails ($nf)"; elif [ "$np" -gt 0 ]; then v=PASS; vt=pass; elif [ "$ni" -gt 0 ]; then v=INFO; vt=informative; else v=INFO; vt="figure only"; fi
-  echo "<tr class='$v'><td>$label</td><td>$(printf '%s' "$what" | esc)</td><td>$links</td><td class=num>$np / $nf / $ni</td><td class=v>$vt</td></tr>"
+    END { printf "%d %d %d %d\n", n["PASS"], n["FAIL"], n["UNRESOLVED"], n["INFO"] + n["DIFFERS"] }' results.tsv)
+  if [ "$nf" -gt 0 ]; then v=FAIL; vt="fails ($nf)"; elif [ "$nu" -gt 0 ]; then v=UNRESOLVED; vt="unresolved ($nu)"
+  elif [ "$np" -gt 0 ]; then v=PASS; vt=pass; elif [ "$ni" -gt 0 ]; then v=INFO; vt=informative; else v=INFO; vt="figure only"; fi
+  echo "<tr class='$v'><td>$label</td><td>$(printf '%s' "$what" | esc)</td><td>$links</td><td class=num>$np / $nf / $nu / $ni</td><td class=v>$vt</td></tr>"
 done < "$FIGS"
 echo "</table>"
 [ "$nmissing" -eq 0 ] || echo "<p style='color:#a00'><b>$nmissing report figures of the paper are missing</b> (a driver crashed or was not run).</p>"
@@ -94,12 +103,24 @@ echo "<table><tr><th>driver</th><th>claim</th><th>metric</th><th>paper value</th
 tail -n +2 results.tsv | esc | awk -F'\t' '
   function f(x) { if (x == "") return ""; if (x + 0 == 0) return (x == "0" ? "0" : x); return sprintf("%.4g", x) }
   function e(x) { if (x == "" || x + 0 == 0) return ""; return sprintf("%.2g", x) }
-  function m(x) { if (x == "") return ""; return sprintf("%+.2f", x) }
+  function m(x, v) { if (x == "") return (v == "INFO" ? "" : "exact"); return sprintf("%+.2f", x) }
   {
   note = $13; if ($15 != "") note = (note == "" ? "" : note "; ") "<b>explained:</b> " $15
   printf "<tr class=\"%s\"><td><a href=\"#%s\">%s</a></td><td>%s</td><td>%s</td><td class=num>%s</td><td class=num>%s</td><td>%s</td><td class=num>%s</td><td class=num>%s</td><td class=num>%s</td><td class=num>%s</td><td class=v>%s</td><td class=num>%s</td><td class=num>%s</td><td>%s</td></tr>\n",
-    $11, $1, $1, $2, $3, f($8), f($6), $7, f($4), e($5), e($9), f($10), $11, m($14), e($12), note }'
+    $11, $1, $1, $2, $3, f($8), f($6), $7, f($4), e($5), e($9), f($10), $11, m($14, $11), e($12), note }'
 echo "</table>"
+# The claims their statistics cannot decide yet, with their margins.
+echo "<h2 id='unresolved'>Unresolved claims (within one error bar of their bound)</h2>"
+if [ "$nunres" -gt 0 ]; then
+  echo "<p>Each value lies less than one error bar from its tolerance boundary: a rerun with another bed seed or"
+  echo "compiler could put it on either side. These claims need more statistics (a longer average, an ensemble"
+  echo "of seeds: the full tier); they are neither passed nor failed.</p>"
+  echo "<table><tr><th>driver</th><th>claim</th><th>simulated</th><th>&plusmn;</th><th>reference</th><th>tolerance</th><th>margin [error bars]</th><th>note</th></tr>"
+  tail -n +2 results.tsv | esc | awk -F'\t' '$11 == "UNRESOLVED" { printf "<tr class=\"UNRESOLVED\"><td><a href=\"#%s\">%s</a></td><td>%s</td><td class=num>%.4g</td><td class=num>%.2g</td><td class=num>%s</td><td class=num>%.4g</td><td class=v>%+.2f</td><td>%s</td></tr>\n", $1, $1, $2, $4, $5, $6, $10, $14, $13 }'
+  echo "</table>"
+else
+  echo "<p>None in this tier.</p>"
+fi
 # The disagreements with the paper that the report explains, one line each.
 echo "<h2 id='explained'>Explained disagreements (DIFFERS)</h2>"
 if [ "$ndiff" -gt 0 ]; then
@@ -139,5 +160,5 @@ done
 echo "</body></html>"
 } > index.html.tmp && mv index.html.tmp index.html
 
-echo "report: $(pwd)/index.html  ($npass pass, $nfail fail, $ndiff differ (explained), $ninfo informative, ${#crashed[@]} crashed; tier wall ${tier_wall:-?} s, drivers' CPU ${cpu_total:-?} s)"
+echo "report: $(pwd)/index.html  ($npass pass, $nfail fail, $nunres unresolved, $ndiff differ (explained), $ninfo informative, ${#crashed[@]} crashed; tier wall ${tier_wall:-?} s, drivers' CPU ${cpu_total:-?} s)"
 [ "$nfail" -eq 0 ] && [ ${#crashed[@]} -eq 0 ]

@@ -17,7 +17,19 @@ R     ?= $(BUILD)/report
 # Extra arguments for every driver (make validate BED_SEED=N: --bed-seed N).
 DRIVER_ARGS ?=
 BIN   := $(BUILD)/validation
-DRIVERS := $(patsubst $(BIN)/validate_%,%,$(wildcard $(BIN)/validate_*))
+ALL_DRIVERS := $(patsubst $(BIN)/validate_%,%,$(wildcard $(BIN)/validate_*))
+# ONLY="density_sweep nonerodible": run these drivers only (the other
+# drivers' folders in the report folder are left as they are and stay in the
+# report); a name that is no driver of this build is an error.
+ONLY ?=
+ifneq ($(strip $(ONLY)),)
+ifneq ($(filter-out $(ALL_DRIVERS),$(ONLY)),)
+$(error ONLY: no such driver in $(BIN): $(filter-out $(ALL_DRIVERS),$(ONLY)) (drivers: $(ALL_DRIVERS)))
+endif
+DRIVERS := $(filter $(ONLY),$(ALL_DRIVERS))
+else
+DRIVERS := $(ALL_DRIVERS)
+endif
 # make -j starts prerequisites in the order listed: the longest drivers of
 # the quick tier first (by their wall times, longest first), so
 # that the short ones fill the other core at the end instead of the longest
@@ -62,7 +74,7 @@ $(addprefix run-,$(DRIVERS)): run-%:
 	   end=$$(date +%s.%N); echo "$$start $$end" | awk '{printf "%.2f\n", $$2-$$1}' > $(R)/$*/wall_s; \
 	   echo "$$start $$end" > $(R)/$*/span; \
 	   echo $(COMMIT) > $(R)/$*/commit; echo $(TIER) > $(R)/$*/tier; echo $$rc > $(R)/$*/exit_code; \
-	   grep -E '^(PASS|FAIL|DIFFERS) ' $(R)/$*/log.txt | sed 's/^/  /' || true; \
+	   grep -E '^(PASS|FAIL|DIFFERS|UNRESOLVED) ' $(R)/$*/log.txt | sed 's/^/  /' || true; \
 	   [ $$rc -le 1 ] || { echo "  $* crashed (exit $$rc), see $(R)/$*/log.txt"; tail -5 $(R)/$*/log.txt; }; \
 	   cd $(R)/$* && for g in *.gp; do [ -f "$$g" ] || continue; gnuplot "$$g" >> gnuplot.log 2>&1 || echo "  gnuplot failed on $*/$$g"; done; \
 	 fi

@@ -36,11 +36,11 @@ check() {  # check LABEL EXPECTED_SUFFIX WHAT
   line=$(printf '%s\n' "$table" | grep "^$1|" || true)
   if [[ "$line" == *"$2" ]]; then echo "ok: $3"; else echo "FAIL: $3: got '$line', expected '...$2'"; fails=$((fails + 1)); fi
 }
-check figQ "|1 / 0 / 0|pass" "figQ counts its own claim, not figQZ's"
-check figQZ "|0 / 1 / 0|fails (1)" "figQZ: a failing claim fails the figure"
-check fig_hydro "fig_hydro|1 / 0 / 0|pass" "fig_hydro: a claim matched by the row's pattern"
-check figUwall "figUwall figUwall_mixing_length|2 / 0 / 1|pass" "figUwall: every row of its driver"
-check figLS "figLS (missing)|0 / 0 / 0|figure only" "figLS: no image and no claim"
+check figQ "|1 / 0 / 0 / 0|pass" "figQ counts its own claim, not figQZ's"
+check figQZ "|0 / 1 / 0 / 0|fails (1)" "figQZ: a failing claim fails the figure"
+check fig_hydro "fig_hydro|1 / 0 / 0 / 0|pass" "fig_hydro: a claim matched by the row's pattern"
+check figUwall "figUwall figUwall_mixing_length|2 / 0 / 0 / 1|pass" "figUwall: every row of its driver"
+check figLS "figLS (missing)|0 / 0 / 0 / 0|figure only" "figLS: no image and no claim"
 if printf '%s\n' "$table" | grep -q "^figQ|.*figQ_air (missing)"; then echo "ok: an absent image is marked missing"; else echo "FAIL: figQ_air not marked missing"; fails=$((fails + 1)); fi
 n=$(printf '%s\n' "$table" | wc -l)
 m=$(grep -cv '^#' "$src/report/paper_figures.tsv")

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # report/build_report.sh and the verdicts: a DIFFERS row (a disagreement the
 # report explains) is listed with its explanation and does not fail the
-# report; a FAIL row does (exit 1). The margin column is shown.
+# report; an UNRESOLVED row (within one error bar of its bound) is counted
+# and listed with its margin and does not fail it either; a FAIL row does
+# (exit 1). The margin column is shown, "exact" for a row without error bar.
 # usage: report_verdicts_test.sh SOURCE_DIR
 set -euo pipefail
 src=$1
@@ -15,6 +17,8 @@ echo 0 > "$R/d/exit_code"; echo 1 > "$R/d/wall_s"; : > "$R/d/log.txt"
 { echo "$hdr"
   row d "a passing claim" PASS 2.5 ""
   row d "an explained claim" DIFFERS -3 "inconsistent paper number; evidence: paper_open"
+  row d "a borderline claim" UNRESOLVED -0.43 ""
+  row d "an exact claim" PASS "" ""
 } > "$R/d/results.tsv"
 fails=0
 if (cd "$src" && bash report/build_report.sh "$R" quick) > "$tmp/log" 2>&1; then echo "ok: DIFFERS does not fail the report"
@@ -23,6 +27,11 @@ grep -q "1 differ (explained)" "$tmp/log" && echo "ok: DIFFERS counted" || { ech
 sed -n "/id='explained'/,/<\/table>/p" "$R/index.html" | grep -q "inconsistent paper number; evidence: paper_open" &&
   echo "ok: the explanation is listed" || { echo "FAIL: explanation not in the report"; fails=$((fails + 1)); }
 grep -q "<td class=num>+2.50</td>" "$R/index.html" && echo "ok: margin shown" || { echo "FAIL: margin not shown"; fails=$((fails + 1)); }
+grep -q "1 unresolved" "$tmp/log" && echo "ok: UNRESOLVED counted" || { echo "FAIL: UNRESOLVED not counted: $(cat "$tmp/log")"; fails=$((fails + 1)); }
+sed -n "/id='unresolved'/,/<\/table>/p" "$R/index.html" | grep -q "a borderline claim.*-0.43" &&
+  echo "ok: the unresolved claim is listed with its margin" || { echo "FAIL: unresolved claim not listed"; fails=$((fails + 1)); }
+sed -n "/id='summary'/,/<\/table>/p" "$R/index.html" | grep "an exact claim" | grep -q "<td class=num>exact</td>" &&
+  echo "ok: a row without error bar reads exact" || { echo "FAIL: exact not shown"; fails=$((fails + 1)); }
 row d "a failing claim" FAIL -1 "" >> "$R/d/results.tsv"
 if (cd "$src" && bash report/build_report.sh "$R" quick) > "$tmp/log" 2>&1; then echo "FAIL: a FAIL row did not fail the report"; fails=$((fails + 1))
 else echo "ok: a FAIL row fails the report"; fi

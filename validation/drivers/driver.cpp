@@ -100,10 +100,16 @@ double Row::rel_error() const {
   return std::fabs(value - reference) / std::max(std::fabs(reference), 1e-300);
 }
 bool Row::informative() const { return std::isnan(tolerance); }
-bool Row::pass() const { return informative() || (std::isfinite(value) && rel_error() <= tolerance); }
+bool Row::inside() const { return std::isfinite(value) && rel_error() <= tolerance; }
+bool Row::unresolved() const {
+  const double m = margin_se();
+  return std::isfinite(m) && std::fabs(m) < kDecisiveMargin;
+}
+bool Row::pass() const { return informative() || (inside() && !unresolved()); }
 const char* Row::verdict() const {
   if (informative()) return "INFO";
-  if (pass()) return "PASS";
+  if (unresolved()) return "UNRESOLVED";
+  if (inside()) return "PASS";
   return differs() ? "DIFFERS" : "FAIL";
 }
 double Row::margin_se() const {
@@ -120,7 +126,7 @@ bool Driver::add(Row r) {
               "undetermined: the 2-sigma error bar reaches the reference itself, so no value could fail";
   }
   const bool informative = r.informative();
-  const bool pass = r.pass();
+  const bool failed = r.fails() || r.differs();
   std::cout << r.verdict() << ' ' << name_ << ": " << r.claim << ": " << r.metric
             << " = " << (std::isnan(r.value) ? std::string("no value") : core::format_double(r.value));
   if (r.error_bar > 0) std::cout << " +- " << core::format_double(r.error_bar);
@@ -136,8 +142,11 @@ bool Driver::add(Row r) {
   }
   std::cout << ", " << core::format_double(r.run_time_s) << " s\n";
   if (r.differs()) std::cout << "  explained: " << r.explained << "\n";
+  if (r.unresolved())
+    std::cout << "  unresolved: within " << core::format_double(Row::kDecisiveMargin)
+              << " error bar of its bound: needs more statistics\n";
   rows_.push_back(std::move(r));
-  return pass;
+  return !failed;
 }
 
 void Driver::write_table(const std::string& file, const core::Table& t) const {
@@ -193,13 +202,13 @@ int Driver::finish() {
   }
   std::ostringstream res;
   res << "driver\tclaim\tmetric\tvalue\terror_bar\treference\treference_source\tpaper_value\trel_error\ttolerance\tverdict\trun_time_s\tnote\tmargin_se\texplanation\n";
-  int failures = 0, differs = 0;
+  int failures = 0, differs = 0, unresolved = 0;
   for (const auto& r : rows_) {
     const bool informative = r.informative();
     const double rel = r.rel_error();
-    const bool pass = r.pass();
     if (r.differs()) ++differs;
-    else if (!pass) ++failures;
+    else if (r.unresolved()) ++unresolved;
+    else if (r.fails()) ++failures;
     res << name_ << '\t' << clean(r.claim) << '\t' << clean(r.metric) << '\t' << cell(r.value) << '\t' << cell(r.error_bar)
         << '\t' << ((informative && r.reference == 0) || r.is_error_metric ? std::string("") : cell(r.reference)) << '\t' << clean(r.reference_source)
         << '\t' << cell(r.paper_value) << '\t' << (informative ? std::string("") : cell(rel)) << '\t' << cell(r.tolerance)
@@ -228,8 +237,9 @@ int Driver::finish() {
   char cpu_text[32];
   std::snprintf(cpu_text, sizeof cpu_text, "%.2f\n", cpu);
   core::write_file_atomic(dir_ / "cpu_s", cpu_text);
-  std::cout << name_ << ": " << rows_.size() - failures - differs << " passed or informative, " << differs
-            << " differ (explained), " << failures << " failed, "
+  std::cout << name_ << ": " << rows_.size() - failures - differs - unresolved << " passed or informative, " << differs
+            << " differ (explained), " << unresolved << " unresolved (within one error bar of the bound), " << failures
+            << " failed, "
             << core::format_double(seconds_since(t0_)) << " s wall, " << core::format_double(std::round(cpu * 100) / 100)
             << " s CPU\n";
   return failures ? 1 : 0;

@@ -64,20 +64,38 @@ struct Row {
   // only with evidence that stands on its own (a derivation from the paper's
   // equations, a measured sensitivity); a failing row with an explanation is
   // DIFFERS, shown with it and not counted as a failure. A passing row keeps
-  // PASS (the explanation is then shown as a note).
+  // PASS and an unresolved one UNRESOLVED (the explanation is then shown as a
+  // note).
   std::string explained = "";
-  // verdict: PASS if |value-reference| <= tolerance |reference| (or value <= tolerance)
+  // The comparison alone: |value - reference| <= tolerance |reference| (error
+  // metrics: value <= tolerance); false for a value that is not finite.
   double rel_error() const;
   bool informative() const;
-  bool pass() const;
-  bool differs() const { return !pass() && !explained.empty(); }
-  // "PASS", "FAIL", "DIFFERS" or "INFO".
+  bool inside() const;
+  // The verdict is a statistical statement (validation/README.md, "How to
+  // read a verdict"): a row with an error bar is decided only where its value
+  // lies at least kDecisiveMargin error bars from its tolerance boundary,
+  // PASS inside, FAIL (or DIFFERS) outside; nearer than that it is
+  // UNRESOLVED: within one error bar of its bound, it needs more statistics,
+  // and a rerun with another seed or compiler could land on either side. A
+  // row without an error bar (error_bar = 0) is an exact value (a
+  // deterministic computation: an ODE, a closed form, a count, a numerical
+  // residual), decided by its tolerance alone; its note says why no
+  // statistics apply. With a run-to-run spread of one error bar, a value
+  // whose truth sits on the boundary is decided PASS in one run and FAIL in
+  // another with probability 2 Phi(-1)^2 = 5 % (without the band: 50 %).
+  static constexpr double kDecisiveMargin = 1.0;
+  bool unresolved() const;
+  bool pass() const;  // PASS or INFO
+  bool differs() const { return !informative() && !inside() && !unresolved() && !explained.empty(); }
+  bool fails() const { return !informative() && !inside() && !unresolved() && explained.empty(); }
+  // "PASS", "FAIL", "DIFFERS", "UNRESOLVED" or "INFO".
   const char* verdict() const;
   // Distance of the value from its tolerance boundary in error bars:
   // (tolerance |reference| - |value - reference|) / error_bar (error
   // metrics: (tolerance - value) / error_bar). Positive inside, negative
-  // outside; a PASS at +0.5 or a FAIL at -0.5 is not a robust verdict. NaN
-  // for informative rows and rows without an error bar.
+  // outside; |margin| < kDecisiveMargin is UNRESOLVED. NaN for informative
+  // rows and rows without an error bar (exact values).
   double margin_se() const;
 };
 
@@ -110,7 +128,8 @@ class Driver {
   // The `sedrans` executable of this build (absolute), for the listed command lines.
   static std::string sedrans_binary();
 
-  // Record one claim; returns its verdict (true = pass or informative).
+  // Record one claim; returns false if it fails (FAIL or DIFFERS), true for
+  // PASS, UNRESOLVED and INFO.
   bool add(Row row);
   // Write a table (gnuplot-ready) into DIR.
   void write_table(const std::string& file, const core::Table& t) const;
