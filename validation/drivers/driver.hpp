@@ -45,6 +45,11 @@ inline Ratio ratio_with_error(double a, double a_err, double b, double b_err) {
   return r;
 }
 
+// The note of a decided row without an error bar: why no statistics apply
+// (its value is exact: a deterministic computation, decided by the tolerance
+// alone; see Row::kDecisiveMargin).
+inline std::string exact_note(const std::string& why) { return "exact, no error bar: " + why; }
+
 struct Row {
   std::string claim;       // "smooth wall, van Driest R_vD=26: log-law intercept B"
   std::string metric;      // "B"

@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
         std::cerr << p.name << ": " << p.error << "\n";
       }
   drv.add({"runs of the adaptive and continuation study completed", "failed runs", static_cast<double>(failed), 0, 0, "",
-           nan, 0, total, setup, true});
+           nan, 0, total, setup + "; " + validation::exact_note("a count of runs"), true});
   if (failed) return drv.finish();
 
   // ---- part A: bias, coverage, time saved -----------------------------------

@@ -111,7 +111,8 @@ int main(int argc, char** argv) {
     drv.add({"clear-water smooth channel: depth-averaged velocity against the log-law mean (1/kappa)(ln h+ - 1) + B",
              "U+", U, 0, closed, "models/channel.hpp closed form, B of the same closure", nan, 1e-3,
              validation::Driver::seconds_since(t0),
-             "h+ = 1e4, van Driest R_vD = 26 with sqrt(1 - z/h) damping; B = " + validation::fmt(B, 6)});
+             "h+ = 1e4, van Driest R_vD = 26 with sqrt(1 - z/h) damping; B = " + validation::fmt(B, 6) + "; " +
+                 validation::exact_note("the closure's ODE solved to its numerical tolerance, no sampling")});
     // the profile of a deeper channel, h+ = 1e5, whose inner region
     // (z/h <= 0.1) reaches z+ = 1e4
     models::SmoothChannel deep = c;
@@ -133,7 +134,8 @@ int main(int argc, char** argv) {
     // |u+ - log law| against its viscous bound 1/(kappa^2 z+) in the inner region
     drv.add({"clear-water smooth channel: log law in the inner region (1e3 <= z+ <= 0.1 h+)",
              "max |u+ - ln(z+)/kappa - B| kappa^2 z+", worst, 0, 0, "viscous part of eq:tauf_u, O(1/(kappa^2 z+))", nan,
-             1.0, validation::Driver::seconds_since(t0), "error metric: <= 1 means within the bound", true});
+             1.0, validation::Driver::seconds_since(t0), "error metric: <= 1 means within the bound; " +
+                 validation::exact_note("the closure's ODE profile, no sampling"), true});
     drv.add_figure("channel_clear_water",
                    "Clear-water smooth channel, h+ = 1e5: u+(z+) with the free-surface damping of the mixing length "
                    "(models/channel.hpp) and the wall log law ln(z+)/kappa + B",

@@ -18,6 +18,9 @@
 using namespace sedrans;
 
 namespace {
+// why the collision rows have no error bar
+const std::string kDeterministic = "one deterministic collision integrated with velocity Verlet, its error the integration error itself";
+
 struct Measured {
   double err_e, err_tc, e, tc, cpu_s;
 };
@@ -67,9 +70,9 @@ int main(int argc, char** argv) {
     }
     drv.write_table("wp_" + who + ".dat", t);
     drv.add({who + " head-on, default dt = t_c/50: error of e against exp(-eta t_c)", "rel. error of e", at50.err_e, 0, 0,
-             "linear spring-dashpot closed form", nan, tol, at50.cpu_s, "", true});
+             "linear spring-dashpot closed form", nan, tol, at50.cpu_s, validation::exact_note(kDeterministic), true});
     drv.add({who + " head-on, default dt = t_c/50: error of the contact duration", "rel. error of t_c", at50.err_tc, 0, 0,
-             "linear spring-dashpot closed form", nan, tol, at50.cpu_s, "", true});
+             "linear spring-dashpot closed form", nan, tol, at50.cpu_s, validation::exact_note(kDeterministic), true});
     drv.add({who + ": cheapest N = t_c/dt with both errors <= 0.5 %", "N", static_cast<double>(cheapest), 0, 0, "", nan, nan, 0,
              "pairs of mean grains only; the polydisperse study below sets the transport scene default"});
   }
@@ -149,7 +152,7 @@ int main(int argc, char** argv) {
              "N", static_cast<double>(cheapest), 0, static_cast<double>(transport_default),
              "scene default contact.steps_per_contact", nan, 1e-12, validation::Driver::seconds_since(t0),
              "the scene default is " + std::to_string(transport_default) + "; the engine default (peer scene, tests) stays " +
-                 std::to_string(dem::default_steps_per_contact)});
+                 std::to_string(dem::default_steps_per_contact) + "; " + validation::exact_note(kDeterministic)});
   }
 
   // Extreme contacts, with the matching time step (dt = t_c/50 of that law).
@@ -171,7 +174,9 @@ int main(int argc, char** argv) {
       const auto m = measure(x.m, false, n, 20);
       drv.add({"extreme contact " + x.name + ", dt = t_c/" + std::to_string(n) + ": error of e", "rel. error of e", m.err_e, 0, 0,
                "closed form", nan, n == 2000 ? tol : nan, m.cpu_s,
-               "measured e = " + core::format_double(m.e) + ", t_c error " + core::format_double(m.err_tc), true});
+               "measured e = " + core::format_double(m.e) + ", t_c error " + core::format_double(m.err_tc) +
+                   (n == 2000 ? "; " + validation::exact_note(kDeterministic) : std::string()),
+               true});
     }
 
   // Single grain settling in still fluid (no contacts), through the scene runner.
@@ -184,7 +189,8 @@ int main(int argc, char** argv) {
     const double w = std::get<double>(*sum.find("w_terminal")), wm = std::get<double>(*sum.find("w_model"));
     drv.add({sc + ": terminal velocity of a grain in still fluid", "w [sqrt(g d)]", w, 0, wm,
              "models/settling.hpp (CdofR + eq:drag vs buoyant weight)", nan, 0.01, validation::Driver::seconds_since(t0),
-             "s = " + core::format_double(scene.real("settling", "s"))});
+             "s = " + core::format_double(scene.real("settling", "s")) + "; " +
+                 validation::exact_note("one grain's deterministic trajectory, its terminal velocity read at steady state")});
   }
   return drv.finish();
 }

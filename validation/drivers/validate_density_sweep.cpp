@@ -20,7 +20,10 @@
 // Theta_d: models::fit_threshold, q^{2/3} linear in Theta (bed load, s < 10)
 // or q linear in Theta (saltation, s >= 10), weighted by the q errors.
 // lambda and <w^2> at 2 Theta_d: linear interpolation in Theta between the
-// runs (extrapolation from the nearest two outside their range).
+// runs (extrapolation from the nearest two outside their range); their error
+// bars add, to the runs' errors, the error of the point 2 Theta_d itself
+// (twice the threshold's, times the local slope), so that a rerun with
+// another threshold fit moves them by about one error bar.
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -73,6 +76,19 @@ std::pair<double, double> interp(const std::vector<double>& x, const std::vector
   const double v = (1 - w) * y[k] + w * y[k + 1];
   const double ee = std::hypot((1 - w) * e[k], w * e[k + 1]);
   return {v, ee};
+}
+
+// The same at a point known to +- at_err: the segment's slope times at_err
+// added in quadrature (the two errors come from different fits: q for the
+// threshold, lambda or <w^2> for the values).
+std::pair<double, double> interp_at_uncertain(const std::vector<double>& x, const std::vector<double>& y,
+                                              const std::vector<double>& e, double at, double at_err) {
+  auto [v, ee] = interp(x, y, e, at);
+  if (!(x.size() >= 2 && std::isfinite(at_err) && at_err > 0)) return {v, ee};
+  std::size_t k = 0;
+  while (k + 2 < x.size() && x[k + 1] < at) ++k;
+  const double slope = (y[k + 1] - y[k]) / (x[k + 1] - x[k]);
+  return {v, std::hypot(ee, slope * at_err)};
 }
 
 double fin(double x) { return std::isfinite(x) ? x : 0.0; }
@@ -196,15 +212,18 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       sp.note += std::string("threshold fit: ") + e.what() + "; ";
     }
-    // lambda, <w^2> at Theta = 2 Theta_d (the fitted one; the guess if the fit failed)
-    const double at = 2.0 * (std::isfinite(sp.theta_d) && sp.theta_d > 0 ? sp.theta_d : g);
+    // lambda, <w^2> at Theta = 2 Theta_d (the fitted one, with its error; the guess,
+    // a fixed point, if the fit failed)
+    const bool fitted = std::isfinite(sp.theta_d) && sp.theta_d > 0;
+    const double at = 2.0 * (fitted ? sp.theta_d : g);
+    const double at_err = fitted ? 2.0 * fin(sp.theta_d_err) : 0.0;
     std::vector<double> lam, lame, w2, w2e;
     for (const auto& r : sp.runs) {
       lam.push_back(r.lambda); lame.push_back(fin(r.lambda_err));
       w2.push_back(r.w2); w2e.push_back(fin(r.w2_err));
     }
-    std::tie(sp.lambda2, sp.lambda2_err) = interp(th, lam, lame, at);
-    std::tie(sp.w2_2, sp.w2_2_err) = interp(th, w2, w2e, at);
+    std::tie(sp.lambda2, sp.lambda2_err) = interp_at_uncertain(th, lam, lame, at, at_err);
+    std::tie(sp.w2_2, sp.w2_2_err) = interp_at_uncertain(th, w2, w2e, at, at_err);
     // figUU and figNU at this density ratio (fits with honest errors: the
     // scatter of the runs inflates their error bars)
     if (std::isfinite(sp.theta_d) && sp.theta_d > 0 && sp.runs.size() >= 3) {
@@ -267,7 +286,8 @@ int main(int argc, char** argv) {
     drv.add({"dynamic threshold at s = " + core::format_double(p.s) + " (figUthS)", "Theta_d", p.theta_d, fin(p.theta_d_err),
              kNaN, "", paper, kNaN, p.wall_s, p.method + "; " + runs + p.note});
     drv.add({"transport-layer thickness at Theta = 2 Theta_d, s = " + core::format_double(p.s) + " (figLS)", "lambda [d]", p.lambda2,
-             fin(p.lambda2_err), kNaN, "", kNaN, kNaN, p.wall_s, "interpolated in Theta between the runs"});
+             fin(p.lambda2_err), kNaN, "", kNaN, kNaN, p.wall_s,
+             "interpolated in Theta between the runs; error: the runs' and that of 2 Theta_d"});
     drv.add({"vertical energy at Theta = 2 Theta_d, s = " + core::format_double(p.s) + " (figLS)", "<w^2>/g [d]", p.w2_2,
              fin(p.w2_2_err), kNaN, "", kNaN, kNaN, p.wall_s, "flux-weighted <w^2> (src/diagnostics/transport.hpp)"});
     drv.add({"grain velocity at the threshold, s = " + core::format_double(p.s) + " (figUU: u-bar at Theta = Theta_d)",
@@ -344,8 +364,8 @@ int main(int argc, char** argv) {
            validation::factor2_metric(lo.lambda2, 1.0), lo.lambda2 > 0 ? fin(lo.lambda2_err) / lo.lambda2 / std::log(2.0) : 0.0,
            1.0, "paper: lambda ~ d", kNaN, 1.0, lo.wall_s,
            "lambda = " + core::format_double(lo.lambda2) + " +- " + core::format_double(fin(lo.lambda2_err)) +
-               " d (autocorrelation error of the runs, no seed spread); tolerance: factor 2 (paper: 'from d/2 to d'), so "
-               "a lambda near the paper's own lower end d/2 sits on the boundary",
+               " d (autocorrelation error of the runs and the error of 2 Theta_d; no seed spread); tolerance: factor 2 "
+               "(paper: 'from d/2 to d'), so a lambda near the paper's own lower end d/2 sits on the boundary",
            true});
   // large-s slope of lambda(s)
   std::vector<double> ls, ll, lr;  // lr: relative error of lambda (the error of ln lambda)
@@ -382,18 +402,24 @@ int main(int argc, char** argv) {
            10.0, kNaN, total,
            std::isfinite(s_star) ? "paper: bed-load properties for s <~ 10, saltation well established above a few hundred"
                                  : "<w^2>/g d does not cross 1 within the s range of this tier"});
+  // The error of ln(lambda g / <w^2>): the two relative errors in quadrature
+  // (both from the same runs; positively correlated errors would make it
+  // smaller, so this is the conservative side).
   if (hi.w2_2 > 0 && hi.lambda2 > 0)
     drv.add({"saltation: lambda follows the hop height <w^2>/g at the largest s (figLS)", "|ln(lambda g / <w^2>)| / ln 2",
-             validation::factor2_metric(hi.lambda2, hi.w2_2), 0, 1.0, "paper figLS: the two coincide for s >~ 10", kNaN, 1.0, total,
-             "s = " + core::format_double(hi.s) + ": lambda = " + core::format_double(hi.lambda2) + " d, <w^2>/g = " +
-                 core::format_double(hi.w2_2) + " d; tolerance: factor 2 (the paper shows the two on a log scale)",
+             validation::factor2_metric(hi.lambda2, hi.w2_2),
+             std::hypot(fin(hi.lambda2_err) / hi.lambda2, fin(hi.w2_2_err) / hi.w2_2) / std::log(2.0), 1.0,
+             "paper figLS: the two coincide for s >~ 10", kNaN, 1.0, total,
+             "s = " + core::format_double(hi.s) + ": lambda = " + core::format_double(hi.lambda2) + " +- " +
+                 core::format_double(fin(hi.lambda2_err)) + " d, <w^2>/g = " + core::format_double(hi.w2_2) + " +- " +
+                 core::format_double(fin(hi.w2_2_err)) + " d; tolerance: factor 2 (the paper shows the two on a log scale)",
              true});
 
   // ---- tables and figures -----------------------------------------------------
   core::Table t;
   t.title = "density sweep: Theta_d and, at Theta = 2 Theta_d, lambda and <w^2>/g against s (figUthS, figLS)";
   t.comments = {"L = " + len + " d, " + cnt + " grains, quasi-2D, Re = 10; bed preparation " + core::format_double(bed_s) + " s in all (each run prepares the same seeded bed)",
-                "error bars: threshold-fit standard error (scaled by sqrt(chi2/dof) when > 1); lambda, <w^2>: propagated run errors"};
+                "error bars: threshold-fit standard error (scaled by sqrt(chi2/dof) when > 1); lambda, <w^2>: propagated run errors and the error of 2 Theta_d"};
   t.columns = {"s[-]", "Theta_d[-]", "Theta_d_err[-]", "lambda[d]", "lambda_err[d]", "w2_over_g[d]", "w2_err[d]"};
   for (const auto& p : pts)
     t.rows.push_back({p.s, fin(p.theta_d), fin(p.theta_d_err), fin(p.lambda2), fin(p.lambda2_err), fin(p.w2_2), fin(p.w2_2_err)});

@@ -203,13 +203,15 @@ int main(int argc, char** argv) {
 
   drv.add({"refusals: every out-of-range or unknown input exits 2 with a message naming the key", "cases not refused",
            static_cast<double>(bad_refusals), 0, 0, "scene checker", nan, 0, cpu_total,
-           bad_refusals ? "not refused or key not named: " + bad_list : "phi_b = 0.75, steps_per_contact = 4, grains.phi_b, a 10-grain bed thinner than coupling.start_depth", true});
+           (bad_refusals ? "not refused or key not named: " + bad_list : "phi_b = 0.75, steps_per_contact = 4, grains.phi_b, a 10-grain bed thinner than coupling.start_depth") +
+               "; " + validation::exact_note("a count of cases"), true});
   drv.add({"runs end with a result (exit 0) or a stated numerical failure (exit 3), never a crash", "runs failing otherwise",
            static_cast<double>(bad_runs), 0, 0, "sedrans exit status", nan, 0, cpu_total,
-           bad_runs ? bad_list : "all " + std::to_string(cases.size()) + " cases", true});
+           (bad_runs ? bad_list : "all " + std::to_string(cases.size()) + " cases") + "; " + validation::exact_note("a count of runs"), true});
   drv.add({"no NaN ever reaches an output file (every file of every case scanned)", "non-finite numbers",
            static_cast<double>(nonfinite), 0, 0, "scan of the output files", nan, 0, cpu_total,
-           std::to_string(files) + " files scanned" + (nonfinite_where.empty() ? "" : "; first: " + nonfinite_where), true});
+           std::to_string(files) + " files scanned" + (nonfinite_where.empty() ? "" : "; first: " + nonfinite_where) + "; " +
+               validation::exact_note("a count of numbers"), true});
   drv.add({"CPU time of all extreme cases", "s", cpu_total, 0, 0, "", nan, nan, cpu_total, drv.tier() + " tier"});
   return drv.finish();
 }

@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
     }
     const auto c = core::compare_curves(zs, a, b, 0.03, 0.0);
     drv.add({"differential eq:l vs van Driest eq:l2, u+(z+) for z+ in [1, 1e3]", "max rel. diff of u+", c.max_rel, 0, 0,
-             "van Driest profile", nan, 0.03, t_vd + t_dif, c.describe("u+ differential vs van Driest"), true});
+             "van Driest profile", nan, 0.03, t_vd + t_dif,
+             c.describe("u+ differential vs van Driest") + "; " + validation::exact_note("two ODE profiles, no sampling"), true});
   }
 
   // Redo the paper's fit of R_c against van Driest.
@@ -102,7 +103,7 @@ int main(int argc, char** argv) {
   drv.add({"best-fit R_c of eq:l against van Driest R_vD=26 (RMS of u+ over z+ in [1,1e3])", "R_c", fit.r_c, 0, 7.0,
            "paper (R_c = 7)", 7.0, 0.15, t_fit,
            "RMS u+ residual " + core::format_double(fit.rms) + " at best fit, " + core::format_double(fit.rms_at_paper) +
-               " at R_c = 7"});
+               " at R_c = 7; " + validation::exact_note("a least-squares fit of two ODE profiles, no sampling")});
 
   // Against the Lee & Moser (2015) DNS, inner layer y+ in [1, 0.15 Re_tau].
   const std::string ext = std::string(SEDRANS_DATA_DIR) + "/external/";
@@ -125,7 +126,9 @@ int main(int argc, char** argv) {
       drv.add({which + " u+(z+) vs Lee & Moser DNS Re_tau=" + core::format_double(std::round(re_tau)) +
                    ", y+ in [1, 0.15 Re_tau]",
                "max rel. error of u+", c.max_rel, 0, 0, "Lee & Moser (2015)", nan, 0.06, model == &vd ? t_vd : t_dif,
-               c.describe("u+ vs DNS"), true});
+               c.describe("u+ vs DNS") + "; " +
+                   validation::exact_note("an ODE profile against the tabulated DNS mean, whose own statistical error is far below the tolerance"),
+               true});
     }
     core::Table t;
     t.title = "Lee & Moser (2015) DNS, Re_tau = " + core::format_double(re_tau) + " (data/external/" + file + ")";

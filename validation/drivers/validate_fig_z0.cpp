@@ -96,7 +96,8 @@ int main(int argc, char** argv) {
     const auto& hi = pts.back();
     drv.add({prof.name + " bed, smooth limit Re* = " + core::format_double(lo.re_star) + ": z0 u*/nu", "z0+", lo.z0_plus, 0, 0.1,
              "paper (smooth wall z0 = 0.1 nu/u*)", 0.1, 0.3, lo.wall_s,
-             "a bed is not a wall: fluid penetrates lambda_b; converged: " + std::string(lo.converged ? "yes" : "no")});
+             "a bed is not a wall: fluid penetrates lambda_b; converged: " + std::string(lo.converged ? "yes" : "no") + "; " +
+                 validation::exact_note("the fluid column's ODE on a fixed bed profile (the dem bed: one seeded packing), no time average")});
     drv.add({prof.name + " bed, rough limit Re* = " + core::format_double(hi.re_star) + ": z0/d", "z0/d", hi.z0_over_d,
              std::fabs(hi.z0_over_d - hi.z0_low_over_d), 0.2, "paper (z0 -> ~d/5)", 0.2, nan, hi.wall_s,
              "informative: the paper's 'seeming to converge to around d/5'; converged in z: " + std::string(hi.converged ? "yes" : "no")});
@@ -162,7 +163,8 @@ int main(int argc, char** argv) {
     const double ua = fluid::interpolate(r.profile.z, r.profile.u, za), ub = fluid::interpolate(r.profile.z, r.profile.u, zb);
     const double lambda_measured = (zb - za) / std::log(ub / ua);
     drv.add({"static bed Re*=10: penetration length of u inside the bed", "lambda/d", lambda_measured, 0, r.lambda_b,
-             "lambda_b = sqrt((1-phi_b)/(18 phi_b))", nan, 0.02, dt, "fit of ln u on [z_s+0.5, z_s+2] d"});
+             "lambda_b = sqrt((1-phi_b)/(18 phi_b))", nan, 0.02, dt,
+             "fit of ln u on [z_s+0.5, z_s+2] d; " + validation::exact_note("the fluid column's ODE on a fixed bed, no sampling")});
     drv.add({"static bed Re*=10: fluid stress far above the bed", "tau_f(top)", r.tau_top, 0, 1.0, "rho_f u*^2", nan, nan, dt,
              "informative: the shooting enforces this value as its boundary condition, so it is a convergence "
              "record of the solver, not a result"});

@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
   const double ratio = chosen && dflt && dflt->feasible ? static_cast<double>(dflt->work) / static_cast<double>(chosen->work) : 0.0;
   drv.add({"scene default [solver] stepper = " + def_stepper + " is the study's choice (its work within 1 % of the least)",
            "work(default) / work(choice)", ratio, 0, 1.0, "fluid::choose_stepper", nan, 0.01, 0,
-           dflt && !dflt->feasible ? "the default misses the target (value 0)" : tol_note});
+           (dflt && !dflt->feasible ? "the default misses the target (value 0)" : tol_note) + "; " +
+               validation::exact_note("counts of right-hand-side evaluations of a deterministic solve")});
   return drv.finish();
 }

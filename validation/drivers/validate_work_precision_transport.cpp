@@ -341,8 +341,9 @@ int main(int argc, char** argv) {
                    "continuous bound N >= " + num(n_star, 2) + "; " + fit_note});
       drv.add({"scene default dt = t_c/" + std::to_string(scene_default) +
                    " (set by the collision study): 2-sigma bound of the dt bias of q_sat within 2 %",
-               "bias bound / 2 %", bound(scene_default) / tol_q, 0, 0, "models: q(N) = q_inf + a/N fitted here", nan, 1.0, cpu_dt,
-               "bias a/N = " + num(100 * a / scene_default / q_inf, 2) + " %, bound " + num(100 * bound(scene_default), 2) + " %; " +
+               "bias bound / 2 %", bound(scene_default) / tol_q, a_err / scene_default / q_inf / tol_q, 0,
+               "models: q(N) = q_inf + a/N fitted here", nan, 1.0, cpu_dt,
+               "error bar: the standard error of the bias a/N (the run-to-run spread of the bound); bias a/N = " + num(100 * a / scene_default / q_inf, 2) + " %, bound " + num(100 * bound(scene_default), 2) + " %; " +
                    fit_note,
                true});
       drv.add_figure("wp_transport_dt",
