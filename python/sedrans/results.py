@@ -2,8 +2,10 @@
 
 One row per claim of a validation driver (make validate), tab-separated:
 driver, claim, metric, value, error_bar, reference, reference_source,
-paper_value, rel_error, tolerance, verdict (PASS, FAIL or INFO),
-run_time_s, note. Empty cells are "no value".
+paper_value, rel_error, tolerance, verdict (PASS, FAIL, UNRESOLVED,
+DIFFERS or INFO: validation/README.md, "How to read a verdict"),
+run_time_s, note (newer tables add margin_se and explanation). Empty cells
+are "no value".
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import pandas as pd
 
 RESULT_COLUMNS = ["driver", "claim", "metric", "value", "error_bar", "reference", "reference_source", "paper_value",
                   "rel_error", "tolerance", "verdict", "run_time_s", "note"]
+VERDICTS = ["PASS", "FAIL", "UNRESOLVED", "DIFFERS", "INFO"]
 NUMERIC = ["value", "error_bar", "reference", "paper_value", "rel_error", "tolerance", "run_time_s"]
 
 
@@ -33,5 +36,5 @@ def read_results(path: str | Path = "build/report/results.tsv") -> pd.DataFrame:
 
 
 def verdicts(df: pd.DataFrame) -> pd.Series:
-    """How many claims PASS, FAIL and are INFO."""
-    return df["verdict"].value_counts().reindex(["PASS", "FAIL", "INFO"], fill_value=0)
+    """How many claims PASS, FAIL, are UNRESOLVED (within one error bar of their bound), DIFFERS and INFO."""
+    return df["verdict"].value_counts().reindex(VERDICTS, fill_value=0)

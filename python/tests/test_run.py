@@ -70,7 +70,7 @@ def test_results_tsv_of_the_report_reads_with_numbers_and_verdicts(repo, tmp_pat
     df = sedrans.read_results(f)
     assert len(df) > 0
     assert df["value"].dtype.kind == "f"
-    assert set(df["verdict"]) <= {"PASS", "FAIL", "INFO"}
+    assert set(df["verdict"]) <= set(sedrans.results.VERDICTS)
     assert sedrans.verdicts(df).sum() == len(df)
     # empty cells are "no value"
     bad = tmp_path / "results.tsv"

@@ -11,10 +11,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <random>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "driver.hpp"
@@ -128,6 +129,23 @@ BOOST_AUTO_TEST_CASE(two_runs_of_a_claim_on_its_bound_contradict_each_other_five
   // binomial standard errors: 0.0005 and 0.0011
   BOOST_TEST(static_cast<double>(contradict) / n == p_rule, tt::tolerance(0.05));
   BOOST_TEST(static_cast<double>(contradict_raw) / n == 0.5, tt::tolerance(0.01));
+}
+
+BOOST_AUTO_TEST_CASE(interpolation_at_an_uncertain_point_adds_the_slope_times_its_error) {
+  using sedrans::validation::interp_linear;
+  const std::vector<double> x{0, 1, 2}, y{0, 2, 3}, e{0.1, 0.1, 0.2};
+  // midway on the first segment (slope 2): 1 +- hypot(0.05, 0.05), with
+  // the point's error 0.1 also 2 x 0.1 in quadrature
+  auto [v, err] = interp_linear(x, y, e, 0.5);
+  BOOST_TEST(v == 1.0, tt::tolerance(1e-12));
+  BOOST_TEST(err == std::hypot(0.05, 0.05), tt::tolerance(1e-12));
+  std::tie(v, err) = interp_linear(x, y, e, 0.5, 0.1);
+  BOOST_TEST(err == std::hypot(std::hypot(0.05, 0.05), 0.2), tt::tolerance(1e-12));
+  // beyond the last point: the last segment (slope 1) extrapolated, 4 +- hypot(0.1, 0.4)
+  std::tie(v, err) = interp_linear(x, y, e, 3.0);
+  BOOST_TEST(v == 4.0, tt::tolerance(1e-12));
+  BOOST_TEST(err == std::hypot(0.1, 0.4), tt::tolerance(1e-12));
+  BOOST_TEST(std::isnan(interp_linear({1.0}, {1.0}, {0.1}, 1.0).first));
 }
 
 BOOST_AUTO_TEST_CASE(an_explanation_turns_only_a_failure_into_differs) {

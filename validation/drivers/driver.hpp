@@ -16,6 +16,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/compare.hpp"
@@ -49,6 +50,24 @@ inline Ratio ratio_with_error(double a, double a_err, double b, double b_err) {
 // (its value is exact: a deterministic computation, decided by the tolerance
 // alone; see Row::kDecisiveMargin).
 inline std::string exact_note(const std::string& why) { return "exact, no error bar: " + why; }
+
+// y(at) with its error from the points (x_i, y_i +- e_i), x ascending:
+// linear through the two nearest bracketing points (the two nearest ones
+// beyond either end), the y errors propagated; for a point itself known to
+// +- at_err, the segment's slope times at_err is added in quadrature (the
+// two errors independent). NaN (both) for fewer than two points.
+inline std::pair<double, double> interp_linear(const std::vector<double>& x, const std::vector<double>& y,
+                                               const std::vector<double>& e, double at, double at_err = 0) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (x.size() < 2 || y.size() != x.size() || e.size() != x.size()) return {nan, nan};
+  std::size_t k = 0;
+  while (k + 2 < x.size() && x[k + 1] < at) ++k;
+  const double w = (at - x[k]) / (x[k + 1] - x[k]);
+  const double v = (1 - w) * y[k] + w * y[k + 1];
+  double err = std::hypot((1 - w) * e[k], w * e[k + 1]);
+  if (std::isfinite(at_err) && at_err > 0) err = std::hypot(err, (y[k + 1] - y[k]) / (x[k + 1] - x[k]) * at_err);
+  return {v, err};
+}
 
 struct Row {
   std::string claim;       // "smooth wall, van Driest R_vD=26: log-law intercept B"

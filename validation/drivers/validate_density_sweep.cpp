@@ -65,32 +65,6 @@ struct SPoint {
   double wall_s = 0;
 };
 
-// value and error at x from (x_i, y_i, e_i), linear through the two nearest
-// bracketing points (or the two nearest ones at either end).
-std::pair<double, double> interp(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& e,
-                                 double at) {
-  if (x.size() < 2) return {kNaN, kNaN};
-  std::size_t k = 0;
-  while (k + 2 < x.size() && x[k + 1] < at) ++k;
-  const double w = (at - x[k]) / (x[k + 1] - x[k]);
-  const double v = (1 - w) * y[k] + w * y[k + 1];
-  const double ee = std::hypot((1 - w) * e[k], w * e[k + 1]);
-  return {v, ee};
-}
-
-// The same at a point known to +- at_err: the segment's slope times at_err
-// added in quadrature (the two errors come from different fits: q for the
-// threshold, lambda or <w^2> for the values).
-std::pair<double, double> interp_at_uncertain(const std::vector<double>& x, const std::vector<double>& y,
-                                              const std::vector<double>& e, double at, double at_err) {
-  auto [v, ee] = interp(x, y, e, at);
-  if (!(x.size() >= 2 && std::isfinite(at_err) && at_err > 0)) return {v, ee};
-  std::size_t k = 0;
-  while (k + 2 < x.size() && x[k + 1] < at) ++k;
-  const double slope = (y[k + 1] - y[k]) / (x[k + 1] - x[k]);
-  return {v, std::hypot(ee, slope * at_err)};
-}
-
 double fin(double x) { return std::isfinite(x) ? x : 0.0; }
 
 }  // namespace
@@ -222,8 +196,8 @@ int main(int argc, char** argv) {
       lam.push_back(r.lambda); lame.push_back(fin(r.lambda_err));
       w2.push_back(r.w2); w2e.push_back(fin(r.w2_err));
     }
-    std::tie(sp.lambda2, sp.lambda2_err) = interp_at_uncertain(th, lam, lame, at, at_err);
-    std::tie(sp.w2_2, sp.w2_2_err) = interp_at_uncertain(th, w2, w2e, at, at_err);
+    std::tie(sp.lambda2, sp.lambda2_err) = validation::interp_linear(th, lam, lame, at, at_err);
+    std::tie(sp.w2_2, sp.w2_2_err) = validation::interp_linear(th, w2, w2e, at, at_err);
     // figUU and figNU at this density ratio (fits with honest errors: the
     // scatter of the runs inflates their error bars)
     if (std::isfinite(sp.theta_d) && sp.theta_d > 0 && sp.runs.size() >= 3) {
