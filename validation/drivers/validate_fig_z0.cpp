@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
     drv.add({prof.name + " bed, smooth limit Re* = " + core::format_double(lo.re_star) + ": z0 u*/nu", "z0+", lo.z0_plus, 0, 0.1,
              "paper (smooth wall z0 = 0.1 nu/u*)", 0.1, 0.3, lo.wall_s,
              "a bed is not a wall: fluid penetrates lambda_b; converged: " + std::string(lo.converged ? "yes" : "no") + "; " +
-                 validation::exact_note("the fluid column's ODE on a fixed bed profile (the dem bed: one seeded packing), no time average")});
+                 validation::exact_note("the fluid column's ODE on a fixed bed profile (erfc, or the stored profile of one seeded DEM packing), no time average")});
     drv.add({prof.name + " bed, rough limit Re* = " + core::format_double(hi.re_star) + ": z0/d", "z0/d", hi.z0_over_d,
              std::fabs(hi.z0_over_d - hi.z0_low_over_d), 0.2, "paper (z0 -> ~d/5)", 0.2, nan, hi.wall_s,
              "informative: the paper's 'seeming to converge to around d/5'; converged in z: " + std::string(hi.converged ? "yes" : "no")});
