@@ -16,6 +16,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/compare.hpp"
@@ -45,6 +46,29 @@ inline Ratio ratio_with_error(double a, double a_err, double b, double b_err) {
   return r;
 }
 
+// The note of a decided row without an error bar: why no statistics apply
+// (its value is exact: a deterministic computation, decided by the tolerance
+// alone; see Row::kDecisiveMargin).
+inline std::string exact_note(const std::string& why) { return "exact, no error bar: " + why; }
+
+// y(at) with its error from the points (x_i, y_i +- e_i), x ascending:
+// linear through the two nearest bracketing points (the two nearest ones
+// beyond either end), the y errors propagated; for a point itself known to
+// +- at_err, the segment's slope times at_err is added in quadrature (the
+// two errors independent). NaN (both) for fewer than two points.
+inline std::pair<double, double> interp_linear(const std::vector<double>& x, const std::vector<double>& y,
+                                               const std::vector<double>& e, double at, double at_err = 0) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (x.size() < 2 || y.size() != x.size() || e.size() != x.size()) return {nan, nan};
+  std::size_t k = 0;
+  while (k + 2 < x.size() && x[k + 1] < at) ++k;
+  const double w = (at - x[k]) / (x[k + 1] - x[k]);
+  const double v = (1 - w) * y[k] + w * y[k + 1];
+  double err = std::hypot((1 - w) * e[k], w * e[k + 1]);
+  if (std::isfinite(at_err) && at_err > 0) err = std::hypot(err, (y[k + 1] - y[k]) / (x[k + 1] - x[k]) * at_err);
+  return {v, err};
+}
+
 struct Row {
   std::string claim;       // "smooth wall, van Driest R_vD=26: log-law intercept B"
   std::string metric;      // "B"
@@ -64,20 +88,38 @@ struct Row {
   // only with evidence that stands on its own (a derivation from the paper's
   // equations, a measured sensitivity); a failing row with an explanation is
   // DIFFERS, shown with it and not counted as a failure. A passing row keeps
-  // PASS (the explanation is then shown as a note).
+  // PASS and an unresolved one UNRESOLVED (the explanation is then shown as a
+  // note).
   std::string explained = "";
-  // verdict: PASS if |value-reference| <= tolerance |reference| (or value <= tolerance)
+  // The comparison alone: |value - reference| <= tolerance |reference| (error
+  // metrics: value <= tolerance); false for a value that is not finite.
   double rel_error() const;
   bool informative() const;
-  bool pass() const;
-  bool differs() const { return !pass() && !explained.empty(); }
-  // "PASS", "FAIL", "DIFFERS" or "INFO".
+  bool inside() const;
+  // The verdict is a statistical statement (validation/README.md, "How to
+  // read a verdict"): a row with an error bar is decided only where its value
+  // lies at least kDecisiveMargin error bars from its tolerance boundary,
+  // PASS inside, FAIL (or DIFFERS) outside; nearer than that it is
+  // UNRESOLVED: within one error bar of its bound, it needs more statistics,
+  // and a rerun with another seed or compiler could land on either side. A
+  // row without an error bar (error_bar = 0) is an exact value (a
+  // deterministic computation: an ODE, a closed form, a count, a numerical
+  // residual), decided by its tolerance alone; its note says why no
+  // statistics apply. With a run-to-run spread of one error bar, a value
+  // whose truth sits on the boundary is decided PASS in one run and FAIL in
+  // another with probability 2 Phi(-1)^2 = 5 % (without the band: 50 %).
+  static constexpr double kDecisiveMargin = 1.0;
+  bool unresolved() const;
+  bool pass() const;  // PASS or INFO
+  bool differs() const { return !informative() && !inside() && !unresolved() && !explained.empty(); }
+  bool fails() const { return !informative() && !inside() && !unresolved() && explained.empty(); }
+  // "PASS", "FAIL", "DIFFERS", "UNRESOLVED" or "INFO".
   const char* verdict() const;
   // Distance of the value from its tolerance boundary in error bars:
   // (tolerance |reference| - |value - reference|) / error_bar (error
   // metrics: (tolerance - value) / error_bar). Positive inside, negative
-  // outside; a PASS at +0.5 or a FAIL at -0.5 is not a robust verdict. NaN
-  // for informative rows and rows without an error bar.
+  // outside; |margin| < kDecisiveMargin is UNRESOLVED. NaN for informative
+  // rows and rows without an error bar (exact values).
   double margin_se() const;
 };
 
@@ -110,7 +152,8 @@ class Driver {
   // The `sedrans` executable of this build (absolute), for the listed command lines.
   static std::string sedrans_binary();
 
-  // Record one claim; returns its verdict (true = pass or informative).
+  // Record one claim; returns false if it fails (FAIL or DIFFERS), true for
+  // PASS, UNRESOLVED and INFO.
   bool add(Row row);
   // Write a table (gnuplot-ready) into DIR.
   void write_table(const std::string& file, const core::Table& t) const;
