@@ -121,6 +121,7 @@ void run_regime(const std::string& name, const scene::TransportCase& c, const sc
   std::printf("  ns_per_particle_step      %.1f  (all-in)\n", 1e9 * wall / (grains * static_cast<double>(steps)));
   std::printf("  share fluid solve         %.1f %%\n", 100.0 * fluid / wall);
   std::printf("  share grain fluid forces  %.1f %%\n", 100.0 * force / wall);
+  std::printf("  share force binning (serial) %.1f %%\n", 100.0 * (s1.force_serial_wall_s - s0.force_serial_wall_s) / wall);
   std::printf("  share DEM + diagnostics   %.1f %%\n", 100.0 * (wall - fluid - force) / wall);
   std::printf("  spatial reorders           %ld (every %ld steps)\n", sys.sorts(), sys.sort_interval());
   std::printf("  neighbour_builds_per_1000_steps %.1f\n", 1000.0 * static_cast<double>(builds) / static_cast<double>(steps));

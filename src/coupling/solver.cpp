@@ -1,5 +1,7 @@
 #include "coupling/solver.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -269,30 +271,103 @@ void CoupledSolver::fluctuation_scales(double z, double& u_tau, double& dudz) co
   segment_scales(seg_.front(), z, u_tau, dudz);
 }
 
+struct CoupledSolver::ForcePass {
+  bool sample = false;
+  // Fluctuations (set_fluctuations): advanced once per DEM step, to the step
+  // the system is at (a second pass at the same step reuses the states).
+  bool fluct = false, fl_advance = false;
+  long fl_step = 0;
+  double fl_dt = 0;
+  const models::FluctuationConstants* fl_c = nullptr;
+  double top = 0, bottom = 0;  // of the feedback layers
+  bool single = true;          // one column
+};
+
+namespace {
+// Grains per range of a threaded force pass: one batch, so that a thread
+// the host slows down leaves its last ranges to the others (the values do
+// not depend on the cut).
+constexpr std::size_t kForceRange = FluidForceBatch::size;
+}  // namespace
+
 void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, bool sample) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n = p.size();
-  // Fluctuations (set_fluctuations): advanced once per DEM step, to the step
-  // the system is at (a second pass at the same step reuses the states).
-  const bool fluct = fl_.enabled && fl_.active;
-  const long fl_step = sys_.step_count();
-  const bool fl_advance = fluct && fl_step != fl_.state.step();
-  const double fl_dt = fl_.state.step() < 0 ? 0.0 : static_cast<double>(fl_step - fl_.state.step()) * sys_.dt();
-  const models::FluctuationConstants* fl_c = fluct ? &fl_.state.spec().constants : nullptr;
-  const double top = seg_.front().fb.grid().top(), bottom = seg_.front().fb.grid().z0;
-  const bool single = seg_.size() == 1;
+  ForcePass c;
+  c.sample = sample;
+  c.fluct = fl_.enabled && fl_.active;
+  c.fl_step = sys_.step_count();
+  c.fl_advance = c.fluct && c.fl_step != fl_.state.step();
+  c.fl_dt = fl_.state.step() < 0 ? 0.0 : static_cast<double>(c.fl_step - fl_.state.step()) * sys_.dt();
+  c.fl_c = c.fluct ? &fl_.state.spec().constants : nullptr;
+  c.top = seg_.front().fb.grid().top();
+  c.bottom = seg_.front().fb.grid().z0;
+  c.single = seg_.size() == 1;
+  const std::size_t ranges = (n + kForceRange - 1) / kForceRange;
+  const auto threads = ranges > 1 ? std::min<std::size_t>(static_cast<std::size_t>(std::max(1, sys_.threads())), ranges) : 1;
+  if (scratch_.size() < threads) scratch_.resize(threads);
+  if (threads <= 1) {
+    force_range(p, v, 0, n, c, scratch_.front(), nullptr);
+  } else {
+    if (c.fluct) {
+      // room for every state the ranges advance or read (a grain added
+      // after set-up), as the one-thread pass makes it grain by grain
+      std::uint32_t need = 0;
+      bool any = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t tag = dem_access::tag(p, i);
+        if (3 * static_cast<std::size_t>(tag) + 3 <= 3 * fl_.state.grains()) continue;
+        const auto g = dem_access::grain(p, i);
+        if (!g.mobile || in_still_band(g.x)) continue;
+        need = std::max(need, tag);
+        any = true;
+      }
+      if (any) fl_.state.ensure(need);
+    }
+    if (sample && range_samples_.size() < ranges) range_samples_.resize(ranges);
+#pragma omp parallel for num_threads(static_cast<int>(threads)) schedule(dynamic, 1)
+    for (std::size_t k = 0; k < ranges; ++k) {
+      auto* rec = sample ? &range_samples_[k] : nullptr;
+      if (rec) rec->clear();
+      force_range(p, v, k * kForceRange, std::min(n, (k + 1) * kForceRange), c,
+                  scratch_[static_cast<std::size_t>(omp_get_thread_num())], rec);
+    }
+    if (sample) {
+      const auto tb = std::chrono::steady_clock::now();
+      bin_samples(ranges, c.top);
+      stats_.force_serial_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+    }
+  }
+  if (c.fl_advance) fl_.state.finish_step(c.fl_step);
+  if (sample)
+    for (auto& sg : seg_) sg.fb.end_sample();
+  stats_.force_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void CoupledSolver::bin_samples(std::size_t ranges, double top) {
+  for (std::size_t k = 0; k < ranges; ++k)
+    for (const auto& r : range_samples_[k]) {
+      if (r.z > top) { ++stats_.grains_above_layers; continue; }
+      seg_[r.seg].fb.add(r.z, 0.5 * r.d, M_PI / 6.0 * r.d * r.d * r.d, r.dx, r.dfdu);
+    }
+}
+
+void CoupledSolver::force_range(const dem::Particles& p, dem::ForceView v, std::size_t i0, std::size_t i1,
+                                const ForcePass& c, ForceScratch& s, std::vector<GrainSample>* rec) {
+  const bool sample = c.sample, fluct = c.fluct, single = c.single;
+  const double top = c.top, bottom = c.bottom;
   // Batches of mobile grains: gather (the fluid tables, scalar), the force
   // law (vectorised, fluid_force_batch), scatter + feedback sample in grain order.
-  FluidForceBatch& b = batch_;
+  FluidForceBatch& b = s.b;
   std::uint32_t idx[FluidForceBatch::size];
   double zc[FluidForceBatch::size];
   bool moves[FluidForceBatch::size];  // mobile: gets the force (segmented samples fixed grains too)
   std::uint32_t sa[FluidForceBatch::size];  // segmented: each grain's segment
-  FluidForceBatch& bs = band_batch_;  // the band grains of a sample at their segments' fluid
-  std::size_t i = 0;
-  while (i < n) {
+  FluidForceBatch& bs = s.bs;  // the band grains of a sample at their segments' fluid
+  std::size_t i = i0;
+  while (i < i1) {
     int m = 0, ns = 0;
-    for (; i < n && m < FluidForceBatch::size; ++i) {
+    for (; i < i1 && m < FluidForceBatch::size; ++i) {
       const auto g = dem_access::grain(p, i);
       // Segmented, a fixed grain under the top of the layers (the base the
       // bed feeder raises, the fixed bed of the inflow strip; not the parked
@@ -318,7 +393,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
         if (still) {
           if (sample) {
             const int j = ns++;
-            band_[j] = m;
+            s.band[j] = m;
             bs.d[j] = 2.0 * g.r;
             bs.wx[j] = u - g.vx;
             bs.wy[j] = -g.vy;
@@ -336,7 +411,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
         fl_.state.ensure(tag);
         double ut = 0.0, dudz = 0.0;
         segment_scales(single ? seg_.front() : seg_[sa[m]], g.z, ut, dudz);
-        if (fl_advance) fl_.state.advance(tag, fl_step, fl_dt, models::inverse_lagrangian_time(*fl_c, dudz));
+        if (c.fl_advance) fl_.state.advance(tag, c.fl_step, c.fl_dt, models::inverse_lagrangian_time(*c.fl_c, dudz));
         const auto uf = fl_.state.velocity(tag, ut, dudz);
         ufx = uf.x;
         ufy = uf.y;
@@ -364,8 +439,8 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
       // the band grains' drag at their segments' fluid replaces the at-rest one in the sample
       fluid_force_batch(law_, bs, ns);
       for (int j = 0; j < ns; ++j) {
-        b.dx[band_[j]] = bs.dx[j];
-        b.dfdu[band_[j]] = bs.dfdu[j];
+        b.dx[s.band[j]] = bs.dx[j];
+        b.dfdu[s.band[j]] = bs.dfdu[j];
       }
     }
     if (gwall_.enabled()) {
@@ -384,16 +459,17 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
       if (moves[q]) dem_access::add_force(v, idx[q], b.fx[q], b.fy[q], b.fz[q]);
       if (sample) {
         if (zc[q] == kNoSample) continue;  // in the still band: not part of the feedback
+        const std::uint32_t sq = single ? 0u : sa[q];
+        if (rec) {
+          rec->push_back({zc[q], b.d[q], b.dx[q], b.dfdu[q], sq});
+          continue;
+        }
         if (zc[q] > top) { ++stats_.grains_above_layers; continue; }
         const double d = b.d[q];
-        seg_[single ? 0 : sa[q]].fb.add(zc[q], 0.5 * d, M_PI / 6.0 * d * d * d, b.dx[q], b.dfdu[q]);
+        seg_[sq].fb.add(zc[q], 0.5 * d, M_PI / 6.0 * d * d * d, b.dx[q], b.dfdu[q]);
       }
     }
   }
-  if (fl_advance) fl_.state.finish_step(fl_step);
-  if (sample)
-    for (auto& sg : seg_) sg.fb.end_sample();
-  stats_.force_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void CoupledSolver::tabulate(Segment& sg) {

@@ -38,6 +38,7 @@
 // relaxation 0.05; update intervals of several sqrt(d/g) let the grains run
 // ahead of a stale flow (u(z) jumps at every solve).
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -102,6 +103,9 @@ struct SolverStats {
   double fluid_wall_s = 0;
   double dem_wall_s = 0;    // includes force_wall_s
   double force_wall_s = 0;  // drag + Archimedes on the grains (add_fluid_forces)
+  // the part of force_wall_s on one thread of a threaded pass: its feedback
+  // samples binned in grain order (0 with one thread, whose pass bins as it goes)
+  double force_serial_wall_s = 0;
   long grains_above_layers = 0;  // samples of grains above the top layer (drag still applied)
 };
 
@@ -150,7 +154,11 @@ class CoupledSolver {
   // Fluid seen by a grain at (x, z): the column of the segment x is in.
   double fluid_u_at(double x, double z) const;
 
-  // The external force of System::step (adds drag + Archimedes).
+  // The external force of System::step (adds drag + Archimedes). With
+  // System::threads() > 1 the grains are cut into ranges shared by the
+  // threads; each grain's force is computed as with one thread and the
+  // feedback samples are added to the bins in grain order, so the forces
+  // and the bins are the same to the last bit at every thread count.
   void add_fluid_forces(const dem::Particles& p, dem::ForceView v, bool sample);
   // One column solve from the averaged feedback (public for the schedule tests).
   void update_fluid();
@@ -284,9 +292,28 @@ class CoupledSolver {
     bool active = false;  // inside run_steps
     GrainFluctuations state;
   } fl_;
-  FluidForceBatch batch_;  // scratch of add_fluid_forces
-  FluidForceBatch band_batch_;  // scratch: still-band grains of a segmented sample
-  int band_[FluidForceBatch::size] = {};  // their places in batch_
+  // The per-grain fluid forces of add_fluid_forces over grains [i0, i1):
+  // drag, Archimedes and the walls' friction added into v, and on a sample
+  // step each grain's feedback sample, added into the bins (rec null: the
+  // one-thread pass) or recorded into *rec in grain order (a range of a
+  // threaded pass, binned afterwards in grain order). ForcePass
+  // (solver.cpp): what the pass computes once for all its ranges.
+  struct ForcePass;
+  struct ForceScratch {
+    FluidForceBatch b;   // the grains of a batch
+    FluidForceBatch bs;  // the still-band grains of a segmented sample, at their segments' fluid
+    int band[FluidForceBatch::size] = {};  // their places in b
+  };
+  struct GrainSample {  // FeedbackBins::add's inputs and the grain's segment
+    double z, d, dx, dfdu;
+    std::uint32_t seg;
+  };
+  void force_range(const dem::Particles& p, dem::ForceView v, std::size_t i0, std::size_t i1, const ForcePass& c,
+                   ForceScratch& s, std::vector<GrainSample>* rec);
+  // The recorded samples of a threaded pass into the bins, in grain order.
+  void bin_samples(std::size_t ranges, double top);
+  std::vector<ForceScratch> scratch_;  // one per thread of the force pass
+  std::vector<std::vector<GrainSample>> range_samples_;  // one per grain range of a threaded pass
 };
 
 }  // namespace sedrans::coupling

@@ -20,8 +20,9 @@ sedrans_add_boost_test(test_coupling
     test_hindrance.cpp
     test_grain_walls.cpp
     test_inflow.cpp
+    test_threads.cpp
   LIBS sedrans_scene sedrans_diagnostics sedrans_coupling
-  SUITES fluid_force feedback column settling schedule diagnostics_defs scene_keys run_guards reproducibility transient segments rigid_bed channel fluctuations hindrance grain_walls inflow_profile
+  SUITES fluid_force feedback column settling schedule diagnostics_defs scene_keys run_guards reproducibility transient segments rigid_bed channel fluctuations hindrance grain_walls inflow_profile threads
   LABELS unit)
 
 # A short coupled bed-load run to a steady state (~1 min).
