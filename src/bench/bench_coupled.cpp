@@ -14,7 +14,11 @@
 // in the DEM, neighbour-list rebuilds per 1000 steps, ns per particle-step
 // all-in, the process CPU time per sqrt(d/g), and the projected wall time of
 // the paper's run (1000 sqrt(d/g)) with that thread count, whose target is
-// 5 minutes with 2 threads.
+// 5 minutes with 2 threads. The DEM and the grain fluid forces run on the
+// threads, the fluid solve and the binning of the feedback samples on one
+// (their sum: serial_share); a one-thread run also prints the Amdahl
+// prediction of the 2-thread paper run from its CPU time, which a shared
+// machine's load does not inflate as it does a 2-thread wall time.
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -119,10 +123,11 @@ void run_regime(const std::string& name, const scene::TransportCase& c, const sc
               c.flow.theta, grains, steps, wall);
   std::printf("  wall_s_per_time_unit      %.3f\n", per_unit);
   std::printf("  ns_per_particle_step      %.1f  (all-in)\n", 1e9 * wall / (grains * static_cast<double>(steps)));
-  std::printf("  share fluid solve         %.1f %%\n", 100.0 * fluid / wall);
-  std::printf("  share grain fluid forces  %.1f %%\n", 100.0 * force / wall);
-  std::printf("  share force binning (serial) %.1f %%\n", 100.0 * (s1.force_serial_wall_s - s0.force_serial_wall_s) / wall);
-  std::printf("  share DEM + diagnostics   %.1f %%\n", 100.0 * (wall - fluid - force) / wall);
+  std::printf("  share fluid solve         %.1f %%  (on one thread)\n", 100.0 * fluid / wall);
+  const double binning = s1.binning_wall_s - s0.binning_wall_s;
+  std::printf("  share grain fluid forces  %.1f %%  (on %d thread(s); of it binning the feedback samples %.1f %%, on one)\n",
+              100.0 * force / wall, o.threads, 100.0 * binning / wall);
+  std::printf("  share DEM + diagnostics   %.1f %%  (on %d thread(s))\n", 100.0 * (wall - fluid - force) / wall, o.threads);
   std::printf("  spatial reorders           %ld (every %ld steps)\n", sys.sorts(), sys.sort_interval());
   std::printf("  neighbour_builds_per_1000_steps %.1f\n", 1000.0 * static_cast<double>(builds) / static_cast<double>(steps));
   std::printf("  inner_list_builds_per_1000_steps %.1f  (inner skin %g d; %.2f inner / %.2f outer entries per grain)\n",
@@ -139,6 +144,18 @@ void run_regime(const std::string& name, const scene::TransportCase& c, const sc
   std::printf("  paper_run_minutes         %.1f  (predicted wall time of 1000 sqrt(d/g) at %.0f grains with %d thread(s), "
               "the bed's preparation left out; target 5 with 2 threads)\n",
               per_unit * 1000.0 / 60.0, grains, o.threads);
+  // Amdahl from a one-thread run: its CPU time (the work, whatever the load)
+  // with the fluid solve and the binning on one thread and the rest on two,
+  // at the ideal speed-up 2 and at the DEM's 2-thread speed-up of 1.7
+  // measured on an idle machine (validation/perf/README.md); the DEM's own
+  // serial parts (the outer neighbour list builds) are in the rest.
+  const double serial = (fluid + binning) / wall;
+  std::printf("  serial_share              %.1f %%  (fluid solve + binning: one thread at every thread count)\n",
+              100.0 * serial);
+  if (o.threads == 1)
+    std::printf("  amdahl_paper_run_minutes_2_threads %.1f (rest 2x faster) to %.1f (rest 1.7x)  (from cpu_s_per_time_unit)\n",
+                cpu / o.time * (serial + (1.0 - serial) / 2.0) * 1000.0 / 60.0,
+                cpu / o.time * (serial + (1.0 - serial) / 1.7) * 1000.0 / 60.0);
 }
 
 }  // namespace

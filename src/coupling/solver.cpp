@@ -335,7 +335,7 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
     if (sample) {
       const auto tb = std::chrono::steady_clock::now();
       bin_samples(ranges, c.top);
-      stats_.force_serial_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+      stats_.binning_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
     }
   }
   if (c.fl_advance) fl_.state.finish_step(c.fl_step);
@@ -455,20 +455,22 @@ void CoupledSolver::force_range(const dem::Particles& p, dem::ForceView v, std::
         b.fz[q] += wz;
       }
     }
-    for (int q = 0; q < m; ++q) {
+    for (int q = 0; q < m; ++q)
       if (moves[q]) dem_access::add_force(v, idx[q], b.fx[q], b.fy[q], b.fz[q]);
-      if (sample) {
-        if (zc[q] == kNoSample) continue;  // in the still band: not part of the feedback
-        const std::uint32_t sq = single ? 0u : sa[q];
-        if (rec) {
-          rec->push_back({zc[q], b.d[q], b.dx[q], b.dfdu[q], sq});
-          continue;
-        }
-        if (zc[q] > top) { ++stats_.grains_above_layers; continue; }
-        const double d = b.d[q];
-        seg_[sq].fb.add(zc[q], 0.5 * d, M_PI / 6.0 * d * d * d, b.dx[q], b.dfdu[q]);
-      }
+    if (!sample) continue;
+    if (rec) {
+      for (int q = 0; q < m; ++q)
+        if (zc[q] != kNoSample) rec->push_back({zc[q], b.d[q], b.dx[q], b.dfdu[q], single ? 0u : sa[q]});
+      continue;
     }
+    const auto tb = std::chrono::steady_clock::now();
+    for (int q = 0; q < m; ++q) {
+      if (zc[q] == kNoSample) continue;  // in the still band: not part of the feedback
+      if (zc[q] > top) { ++stats_.grains_above_layers; continue; }
+      const double d = b.d[q];
+      seg_[single ? 0 : sa[q]].fb.add(zc[q], 0.5 * d, M_PI / 6.0 * d * d * d, b.dx[q], b.dfdu[q]);
+    }
+    stats_.binning_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
   }
 }
 

@@ -103,9 +103,10 @@ struct SolverStats {
   double fluid_wall_s = 0;
   double dem_wall_s = 0;    // includes force_wall_s
   double force_wall_s = 0;  // drag + Archimedes on the grains (add_fluid_forces)
-  // the part of force_wall_s on one thread of a threaded pass: its feedback
-  // samples binned in grain order (0 with one thread, whose pass bins as it goes)
-  double force_serial_wall_s = 0;
+  // the part of force_wall_s that binning the feedback samples into the
+  // layers takes: on one thread at every thread count (a threaded pass bins
+  // its ranges' samples in grain order after them)
+  double binning_wall_s = 0;
   long grains_above_layers = 0;  // samples of grains above the top layer (drag still applied)
 };
 

@@ -138,6 +138,33 @@ BOOST_AUTO_TEST_CASE(stopped_and_resumed_runs_with_fluctuations_are_bit_identica
   }
 }
 
+// The per-grain fluid forces run on the threads in ranges of 256 grains
+// (CoupledSolver::add_fluid_forces); the scenes above have fewer grains, so
+// here 600 (three ranges), with the fluctuations, at 2 threads: the stopped
+// and resumed run is the uninterrupted one to the bit.
+BOOST_AUTO_TEST_CASE(stopped_and_resumed_runs_with_threaded_fluid_forces_are_bit_identical) {
+  TempRoot t("sedrans_test_runs_fforces");
+  auto ov = small(2);
+  for (auto& o : ov) {
+    if (o.rfind("grains.count=", 0) == 0) o = "grains.count=600";
+    if (o.rfind("grains.length=", 0) == 0) o = "grains.length=40";
+  }
+  ov.push_back("fluctuations.model=langevin");
+  ov.push_back("fluctuations.seed=7");
+  const auto sc = scene::load_scene(water_scene(), ov);
+  const fs::path a = t.root / "a", b = t.root / "b";
+  scene::run_scene(sc, options(a));
+  auto ob = options(b);
+  ob.stop_after = 3.1;
+  scene::run_scene(sc, ob);
+  auto orb = options(b);
+  orb.resume = true;
+  scene::run_scene(scene::load_scene((b / "scene.resolved.toml").string()), orb);
+  for (const char* f : {"timeseries.dat", "transport_profile.dat", "fluid_profile.dat", "exchange.dat"})
+    BOOST_TEST((core::read_file(a / f) == core::read_file(b / f)), f << " differs after stop + resume, 600 grains, 2 threads");
+  BOOST_TEST((summary_without_timing(a / "summary.json") == summary_without_timing(b / "summary.json")));
+}
+
 // An open channel ([channel]: gravity tilted by the slope) stopped and
 // resumed is the uninterrupted run to the bit, with each channel option on
 // in turn: none, the walls' friction on the fluid (wall_width, both laws),
