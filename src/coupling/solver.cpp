@@ -312,17 +312,21 @@ void CoupledSolver::add_fluid_forces(const dem::Particles& p, dem::ForceView v, 
     if (c.fluct) {
       // room for every state the ranges advance or read (a grain added
       // after set-up), as the one-thread pass makes it grain by grain
-      std::uint32_t need = 0;
-      bool any = false;
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t tag = dem_access::tag(p, i);
-        if (3 * static_cast<std::size_t>(tag) + 3 <= 3 * fl_.state.grains()) continue;
-        const auto g = dem_access::grain(p, i);
-        if (!g.mobile || in_still_band(g.x)) continue;
-        need = std::max(need, tag);
-        any = true;
+      std::uint32_t top_tag = 0;
+      for (std::size_t i = 0; i < n; ++i) top_tag = std::max(top_tag, dem_access::tag(p, i));
+      if (static_cast<std::size_t>(top_tag) >= fl_.state.grains()) {
+        std::uint32_t need = 0;
+        bool any = false;
+        for (std::size_t i = 0; i < n; ++i) {
+          const std::uint32_t tag = dem_access::tag(p, i);
+          if (static_cast<std::size_t>(tag) < fl_.state.grains()) continue;
+          const auto g = dem_access::grain(p, i);
+          if (!g.mobile || in_still_band(g.x)) continue;
+          need = std::max(need, tag);
+          any = true;
+        }
+        if (any) fl_.state.ensure(need);
       }
-      if (any) fl_.state.ensure(need);
     }
     if (sample && range_samples_.size() < ranges) range_samples_.resize(ranges);
 #pragma omp parallel for num_threads(static_cast<int>(threads)) schedule(dynamic, 1)
