@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <unistd.h>
@@ -184,6 +185,61 @@ BOOST_AUTO_TEST_CASE(listed_run_is_a_command_line_whose_run_the_driver_reuses) {
   const auto b = tr::run_point(drv2, scene, theta, {"grains.seed=3"}, true, "runs/b");
   BOOST_TEST_REQUIRE(b.ok, b.error);
   BOOST_TEST(b.get("q_sat") == own.get("q_sat"));
+  fs::remove_all(out);
+}
+
+// Continuation order (transport_sweep.hpp, sweep_order): without
+// continuation the points run as given; with it from the highest Theta
+// down, so that each point after the first starts from its neighbour just
+// above, whatever order the driver lists them in (ties keep their order).
+BOOST_AUTO_TEST_CASE(continuation_runs_from_the_highest_theta_down_each_from_its_neighbour_above) {
+  const std::vector<double> th{0.01, 0.03, 0.02, 0.05};
+  BOOST_TEST((tr::sweep_order(th, false) == std::vector<std::size_t>{0, 1, 2, 3}));
+  BOOST_TEST((tr::sweep_order(th, true) == std::vector<std::size_t>{3, 1, 2, 0}));
+  BOOST_TEST((tr::sweep_order({0.2, 0.2, 0.1}, true) == std::vector<std::size_t>{0, 1, 2}));
+  BOOST_TEST(tr::sweep_order({}, true).empty());
+}
+
+// run_sweep with continuation on the tiny scene: the points come back in
+// the order of the Theta list; the highest Theta starts from a bed at rest,
+// every other one from the end checkpoint of its neighbour above (the
+// start_from of its resolved scene), and the runs differ from fresh starts
+// at the same Theta (the start is really taken).
+BOOST_AUTO_TEST_CASE(sweep_by_continuation_starts_each_point_from_its_neighbour_above) {
+  namespace fs = std::filesystem;
+  const auto out = fs::temp_directory_path() / ("sedrans_sweep_continuation_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  std::string a0 = "test", a1 = "--out", a2 = out.string();
+  char* argv[] = {a0.data(), a1.data(), a2.data()};
+  sedrans::validation::Driver drv("sweep_continuation", 3, argv);
+  const std::string scene = std::string(SEDRANS_SOURCE_DIR) + "/tests/fuzz/checkpoint_scene.toml";
+  const std::vector<double> th{0.3, 0.5, 0.4};
+  const auto cont = tr::run_sweep(drv, scene, th, {}, false, true);
+  BOOST_TEST_REQUIRE(cont.all.size() == th.size());
+  for (std::size_t i = 0; i < th.size(); ++i) {
+    BOOST_TEST_REQUIRE(cont.all[i].ok, cont.all[i].error);
+    BOOST_TEST(cont.all[i].theta == th[i]);
+    BOOST_TEST(fs::exists(cont.all[i].dir / "checkpoint.bin"));  // its end state, for the next point
+  }
+  auto start_of = [](const tr::Point& p) {  // summary.json names the checkpoint a continued run started from
+    const auto* v = p.summary.find("start_from");
+    const auto* s = v ? std::get_if<std::string>(v) : nullptr;
+    return s ? *s : std::string();
+  };
+  BOOST_TEST(start_of(cont.all[1]).empty());  // Theta = 0.5: from rest
+  BOOST_TEST(start_of(cont.all[2]) == fs::absolute(cont.all[1].dir / "checkpoint.bin").string());  // 0.4 from 0.5
+  BOOST_TEST(start_of(cont.all[0]) == fs::absolute(cont.all[2].dir / "checkpoint.bin").string());  // 0.3 from 0.4
+  // fresh starts (no continuation) into another folder: the highest Theta
+  // is the same run, the continued ones are not
+  std::string b2 = (out / "fresh").string();
+  char* argv2[] = {a0.data(), a1.data(), b2.data()};
+  sedrans::validation::Driver fresh_drv("sweep_fresh", 3, argv2);
+  const auto fresh = tr::run_sweep(fresh_drv, scene, th, {}, false, false);
+  BOOST_TEST_REQUIRE(fresh.all.size() == th.size());
+  for (const auto& p : fresh.all) BOOST_TEST_REQUIRE(p.ok, p.error);
+  BOOST_TEST(slurp(fresh.all[1].dir / "timeseries.dat") == slurp(cont.all[1].dir / "timeseries.dat"));
+  BOOST_TEST(slurp(fresh.all[0].dir / "timeseries.dat") != slurp(cont.all[0].dir / "timeseries.dat"));
+  BOOST_TEST(slurp(fresh.all[2].dir / "timeseries.dat") != slurp(cont.all[2].dir / "timeseries.dat"));
   fs::remove_all(out);
 }
 

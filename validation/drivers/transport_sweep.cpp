@@ -247,29 +247,42 @@ SweepThreshold add_threshold_rows(Driver& drv, const std::string& claim, models:
   return r;
 }
 
+std::vector<std::size_t> sweep_order(const std::vector<double>& thetas, bool continuation) {
+  std::vector<std::size_t> order(thetas.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (continuation)
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return thetas[a] > thetas[b]; });
+  return order;
+}
+
 Sweep run_sweep(validation::Driver& drv, const std::string& scene_file, const std::vector<double>& thetas,
                        const std::vector<std::string>& overrides, bool reuse, bool continuation) {
   Sweep sw;
   double wall_ok = 0;
   continuation = continuation && !drv.listing();
-  for (double th : thetas) {
+  sw.all.resize(thetas.size());
+  const Point* before = nullptr;  // the point run last (continuation: the one to start from)
+  for (const std::size_t i : sweep_order(thetas, continuation)) {
+    const double th = thetas[i];
     std::vector<std::string> ov = overrides;
     if (continuation) {
       ov.push_back("transport.end_checkpoint=true");
-      if (!sw.all.empty() && std::filesystem::exists(sw.all.back().dir / "checkpoint.bin"))
-        ov.push_back("transport.start_from=" + std::filesystem::absolute(sw.all.back().dir / "checkpoint.bin").string());
+      if (before && before->ok && std::filesystem::exists(before->dir / "checkpoint.bin"))
+        ov.push_back("transport.start_from=" + std::filesystem::absolute(before->dir / "checkpoint.bin").string());
     }
-    sw.all.push_back(run_point(drv, scene_file, th, ov, reuse));
-    const auto& p = sw.all.back();
+    sw.all[i] = run_point(drv, scene_file, th, ov, reuse);
+    before = &sw.all[i];
+    const auto& p = sw.all[i];
     if (!p.ok)
       drv.add({"run at Theta = " + core::format_double(th) + " completes", "run", 0, 0, 1, "sedrans run", kNaN, 0, p.wall_s, p.error});
     sw.wall_total += p.wall_s;
     sw.wall_max = std::max(sw.wall_max, p.wall_s);
+  }
+  for (const auto& p : sw.all)
     if (p.ok) {
       sw.ok.push_back(p);
       wall_ok += p.wall_s;
     }
-  }
   // A run whose transport died out (q_sat below 1e-3 of the sweep's largest)
   // sat below the threshold of this box: q = 0 is not a point of the steady
   // flux law, so it is reported and left out of the fits.

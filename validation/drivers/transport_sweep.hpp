@@ -163,14 +163,24 @@ struct Sweep {
 };
 
 // continuation: each point after the first starts from the final state of
-// the one before it (transport.start_from, its end checkpoint), in the order
-// of `thetas`, instead of from a bed at rest; the steady-state detector
-// decides where its averaging begins. A point whose predecessor left no
-// checkpoint (it failed, or was kept without one) starts from rest. (Job
-// listings, make validate-jobs, list every point from rest: the runs of a
-// continuation depend on each other.)
+// the one run before it (transport.start_from, its end checkpoint), in the
+// order of sweep_order, instead of from a bed at rest; the steady-state
+// detector decides where its averaging begins. A point whose predecessor
+// left no checkpoint (it failed, or was kept without one) starts from rest.
+// The points come back in the order of `thetas` whatever the order they ran
+// in. (Job listings, make validate-jobs, list every point from rest: the
+// runs of a continuation depend on each other.)
 Sweep run_sweep(validation::Driver& drv, const std::string& scene_file, const std::vector<double>& thetas,
                        const std::vector<std::string>& overrides, bool reuse, bool continuation = false);
+
+// The order run_sweep runs the points in (indices into `thetas`): as given
+// without continuation; with it, from the highest Theta down, each point
+// from its neighbour just above. The first run, the only one from a bed at
+// rest (kicked), is at the strongest wind, where saltation cannot die out
+// during the spin-up; every later one relaxes from a larger flux to its own
+// (grains settle back onto the bed, on the time of n), so that none
+// depends on a bed of this box starting transport near its threshold.
+std::vector<std::size_t> sweep_order(const std::vector<double>& thetas, bool continuation);
 
 // Claim: tau_f + tau_p = rho_f u*^2 in the transport layer, worst over the
 // completed runs. Tolerance 0.05 rho_f u*^2: tau_p is the time-averaged grain
