@@ -15,9 +15,12 @@
 // reference / paper_value of a row.
 //
 // Tiers: quick (default) 4 Theta values on the paper's domain (L = 1000 d,
-// 15000 grains), 250 sqrt(d/g) each (the scene's own 100 d box holds only
-// 3-8 saltating grains, too few for a steady state or a fit: transport can
-// die out at Theta = 0.01 there); full: 8 values, 1000 sqrt(d/g) each.
+// 15000 grains; the scene's own 100 d box holds only 3-8 saltating grains,
+// too few for a steady state or a fit: transport can die out at Theta =
+// 0.01 there), run by continuation from the highest Theta down (the first
+// from a kicked bed at rest, each later one from its neighbour's final
+// state: one bed preparation and no spin-up from rest), 250 sqrt(d/g)
+// each; full: 8 values, 1000 sqrt(d/g) each, from rest.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -25,6 +28,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "driver.hpp"
@@ -69,12 +73,23 @@ int main(int argc, char** argv) {
   const std::vector<double> thetas = full ? std::vector<double>{0.006, 0.008, 0.01, 0.015, 0.02, 0.03, 0.04, 0.05}
                                           : std::vector<double>{0.01, 0.02, 0.03, 0.05};
   const double duration = full ? 1000.0 : 250.0;
-  const auto ts = tr::tier_setup(drv, duration, {}, ", surface kicked at t = 0", true);
+  // Quick tier by continuation: one bed preparation instead of four, and
+  // no spin-up from rest after the first run. (A shorter window is no
+  // lever: 180 instead of 250 moved q_sat ~ Theta^b by noise at the lowest
+  // Theta, where q_sat's integrated autocorrelation time is ~20 sqrt(d/g)
+  // and 250 holds only ~5 independent samples of it; nor is a target error,
+  // transport.target_rel_error: a run cannot stop before its steady part is
+  // ~10 tau_int long, i.e. ~225 of the 250.)
+  const auto ts = tr::tier_setup(drv, duration, {},
+                                 full ? ", surface kicked at t = 0"
+                                      : ", by continuation from the highest Theta down (the first from a kicked bed "
+                                        "at rest, each later one from its neighbour's final state)",
+                                 true);
   const auto& ov = ts.overrides;
   const std::string& setup = ts.description;
 
   // ---- run the sweep -------------------------------------------------------
-  const auto sweep = tr::run_sweep(drv, scene_file, thetas, ov, tr::reuse_runs(argc, argv));
+  const auto sweep = tr::run_sweep(drv, scene_file, thetas, ov, tr::reuse_runs(argc, argv), !full);
   const auto& ok = sweep.ok;
   const double wall_total = sweep.wall_total, wall_max = sweep.wall_max, wall_mean = sweep.wall_mean;
   if (ok.size() < 3) {
@@ -279,6 +294,20 @@ int main(int argc, char** argv) {
   drv.add({"saltation: flow speed at z = 1 d barely follows u* (figUZ b inset)", "u(1 d) highest/lowest Theta",
            u1.back() / u1.front(), 0, 0, "", nan, nan, wall_mean,
            "informative; u* ratio over the sweep " + fmt(ustar.back() / ustar.front()) + " (bed load: u(1 d) ~ u*)"});
+  {
+    // how long each run lasted and why it stopped, and where its averaging began
+    std::string per;
+    double total = 0;
+    for (const auto& p : ok) {
+      const auto* why = p.summary.find("stop_reason");
+      const auto* w = why ? std::get_if<std::string>(why) : nullptr;
+      total += p.get("duration");
+      per += (per.empty() ? "" : "; ") + fmt(p.theta) + ": " + fmt(p.get("duration"), 3) + " (" + (w ? *w : "?") +
+             ", t_steady " + fmt(p.get("t_steady"), 3) + ")";
+    }
+    drv.add({"simulated time of the sweep (sum over the runs)", "sqrt(d/g)", total, 0, 0, "", nan, nan, wall_mean,
+             "informative; per run (Theta: length, why it stopped, start of the averaging): " + per});
+  }
   drv.add({"wall time per run (mean of the sweep)", "s", wall_mean, 0, 0, "", nan, nan, wall_max,
            setup + "; longest " + fmt(wall_max) + " s, total " + fmt(wall_total) + " s"});
 
