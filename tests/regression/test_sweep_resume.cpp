@@ -240,6 +240,24 @@ BOOST_AUTO_TEST_CASE(sweep_by_continuation_starts_each_point_from_its_neighbour_
   BOOST_TEST(slurp(fresh.all[1].dir / "timeseries.dat") == slurp(cont.all[1].dir / "timeseries.dat"));
   BOOST_TEST(slurp(fresh.all[0].dir / "timeseries.dat") != slurp(cont.all[0].dir / "timeseries.dat"));
   BOOST_TEST(slurp(fresh.all[2].dir / "timeseries.dat") != slurp(cont.all[2].dir / "timeseries.dat"));
+  // --reuse-runs: the runs from rest (as make validate-jobs lists the points
+  // of a continuation) are taken as they are by a continued sweep, not run
+  // again; and a continued sweep's own complete runs are reused too
+  std::vector<fs::file_time_type> stamps;
+  for (const auto& p : fresh.all) stamps.push_back(fs::last_write_time(p.dir / "summary.json"));
+  sedrans::validation::Driver again_drv("sweep_fresh", 3, argv2);
+  const auto again = tr::run_sweep(again_drv, scene, th, {}, true, true);
+  for (std::size_t i = 0; i < th.size(); ++i) {
+    BOOST_TEST_REQUIRE(again.all[i].ok, again.all[i].error);
+    BOOST_TEST((fs::last_write_time(again.all[i].dir / "summary.json") == stamps[i]));
+    BOOST_TEST(again.all[i].get("q_sat") == fresh.all[i].get("q_sat"));
+  }
+  const auto t_cont = fs::last_write_time(cont.all[0].dir / "summary.json");
+  sedrans::validation::Driver cont_again("sweep_continuation", 3, argv);
+  const auto cont2 = tr::run_sweep(cont_again, scene, th, {}, true, true);
+  BOOST_TEST_REQUIRE(cont2.all[0].ok, cont2.all[0].error);
+  BOOST_TEST((fs::last_write_time(cont2.all[0].dir / "summary.json") == t_cont));
+  BOOST_TEST(cont2.all[0].get("q_sat") == cont.all[0].get("q_sat"));
   fs::remove_all(out);
 }
 

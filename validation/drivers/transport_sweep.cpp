@@ -255,6 +255,26 @@ std::vector<std::size_t> sweep_order(const std::vector<double>& thetas, bool con
   return order;
 }
 
+namespace {
+// Whether `dir` holds a complete run of the scene with these overrides at
+// `theta` (composed as run_point composes them), with the profiles a driver reads.
+bool holds_complete_run(const Driver& drv, const std::string& scene_file, double theta,
+                        const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
+  if (stored_run(dir) != Stored::complete) return false;
+  for (const char* f : {"transport_profile.dat", "fluid_profile.dat"})
+    if (!std::filesystem::exists(dir / f)) return false;
+  std::vector<std::string> ov = overrides;
+  for (const auto& o : drv.scene_overrides()) ov.push_back(o);
+  ov.push_back("transport.theta=" + core::format_double(theta));
+  try {
+    return scene::scene_hash(scene::load_scene((dir / "scene.resolved.toml").string())) ==
+           scene::scene_hash(scene::load_scene(scene_file, ov));
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+}  // namespace
+
 Sweep run_sweep(validation::Driver& drv, const std::string& scene_file, const std::vector<double>& thetas,
                        const std::vector<std::string>& overrides, bool reuse, bool continuation) {
   Sweep sw;
@@ -265,7 +285,10 @@ Sweep run_sweep(validation::Driver& drv, const std::string& scene_file, const st
   for (const std::size_t i : sweep_order(thetas, continuation)) {
     const double th = thetas[i];
     std::vector<std::string> ov = overrides;
-    if (continuation) {
+    const auto dir = drv.dir() / ("runs/theta_" + core::format_double(th));
+    // --reuse-runs: a point run from rest (as make validate-jobs lists every
+    // point of a continuation) is a measurement of the same point: taken as it is
+    if (continuation && !(reuse && holds_complete_run(drv, scene_file, th, overrides, dir))) {
       ov.push_back("transport.end_checkpoint=true");
       if (before && before->ok && std::filesystem::exists(before->dir / "checkpoint.bin"))
         ov.push_back("transport.start_from=" + std::filesystem::absolute(before->dir / "checkpoint.bin").string());

@@ -169,7 +169,9 @@ struct Sweep {
 // left no checkpoint (it failed, or was kept without one) starts from rest.
 // The points come back in the order of `thetas` whatever the order they ran
 // in. (Job listings, make validate-jobs, list every point from rest: the
-// runs of a continuation depend on each other.)
+// runs of a continuation depend on each other; with --reuse-runs a complete
+// run from rest in a point's folder is taken as it is, and the next point
+// starts from its checkpoint where it left one.)
 Sweep run_sweep(validation::Driver& drv, const std::string& scene_file, const std::vector<double>& thetas,
                        const std::vector<std::string>& overrides, bool reuse, bool continuation = false);
 
