@@ -74,12 +74,15 @@ int main(int argc, char** argv) {
                                           : std::vector<double>{0.01, 0.02, 0.03, 0.05};
   const double duration = full ? 1000.0 : 250.0;
   // Quick tier by continuation: one bed preparation instead of four, and
-  // no spin-up from rest after the first run. (A shorter window is no
-  // lever: 180 instead of 250 moved q_sat ~ Theta^b by noise at the lowest
-  // Theta, where q_sat's integrated autocorrelation time is ~20 sqrt(d/g)
-  // and 250 holds only ~5 independent samples of it; nor is a target error,
-  // transport.target_rel_error: a run cannot stop before its steady part is
-  // ~10 tau_int long, i.e. ~225 of the 250.)
+  // only the first run carries the transient of the kicked bed, which at
+  // the lower Theta is not over within 250 sqrt(d/g) (from rest, q_sat at
+  // Theta = 0.01 came out 15 % low with a 20 % error bar; continued, within
+  // 1 % of the full tier's 1000 sqrt(d/g) run, error bar 1.7 %). From rest
+  // a shorter window was no lever (180 instead of 250 moved q_sat ~
+  // Theta^b by noise); the continued runs' narrower error bars leave room
+  // for shorter continued runs, which are not measured yet. A target error
+  // (transport.target_rel_error) cannot stop a run before its steady part
+  // is ~10 tau_int long, and q_sat's tau_int is 12-50 sqrt(d/g) here.
   const auto ts = tr::tier_setup(drv, duration, {},
                                  full ? ", surface kicked at t = 0"
                                       : ", by continuation from the highest Theta down (the first from a kicked bed "
