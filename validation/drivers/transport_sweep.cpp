@@ -247,29 +247,65 @@ SweepThreshold add_threshold_rows(Driver& drv, const std::string& claim, models:
   return r;
 }
 
+std::vector<std::size_t> sweep_order(const std::vector<double>& thetas, bool continuation) {
+  std::vector<std::size_t> order(thetas.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (continuation)
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return thetas[a] > thetas[b]; });
+  return order;
+}
+
+namespace {
+// Whether `dir` holds a complete run of the scene with these overrides at
+// `theta` (composed as run_point composes them), with the profiles a driver reads.
+bool holds_complete_run(const Driver& drv, const std::string& scene_file, double theta,
+                        const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
+  if (stored_run(dir) != Stored::complete) return false;
+  for (const char* f : {"transport_profile.dat", "fluid_profile.dat"})
+    if (!std::filesystem::exists(dir / f)) return false;
+  std::vector<std::string> ov = overrides;
+  for (const auto& o : drv.scene_overrides()) ov.push_back(o);
+  ov.push_back("transport.theta=" + core::format_double(theta));
+  try {
+    return scene::scene_hash(scene::load_scene((dir / "scene.resolved.toml").string())) ==
+           scene::scene_hash(scene::load_scene(scene_file, ov));
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+}  // namespace
+
 Sweep run_sweep(validation::Driver& drv, const std::string& scene_file, const std::vector<double>& thetas,
                        const std::vector<std::string>& overrides, bool reuse, bool continuation) {
   Sweep sw;
   double wall_ok = 0;
   continuation = continuation && !drv.listing();
-  for (double th : thetas) {
+  sw.all.resize(thetas.size());
+  const Point* before = nullptr;  // the point run last (continuation: the one to start from)
+  for (const std::size_t i : sweep_order(thetas, continuation)) {
+    const double th = thetas[i];
     std::vector<std::string> ov = overrides;
-    if (continuation) {
+    const auto dir = drv.dir() / ("runs/theta_" + core::format_double(th));
+    // --reuse-runs: a point run from rest (as make validate-jobs lists every
+    // point of a continuation) is a measurement of the same point: taken as it is
+    if (continuation && !(reuse && holds_complete_run(drv, scene_file, th, overrides, dir))) {
       ov.push_back("transport.end_checkpoint=true");
-      if (!sw.all.empty() && std::filesystem::exists(sw.all.back().dir / "checkpoint.bin"))
-        ov.push_back("transport.start_from=" + std::filesystem::absolute(sw.all.back().dir / "checkpoint.bin").string());
+      if (before && before->ok && std::filesystem::exists(before->dir / "checkpoint.bin"))
+        ov.push_back("transport.start_from=" + std::filesystem::absolute(before->dir / "checkpoint.bin").string());
     }
-    sw.all.push_back(run_point(drv, scene_file, th, ov, reuse));
-    const auto& p = sw.all.back();
+    sw.all[i] = run_point(drv, scene_file, th, ov, reuse);
+    before = &sw.all[i];
+    const auto& p = sw.all[i];
     if (!p.ok)
       drv.add({"run at Theta = " + core::format_double(th) + " completes", "run", 0, 0, 1, "sedrans run", kNaN, 0, p.wall_s, p.error});
     sw.wall_total += p.wall_s;
     sw.wall_max = std::max(sw.wall_max, p.wall_s);
+  }
+  for (const auto& p : sw.all)
     if (p.ok) {
       sw.ok.push_back(p);
       wall_ok += p.wall_s;
     }
-  }
   // A run whose transport died out (q_sat below 1e-3 of the sweep's largest)
   // sat below the threshold of this box: q = 0 is not a point of the steady
   // flux law, so it is reported and left out of the fits.
