@@ -195,11 +195,15 @@ BOOST_AUTO_TEST_CASE(driver_writes_margin_and_explanation_and_counts_differs_apa
 
 BOOST_AUTO_TEST_CASE(a_tolerance_that_cannot_fail_gives_no_verdict) {
   namespace tr = sedrans::validation::transport;
-  // 30 % physics tolerance and a 5 % error bar: 2 sigma in quadrature.
-  BOOST_TEST(tr::combined_tolerance(0.3, 0.05, 1.0) == std::hypot(0.3, 0.1), tt::tolerance(1e-12));
-  // An error bar of 60 % of the reference: 2 sigma = 120 %, a tolerance
-  // that any value from 0 to 2.2 times the reference would pass. No verdict.
-  const double tol = tr::combined_tolerance(0.3, 0.6, 1.0);
+  // The physics tolerance alone: the error bar is not added to it (the
+  // verdict's band accounts for it once).
+  BOOST_TEST(tr::claim_tolerance(0.3) == 0.3);
+  // With a 5 % error bar, a value 27 % off is UNRESOLVED (0.6 error bars
+  // inside), not a PASS earned by widening the tolerance with the error bar.
+  BOOST_TEST(std::string(claim(1.27, 0.05, 1.0, tr::claim_tolerance(0.3)).verdict()) == "UNRESOLVED");
+  // A tolerance of 100 %: any value from 0 to twice the reference would
+  // pass. No verdict.
+  const double tol = tr::claim_tolerance(1.0);
   BOOST_TEST(std::isnan(tol));
   Row r = claim(0.2, 0.6, 1.0, tol);
   BOOST_TEST(std::string(r.verdict()) == "INFO");

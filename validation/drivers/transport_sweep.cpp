@@ -211,11 +211,7 @@ std::pair<double, double> log_slope(std::span<const double> x, std::span<const d
   return {f.slope, f.slope_err};
 }
 
-double combined_tolerance(double physics_rel, double value_err, double reference) {
-  const double stat = std::isfinite(value_err) ? 2.0 * value_err / std::fabs(reference) : 0.0;
-  const double tol = std::sqrt(physics_rel * physics_rel + stat * stat);
-  return tol < 1.0 ? tol : kNaN;
-}
+double claim_tolerance(double physics_rel) { return physics_rel < 1.0 ? physics_rel : kNaN; }
 
 SweepThreshold add_threshold_rows(Driver& drv, const std::string& claim, models::ThresholdFitMethod method,
                                          std::span<const double> th, std::span<const double> q,
@@ -235,7 +231,7 @@ SweepThreshold add_threshold_rows(Driver& drv, const std::string& claim, models:
     r.slope_err = f.line.slope_err;
     r.fitted = f.theta_d > 0;
     drv.add({claim, "Theta_d", f.theta_d, f.theta_d_err, paper, "paper, section Saturated flux", paper,
-             combined_tolerance(physics_rel, f.theta_d_err, paper), wall_mean,
+             claim_tolerance(physics_rel), wall_mean,
              "weighted fit of " + std::to_string(th.size()) + " runs, chi2/dof = " + fmt(f.line.chi2_dof) + "; " + setup});
   } catch (const std::exception& e) {
     drv.add({claim, "Theta_d", kNaN, 0, paper, "paper", paper, physics_rel, wall_mean,

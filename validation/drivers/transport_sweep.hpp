@@ -129,15 +129,15 @@ models::ThresholdFit fit_threshold_honest(std::span<const double> theta, std::sp
 // Exponent b of y ~ x^b (least squares on ln y against ln x) and its error.
 std::pair<double, double> log_slope(std::span<const double> x, std::span<const double> y);
 
-// Relative tolerance that combines a stated physics tolerance with the
-// statistical error of the measured value (2 sigma, relative to the
-// reference), in quadrature: a claim must not fail on noise alone; the error
-// bar is printed beside the value, so a pass earned by a large error bar
-// shows as such. A combined tolerance of 100 % or more cannot fail (any
-// value from 0 to twice the reference passes): the measurement then decides
-// nothing, and the row gets no verdict (NaN: informative; Driver::add says
-// "undetermined" in its note) instead of a PASS.
-double combined_tolerance(double physics_rel, double value_err, double reference);
+// Relative tolerance of a claim: the physics tolerance the paper's statement
+// allows (its number of figures, its "about"). The measured value's error
+// bar is not added to it: the verdict's band does that once (Row::
+// kDecisiveMargin: PASS at least one error bar inside the tolerance, FAIL at
+// least one outside, UNRESOLVED between), so noise alone neither fails a
+// claim nor passes it. A tolerance of 100 % or more cannot fail (any value
+// from 0 to twice the reference passes): the row gets no verdict (NaN:
+// informative; Driver::add says "undetermined" in its note).
+double claim_tolerance(double physics_rel);
 
 // The dynamic threshold of a sweep (figQ): fit_threshold_honest by `method`,
 // one PASS/FAIL row against the paper's value (tolerance physics_rel + 2

@@ -290,13 +290,19 @@ int main(int argc, char** argv) {
     wall_f += f.wall_s;
     wall_c += c.wall_s;
     if (i == 0) continue;  // the first point of the chain is a fresh start too
+    // A two-sided z test of the difference at 2 sigma (both runs' error bars
+    // in quadrature): a false failure in about 5 % of honest pairs.
     const double e = std::hypot(f.get("q_sat_err"), c.get("q_sat_err"));
-    drv.add({"continuation at Theta = " + core::format_double(sweep[i]) + " (from Theta = " +
-                 core::format_double(sweep[i - 1]) + "): q_sat agrees with the fresh start",
-             "q_sat", c.get("q_sat"), c.get("q_sat_err"), f.get("q_sat"), "fresh start (same bed seed)", nan,
-             tr::combined_tolerance(0.0, e, f.get("q_sat")), c.wall_s,
-             "tolerance two error bars of both runs in quadrature; t_steady " + fmt(f.get("t_steady")) + " (fresh) -> " +
-                 fmt(c.get("t_steady")) + " (continued)"});
+    const double z = std::fabs(c.get("q_sat") - f.get("q_sat")) / e;
+    validation::Row row{"continuation at Theta = " + core::format_double(sweep[i]) + " (from Theta = " +
+                            core::format_double(sweep[i - 1]) + "): q_sat agrees with the fresh start",
+                        "|q_cont - q_fresh| / sigma", z, 0, 0, "fresh start (same bed seed)", nan, 2.0, c.wall_s,
+                        "z test at two error bars of both runs in quadrature (q_sat " + fmt(c.get("q_sat")) + " +- " +
+                            fmt(c.get("q_sat_err")) + " continued, " + fmt(f.get("q_sat")) + " +- " +
+                            fmt(f.get("q_sat_err")) + " fresh); t_steady " + fmt(f.get("t_steady")) + " (fresh) -> " +
+                            fmt(c.get("t_steady")) + " (continued)"};
+    row.is_error_metric = true;
+    drv.add(row);
   }
   drv.write_table("sweep.dat", sw);
   drv.add({"continuation: spin-up saved (sum of t_steady over the sweep, continued / fresh)", "t_steady ratio", tss_c / tss_f,

@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
            setup + "; a run without one averages its last half"});
 
   // ---- Theta_d: q linear in Theta (saltation, figQ b) ----------------------
-  // Tolerance 30 % + 2 sigma: the paper gives "Theta_d ~ 0.004", one
+  // Tolerance 30 %: the paper gives "Theta_d ~ 0.004", one
   // figure (a +-0.001 reading), extrapolated from Theta >= 0.003 on a
   // 1000 d bed; the quick tier extrapolates from Theta >= 0.01.
   const auto thr = tr::add_threshold_rows(drv, "dynamic threshold from q_sat linear in Theta (figQ b)",
@@ -135,11 +135,11 @@ int main(int argc, char** argv) {
     const auto [b, be] = tr::log_slope(th, q);
     const auto [bm, bme] = tr::log_slope(th, ym);
     (void)bme;
-    // Tolerance 15 % + 2 sigma on the exponent: tells Theta^1-type growth
+    // Tolerance 15 % on the exponent: tells Theta^1-type growth
     // (saltation) from Theta^{3/2} (bed load, and the u*^3 of models
     // without feedback).
     drv.add({"q_sat ~ Theta^b over the sweep (q_sat/Theta flattening, figQ b)", "b", b, be, bm,
-             "qsatsaltation (paper Theta_d = 0.004) at the same Theta", 1.0, tr::combined_tolerance(0.15, be, bm),
+             "qsatsaltation (paper Theta_d = 0.004) at the same Theta", 1.0, tr::claim_tolerance(0.15),
              wall_mean, "paper_value 1 is the asymptote Theta >> Theta_d"});
   }
 
@@ -151,9 +151,9 @@ int main(int argc, char** argv) {
     c_f = (1.0 - 1.0 / s) * 6.0 / (std::numbers::pi * f.slope);
     mu_d = c_f * s / (s - 1.0);
     mu_d_err = mu_d * f.slope_err / std::fabs(f.slope);
-    // Tolerance 30 % + 2 sigma: the paper quotes mu_d "~ 1" (one figure) for both regimes.
+    // Tolerance 30 %: the paper quotes mu_d "~ 1" (one figure) for both regimes.
     drv.add({"effective friction mu_d from n linear in Theta - Theta_d (nsaltation, figNU)", "mu_d", mu_d, mu_d_err,
-             1.0, "paper, section Number of transported grains", 1.0, tr::combined_tolerance(0.3, mu_d_err, 1.0),
+             1.0, "paper, section Number of transported grains", 1.0, tr::claim_tolerance(0.3),
              wall_mean, "slope of n against Theta: " + fmt(f.slope) + " +- " + fmt(f.slope_err) + " /d^2, chi2/dof = " + fmt(f.chi2_dof)});
   } catch (const std::exception& e) {
     drv.add({"effective friction mu_d (nsaltation, figNU)", "mu_d", nan, 0, 1.0, "paper", 1.0, 0.3, wall_mean,
@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
     // Tolerance 50 % + 2 sigma: the paper reads "lambda ~ 50 d roughly
     // independent of the shear velocity" off an inset.
     drv.add({"transport-layer thickness, mean over the sweep (figQZ b inset)", "lambda/d", m, e, 50.0,
-             "paper, section Transport layer", 50.0, tr::combined_tolerance(0.5, e, 50.0), wall_mean,
+             "paper, section Transport layer", 50.0, tr::claim_tolerance(0.5), wall_mean,
              "per run: " + per});
   }
 

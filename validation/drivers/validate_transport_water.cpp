@@ -89,11 +89,11 @@ int main(int argc, char** argv) {
     const auto f = tr::fit_linear_honest(th, n, ne);
     mu_d = 6.0 / (std::numbers::pi * f.slope);
     mu_d_err = mu_d * f.slope_err / std::fabs(f.slope);
-    // Tolerance 30 % + 2 sigma: the paper quotes mu_d "~ 1" (one figure) for
+    // Tolerance 30 %: the paper quotes mu_d "~ 1" (one figure) for
     // both regimes.
     drv.add({"effective friction mu_d from n = (Theta - Theta_d)/((pi/6) mu_d) (nbedload, figNU)", "mu_d", mu_d,
              mu_d_err, 1.0, "paper, section Number of transported grains", 1.0,
-             tr::combined_tolerance(0.3, mu_d_err, 1.0), wall_mean,
+             tr::claim_tolerance(0.3), wall_mean,
              "slope of n against Theta: " + fmt(f.slope) + " +- " + fmt(f.slope_err) + " /d^2, chi2/dof = " + fmt(f.chi2_dof)});
     const double th_n = -f.intercept / f.slope;
     const double th_n_err = std::sqrt(std::pow(f.intercept_err / f.slope, 2) +
@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
     // free line below is the reading to compare.
     validation::Row forced{"mu_s / mu_d from the fits of n (figNU) and u-bar (figUU), forced form (ud with C_d^inf)",
                            "mu_s/mu_d", ratio, ratio_err, 6.0, "paper, section Number of transported grains", 6.0,
-                           tr::combined_tolerance(0.5, ratio_err, 6.0), wall_mean,
+                           tr::claim_tolerance(0.5), wall_mean,
                            "Theta_d of this sweep used in sqrt(Theta/Theta_d); with the paper's stated threshold "
                            "velocity (prefactor 1) this form gives mu_s/mu_d = " +
                                fmt(models::mu_s_for_threshold_prefactor(1.0, 1.0, cd_inf)) + " at mu_d = 1"};
@@ -219,7 +219,7 @@ int main(int argc, char** argv) {
     // Tolerance 50 % + 2 sigma, as the forced form: the paper's "~ 6 times".
     drv.add({"mu_s / mu_d from slope and intercept of a free line u-bar(sqrt(Theta/Theta_d)) alone (figUU)", "(b/a)^2",
              ratio_free, free_err, 6.0, "paper, section Number of transported grains", 6.0,
-             std::isfinite(free_err) ? tr::combined_tolerance(0.5, free_err, 6.0) : nan, wall_mean,
+             std::isfinite(free_err) ? tr::claim_tolerance(0.5) : nan, wall_mean,
              "intercept a = " + fmt(f.intercept) + " +- " + fmt(f.intercept_err) + " sqrt(g d) (must be < 0); error bar: "
              "statistical " + fmt(stat_err, 2) + " (from the line's a, b and their covariance) and systematic " + fmt(sys_err, 2) +
              " (spread of sqrt(mu_d/mu_s) = -a/b over " + std::to_string(windows.size()) + " sub-ranges of at least " +
@@ -271,10 +271,10 @@ int main(int argc, char** argv) {
     const auto [b, be] = tr::log_slope(xu, yu);
     const auto [bm, bme] = tr::log_slope(xu, ym);
     (void)bme;
-    // Tolerance 15 % + 2 sigma on the exponent: tells Theta^{3/2}-type growth
+    // Tolerance 15 % on the exponent: tells Theta^{3/2}-type growth
     // (model ~ 1.8-2 here) from Theta^1 (saltation).
     drv.add({"q_sat ~ Theta^b for Theta >= 0.25 (q_sat/Theta rising like Theta^{b-1}, figQ a)", "b", b, be, bm,
-             "qsatbedload (paper parameters) at the same Theta", 1.5, tr::combined_tolerance(0.15, be, bm), wall_mean,
+             "qsatbedload (paper parameters) at the same Theta", 1.5, tr::claim_tolerance(0.15), wall_mean,
              "paper_value 1.5 is the asymptote Theta >> Theta_d"});
   }
 
@@ -285,11 +285,11 @@ int main(int argc, char** argv) {
     // Tolerance 50 % + 2 sigma: the paper reads "from ~ d/2 to ~ d" off an inset.
     drv.add({"transport-layer thickness at the lowest Theta = " + core::format_double(th[lo]) + " (figQZ a inset)",
              "lambda/d", lam[lo], lame[lo], 0.5, "paper, section Transport layer", 0.5,
-             tr::combined_tolerance(0.5, lame[lo], 0.5), ok[lo].wall_s,
+             tr::claim_tolerance(0.5), ok[lo].wall_s,
              "sqrt(Theta/Theta_d) = " + fmt(std::sqrt(th[lo] / theta_d))});
     drv.add({"transport-layer thickness at the highest Theta = " + core::format_double(th[hi]) + " (figQZ a inset)",
              "lambda/d", lam[hi], lame[hi], 1.0, "paper, section Transport layer", 1.0,
-             tr::combined_tolerance(0.5, lame[hi], 1.0), ok[hi].wall_s,
+             tr::claim_tolerance(0.5), ok[hi].wall_s,
              "sqrt(Theta/Theta_d) = " + fmt(std::sqrt(th[hi] / theta_d))});
   }
 
@@ -321,7 +321,7 @@ int main(int argc, char** argv) {
       drv.add({"fluid stress at the bed surface equals the threshold, tau_f(z = 0) = tau_d (figTauZ a)",
                "tau_f(0)/tau_d, mean over the sweep", me.mean, me.err, 1.0,
                "bed-load saturation (tau^p = rho_f u*^2 - tau_d at the surface)", 1.0,
-               tr::combined_tolerance(0.25, me.err, 1.0), wall_mean,
+               tr::claim_tolerance(0.25), wall_mean,
                "per run, sqrt(Theta/Theta_d): tau_f(0)/tau_d = " + per + "; z = 0 where phi = phi_b/2"});
   }
 
@@ -354,7 +354,7 @@ int main(int argc, char** argv) {
     // Tolerance 50 % + 2 sigma: "T_ex roughly constant, mean ~ 70 sqrt(d/g)"
     // read off figExt(c); the quick tier follows n_t for only ~2-3 T_ex.
     drv.add({"exchange time T_ex, mean over the sweep (ExpoDecaynt fit, figExt c)", "T_ex [sqrt(d/g)]",
-             c ? mean : nan, sem, 70.0, "paper, section Exchange time", 70.0, tr::combined_tolerance(0.5, sem, 70.0),
+             c ? mean : nan, sem, 70.0, "paper, section Exchange time", 70.0, tr::claim_tolerance(0.5),
              wall_mean,
              std::to_string(c) + " runs averaged; per sqrt(Theta): " + per + (dropped.empty() ? "" : "; not averaged: " + dropped) +
                  "; ensemble from t_E = " + core::format_double(t_exchange) + " sqrt(d/g), window " + core::format_double(window)});
