@@ -262,41 +262,18 @@ LsatRun read_lsat(const validation::cli::Result& res) {
   r.fit_x0 = f.fit_x0;
   return r;
 }
-}  // namespace
+// ---- the runs ---------------------------------------------------------------
 
-int main(int argc, char** argv) {
-  validation::Driver drv("saturation", argc, argv, true);  // (every run is a `sedrans run`)
-  const bool full = drv.full();
-  const bool reuse = validation::transport::reuse_runs(argc, argv);
+// (b)'s cases: water in both tiers, the saltation side (s = 20, 50) in the full one.
+struct LCase {
+  std::string name, scene;
+  double s, theta, length, spin, meas, bin;
+  int grains;
+  bool bedload;
+  double segment;  // inflow.fluid_segment [d]
+};
 
-  // ---------------- (a) T_sat: steps of Theta, s = 2 (tsat_water.toml) ----------------
-  // Theta 0.2 <-> 0.4 (~2 and ~4 x the sedrans water threshold, figQ, ~0.1) after 30
-  // sqrt(d/g) at 0.2; half-period: the first runs (15 sqrt(d/g) half-periods) showed a
-  // flux relaxation time ~ 20 sqrt(d/g), not the model's ~ 1.6: 80 gives ~ 4 times it.
-  // The quick tier is the scene file as it is (4 cycles of 2 x 80 on L = 100 d); the
-  // run lasts 1 sqrt(d/g) more than the cycles, so that the last plateau is complete
-  // whichever way the switches round to the samples (the extra samples are left out).
-  std::vector<std::string> ova;
-  if (full)
-    ova = {"grains.length=1000", "grains.count=15000", "transport.step_interval=100", "transport.duration=3231"};
-  for (const auto& o : drv.scene_overrides()) ova.push_back(o);
-  const std::string scene_a = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/tsat_water.toml";
-  const auto ca = scene::transport_case(scene::load_scene(scene_a, ova));
-  const double th1 = ca.flow.theta, th2 = ca.theta_wave.other;
-  StepRun sa;
-
-  // ---------------- (b) L_sat: inflow of zero flux ----------------
-  core::Table lt;
-  lt.title = "time-averaged flux q(x) downstream of an inflow strip of zero flux";
-  lt.columns = {"x[d]", "q_over_q_sat[-]", "q_err_over_q_sat[-]", "q_fit_over_q_sat[-]", "case[-]"};
-  std::string plot = "set xlabel 'x downstream of the inflow [d]'\nset ylabel 'q(x) / q_{sat} (fitted, or far-field mean)'\nset key bottom right\nplot ";
-  struct LCase {
-    std::string name, scene;
-    double s, theta, length, spin, meas, bin;
-    int grains;
-    bool bedload;
-    double segment;  // inflow.fluid_segment [d]
-  };
+std::vector<LCase> lsat_cases(bool full) {
   std::vector<LCase> lcases;
   // Theta = 0.3 (~2.5 Theta_d measured in (a)); the scour downstream of the strip is reported below.
   // 240 sqrt(d/g) in both tiers: the sink takes out bed at q_sat, so a longer run digs a deeper scour
@@ -325,68 +302,77 @@ int main(int argc, char** argv) {
                         200.0, 600.0, 0.05 * s, static_cast<int>(15 * len), false, 0.5 * s});
     }
   }
-  int ci = 0;
-  std::vector<double> c_lsat_s, c_lsat, c_lsat_err;
-  // SEDRANS_SATURATION_LSAT_CASE=<name> ("water", "s = 20", ...): run that L_sat
-  // case only, e.g. in a second folder beside a running driver, whose
-  // runs/lsat_s<s>/ part is then copied into the main folder and taken by a
-  // --reuse-runs rerun there (the per-point route of the sweep drivers).
-  const char* only_case = std::getenv("SEDRANS_SATURATION_LSAT_CASE");
-  if (only_case) {
-    bool known = false;
-    for (const auto& lc : lcases) known = known || lc.name == only_case;
-    if (!known) {
-      std::cerr << "saturation: SEDRANS_SATURATION_LSAT_CASE = '" << only_case << "' names no L_sat case of the "
-                << (full ? "full" : "quick") << " tier (";
-      for (const auto& lc : lcases) std::cerr << "'" << lc.name << "' ";
-      std::cerr << ")" << std::endl;
-      return 2;
-    }
-  }
-  // The cases' runs: `sedrans run` of the scene with the case's keys, --jobs
-  // of them at a time (make validate RESUME=1: a complete run of the same
-  // resolved scene is taken as it is; make validate-jobs lists them).
-  const double strip_width = 20.0;  // still fluid; its upstream half and 5 d before it catch the arriving flux
-  // (and the step run of (a), first)
-  std::vector<LsatRun> runs(lcases.size());
-  {
-    const std::size_t step_job = lcases.size();
-    std::vector<std::size_t> todo = {step_job};
-    for (std::size_t i = 0; i < lcases.size(); ++i)
-      if (!only_case || lcases[i].name == only_case) todo.push_back(i);
-    std::atomic<std::size_t> next{0};
-    std::mutex out;
-    auto worker = [&] {
-      for (std::size_t j; (j = next++) < todo.size();) {
-        if (todo[j] == step_job) {
-          sa = read_steps(validation::cli::run(scene_a, drv.dir() / "runs" / "tsat_steps", ova, reuse, &drv));
-          std::lock_guard<std::mutex> lock(out);
-          std::cout << "saturation: step run (a): " << (sa.error.empty() ? "done" : sa.error) << ", " << sa.run_s << " s"
-                    << std::endl;
-          continue;
-        }
-        const auto& lc = lcases[todo[j]];
-        std::vector<std::string> sets = {
-            "transport.s=" + core::format_double(lc.s),          "transport.theta=" + core::format_double(lc.theta),
-            "grains.length=" + core::format_double(lc.length),   "grains.count=" + std::to_string(lc.grains),
-            "transport.duration=" + core::format_double(lc.meas), "inflow.spin_up=" + core::format_double(lc.spin),
-            "inflow.bin=" + core::format_double(lc.bin),         "inflow.fluid_segment=" + core::format_double(lc.segment),
-            "inflow.width=" + core::format_double(strip_width)};
-        if (!lc.bedload) sets.push_back("coupling.layer_height=" + core::format_double(std::max(30.0, 0.3 * lc.s)));
-        for (const auto& o : drv.scene_overrides()) sets.push_back(o);
-        const std::string scene = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + lc.scene;
-        const fs::path dir = drv.dir() / "runs" / ("lsat_s" + core::format_double(lc.s));
-        runs[todo[j]] = read_lsat(validation::cli::run(scene, dir, sets, reuse, &drv));
+  return lcases;
+}
+
+constexpr double kStripWidth = 20.0;  // still fluid; its upstream half and 5 d before it catch the arriving flux
+
+struct Runs {
+  StepRun steps;               // (a)
+  std::vector<LsatRun> lsat;  // (b), one per case (those run)
+};
+
+// The cases' runs: `sedrans run` of the scene with the case's keys, --jobs
+// of them at a time (make validate RESUME=1: a complete run of the same
+// resolved scene is taken as it is; make validate-jobs lists them).
+// (and the step run of (a), first). only_case: run that L_sat case alone.
+Runs run_all(validation::Driver& drv, const std::string& scene_a, const std::vector<std::string>& ova,
+             const std::vector<LCase>& lcases, const char* only_case, bool reuse) {
+  Runs all;
+  all.lsat.resize(lcases.size());
+  StepRun& sa = all.steps;
+  std::vector<LsatRun>& runs = all.lsat;
+  const std::size_t step_job = lcases.size();
+  std::vector<std::size_t> todo = {step_job};
+  for (std::size_t i = 0; i < lcases.size(); ++i)
+    if (!only_case || lcases[i].name == only_case) todo.push_back(i);
+  std::atomic<std::size_t> next{0};
+  std::mutex out;
+  auto worker = [&] {
+    for (std::size_t j; (j = next++) < todo.size();) {
+      if (todo[j] == step_job) {
+        sa = read_steps(validation::cli::run(scene_a, drv.dir() / "runs" / "tsat_steps", ova, reuse, &drv));
         std::lock_guard<std::mutex> lock(out);
-        std::cout << "saturation: L_sat case " << lc.name << ": " << (runs[todo[j]].error.empty() ? "done" : runs[todo[j]].error)
-                  << ", " << runs[todo[j]].run_s << " s" << std::endl;
+        std::cout << "saturation: step run (a): " << (sa.error.empty() ? "done" : sa.error) << ", " << sa.run_s << " s"
+                  << std::endl;
+        continue;
       }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::min<int>(drv.jobs(), static_cast<int>(todo.size())); ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-  }
+      const auto& lc = lcases[todo[j]];
+      std::vector<std::string> sets = {
+          "transport.s=" + core::format_double(lc.s),          "transport.theta=" + core::format_double(lc.theta),
+          "grains.length=" + core::format_double(lc.length),   "grains.count=" + std::to_string(lc.grains),
+          "transport.duration=" + core::format_double(lc.meas), "inflow.spin_up=" + core::format_double(lc.spin),
+          "inflow.bin=" + core::format_double(lc.bin),         "inflow.fluid_segment=" + core::format_double(lc.segment),
+          "inflow.width=" + core::format_double(kStripWidth)};
+      if (!lc.bedload) sets.push_back("coupling.layer_height=" + core::format_double(std::max(30.0, 0.3 * lc.s)));
+      for (const auto& o : drv.scene_overrides()) sets.push_back(o);
+      const std::string scene = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/" + lc.scene;
+      const fs::path dir = drv.dir() / "runs" / ("lsat_s" + core::format_double(lc.s));
+      runs[todo[j]] = read_lsat(validation::cli::run(scene, dir, sets, reuse, &drv));
+      std::lock_guard<std::mutex> lock(out);
+      std::cout << "saturation: L_sat case " << lc.name << ": " << (runs[todo[j]].error.empty() ? "done" : runs[todo[j]].error)
+                << ", " << runs[todo[j]].run_s << " s" << std::endl;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<int>(drv.jobs(), static_cast<int>(todo.size())); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  return all;
+}
+
+// ---- (a)'s rows, tables and figures; what (b) compares with ---------------
+struct StepResult {
+  double th1 = kNaN, th2 = kNaN;
+  double t_comb = kNaN, t_comb_err = kNaN;  // T_sat, up and down combined
+  validation::MeanErr u1, u2;              // u_bar on the two plateaus
+  Measured meas;                           // bed-load parameters from the plateaus
+  bool n_slower = false;                   // T_n > 2 T_u: the flux relaxes on the time of n
+  std::string n_slower_why;
+};
+
+StepResult tsat_part(validation::Driver& drv, StepRun& sa, const scene::TransportCase& ca) {
+  const double th1 = ca.flow.theta, th2 = ca.theta_wave.other;
   if (!sa.error.empty()) {
     drv.add({"T_sat step run completes", "run", 0, 0, 1, "sedrans run", kNaN, 0, sa.run_s, sa.error});
     sa.up.q = sa.down.q = sa.up.n = sa.down.n = sa.up.ub = sa.down.ub = {std::vector<double>(1, kNaN)};
@@ -580,6 +566,35 @@ int main(int argc, char** argv) {
                  "plot 'tsat_timeseries.dat' u 1:2 w l lc rgb 'black' t 'q(t)', '' u 1:3 axes x1y2 w l lc rgb 'red' t '{/Symbol Q}(t)'");
   }
 
+  StepResult a;
+  a.th1 = th1;
+  a.th2 = th2;
+  a.t_comb = t_comb;
+  a.t_comb_err = t_comb_err;
+  a.u1 = u1;
+  a.u2 = u2;
+  a.meas = meas;
+  a.n_slower = n_slower;
+  a.n_slower_why = n_slower_why;
+  return a;
+}
+
+// ---- (b)'s rows, tables and figures -----------------------------------------
+void lsat_part(validation::Driver& drv, const std::vector<LCase>& lcases, std::vector<LsatRun>& runs, const StepResult& a,
+               const char* only_case, bool full) {
+  const auto paper = models::paper_water_bedload();
+  const double th1 = a.th1, th2 = a.th2, t_comb = a.t_comb, t_comb_err = a.t_comb_err;
+  const auto& u1 = a.u1;
+  const auto& u2 = a.u2;
+  const auto& meas = a.meas;
+  const bool n_slower = a.n_slower;
+  const std::string& n_slower_why = a.n_slower_why;
+  core::Table lt;
+  lt.title = "time-averaged flux q(x) downstream of an inflow strip of zero flux";
+  lt.columns = {"x[d]", "q_over_q_sat[-]", "q_err_over_q_sat[-]", "q_fit_over_q_sat[-]", "case[-]"};
+  std::string plot = "set xlabel 'x downstream of the inflow [d]'\nset ylabel 'q(x) / q_{sat} (fitted, or far-field mean)'\nset key bottom right\nplot ";
+  int ci = 0;
+  std::vector<double> c_lsat_s, c_lsat, c_lsat_err;
   for (std::size_t li = 0; li < lcases.size(); ++li) {
     const auto& lc = lcases[li];
     if (only_case && lc.name != only_case) continue;
@@ -591,7 +606,7 @@ int main(int argc, char** argv) {
     }
     const std::string setup = "s = " + core::format_double(lc.s) + ", Theta = " + core::format_double(lc.theta) + ", L = " +
                               core::format_double(lc.length) + " d, " + std::to_string(lc.grains) + " grains, strip " +
-                              core::format_double(strip_width) + " d, q(x) averaged over " + core::format_double(lc.meas) +
+                              core::format_double(kStripWidth) + " d, q(x) averaged over " + core::format_double(lc.meas) +
                               " sqrt(d/g) after " + core::format_double(lc.spin) + ", " + std::to_string(r.in.caught) +
                               " grains caught by the inflow sink (" + validation::num3(r.in.caught_volume) +
                               " d^3), bed fed from below by up to " + validation::num3(r.in.feeder_max_lift) + " d (mean " +
@@ -713,5 +728,49 @@ int main(int argc, char** argv) {
   if (!full)
     drv.add({"L_sat in saltation (eq:lsatsal prefactor)", "not run", 0, 0, 0, "", kNaN, kNaN, 0,
              "quick tier: water only; TIER=full runs s = 20 and 50 on domains of 50 s d and 30 s d (L_sat ~ c s d/C_d)"});
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  validation::Driver drv("saturation", argc, argv, true);  // (every run is a `sedrans run`)
+  const bool full = drv.full();
+  const bool reuse = validation::transport::reuse_runs(argc, argv);
+
+  // ---------------- (a) T_sat: steps of Theta, s = 2 (tsat_water.toml) ----------------
+  // Theta 0.2 <-> 0.4 (~2 and ~4 x the sedrans water threshold, figQ, ~0.1) after 30
+  // sqrt(d/g) at 0.2; half-period: the first runs (15 sqrt(d/g) half-periods) showed a
+  // flux relaxation time ~ 20 sqrt(d/g), not the model's ~ 1.6: 80 gives ~ 4 times it.
+  // The quick tier is the scene file as it is (4 cycles of 2 x 80 on L = 100 d); the
+  // run lasts 1 sqrt(d/g) more than the cycles, so that the last plateau is complete
+  // whichever way the switches round to the samples (the extra samples are left out).
+  std::vector<std::string> ova;
+  if (full)
+    ova = {"grains.length=1000", "grains.count=15000", "transport.step_interval=100", "transport.duration=3231"};
+  for (const auto& o : drv.scene_overrides()) ova.push_back(o);
+  const std::string scene_a = std::string(SEDRANS_SOURCE_DIR) + "/validation/scenes/tsat_water.toml";
+  const auto ca = scene::transport_case(scene::load_scene(scene_a, ova));
+
+  // ---------------- (b) L_sat: inflow of zero flux ----------------
+  const auto lcases = lsat_cases(full);
+  // SEDRANS_SATURATION_LSAT_CASE=<name> ("water", "s = 20", ...): run that L_sat
+  // case only, e.g. in a second folder beside a running driver, whose
+  // runs/lsat_s<s>/ part is then copied into the main folder and taken by a
+  // --reuse-runs rerun there (the per-point route of the sweep drivers).
+  const char* only_case = std::getenv("SEDRANS_SATURATION_LSAT_CASE");
+  if (only_case) {
+    bool known = false;
+    for (const auto& lc : lcases) known = known || lc.name == only_case;
+    if (!known) {
+      std::cerr << "saturation: SEDRANS_SATURATION_LSAT_CASE = '" << only_case << "' names no L_sat case of the "
+                << (full ? "full" : "quick") << " tier (";
+      for (const auto& lc : lcases) std::cerr << "'" << lc.name << "' ";
+      std::cerr << ")" << std::endl;
+      return 2;
+    }
+  }
+  Runs runs = run_all(drv, scene_a, ova, lcases, only_case, reuse);
+  const StepResult a = tsat_part(drv, runs.steps, ca);
+  lsat_part(drv, lcases, runs.lsat, a, only_case, full);
   return drv.finish();
 }
