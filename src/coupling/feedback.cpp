@@ -20,8 +20,8 @@ namespace {
 // its own two faces, clamped to the sphere (no running boundary as in
 // for_each_slice), so the loop over the ~2r/dz + 1 layers has no carried
 // dependency and vectorises (AVX-512 / AVX2 / SSE2 clones chosen at run
-// time). Called for every mobile grain of every sample: it was 9 % of the
-// coupled water run in its for_each_slice form.
+// time). Called for every mobile grain of every sample, so its cost shows in
+// a coupled run.
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 void add_slices(double* __restrict vol, long k0, long k1, double base, double dz, double r, double c) {
   const double r2 = r * r, third = 1.0 / 3.0;

@@ -18,11 +18,11 @@
 //    the drag time t_drag = (4/3) s d/(C_d |w|) (>~ 1 sqrt(d/g) at s = 2,
 //    ~10^2 at s = 2000) and the bed-load saturation time (a few sqrt(d/g),
 //    section "Saturation length and time"), so the lag the grains see is
-//    negligible; the cost of a solve (~1 ms) keeps the fluid <~ 10 % of a
-//    1500-grain run and ~1 % of a 15000-grain one.
+//    negligible, and the fluid solve stays a small share of a run
+//    (make bench's coupled window prints it).
 //    The air scene (transport_air.toml) solves every 0.2 sqrt(d/g): still
 //    10^2-10^3 times shorter than its drag and saturation times, and it halves
-//    the solve's share of a developed-saltation run (~7.5 % at 0.1, perf).
+//    the solve's share of a developed-saltation run against 0.1.
 //  - averaging_time = 1 sqrt(d/g) (EMA of the block means): ~10^3 grain
 //    samples per layer in the bed-load layer, enough to make u(z) smooth,
 //    still short against the saturation and drag times, so the averaging
@@ -30,9 +30,8 @@
 //  - sample_every = 10 DEM steps (t_c/2 at N = 20): samples 5 steps apart
 //    saw the same grain configuration (a bed grain moves ~1e-3 d, a grain
 //    at the fluid speed of the bed-load layer ~0.01 d between them), and the
-//    sphere-slice binning of every grain is ~1/3 of a step's cost: 10 steps
-//    halve the sampling share (6.3 % of a developed air run, perf) with the
-//    same information.
+//    sphere-slice binning of every grain costs a fair part of a step: 10
+//    steps halve the sampling's share with the same information.
 // What breaks when pushed (tests/coupling schedule suite, scene demos in the
 // report): explicit feedback diverges within a few solves even with
 // relaxation 0.05; update intervals of several sqrt(d/g) let the grains run

@@ -26,13 +26,11 @@ struct NeighborList {
   int hist_dim = 3;                  // 1 in quasi-2D (scalar along the tangent), 3 in 3D
   double skin = 0.2;                 // [d] pair skin of two slow grains (s_i = skin/2 each)
   double fast_time = 0.0;            // [sqrt(d/g)] s_i = |v_i| fast_time for fast grains (0: uniform skin)
-  // [d] cap of s_i. 5 d rather than 1 d: in developed saltation (air, paper
-  // domain, t = 250) grains fly at up to ~60 sqrt(g d), i.e. 1 d in 11 steps,
-  // and with a 1 d cap they triggered 99 % of the rebuilds (one every 12.4
-  // steps); with 5 d the rebuilds come every 38 steps (now mostly from bed
-  // grains set moving by impacts), listed pairs +0.03 %, and the build's share
-  // of the run falls from 16 % to 6 % (perf). (The pair cutoff is also kept
-  // below half the periodic box, see build().)
+  // [d] cap of s_i. 5 d rather than 1 d: in developed saltation grains fly
+  // at up to ~60 sqrt(g d), 1 d in about 11 steps, so a 1 d cap makes the
+  // fastest grains trigger nearly every rebuild; with 5 d the rebuilds come
+  // about three times less often for a negligible growth of the listed pairs.
+  // (The pair cutoff is also kept below half the periodic box, see build().)
   double max_skin = 5.0;
   std::vector<double> inv_s2;        // 1/s_i^2 of the last build, per grain (rebuild when |dx_i|^2 inv_s2 > 1)
   std::vector<std::uint32_t> start;  // CSR row starts, size N+1

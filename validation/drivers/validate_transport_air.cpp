@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
     const double m = mean_of(lam), e = sem_of(lam);
     std::string per;
     for (std::size_t i = 0; i < th.size(); ++i) per += (i ? ", " : "") + fmt(lam[i]) + " +- " + fmt(lame[i], 2);
-    // Tolerance 50 % + 2 sigma: the paper reads "lambda ~ 50 d roughly
+    // Tolerance 50 % (decided one error bar from its bound): the paper reads "lambda ~ 50 d roughly
     // independent of the shear velocity" off an inset.
     drv.add({"transport-layer thickness, mean over the sweep (figQZ b inset)", "lambda/d", m, e, 50.0,
              "paper, section Transport layer", 50.0, tr::claim_tolerance(0.5), wall_mean,

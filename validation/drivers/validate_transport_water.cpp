@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
            setup + "; a run without one averages its last half"});
 
   // ---- Theta_d: q^{2/3} linear in Theta (bed load, figQ a) -----------------
-  // Tolerance 20 % + 2 sigma: the paper gives Theta_d ~ 0.12 to one or two
+  // Tolerance 20 % (decided one error bar from its bound): the paper gives Theta_d ~ 0.12 to one or two
   // figures from its own extrapolation (a 0.01-0.02 reading error), on a
   // 1000 d bed; the quick tier's 100 d bed and a different random packing
   // move the threshold by some per cent.
@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
     // errors of mu_s and mu_d are positively correlated through mu_d's
     // share in mu_s; adding them in quadrature overstates the error a little.
     const double ratio_err = ratio * std::sqrt(std::pow(mu_s_err / mu_s, 2) + std::pow(mu_d_err / mu_d, 2));
-    // Tolerance 50 % + 2 sigma: the paper says "~ 6 times"; mu_s enters as
+    // Tolerance 50 % (decided one error bar from its bound): the paper says "~ 6 times"; mu_s enters as
     // the square of a fitted velocity scale, so its reading is loose.
     // This form imposes (ud) with C_d^inf, so mu_s is set by the grain
     // velocity at threshold: u_th = A (sqrt(mu_s) - sqrt(mu_d)). The paper's
@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
     }
     const double stat_err = 2.0 * ratio_free * c_stat / c_full, sys_err = 2.0 * ratio_free * c_sys / c_full;
     const double free_err = std::hypot(stat_err, sys_err);
-    // Tolerance 50 % + 2 sigma, as the forced form: the paper's "~ 6 times".
+    // Tolerance 50 % (decided one error bar from its bound), as the forced form: the paper's "~ 6 times".
     drv.add({"mu_s / mu_d from slope and intercept of a free line u-bar(sqrt(Theta/Theta_d)) alone (figUU)", "(b/a)^2",
              ratio_free, free_err, 6.0, "paper, section Number of transported grains", 6.0,
              std::isfinite(free_err) ? tr::claim_tolerance(0.5) : nan, wall_mean,
@@ -282,7 +282,7 @@ int main(int argc, char** argv) {
   {
     const auto lo = std::min_element(th.begin(), th.end()) - th.begin();
     const auto hi = std::max_element(th.begin(), th.end()) - th.begin();
-    // Tolerance 50 % + 2 sigma: the paper reads "from ~ d/2 to ~ d" off an inset.
+    // Tolerance 50 % (decided one error bar from its bound): the paper reads "from ~ d/2 to ~ d" off an inset.
     drv.add({"transport-layer thickness at the lowest Theta = " + core::format_double(th[lo]) + " (figQZ a inset)",
              "lambda/d", lam[lo], lame[lo], 0.5, "paper, section Transport layer", 0.5,
              tr::claim_tolerance(0.5), ok[lo].wall_s,
@@ -304,7 +304,7 @@ int main(int argc, char** argv) {
   // Theta/Theta_d (z = 0 where phi = phi_b/2); the claim is on the mean
   // over the sweep, its error bar the standard error of the runs' values
   // (their spread includes what the surface's definition leaves open).
-  // Tolerance 25 % + 2 sigma: the paper reads it off a figure, and the
+  // Tolerance 25 % (decided one error bar from its bound): the paper reads it off a figure, and the
   // surface z = 0 is one convention among several for a rough bed.
   if (have_theta_d) {
     std::vector<double> ratio_0;
@@ -351,7 +351,7 @@ int main(int argc, char** argv) {
     for (double t : good) var += (t - mean) * (t - mean);
     // Error: the scatter between runs (larger than the single-fit errors).
     const double sem = c > 1 ? std::sqrt(var / (c - 1) / c) : nan;
-    // Tolerance 50 % + 2 sigma: "T_ex roughly constant, mean ~ 70 sqrt(d/g)"
+    // Tolerance 50 % (decided one error bar from its bound): "T_ex roughly constant, mean ~ 70 sqrt(d/g)"
     // read off figExt(c); the quick tier follows n_t for only ~2-3 T_ex.
     drv.add({"exchange time T_ex, mean over the sweep (ExpoDecaynt fit, figExt c)", "T_ex [sqrt(d/g)]",
              c ? mean : nan, sem, 70.0, "paper, section Exchange time", 70.0, tr::claim_tolerance(0.5),

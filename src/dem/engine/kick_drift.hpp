@@ -136,9 +136,8 @@ inline Moved kick_drift_one(Particles& p, const Domain& dom, const ContactModel&
   if (im == 0.0) { p.load[i] = Load{0, 0, 0, 0, 0, 0, 0, 0}; return {}; }
   const double hdt = 0.5 * dt, L = dom.length_x, W = dom.width_y, hL = 0.5 * L, hW = 0.5 * W;
   const double r2I = mo.r2_inv_inertia;
-  // By reference: GCC spilled a local copy to the stack and read it back
-  // misaligned, a store-forwarding stall that held 25 % of this pass's perf
-  // samples (3D bench). The share of the pass fell only from 17.5 to 16.9 %.
+  // By reference: with a local copy GCC spilled it to the stack and read it
+  // back misaligned (a store-forwarding stall).
   const Load& f = p.load[i];
   PosRad& q = p.pos[i];
   if constexpr (Pending) kick_grain<Is3D>(mo, f, hdt, im, r2I);
