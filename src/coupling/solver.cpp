@@ -61,7 +61,7 @@ CoupledSolver::CoupledSolver(dem::System& sys, const FlowParams& flow, const Col
 }
 
 void CoupledSolver::reset_segments(const BinGrid& g) {
-  for (auto& sg : seg_) sg = Segment{FeedbackBins(g, flow_.force_density_to_column(), flow_.u_star()), {}, {}, {}, {}, {}, {}};
+  for (auto& sg : seg_) sg = Segment{FeedbackBins(g, flow_.force_density_to_column(), flow_.u_star()), {}, {}, {}, {}, {}, {}, {}, {}};
 }
 
 std::size_t CoupledSolver::segment_of(double x) const {
