@@ -222,4 +222,31 @@ BOOST_AUTO_TEST_CASE(a_tolerance_that_cannot_fail_gives_no_verdict) {
   std::filesystem::remove_all(dir);
 }
 
+// make validate-stability's second bed seed must reach every run: a run
+// that names its own grains.seed (a driver's seed ensemble) gets another
+// realisation of that member, not the key twice (which the scene refuses).
+BOOST_AUTO_TEST_CASE(the_bed_seed_reaches_runs_with_their_own_seed) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("sedrans_seed_" + std::to_string(::getpid()));
+  std::string out = dir.string();
+  auto make = [&](std::vector<std::string> args) {
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    return Driver("seed", static_cast<int>(argv.size()), argv.data());
+  };
+  const std::vector<std::string> own = {"grains.count=10", "grains.seed=3"}, plain = {"grains.count=10"};
+  {
+    const Driver d = make({"test", "--out", out});
+    BOOST_TEST(d.with_scene_overrides(own) == own);
+    BOOST_TEST(d.with_scene_overrides(plain) == plain);
+  }
+  {
+    const Driver d = make({"test", "--out", out, "--bed-seed", "2"});
+    const std::vector<std::string> own2 = {"grains.count=10", "grains.seed=2003"},
+                                   plain2 = {"grains.count=10", "grains.seed=2"};
+    BOOST_TEST(d.with_scene_overrides(own) == own2);
+    BOOST_TEST(d.with_scene_overrides(plain) == plain2);
+  }
+  std::filesystem::remove_all(dir);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

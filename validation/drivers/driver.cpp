@@ -10,6 +10,7 @@
 #include <fstream>
 #include <mutex>
 #include <sstream>
+#include <string>
 
 #include "core/errors.hpp"
 
@@ -48,6 +49,7 @@ Driver::Driver(std::string name, int argc, char** argv, bool lists_runs)
         std::exit(2);
       }
       scene_overrides_.push_back("grains.seed=" + v);
+      bed_seed_ = n;
     }
     else if (a == "--help") {
       std::cout << "usage: " << argv[0] << " [--out DIR] [--tier quick|full] [--reuse-runs] [--jobs N] [--bed-seed N] [--list-runs FILE]\n"
@@ -80,6 +82,19 @@ std::string Driver::sedrans_binary() {
 #else
   return "sedrans";
 #endif
+}
+
+std::vector<std::string> Driver::with_scene_overrides(std::vector<std::string> run) const {
+  if (bed_seed_ < 0) return run;
+  const std::string key = "grains.seed=";
+  bool own = false;
+  for (auto& o : run)
+    if (o.compare(0, key.size(), key) == 0) {
+      own = true;
+      o = key + std::to_string(std::stol(o.substr(key.size())) + 1000L * bed_seed_);
+    }
+  if (!own) run.push_back(key + std::to_string(bed_seed_));
+  return run;
 }
 
 void Driver::list_run(const std::string& command) const {

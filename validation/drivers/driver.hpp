@@ -140,6 +140,11 @@ class Driver {
   // ("grains.seed=N"; empty without the option): another bed realisation of
   // the same claims, for make validate-stability.
   std::vector<std::string> scene_overrides() const { return scene_overrides_; }
+  // A run's overrides with the driver's: with --bed-seed N, grains.seed = N
+  // is added, except where the run names its own grains.seed = k (a
+  // driver's seed ensemble): that becomes k + 1000 N, another realisation of
+  // each member, disjoint from the default ensemble (seeds below 1000).
+  std::vector<std::string> with_scene_overrides(std::vector<std::string> run) const;
 
   // --list-runs FILE (make validate-jobs): the driver runs nothing; each run
   // it would make is appended to FILE as one shell command line (list_run)
@@ -173,6 +178,7 @@ class Driver {
   std::string name_, tier_ = "quick";
   int jobs_ = 1;
   std::vector<std::string> scene_overrides_;
+  long bed_seed_ = -1;  // --bed-seed (-1: none)
   std::filesystem::path dir_, list_file_;
   mutable long listed_ = 0;
   std::vector<Row> rows_;

@@ -104,8 +104,7 @@ Point run_point(const Driver& drv, const std::string& scene_file, double theta,
   p.theta = theta;
   p.name = name.empty() ? "runs/theta_" + core::format_double(theta) : name;
   p.dir = drv.dir() / p.name;
-  std::vector<std::string> ov = overrides;
-  for (const auto& o : drv.scene_overrides()) ov.push_back(o);
+  std::vector<std::string> ov = drv.with_scene_overrides(overrides);
   ov.push_back("transport.theta=" + core::format_double(theta));
   const auto t0 = std::chrono::steady_clock::now();
   try {
@@ -259,8 +258,7 @@ bool holds_complete_run(const Driver& drv, const std::string& scene_file, double
   if (stored_run(dir) != Stored::complete) return false;
   for (const char* f : {"transport_profile.dat", "fluid_profile.dat"})
     if (!std::filesystem::exists(dir / f)) return false;
-  std::vector<std::string> ov = overrides;
-  for (const auto& o : drv.scene_overrides()) ov.push_back(o);
+  std::vector<std::string> ov = drv.with_scene_overrides(overrides);
   ov.push_back("transport.theta=" + core::format_double(theta));
   try {
     return scene::scene_hash(scene::load_scene((dir / "scene.resolved.toml").string())) ==
